@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(throwcam VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(THROWCAM_WERROR "Treat warnings as errors" ON)
+option(THROWCAM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(THROWCAM_TSAN "Build with ThreadSanitizer" OFF)
+option(THROWCAM_BENCH "Build the Google Benchmark programs" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+include(cmake/throwcam.cmake)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6 REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+enable_testing()
+find_package(GTest REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(dynamics)
+add_subdirectory(imaging)
+add_subdirectory(studies)
+add_subdirectory(tests)
+if(THROWCAM_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,168 @@
+#include "dynamics/cvode_integrator.h"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "core/check.h"
+
+namespace throwcam {
+
+struct CvodeIntegrator::Impl {
+  SUNContext context = nullptr;
+  N_Vector state = nullptr;
+  SUNNonlinearSolver solver = nullptr;
+  void* cvode = nullptr;
+  // Per-throw data the callbacks read.
+  const FlightModel* model = nullptr;
+  double catch_plane_y_m = 0.0;
+  std::string last_error;
+
+  static int Rhs(realtype /*t*/, N_Vector y, N_Vector ydot, void* user_data) {
+    const auto* self = static_cast<const Impl*>(user_data);
+    const realtype* s = N_VGetArrayPointer(y);
+    realtype* d = N_VGetArrayPointer(ydot);
+    const Vec3 velocity(s[3], s[4], s[5]);
+    const Vec3 a = self->model->Acceleration(velocity);
+    d[0] = s[3];
+    d[1] = s[4];
+    d[2] = s[5];
+    d[3] = a.x();
+    d[4] = a.y();
+    d[5] = a.z();
+    return 0;
+  }
+
+  // g(t) = y(t) - y_catch: zero where the ball crosses the catch plane.
+  static int Root(realtype /*t*/, N_Vector y, realtype* g, void* user_data) {
+    const auto* self = static_cast<const Impl*>(user_data);
+    g[0] = N_VGetArrayPointer(y)[1] - self->catch_plane_y_m;
+    return 0;
+  }
+
+  static void OnError(int /*code*/, const char* module, const char* function, char* message,
+                      void* user_data) {
+    auto* self = static_cast<Impl*>(user_data);
+    self->last_error = std::string(module) + "/" + function + ": " + message;
+  }
+
+  void Check(int flag, const char* call) const {
+    if (flag >= 0) return;
+    char* name = CVodeGetReturnFlagName(flag);
+    std::string text = std::string(call) + " failed with " + name;
+    std::free(name);
+    if (!last_error.empty()) text += " (" + last_error + ")";
+    throw Error(text);
+  }
+};
+
+CvodeIntegrator::CvodeIntegrator(CvodeOptions options)
+    : impl_(std::make_unique<Impl>()), options_(options) {
+  THROWCAM_CHECK(options.relative_tolerance > 0 && options.absolute_tolerance > 0,
+                 "rtol =", options.relative_tolerance, "atol =", options.absolute_tolerance);
+  Impl& m = *impl_;
+  THROWCAM_CHECK(SUNContext_Create(nullptr, &m.context) == 0, "SUNContext_Create failed");
+  m.state = N_VNew_Serial(6, m.context);
+  THROWCAM_CHECK(m.state != nullptr, "N_VNew_Serial failed");
+  N_VConst(0.0, m.state);
+  m.cvode = CVodeCreate(CV_ADAMS, m.context);
+  THROWCAM_CHECK(m.cvode != nullptr, "CVodeCreate failed");
+  m.Check(CVodeSetErrHandlerFn(m.cvode, &Impl::OnError, &m), "CVodeSetErrHandlerFn");
+  m.Check(CVodeInit(m.cvode, &Impl::Rhs, 0.0, m.state), "CVodeInit");
+  m.Check(CVodeSStolerances(m.cvode, options.relative_tolerance, options.absolute_tolerance),
+          "CVodeSStolerances");
+  m.Check(CVodeSetUserData(m.cvode, &m), "CVodeSetUserData");
+  m.Check(CVodeSetMaxNumSteps(m.cvode, options.max_steps), "CVodeSetMaxNumSteps");
+  m.Check(CVodeSetMaxOrd(m.cvode, options.max_order), "CVodeSetMaxOrd");
+  m.solver = SUNNonlinSol_FixedPoint(m.state, 0, m.context);
+  THROWCAM_CHECK(m.solver != nullptr, "SUNNonlinSol_FixedPoint failed");
+  m.Check(CVodeSetNonlinearSolver(m.cvode, m.solver), "CVodeSetNonlinearSolver");
+  m.Check(CVodeRootInit(m.cvode, 1, &Impl::Root), "CVodeRootInit");
+  int upward = 1;  // only crossings toward +Y end the flight
+  m.Check(CVodeSetRootDirection(m.cvode, &upward), "CVodeSetRootDirection");
+}
+
+CvodeIntegrator::~CvodeIntegrator() {
+  Impl& m = *impl_;
+  CVodeFree(&m.cvode);
+  SUNNonlinSolFree(m.solver);
+  N_VDestroy(m.state);
+  SUNContext_Free(&m.context);
+}
+
+Trajectory CvodeIntegrator::Fly(const Throw& t, const Environment& environment,
+                                const CaptureOptions& capture) {
+  const FlightModel model = FlightModel::Make(t.object, environment, t.launch.spin_rad_s);
+  return Fly(model, t.launch.position_m, t.launch.VelocityMS(), capture);
+}
+
+Trajectory CvodeIntegrator::Fly(const FlightModel& model, const Vec3& position_m,
+                                const Vec3& velocity_m_s, const CaptureOptions& capture) {
+  THROWCAM_CHECK(capture.fps > 0 && capture.frames >= 1, "fps =", capture.fps,
+                 "frames =", capture.frames);
+  THROWCAM_CHECK(position_m.y() < capture.catch_plane_y_m, "launch y_m =", position_m.y(),
+                 "is not before the catch plane y_m =", capture.catch_plane_y_m);
+  THROWCAM_CHECK(position_m.allFinite() && velocity_m_s.allFinite(), "launch state not finite");
+  Impl& m = *impl_;
+  m.model = &model;
+  m.catch_plane_y_m = capture.catch_plane_y_m;
+  m.last_error.clear();
+
+  realtype* s = N_VGetArrayPointer(m.state);
+  for (int i = 0; i < 3; ++i) {
+    s[i] = position_m[i];
+    s[3 + i] = velocity_m_s[i];
+  }
+  m.Check(CVodeReInit(m.cvode, 0.0, m.state), "CVodeReInit");
+
+  Trajectory out;
+  out.t_s.reserve(static_cast<size_t>(capture.frames));
+  out.position_m.reserve(static_cast<size_t>(capture.frames));
+  out.velocity_m_s.reserve(static_cast<size_t>(capture.frames));
+  auto record = [&](double t) {
+    out.t_s.push_back(t);
+    out.position_m.emplace_back(s[0], s[1], s[2]);
+    out.velocity_m_s.emplace_back(s[3], s[4], s[5]);
+  };
+  auto record_catch = [&](double t) {
+    out.catch_event = CatchEvent{t, Vec3(s[0], s[1], s[2]), Vec3(s[3], s[4], s[5])};
+  };
+
+  record(0.0);
+  for (int k = 1; k < capture.frames; ++k) {
+    realtype t_reached = 0.0;
+    const int flag = CVode(m.cvode, capture.FrameTimeS(k), m.state, &t_reached, CV_NORMAL);
+    m.Check(flag, "CVode");
+    if (flag == CV_ROOT_RETURN) {
+      record_catch(t_reached);
+      break;
+    }
+    record(t_reached);
+  }
+  if (!out.catch_event) {
+    // All frames were before the plane: fly on until it is crossed, or give up.
+    realtype t_reached = 0.0;
+    const int flag = CVode(m.cvode, options_.max_flight_s, m.state, &t_reached, CV_NORMAL);
+    if (flag == CV_ROOT_RETURN) {
+      record_catch(t_reached);
+    } else if (flag < 0 && flag != CV_TOO_MUCH_WORK) {
+      m.Check(flag, "CVode");
+    }
+  }
+  long value = 0;
+  CVodeGetNumSteps(m.cvode, &value);
+  summary_.steps = value;
+  CVodeGetNumRhsEvals(m.cvode, &value);
+  summary_.rhs_evaluations = value;
+  CVodeGetNumGEvals(m.cvode, &value);
+  summary_.root_evaluations = value;
+  m.model = nullptr;
+  return out;
+}
+
+}  // namespace throwcam

@@ -1,0 +1,8 @@
+throwcam_add_library(studies
+  SOURCES study.cc yaml_archive.cc study_loader.cc output_dir.cc command_support.cc
+          simulate_command.cc params_command.cc
+  DEPS throwcam::dynamics throwcam::imaging yaml-cpp nlohmann_json::nlohmann_json)
+
+add_executable(throwcam main.cc)
+target_compile_options(throwcam PRIVATE ${THROWCAM_WARNINGS})
+target_link_libraries(throwcam PRIVATE throwcam::studies CLI11::CLI11)

@@ -1,0 +1,23 @@
+// throwcam params: the table of every study parameter, from the one declaration of each.
+#include <iostream>
+
+#include "studies/commands.h"
+#include "studies/study.h"
+#include "studies/yaml_archive.h"
+
+namespace throwcam {
+
+int RunParams() {
+  Study defaults;
+  defaults.cameras.clear();
+  std::cout << "| parameter | type | default | accepted | meaning |\n"
+            << "|---|---|---|---|---|\n";
+  for (const ParameterRow& row : DocsWriter::List(defaults)) {
+    std::cout << "| `" << row.path << "` | " << row.type << " | "
+              << (row.required ? "required" : row.default_value) << " | " << row.range << " | "
+              << row.doc << " |\n";
+  }
+  return 0;
+}
+
+}  // namespace throwcam

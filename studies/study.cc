@@ -1,0 +1,30 @@
+#include "studies/study.h"
+
+#include "core/check.h"
+
+namespace throwcam {
+
+Camera MakeCamera(const CameraSpec& spec, const SensorOptions& shared_sensor) {
+  Camera camera;
+  camera.name = spec.name;
+  camera.intrinsics = Intrinsics::Ideal(spec.sensor ? *spec.sensor : shared_sensor);
+  const double roll = DegToRad(spec.roll_deg);
+  if (spec.look_at_m) {
+    camera.pose = CameraPose::LookAt(spec.position_m, *spec.look_at_m, roll);
+  } else {
+    THROWCAM_CHECK(spec.yaw_deg && spec.pitch_deg, "camera", spec.name,
+                   "needs look_at_m or yaw_deg and pitch_deg");
+    camera.pose = CameraPose::FromYawPitch(spec.position_m, DegToRad(*spec.yaw_deg),
+                                           DegToRad(*spec.pitch_deg), roll);
+  }
+  return camera;
+}
+
+std::vector<Camera> Study::MakeCameras() const {
+  std::vector<Camera> out;
+  out.reserve(cameras.size());
+  for (const CameraSpec& spec : cameras) out.push_back(MakeCamera(spec, sensor));
+  return out;
+}
+
+}  // namespace throwcam

@@ -1,0 +1,71 @@
+// The study file as plain structs. Each section's fields are declared once, in Serialize().
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/params.h"
+#include "core/types.h"
+#include "dynamics/launch.h"
+#include "dynamics/object.h"
+#include "dynamics/trajectory.h"
+#include "imaging/camera.h"
+#include "imaging/sensor.h"
+
+namespace throwcam {
+
+// A camera as the study file gives it: a position and either a look-at point or yaw/pitch.
+struct CameraSpec {
+  std::string name;
+  Vec3 position_m = Vec3::Zero();
+  std::optional<Vec3> look_at_m;
+  std::optional<double> yaw_deg;    // from +Y toward +X
+  std::optional<double> pitch_deg;  // above the X-Y plane
+  double roll_deg = 0.0;
+  std::optional<SensorOptions> sensor;  // default: the study's sensor
+
+  template <class Archive>
+  void Serialize(Archive& a) {
+    a.Field("name", name, Spec().Required(), "unique camera name");
+    a.Field("position_m", position_m, Spec().Required(), "camera centre in the world frame");
+    a.Field("look_at_m", look_at_m, Spec(), "point the optical axis goes through");
+    a.Field("yaw_deg", yaw_deg, Spec().InRange(-360, 360),
+            "heading of the optical axis from +Y toward +X (instead of look_at_m)");
+    a.Field("pitch_deg", pitch_deg, Spec().InRange(-90, 90),
+            "elevation of the optical axis (instead of look_at_m)");
+    a.Field("roll_deg", roll_deg, Spec().InRange(-360, 360), "roll about the optical axis");
+    a.Field("sensor", sensor, Spec(), "this camera's own sensor");
+  }
+};
+
+struct Study {
+  std::string name = "study";
+  std::int64_t seed = 0;
+  ObjectProperties object;
+  Environment environment;
+  LaunchOptions launch;
+  CaptureOptions capture;
+  SensorOptions sensor;
+  std::vector<CameraSpec> cameras;
+
+  template <class Archive>
+  void Serialize(Archive& a) {
+    a.Field("name", name, Spec(), "study name (names the default output folder)");
+    a.Field("seed", seed, Spec().InRange(0, 9.0e15), "seed of every random draw");
+    a.Field("object", object, Spec().Required(), "the thrown sphere");
+    a.Field("environment", environment, Spec(), "gravity and air");
+    a.Field("launch", launch, Spec().Required(), "nominal launch, jitter, number of throws");
+    a.Field("capture", capture, Spec().Required(), "frame rate, frames, catch plane");
+    a.Field("sensor", sensor, Spec().Required(), "sensor shared by all cameras");
+    a.Field("cameras", cameras, Spec(), "the cameras");
+  }
+
+  // Cameras built from their specs (look-at or yaw/pitch pose, own or shared sensor).
+  std::vector<Camera> MakeCameras() const;
+};
+
+Camera MakeCamera(const CameraSpec& spec, const SensorOptions& shared_sensor);
+
+}  // namespace throwcam

@@ -1,0 +1,9 @@
+throwcam_add_test(dynamics_test
+  SOURCES dynamics/cvode_integrator_test.cc dynamics/launch_test.cc
+  DEPS throwcam::dynamics)
+throwcam_add_test(imaging_test
+  SOURCES imaging/camera_test.cc imaging/sphere_projection_test.cc
+  DEPS throwcam::imaging opencv_core opencv_calib3d)
+throwcam_add_test(studies_test
+  SOURCES studies/study_loader_test.cc studies/cli_test.cc
+  DEPS throwcam::studies)

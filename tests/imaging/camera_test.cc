@@ -1,0 +1,142 @@
+#include "imaging/camera.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/calib3d.hpp>
+
+#include "core/check.h"
+#include "core/random.h"
+
+namespace throwcam {
+namespace {
+
+Camera PaperCamera(const Vec3& position, const Vec3& target) {
+  Camera c;
+  c.name = "test";
+  c.intrinsics = Intrinsics::Ideal(SensorOptions{});
+  c.pose = CameraPose::LookAt(position, target);
+  return c;
+}
+
+Vec2 OpenCvProject(const Camera& camera, const Vec3& point) {
+  cv::Mat r_mat(3, 3, CV_64F);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) r_mat.at<double>(i, j) = camera.pose.rotation(i, j);
+  }
+  cv::Mat rvec;
+  cv::Rodrigues(r_mat, rvec);
+  const cv::Mat tvec = (cv::Mat_<double>(3, 1) << camera.pose.translation.x(),
+                        camera.pose.translation.y(), camera.pose.translation.z());
+  const Intrinsics& k = camera.intrinsics;
+  const cv::Mat k_mat =
+      (cv::Mat_<double>(3, 3) << k.fx_px, 0, k.cx_px, 0, k.fy_px, k.cy_px, 0, 0, 1);
+  const cv::Mat dist = (cv::Mat_<double>(1, 5) << k.distortion[0], k.distortion[1], k.distortion[2],
+                        k.distortion[3], k.distortion[4]);
+  std::vector<cv::Point3d> object{{point.x(), point.y(), point.z()}};
+  std::vector<cv::Point2d> image;
+  cv::projectPoints(object, rvec, tvec, k_mat, dist, image);
+  return {image[0].x, image[0].y};
+}
+
+TEST(Camera, ProjectionEqualsOpenCvOnRandomPoses) {
+  Rng rng(1, 2);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vec3 position(rng.Uniform(-1.5, 1.5), rng.Uniform(-0.5, 3.5), rng.Uniform(-0.5, 1.5));
+    const Vec3 target(rng.Uniform(-0.5, 0.5), rng.Uniform(0, 3), rng.Uniform(0, 0.5));
+    if ((target - position).norm() < 0.3) continue;
+    Camera camera = PaperCamera(position, target);
+    camera.pose = CameraPose::LookAt(position, target, rng.Symmetric(0.5));
+    if (trial % 2 == 1) {  // with lens distortion too
+      camera.intrinsics.distortion = {rng.Symmetric(0.3), rng.Symmetric(0.1), rng.Symmetric(0.002),
+                                      rng.Symmetric(0.002), rng.Symmetric(0.02)};
+      camera.intrinsics.fy_px *= 1.01;
+    }
+    const Vec3 point = target + Vec3(rng.Symmetric(0.3), rng.Symmetric(0.3), rng.Symmetric(0.3));
+    const PointProjection p = ProjectPoint(camera, point);
+    if (p.visibility == Visibility::kBehindCamera) continue;
+    EXPECT_LT((p.pixel - OpenCvProject(camera, point)).norm(), 1e-9) << "trial " << trial;
+  }
+}
+
+TEST(Camera, LookAtPosesLookAtTheirTargetWithWorldUpUpInTheImage) {
+  Rng rng(3, 4);
+  for (int trial = 0; trial < 100; ++trial) {
+    const Vec3 position(rng.Uniform(-2, 2), rng.Uniform(-1, 4), rng.Uniform(-1, 2));
+    const Vec3 target(rng.Uniform(-1, 1), rng.Uniform(0, 3), rng.Uniform(-0.5, 0.5));
+    const Camera camera = PaperCamera(position, target);
+    const PointProjection p = ProjectPoint(camera, target);
+    ASSERT_EQ(p.visibility, Visibility::kInImage);
+    EXPECT_NEAR(p.pixel.x(), camera.intrinsics.cx_px, 1e-9);
+    EXPECT_NEAR(p.pixel.y(), camera.intrinsics.cy_px, 1e-9);
+    // A point straight above the target appears above it (smaller v), not left or right.
+    const PointProjection above = ProjectPoint(camera, target + Vec3(0, 0, 0.05));
+    EXPECT_LT(above.pixel.y(), p.pixel.y());
+    EXPECT_NEAR(above.pixel.x(), p.pixel.x(), 1e-6 * (1 + std::abs(above.pixel.x())) + 1e-6);
+    // The rotation is proper.
+    EXPECT_NEAR(camera.pose.rotation.determinant(), 1.0, 1e-12);
+    EXPECT_LT((camera.pose.Center() - position).norm(), 1e-12);
+  }
+}
+
+TEST(Camera, YawPitchAndLookAtAgree) {
+  const Vec3 position(0.2, 2.9, 0.2);
+  const double yaw = DegToRad(-170);
+  const double pitch = DegToRad(-5);
+  const Vec3 forward(std::sin(yaw) * std::cos(pitch), std::cos(yaw) * std::cos(pitch),
+                     std::sin(pitch));
+  const CameraPose a = CameraPose::FromYawPitch(position, yaw, pitch, 0.1);
+  const CameraPose b = CameraPose::LookAt(position, position + 2.0 * forward, 0.1);
+  EXPECT_LT((a.rotation - b.rotation).norm(), 1e-12);
+  EXPECT_LT((a.translation - b.translation).norm(), 1e-12);
+}
+
+TEST(Camera, LookingStraightDownIsWellDefined) {
+  const CameraPose pose = CameraPose::LookAt(Vec3(0, 1, 3), Vec3(0, 1, 0));
+  EXPECT_TRUE(pose.rotation.allFinite());
+  EXPECT_NEAR(pose.rotation.determinant(), 1.0, 1e-12);
+  EXPECT_LT((pose.Forward() - Vec3(0, 0, -1)).norm(), 1e-12);
+}
+
+TEST(Camera, RejectsACameraAtItsOwnTarget) {
+  EXPECT_THROW(CameraPose::LookAt(Vec3(1, 2, 3), Vec3(1, 2, 3)), Error);
+}
+
+TEST(Camera, BehindAndOutsideAreOutcomesNotCrashes) {
+  const Camera camera = PaperCamera(Vec3(0, -1, 0), Vec3(0, 0, 0));
+  EXPECT_EQ(ProjectPoint(camera, Vec3(0, -2, 0)).visibility, Visibility::kBehindCamera);
+  EXPECT_EQ(ProjectPoint(camera, Vec3(0, -1, 0)).visibility, Visibility::kBehindCamera);
+  EXPECT_EQ(ProjectPoint(camera, Vec3(5, 0, 0)).visibility, Visibility::kOutsideImage);
+  EXPECT_EQ(ProjectPoint(camera, Vec3(0, 1, 0)).visibility, Visibility::kInImage);
+}
+
+TEST(Intrinsics, IdealSensorOfThePaper) {
+  const Intrinsics k = Intrinsics::Ideal(SensorOptions{});
+  EXPECT_DOUBLE_EQ(k.fx_px, 1000.0);
+  EXPECT_DOUBLE_EQ(k.cx_px, 375.5);
+  EXPECT_DOUBLE_EQ(k.cy_px, 239.5);
+  EXPECT_NEAR(RadToDeg(k.HorizontalFovRad()), 41.2, 0.05);  // Table 2 of the paper
+}
+
+TEST(Intrinsics, UndistortInvertsDistortAsOpenCvDoes) {
+  Intrinsics k = Intrinsics::Ideal(SensorOptions{});
+  k.distortion = {-0.25, 0.08, 0.001, -0.0015, -0.01};
+  const cv::Mat k_mat =
+      (cv::Mat_<double>(3, 3) << k.fx_px, 0, k.cx_px, 0, k.fy_px, k.cy_px, 0, 0, 1);
+  const cv::Mat dist = (cv::Mat_<double>(1, 5) << k.distortion[0], k.distortion[1], k.distortion[2],
+                        k.distortion[3], k.distortion[4]);
+  Rng rng(5, 6);
+  for (int i = 0; i < 100; ++i) {
+    const Vec2 uv(rng.Uniform(0, 751), rng.Uniform(0, 479));
+    const Vec2 xy = k.NormalizedFromPixel(uv);
+    EXPECT_LT((k.PixelFromNormalized(xy) - uv).norm(), 1e-9);
+    std::vector<cv::Point2d> in{{uv.x(), uv.y()}};
+    std::vector<cv::Point2d> out;
+    cv::undistortPoints(
+        in, out, k_mat, dist, cv::noArray(), cv::noArray(),
+        cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-15));
+    EXPECT_LT((xy - Vec2(out[0].x, out[0].y)).norm(), 1e-6);
+  }
+}
+
+}  // namespace
+}  // namespace throwcam

@@ -1,0 +1,127 @@
+// Runs the throwcam executable as a user would.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string ReadFile(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+RunResult RunThrowcam(const std::string& arguments) {
+  const fs::path dir = fs::temp_directory_path() / ("throwcam_cli_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const std::string command = std::string(THROWCAM_EXE) + " " + arguments + " >" +
+                              (dir / "out").string() + " 2>" + (dir / "err").string();
+  const int status = std::system(command.c_str());
+  RunResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = ReadFile(dir / "out");
+  r.err = ReadFile(dir / "err");
+  return r;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    work_ = fs::temp_directory_path() /
+            ("throwcam_cli_test_" + std::to_string(getpid()) + "_" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(work_);
+    fs::create_directories(work_);
+  }
+  void TearDown() override { fs::remove_all(work_); }
+  std::string PaperScene() const {
+    return std::string(THROWCAM_SOURCE_DIR) + "/studies/paper/scene.yaml";
+  }
+  fs::path work_;
+};
+
+TEST_F(Cli, SimulateWritesTheTrajectoryTableSummaryAndResolvedStudy) {
+  const fs::path out = work_ / "sim";
+  const RunResult r = RunThrowcam("simulate " + PaperScene() + " --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string csv = ReadFile(out / "trajectory.csv");
+  std::istringstream lines(csv);
+  std::string header;
+  std::getline(lines, header);
+  EXPECT_EQ(header, "throw,frame,t_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s");
+  int rows = 0;
+  for (std::string line; std::getline(lines, line);) ++rows;
+  EXPECT_EQ(rows, 50 * 17);
+  EXPECT_TRUE(fs::exists(out / "summary.json"));
+  EXPECT_TRUE(fs::exists(out / "catch.csv"));
+  EXPECT_NE(ReadFile(out / "study.resolved.yaml").find("name: paper-scene"), std::string::npos);
+  // Nothing but the output folder itself is left behind.
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(work_)) ++entries;
+  EXPECT_EQ(entries, 1);
+}
+
+TEST_F(Cli, SameSeedGivesByteIdenticalOutput) {
+  ASSERT_EQ(RunThrowcam("simulate " + PaperScene() + " --quiet --out " + (work_ / "a").string())
+                .exit_code,
+            0);
+  ASSERT_EQ(RunThrowcam("simulate " + PaperScene() + " --quiet --out " + (work_ / "b").string())
+                .exit_code,
+            0);
+  EXPECT_EQ(ReadFile(work_ / "a" / "trajectory.csv"), ReadFile(work_ / "b" / "trajectory.csv"));
+  EXPECT_EQ(ReadFile(work_ / "a" / "study.resolved.yaml"),
+            ReadFile(work_ / "b" / "study.resolved.yaml"));
+}
+
+TEST_F(Cli, BadStudyEndsInOneLineExitTwoAndNoOutput) {
+  std::string text = ReadFile(PaperScene());
+  text.replace(text.find("radius_m: 0.0322"), 16, "radius_m: -1");
+  const fs::path bad = work_ / "bad.yaml";
+  std::ofstream(bad) << text;
+  const fs::path out = work_ / "out";
+  const RunResult r = RunThrowcam("simulate " + bad.string() + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, bad.string() + ":8:13: 'object.radius_m' must be > 0, found -1\n");
+  EXPECT_FALSE(fs::exists(out));
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(work_)) ++entries;
+  EXPECT_EQ(entries, 1);  // only bad.yaml: no temporary folder left
+}
+
+TEST_F(Cli, MissingStudyAndBadArgumentsExitTwo) {
+  EXPECT_EQ(RunThrowcam("simulate " + (work_ / "none.yaml").string()).exit_code, 2);
+  EXPECT_EQ(RunThrowcam("simulate").exit_code, 2);
+  EXPECT_EQ(RunThrowcam("frobnicate x").exit_code, 2);
+  const RunResult help = RunThrowcam("--help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("simulate"), std::string::npos);
+}
+
+TEST_F(Cli, ParamsListsEveryStudyParameter) {
+  const RunResult r = RunThrowcam("params");
+  ASSERT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("| `object.radius_m` | number | required | > 0 |"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("`cameras[].look_at_m`"), std::string::npos);
+  // docs/parameters.md is this output, regenerated whenever a parameter changes.
+  const std::string doc = ReadFile(std::string(THROWCAM_SOURCE_DIR) + "/docs/parameters.md");
+  ASSERT_GE(doc.size(), r.out.size());
+  EXPECT_EQ(doc.substr(doc.size() - r.out.size()), r.out)
+      << "regenerate docs/parameters.md with 'throwcam params'";
+}
+
+}  // namespace

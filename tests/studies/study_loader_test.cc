@@ -1,0 +1,160 @@
+#include "studies/study_loader.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace throwcam {
+namespace {
+
+std::string PaperSceneText() {
+  std::ifstream in(std::string(THROWCAM_SOURCE_DIR) + "/studies/paper/scene.yaml");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+// The error of loading `text`; fails the test if it loads.
+std::string ErrorOf(const std::string& text) {
+  try {
+    LoadStudyFromString(text, "bad.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "loaded without error";
+  return "";
+}
+
+TEST(StudyLoader, AcceptsThePaperSceneAsWritten) {
+  const LoadedStudy loaded = LoadStudyFromString(PaperSceneText(), "scene.yaml");
+  const Study& s = loaded.study;
+  EXPECT_EQ(s.name, "paper-scene");
+  EXPECT_EQ(s.seed, 42);
+  EXPECT_DOUBLE_EQ(s.object.radius_m, 0.0322);
+  EXPECT_DOUBLE_EQ(s.object.mass_kg, 0.056);
+  EXPECT_EQ(s.object.color_rgb[1], 222);
+  EXPECT_DOUBLE_EQ(s.launch.nominal.speed_m_s, 11.0);
+  EXPECT_DOUBLE_EQ(s.launch.jitter.azimuth_deg, 0.001);
+  EXPECT_EQ(s.launch.throws, 50);
+  EXPECT_EQ(s.capture.frames, 17);
+  EXPECT_EQ(s.sensor.resolution_px[0], 752);
+  ASSERT_EQ(s.cameras.size(), 4u);
+  EXPECT_EQ(s.cameras[2].name, "C3");
+  EXPECT_DOUBLE_EQ(s.cameras[2].position_m.y(), 2.9);
+  EXPECT_TRUE(loaded.warnings.empty()) << loaded.warnings.front();
+}
+
+TEST(StudyLoader, ResolvedStudyReadsBackToTheSameStudy) {
+  const LoadedStudy loaded = LoadStudyFromString(PaperSceneText(), "scene.yaml");
+  const std::string resolved = ResolvedStudyYaml(loaded.study);
+  const LoadedStudy again = LoadStudyFromString(resolved, "resolved.yaml");
+  EXPECT_EQ(ResolvedStudyYaml(again.study), resolved);
+  EXPECT_NE(resolved.find("radius_m: 0.0322"), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("drag_coefficient: 0.0"), std::string::npos);  // jitter default
+}
+
+TEST(StudyLoader, FillsDefaultsForOptionalSections) {
+  const std::string text = Replace(PaperSceneText(),
+                                   "environment:\n  gravity_m_s2: 9.81\n"
+                                   "  air_density_kg_m3: 1.204\n",
+                                   "");
+  const LoadedStudy loaded = LoadStudyFromString(text, "scene.yaml");
+  EXPECT_DOUBLE_EQ(loaded.study.environment.gravity_m_s2, 9.81);
+}
+
+struct BadCase {
+  const char* what;
+  const char* from;
+  const char* to;
+  const char* expected;  // "line:col: message" part
+};
+
+class BadStudy : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadStudy, FailsWithFileLineColumnAndMessage) {
+  const BadCase& c = GetParam();
+  const std::string error = ErrorOf(Replace(PaperSceneText(), c.from, c.to));
+  EXPECT_EQ(error.rfind(std::string("bad.yaml:") + c.expected, 0), 0u) << error;
+  EXPECT_EQ(error.find('\n'), std::string::npos) << "one line: " << error;
+}
+
+// Line numbers refer to studies/paper/scene.yaml.
+INSTANTIATE_TEST_SUITE_P(
+    StudyLoader, BadStudy,
+    ::testing::Values(
+        BadCase{"unknown key", "  mass_kg: 0.056", "  mass_kgs: 0.056",
+                "9:3: unknown key 'mass_kgs' in 'object'"},
+        BadCase{"wrong type", "  radius_m: 0.0322", "  radius_m: big",
+                "8:13: 'object.radius_m' must be a number, found 'big'"},
+        BadCase{"quoted number", "  fps: 60", "  fps: \"60\"",
+                "31:8: 'capture.fps' must be a number, found the string"},
+        BadCase{"integer expected", "  frames: 17", "  frames: 17.5",
+                "32:11: 'capture.frames' must be an integer"},
+        BadCase{"missing required", "  speed_m_s: 11.0\n", "",
+                "19:3: missing required field 'launch.speed_m_s'"},
+        BadCase{"missing section",
+                "capture:", "captures:", "30:1: unknown key 'captures' at the top level"},
+        BadCase{"non-positive radius", "  radius_m: 0.0322", "  radius_m: -0.0322",
+                "8:13: 'object.radius_m' must be > 0, found -0.0322"},
+        BadCase{"zero mass", "  mass_kg: 0.056", "  mass_kg: 0",
+                "9:12: 'object.mass_kg' must be > 0, found 0"},
+        BadCase{"zero fps", "  fps: 60", "  fps: 0", "31:8: 'capture.fps' must be > 0"},
+        BadCase{"NaN", "  drag_coefficient: 0.35", "  drag_coefficient: .nan",
+                "10:21: 'object.drag_coefficient' must be a finite number, found .nan"},
+        BadCase{"infinity", "  speed_m_s: 11.0", "  speed_m_s: .inf",
+                "20:14: 'launch.speed_m_s' must be a finite number"},
+        BadCase{"wrong list length", "  position_m: [0.0, 0.0, 0.0]", "  position_m: [0.0, 0.0]",
+                "19:15: 'launch.position_m' must be a list of 3 values"},
+        BadCase{"camera at its look-at point", "    position_m: [-0.2, -0.5, 0.1]",
+                "    position_m: [0.0, 0.0, 0.0]",
+                "44:16: camera 'C1' is placed at its own look-at point"},
+        BadCase{"camera in the ball's path", "    position_m: [0.2, 2.9, 0.2]\n    look_at_m",
+                "    position_m: [0.0, 1.5, 0.12]\n    look_at_m",
+                "49:17: camera 'C3' is inside the ball's path"},
+        BadCase{"duplicate camera name", "  - name: C2", "  - name: C1",
+                "45:11: camera name 'C1' is used twice"},
+        BadCase{"duplicate key", "  fps: 60", "  fps: 60\n  fps: 61",
+                "32:3: duplicate key 'capture.fps'"},
+        BadCase{"syntax error", "  fps: 60", "  fps: [60", "32:9: YAML syntax error"}),
+    [](const ::testing::TestParamInfo<BadCase>& p) {
+      std::string name = p.param.what;
+      for (char& ch : name) {
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      }
+      return name;
+    });
+
+TEST(StudyLoader, AnEmptyFileIsNotAStudy) {
+  EXPECT_EQ(ErrorOf("").rfind("bad.yaml:1:1: a study file must be a YAML map", 0), 0u);
+}
+
+TEST(StudyLoader, ACameraThatSeesNothingIsAWarning) {
+  const std::string text =
+      Replace(PaperSceneText(), "    position_m: [0.1, 3.0, 0.4]\n    look_at_m: [0.0, 0.0, 0.0]",
+              "    position_m: [0.1, 3.0, 0.4]\n    look_at_m: [0.1, 5.0, 0.4]");
+  const LoadedStudy loaded = LoadStudyFromString(text, "scene.yaml");
+  ASSERT_EQ(loaded.warnings.size(), 1u);
+  EXPECT_NE(loaded.warnings[0].find("warning: camera 'C4' sees none of the nominal flight"),
+            std::string::npos)
+      << loaded.warnings[0];
+}
+
+TEST(StudyLoader, UnreadableFile) {
+  try {
+    LoadStudy("/nonexistent/study.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent/study.yaml: cannot open the study file");
+  }
+}
+
+}  // namespace
+}  // namespace throwcam
