@@ -46,19 +46,30 @@ Vec2 Intrinsics::Distort(const Vec2& xy) const {
           y * radial + p1 * (r2 + 2.0 * y * y) + 2.0 * p2 * x * y};
 }
 
+Mat2 Intrinsics::DistortJacobian(const Vec2& xy) const {
+  const auto& [k1, k2, p1, p2, k3] = distortion;
+  const double x = xy.x();
+  const double y = xy.y();
+  const double r2 = x * x + y * y;
+  const double radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3));
+  const double d_radial_d_r2 = k1 + r2 * (2.0 * k2 + 3.0 * r2 * k3);
+  Mat2 j;
+  j(0, 0) = radial + 2.0 * x * x * d_radial_d_r2 + 2.0 * p1 * y + 6.0 * p2 * x;
+  j(0, 1) = 2.0 * x * y * d_radial_d_r2 + 2.0 * p1 * x + 2.0 * p2 * y;
+  j(1, 0) = 2.0 * x * y * d_radial_d_r2 + 2.0 * p1 * x + 2.0 * p2 * y;
+  j(1, 1) = radial + 2.0 * y * y * d_radial_d_r2 + 6.0 * p1 * y + 2.0 * p2 * x;
+  return j;
+}
+
 Vec2 Intrinsics::Undistort(const Vec2& xy_distorted) const {
   if (!HasDistortion()) return xy_distorted;
-  // Newton iterations on Distort(xy) = xy_distorted with a numerical 2x2 Jacobian; converges
-  // to machine precision within the lens's valid field, unlike plain fixed-point iteration.
+  // Newton's method on Distort(xy) = xy_distorted: converges to machine precision within the
+  // lens's valid field, unlike the plain fixed-point iteration.
   Vec2 xy = xy_distorted;
-  for (int iter = 0; iter < 50; ++iter) {
+  for (int iter = 0; iter < 30; ++iter) {
     const Vec2 residual = Distort(xy) - xy_distorted;
     if (residual.norm() < 1e-15) break;
-    constexpr double h = 1e-7;
-    Mat2 jacobian;
-    jacobian.col(0) = (Distort(xy + Vec2(h, 0)) - Distort(xy - Vec2(h, 0))) / (2 * h);
-    jacobian.col(1) = (Distort(xy + Vec2(0, h)) - Distort(xy - Vec2(0, h))) / (2 * h);
-    xy -= jacobian.lu().solve(residual);
+    xy -= DistortJacobian(xy).lu().solve(residual);
   }
   return xy;
 }

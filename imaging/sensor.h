@@ -45,7 +45,9 @@ struct Intrinsics {
 
   // Normalised image coordinates (x/z, y/z) -> distorted normalised coordinates.
   Vec2 Distort(const Vec2& xy) const;
-  // Inverse of Distort by fixed-point iteration (as cv::undistortPoints).
+  // d Distort / d xy, analytic.
+  Mat2 DistortJacobian(const Vec2& xy) const;
+  // Inverse of Distort (as cv::undistortPoints), by Newton's method.
   Vec2 Undistort(const Vec2& xy_distorted) const;
   // Normalised (undistorted) coordinates <-> pixels.
   Vec2 PixelFromNormalized(const Vec2& xy) const;

@@ -2,7 +2,8 @@ throwcam_add_test(dynamics_test
   SOURCES dynamics/cvode_integrator_test.cc dynamics/launch_test.cc
   DEPS throwcam::dynamics)
 throwcam_add_test(imaging_test
-  SOURCES imaging/camera_test.cc imaging/sphere_projection_test.cc
+  SOURCES imaging/camera_test.cc imaging/sphere_projection_test.cc imaging/sphere_model_test.cc
+          imaging/reconstruction_test.cc imaging/error_model_test.cc imaging/detector_test.cc
   DEPS throwcam::imaging opencv_core opencv_calib3d)
 throwcam_add_test(studies_test
   SOURCES studies/study_loader_test.cc studies/cli_test.cc

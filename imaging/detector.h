@@ -1,0 +1,83 @@
+// Finds the ball in a frame, given the empty scene. Two variants:
+//   paper:   the paper's Algorithm 3: HSV, background subtraction (XOR in the paper; here a
+//            per-channel HSV difference with a tolerance, since a literal XOR marks every pixel
+//            that sensor noise touched), median filter, circular Hough transform. The Hough
+//            circle is the answer, quantised to its accumulator grid.
+//   refined: the same search on an RGB difference mask, then a sub-pixel refinement on the
+//            soft coverage c = ((I - B) . (F - B)) / |F - B|^2 of each pixel (B: background,
+//            F: the ball's colour): an ellipse fitted to the c = 1/2 crossings along rays from
+//            the centre ("edge_ellipse"), or the zeroth and first moments of c ("moments").
+// Either way the result is the outline's centre and sqrt(a b), which the sphere model predicts.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <string>
+
+#include "core/params.h"
+#include "core/types.h"
+
+namespace throwcam {
+
+struct DetectorOptions {
+  std::string method = "refined";           // "refined" or "paper"
+  std::string refinement = "edge_ellipse";  // "edge_ellipse" or "moments"
+  double change_threshold_dn = 30.0;        // a pixel differs from the background by more
+  int median_kernel_px = 5;
+  double min_radius_px = 1.5;
+  double max_radius_px = 200.0;
+  int min_area_px = 5;
+
+  template <class Archive>
+  void Serialize(Archive& a) {
+    a.Field("method", method, Spec(), "'refined' (default) or 'paper' (Algorithm 3 as published)");
+    a.Field("refinement", refinement, Spec(), "'edge_ellipse' or 'moments'");
+    a.Field("change_threshold_dn", change_threshold_dn, Spec().InRange(1, 255),
+            "difference from the background that marks a pixel as changed");
+    a.Field("median_kernel_px", median_kernel_px, Spec().InRange(1, 15),
+            "median filter size (odd)");
+    a.Field("min_radius_px", min_radius_px, Spec().Positive(), "smallest ball radius searched");
+    a.Field("max_radius_px", max_radius_px, Spec().Positive(), "largest ball radius searched");
+    a.Field("min_area_px", min_area_px, Spec().InRange(1, 1e6), "smallest blob taken as a ball");
+  }
+};
+
+enum class DetectionStatus {
+  kFound,
+  kTouchesBorder,  // found, but cut by the image border: centre and size are less reliable
+  kAmbiguous,      // two or more ball-like blobs; the largest is reported
+  kNotFound,
+};
+const char* ToString(DetectionStatus s);
+
+struct Detection {
+  DetectionStatus status = DetectionStatus::kNotFound;
+  Vec2 center_px = Vec2::Zero();
+  double radius_px = 0.0;
+  Vec2 hough_center_px = Vec2::Zero();  // the raw circular Hough answer
+  double hough_radius_px = 0.0;
+  int blobs = 0;
+
+  bool usable() const {
+    return status == DetectionStatus::kFound || status == DetectionStatus::kTouchesBorder;
+  }
+};
+
+class BallDetector {
+ public:
+  // `background` and every frame: BGR 8-bit of the same size. Throws on an invalid option.
+  BallDetector(cv::Mat background, DetectorOptions options);
+  // Precondition: frame has the background's size and type.
+  Detection Detect(const cv::Mat& frame) const;
+
+  const DetectorOptions& options() const { return options_; }
+
+ private:
+  cv::Mat ChangeMask(const cv::Mat& frame) const;
+  void Refine(const cv::Mat& frame, Detection& d) const;
+
+  cv::Mat background_;
+  cv::Mat background_hsv_;
+  DetectorOptions options_;
+};
+
+}  // namespace throwcam

@@ -1,0 +1,77 @@
+// The analytic error model: how well a set of cameras reconstructs the ball at X, without
+// rendering a frame. Each camera that sees the ball contributes the Fisher information
+// J_i^T W_i J_i of its (u, v, r) measurement (J_i from sphere_model.h, W_i from the measurement
+// noise sigma(r_px) calibrated from the image pipeline); the covariance of the fused estimate
+// is (sum_i J_i^T W_i J_i)^-1 (DESIGN.md, Physics notes).
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "core/params.h"
+#include "core/random.h"
+#include "core/types.h"
+#include "imaging/camera.h"
+#include "imaging/measurement.h"
+
+namespace throwcam {
+
+// Measurement noise of the image pipeline by apparent radius: per-axis sigma of the centre
+// and sigma of the radius, interpolated log-log between the table's rows and held constant
+// beyond them. Defaults: `throwcam calibrate-noise studies/paper/calibrate-noise.yaml`.
+struct NoiseModel {
+  std::vector<double> radius_px = {2.0, 4.0, 8.0, 16.0, 32.0, 64.0, 128.0};
+  std::vector<double> sigma_center_px = {0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1};
+  std::vector<double> sigma_radius_px = {0.07, 0.07, 0.07, 0.07, 0.07, 0.07, 0.07};
+  double min_radius_px = 1.5;  // smaller balls are not detected
+
+  double SigmaCenterPx(double r_px) const;
+  double SigmaRadiusPx(double r_px) const;
+  // Throws naming the problem (lengths differ, not increasing, not positive).
+  void Validate() const;
+
+  template <class Archive>
+  void Serialize(Archive& a) {
+    a.Field("radius_px", radius_px, Spec().Positive(), "apparent radii of the table's rows");
+    a.Field("sigma_center_px", sigma_center_px, Spec().Positive(), "per-axis centre sigma");
+    a.Field("sigma_radius_px", sigma_radius_px, Spec().Positive(), "radius sigma");
+    a.Field("min_radius_px", min_radius_px, Spec().Positive(),
+            "smallest apparent radius that is detected");
+  }
+};
+
+// What one camera sees of the ball, as the analytic sensor models it: visible only when the
+// whole outline is on the sensor and large enough to detect (the image pipeline drops
+// detections cut by the border too).
+std::optional<Measurement> AnalyticMeasurement(const Camera& camera, int camera_index,
+                                               const Vec3& center_in_world, double radius_m,
+                                               const NoiseModel& noise);
+
+// Covariance (m^2) of the fused reconstruction at X; empty when fewer cameras see the ball
+// than make it observable. `cameras_seeing` receives how many saw it.
+std::optional<Mat3> PredictCovariance(const std::vector<Camera>& cameras,
+                                      const Vec3& center_in_world, double radius_m,
+                                      const NoiseModel& noise, int* cameras_seeing = nullptr);
+
+// E|e| for e ~ N(0, covariance): e = L z with z = rho u, rho ~ chi(3) independent of the
+// direction u, so E|e| = E[rho] E_u|L u| = sqrt(8 / pi) E_u sqrt(u^T S u), the direction mean
+// taken over a fixed 64-point spherical design.
+double ExpectedErrorNorm(const Mat3& covariance);
+
+// The analytic sensor: the true outline plus Gaussian noise of the calibrated sigma, in the
+// same Measurement type the image pipeline yields.
+class AnalyticSensor {
+ public:
+  AnalyticSensor(std::vector<Camera> cameras, NoiseModel noise)
+      : cameras_(std::move(cameras)), noise_(std::move(noise)) {}
+  // A measurement with visible = false when the camera does not see the ball.
+  Measurement Measure(int camera_index, const Vec3& center_in_world, double radius_m,
+                      Rng& rng) const;
+  const std::vector<Camera>& cameras() const { return cameras_; }
+
+ private:
+  std::vector<Camera> cameras_;
+  NoiseModel noise_;
+};
+
+}  // namespace throwcam

@@ -1,0 +1,46 @@
+#include "imaging/image_pipeline.h"
+
+#include "core/check.h"
+
+namespace throwcam {
+
+ImagePipeline::ImagePipeline(std::vector<Camera> cameras, std::vector<cv::Mat> backgrounds,
+                             const std::vector<double>& noise_sigma_dn, const RenderOptions& render,
+                             const DetectorOptions& detector, NoiseModel noise, std::uint64_t seed)
+    : cameras_(std::move(cameras)), noise_(std::move(noise)) {
+  THROWCAM_CHECK(backgrounds.size() == cameras_.size() && noise_sigma_dn.size() == cameras_.size(),
+                 "one background and noise level per camera:", cameras_.size(), "cameras,",
+                 backgrounds.size(), "backgrounds");
+  for (size_t i = 0; i < cameras_.size(); ++i) {
+    renderers_.push_back(std::make_unique<Renderer>(cameras_[i], backgrounds[i], render,
+                                                    noise_sigma_dn[i], MixSeed(seed, i)));
+    detectors_.push_back(std::make_unique<BallDetector>(backgrounds[i], detector));
+  }
+}
+
+Measurement MeasurementFromDetection(int camera_index, const Detection& d,
+                                     const NoiseModel& noise) {
+  Measurement m;
+  m.camera = camera_index;
+  m.touches_border = d.status == DetectionStatus::kTouchesBorder;
+  m.visible = d.status == DetectionStatus::kFound;
+  m.center_px = d.center_px;
+  m.radius_px = d.radius_px;
+  m.sigma_center_px = noise.SigmaCenterPx(d.radius_px);
+  m.sigma_radius_px = noise.SigmaRadiusPx(d.radius_px);
+  return m;
+}
+
+PipelineMeasurement ImagePipeline::Measure(int camera_index,
+                                           const std::vector<Vec3>& positions_world,
+                                           double radius_m, const std::array<int, 3>& rgb,
+                                           Rng& rng) const {
+  const auto i = static_cast<size_t>(camera_index);
+  const cv::Mat frame = renderers_[i]->Render(positions_world, radius_m, rgb, rng);
+  PipelineMeasurement out;
+  out.detection = detectors_[i]->Detect(frame);
+  out.measurement = MeasurementFromDetection(camera_index, out.detection, noise_);
+  return out;
+}
+
+}  // namespace throwcam

@@ -1,0 +1,50 @@
+// The image pipeline: render the frame, detect the ball, report a Measurement. The slow,
+// ground-truth sensor; AnalyticSensor (error_model.h) is its fast model.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "imaging/detector.h"
+#include "imaging/error_model.h"
+#include "imaging/measurement.h"
+#include "imaging/renderer.h"
+
+namespace throwcam {
+
+struct PipelineMeasurement {
+  Measurement measurement;
+  Detection detection;
+};
+
+class ImagePipeline {
+ public:
+  // One background per camera (BGR 8-bit, the camera's size); noise per camera in DN.
+  ImagePipeline(std::vector<Camera> cameras, std::vector<cv::Mat> backgrounds,
+                const std::vector<double>& noise_sigma_dn, const RenderOptions& render,
+                const DetectorOptions& detector, NoiseModel noise, std::uint64_t seed);
+
+  // Renders camera `camera_index`'s frame of the ball over its exposure and detects it. Only
+  // detections wholly inside the image are used (visible); the rest are reported, not used.
+  PipelineMeasurement Measure(int camera_index, const std::vector<Vec3>& positions_world,
+                              double radius_m, const std::array<int, 3>& rgb, Rng& rng) const;
+
+  const std::vector<Camera>& cameras() const { return cameras_; }
+  const Renderer& renderer(int camera_index) const {
+    return *renderers_[static_cast<size_t>(camera_index)];
+  }
+  const BallDetector& detector(int camera_index) const {
+    return *detectors_[static_cast<size_t>(camera_index)];
+  }
+
+ private:
+  std::vector<Camera> cameras_;
+  std::vector<std::unique_ptr<Renderer>> renderers_;
+  std::vector<std::unique_ptr<BallDetector>> detectors_;
+  NoiseModel noise_;
+};
+
+// Measurement from a detection: sigma from the noise model at the detected radius.
+Measurement MeasurementFromDetection(int camera_index, const Detection& d, const NoiseModel& noise);
+
+}  // namespace throwcam

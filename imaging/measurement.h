@@ -1,0 +1,20 @@
+// What a camera reports about the ball in one frame, from either sensor (the image pipeline
+// or the analytic sensor): the centre and equivalent radius of the ball's outline, in the
+// camera's own (distorted) pixels, with their standard deviations.
+#pragma once
+
+#include "core/types.h"
+
+namespace throwcam {
+
+struct Measurement {
+  int camera = 0;                 // index into the study's cameras
+  bool visible = false;           // false: nothing usable was measured
+  Vec2 center_px = Vec2::Zero();  // centre of the outline ellipse
+  double radius_px = 0.0;         // sqrt(a b) of the outline ellipse
+  double sigma_center_px = 0.0;   // per axis
+  double sigma_radius_px = 0.0;
+  bool touches_border = false;  // cut by the sensor's edge: centre and size are biased
+};
+
+}  // namespace throwcam

@@ -1,0 +1,185 @@
+#include "imaging/reconstruction.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "core/check.h"
+#include "imaging/sphere_model.h"
+
+namespace throwcam {
+
+const char* ToString(ReconstructionStatus s) {
+  switch (s) {
+    case ReconstructionStatus::kOk:
+      return "ok";
+    case ReconstructionStatus::kNoMeasurement:
+      return "no_measurement";
+    case ReconstructionStatus::kDegenerate:
+      return "degenerate";
+    case ReconstructionStatus::kNotConverged:
+      return "not_converged";
+  }
+  return "unknown";
+}
+
+namespace {
+
+std::vector<Measurement> IdealVisible(const std::vector<Camera>& cameras,
+                                      const std::vector<Measurement>& measurements) {
+  std::vector<Measurement> out;
+  for (const Measurement& m : measurements) {
+    if (!m.visible) continue;
+    THROWCAM_CHECK(m.camera >= 0 && m.camera < static_cast<int>(cameras.size()),
+                   "measurement of camera", m.camera, "of", cameras.size());
+    out.push_back(ToIdealPixels(cameras[static_cast<size_t>(m.camera)], m));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::optional<Vec3> OnAxisSizeEstimate(const Camera& camera, const Measurement& m,
+                                       double radius_m) {
+  if (!m.visible || !(m.radius_px > 0)) return std::nullopt;
+  const Measurement ideal = ToIdealPixels(camera, m);
+  const Intrinsics& in = camera.intrinsics;
+  // d = f R / (r_px pitch) with f / pitch = f_px: the distance along the optical axis.
+  const double depth = std::sqrt(in.fx_px * in.fy_px) * radius_m / ideal.radius_px;
+  const Vec3 ray((ideal.center_px.x() - in.cx_px) / in.fx_px,
+                 (ideal.center_px.y() - in.cy_px) / in.fy_px, 1.0);
+  return camera.pose.WorldFromCam(depth * ray);
+}
+
+std::optional<Vec3> TriangulateCentres(const std::vector<Camera>& cameras,
+                                       const std::vector<Measurement>& measurements) {
+  const std::vector<Measurement> ms = IdealVisible(cameras, measurements);
+  if (ms.size() < 2) return std::nullopt;
+  Eigen::MatrixXd a(2 * ms.size(), 4);
+  for (size_t i = 0; i < ms.size(); ++i) {
+    const Camera& c = cameras[static_cast<size_t>(ms[i].camera)];
+    Eigen::Matrix<double, 3, 4> p;
+    p.leftCols<3>() = c.pose.rotation;
+    p.col(3) = c.pose.translation;
+    p = c.intrinsics.K() * p;
+    a.row(static_cast<Eigen::Index>(2 * i)) = ms[i].center_px.x() * p.row(2) - p.row(0);
+    a.row(static_cast<Eigen::Index>(2 * i + 1)) = ms[i].center_px.y() * p.row(2) - p.row(1);
+  }
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeFullV);
+  const Vec4 x = svd.matrixV().col(3);
+  const Eigen::VectorXd s = svd.singularValues();
+  if (std::abs(x[3]) < 1e-12 || s[2] < 1e-9 * s[0]) return std::nullopt;  // parallel rays
+  return Vec3(x.head<3>() / x[3]);
+}
+
+Reconstruction ReconstructFused(const std::vector<Camera>& cameras,
+                                const std::vector<Measurement>& measurements, double radius_m) {
+  Reconstruction out;
+  const std::vector<Measurement> ms = IdealVisible(cameras, measurements);
+  out.cameras_used = static_cast<int>(ms.size());
+  if (ms.empty()) return out;
+
+  // Start: triangulated centres if the rays allow, else the size cue of the nearest camera.
+  std::optional<Vec3> start = TriangulateCentres(cameras, measurements);
+  if (!start) {
+    const Measurement* largest = &ms[0];
+    for (const Measurement& m : ms) {
+      if (m.radius_px > largest->radius_px) largest = &m;
+    }
+    start = OnAxisSizeEstimate(cameras[static_cast<size_t>(largest->camera)], *largest, radius_m);
+  }
+  if (!start) {
+    out.status = ReconstructionStatus::kDegenerate;
+    return out;
+  }
+  Vec3 x = *start;
+  Mat3 information = Mat3::Zero();
+  for (int iter = 0; iter < 30; ++iter) {
+    Mat3 jtj = Mat3::Zero();
+    Vec3 jtr = Vec3::Zero();
+    bool in_front = true;
+    for (const Measurement& m : ms) {
+      Mat3 j;
+      const auto predicted = PredictSphere(cameras[static_cast<size_t>(m.camera)], x, radius_m, &j);
+      if (!predicted) {
+        in_front = false;
+        break;
+      }
+      const Vec3 residual(m.center_px.x() - predicted->center_px.x(),
+                          m.center_px.y() - predicted->center_px.y(),
+                          m.radius_px - predicted->radius_px);
+      const Vec3 w(1.0 / (m.sigma_center_px * m.sigma_center_px),
+                   1.0 / (m.sigma_center_px * m.sigma_center_px),
+                   m.sigma_radius_px > 0 ? 1.0 / (m.sigma_radius_px * m.sigma_radius_px) : 0.0);
+      jtj += j.transpose() * w.asDiagonal() * j;
+      jtr += j.transpose() * w.asDiagonal() * residual;
+    }
+    if (!in_front) {
+      out.status = ReconstructionStatus::kNotConverged;
+      return out;
+    }
+    information = jtj;
+    Eigen::SelfAdjointEigenSolver<Mat3> eig(jtj);
+    if (eig.eigenvalues()[0] <= 1e-12 * std::max(1.0, eig.eigenvalues()[2])) {
+      out.status = ReconstructionStatus::kDegenerate;
+      return out;
+    }
+    const Vec3 step = jtj.ldlt().solve(jtr);
+    // Keep the sphere in front of every camera: halve steps that would leave it.
+    double scale = 1.0;
+    for (int k = 0; k < 20; ++k) {
+      bool ok = true;
+      for (const Measurement& m : ms) {
+        const Vec3 c = cameras[static_cast<size_t>(m.camera)].pose.CamFromWorld(x + scale * step);
+        ok &= c.z() > radius_m;
+      }
+      if (ok) break;
+      scale *= 0.5;
+    }
+    x += scale * step;
+    out.iterations = iter + 1;
+    if ((scale * step).norm() < 1e-10) {
+      out.status = ReconstructionStatus::kOk;
+      break;
+    }
+  }
+  if (out.status != ReconstructionStatus::kOk) {
+    out.status = ReconstructionStatus::kNotConverged;
+    return out;
+  }
+  out.position_m = x;
+  out.covariance_m2 = information.inverse();
+  return out;
+}
+
+Reconstruction ReconstructPaper(const std::vector<Camera>& cameras,
+                                const std::vector<Measurement>& measurements, double radius_m) {
+  Reconstruction out;
+  const std::vector<Measurement> ms = IdealVisible(cameras, measurements);
+  out.cameras_used = static_cast<int>(ms.size());
+  if (ms.empty()) return out;
+  std::optional<Vec3> x;
+  if (ms.size() == 1) {
+    for (const Measurement& m : measurements) {
+      if (m.visible) x = OnAxisSizeEstimate(cameras[static_cast<size_t>(m.camera)], m, radius_m);
+    }
+  } else {
+    x = TriangulateCentres(cameras, measurements);
+  }
+  if (!x) {
+    out.status = ReconstructionStatus::kDegenerate;
+    return out;
+  }
+  out.status = ReconstructionStatus::kOk;
+  out.position_m = *x;
+  return out;
+}
+
+Reconstruction Reconstruct(const std::string& method, const std::vector<Camera>& cameras,
+                           const std::vector<Measurement>& measurements, double radius_m) {
+  if (method == "paper") return ReconstructPaper(cameras, measurements, radius_m);
+  THROWCAM_CHECK(method == "fused", "reconstruction method must be 'fused' or 'paper', got",
+                 method);
+  return ReconstructFused(cameras, measurements, radius_m);
+}
+
+}  // namespace throwcam

@@ -1,0 +1,195 @@
+#include "imaging/renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "core/check.h"
+#include "imaging/sphere_projection.h"
+
+namespace throwcam {
+namespace {
+
+constexpr int kBankCount = 4;
+constexpr int kBankPad = 64;
+
+}  // namespace
+
+Renderer::Renderer(const Camera& camera, cv::Mat background, RenderOptions options,
+                   double noise_sigma_dn, std::uint64_t noise_seed)
+    : camera_(camera),
+      background_(std::move(background)),
+      options_(std::move(options)),
+      noise_sigma_dn_(noise_sigma_dn) {
+  const Intrinsics& in = camera_.intrinsics;
+  THROWCAM_CHECK(background_.type() == CV_8UC3 && background_.cols == in.width_px &&
+                     background_.rows == in.height_px,
+                 "background must be", in.width_px, "x", in.height_px, "BGR, got", background_.cols,
+                 "x", background_.rows);
+  THROWCAM_CHECK(options_.supersampling >= 1 && noise_sigma_dn >= 0,
+                 "supersampling =", options_.supersampling, "noise_sigma_dn =", noise_sigma_dn);
+  background_.convertTo(background16_, CV_16SC3);
+  if (in.HasDistortion()) {
+    ray_lut_.create(in.height_px, in.width_px, CV_64FC2);
+    for (int v = 0; v < in.height_px; ++v) {
+      auto* row = ray_lut_.ptr<cv::Vec2d>(v);
+      for (int u = 0; u < in.width_px; ++u) {
+        const Vec2 xy = in.NormalizedFromPixel(Vec2(u, v));
+        row[u] = cv::Vec2d(xy.x(), xy.y());
+      }
+    }
+  }
+  if (noise_sigma_dn_ > 0) {
+    for (int b = 0; b < kBankCount; ++b) {
+      Rng rng(noise_seed, static_cast<std::uint64_t>(b));
+      cv::Mat bank(in.height_px + kBankPad, in.width_px + kBankPad, CV_16SC3);
+      for (int y = 0; y < bank.rows; ++y) {
+        auto* row = bank.ptr<short>(y);
+        for (int x = 0; x < bank.cols * 3; ++x) {
+          row[x] = static_cast<short>(std::lround(noise_sigma_dn_ * rng.Normal()));
+        }
+      }
+      noise_bank_.push_back(std::move(bank));
+    }
+  }
+}
+
+Vec2 Renderer::Ray(double u, double v) const {
+  const Intrinsics& in = camera_.intrinsics;
+  if (ray_lut_.empty()) return Vec2((u - in.cx_px) / in.fx_px, (v - in.cy_px) / in.fy_px);
+  // Bilinear interpolation between pixel centres.
+  const double uc = std::clamp(u, 0.0, in.width_px - 1.000001);
+  const double vc = std::clamp(v, 0.0, in.height_px - 1.000001);
+  const int u0 = static_cast<int>(uc);
+  const int v0 = static_cast<int>(vc);
+  const double fu = uc - u0;
+  const double fv = vc - v0;
+  const cv::Vec2d a = ray_lut_.at<cv::Vec2d>(v0, u0);
+  const cv::Vec2d b = ray_lut_.at<cv::Vec2d>(v0, u0 + 1);
+  const cv::Vec2d c = ray_lut_.at<cv::Vec2d>(v0 + 1, u0);
+  const cv::Vec2d d = ray_lut_.at<cv::Vec2d>(v0 + 1, u0 + 1);
+  const cv::Vec2d m = (1 - fv) * ((1 - fu) * a + fu * b) + fv * ((1 - fu) * c + fu * d);
+  // Outside the pixel grid, extrapolate linearly with the ideal model's slope.
+  return Vec2(m[0] + (u - uc) / in.fx_px, m[1] + (v - vc) / in.fy_px);
+}
+
+cv::Mat Renderer::Render(const std::vector<Vec3>& positions_world, double radius_m,
+                         const std::array<int, 3>& rgb, Rng& rng) const {
+  THROWCAM_CHECK(!positions_world.empty() && radius_m > 0, "positions =", positions_world.size(),
+                 "radius_m =", radius_m);
+  const Intrinsics& in = camera_.intrinsics;
+  const cv::Rect image_rect(0, 0, in.width_px, in.height_px);
+  // The region the ball can touch, over all positions of the exposure.
+  cv::Rect region;
+  std::vector<Vec3> centres_cam;
+  for (const Vec3& p : positions_world) {
+    const SphereImage image = ProjectSphere(camera_, p, radius_m);
+    if (!image.Visible()) continue;
+    const Vec4& b = image.bounds_px;
+    const cv::Rect r(static_cast<int>(std::floor(b[0])) - 2, static_cast<int>(std::floor(b[1])) - 2,
+                     static_cast<int>(std::ceil(b[2] - b[0])) + 5,
+                     static_cast<int>(std::ceil(b[3] - b[1])) + 5);
+    region = region.area() == 0 ? r : (region | r);
+    centres_cam.push_back(camera_.pose.CamFromWorld(p));
+  }
+  region &= image_rect;
+
+  cv::Mat frame;
+  AddNoise(frame, rng);
+  if (region.area() == 0 || centres_cam.empty()) return frame;
+
+  const Vec3 light = camera_.pose.rotation * options_.light_direction.normalized();
+  const int n = options_.supersampling;
+  const double r2 = radius_m * radius_m;
+  const Vec3 colour(rgb[2], rgb[1], rgb[0]);  // BGR
+  // Colour of the ray (x, y, 1) for a ball centred at c (camera frame), or nothing.
+  auto trace = [&](const Vec2& xy, const Vec3& c, Vec3* out) {
+    const Vec3 d(xy.x(), xy.y(), 1.0);
+    const double dc = d.dot(c);
+    const double dd = d.squaredNorm();
+    const double disc = dc * dc - dd * (c.squaredNorm() - r2);
+    if (disc < 0) return false;
+    const double t = (dc - std::sqrt(disc)) / dd;
+    const Vec3 normal = (t * d - c) / radius_m;
+    *out =
+        (options_.ambient + (1.0 - options_.ambient) * std::max(0.0, normal.dot(light))) * colour;
+    return true;
+  };
+  // Which pixel corners see the ball (per position): a pixel whose four corners do is wholly
+  // covered (the outline is convex), and one sample at its centre gives its shade.
+  const int cw = region.width + 1;
+  const int ch = region.height + 1;
+  std::vector<unsigned char> corner_hit(static_cast<size_t>(cw * ch) * centres_cam.size());
+  for (size_t b = 0; b < centres_cam.size(); ++b) {
+    for (int j = 0; j < ch; ++j) {
+      for (int i = 0; i < cw; ++i) {
+        Vec3 unused;
+        corner_hit[(b * ch + j) * cw + i] =
+            trace(Ray(region.x + i - 0.5, region.y + j - 0.5), centres_cam[b], &unused) ? 1 : 0;
+      }
+    }
+  }
+  const double positions = static_cast<double>(positions_world.size());
+  // Positions not in view count as background for their share of the exposure.
+  const double missing = positions - static_cast<double>(centres_cam.size());
+  for (int v = region.y; v < region.y + region.height; ++v) {
+    auto* row = frame.ptr<cv::Vec3b>(v);
+    const auto* bg_row = background_.ptr<cv::Vec3b>(v);
+    const int j = v - region.y;
+    for (int u = region.x; u < region.x + region.width; ++u) {
+      const int i = u - region.x;
+      const Vec3 bg(bg_row[u][0], bg_row[u][1], bg_row[u][2]);
+      Vec3 sum = missing * bg;
+      bool any = false;
+      for (size_t b = 0; b < centres_cam.size(); ++b) {
+        const unsigned char* hits = &corner_hit[b * ch * cw];
+        const int corners = hits[j * cw + i] + hits[j * cw + i + 1] + hits[(j + 1) * cw + i] +
+                            hits[(j + 1) * cw + i + 1];
+        Vec3 shade;
+        if (corners == 4 && trace(Ray(u, v), centres_cam[b], &shade)) {
+          sum += shade;
+          any = true;
+          continue;
+        }
+        Vec3 part = Vec3::Zero();
+        int covered = 0;
+        for (int sy = 0; sy < n; ++sy) {
+          for (int sx = 0; sx < n; ++sx) {
+            const Vec2 xy = Ray(u + (sx + 0.5) / n - 0.5, v + (sy + 0.5) / n - 0.5);
+            if (trace(xy, centres_cam[b], &shade)) {
+              part += shade;
+              ++covered;
+            } else {
+              part += bg;
+            }
+          }
+        }
+        sum += part / (n * n);
+        any |= covered > 0;
+      }
+      if (!any) continue;  // background pixel: its noise is already in the frame
+      const Vec3 value = sum / positions;
+      for (int c = 0; c < 3; ++c) {
+        const double noise = noise_sigma_dn_ > 0 ? noise_sigma_dn_ * rng.Normal() : 0.0;
+        row[u][c] = cv::saturate_cast<uchar>(value[c] + noise);
+      }
+    }
+  }
+  return frame;
+}
+
+void Renderer::AddNoise(cv::Mat& frame, Rng& rng) const {
+  if (noise_bank_.empty()) {
+    background_.copyTo(frame);
+    return;
+  }
+  const Intrinsics& in = camera_.intrinsics;
+  const cv::Mat& bank = noise_bank_[rng.Bits() % noise_bank_.size()];
+  const int ox = static_cast<int>(rng.Bits() % kBankPad);
+  const int oy = static_cast<int>(rng.Bits() % kBankPad);
+  cv::Mat sum;
+  cv::add(background16_, bank(cv::Rect(ox, oy, in.width_px, in.height_px)), sum);
+  sum.convertTo(frame, CV_8UC3);
+}
+
+}  // namespace throwcam

@@ -1,0 +1,75 @@
+// Renders the frames a camera would take of the ball: per-pixel ray-sphere coverage with
+// supersampling (so off-axis balls are ellipses and balls at the border are cut), Lambertian
+// shading plus ambient light, the object's colour over the plant background, optional motion
+// blur over the exposure, Gaussian sensor noise and 8-bit quantisation.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "core/params.h"
+#include "core/random.h"
+#include "core/types.h"
+#include "imaging/camera.h"
+
+namespace throwcam {
+
+struct RenderOptions {
+  int supersampling = 4;    // n x n rays per pixel
+  double exposure_s = 0.0;  // 0: no motion blur
+  int blur_samples = 8;     // ball positions averaged over the exposure
+  double ambient = 0.6;     // share of light that does not depend on the surface normal
+  Vec3 light_direction = Vec3(0.3, -0.4, 1.0);  // toward the light, world frame
+  std::string background = "generated";         // or an image file per camera (see studies)
+
+  template <class Archive>
+  void Serialize(Archive& a) {
+    a.Field("supersampling", supersampling, Spec().InRange(1, 16), "n x n rays per pixel");
+    a.Field("exposure_s", exposure_s, Spec().InRange(0, 0.1), "exposure time (motion blur)");
+    a.Field("blur_samples", blur_samples, Spec().InRange(1, 64),
+            "positions averaged over the exposure");
+    a.Field("ambient", ambient, Spec().InRange(0, 1), "ambient share of the shading");
+    a.Field("light_direction", light_direction, Spec(), "direction toward the light (world)");
+    a.Field("background", background, Spec(),
+            "'generated' (a textured plant scene) or an image file; {camera} is replaced by "
+            "the camera's name");
+  }
+};
+
+class Renderer {
+ public:
+  // `background` is BGR 8-bit of the camera's resolution. `noise_seed` fixes the noise bank.
+  Renderer(const Camera& camera, cv::Mat background, RenderOptions options, double noise_sigma_dn,
+           std::uint64_t noise_seed);
+
+  // One frame with the ball at `positions_world` (one position: no blur; several: averaged
+  // over the exposure). `rng` draws this frame's noise.
+  cv::Mat Render(const std::vector<Vec3>& positions_world, double radius_m,
+                 const std::array<int, 3>& rgb, Rng& rng) const;
+
+  const cv::Mat& background() const { return background_; }
+  const Camera& camera() const { return camera_; }
+
+ private:
+  // Normalised ray (x, y) through pixel coordinates (u, v), honouring distortion.
+  Vec2 Ray(double u, double v) const;
+  // Background plus a window of the noise bank.
+  void AddNoise(cv::Mat& frame, Rng& rng) const;
+
+  Camera camera_;
+  cv::Mat background_;
+  cv::Mat background16_;
+  RenderOptions options_;
+  double noise_sigma_dn_;
+  // Undistorted normalised coordinates at every pixel centre (lenses with distortion only).
+  cv::Mat ray_lut_;
+  // Banks of integer Gaussian noise larger than the frame; each frame adds a randomly chosen,
+  // randomly shifted window of one (exactly round(bg + n) for the integer background), and
+  // fresh Gaussian noise to the float value wherever the ball covers a pixel.
+  std::vector<cv::Mat> noise_bank_;
+};
+
+}  // namespace throwcam

@@ -1,0 +1,71 @@
+#include "imaging/sphere_model.h"
+
+#include <cmath>
+
+namespace throwcam {
+
+std::optional<SphereObservation> PredictSphere(const Camera& camera, const Vec3& center_in_world,
+                                               double radius_m, Mat3* jacobian) {
+  const Vec3 c = camera.pose.CamFromWorld(center_in_world);
+  const double r2 = radius_m * radius_m;
+  const double s = c.z() * c.z() - r2;
+  if (!(c.z() > radius_m)) return std::nullopt;
+  const double k = c.squaredNorm() - r2;
+  const Intrinsics& in = camera.intrinsics;
+  const double scale = std::sqrt(in.fx_px * in.fy_px);
+  const double rn = radius_m * std::pow(k, 0.25) * std::pow(s, -0.75);
+  SphereObservation out;
+  out.center_px =
+      Vec2(in.fx_px * c.x() * c.z() / s + in.cx_px, in.fy_px * c.y() * c.z() / s + in.cy_px);
+  out.radius_px = scale * rn;
+  if (jacobian) {
+    Mat3 d_dc;  // d(u, v, r) / dC
+    const double s2 = s * s;
+    const double dz = -(c.z() * c.z() + r2) / s2;  // d(C_z / s) / dC_z
+    d_dc.row(0) << in.fx_px * c.z() / s, 0.0, in.fx_px * c.x() * dz;
+    d_dc.row(1) << 0.0, in.fy_px * c.z() / s, in.fy_px * c.y() * dz;
+    Vec3 dr = c / (2.0 * k);
+    dr.z() -= 1.5 * c.z() / s;
+    d_dc.row(2) = (scale * rn * dr).transpose();
+    *jacobian = d_dc * camera.pose.rotation;
+  }
+  return out;
+}
+
+namespace {
+
+double LocalScale(const Intrinsics& in, const Vec2& xy) {
+  if (!in.HasDistortion()) return 1.0;
+  return std::sqrt(std::abs(in.DistortJacobian(xy).determinant()));
+}
+
+}  // namespace
+
+Measurement ToIdealPixels(const Camera& camera, const Measurement& m) {
+  const Intrinsics& in = camera.intrinsics;
+  if (!in.HasDistortion() || !m.visible) return m;
+  Measurement out = m;
+  const Vec2 xy = in.NormalizedFromPixel(m.center_px);
+  const double scale = LocalScale(in, xy);
+  out.center_px = Vec2(in.fx_px * xy.x() + in.cx_px, in.fy_px * xy.y() + in.cy_px);
+  out.radius_px = m.radius_px / scale;
+  out.sigma_center_px = m.sigma_center_px / scale;
+  out.sigma_radius_px = m.sigma_radius_px / scale;
+  return out;
+}
+
+Measurement FromIdealPixels(const Camera& camera, const Measurement& ideal) {
+  const Intrinsics& in = camera.intrinsics;
+  if (!in.HasDistortion() || !ideal.visible) return ideal;
+  Measurement out = ideal;
+  const Vec2 xy((ideal.center_px.x() - in.cx_px) / in.fx_px,
+                (ideal.center_px.y() - in.cy_px) / in.fy_px);
+  const double scale = LocalScale(in, xy);
+  out.center_px = in.PixelFromNormalized(xy);
+  out.radius_px = ideal.radius_px * scale;
+  out.sigma_center_px = ideal.sigma_center_px * scale;
+  out.sigma_radius_px = ideal.sigma_radius_px * scale;
+  return out;
+}
+
+}  // namespace throwcam

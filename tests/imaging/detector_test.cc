@@ -1,0 +1,140 @@
+#include "imaging/detector.h"
+
+#include <gtest/gtest.h>
+
+#include "core/check.h"
+#include "imaging/plant_background.h"
+#include "imaging/renderer.h"
+#include "imaging/sphere_model.h"
+
+namespace throwcam {
+namespace {
+
+constexpr double kRadius = 0.0322;
+const std::array<int, 3> kYellow = {206, 222, 60};
+
+struct Scene {
+  Camera camera;
+  cv::Mat background;
+};
+
+Scene MakeScene(bool plant) {
+  Scene s;
+  s.camera.intrinsics = Intrinsics::Ideal(SensorOptions{});
+  s.camera.pose = CameraPose::LookAt(Vec3(0, -0.5, 0.1), Vec3(0, 2, 0.1));
+  s.background = plant ? GeneratePlantBackground(752, 480, 42, kYellow)
+                       : cv::Mat(480, 752, CV_8UC3, cv::Scalar(120, 120, 120));
+  return s;
+}
+
+struct Errors {
+  double center_rms = 0;
+  double radius_rms = 0;
+  int found = 0;
+};
+
+// Renders the ball at `trials` places at distance `distance` in front of the camera and
+// measures the detector against the sphere model's exact outline.
+Errors Measure(const Scene& s, const DetectorOptions& options, double distance, int trials,
+               double noise_dn = 2.0) {
+  Renderer renderer(s.camera, s.background, RenderOptions{}, noise_dn, 7);
+  BallDetector detector(s.background, options);
+  Rng rng(51, static_cast<std::uint64_t>(distance * 1000));
+  Errors e;
+  for (int i = 0; i < trials; ++i) {
+    const Vec3 x(rng.Symmetric(0.2) * distance, distance - 0.5,
+                 0.1 + rng.Symmetric(0.12) * distance);
+    const auto truth = PredictSphere(s.camera, x, kRadius);
+    const Detection d = detector.Detect(renderer.Render({x}, kRadius, kYellow, rng));
+    if (d.status != DetectionStatus::kFound) continue;
+    ++e.found;
+    e.center_rms += (d.center_px - truth->center_px).squaredNorm() / 2;  // per axis
+    e.radius_rms += std::pow(d.radius_px - truth->radius_px, 2);
+  }
+  e.center_rms = std::sqrt(e.center_rms / e.found);
+  e.radius_rms = std::sqrt(e.radius_rms / e.found);
+  return e;
+}
+
+TEST(Detector, RefinedRecoversTheOutlineToHundredthsOfAPixel) {
+  const Scene s = MakeScene(false);
+  for (double distance : {1.0, 3.0}) {
+    const Errors e = Measure(s, DetectorOptions{}, distance, 20);
+    EXPECT_GE(e.found, 15);
+    EXPECT_LT(e.center_rms, 0.04) << distance;
+    EXPECT_LT(e.radius_rms, 0.04) << distance;
+  }
+}
+
+TEST(Detector, RefinedBeatsThePapersHoughOnAClutteredPlant) {
+  const Scene s = MakeScene(true);
+  DetectorOptions paper;
+  paper.method = "paper";
+  for (double distance : {1.5, 3.0}) {
+    const Errors refined = Measure(s, DetectorOptions{}, distance, 20);
+    const Errors hough = Measure(s, paper, distance, 20);
+    EXPECT_GE(refined.found, 14);
+    EXPECT_LT(refined.center_rms, 0.5 * hough.center_rms) << distance;
+    EXPECT_LT(refined.radius_rms, 0.5 * hough.radius_rms) << distance;
+  }
+}
+
+TEST(Detector, ReportsNoBallTwoBallsAndABallAtTheBorder) {
+  const Scene s = MakeScene(true);
+  Renderer renderer(s.camera, s.background, RenderOptions{}, 2.0, 7);
+  BallDetector detector(s.background, DetectorOptions{});
+  Rng rng(52, 1);
+  // Nothing but noise.
+  const cv::Mat empty = renderer.Render({Vec3(0, -3, 0)}, kRadius, kYellow, rng);
+  EXPECT_EQ(detector.Detect(empty).status, DetectionStatus::kNotFound);
+  // Two balls: the second rendered over the first.
+  const cv::Mat one = renderer.Render({Vec3(-0.2, 1.5, 0.1)}, kRadius, kYellow, rng);
+  Renderer over(s.camera, one, RenderOptions{}, 0.0, 8);
+  const cv::Mat two = over.Render({Vec3(0.2, 1.5, 0.1)}, kRadius, kYellow, rng);
+  const Detection both = detector.Detect(two);
+  EXPECT_EQ(both.status, DetectionStatus::kAmbiguous);
+  EXPECT_EQ(both.blobs, 2);
+  // Half out of the frame on the right.
+  const double x_edge = 2.0 * (376.0 / 1000.0);
+  const Detection cut =
+      detector.Detect(renderer.Render({Vec3(x_edge, 1.5, 0.1)}, kRadius, kYellow, rng));
+  EXPECT_EQ(cut.status, DetectionStatus::kTouchesBorder);
+}
+
+TEST(Detector, RejectsFramesOfTheWrongSize) {
+  const Scene s = MakeScene(false);
+  BallDetector detector(s.background, DetectorOptions{});
+  EXPECT_THROW(detector.Detect(cv::Mat(100, 100, CV_8UC3)), Error);
+  DetectorOptions bad;
+  bad.method = "magic";
+  EXPECT_THROW(BallDetector(s.background, bad), Error);
+}
+
+TEST(Renderer, CoverageIsExactlyTheOutlineArea) {
+  Scene s = MakeScene(false);
+  s.camera.pose = CameraPose::LookAt(Vec3(0, -0.5, 0.1), Vec3(0.4, 2, 0.3));
+  RenderOptions flat;
+  flat.ambient = 1.0;  // no shading: every covered sample has the ball's colour
+  flat.supersampling = 8;
+  Renderer renderer(s.camera, s.background, flat, 0.0, 1);
+  Rng rng(53, 1);
+  const Vec3 x(0.05, 1.0, 0.12);  // well off-axis: an ellipse
+  const cv::Mat frame = renderer.Render({x}, kRadius, kYellow, rng);
+  cv::Mat diff;
+  cv::absdiff(frame, s.background, diff);
+  const double green_contrast = kYellow[1] - 120.0;
+  const double area = cv::sum(diff)[1] / green_contrast;
+  const auto truth = PredictSphere(s.camera, x, kRadius);
+  EXPECT_NEAR(area, kPi * truth->radius_px * truth->radius_px, 0.01 * area);
+}
+
+TEST(Renderer, WithoutBallOrNoiseTheFrameIsTheBackground) {
+  const Scene s = MakeScene(true);
+  Renderer renderer(s.camera, s.background, RenderOptions{}, 0.0, 1);
+  Rng rng(54, 1);
+  const cv::Mat frame = renderer.Render({Vec3(0, -3, 0)}, kRadius, kYellow, rng);
+  EXPECT_EQ(cv::norm(frame, s.background, cv::NORM_INF), 0.0);
+}
+
+}  // namespace
+}  // namespace throwcam
