@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <vector>
 
 #include "core/check.h"
@@ -23,8 +24,11 @@ const char* ToString(DetectionStatus s) {
   return "unknown";
 }
 
-BallDetector::BallDetector(cv::Mat background, DetectorOptions options)
-    : background_(std::move(background)), options_(std::move(options)) {
+BallDetector::BallDetector(cv::Mat background, DetectorOptions options,
+                           std::optional<Intrinsics> intrinsics)
+    : background_(std::move(background)),
+      options_(std::move(options)),
+      intrinsics_(std::move(intrinsics)) {
   THROWCAM_CHECK(background_.type() == CV_8UC3 && !background_.empty(),
                  "background must be a BGR 8-bit image");
   THROWCAM_CHECK(options_.method == "refined" || options_.method == "paper",
@@ -166,18 +170,125 @@ bool Distinct(const Vec3& ball, const Vec3& bg) {
   return ff * bb - fb * fb > 0.05 * ff * bb || (ball - bg).norm() > 60.0;
 }
 
-// Approximate distance of a point from an ellipse: radial distance in the ellipse's own
-// scaled frame, times the mean semi-axis.
-double EllipseResidual(const cv::RotatedRect& e, const cv::Point2f& p) {
-  const double a = 0.5 * e.size.width;
-  const double b = 0.5 * e.size.height;
-  const double t = e.angle * kPi / 180.0;
-  const double dx = p.x - e.center.x;
-  const double dy = p.y - e.center.y;
-  const double x = std::cos(t) * dx + std::sin(t) * dy;
-  const double y = -std::sin(t) * dx + std::cos(t) * dy;
-  const double rho = std::sqrt((x / a) * (x / a) + (y / b) * (y / b));
-  return std::abs(rho - 1.0) * 0.5 * (a + b);
+// Maps image points to a frame in which the sphere's outline near `centre` is a circle:
+// ideal (undistorted) pixels, then a shrink by sqrt(q) along the radial direction and a
+// stretch by sqrt(q) across it, q = a / b = 1 / cos(theta). Radii in that frame equal
+// sqrt(a b) in ideal pixels (times radius_scale for the camera's pixels).
+struct OutlineFrame {
+  const std::optional<Intrinsics>* intrinsics = nullptr;
+  Vec2 pivot = Vec2::Zero();
+  Mat2 to_circle = Mat2::Identity();
+  Mat2 from_circle = Mat2::Identity();
+  double radius_scale = 1.0;
+
+  Vec2 Ideal(const Vec2& p) const {
+    if (!*intrinsics || !(*intrinsics)->HasDistortion()) return p;
+    const Intrinsics& in = **intrinsics;
+    const Vec2 xy = in.NormalizedFromPixel(p);
+    return Vec2(in.fx_px * xy.x() + in.cx_px, in.fy_px * xy.y() + in.cy_px);
+  }
+  Vec2 ToCircle(const Vec2& p) const { return pivot + to_circle * (Ideal(p) - pivot); }
+  Vec2 FromCircle(const Vec2& p) const {
+    const Vec2 ideal = pivot + from_circle * (p - pivot);
+    if (!*intrinsics || !(*intrinsics)->HasDistortion()) return ideal;
+    const Intrinsics& in = **intrinsics;
+    return in.PixelFromNormalized(
+        Vec2((ideal.x() - in.cx_px) / in.fx_px, (ideal.y() - in.cy_px) / in.fy_px));
+  }
+};
+
+OutlineFrame MakeOutlineFrame(const std::optional<Intrinsics>& intrinsics, const Vec2& centre) {
+  OutlineFrame f;
+  f.intrinsics = &intrinsics;
+  f.pivot = f.Ideal(centre);
+  if (!intrinsics) return f;  // no camera model: the outline is taken as a circle
+  const Intrinsics& in = *intrinsics;
+  const Vec2 xy((f.pivot.x() - in.cx_px) / in.fx_px, (f.pivot.y() - in.cy_px) / in.fy_px);
+  const double tan_theta = xy.norm();
+  if (tan_theta < 1e-9) return f;
+  const double q = std::sqrt(1.0 + tan_theta * tan_theta);  // 1 / cos(theta)
+  // Radial direction in pixels (fx, fy may differ slightly).
+  const Vec2 radial = Vec2(xy.x() * in.fx_px, xy.y() * in.fy_px).normalized();
+  Mat2 rot;
+  rot << radial.x(), radial.y(), -radial.y(), radial.x();  // rows: radial, tangential
+  const Vec2 scale(1.0 / std::sqrt(q), std::sqrt(q));
+  f.to_circle = rot.transpose() * scale.asDiagonal() * rot;
+  f.from_circle = rot.transpose() * scale.cwiseInverse().asDiagonal() * rot;
+  // A distorted lens magnifies locally: the camera's pixels see sqrt(det J) times the ideal.
+  if (in.HasDistortion()) {
+    f.radius_scale = std::sqrt(std::abs(in.DistortJacobian(xy).determinant()));
+  }
+  return f;
+}
+
+bool CircleThrough(const Vec2& a, const Vec2& b, const Vec2& c, Vec2* centre, double* radius) {
+  const Vec2 ab = b - a;
+  const Vec2 ac = c - a;
+  const double det = 2.0 * (ab.x() * ac.y() - ab.y() * ac.x());
+  if (std::abs(det) < 1e-9) return false;
+  const double ab2 = ab.squaredNorm();
+  const double ac2 = ac.squaredNorm();
+  const Vec2 offset((ac.y() * ab2 - ab.y() * ac2) / det, (ab.x() * ac2 - ac.x() * ab2) / det);
+  *centre = a + offset;
+  *radius = offset.norm();
+  return true;
+}
+
+// Geometric least-squares circle (Gauss-Newton from the given start).
+bool FitCircle(const std::vector<Vec2>& points, Vec2* centre, double* radius) {
+  Vec3 p(centre->x(), centre->y(), *radius);
+  for (int iter = 0; iter < 20; ++iter) {
+    Mat3 jtj = Mat3::Zero();
+    Vec3 jtr = Vec3::Zero();
+    for (const Vec2& q : points) {
+      const Vec2 d = q - p.head<2>();
+      const double dist = d.norm();
+      if (dist < 1e-9) continue;
+      const Vec3 j(-d.x() / dist, -d.y() / dist, -1.0);  // d(dist - r) / d(cx, cy, r)
+      jtj += j * j.transpose();
+      jtr += j * (dist - p.z());
+    }
+    if (std::abs(jtj.determinant()) < 1e-12) return false;
+    const Vec3 step = -jtj.ldlt().solve(jtr);
+    p += step;
+    if (step.norm() < 1e-10) break;
+  }
+  *centre = p.head<2>();
+  *radius = p.z();
+  return std::isfinite(*radius) && *radius > 0;
+}
+
+// RANSAC over deterministic triples spread around the outline, then least squares on the
+// inliers of the best hypothesis: edge points displaced by clutter do not pull the circle.
+bool RobustCircle(const std::vector<Vec2>& points, Vec2* centre, double* radius) {
+  const size_t n = points.size();
+  size_t best_inliers = 0;
+  Vec2 best_c = Vec2::Zero();
+  double best_r = 0;
+  for (size_t i = 0; i < n; ++i) {
+    Vec2 c;
+    double r = 0;
+    if (!CircleThrough(points[i], points[(i + n / 3) % n], points[(i + 2 * n / 3) % n], &c, &r)) {
+      continue;
+    }
+    const double tolerance = 0.3 + 0.01 * r;
+    size_t inliers = 0;
+    for (const Vec2& q : points) inliers += std::abs((q - c).norm() - r) < tolerance ? 1 : 0;
+    if (inliers > best_inliers) {
+      best_inliers = inliers;
+      best_c = c;
+      best_r = r;
+    }
+  }
+  if (best_inliers < std::max<size_t>(6, n / 3)) return false;
+  std::vector<Vec2> inliers;
+  const double tolerance = 0.3 + 0.01 * best_r;
+  for (const Vec2& q : points) {
+    if (std::abs((q - best_c).norm() - best_r) < tolerance) inliers.push_back(q);
+  }
+  *centre = best_c;
+  *radius = best_r;
+  return FitCircle(inliers, centre, radius);
 }
 
 }  // namespace
@@ -262,78 +373,101 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
     moments();
     return;
   }
-  // Edge points: along rays from the centre, where the coverage falls to half its level just
-  // inside the edge (a local level, so shading across the ball does not bias the edge).
-  const int rays = std::clamp(static_cast<int>(2.0 * kPi * r0 / 1.5), 16, 180);
-  std::vector<cv::Point2f> edge;
-  edge.reserve(static_cast<size_t>(rays));
-  const double step = 0.25;
-  for (int i = 0; i < rays; ++i) {
-    const double phi = 2.0 * kPi * i / rays;
-    const Vec2 dir(std::cos(phi), std::sin(phi));
-    const Vec2 origin = c0 - Vec2(window.x, window.y);
-    double level = 0;
-    int level_samples = 0;
-    for (double rho = std::max(0.35 * r0, 0.75 * r0 - 1.0); rho <= std::max(0.35 * r0, r0 - 1.5);
-         rho += step) {
-      double v = 0;
-      if (Sample(coverage, origin.x() + rho * dir.x(), origin.y() + rho * dir.y(), &v)) {
-        level += v;
-        ++level_samples;
+  // Fits the outline from rays cast from (cs, rs).
+  auto fit_outline = [&](const Vec2& cs, double rs, Vec2* centre_out, double* radius_out) {
+    // Edge points: along rays from the centre, where the coverage falls to half its level just
+    // inside the edge (a local level, so shading across the ball does not bias the edge).
+    const int rays = std::clamp(static_cast<int>(2.0 * kPi * rs / 1.5), 16, 180);
+    std::vector<cv::Point2f> edge;
+    edge.reserve(static_cast<size_t>(rays));
+    const double step = 0.25;
+    for (int i = 0; i < rays; ++i) {
+      const double phi = 2.0 * kPi * i / rays;
+      const Vec2 dir(std::cos(phi), std::sin(phi));
+      const Vec2 origin = cs - Vec2(window.x, window.y);
+      double level = 0;
+      int level_samples = 0;
+      for (double rho = std::max(0.35 * rs, 0.75 * rs - 1.0); rho <= std::max(0.35 * rs, rs - 1.5);
+           rho += step) {
+        double v = 0;
+        if (Sample(coverage, origin.x() + rho * dir.x(), origin.y() + rho * dir.y(), &v)) {
+          level += v;
+          ++level_samples;
+        }
       }
-    }
-    if (level_samples == 0) continue;
-    level = std::max(0.3, level / level_samples);
-    const double half_level = 0.5 * level;
-    double previous = level;
-    double found = -1;
-    bool inside = true;
-    for (double rho = 0.5 * r0; rho <= 1.6 * r0 + 3.0; rho += step) {
-      double v = 0;
-      if (!Sample(coverage, origin.x() + rho * dir.x(), origin.y() + rho * dir.y(), &v)) {
-        inside = false;
-        break;
+      if (level_samples == 0) continue;
+      level /= level_samples;
+      // Little contrast just inside the edge (a dark limb over a dark background, or the
+      // ball's hue behind it): this ray cannot place the edge.
+      if (level < 0.5) continue;
+      const double half_level = 0.5 * level;
+      double previous = level;
+      double found = -1;
+      bool inside = true;
+      for (double rho = 0.5 * rs; rho <= 1.6 * rs + 3.0; rho += step) {
+        double v = 0;
+        if (!Sample(coverage, origin.x() + rho * dir.x(), origin.y() + rho * dir.y(), &v)) {
+          inside = false;
+          break;
+        }
+        if (previous >= half_level && v < half_level) {
+          found = rho - step * (half_level - v) / (previous - v);
+          break;
+        }
+        previous = v;
       }
-      if (previous >= half_level && v < half_level) {
-        found = rho - step * (half_level - v) / (previous - v);
-        break;
+      if (!inside || found < 0) continue;
+      // The image border cuts the ball here: an edge of the frame is not an edge of the ball.
+      const Vec2 p = cs + found * dir;
+      if (p.x() < 1.0 || p.y() < 1.0 || p.x() > frame.cols - 2.0 || p.y() > frame.rows - 2.0) {
+        continue;
       }
-      previous = v;
+      // Where the background just outside looks like the ball (clutter of the ball's hue), the
+      // coverage cannot be told from shading: such an edge point is not trusted.
+      if (!Distinct(ball, BackgroundAt(p + 2.0 * dir))) continue;
+      edge.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
     }
-    if (!inside || found < 0) continue;
-    // The image border cuts the ball here: an edge of the frame is not an edge of the ball.
-    const Vec2 p = c0 + found * dir;
-    if (p.x() < 1.0 || p.y() < 1.0 || p.x() > frame.cols - 2.0 || p.y() > frame.rows - 2.0) {
-      continue;
-    }
-    // Where the background just outside looks like the ball (clutter of the ball's hue), the
-    // coverage cannot be told from shading: such an edge point is not trusted.
-    if (!Distinct(ball, BackgroundAt(p + 2.0 * dir))) continue;
-    edge.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
+    if (edge.size() < 8) return false;
+    // The outline of a sphere is an ellipse whose shape the camera fixes: its major axis points
+    // away from the principal point and a / b = 1 / cos(theta), theta the angle of the ball off
+    // the optical axis (sphere_model.h). Undoing that known stretch turns the outline into a
+    // circle, so the fit has 3 parameters, not 5: a robust circle (RANSAC over point triples,
+    // then least squares on the inliers) in the unstretched frame.
+    const OutlineFrame frame_map = MakeOutlineFrame(intrinsics_, cs);
+    std::vector<Vec2> points;
+    points.reserve(edge.size());
+    for (const cv::Point2f& q : edge) points.push_back(frame_map.ToCircle(Vec2(q.x, q.y)));
+    Vec2 centre_circle;
+    double radius = 0;
+    if (!RobustCircle(points, &centre_circle, &radius)) return false;
+    *centre_out = frame_map.FromCircle(centre_circle);
+    *radius_out = radius * frame_map.radius_scale;
+    return true;
+  };
+  // A first guess far off (a Hough circle on a mask that clutter cut) casts poor rays: cast
+  // again from the fitted outline until it settles.
+  Vec2 centre = c0;
+  double radius = r0;
+  bool fitted = false;
+  for (int pass = 0; pass < 3; ++pass) {
+    Vec2 c;
+    double r = 0;
+    if (!fit_outline(centre, radius, &c, &r)) break;
+    const double moved = (c - centre).norm() + std::abs(r - radius);
+    centre = c;
+    radius = r;
+    fitted = true;
+    if (moved < 0.05) break;
   }
-  if (edge.size() < 8) {
+  if (!fitted) {
     if (d.status != DetectionStatus::kTouchesBorder) moments();
     return;
   }
-  cv::RotatedRect fit = cv::fitEllipseDirect(edge);
-  // One pass of outlier rejection: drop points far from the first fit, refit.
-  std::vector<double> residuals;
-  residuals.reserve(edge.size());
-  for (const cv::Point2f& q : edge) residuals.push_back(EllipseResidual(fit, q));
-  std::vector<double> sorted = residuals;
-  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-  const double limit = std::max(0.15, 3.0 * sorted[sorted.size() / 2]);
-  std::vector<cv::Point2f> kept;
-  for (size_t i = 0; i < edge.size(); ++i) {
-    if (residuals[i] <= limit) kept.push_back(edge[i]);
-  }
-  if (kept.size() >= 8 && kept.size() < edge.size()) fit = cv::fitEllipseDirect(kept);
-  const double radius = 0.5 * std::sqrt(static_cast<double>(fit.size.width) * fit.size.height);
   if (!(radius > 0.5 * r0 && radius < 2.0 * r0 + 2.0)) {
     moments();
     return;
   }
-  d.center_px = Vec2(fit.center.x, fit.center.y);
+  d.center_px = centre;
   d.radius_px = radius;
 }
 

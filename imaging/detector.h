@@ -6,15 +6,18 @@
 //   refined: the same search on an RGB difference mask, then a sub-pixel refinement on the
 //            soft coverage c = ((I - B) . (F - B)) / |F - B|^2 of each pixel (B: background,
 //            F: the ball's colour): an ellipse fitted to the c = 1/2 crossings along rays from
-//            the centre ("edge_ellipse"), or the zeroth and first moments of c ("moments").
+//            the centre ("edge_ellipse": the ellipse whose shape the camera fixes, so three
+//            parameters, fitted robustly), or the zeroth and first moments of c ("moments").
 // Either way the result is the outline's centre and sqrt(a b), which the sphere model predicts.
 #pragma once
 
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 
 #include "core/params.h"
 #include "core/types.h"
+#include "imaging/sensor.h"
 
 namespace throwcam {
 
@@ -64,8 +67,11 @@ struct Detection {
 
 class BallDetector {
  public:
-  // `background` and every frame: BGR 8-bit of the same size. Throws on an invalid option.
-  BallDetector(cv::Mat background, DetectorOptions options);
+  // `background` and every frame: BGR 8-bit of the same size. `intrinsics`, when known, give
+  // the outline's exact shape (an ellipse set by the ball's place in the image) and undo lens
+  // distortion; without them the outline is fitted as a circle. Throws on an invalid option.
+  BallDetector(cv::Mat background, DetectorOptions options,
+               std::optional<Intrinsics> intrinsics = std::nullopt);
   // Precondition: frame has the background's size and type.
   Detection Detect(const cv::Mat& frame) const;
 
@@ -78,6 +84,7 @@ class BallDetector {
   cv::Mat background_;
   cv::Mat background_hsv_;
   DetectorOptions options_;
+  std::optional<Intrinsics> intrinsics_;
 };
 
 }  // namespace throwcam

@@ -18,11 +18,16 @@ namespace throwcam {
 
 // Measurement noise of the image pipeline by apparent radius: per-axis sigma of the centre
 // and sigma of the radius, interpolated log-log between the table's rows and held constant
-// beyond them. Defaults: `throwcam calibrate-noise studies/paper/calibrate-noise.yaml`.
+// beyond them. Defaults: the refined detector on the generated plant scene with 2 DN noise,
+// `throwcam calibrate-noise studies/paper/scene.yaml --samples 20000` (sigma matched to the
+// mean absolute error; see calibrate_noise_command.cc).
 struct NoiseModel {
-  std::vector<double> radius_px = {2.0, 4.0, 8.0, 16.0, 32.0, 64.0, 128.0};
-  std::vector<double> sigma_center_px = {0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1};
-  std::vector<double> sigma_radius_px = {0.07, 0.07, 0.07, 0.07, 0.07, 0.07, 0.07};
+  std::vector<double> radius_px = {5.766,  6.907,  9.780,  13.850, 19.582,
+                                   27.673, 39.214, 55.112, 77.467, 102.864};
+  std::vector<double> sigma_center_px = {0.0853, 0.0861, 0.0716, 0.0574, 0.0617,
+                                         0.0411, 0.0240, 0.0147, 0.0149, 0.0142};
+  std::vector<double> sigma_radius_px = {0.0860, 0.0811, 0.0628, 0.0597, 0.0456,
+                                         0.0253, 0.0157, 0.0123, 0.0122, 0.0113};
   double min_radius_px = 1.5;  // smaller balls are not detected
 
   double SigmaCenterPx(double r_px) const;

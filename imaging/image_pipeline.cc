@@ -5,16 +5,21 @@
 namespace throwcam {
 
 ImagePipeline::ImagePipeline(std::vector<Camera> cameras, std::vector<cv::Mat> backgrounds,
-                             const std::vector<double>& noise_sigma_dn, const RenderOptions& render,
-                             const DetectorOptions& detector, NoiseModel noise, std::uint64_t seed)
+                             const std::vector<double>& noise_sigma_dn,
+                             const std::vector<std::uint64_t>& noise_seeds,
+                             const RenderOptions& render, const DetectorOptions& detector,
+                             NoiseModel noise)
     : cameras_(std::move(cameras)), noise_(std::move(noise)) {
-  THROWCAM_CHECK(backgrounds.size() == cameras_.size() && noise_sigma_dn.size() == cameras_.size(),
+  THROWCAM_CHECK(backgrounds.size() == cameras_.size() &&
+                     noise_sigma_dn.size() == cameras_.size() &&
+                     noise_seeds.size() == cameras_.size(),
                  "one background and noise level per camera:", cameras_.size(), "cameras,",
                  backgrounds.size(), "backgrounds");
   for (size_t i = 0; i < cameras_.size(); ++i) {
     renderers_.push_back(std::make_unique<Renderer>(cameras_[i], backgrounds[i], render,
-                                                    noise_sigma_dn[i], MixSeed(seed, i)));
-    detectors_.push_back(std::make_unique<BallDetector>(backgrounds[i], detector));
+                                                    noise_sigma_dn[i], noise_seeds[i]));
+    detectors_.push_back(
+        std::make_unique<BallDetector>(backgrounds[i], detector, cameras_[i].intrinsics));
   }
 }
 

@@ -19,10 +19,12 @@ struct PipelineMeasurement {
 
 class ImagePipeline {
  public:
-  // One background per camera (BGR 8-bit, the camera's size); noise per camera in DN.
+  // Per camera: a background (BGR 8-bit, the camera's size), the sensor noise in DN and the
+  // seed of its noise bank.
   ImagePipeline(std::vector<Camera> cameras, std::vector<cv::Mat> backgrounds,
-                const std::vector<double>& noise_sigma_dn, const RenderOptions& render,
-                const DetectorOptions& detector, NoiseModel noise, std::uint64_t seed);
+                const std::vector<double>& noise_sigma_dn,
+                const std::vector<std::uint64_t>& noise_seeds, const RenderOptions& render,
+                const DetectorOptions& detector, NoiseModel noise);
 
   // Renders camera `camera_index`'s frame of the ball over its exposure and detects it. Only
   // detections wholly inside the image are used (visible); the rest are reported, not used.

@@ -1,6 +1,7 @@
 #include "imaging/reconstruction.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 
 #include "core/check.h"
@@ -71,38 +72,26 @@ std::optional<Vec3> TriangulateCentres(const std::vector<Camera>& cameras,
   return Vec3(x.head<3>() / x[3]);
 }
 
-Reconstruction ReconstructFused(const std::vector<Camera>& cameras,
-                                const std::vector<Measurement>& measurements, double radius_m) {
-  Reconstruction out;
-  const std::vector<Measurement> ms = IdealVisible(cameras, measurements);
-  out.cameras_used = static_cast<int>(ms.size());
-  if (ms.empty()) return out;
+namespace {
 
-  // Start: triangulated centres if the rays allow, else the size cue of the nearest camera.
-  std::optional<Vec3> start = TriangulateCentres(cameras, measurements);
-  if (!start) {
-    const Measurement* largest = &ms[0];
-    for (const Measurement& m : ms) {
-      if (m.radius_px > largest->radius_px) largest = &m;
-    }
-    start = OnAxisSizeEstimate(cameras[static_cast<size_t>(largest->camera)], *largest, radius_m);
-  }
-  if (!start) {
-    out.status = ReconstructionStatus::kDegenerate;
-    return out;
-  }
-  Vec3 x = *start;
+// Gauss-Newton on the weighted least-squares problem over the given measurements.
+Reconstruction SolveFused(const std::vector<Camera>& cameras, const std::vector<Measurement>& ms,
+                          const Vec3& start, double radius_m, std::vector<double>* chi2) {
+  Reconstruction out;
+  out.cameras_used = static_cast<int>(ms.size());
+  Vec3 x = start;
   Mat3 information = Mat3::Zero();
   for (int iter = 0; iter < 30; ++iter) {
     Mat3 jtj = Mat3::Zero();
     Vec3 jtr = Vec3::Zero();
-    bool in_front = true;
-    for (const Measurement& m : ms) {
+    chi2->assign(ms.size(), 0.0);
+    for (size_t i = 0; i < ms.size(); ++i) {
+      const Measurement& m = ms[i];
       Mat3 j;
       const auto predicted = PredictSphere(cameras[static_cast<size_t>(m.camera)], x, radius_m, &j);
       if (!predicted) {
-        in_front = false;
-        break;
+        out.status = ReconstructionStatus::kNotConverged;
+        return out;
       }
       const Vec3 residual(m.center_px.x() - predicted->center_px.x(),
                           m.center_px.y() - predicted->center_px.y(),
@@ -112,10 +101,7 @@ Reconstruction ReconstructFused(const std::vector<Camera>& cameras,
                    m.sigma_radius_px > 0 ? 1.0 / (m.sigma_radius_px * m.sigma_radius_px) : 0.0);
       jtj += j.transpose() * w.asDiagonal() * j;
       jtr += j.transpose() * w.asDiagonal() * residual;
-    }
-    if (!in_front) {
-      out.status = ReconstructionStatus::kNotConverged;
-      return out;
+      (*chi2)[i] = residual.dot(w.asDiagonal() * residual);
     }
     information = jtj;
     Eigen::SelfAdjointEigenSolver<Mat3> eig(jtj);
@@ -129,8 +115,8 @@ Reconstruction ReconstructFused(const std::vector<Camera>& cameras,
     for (int k = 0; k < 20; ++k) {
       bool ok = true;
       for (const Measurement& m : ms) {
-        const Vec3 c = cameras[static_cast<size_t>(m.camera)].pose.CamFromWorld(x + scale * step);
-        ok &= c.z() > radius_m;
+        ok &= cameras[static_cast<size_t>(m.camera)].pose.CamFromWorld(x + scale * step).z() >
+              radius_m;
       }
       if (ok) break;
       scale *= 0.5;
@@ -148,6 +134,45 @@ Reconstruction ReconstructFused(const std::vector<Camera>& cameras,
   }
   out.position_m = x;
   out.covariance_m2 = information.inverse();
+  return out;
+}
+
+// A camera whose measurement disagrees with the others by more than this (chi-square of its
+// three residuals, about 7 sigma) is taken for a gross detection error and left out.
+constexpr double kOutlierChi2 = 50.0;
+
+}  // namespace
+
+Reconstruction ReconstructFused(const std::vector<Camera>& cameras,
+                                const std::vector<Measurement>& measurements, double radius_m) {
+  Reconstruction out;
+  std::vector<Measurement> ms = IdealVisible(cameras, measurements);
+  out.cameras_used = static_cast<int>(ms.size());
+  if (ms.empty()) return out;
+
+  // Start: triangulated centres if the rays allow, else the size cue of the nearest camera.
+  std::optional<Vec3> start = TriangulateCentres(cameras, measurements);
+  if (!start) {
+    const Measurement* largest = &ms[0];
+    for (const Measurement& m : ms) {
+      if (m.radius_px > largest->radius_px) largest = &m;
+    }
+    start = OnAxisSizeEstimate(cameras[static_cast<size_t>(largest->camera)], *largest, radius_m);
+  }
+  if (!start) {
+    out.status = ReconstructionStatus::kDegenerate;
+    return out;
+  }
+  std::vector<double> chi2;
+  out = SolveFused(cameras, ms, *start, radius_m, &chi2);
+  // Robust fusion: with two or more cameras, drop the worst one while it is an outlier.
+  while (out.ok() && ms.size() >= 2) {
+    const auto worst = std::max_element(chi2.begin(), chi2.end());
+    if (*worst < kOutlierChi2) break;
+    const Vec3 previous = out.position_m;
+    ms.erase(ms.begin() + (worst - chi2.begin()));
+    out = SolveFused(cameras, ms, previous, radius_m, &chi2);
+  }
   return out;
 }
 

@@ -1,7 +1,10 @@
 throwcam_add_library(studies
   SOURCES study.cc yaml_archive.cc study_loader.cc output_dir.cc command_support.cc
-          simulate_command.cc params_command.cc
-  DEPS throwcam::dynamics throwcam::imaging yaml-cpp nlohmann_json::nlohmann_json)
+          simulate_command.cc params_command.cc calibration_file.cc backgrounds.cc
+          observation.cc observe_command.cc render_command.cc
+          calibrate_noise_command.cc track_command.cc
+  DEPS throwcam::dynamics throwcam::imaging yaml-cpp nlohmann_json::nlohmann_json
+       opencv_imgcodecs)
 
 add_executable(throwcam main.cc)
 target_compile_options(throwcam PRIVATE ${THROWCAM_WARNINGS})

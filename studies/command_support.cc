@@ -1,6 +1,7 @@
 #include "studies/command_support.h"
 
 #include <iostream>
+#include <sstream>
 
 namespace throwcam {
 
@@ -21,6 +22,32 @@ std::filesystem::path OutputPathFor(const CommonArgs& args, const Study& study,
 void WriteStandardFiles(const OutputDir& out, const Study& study, const nlohmann::json& summary) {
   out.WriteText("study.resolved.yaml", ResolvedStudyYaml(study));
   out.WriteText("summary.json", summary.dump(2) + "\n");
+}
+
+std::vector<int> SelectCameras(const Study& study, const std::string& names) {
+  std::vector<int> out;
+  if (names.empty()) {
+    for (size_t i = 0; i < study.cameras.size(); ++i) out.push_back(static_cast<int>(i));
+  } else {
+    std::stringstream list(names);
+    for (std::string name; std::getline(list, name, ',');) {
+      int found = -1;
+      for (size_t i = 0; i < study.cameras.size(); ++i) {
+        if (study.cameras[i].name == name) found = static_cast<int>(i);
+      }
+      if (found < 0) {
+        std::string known;
+        for (const CameraSpec& c : study.cameras) known += (known.empty() ? "" : ", ") + c.name;
+        throw InputError(SourceLocation{"--cameras", 0, 0},
+                         "no camera named '" + name + "' in the study (cameras: " + known + ")");
+      }
+      out.push_back(found);
+    }
+  }
+  if (out.empty()) {
+    throw InputError(SourceLocation{"--cameras", 0, 0}, "the study has no cameras to observe with");
+  }
+  return out;
 }
 
 }  // namespace throwcam

@@ -15,6 +15,9 @@ namespace throwcam {
 LoadedStudy LoadForCommand(const CommonArgs& args);
 std::filesystem::path OutputPathFor(const CommonArgs& args, const Study& study,
                                     const std::string& command);
+// Study camera indices from a comma-separated list of names ("" = all); InputError naming
+// the unknown name and the known ones.
+std::vector<int> SelectCameras(const Study& study, const std::string& names);
 // Writes study.resolved.yaml and summary.json (pretty, with a trailing newline).
 void WriteStandardFiles(const OutputDir& out, const Study& study, const nlohmann::json& summary);
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace throwcam {
 
@@ -12,7 +13,34 @@ struct CommonArgs {
   bool quiet = false;
 };
 
+struct ObserveArgs {
+  std::string pipeline = "image";
+  std::string cameras;  // comma-separated names; empty: all
+  int threads = 2;
+};
+
+struct RenderArgs {
+  std::string camera;
+  int throw_index = 0;
+};
+
+struct CalibrateArgs {
+  int samples = 4000;
+  double min_distance_m = 0.3;
+  double max_distance_m = 6.0;
+  int threads = 2;
+};
+
+struct TrackArgs {
+  std::string images;
+  int threads = 2;
+};
+
 int RunSimulate(const CommonArgs& args);
+int RunTrack(const CommonArgs& args, const TrackArgs& track);
+int RunCalibrateNoise(const CommonArgs& args, const CalibrateArgs& calibrate);
+int RunRender(const CommonArgs& args, const RenderArgs& render);
+int RunObserve(const CommonArgs& args, const ObserveArgs& observe);
 // Prints the table of every study parameter (Markdown).
 int RunParams();
 

@@ -31,6 +31,63 @@ int main(int argc, char** argv) {
       "simulate", "fly the study's throws (CVODE) and write trajectory.csv and catch.csv");
   AddCommon(simulate, simulate_args);
 
+  throwcam::CommonArgs render_args;
+  throwcam::RenderArgs render;
+  CLI::App* render_cmd = app.add_subcommand(
+      "render", "write the cameras' frames of one throw as PNG, laid out as 'track' reads them");
+  AddCommon(render_cmd, render_args);
+  render_cmd->add_option("--camera", render.camera,
+                         "camera name, or several as C1,C3 (default: all)");
+  render_cmd->add_option("--throw", render.throw_index, "throw number")
+      ->check(CLI::Range(0, 10000000))
+      ->capture_default_str();
+
+  throwcam::CommonArgs calibrate_args;
+  throwcam::CalibrateArgs calibrate;
+  CLI::App* calibrate_cmd = app.add_subcommand(
+      "calibrate-noise",
+      "measure the image pipeline's noise by ball size, for the analytic error model");
+  AddCommon(calibrate_cmd, calibrate_args);
+  calibrate_cmd->add_option("--samples", calibrate.samples, "rendered frames")
+      ->check(CLI::Range(100, 10000000))
+      ->capture_default_str();
+  calibrate_cmd->add_option("--min-distance", calibrate.min_distance_m, "nearest ball (m)")
+      ->check(CLI::Range(0.05, 100.0))
+      ->capture_default_str();
+  calibrate_cmd->add_option("--max-distance", calibrate.max_distance_m, "farthest ball (m)")
+      ->check(CLI::Range(0.05, 100.0))
+      ->capture_default_str();
+  calibrate_cmd->add_option("--threads", calibrate.threads, "worker threads")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+
+  throwcam::CommonArgs track_args;
+  throwcam::TrackArgs track;
+  CLI::App* track_cmd =
+      app.add_subcommand("track",
+                         "find and reconstruct the ball in recorded image sequences "
+                         "(DIR/<camera>/<frame>.png, optional DIR/<camera>/background.png)");
+  AddCommon(track_cmd, track_args);
+  track_cmd->add_option("--images", track.images, "folder of the recordings")->required();
+  track_cmd->add_option("--threads", track.threads, "worker threads")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+
+  throwcam::CommonArgs observe_args;
+  throwcam::ObserveArgs observe;
+  CLI::App* observe_cmd = app.add_subcommand(
+      "observe",
+      "watch the throws with the cameras (image pipeline or analytic sensor), reconstruct, and "
+      "report the paper's errors");
+  AddCommon(observe_cmd, observe_args);
+  observe_cmd->add_option("--pipeline", observe.pipeline, "image (render + detect) or analytic")
+      ->capture_default_str();
+  observe_cmd->add_option("--cameras", observe.cameras,
+                          "cameras to use, e.g. C1,C3,C4 (default: all)");
+  observe_cmd->add_option("--threads", observe.threads, "worker threads")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+
   app.add_subcommand("params", "print the table of every study-file parameter (Markdown)");
 
   try {
@@ -48,6 +105,10 @@ int main(int argc, char** argv) {
 
   try {
     if (simulate->parsed()) return throwcam::RunSimulate(simulate_args);
+    if (render_cmd->parsed()) return throwcam::RunRender(render_args, render);
+    if (calibrate_cmd->parsed()) return throwcam::RunCalibrateNoise(calibrate_args, calibrate);
+    if (track_cmd->parsed()) return throwcam::RunTrack(track_args, track);
+    if (observe_cmd->parsed()) return throwcam::RunObserve(observe_args, observe);
     if (app.got_subcommand("params")) return throwcam::RunParams();
   } catch (const throwcam::InputError& e) {
     std::cerr << e.what() << "\n";

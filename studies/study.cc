@@ -4,10 +4,12 @@
 
 namespace throwcam {
 
-Camera MakeCamera(const CameraSpec& spec, const SensorOptions& shared_sensor) {
+Camera MakeCamera(const CameraSpec& spec, const SensorOptions& shared_sensor,
+                  const std::optional<Intrinsics>& calibrated) {
   Camera camera;
   camera.name = spec.name;
-  camera.intrinsics = Intrinsics::Ideal(spec.sensor ? *spec.sensor : shared_sensor);
+  camera.intrinsics =
+      calibrated ? *calibrated : Intrinsics::Ideal(spec.sensor ? *spec.sensor : shared_sensor);
   const double roll = DegToRad(spec.roll_deg);
   if (spec.look_at_m) {
     camera.pose = CameraPose::LookAt(spec.position_m, *spec.look_at_m, roll);
@@ -23,8 +25,16 @@ Camera MakeCamera(const CameraSpec& spec, const SensorOptions& shared_sensor) {
 std::vector<Camera> Study::MakeCameras() const {
   std::vector<Camera> out;
   out.reserve(cameras.size());
-  for (const CameraSpec& spec : cameras) out.push_back(MakeCamera(spec, sensor));
+  for (size_t i = 0; i < cameras.size(); ++i) {
+    out.push_back(
+        MakeCamera(cameras[i], sensor, i < calibrated.size() ? calibrated[i] : std::nullopt));
+  }
   return out;
+}
+
+std::string Study::PathInStudy(const std::string& path) const {
+  if (path.empty() || path[0] == '/' || directory.empty()) return path;
+  return directory + "/" + path;
 }
 
 }  // namespace throwcam

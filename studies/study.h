@@ -12,6 +12,7 @@
 #include "dynamics/object.h"
 #include "dynamics/trajectory.h"
 #include "imaging/camera.h"
+#include "imaging/imaging_options.h"
 #include "imaging/sensor.h"
 
 namespace throwcam {
@@ -25,6 +26,9 @@ struct CameraSpec {
   std::optional<double> pitch_deg;  // above the X-Y plane
   double roll_deg = 0.0;
   std::optional<SensorOptions> sensor;  // default: the study's sensor
+  // An OpenCV calibration file (camera_matrix, distortion_coefficients, image_width,
+  // image_height): its intrinsics and distortion replace the sensor's ideal ones.
+  std::optional<std::string> calibration_file;
 
   template <class Archive>
   void Serialize(Archive& a) {
@@ -37,6 +41,9 @@ struct CameraSpec {
             "elevation of the optical axis (instead of look_at_m)");
     a.Field("roll_deg", roll_deg, Spec().InRange(-360, 360), "roll about the optical axis");
     a.Field("sensor", sensor, Spec(), "this camera's own sensor");
+    a.Field("calibration_file", calibration_file, Spec(),
+            "OpenCV calibration YAML giving this camera's intrinsics and distortion (relative "
+            "to the study file)");
   }
 };
 
@@ -49,6 +56,8 @@ struct Study {
   CaptureOptions capture;
   SensorOptions sensor;
   std::vector<CameraSpec> cameras;
+  ImagingOptions imaging;
+  std::string directory;  // of the study file: relative paths in it start here (not a field)
 
   template <class Archive>
   void Serialize(Archive& a) {
@@ -60,12 +69,22 @@ struct Study {
     a.Field("capture", capture, Spec().Required(), "frame rate, frames, catch plane");
     a.Field("sensor", sensor, Spec().Required(), "sensor shared by all cameras");
     a.Field("cameras", cameras, Spec(), "the cameras");
+    a.Field("imaging", imaging, Spec(), "rendering, detection, reconstruction, noise model");
   }
 
-  // Cameras built from their specs (look-at or yaw/pitch pose, own or shared sensor).
+  // Cameras built from their specs (look-at or yaw/pitch pose, own or shared sensor, or the
+  // intrinsics of their calibration file, which must have been loaded: see study_loader.h).
   std::vector<Camera> MakeCameras() const;
+  const SensorOptions& SensorOf(const CameraSpec& spec) const {
+    return spec.sensor ? *spec.sensor : sensor;
+  }
+  // Resolves a path given in the study file.
+  std::string PathInStudy(const std::string& path) const;
+  // Calibrated intrinsics per camera (same order), filled by the loader from calibration files.
+  std::vector<std::optional<Intrinsics>> calibrated;
 };
 
-Camera MakeCamera(const CameraSpec& spec, const SensorOptions& shared_sensor);
+Camera MakeCamera(const CameraSpec& spec, const SensorOptions& shared_sensor,
+                  const std::optional<Intrinsics>& calibrated = std::nullopt);
 
 }  // namespace throwcam

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 
 #include "dynamics/cvode_integrator.h"
 #include "imaging/sphere_projection.h"
+#include "studies/calibration_file.h"
 
 namespace throwcam {
 namespace {
@@ -119,7 +121,8 @@ void ValidateFlightAndViews(LoadedStudy& loaded) {
   }
 }
 
-LoadedStudy Parse(const std::string& text, const std::string& file_name) {
+LoadedStudy Parse(const std::string& text, const std::string& file_name,
+                  const std::string& directory) {
   LoadedStudy loaded;
   loaded.source.file = file_name;
   YAML::Node root;
@@ -129,14 +132,75 @@ LoadedStudy Parse(const std::string& text, const std::string& file_name) {
     throw InputError(loaded.source.Locate(e.mark), "YAML syntax error: " + e.msg);
   }
   YamlReader::Load(root, loaded.study, &loaded.source);
+  loaded.study.directory = directory;
   ValidateStudy(loaded);
   return loaded;
 }
 
 }  // namespace
 
+namespace {
+
+void LoadCalibrations(LoadedStudy& loaded) {
+  Study& s = loaded.study;
+  s.calibrated.assign(s.cameras.size(), std::nullopt);
+  for (size_t i = 0; i < s.cameras.size(); ++i) {
+    const CameraSpec& c = s.cameras[i];
+    if (!c.calibration_file) continue;
+    const std::string at = "cameras[" + std::to_string(i) + "].calibration_file";
+    if (c.sensor) {
+      throw InputError(loaded.source.At(at),
+                       "camera " + Quote(c.name) + " gives both a sensor and a calibration_file");
+    }
+    s.calibrated[i] = LoadOpenCvCalibration(s.PathInStudy(*c.calibration_file));
+  }
+}
+
+void ValidateImaging(LoadedStudy& loaded) {
+  const ImagingOptions& im = loaded.study.imaging;
+  if (im.reconstruction != "fused" && im.reconstruction != "paper") {
+    throw InputError(
+        loaded.source.At("imaging.reconstruction"),
+        "'imaging.reconstruction' must be 'fused' or 'paper', found " + Quote(im.reconstruction));
+  }
+  if (im.detector.method != "refined" && im.detector.method != "paper") {
+    throw InputError(loaded.source.At("imaging.detector.method"),
+                     "'imaging.detector.method' must be 'refined' or 'paper', found " +
+                         Quote(im.detector.method));
+  }
+  if (im.detector.refinement != "edge_ellipse" && im.detector.refinement != "moments") {
+    throw InputError(loaded.source.At("imaging.detector.refinement"),
+                     "'imaging.detector.refinement' must be 'edge_ellipse' or 'moments', found " +
+                         Quote(im.detector.refinement));
+  }
+  if (im.detector.median_kernel_px % 2 == 0) {
+    throw InputError(loaded.source.At("imaging.detector.median_kernel_px"),
+                     "'imaging.detector.median_kernel_px' must be odd");
+  }
+  const NoiseModel& n = im.noise_model;
+  if (n.radius_px.empty() || n.radius_px.size() != n.sigma_center_px.size() ||
+      n.radius_px.size() != n.sigma_radius_px.size()) {
+    throw InputError(loaded.source.At("imaging.noise_model"),
+                     "'imaging.noise_model' lists must be non-empty and of equal length");
+  }
+  for (size_t i = 1; i < n.radius_px.size(); ++i) {
+    if (!(n.radius_px[i] > n.radius_px[i - 1])) {
+      throw InputError(loaded.source.At("imaging.noise_model.radius_px[" + std::to_string(i) + "]"),
+                       "'imaging.noise_model.radius_px' must increase");
+    }
+  }
+  if (im.render.light_direction.norm() < 1e-9) {
+    throw InputError(loaded.source.At("imaging.render.light_direction"),
+                     "'imaging.render.light_direction' must not be zero");
+  }
+}
+
+}  // namespace
+
 void ValidateStudy(LoadedStudy& loaded) {
   ValidateCameras(loaded);
+  LoadCalibrations(loaded);
+  ValidateImaging(loaded);
   ValidateFlightAndViews(loaded);
 }
 
@@ -146,11 +210,12 @@ LoadedStudy LoadStudy(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw InputError(SourceLocation{path, 0, 0}, "cannot read the study file");
-  return Parse(text.str(), path);
+  const std::string directory = std::filesystem::path(path).parent_path().string();
+  return Parse(text.str(), path, directory.empty() ? "." : directory);
 }
 
 LoadedStudy LoadStudyFromString(const std::string& text, const std::string& file_name) {
-  return Parse(text, file_name);
+  return Parse(text, file_name, ".");
 }
 
 std::string ResolvedStudyYaml(const Study& study) {

@@ -1,8 +1,8 @@
 #include "studies/yaml_archive.h"
 
 #include <charconv>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <system_error>
 

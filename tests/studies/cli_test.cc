@@ -2,11 +2,13 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -109,6 +111,104 @@ TEST_F(Cli, MissingStudyAndBadArgumentsExitTwo) {
   const RunResult help = RunThrowcam("--help");
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.out.find("simulate"), std::string::npos);
+}
+
+// The paper scene with fewer throws, for quick end-to-end runs.
+std::string SmallScene(const fs::path& dir, int throws) {
+  std::string text = ReadFile(std::string(THROWCAM_SOURCE_DIR) + "/studies/paper/scene.yaml");
+  text.replace(text.find("throws: 50"), 10, "throws: " + std::to_string(throws));
+  const fs::path path = dir / "small.yaml";
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+std::vector<std::vector<std::string>> ReadCsv(const fs::path& p) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(ReadFile(p));
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> row;
+    std::stringstream fields(line);
+    for (std::string f; std::getline(fields, f, ',');) row.push_back(f);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST_F(Cli, ObserveIsTheSameOnOneAndTwoThreads) {
+  const std::string study = SmallScene(work_, 3);
+  for (const char* pipeline : {"analytic", "image"}) {
+    const std::string common = "observe " + study + " --quiet --pipeline " + pipeline;
+    ASSERT_EQ(RunThrowcam(common + " --threads 1 --out " + (work_ / "one").string()).exit_code, 0);
+    ASSERT_EQ(RunThrowcam(common + " --threads 2 --out " + (work_ / "two").string()).exit_code, 0);
+    EXPECT_EQ(ReadFile(work_ / "one" / "errors.csv"), ReadFile(work_ / "two" / "errors.csv"));
+    EXPECT_EQ(ReadFile(work_ / "one" / "measurements.csv"),
+              ReadFile(work_ / "two" / "measurements.csv"));
+  }
+  EXPECT_EQ(ReadCsv(work_ / "two" / "errors.csv")[0].size(), 9u);
+}
+
+TEST_F(Cli, ObserveRejectsUnknownCamerasAndPipelines) {
+  const std::string study = SmallScene(work_, 1);
+  RunResult r =
+      RunThrowcam("observe " + study + " --cameras C1,C9 --out " + (work_ / "o").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no camera named 'C9'"), std::string::npos) << r.err;
+  r = RunThrowcam("observe " + study + " --pipeline magic --out " + (work_ / "o").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_FALSE(fs::exists(work_ / "o"));
+}
+
+TEST_F(Cli, RenderThenTrackRecoversTheFlight) {
+  const std::string study = SmallScene(work_, 1);
+  const fs::path images = work_ / "rec";
+  ASSERT_EQ(RunThrowcam("render " + study + " --camera C1,C3,C4 --quiet --out " + images.string())
+                .exit_code,
+            0);
+  ASSERT_TRUE(fs::exists(images / "C3" / "16.png"));
+  // One camera without its empty scene: track estimates it from the sequence.
+  fs::remove(images / "C4" / "background.png");
+  const fs::path out = work_ / "track";
+  const RunResult r = RunThrowcam("track " + study + " --images " + images.string() +
+                                  " --quiet --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto truth = ReadCsv(images / "positions.csv");
+  const auto track = ReadCsv(out / "track.csv");
+  ASSERT_EQ(truth.size(), track.size());
+  ASSERT_EQ(track[0][0], "frame");
+  int close = 0;
+  for (size_t k = 1; k < track.size(); ++k) {
+    ASSERT_FALSE(track[k][2].empty()) << "frame " << k - 1 << " not reconstructed";
+    double e2 = 0;
+    for (int c = 0; c < 3; ++c)
+      e2 += std::pow(std::stod(track[k][2 + c]) - std::stod(truth[k][2 + c]), 2);
+    close += std::sqrt(e2) < 0.005 ? 1 : 0;
+  }
+  EXPECT_GE(close, 15);  // of 17 frames within 5 mm
+}
+
+TEST_F(Cli, TrackRejectsMissingFramesAndBadImages) {
+  const std::string study = SmallScene(work_, 1);
+  const fs::path images = work_ / "rec";
+  ASSERT_EQ(
+      RunThrowcam("render " + study + " --camera C1 --quiet --out " + images.string()).exit_code,
+      0);
+  const std::string track =
+      "track " + study + " --images " + images.string() + " --out " + (work_ / "t").string();
+  fs::remove(images / "C1" / "5.png");
+  RunResult r = RunThrowcam(track);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("5.png: frame 5 is missing"), std::string::npos) << r.err;
+  std::ofstream(images / "C1" / "5.png") << "not an image";
+  r = RunThrowcam(track);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("5.png: cannot read the image"), std::string::npos) << r.err;
+  fs::copy_file(images / "C1" / "background.png", images / "C1" / "5.png",
+                fs::copy_options::overwrite_existing);
+  r = RunThrowcam(track + " --quiet");
+  EXPECT_EQ(r.exit_code, 0) << r.err;  // a frame without the ball is an outcome, not an error
+  fs::remove_all(work_ / "t");
+  EXPECT_EQ(RunThrowcam("track " + study + " --images " + (work_ / "none").string()).exit_code, 2);
+  EXPECT_FALSE(fs::exists(work_ / "t"));
 }
 
 TEST_F(Cli, ParamsListsEveryStudyParameter) {

@@ -1,0 +1,53 @@
+#include "studies/backgrounds.h"
+
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/random.h"
+#include "imaging/plant_background.h"
+#include "studies/study_error.h"
+
+namespace throwcam {
+
+cv::Mat ReadImage(const std::string& path, int width_px, int height_px) {
+  const SourceLocation where{path, 0, 0};
+  if (!std::filesystem::exists(path)) throw InputError(where, "image file not found");
+  cv::Mat image;
+  try {
+    image = cv::imread(path, cv::IMREAD_COLOR);
+  } catch (const cv::Exception& e) {
+    throw InputError(where, "cannot read the image: " + e.msg);
+  }
+  if (image.empty()) throw InputError(where, "cannot read the image (not a PNG/JPEG/... file?)");
+  if (image.cols != width_px || image.rows != height_px) {
+    throw InputError(where, "image is " + std::to_string(image.cols) + "x" +
+                                std::to_string(image.rows) + " px, the camera's sensor is " +
+                                std::to_string(width_px) + "x" + std::to_string(height_px));
+  }
+  return image;
+}
+
+cv::Mat BackgroundFor(const Study& study, const Camera& camera, int camera_index) {
+  const Intrinsics& in = camera.intrinsics;
+  const std::string& spec = study.imaging.render.background;
+  if (spec == "generated") {
+    return GeneratePlantBackground(
+        in.width_px, in.height_px,
+        MixSeed(static_cast<std::uint64_t>(study.seed), static_cast<std::uint64_t>(camera_index)),
+        study.object.color_rgb);
+  }
+  std::string path = spec;
+  const size_t at = path.find("{camera}");
+  if (at != std::string::npos) path.replace(at, 8, camera.name);
+  return ReadImage(study.PathInStudy(path), in.width_px, in.height_px);
+}
+
+std::vector<cv::Mat> BackgroundsFor(const Study& study, const std::vector<Camera>& cameras) {
+  std::vector<cv::Mat> out;
+  for (size_t i = 0; i < cameras.size(); ++i) {
+    out.push_back(BackgroundFor(study, cameras[i], static_cast<int>(i)));
+  }
+  return out;
+}
+
+}  // namespace throwcam
