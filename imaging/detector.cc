@@ -18,6 +18,8 @@ const char* ToString(DetectionStatus s) {
       return "touches_border";
     case DetectionStatus::kAmbiguous:
       return "ambiguous";
+    case DetectionStatus::kLowContrast:
+      return "low_contrast";
     case DetectionStatus::kNotFound:
       return "not_found";
   }
@@ -162,12 +164,12 @@ bool Sample(const cv::Mat& image, double x, double y, double* value) {
 namespace {
 
 // Whether ball and background colours differ enough for the coverage to be measured: not
-// parallel in RGB (then shading and coverage separate), or far apart.
+// parallel in RGB (then shading and coverage separate), or far apart in brightness.
 bool Distinct(const Vec3& ball, const Vec3& bg) {
   const double ff = ball.squaredNorm();
   const double bb = bg.squaredNorm();
   const double fb = ball.dot(bg);
-  return ff * bb - fb * fb > 0.05 * ff * bb || (ball - bg).norm() > 60.0;
+  return ff * bb - fb * fb > 0.05 * ff * bb || (ball - bg).norm() > 0.5 * std::sqrt(ff);
 }
 
 // Maps image points to a frame in which the sphere's outline near `centre` is a circle:
@@ -427,7 +429,8 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
       if (!Distinct(ball, BackgroundAt(p + 2.0 * dir))) continue;
       edge.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
     }
-    if (edge.size() < 8) return false;
+    // Too little of the outline stands out from the background to place it.
+    if (edge.size() < std::max<size_t>(8, static_cast<size_t>(0.5 * rays))) return false;
     // The outline of a sphere is an ellipse whose shape the camera fixes: its major axis points
     // away from the principal point and a / b = 1 / cos(theta), theta the angle of the ball off
     // the optical axis (sphere_model.h). Undoing that known stretch turns the outline into a
@@ -460,7 +463,9 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
     if (moved < 0.05) break;
   }
   if (!fitted) {
-    if (d.status != DetectionStatus::kTouchesBorder) moments();
+    // The blob is there, but its outline cannot be told from a background of the ball's own
+    // colour: a measurement now would be a guess, so none is made.
+    if (d.status == DetectionStatus::kFound) d.status = DetectionStatus::kLowContrast;
     return;
   }
   if (!(radius > 0.5 * r0 && radius < 2.0 * r0 + 2.0)) {

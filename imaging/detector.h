@@ -48,6 +48,7 @@ enum class DetectionStatus {
   kFound,
   kTouchesBorder,  // found, but cut by the image border: centre and size are less reliable
   kAmbiguous,      // two or more ball-like blobs; the largest is reported
+  kLowContrast,    // a blob, but too little of its outline stands out from the background
   kNotFound,
 };
 const char* ToString(DetectionStatus s);

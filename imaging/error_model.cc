@@ -44,11 +44,23 @@ double NoiseModel::SigmaRadiusPx(double r_px) const {
   return LogLogInterpolate(radius_px, sigma_radius_px, r_px);
 }
 
+double NoiseModel::BiasRadiusPx(double r_px) const {
+  if (bias_radius_px.empty()) return 0.0;
+  if (r_px <= radius_px.front()) return bias_radius_px.front();
+  if (r_px >= radius_px.back()) return bias_radius_px.back();
+  const auto hi = std::upper_bound(radius_px.begin(), radius_px.end(), r_px);
+  const size_t i = static_cast<size_t>(hi - radius_px.begin());
+  const double t = std::log(r_px / radius_px[i - 1]) / std::log(radius_px[i] / radius_px[i - 1]);
+  return (1 - t) * bias_radius_px[i - 1] + t * bias_radius_px[i];
+}
+
 void NoiseModel::Validate() const {
   THROWCAM_CHECK(!radius_px.empty() && radius_px.size() == sigma_center_px.size() &&
                      radius_px.size() == sigma_radius_px.size(),
                  "noise model rows: radius_px", radius_px.size(), "sigma_center_px",
                  sigma_center_px.size(), "sigma_radius_px", sigma_radius_px.size());
+  THROWCAM_CHECK(bias_radius_px.empty() || bias_radius_px.size() == radius_px.size(),
+                 "noise model bias_radius_px rows:", bias_radius_px.size());
   for (size_t i = 0; i < radius_px.size(); ++i) {
     THROWCAM_CHECK(radius_px[i] > 0 && sigma_center_px[i] > 0 && sigma_radius_px[i] > 0,
                    "noise model row", i, "must be positive");

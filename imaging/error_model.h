@@ -22,16 +22,20 @@ namespace throwcam {
 // `throwcam calibrate-noise studies/paper/scene.yaml --samples 20000` (sigma matched to the
 // mean absolute error; see calibrate_noise_command.cc).
 struct NoiseModel {
-  std::vector<double> radius_px = {5.766,  6.907,  9.780,  13.850, 19.582,
-                                   27.673, 39.214, 55.112, 77.467, 102.864};
-  std::vector<double> sigma_center_px = {0.0853, 0.0861, 0.0716, 0.0574, 0.0617,
-                                         0.0411, 0.0240, 0.0147, 0.0149, 0.0142};
-  std::vector<double> sigma_radius_px = {0.0860, 0.0811, 0.0628, 0.0597, 0.0456,
-                                         0.0253, 0.0157, 0.0123, 0.0122, 0.0113};
+  std::vector<double> radius_px = {5.767,  6.903,  9.779,  13.856, 19.608,
+                                   27.663, 39.257, 55.130, 77.516, 102.864};
+  std::vector<double> sigma_center_px = {0.0430, 0.0314, 0.0169, 0.0145, 0.0127,
+                                         0.0121, 0.0118, 0.0124, 0.0133, 0.0137};
+  std::vector<double> sigma_radius_px = {0.0543, 0.0335, 0.0134, 0.0116, 0.0099,
+                                         0.0104, 0.0098, 0.0105, 0.0107, 0.0110};
+  // The detector's mean radius error, removed from every image-pipeline measurement.
+  std::vector<double> bias_radius_px = {-0.0450, -0.0308, -0.0151, -0.0100, -0.0073,
+                                        -0.0063, -0.0053, -0.0054, -0.0045, -0.0039};
   double min_radius_px = 1.5;  // smaller balls are not detected
 
   double SigmaCenterPx(double r_px) const;
   double SigmaRadiusPx(double r_px) const;
+  double BiasRadiusPx(double r_px) const;
   // Throws naming the problem (lengths differ, not increasing, not positive).
   void Validate() const;
 
@@ -40,6 +44,8 @@ struct NoiseModel {
     a.Field("radius_px", radius_px, Spec().Positive(), "apparent radii of the table's rows");
     a.Field("sigma_center_px", sigma_center_px, Spec().Positive(), "per-axis centre sigma");
     a.Field("sigma_radius_px", sigma_radius_px, Spec().Positive(), "radius sigma");
+    a.Field("bias_radius_px", bias_radius_px, Spec(),
+            "detector's mean radius error, subtracted from image measurements");
     a.Field("min_radius_px", min_radius_px, Spec().Positive(),
             "smallest apparent radius that is detected");
   }

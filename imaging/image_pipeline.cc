@@ -30,7 +30,7 @@ Measurement MeasurementFromDetection(int camera_index, const Detection& d,
   m.touches_border = d.status == DetectionStatus::kTouchesBorder;
   m.visible = d.status == DetectionStatus::kFound;
   m.center_px = d.center_px;
-  m.radius_px = d.radius_px;
+  m.radius_px = d.radius_px - noise.BiasRadiusPx(d.radius_px);
   m.sigma_center_px = noise.SigmaCenterPx(d.radius_px);
   m.sigma_radius_px = noise.SigmaRadiusPx(d.radius_px);
   return m;

@@ -46,7 +46,8 @@ class ImagePipeline {
   NoiseModel noise_;
 };
 
-// Measurement from a detection: sigma from the noise model at the detected radius.
+// Measurement from a detection: the radius less the detector's calibrated bias, sigma from
+// the noise model at the detected radius.
 Measurement MeasurementFromDetection(int camera_index, const Detection& d, const NoiseModel& noise);
 
 }  // namespace throwcam

@@ -16,7 +16,7 @@ cv::Mat ReadImage(const std::string& path, int width_px, int height_px) {
   try {
     image = cv::imread(path, cv::IMREAD_COLOR);
   } catch (const cv::Exception& e) {
-    throw InputError(where, "cannot read the image: " + e.msg);
+    throw InputError(where, "cannot read the image (" + e.err + ")");
   }
   if (image.empty()) throw InputError(where, "cannot read the image (not a PNG/JPEG/... file?)");
   if (image.cols != width_px || image.rows != height_px) {

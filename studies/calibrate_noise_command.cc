@@ -75,8 +75,9 @@ int RunCalibrateNoise(const CommonArgs& args, const CalibrateArgs& calibrate) {
     Sample& s = samples[static_cast<size_t>(i)];
     s.true_radius_px = truth.radius_px;
     s.found = m.measurement.visible;
-    s.center_error = m.measurement.center_px - truth.center_px;
-    s.radius_error = m.measurement.radius_px - truth.radius_px;
+    // The raw detection: the bias is measured here, not taken from the study.
+    s.center_error = m.detection.center_px - truth.center_px;
+    s.radius_error = m.detection.radius_px - truth.radius_px;
   });
 
   CsvWriter raw("sample,true_radius_px,detected,du_px,dv_px,dr_px");
@@ -104,33 +105,42 @@ int RunCalibrateNoise(const CommonArgs& args, const CalibrateArgs& calibrate) {
   fitted.radius_px.clear();
   fitted.sigma_center_px.clear();
   fitted.sigma_radius_px.clear();
+  fitted.bias_radius_px.clear();
   fitted.min_radius_px = study.imaging.noise_model.min_radius_px;
   nlohmann::json rows = nlohmann::json::array();
   for (size_t b = 0; b + 1 < edges.size(); ++b) {
     double sum_log_r = 0, c2 = 0, r2 = 0, bias = 0, c1 = 0, r1 = 0;
     int n = 0, found = 0;
+    auto in_bin = [&](const Sample& s) {
+      return s.true_radius_px >= edges[b] && s.true_radius_px < edges[b + 1];
+    };
     for (const Sample& s : samples) {
-      if (s.true_radius_px < edges[b] || s.true_radius_px >= edges[b + 1]) continue;
+      if (!in_bin(s)) continue;
       ++n;
       if (!s.found) continue;
       ++found;
-      sum_log_r += std::log(s.true_radius_px);
-      c2 += s.center_error.squaredNorm() / 2.0;
-      r2 += s.radius_error * s.radius_error;
-      c1 += (std::abs(s.center_error.x()) + std::abs(s.center_error.y())) / 2.0;
-      r1 += std::abs(s.radius_error);
       bias += s.radius_error;
     }
     if (found < 10) continue;
+    bias /= found;
+    for (const Sample& s : samples) {
+      if (!in_bin(s) || !s.found) continue;
+      sum_log_r += std::log(s.true_radius_px);
+      c2 += s.center_error.squaredNorm() / 2.0;
+      r2 += (s.radius_error - bias) * (s.radius_error - bias);
+      c1 += (std::abs(s.center_error.x()) + std::abs(s.center_error.y())) / 2.0;
+      r1 += std::abs(s.radius_error - bias);
+    }
     const double r = std::exp(sum_log_r / found);
     const double sc = std::sqrt(kPi / 2.0) * c1 / found;
     const double sr = std::sqrt(kPi / 2.0) * r1 / found;
     table.Fixed(r, 3).Fixed(sc, 4).Fixed(sr, 4).Fixed(std::sqrt(c2 / found), 4);
-    table.Fixed(std::sqrt(r2 / found), 4).Fixed(bias / found, 4).Int(found).Int(n);
+    table.Fixed(std::sqrt(r2 / found), 4).Fixed(bias, 4).Int(found).Int(n);
     table.EndRow();
     fitted.radius_px.push_back(r);
     fitted.sigma_center_px.push_back(sc);
     fitted.sigma_radius_px.push_back(sr);
+    fitted.bias_radius_px.push_back(bias);
     rows.push_back({{"radius_px", r},
                     {"sigma_center_px", sc},
                     {"sigma_radius_px", sr},

@@ -50,7 +50,7 @@ Intrinsics ParseOpenCvCalibration(const std::string& text, const std::string& na
       Fail(name, "not an OpenCV calibration file");
     }
   } catch (const cv::Exception& e) {
-    Fail(name, "not an OpenCV calibration file: " + e.msg);
+    Fail(name, "not an OpenCV calibration file (" + e.err + ")");
   }
   try {
     Intrinsics in;
@@ -82,7 +82,7 @@ Intrinsics ParseOpenCvCalibration(const std::string& text, const std::string& na
     }
     return in;
   } catch (const cv::Exception& e) {
-    Fail(name, "cannot read the calibration: " + e.msg);
+    Fail(name, "cannot read the calibration (" + e.err + ")");
   }
 }
 

@@ -36,7 +36,14 @@ struct TrackArgs {
   int threads = 2;
 };
 
+struct CheckModelArgs {
+  int poses = 30;
+  int throws = 10;
+  int threads = 2;
+};
+
 int RunSimulate(const CommonArgs& args);
+int RunCheckModel(const CommonArgs& args, const CheckModelArgs& check);
 int RunTrack(const CommonArgs& args, const TrackArgs& track);
 int RunCalibrateNoise(const CommonArgs& args, const CalibrateArgs& calibrate);
 int RunRender(const CommonArgs& args, const RenderArgs& render);

@@ -73,6 +73,22 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
 
+  throwcam::CommonArgs check_args;
+  throwcam::CheckModelArgs check;
+  CLI::App* check_cmd = app.add_subcommand(
+      "check-model",
+      "compare the analytic error model with the image pipeline over random camera poses");
+  AddCommon(check_cmd, check_args);
+  check_cmd->add_option("--poses", check.poses, "camera poses")
+      ->check(CLI::Range(3, 10000))
+      ->capture_default_str();
+  check_cmd->add_option("--throws", check.throws, "throws per pose (at most the study's)")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  check_cmd->add_option("--threads", check.threads, "worker threads")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+
   throwcam::CommonArgs observe_args;
   throwcam::ObserveArgs observe;
   CLI::App* observe_cmd = app.add_subcommand(
@@ -108,6 +124,7 @@ int main(int argc, char** argv) {
     if (render_cmd->parsed()) return throwcam::RunRender(render_args, render);
     if (calibrate_cmd->parsed()) return throwcam::RunCalibrateNoise(calibrate_args, calibrate);
     if (track_cmd->parsed()) return throwcam::RunTrack(track_args, track);
+    if (check_cmd->parsed()) return throwcam::RunCheckModel(check_args, check);
     if (observe_cmd->parsed()) return throwcam::RunObserve(observe_args, observe);
     if (app.got_subcommand("params")) return throwcam::RunParams();
   } catch (const throwcam::InputError& e) {

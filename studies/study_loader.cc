@@ -179,7 +179,8 @@ void ValidateImaging(LoadedStudy& loaded) {
   }
   const NoiseModel& n = im.noise_model;
   if (n.radius_px.empty() || n.radius_px.size() != n.sigma_center_px.size() ||
-      n.radius_px.size() != n.sigma_radius_px.size()) {
+      n.radius_px.size() != n.sigma_radius_px.size() ||
+      (!n.bias_radius_px.empty() && n.bias_radius_px.size() != n.radius_px.size())) {
     throw InputError(loaded.source.At("imaging.noise_model"),
                      "'imaging.noise_model' lists must be non-empty and of equal length");
   }

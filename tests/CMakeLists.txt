@@ -6,5 +6,5 @@ throwcam_add_test(imaging_test
           imaging/reconstruction_test.cc imaging/error_model_test.cc imaging/detector_test.cc
   DEPS throwcam::imaging opencv_core opencv_calib3d)
 throwcam_add_test(studies_test
-  SOURCES studies/study_loader_test.cc studies/cli_test.cc
-  DEPS throwcam::studies)
+  SOURCES studies/study_loader_test.cc studies/cli_test.cc studies/calibration_file_test.cc
+  DEPS throwcam::studies opencv_core)

@@ -74,11 +74,17 @@ TEST(NoiseModel, InterpolatesLogLogAndHoldsBeyondTheTable) {
   m.radius_px = {2, 8};
   m.sigma_center_px = {0.4, 0.1};
   m.sigma_radius_px = {0.2, 0.05};
+  m.bias_radius_px = {-0.04, 0.0};
   m.Validate();
+  EXPECT_NEAR(m.BiasRadiusPx(4), -0.02, 1e-12);  // linear in log r
+  EXPECT_NEAR(m.BiasRadiusPx(50), 0.0, 1e-12);
   EXPECT_NEAR(m.SigmaCenterPx(4), 0.2, 1e-12);
   EXPECT_NEAR(m.SigmaCenterPx(1), 0.4, 1e-12);
   EXPECT_NEAR(m.SigmaRadiusPx(100), 0.05, 1e-12);
   m.radius_px = {8, 2};
+  EXPECT_THROW(m.Validate(), Error);
+  m.radius_px = {2, 8};
+  m.bias_radius_px = {0.0};
   EXPECT_THROW(m.Validate(), Error);
 }
 

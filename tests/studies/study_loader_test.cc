@@ -1,8 +1,11 @@
 #include "studies/study_loader.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
 #include <fstream>
+#include <opencv2/core.hpp>
 #include <sstream>
 
 namespace throwcam {
@@ -145,6 +148,36 @@ TEST(StudyLoader, ACameraThatSeesNothingIsAWarning) {
   EXPECT_NE(loaded.warnings[0].find("warning: camera 'C4' sees none of the nominal flight"),
             std::string::npos)
       << loaded.warnings[0];
+}
+
+TEST(StudyLoader, CamerasTakeIntrinsicsFromOpenCvCalibrationFiles) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("throwcam_calib_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  {
+    cv::FileStorage fs((dir / "c1.yaml").string(), cv::FileStorage::WRITE);
+    fs << "image_width" << 752 << "image_height" << 480;
+    fs << "camera_matrix" << (cv::Mat_<double>(3, 3) << 1005, 0, 370, 0, 1003, 241, 0, 0, 1);
+    fs << "distortion_coefficients" << (cv::Mat_<double>(1, 5) << -0.2, 0.05, 0, 0, 0);
+  }
+  std::string text = Replace(PaperSceneText(), "    position_m: [-0.2, -0.5, 0.1]\n",
+                             "    position_m: [-0.2, -0.5, 0.1]\n    calibration_file: c1.yaml\n");
+  std::ofstream(dir / "study.yaml") << text;
+  const LoadedStudy loaded = LoadStudy((dir / "study.yaml").string());
+  const std::vector<Camera> cameras = loaded.study.MakeCameras();
+  EXPECT_DOUBLE_EQ(cameras[0].intrinsics.fx_px, 1005);
+  EXPECT_DOUBLE_EQ(cameras[0].intrinsics.distortion[0], -0.2);
+  EXPECT_DOUBLE_EQ(cameras[1].intrinsics.fx_px, 1000);  // the others keep the shared sensor
+  text = Replace(text, "calibration_file: c1.yaml", "calibration_file: missing.yaml");
+  std::ofstream(dir / "study.yaml") << text;
+  try {
+    LoadStudy((dir / "study.yaml").string());
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              (dir / "missing.yaml").string() + ": cannot open the calibration file");
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(StudyLoader, UnreadableFile) {
