@@ -1,2 +1,6 @@
 add_executable(dynamics_bench dynamics_bench.cc)
 target_link_libraries(dynamics_bench PRIVATE throwcam::dynamics benchmark::benchmark)
+
+add_executable(imaging_bench imaging_bench.cc)
+target_link_libraries(imaging_bench PRIVATE throwcam::studies benchmark::benchmark)
+target_compile_definitions(imaging_bench PRIVATE THROWCAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -70,7 +70,6 @@ cv::Mat BallDetector::ChangeMask(const cv::Mat& frame) const {
     cv::max(mask, channels[2], mask);
     cv::threshold(mask, mask, t, 255, cv::THRESH_BINARY);
   }
-  if (options_.median_kernel_px >= 3) cv::medianBlur(mask, mask, options_.median_kernel_px);
   return mask;
 }
 
@@ -79,7 +78,24 @@ Detection BallDetector::Detect(const cv::Mat& frame) const {
                  "frame must be BGR 8-bit of", background_.cols, "x", background_.rows, "got",
                  frame.cols, "x", frame.rows);
   Detection d;
-  const cv::Mat mask = ChangeMask(frame);
+  const cv::Mat changed = ChangeMask(frame);
+  // The median filter and the blob analysis only where something changed: the same result as
+  // over the whole frame, since both leave unchanged (zero) regions zero.
+  const cv::Rect full(0, 0, frame.cols, frame.rows);
+  const int pad = options_.median_kernel_px + 2;
+  const cv::Rect changed_box = cv::boundingRect(changed);
+  if (changed_box.area() == 0) return d;
+  const cv::Rect area_of_interest =
+      cv::Rect(changed_box.x - pad, changed_box.y - pad, changed_box.width + 2 * pad,
+               changed_box.height + 2 * pad) &
+      full;
+  const cv::Point offset = area_of_interest.tl();
+  cv::Mat mask;
+  if (options_.median_kernel_px >= 3) {
+    cv::medianBlur(changed(area_of_interest), mask, options_.median_kernel_px);
+  } else {
+    mask = changed(area_of_interest).clone();
+  }
   cv::Mat labels;
   cv::Mat stats;
   cv::Mat centroids;
@@ -104,7 +120,8 @@ Detection BallDetector::Detect(const cv::Mat& frame) const {
   int comparable = 0;
   for (int i : blobs) comparable += stats.at<int>(i, cv::CC_STAT_AREA) * 2 >= area ? 1 : 0;
 
-  const cv::Rect box(stats.at<int>(best, cv::CC_STAT_LEFT), stats.at<int>(best, cv::CC_STAT_TOP),
+  const cv::Rect box(stats.at<int>(best, cv::CC_STAT_LEFT) + offset.x,
+                     stats.at<int>(best, cv::CC_STAT_TOP) + offset.y,
                      stats.at<int>(best, cv::CC_STAT_WIDTH),
                      stats.at<int>(best, cv::CC_STAT_HEIGHT));
   const bool border = box.x == 0 || box.y == 0 || box.x + box.width == frame.cols ||
@@ -116,11 +133,12 @@ Detection BallDetector::Detect(const cv::Mat& frame) const {
   const int margin = std::max(4, static_cast<int>(size));
   const cv::Rect roi =
       cv::Rect(box.x - margin, box.y - margin, box.width + 2 * margin, box.height + 2 * margin) &
-      cv::Rect(0, 0, frame.cols, frame.rows);
-  d.hough_center_px = Vec2(centroids.at<double>(best, 0), centroids.at<double>(best, 1));
+      area_of_interest;
+  d.hough_center_px = Vec2(centroids.at<double>(best, 0) + offset.x,
+                           centroids.at<double>(best, 1) + offset.y);
   d.hough_radius_px = std::sqrt(area / kPi);
   if (size >= 3.0) {
-    cv::Mat blob = (labels(roi) == best);
+    cv::Mat blob = (labels(roi - offset) == best);
     cv::GaussianBlur(blob, blob, cv::Size(5, 5), 1.0);
     std::vector<cv::Vec3f> circles;
     cv::HoughCircles(blob, circles, cv::HOUGH_GRADIENT, 1.0, 4.0 * size, 100.0,

@@ -1,0 +1,93 @@
+// Imaging hot paths: one frame through render + detect + refine, the analytic model per frame,
+// and observe over 50 throws x 4 cameras with the image pipeline on two threads.
+#include <benchmark/benchmark.h>
+
+#include "imaging/detector.h"
+#include "imaging/error_model.h"
+#include "imaging/plant_background.h"
+#include "imaging/renderer.h"
+#include "studies/observation.h"
+#include "studies/study_loader.h"
+
+namespace throwcam {
+namespace {
+
+const std::array<int, 3> kYellow = {206, 222, 60};
+
+struct Frame {
+  Camera camera;
+  cv::Mat background;
+  Frame() {
+    camera.intrinsics = Intrinsics::Ideal(SensorOptions{});
+    camera.pose = CameraPose::LookAt(Vec3(-0.2, -0.5, 0.1), Vec3::Zero());
+    background = GeneratePlantBackground(752, 480, 42, kYellow);
+  }
+};
+
+const Vec3 kBall(0.0, 1.6, 0.1);  // about 2.1 m from the camera: radius ~15 px
+
+void BM_Render(benchmark::State& state) {
+  const Frame f;
+  const Renderer renderer(f.camera, f.background, RenderOptions{}, 2.0, 1);
+  Rng rng(1, 1);
+  for (auto _ : state) benchmark::DoNotOptimize(renderer.Render({kBall}, 0.0322, kYellow, rng));
+}
+BENCHMARK(BM_Render)->Unit(benchmark::kMicrosecond);
+
+void BM_Detect(benchmark::State& state) {
+  const Frame f;
+  const Renderer renderer(f.camera, f.background, RenderOptions{}, 2.0, 1);
+  Rng rng(1, 1);
+  const cv::Mat frame = renderer.Render({kBall}, 0.0322, kYellow, rng);
+  DetectorOptions options;
+  options.method = state.range(0) == 0 ? "refined" : "paper";
+  const BallDetector detector(f.background, options, f.camera.intrinsics);
+  for (auto _ : state) benchmark::DoNotOptimize(detector.Detect(frame));
+  state.SetLabel(options.method);
+}
+BENCHMARK(BM_Detect)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+void BM_RenderDetectRefine(benchmark::State& state) {
+  const Frame f;
+  const Renderer renderer(f.camera, f.background, RenderOptions{}, 2.0, 1);
+  const BallDetector detector(f.background, DetectorOptions{}, f.camera.intrinsics);
+  Rng rng(1, 1);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(detector.Detect(renderer.Render({kBall}, 0.0322, kYellow, rng)));
+  }
+}
+BENCHMARK(BM_RenderDetectRefine)->Unit(benchmark::kMicrosecond);
+
+void BM_AnalyticModelPerFrame(benchmark::State& state) {
+  std::vector<Camera> cameras;
+  for (const Vec3& p : {Vec3(-0.2, -0.5, 0.1), Vec3(-0.4, -0.6, 0.2), Vec3(0.2, 2.9, 0.2),
+                        Vec3(0.1, 3.0, 0.4)}) {
+    Camera c;
+    c.intrinsics = Intrinsics::Ideal(SensorOptions{});
+    c.pose = CameraPose::LookAt(p, Vec3::Zero());
+    cameras.push_back(c);
+  }
+  cameras.resize(static_cast<size_t>(state.range(0)));
+  const NoiseModel noise;
+  for (auto _ : state) {
+    const auto s = PredictCovariance(cameras, Vec3(0, 1.0, 0.09), 0.0322, noise);
+    benchmark::DoNotOptimize(s ? ExpectedErrorNorm(*s) : 0.0);
+  }
+}
+BENCHMARK(BM_AnalyticModelPerFrame)->Arg(1)->Arg(4);
+
+void BM_ObserveImagePipeline50x4(benchmark::State& state) {
+  const LoadedStudy loaded = LoadStudy(std::string(THROWCAM_SOURCE_DIR) + "/studies/paper/scene.yaml");
+  const std::vector<Camera> cameras = loaded.study.MakeCameras();
+  ObserveOptions options;
+  options.threads = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(ObserveThrows(loaded.study, cameras, {0, 1, 2, 3}, options));
+  }
+}
+BENCHMARK(BM_ObserveImagePipeline50x4)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+
+}  // namespace
+}  // namespace throwcam
+
+BENCHMARK_MAIN();
