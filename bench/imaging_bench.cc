@@ -60,8 +60,8 @@ BENCHMARK(BM_RenderDetectRefine)->Unit(benchmark::kMicrosecond);
 
 void BM_AnalyticModelPerFrame(benchmark::State& state) {
   std::vector<Camera> cameras;
-  for (const Vec3& p : {Vec3(-0.2, -0.5, 0.1), Vec3(-0.4, -0.6, 0.2), Vec3(0.2, 2.9, 0.2),
-                        Vec3(0.1, 3.0, 0.4)}) {
+  for (const Vec3& p :
+       {Vec3(-0.2, -0.5, 0.1), Vec3(-0.4, -0.6, 0.2), Vec3(0.2, 2.9, 0.2), Vec3(0.1, 3.0, 0.4)}) {
     Camera c;
     c.intrinsics = Intrinsics::Ideal(SensorOptions{});
     c.pose = CameraPose::LookAt(p, Vec3::Zero());
@@ -77,7 +77,8 @@ void BM_AnalyticModelPerFrame(benchmark::State& state) {
 BENCHMARK(BM_AnalyticModelPerFrame)->Arg(1)->Arg(4);
 
 void BM_ObserveImagePipeline50x4(benchmark::State& state) {
-  const LoadedStudy loaded = LoadStudy(std::string(THROWCAM_SOURCE_DIR) + "/studies/paper/scene.yaml");
+  const LoadedStudy loaded =
+      LoadStudy(std::string(THROWCAM_SOURCE_DIR) + "/studies/paper/scene.yaml");
   const std::vector<Camera> cameras = loaded.study.MakeCameras();
   ObserveOptions options;
   options.threads = static_cast<int>(state.range(0));
@@ -85,7 +86,12 @@ void BM_ObserveImagePipeline50x4(benchmark::State& state) {
     benchmark::DoNotOptimize(ObserveThrows(loaded.study, cameras, {0, 1, 2, 3}, options));
   }
 }
-BENCHMARK(BM_ObserveImagePipeline50x4)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_ObserveImagePipeline50x4)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 }  // namespace
 }  // namespace throwcam

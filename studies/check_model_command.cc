@@ -10,6 +10,8 @@
 #include <numeric>
 
 #include "dynamics/cvode_integrator.h"
+#include "imaging/error_model.h"
+#include "imaging/reconstruction.h"
 #include "imaging/sphere_projection.h"
 #include "studies/command_support.h"
 #include "studies/csv.h"
@@ -129,6 +131,28 @@ int RunCheckModel(const CommonArgs& args, const CheckModelArgs& check) {
   int within = 0;
   for (double r : ratios) within += (r >= 0.67 && r <= 1.5) ? 1 : 0;
   out.WriteText("model_check.csv", table.str());
+
+  // The paper's on-axis size formula against the exact sphere-cone geometry: noise-free
+  // outlines of the study's ball off the optical axis of an ideal study sensor.
+  CsvWriter bias("off_axis_deg,distance_m,on_axis_error_mm,exact_error_mm");
+  {
+    Camera axis;
+    axis.intrinsics = Intrinsics::Ideal(study.sensor);
+    axis.pose = CameraPose::LookAt(Vec3::Zero(), Vec3(0, 1, 0));
+    for (double angle : {0.0, 5.0, 10.0, 15.0, 20.0}) {
+      for (double distance : {0.5, 1.0, 2.0, 3.0}) {
+        const double a = DegToRad(angle);
+        const Vec3 x(distance * std::sin(a), distance * std::cos(a), 0.0);
+        const auto m = AnalyticMeasurement(axis, 0, x, study.object.radius_m, NoiseModel{});
+        if (!m) continue;
+        const auto on_axis = OnAxisSizeEstimate(axis, *m, study.object.radius_m);
+        const Reconstruction exact = ReconstructFused({axis}, {*m}, study.object.radius_m);
+        bias.Fixed(angle, 1).Fixed(distance, 2).Fixed(1000 * (*on_axis - x).norm(), 3);
+        bias.Fixed(exact.ok() ? 1000 * (exact.position_m - x).norm() : NAN, 6).EndRow();
+      }
+    }
+  }
+  out.WriteText("on_axis_bias.csv", bias.str());
   nlohmann::json summary;
   summary["command"] = "check-model";
   summary["study"] = study.name;
@@ -152,7 +176,7 @@ int RunCheckModel(const CommonArgs& args, const CheckModelArgs& check) {
                   sorted[sorted.size() / 2], sorted.front(), sorted.back(), within,
                   predicted.size());
     std::cout << line << "wrote " << out.final_path().string()
-              << "/{model_check.csv, summary.json, study.resolved.yaml}\n";
+              << "/{model_check.csv, on_axis_bias.csv, summary.json, study.resolved.yaml}\n";
   }
   return 0;
 }

@@ -8,7 +8,6 @@
 #include <iostream>
 #include <map>
 #include <opencv2/imgproc.hpp>
-#include <regex>
 
 #include "core/parallel.h"
 #include "imaging/image_pipeline.h"
@@ -32,16 +31,15 @@ struct Sequence {
 
 // Frame files of one camera; InputError for gaps or files that are not frames.
 int CountFrames(const fs::path& dir) {
-  static const std::regex kFrame("([0-9]+)\\.png");
   std::vector<int> indices;
   for (const auto& entry : fs::directory_iterator(dir)) {
     const std::string name = entry.path().filename().string();
-    std::smatch m;
-    if (std::regex_match(name, m, kFrame)) {
-      if (m[1].str().size() > 7)
-        throw InputError({entry.path().string(), 0, 0}, "frame index too large");
-      indices.push_back(std::stoi(m[1].str()));
-    }
+    // "<digits>.png"; anything else (background.png, notes) is not a frame.
+    if (name.size() <= 4 || name.compare(name.size() - 4, 4, ".png") != 0) continue;
+    const std::string stem = name.substr(0, name.size() - 4);
+    if (stem.find_first_not_of("0123456789") != std::string::npos) continue;
+    if (stem.size() > 7) throw InputError({entry.path().string(), 0, 0}, "frame index too large");
+    indices.push_back(std::stoi(stem));
   }
   std::sort(indices.begin(), indices.end());
   for (size_t i = 0; i < indices.size(); ++i) {
