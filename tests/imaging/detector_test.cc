@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/imgproc.hpp>
+
 #include "core/check.h"
 #include "imaging/plant_background.h"
 #include "imaging/renderer.h"
@@ -126,6 +128,35 @@ TEST(Renderer, CoverageIsExactlyTheOutlineArea) {
   const double area = cv::sum(diff)[1] / green_contrast;
   const auto truth = PredictSphere(s.camera, x, kRadius);
   EXPECT_NEAR(area, kPi * truth->radius_px * truth->radius_px, 0.01 * area);
+}
+
+TEST(Renderer, MotionBlurSpreadsTheBallAlongItsPathAndKeepsItsArea) {
+  const Scene s = MakeScene(false);
+  RenderOptions flat;
+  flat.ambient = 1.0;
+  Renderer renderer(s.camera, s.background, flat, 0.0, 1);
+  Rng rng(55, 1);
+  std::vector<Vec3> path;
+  for (int j = 0; j < 8; ++j) path.push_back(Vec3(-0.05 + 0.1 * j / 7.0, 1.5, 0.1));
+  const cv::Mat frame = renderer.Render(path, kRadius, kYellow, rng);
+  cv::Mat diff;
+  cv::absdiff(frame, s.background, diff);
+  cv::Mat green;
+  cv::extractChannel(diff, green, 1);
+  green.convertTo(green, CV_64F, 1.0 / (kYellow[1] - 120.0));
+  const cv::Moments m = cv::moments(green);
+  double expected_area = 0;
+  Vec2 expected_centre = Vec2::Zero();
+  for (const Vec3& p : path) {
+    const auto o = PredictSphere(s.camera, p, kRadius);
+    expected_area += kPi * o->radius_px * o->radius_px / static_cast<double>(path.size());
+    expected_centre += o->center_px / static_cast<double>(path.size());
+  }
+  EXPECT_NEAR(m.m00, expected_area, 0.02 * expected_area);
+  EXPECT_NEAR(m.m10 / m.m00, expected_centre.x(), 0.2);
+  EXPECT_NEAR(m.m01 / m.m00, expected_centre.y(), 0.2);
+  // Smeared: wider than one ball, as tall as one.
+  EXPECT_GT(std::sqrt(m.mu20 / m.m00), 1.5 * std::sqrt(m.mu02 / m.m00));
 }
 
 TEST(Renderer, WithoutBallOrNoiseTheFrameIsTheBackground) {
