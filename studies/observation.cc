@@ -11,6 +11,8 @@ namespace {
 
 constexpr std::uint64_t kObserveTag = 0x6f627365727665ULL;  // "observe"
 
+}  // namespace
+
 // Ball positions over the exposure of frame k, centred on the frame time (linear motion:
 // the exposure lasts a few milliseconds).
 std::vector<Vec3> ExposurePositions(const Trajectory& t, int k, const RenderOptions& render) {
@@ -24,8 +26,6 @@ std::vector<Vec3> ExposurePositions(const Trajectory& t, int k, const RenderOpti
   }
   return out;
 }
-
-}  // namespace
 
 std::vector<ThrowObservation> ObserveThrows(const Study& study, const std::vector<Camera>& cameras,
                                             const std::vector<int>& camera_indices,

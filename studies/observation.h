@@ -36,6 +36,10 @@ struct ObserveOptions {
   int throws = -1;      // -1: the study's launch.throws
 };
 
+// Ball positions over the exposure of frame k, centred on the frame time (straight motion:
+// an exposure lasts a few milliseconds); one position without motion blur.
+std::vector<Vec3> ExposurePositions(const Trajectory& t, int k, const RenderOptions& render);
+
 // `cameras` are the study cameras to use (a subset is fine); `camera_indices` their indices in
 // the study (for seeds and backgrounds). Deterministic in the study seed, whatever `threads`.
 std::vector<ThrowObservation> ObserveThrows(const Study& study, const std::vector<Camera>& cameras,

@@ -11,6 +11,7 @@
 #include "studies/backgrounds.h"
 #include "studies/command_support.h"
 #include "studies/csv.h"
+#include "studies/observation.h"
 
 namespace throwcam {
 
@@ -55,8 +56,8 @@ int RunRender(const CommonArgs& args, const RenderArgs& render) {
                                   static_cast<std::uint64_t>(k)) *
                                          64 +
                                      static_cast<std::uint64_t>(index));
-      const cv::Mat frame =
-          renderer.Render({x}, study.object.radius_m, study.object.color_rgb, rng);
+      const cv::Mat frame = renderer.Render(ExposurePositions(flight, k, study.imaging.render),
+                                            study.object.radius_m, study.object.color_rgb, rng);
       const std::string file = out.File(dir + "/" + std::to_string(k) + ".png").string();
       if (!cv::imwrite(file, frame)) throw Error("cannot write " + file);
       const SphereImage image = ProjectSphere(camera, x, study.object.radius_m);
