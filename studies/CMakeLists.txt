@@ -3,8 +3,8 @@ throwcam_add_library(studies
           simulate_command.cc params_command.cc calibration_file.cc backgrounds.cc
           observation.cc observe_command.cc render_command.cc
           calibrate_noise_command.cc track_command.cc
-          check_model_command.cc
-  DEPS throwcam::dynamics throwcam::imaging yaml-cpp nlohmann_json::nlohmann_json
+          check_model_command.cc grid_command.cc
+  DEPS throwcam::dynamics throwcam::imaging throwcam::planner yaml-cpp nlohmann_json::nlohmann_json
        opencv_imgcodecs)
 
 add_executable(throwcam main.cc)

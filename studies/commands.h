@@ -42,7 +42,13 @@ struct CheckModelArgs {
   int threads = 2;
 };
 
+struct GridArgs {
+  int spacing_mm = 0;  // 0: the paper's 500 -> 250 -> 100 mm stages
+  int threads = 2;
+};
+
 int RunSimulate(const CommonArgs& args);
+int RunGrid(const CommonArgs& args, const GridArgs& grid);
 int RunCheckModel(const CommonArgs& args, const CheckModelArgs& check);
 int RunTrack(const CommonArgs& args, const TrackArgs& track);
 int RunCalibrateNoise(const CommonArgs& args, const CalibrateArgs& calibrate);

@@ -89,6 +89,21 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
 
+  throwcam::CommonArgs grid_args;
+  throwcam::GridArgs grid;
+  CLI::App* grid_cmd = app.add_subcommand(
+      "grid",
+      "the paper's single-camera grid search (500, 250, 100 mm) or a dense grid, on the "
+      "analytic error model");
+  AddCommon(grid_cmd, grid_args);
+  grid_cmd
+      ->add_option("--spacing-mm", grid.spacing_mm,
+                   "one dense grid at this spacing instead of the paper's stages")
+      ->check(CLI::Range(0, 100000));
+  grid_cmd->add_option("--threads", grid.threads, "worker threads")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+
   throwcam::CommonArgs observe_args;
   throwcam::ObserveArgs observe;
   CLI::App* observe_cmd = app.add_subcommand(
@@ -125,6 +140,7 @@ int main(int argc, char** argv) {
     if (calibrate_cmd->parsed()) return throwcam::RunCalibrateNoise(calibrate_args, calibrate);
     if (track_cmd->parsed()) return throwcam::RunTrack(track_args, track);
     if (check_cmd->parsed()) return throwcam::RunCheckModel(check_args, check);
+    if (grid_cmd->parsed()) return throwcam::RunGrid(grid_args, grid);
     if (observe_cmd->parsed()) return throwcam::RunObserve(observe_args, observe);
     if (app.got_subcommand("params")) return throwcam::RunParams();
   } catch (const throwcam::InputError& e) {

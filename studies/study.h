@@ -14,6 +14,7 @@
 #include "imaging/camera.h"
 #include "imaging/imaging_options.h"
 #include "imaging/sensor.h"
+#include "planner/planner_options.h"
 
 namespace throwcam {
 
@@ -57,6 +58,7 @@ struct Study {
   SensorOptions sensor;
   std::vector<CameraSpec> cameras;
   ImagingOptions imaging;
+  PlannerOptions planner;
   std::string directory;  // of the study file: relative paths in it start here (not a field)
 
   template <class Archive>
@@ -70,6 +72,7 @@ struct Study {
     a.Field("sensor", sensor, Spec().Required(), "sensor shared by all cameras");
     a.Field("cameras", cameras, Spec(), "the cameras");
     a.Field("imaging", imaging, Spec(), "rendering, detection, reconstruction, noise model");
+    a.Field("planner", planner, Spec(), "search box, keep-outs, clearances, objective");
   }
 
   // Cameras built from their specs (look-at or yaw/pitch pose, own or shared sensor, or the

@@ -196,12 +196,31 @@ void ValidateImaging(LoadedStudy& loaded) {
   }
 }
 
+void ValidatePlanner(LoadedStudy& loaded) {
+  const PlannerOptions& p = loaded.study.planner;
+  if (p.aim != "launch" && p.aim != "free") {
+    throw InputError(loaded.source.At("planner.aim"),
+                     "'planner.aim' must be 'launch' or 'free', found " + Quote(p.aim));
+  }
+  if (!((p.box_max_m - p.box_min_m).array() > 0).all()) {
+    throw InputError(loaded.source.At("planner.box_max_m"),
+                     "'planner.box_max_m' must exceed 'planner.box_min_m' on every axis");
+  }
+  for (size_t i = 0; i < p.keep_out.size(); ++i) {
+    if (!((p.keep_out[i].max_m - p.keep_out[i].min_m).array() >= 0).all()) {
+      throw InputError(loaded.source.At("planner.keep_out[" + std::to_string(i) + "].max_m"),
+                       "a keep-out box's max_m must not be below its min_m");
+    }
+  }
+}
+
 }  // namespace
 
 void ValidateStudy(LoadedStudy& loaded) {
   ValidateCameras(loaded);
   LoadCalibrations(loaded);
   ValidateImaging(loaded);
+  ValidatePlanner(loaded);
   ValidateFlightAndViews(loaded);
 }
 

@@ -8,3 +8,6 @@ throwcam_add_test(imaging_test
 throwcam_add_test(studies_test
   SOURCES studies/study_loader_test.cc studies/cli_test.cc studies/calibration_file_test.cc
   DEPS throwcam::studies opencv_core)
+throwcam_add_test(planner_test
+  SOURCES planner/grid_search_test.cc
+  DEPS throwcam::planner)

@@ -211,6 +211,24 @@ TEST_F(Cli, TrackRejectsMissingFramesAndBadImages) {
   EXPECT_FALSE(fs::exists(work_ / "t"));
 }
 
+TEST_F(Cli, GridReportsFourPositionsAndRefusesAnInfeasibleProblem) {
+  const std::string study = SmallScene(work_, 2);
+  const RunResult ok = RunThrowcam("grid " + study + " --quiet --out " + (work_ / "g").string());
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_EQ(ReadCsv(work_ / "g" / "best.csv").size(), 5u);  // header + 4 sub-trajectories
+  EXPECT_NE(ReadFile(work_ / "g" / "summary.json").find("\"evaluations\""), std::string::npos);
+  std::string text = ReadFile(study);
+  text +=
+      "\nplanner:\n  keep_out:\n    - name: everything\n      min_m: [-9, -9, -9]\n"
+      "      max_m: [9, 9, 9]\n";
+  std::ofstream(work_ / "blocked.yaml") << text;
+  const RunResult blocked =
+      RunThrowcam("grid " + (work_ / "blocked.yaml").string() + " --out " + (work_ / "b").string());
+  EXPECT_EQ(blocked.exit_code, 2);
+  EXPECT_NE(blocked.err.find("no grid position is feasible"), std::string::npos) << blocked.err;
+  EXPECT_FALSE(fs::exists(work_ / "b"));
+}
+
 TEST_F(Cli, ParamsListsEveryStudyParameter) {
   const RunResult r = RunThrowcam("params");
   ASSERT_EQ(r.exit_code, 0);

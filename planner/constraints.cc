@@ -1,0 +1,76 @@
+#include "planner/constraints.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "imaging/sphere_projection.h"
+
+namespace throwcam {
+
+const char* ToString(Feasibility f) {
+  switch (f) {
+    case Feasibility::kOk:
+      return "ok";
+    case Feasibility::kOutsideBox:
+      return "outside_box";
+    case Feasibility::kInKeepOut:
+      return "in_keep_out";
+    case Feasibility::kTooCloseToFlight:
+      return "too_close_to_flight";
+    case Feasibility::kTooCloseToCatch:
+      return "too_close_to_catch";
+    case Feasibility::kSeesTooLittle:
+      return "sees_too_little";
+  }
+  return "unknown";
+}
+
+PlanningConstraints::PlanningConstraints(PlannerOptions options, Trajectory nominal,
+                                         double radius_m)
+    : options_(std::move(options)), nominal_(std::move(nominal)), radius_m_(radius_m) {}
+
+double PlanningConstraints::FlightDistanceM(const Vec3& p) const {
+  std::vector<Vec3> path = nominal_.position_m;
+  if (nominal_.catch_event) path.push_back(nominal_.catch_event->position_m);
+  double nearest = INFINITY;
+  for (size_t k = 0; k + 1 < path.size(); ++k) {
+    const Vec3 ab = path[k + 1] - path[k];
+    const double t =
+        std::clamp((p - path[k]).dot(ab) / std::max(ab.squaredNorm(), 1e-30), 0.0, 1.0);
+    nearest = std::min(nearest, (path[k] + t * ab - p).norm());
+  }
+  if (path.size() == 1) nearest = (path[0] - p).norm();
+  return nearest;
+}
+
+Feasibility PlanningConstraints::CheckPosition(const Vec3& p) const {
+  const double eps = 1e-9;
+  if ((p.array() < options_.box_min_m.array() - eps).any() ||
+      (p.array() > options_.box_max_m.array() + eps).any()) {
+    return Feasibility::kOutsideBox;
+  }
+  for (const KeepOutBox& box : options_.keep_out) {
+    if (box.Contains(p)) return Feasibility::kInKeepOut;
+  }
+  if (FlightDistanceM(p) < options_.flight_clearance_m) return Feasibility::kTooCloseToFlight;
+  if (nominal_.catch_event &&
+      (nominal_.catch_event->position_m - p).norm() < options_.catch_clearance_m) {
+    return Feasibility::kTooCloseToCatch;
+  }
+  return Feasibility::kOk;
+}
+
+Feasibility PlanningConstraints::Check(const Camera& camera) const {
+  const Feasibility f = CheckPosition(camera.pose.Center());
+  if (f != Feasibility::kOk) return f;
+  if (options_.min_visible_frames > 0) {
+    int seen = 0;
+    for (const Vec3& x : nominal_.position_m) {
+      seen += ProjectSphere(camera, x, radius_m_).visibility == Visibility::kInImage ? 1 : 0;
+    }
+    if (seen < options_.min_visible_frames) return Feasibility::kSeesTooLittle;
+  }
+  return Feasibility::kOk;
+}
+
+}  // namespace throwcam
