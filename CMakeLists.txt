@@ -27,6 +27,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(NLopt 2.7 REQUIRED)
 find_package(Threads REQUIRED)
 
 enable_testing()

@@ -134,8 +134,8 @@ Detection BallDetector::Detect(const cv::Mat& frame) const {
   const cv::Rect roi =
       cv::Rect(box.x - margin, box.y - margin, box.width + 2 * margin, box.height + 2 * margin) &
       area_of_interest;
-  d.hough_center_px = Vec2(centroids.at<double>(best, 0) + offset.x,
-                           centroids.at<double>(best, 1) + offset.y);
+  d.hough_center_px =
+      Vec2(centroids.at<double>(best, 0) + offset.x, centroids.at<double>(best, 1) + offset.y);
   d.hough_radius_px = std::sqrt(area / kPi);
   if (size >= 3.0) {
     cv::Mat blob = (labels(roi - offset) == best);

@@ -74,6 +74,14 @@ std::optional<Measurement> AnalyticMeasurement(const Camera& camera, int camera_
                                                const NoiseModel& noise) {
   const SphereImage image = ProjectSphere(camera, center_in_world, radius_m);
   if (image.visibility != Visibility::kInImage) return std::nullopt;
+  // The detector sees a ball whose outline comes within a pixel of the border as touching it
+  // (its anti-aliased edge reaches the last pixel) and drops it: so does the model.
+  const Vec4& b = image.bounds_px;
+  const double margin = noise.border_margin_px;
+  if (b[0] < margin || b[1] < margin || b[2] > camera.intrinsics.width_px - 1 - margin ||
+      b[3] > camera.intrinsics.height_px - 1 - margin) {
+    return std::nullopt;
+  }
   const auto predicted = PredictSphere(camera, center_in_world, radius_m);
   if (!predicted || predicted->radius_px < noise.min_radius_px) return std::nullopt;
   Measurement m;

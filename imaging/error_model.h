@@ -31,7 +31,8 @@ struct NoiseModel {
   // The detector's mean radius error, removed from every image-pipeline measurement.
   std::vector<double> bias_radius_px = {-0.0450, -0.0308, -0.0151, -0.0100, -0.0073,
                                         -0.0063, -0.0053, -0.0054, -0.0045, -0.0039};
-  double min_radius_px = 1.5;  // smaller balls are not detected
+  double min_radius_px = 1.5;     // smaller balls are not detected
+  double border_margin_px = 1.5;  // outlines closer to the border are taken as cut by it
 
   double SigmaCenterPx(double r_px) const;
   double SigmaRadiusPx(double r_px) const;
@@ -48,12 +49,14 @@ struct NoiseModel {
             "detector's mean radius error, subtracted from image measurements");
     a.Field("min_radius_px", min_radius_px, Spec().Positive(),
             "smallest apparent radius that is detected");
+    a.Field("border_margin_px", border_margin_px, Spec().NonNegative(),
+            "an outline closer than this to the image border counts as cut by it");
   }
 };
 
 // What one camera sees of the ball, as the analytic sensor models it: visible only when the
-// whole outline is on the sensor and large enough to detect (the image pipeline drops
-// detections cut by the border too).
+// whole outline is on the sensor, border_margin_px clear of its edge, and large enough to
+// detect (the image pipeline drops detections cut by the border too).
 std::optional<Measurement> AnalyticMeasurement(const Camera& camera, int camera_index,
                                                const Vec3& center_in_world, double radius_m,
                                                const NoiseModel& noise);

@@ -1,3 +1,3 @@
 throwcam_add_library(planner
-  SOURCES objective.cc constraints.cc grid_search.cc
-  DEPS throwcam::dynamics throwcam::imaging)
+  SOURCES objective.cc constraints.cc grid_search.cc pose_search.cc subset_search.cc
+  DEPS throwcam::dynamics throwcam::imaging NLopt::nlopt)

@@ -38,6 +38,7 @@ struct PlannerOptions {
   std::string aim = "launch";             // "launch" (the paper's fixed aim) or "free" (yaw, pitch)
   double lost_frame_penalty_mm = 1000.0;  // added per frame no camera set can reconstruct
   int objective_throws = 10;              // throws the objective averages over (the first ones)
+  double view_margin_px = 8.0;            // a plan keeps the ball this far inside the image
 
   template <class Archive>
   void Serialize(Archive& a) {
@@ -55,6 +56,9 @@ struct PlannerOptions {
             "error counted for a frame the cameras cannot reconstruct");
     a.Field("objective_throws", objective_throws, Spec().InRange(1, 100000),
             "throws the objective averages over");
+    a.Field("view_margin_px", view_margin_px, Spec().NonNegative(),
+            "a frame counts as seen only with the ball this far inside the image, so that "
+            "plans do not rest on a ball grazing the border");
   }
 };
 

@@ -4,6 +4,7 @@ throwcam_add_library(studies
           observation.cc observe_command.cc render_command.cc
           calibrate_noise_command.cc track_command.cc
           check_model_command.cc grid_command.cc
+          plan_command.cc subsets_command.cc
   DEPS throwcam::dynamics throwcam::imaging throwcam::planner yaml-cpp nlohmann_json::nlohmann_json
        opencv_imgcodecs)
 

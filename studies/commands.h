@@ -47,7 +47,30 @@ struct GridArgs {
   int threads = 2;
 };
 
+struct PlanArgs {
+  int cameras = 1;
+  std::string aim;  // empty: the study's planner.aim
+  std::string global = "ISRES";
+  std::string local = "SBPLX";
+  std::string strategy = "joint";
+  int global_evaluations = 150;
+  int local_evaluations = 100;
+  int starts = 3;
+  int validate_throws = 20;
+  int threads = 2;
+};
+
+struct SubsetsArgs {
+  int min_size = 2;
+  int max_size = 4;
+  std::string pipeline = "analytic";  // or "image": also measure every subset
+  int exhaustive_limit = 5000;        // more subsets of a size than this: greedy + swaps
+  int threads = 2;
+};
+
 int RunSimulate(const CommonArgs& args);
+int RunSubsets(const CommonArgs& args, const SubsetsArgs& subsets);
+int RunPlan(const CommonArgs& args, const PlanArgs& plan);
 int RunGrid(const CommonArgs& args, const GridArgs& grid);
 int RunCheckModel(const CommonArgs& args, const CheckModelArgs& check);
 int RunTrack(const CommonArgs& args, const TrackArgs& track);

@@ -1,6 +1,7 @@
 // throwcam grid: the paper's single-camera grid search (Algorithms 1, 2, 4) on the analytic
 // error model, or a dense grid at any spacing: the four best positions, one per
 // sub-trajectory, with their errors and the number of objective evaluations.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -36,6 +37,13 @@ std::vector<Trajectory> ObjectiveThrows(const Study& study) {
   return out;
 }
 
+TrajectoryObjective MakeObjective(const Study& study) {
+  NoiseModel noise = study.imaging.noise_model;
+  noise.border_margin_px = std::max(noise.border_margin_px, study.planner.view_margin_px);
+  return TrajectoryObjective(ObjectiveThrows(study), study.object.radius_m, noise,
+                             study.planner.lost_frame_penalty_mm);
+}
+
 int RunGrid(const CommonArgs& args, const GridArgs& grid) {
   const auto start = std::chrono::steady_clock::now();
   const LoadedStudy loaded = LoadForCommand(args);
@@ -44,9 +52,7 @@ int RunGrid(const CommonArgs& args, const GridArgs& grid) {
     throw InputError({"--spacing-mm", 0, 0}, "must be 0 (the paper's stages) or at least 10");
   }
   OutputDir out(OutputPathFor(args, study, "grid"));
-  const TrajectoryObjective objective(ObjectiveThrows(study), study.object.radius_m,
-                                      study.imaging.noise_model,
-                                      study.planner.lost_frame_penalty_mm);
+  const TrajectoryObjective objective = MakeObjective(study);
   const PlanningConstraints constraints(study.planner, NominalFlight(study, 10),
                                         study.object.radius_m);
   const Vec3 aim = study.launch.nominal.position_m;

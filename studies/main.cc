@@ -104,6 +104,68 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
 
+  throwcam::CommonArgs plan_args;
+  throwcam::PlanArgs plan;
+  CLI::App* plan_cmd = app.add_subcommand(
+      "plan", "place k cameras with NLopt (global + local search), then validate on fresh throws");
+  AddCommon(plan_cmd, plan_args);
+  plan_cmd->add_option("--cameras", plan.cameras, "how many cameras")
+      ->check(CLI::Range(1, 8))
+      ->capture_default_str();
+  plan_cmd->add_option("--aim", plan.aim, "launch (aimed at the launch point) or free (yaw, pitch)")
+      ->check(CLI::IsMember({"launch", "free"}));
+  plan_cmd->add_option("--global", plan.global, "DIRECT_L, CRS2, MLSL or ISRES")
+      ->check(CLI::IsMember({"DIRECT_L", "CRS2", "MLSL", "ISRES"}))
+      ->capture_default_str();
+  plan_cmd->add_option("--local", plan.local, "SBPLX, BOBYQA or COBYLA")
+      ->check(CLI::IsMember({"SBPLX", "BOBYQA", "COBYLA"}))
+      ->capture_default_str();
+  plan_cmd->add_option("--strategy", plan.strategy, "joint or greedy")
+      ->check(CLI::IsMember({"joint", "greedy"}))
+      ->capture_default_str();
+  plan_cmd
+      ->add_option("--global-evaluations", plan.global_evaluations, "budget of the global search")
+      ->check(CLI::Range(10, 10000000))
+      ->capture_default_str();
+  plan_cmd->add_option("--local-evaluations", plan.local_evaluations, "budget of each local polish")
+      ->check(CLI::Range(0, 10000000))
+      ->capture_default_str();
+  plan_cmd->add_option("--starts", plan.starts, "local polishes (the first from the global best)")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  plan_cmd
+      ->add_option("--validate-throws", plan.validate_throws,
+                   "fresh throws for the image-pipeline check (0: none)")
+      ->check(CLI::Range(0, 100000))
+      ->capture_default_str();
+  plan_cmd->add_option("--threads", plan.threads, "worker threads (validation)")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+
+  throwcam::CommonArgs subsets_args;
+  throwcam::SubsetsArgs subsets;
+  CLI::App* subsets_cmd = app.add_subcommand(
+      "subsets", "score every 2-4 camera subset of the study's cameras (the paper's Table 4)");
+  AddCommon(subsets_cmd, subsets_args);
+  subsets_cmd->add_option("--min-size", subsets.min_size, "smallest subset")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  subsets_cmd->add_option("--max-size", subsets.max_size, "largest subset")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  subsets_cmd
+      ->add_option("--pipeline", subsets.pipeline, "analytic, or image to measure every subset too")
+      ->check(CLI::IsMember({"analytic", "image"}))
+      ->capture_default_str();
+  subsets_cmd
+      ->add_option("--exhaustive-limit", subsets.exhaustive_limit,
+                   "above this many subsets of a size, greedy + swaps instead")
+      ->check(CLI::Range(0, 100000000))
+      ->capture_default_str();
+  subsets_cmd->add_option("--threads", subsets.threads, "worker threads")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+
   throwcam::CommonArgs observe_args;
   throwcam::ObserveArgs observe;
   CLI::App* observe_cmd = app.add_subcommand(
@@ -141,6 +203,8 @@ int main(int argc, char** argv) {
     if (track_cmd->parsed()) return throwcam::RunTrack(track_args, track);
     if (check_cmd->parsed()) return throwcam::RunCheckModel(check_args, check);
     if (grid_cmd->parsed()) return throwcam::RunGrid(grid_args, grid);
+    if (plan_cmd->parsed()) return throwcam::RunPlan(plan_args, plan);
+    if (subsets_cmd->parsed()) return throwcam::RunSubsets(subsets_args, subsets);
     if (observe_cmd->parsed()) return throwcam::RunObserve(observe_args, observe);
     if (app.got_subcommand("params")) return throwcam::RunParams();
   } catch (const throwcam::InputError& e) {

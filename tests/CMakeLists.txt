@@ -9,5 +9,5 @@ throwcam_add_test(studies_test
   SOURCES studies/study_loader_test.cc studies/cli_test.cc studies/calibration_file_test.cc
   DEPS throwcam::studies opencv_core)
 throwcam_add_test(planner_test
-  SOURCES planner/grid_search_test.cc
+  SOURCES planner/grid_search_test.cc planner/pose_search_test.cc
   DEPS throwcam::planner)

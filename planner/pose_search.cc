@@ -1,0 +1,324 @@
+#include "planner/pose_search.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <nlopt.hpp>
+
+#include "core/check.h"
+#include "core/random.h"
+
+namespace throwcam {
+namespace {
+
+nlopt::algorithm GlobalAlgorithm(const std::string& name) {
+  if (name == "DIRECT_L") return nlopt::GN_DIRECT_L;
+  if (name == "CRS2") return nlopt::GN_CRS2_LM;
+  if (name == "MLSL") return nlopt::G_MLSL_LDS;
+  if (name == "ISRES") return nlopt::GN_ISRES;
+  throw Error("unknown global algorithm '" + name + "' (DIRECT_L, CRS2, MLSL, ISRES)");
+}
+
+nlopt::algorithm LocalAlgorithm(const std::string& name) {
+  if (name == "SBPLX") return nlopt::LN_SBPLX;
+  if (name == "BOBYQA") return nlopt::LN_BOBYQA;
+  if (name == "COBYLA") return nlopt::LN_COBYLA;
+  throw Error("unknown local algorithm '" + name + "' (SBPLX, BOBYQA, COBYLA)");
+}
+
+const char* ResultText(nlopt::result r) {
+  switch (r) {
+    case nlopt::SUCCESS:
+      return "success";
+    case nlopt::STOPVAL_REACHED:
+      return "stop value reached";
+    case nlopt::FTOL_REACHED:
+      return "converged (objective tolerance)";
+    case nlopt::XTOL_REACHED:
+      return "converged (pose tolerance)";
+    case nlopt::MAXEVAL_REACHED:
+      return "evaluation budget used";
+    case nlopt::MAXTIME_REACHED:
+      return "time budget used";
+    default:
+      return "stopped";
+  }
+}
+
+// The search over the poses of `count` cameras added to `fixed`.
+class Problem {
+ public:
+  Problem(const TrajectoryObjective& objective, const PlanningConstraints& constraints,
+          const PoseSearchOptions& options, std::vector<Camera> fixed, int count,
+          PoseSearchSummary* summary)
+      : objective_(objective),
+        constraints_(constraints),
+        options_(options),
+        fixed_(std::move(fixed)),
+        count_(count),
+        summary_(summary) {
+    // An infeasible pose costs more than the worst feasible set: every frame lost, twice.
+    worst_mm_ = 2.0 * constraints.options().lost_frame_penalty_mm * objective.frames() + 1.0;
+  }
+
+  int per_camera() const { return options_.aim == "free" ? 5 : 3; }
+  int dimension() const { return per_camera() * count_; }
+
+  std::vector<double> Lower() const {
+    std::vector<double> lb;
+    for (int c = 0; c < count_; ++c) {
+      for (int k = 0; k < 3; ++k) lb.push_back(constraints_.options().box_min_m[k]);
+      if (per_camera() == 5) {
+        lb.push_back(-kPi);
+        lb.push_back(-0.5 * kPi + 0.05);
+      }
+    }
+    return lb;
+  }
+  std::vector<double> Upper() const {
+    std::vector<double> ub;
+    for (int c = 0; c < count_; ++c) {
+      for (int k = 0; k < 3; ++k) ub.push_back(constraints_.options().box_max_m[k]);
+      if (per_camera() == 5) {
+        ub.push_back(kPi);
+        ub.push_back(0.5 * kPi - 0.05);
+      }
+    }
+    return ub;
+  }
+
+  // Cameras of a point; false when any is infeasible (`violation` says how much).
+  bool Cameras(const std::vector<double>& x, std::vector<PlannedCamera>* out,
+               double* violation) const {
+    out->clear();
+    *violation = 0.0;
+    bool ok = true;
+    for (int c = 0; c < count_; ++c) {
+      const double* v = &x[static_cast<size_t>(c * per_camera())];
+      PlannedCamera p;
+      p.position_m = Vec3(v[0], v[1], v[2]);
+      p.camera.name = "plan";
+      p.camera.intrinsics = Intrinsics::Ideal(options_.sensor);
+      if (per_camera() == 5) {
+        p.yaw_rad = v[3];
+        p.pitch_rad = v[4];
+        p.camera.pose = CameraPose::FromYawPitch(p.position_m, p.yaw_rad, p.pitch_rad);
+      } else {
+        const Vec3 d = options_.aim_point_m - p.position_m;
+        if (d.norm() < 1e-6) {
+          ok = false;
+          *violation += 1.0;
+          out->push_back(p);
+          continue;
+        }
+        p.yaw_rad = std::atan2(d.x(), d.y());
+        p.pitch_rad = std::atan2(d.z(), std::hypot(d.x(), d.y()));
+        p.camera.pose = CameraPose::LookAt(p.position_m, options_.aim_point_m);
+      }
+      const Feasibility f = constraints_.CheckPosition(p.position_m);
+      const Feasibility g = f == Feasibility::kOk ? constraints_.Check(p.camera) : f;
+      if (g != Feasibility::kOk) {
+        ok = false;
+        // Guide local searches back: distance short of the flight clearance, else a unit.
+        const double gap =
+            constraints_.options().flight_clearance_m - constraints_.FlightDistanceM(p.position_m);
+        *violation += gap > 0 ? 1.0 + gap : 1.0;
+      }
+      out->push_back(p);
+    }
+    return ok;
+  }
+
+  double Value(const std::vector<double>& x) {
+    std::vector<PlannedCamera> planned;
+    double violation = 0.0;
+    double value = 0.0;
+    ObjectiveValue v;
+    const bool ok = Cameras(x, &planned, &violation);
+    if (ok) {
+      std::vector<Camera> all = fixed_;
+      for (const PlannedCamera& p : planned) all.push_back(p.camera);
+      v = objective_.Evaluate(all);
+      value = v.total_mm;
+    } else {
+      value = worst_mm_ * (1.0 + violation);
+    }
+    ++summary_->evaluations;
+    if (ok && record_) visited_.emplace_back(value, x);
+    if (ok && (!summary_->feasible || value < summary_->total_error_mm)) {
+      summary_->feasible = true;
+      summary_->total_error_mm = value;
+      summary_->value = v;
+      summary_->cameras = planned;
+      best_x_ = x;
+      summary_->convergence.emplace_back(summary_->evaluations, value);
+    }
+    return value;
+  }
+
+  static double Callback(unsigned n, const double* x, double* /*grad*/, void* data) {
+    auto* self = static_cast<Problem*>(data);
+    return self->Value(std::vector<double>(x, x + n));
+  }
+
+  const std::vector<double>& best_x() const { return best_x_; }
+  // Feasible points the global stage visited, with their values.
+  void Record(bool on) { record_ = on; }
+  const std::vector<std::pair<double, std::vector<double>>>& visited() const { return visited_; }
+
+ private:
+  const TrajectoryObjective& objective_;
+  const PlanningConstraints& constraints_;
+  const PoseSearchOptions& options_;
+  std::vector<Camera> fixed_;
+  int count_;
+  PoseSearchSummary* summary_;
+  double worst_mm_ = 0.0;
+  std::vector<double> best_x_;
+  bool record_ = false;
+  std::vector<std::pair<double, std::vector<double>>> visited_;
+};
+
+// Seeds for the local polishes: the best visited point, then the best ones at least
+// `separation` (in the box-normalised pose space) from every seed taken, one per basin.
+std::vector<std::vector<double>> DistinctSeeds(
+    std::vector<std::pair<double, std::vector<double>>> visited, const std::vector<double>& lb,
+    const std::vector<double>& ub, int count, double separation) {
+  std::stable_sort(visited.begin(), visited.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::vector<double>> seeds;
+  for (const auto& [value, x] : visited) {
+    if (static_cast<int>(seeds.size()) >= count) break;
+    bool far = true;
+    for (const auto& s : seeds) {
+      double d2 = 0;
+      for (size_t i = 0; i < x.size(); ++i) {
+        const double d = (x[i] - s[i]) / (ub[i] - lb[i]);
+        d2 += d * d;
+      }
+      far &= std::sqrt(d2) >= separation;
+    }
+    if (far) seeds.push_back(x);
+  }
+  return seeds;
+}
+
+nlopt::result Run(nlopt::opt& opt, std::vector<double>& x) {
+  double value = 0.0;
+  try {
+    return opt.optimize(x, value);
+  } catch (const nlopt::roundoff_limited&) {
+    return nlopt::FTOL_REACHED;  // as good as the objective allows
+  } catch (const std::invalid_argument& e) {
+    throw Error(std::string("NLopt rejected the problem: ") + e.what());
+  }
+}
+
+// Global search, then local polishes; the best point is kept in the problem.
+void Optimise(Problem& problem, const PoseSearchOptions& options, std::uint64_t stream,
+              PoseSearchSummary* summary) {
+  const unsigned n = static_cast<unsigned>(problem.dimension());
+  const std::vector<double> lb = problem.Lower();
+  const std::vector<double> ub = problem.Upper();
+  nlopt::srand(MixSeed(options.seed, stream));
+  std::vector<double> x(n);
+  for (unsigned i = 0; i < n; ++i) x[i] = 0.5 * (lb[i] + ub[i]);
+  problem.Record(true);
+  {
+    nlopt::opt global(GlobalAlgorithm(options.global), n);
+    global.set_lower_bounds(lb);
+    global.set_upper_bounds(ub);
+    global.set_min_objective(&Problem::Callback, &problem);
+    global.set_maxeval(options.global_evaluations);
+    if (options.global == "MLSL") {
+      nlopt::opt local(LocalAlgorithm(options.local), n);
+      local.set_xtol_abs(1e-3);
+      local.set_maxeval(std::max(20, options.local_evaluations / 4));
+      global.set_local_optimizer(local);
+    }
+    summary->termination = ResultText(Run(global, x));
+  }
+  // Local polishes from distinct basins of the global stage, then from seeded random points.
+  std::vector<std::vector<double>> seeds =
+      DistinctSeeds(problem.visited(), lb, ub, options.starts, 0.4);
+  Rng rng(options.seed, stream + 1000);
+  while (static_cast<int>(seeds.size()) < options.starts) {
+    std::vector<double> r(n);
+    for (unsigned i = 0; i < n; ++i) r[i] = rng.Uniform(lb[i], ub[i]);
+    seeds.push_back(r);
+  }
+  problem.Record(false);
+  for (std::vector<double>& seed : seeds) {
+    x = seed;
+    nlopt::opt local(LocalAlgorithm(options.local), n);
+    local.set_lower_bounds(lb);
+    local.set_upper_bounds(ub);
+    local.set_min_objective(&Problem::Callback, &problem);
+    local.set_maxeval(options.local_evaluations);
+    local.set_xtol_abs(1e-4);  // 0.1 mm
+    local.set_ftol_rel(1e-6);
+    summary->termination = ResultText(Run(local, x));
+  }
+}
+
+}  // namespace
+
+PoseSearchSummary SearchPoses(const TrajectoryObjective& objective,
+                              const PlanningConstraints& constraints,
+                              const PoseSearchOptions& options, const std::vector<Camera>& fixed) {
+  THROWCAM_CHECK(options.cameras >= 1, "cameras =", options.cameras);
+  THROWCAM_CHECK(options.aim == "launch" || options.aim == "free", "aim must be launch or free");
+  THROWCAM_CHECK(options.strategy == "joint" || options.strategy == "greedy",
+                 "strategy must be joint or greedy");
+  GlobalAlgorithm(options.global);
+  LocalAlgorithm(options.local);
+  const auto start = std::chrono::steady_clock::now();
+  PoseSearchSummary summary;
+  if (options.strategy == "joint") {
+    Problem problem(objective, constraints, options, fixed, options.cameras, &summary);
+    Optimise(problem, options, 0, &summary);
+  } else {
+    // Greedy: one camera at a time, the earlier ones fixed; then a joint polish.
+    std::vector<Camera> placed = fixed;
+    std::vector<PlannedCamera> chosen;
+    for (int c = 0; c < options.cameras; ++c) {
+      PoseSearchSummary step;
+      Problem problem(objective, constraints, options, placed, 1, &step);
+      Optimise(problem, options, static_cast<std::uint64_t>(c + 1), &step);
+      summary.evaluations += step.evaluations;
+      for (const auto& [e, v] : step.convergence) {
+        if (c == options.cameras - 1)
+          summary.convergence.emplace_back(summary.evaluations - step.evaluations + e, v);
+      }
+      if (!step.feasible) break;
+      placed.push_back(step.cameras[0].camera);
+      chosen.push_back(step.cameras[0]);
+    }
+    if (static_cast<int>(chosen.size()) == options.cameras) {
+      PoseSearchSummary polish;
+      polish.evaluations = summary.evaluations;
+      Problem problem(objective, constraints, options, fixed, options.cameras, &polish);
+      std::vector<double> x;
+      for (const PlannedCamera& p : chosen) {
+        x.insert(x.end(), {p.position_m.x(), p.position_m.y(), p.position_m.z()});
+        if (options.aim == "free") x.insert(x.end(), {p.yaw_rad, p.pitch_rad});
+      }
+      problem.Value(x);
+      nlopt::opt local(LocalAlgorithm(options.local), static_cast<unsigned>(x.size()));
+      local.set_lower_bounds(problem.Lower());
+      local.set_upper_bounds(problem.Upper());
+      local.set_min_objective(&Problem::Callback, &problem);
+      local.set_maxeval(options.local_evaluations * options.cameras);
+      local.set_xtol_abs(1e-4);
+      local.set_ftol_rel(1e-6);
+      polish.termination = ResultText(Run(local, x));
+      polish.convergence.insert(polish.convergence.begin(), summary.convergence.begin(),
+                                summary.convergence.end());
+      summary = polish;
+    }
+  }
+  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return summary;
+}
+
+}  // namespace throwcam

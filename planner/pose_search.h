@@ -1,0 +1,55 @@
+// Camera placement by NLopt: a global search (DIRECT-L, CRS2, MLSL or ISRES) over the poses of
+// k cameras, then a local polish (SBPLX, BOBYQA or COBYLA) from the best point and from seeded
+// random starts. Poses are positions in the search box, aimed at the launch point (the paper's
+// choice) or freely (yaw, pitch). "joint" searches all k cameras at once; "greedy" places them
+// one at a time with the earlier ones fixed, then polishes all jointly.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "planner/constraints.h"
+#include "planner/objective.h"
+
+namespace throwcam {
+
+struct PoseSearchOptions {
+  int cameras = 1;
+  std::string aim = "launch";      // or "free"
+  std::string global = "ISRES";    // DIRECT_L, CRS2, MLSL, ISRES (ISRES: measured best)
+  std::string local = "SBPLX";     // SBPLX, BOBYQA, COBYLA
+  std::string strategy = "joint";  // or "greedy"
+  int global_evaluations = 150;    // per global search
+  int local_evaluations = 100;     // per local polish
+  int starts = 3;                  // local polishes: from the global best and random starts
+  std::uint64_t seed = 0;
+  Vec3 aim_point_m = Vec3::Zero();  // for aim = launch
+  SensorOptions sensor;
+};
+
+struct PlannedCamera {
+  Vec3 position_m = Vec3::Zero();
+  double yaw_rad = 0.0;
+  double pitch_rad = 0.0;
+  Camera camera;
+};
+
+struct PoseSearchSummary {
+  std::string termination;  // NLopt's result of the last stage, in words
+  int evaluations = 0;
+  double wall_s = 0.0;
+  double total_error_mm = 0.0;
+  ObjectiveValue value;
+  std::vector<PlannedCamera> cameras;
+  bool feasible = false;
+  std::vector<std::pair<int, double>> convergence;  // (evaluation, best total so far)
+};
+
+// Throws throwcam::Error for an unknown algorithm name.
+PoseSearchSummary SearchPoses(const TrajectoryObjective& objective,
+                              const PlanningConstraints& constraints,
+                              const PoseSearchOptions& options,
+                              const std::vector<Camera>& fixed = {});
+
+}  // namespace throwcam
