@@ -2,10 +2,12 @@
 // and observe over 50 throws x 4 cameras with the image pipeline on two threads.
 #include <benchmark/benchmark.h>
 
+#include "dynamics/cvode_integrator.h"
 #include "imaging/detector.h"
 #include "imaging/error_model.h"
 #include "imaging/plant_background.h"
 #include "imaging/renderer.h"
+#include "planner/objective.h"
 #include "studies/observation.h"
 #include "studies/study_loader.h"
 
@@ -75,6 +77,19 @@ void BM_AnalyticModelPerFrame(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_AnalyticModelPerFrame)->Arg(1)->Arg(4);
+
+void BM_ObjectiveOneCamera(benchmark::State& state) {
+  CvodeIntegrator integrator;
+  std::vector<Trajectory> throws;
+  for (int i = 0; i < 10; ++i)
+    throws.push_back(integrator.Fly(Throw{}, Environment{}, CaptureOptions{}));
+  const TrajectoryObjective objective(throws, 0.0322, NoiseModel{}, 1000.0);
+  Camera c;
+  c.intrinsics = Intrinsics::Ideal(SensorOptions{});
+  c.pose = CameraPose::LookAt(Vec3(-0.2, -0.5, 0.1), Vec3::Zero());
+  for (auto _ : state) benchmark::DoNotOptimize(objective.Evaluate({c}));
+}
+BENCHMARK(BM_ObjectiveOneCamera)->Unit(benchmark::kMicrosecond);
 
 void BM_ObserveImagePipeline50x4(benchmark::State& state) {
   const LoadedStudy loaded =
