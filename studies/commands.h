@@ -45,6 +45,14 @@ struct CheckModelArgs {
 struct GridArgs {
   int spacing_mm = 0;  // 0: the paper's 500 -> 250 -> 100 mm stages
   int threads = 2;
+  int shard_index = 0;  // --shard i/N: points i, i + N, ... of a dense grid
+  int shard_count = 1;
+};
+
+struct MergeArgs {
+  std::vector<std::string> shards;
+  std::string out_dir;
+  bool quiet = false;
 };
 
 struct PlanArgs {
@@ -72,6 +80,8 @@ int RunSimulate(const CommonArgs& args);
 int RunSubsets(const CommonArgs& args, const SubsetsArgs& subsets);
 int RunPlan(const CommonArgs& args, const PlanArgs& plan);
 int RunGrid(const CommonArgs& args, const GridArgs& grid);
+// Joins `grid --shard` folders into the files one run gives.
+int RunMerge(const MergeArgs& merge);
 int RunCheckModel(const CommonArgs& args, const CheckModelArgs& check);
 int RunTrack(const CommonArgs& args, const TrackArgs& track);
 int RunCalibrateNoise(const CommonArgs& args, const CalibrateArgs& calibrate);

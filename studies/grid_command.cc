@@ -4,13 +4,19 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <optional>
+#include <sstream>
 
 #include "dynamics/cvode_integrator.h"
 #include "imaging/trajectory_errors.h"
 #include "planner/grid_search.h"
 #include "studies/command_support.h"
 #include "studies/csv.h"
+#include "studies/progress.h"
+#include "studies/study_loader.h"
 
 namespace throwcam {
 
@@ -44,36 +50,19 @@ TrajectoryObjective MakeObjective(const Study& study) {
                              study.planner.lost_frame_penalty_mm);
 }
 
-int RunGrid(const CommonArgs& args, const GridArgs& grid) {
-  const auto start = std::chrono::steady_clock::now();
-  const LoadedStudy loaded = LoadForCommand(args);
-  const Study& study = loaded.study;
-  if (grid.spacing_mm != 0 && grid.spacing_mm < 10) {
-    throw InputError({"--spacing-mm", 0, 0}, "must be 0 (the paper's stages) or at least 10");
-  }
-  OutputDir out(OutputPathFor(args, study, "grid"));
-  const TrajectoryObjective objective = MakeObjective(study);
-  const PlanningConstraints constraints(study.planner, NominalFlight(study, 10),
-                                        study.object.radius_m);
-  const Vec3 aim = study.launch.nominal.position_m;
-  const PlacementScore score = [&](const Vec3& p) {
-    GridRecord r;
-    r.position_m = p;
-    // Position first: the launch point, where no aim is possible, is on the grid.
-    r.feasibility = constraints.CheckPosition(p);
-    if (r.feasibility != Feasibility::kOk) return r;
-    Camera camera;
-    camera.name = "grid";
-    camera.intrinsics = Intrinsics::Ideal(study.sensor);
-    camera.pose = CameraPose::LookAt(p, aim);
-    r.feasibility = constraints.Check(camera);
-    if (r.feasibility == Feasibility::kOk) r.value = objective.Evaluate({camera});
-    return r;
-  };
-  const GridSearchResult result =
-      grid.spacing_mm == 0 ? PaperGridSearch(study.planner, score, grid.threads)
-                           : DenseGridSearch(study.planner, grid.spacing_mm, score, grid.threads);
+namespace {
 
+std::string SearchLabel(int spacing_mm) {
+  return spacing_mm == 0 ? "paper (500, 250, 100 mm)"
+                         : "dense " + std::to_string(spacing_mm) + " mm";
+}
+
+// grid.csv, best.csv, summary.json and study.resolved.yaml of a finished grid: the one writer
+// behind `grid` and `merge`, so that a merged grid gives the same files as one run.
+void WriteGridResult(const CommonArgs& args, const LoadedStudy& loaded, OutputDir& out,
+                     const GridSearchResult& result, int spacing_mm, double wall_s) {
+  const Study& study = loaded.study;
+  const Vec3 aim = study.launch.nominal.position_m;
   CsvWriter records(
       "stage,x_mm,y_mm,z_mm,feasibility,total_error_mm,sub1_error_mm,sub2_error_mm,"
       "sub3_error_mm,sub4_error_mm,lost_frames");
@@ -101,7 +90,7 @@ int RunGrid(const CommonArgs& args, const GridArgs& grid) {
                      "no grid position is feasible: widen the search box or relax the "
                      "keep-outs and clearances");
   }
-  const auto ranges = SubTrajectoryRanges(objective.frames());
+  const auto ranges = SubTrajectoryRanges(study.capture.frames);
   CsvWriter best("sub_trajectory,frames,x_mm,y_mm,z_mm,sub_error_mm,total_error_mm");
   nlohmann::json best_json = nlohmann::json::array();
   for (size_t s = 0; s < 4; ++s) {
@@ -123,17 +112,14 @@ int RunGrid(const CommonArgs& args, const GridArgs& grid) {
   out.WriteText("grid.csv", records.str());
   out.WriteText("best.csv", best.str());
   const GridRecord& top = result.records[static_cast<size_t>(best_total)];
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   nlohmann::json summary;
   summary["command"] = "grid";
   summary["study"] = study.name;
-  summary["search"] = grid.spacing_mm == 0 ? "paper (500, 250, 100 mm)"
-                                           : "dense " + std::to_string(grid.spacing_mm) + " mm";
+  summary["search"] = SearchLabel(spacing_mm);
   summary["evaluations"] = result.evaluations;
   summary["points"] = result.records.size();
-  summary["wall_s"] = wall;
-  summary["objective_throws"] = objective.throws().size();
+  summary["wall_s"] = wall_s;
+  summary["objective_throws"] = std::min(study.planner.objective_throws, study.launch.throws);
   summary["total_error_mm"] = top.value.total_mm;
   summary["poses"] = {{{"position_m", {top.position_m.x(), top.position_m.y(), top.position_m.z()}},
                        {"look_at_m", {aim.x(), aim.y(), aim.z()}}}};
@@ -141,8 +127,8 @@ int RunGrid(const CommonArgs& args, const GridArgs& grid) {
   WriteStandardFiles(out, study, summary);
   out.Commit();
   if (!args.quiet) {
-    std::cout << summary["search"].get<std::string>() << " grid: " << result.evaluations
-              << " evaluations in " << wall << " s\n";
+    std::cout << SearchLabel(spacing_mm) << " grid: " << result.evaluations << " evaluations in "
+              << wall_s << " s\n";
     for (const auto& b : best_json) {
       char line[200];
       std::snprintf(line, sizeof(line),
@@ -160,6 +146,233 @@ int RunGrid(const CommonArgs& args, const GridArgs& grid) {
     std::cout << line << "wrote " << out.final_path().string()
               << "/{grid.csv, best.csv, summary.json, study.resolved.yaml}\n";
   }
+}
+
+// A shard's records at full precision, so that merging reproduces one run exactly.
+constexpr const char* kShardHeader =
+    "point,feasibility,total_error_mm,sub1_error_mm,sub2_error_mm,sub3_error_mm,sub4_error_mm,"
+    "lost_frames";
+
+std::string Exact(double v) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof(buffer), "%.17g", v);
+  return buffer;
+}
+
+Feasibility ParseFeasibility(const std::string& text, const std::string& file) {
+  for (Feasibility f : {Feasibility::kOk, Feasibility::kOutsideBox, Feasibility::kInKeepOut,
+                        Feasibility::kTooCloseToFlight, Feasibility::kTooCloseToCatch,
+                        Feasibility::kSeesTooLittle}) {
+    if (text == ToString(f)) return f;
+  }
+  throw InputError({file, 0, 0}, "unknown feasibility '" + text + "'");
+}
+
+}  // namespace
+
+int RunGrid(const CommonArgs& args, const GridArgs& grid) {
+  const auto start = std::chrono::steady_clock::now();
+  const LoadedStudy loaded = LoadForCommand(args);
+  const Study& study = loaded.study;
+  if (grid.spacing_mm != 0 && grid.spacing_mm < 10) {
+    throw InputError({"--spacing-mm", 0, 0}, "must be 0 (the paper's stages) or at least 10");
+  }
+  const bool sharded = grid.shard_count > 1;
+  if (sharded && grid.spacing_mm == 0) {
+    throw InputError({"--shard", 0, 0},
+                     "only a dense grid (--spacing-mm) can be split; the paper's stages depend "
+                     "on each other");
+  }
+  OutputDir out(OutputPathFor(args, study,
+                              sharded ? "grid-shard-" + std::to_string(grid.shard_index) + "-of-" +
+                                            std::to_string(grid.shard_count)
+                                      : "grid"));
+  const TrajectoryObjective objective = MakeObjective(study);
+  const PlanningConstraints constraints(study.planner, NominalFlight(study, 10),
+                                        study.object.radius_m);
+  const Vec3 aim = study.launch.nominal.position_m;
+  const long expected = grid.spacing_mm == 0
+                            ? 600
+                            : static_cast<long>(GridPoints(study.planner.box_min_m,
+                                                           study.planner.box_max_m, grid.spacing_mm)
+                                                    .size() /
+                                                static_cast<size_t>(grid.shard_count));
+  Progress progress("grid", expected, args.quiet);
+  const PlacementScore score = [&](const Vec3& p) {
+    progress.Tick();
+    GridRecord r;
+    r.position_m = p;
+    // Position first: the launch point, where no aim is possible, is on the grid.
+    r.feasibility = constraints.CheckPosition(p);
+    if (r.feasibility != Feasibility::kOk) return r;
+    Camera camera;
+    camera.name = "grid";
+    camera.intrinsics = Intrinsics::Ideal(study.sensor);
+    camera.pose = CameraPose::LookAt(p, aim);
+    r.feasibility = constraints.Check(camera);
+    if (r.feasibility == Feasibility::kOk) r.value = objective.Evaluate({camera});
+    return r;
+  };
+  if (sharded) {
+    // Points i, i + N, i + 2N, ... of the grid: shards balance, and merge restores the order.
+    const std::vector<Vec3> all =
+        GridPoints(study.planner.box_min_m, study.planner.box_max_m, grid.spacing_mm);
+    std::vector<Vec3> mine;
+    std::vector<size_t> index;
+    for (size_t i = static_cast<size_t>(grid.shard_index); i < all.size();
+         i += static_cast<size_t>(grid.shard_count)) {
+      mine.push_back(all[i]);
+      index.push_back(i);
+    }
+    const std::vector<GridRecord> records = CaptureTrajectories(mine, 0, score, grid.threads);
+    std::string text = std::string(kShardHeader) + "\n";
+    for (size_t k = 0; k < records.size(); ++k) {
+      const GridRecord& r = records[k];
+      text += std::to_string(index[k]) + "," + ToString(r.feasibility);
+      if (r.feasibility == Feasibility::kOk) {
+        text += "," + Exact(r.value.total_mm);
+        for (double e : r.value.sub_mm) text += "," + Exact(e);
+        text += "," + Exact(r.value.lost_frames);
+      } else {
+        text += ",,,,,,";
+      }
+      text += "\n";
+    }
+    out.WriteText("shard.csv", text);
+    nlohmann::json summary;
+    summary["command"] = "grid";
+    summary["study"] = study.name;
+    summary["search"] = SearchLabel(grid.spacing_mm);
+    summary["spacing_mm"] = grid.spacing_mm;
+    summary["shard"] = {{"index", grid.shard_index}, {"count", grid.shard_count}};
+    summary["points"] = records.size();
+    summary["grid_points"] = all.size();
+    summary["wall_s"] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    WriteStandardFiles(out, study, summary);
+    out.Commit();
+    if (!args.quiet) {
+      std::cout << "shard " << grid.shard_index << "/" << grid.shard_count << ": " << records.size()
+                << " of " << all.size() << " grid points\nwrote " << out.final_path().string()
+                << "/{shard.csv, summary.json, study.resolved.yaml}; join the shards with "
+                   "'throwcam merge'\n";
+    }
+    return 0;
+  }
+  const GridSearchResult result =
+      grid.spacing_mm == 0 ? PaperGridSearch(study.planner, score, grid.threads)
+                           : DenseGridSearch(study.planner, grid.spacing_mm, score, grid.threads);
+  WriteGridResult(args, loaded, out, result, grid.spacing_mm,
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return 0;
+}
+
+int RunMerge(const MergeArgs& merge) {
+  const auto start = std::chrono::steady_clock::now();
+  if (merge.shards.empty()) throw InputError({"merge", 0, 0}, "give the shard folders to join");
+  std::string resolved;
+  int spacing = 0;
+  int count = 0;
+  size_t grid_points = 0;
+  std::vector<bool> have_shard;
+  std::vector<std::optional<GridRecord>> records;
+  for (const std::string& dir : merge.shards) {
+    const std::filesystem::path d(dir);
+    auto read = [&](const std::string& name) {
+      std::ifstream in(d / name, std::ios::binary);
+      if (!in) throw InputError({(d / name).string(), 0, 0}, "cannot read (not a grid shard?)");
+      std::ostringstream text;
+      text << in.rdbuf();
+      return text.str();
+    };
+    const std::string summary_text = read("summary.json");
+    nlohmann::json summary;
+    try {
+      summary = nlohmann::json::parse(summary_text);
+    } catch (const nlohmann::json::exception&) {
+      throw InputError({(d / "summary.json").string(), 0, 0}, "not valid JSON");
+    }
+    if (!summary.contains("shard")) {
+      throw InputError({(d / "summary.json").string(), 0, 0}, "not a grid shard (no 'shard')");
+    }
+    const std::string this_resolved = read("study.resolved.yaml");
+    const int index = summary["shard"]["index"].get<int>();
+    if (resolved.empty()) {
+      resolved = this_resolved;
+      spacing = summary["spacing_mm"].get<int>();
+      count = summary["shard"]["count"].get<int>();
+      grid_points = summary["grid_points"].get<size_t>();
+      have_shard.assign(static_cast<size_t>(count), false);
+      records.assign(grid_points, std::nullopt);
+    } else if (this_resolved != resolved || summary["spacing_mm"].get<int>() != spacing ||
+               summary["shard"]["count"].get<int>() != count) {
+      throw InputError({dir, 0, 0}, "this shard is of another study, grid or split");
+    }
+    if (index < 0 || index >= count || have_shard[static_cast<size_t>(index)]) {
+      throw InputError({dir, 0, 0},
+                       "shard " + std::to_string(index) + " given twice or out of range");
+    }
+    have_shard[static_cast<size_t>(index)] = true;
+    std::istringstream lines(read("shard.csv"));
+    std::string line;
+    std::getline(lines, line);
+    if (line != kShardHeader)
+      throw InputError({(d / "shard.csv").string(), 1, 1}, "not a shard table");
+    int row = 1;
+    while (std::getline(lines, line)) {
+      ++row;
+      std::vector<std::string> f;
+      std::stringstream fields(line);
+      for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
+      while (f.size() < 8) f.emplace_back();
+      const std::string file = (d / "shard.csv").string();
+      GridRecord r;
+      size_t point = 0;
+      try {
+        point = std::stoul(f[0]);
+        r.feasibility = ParseFeasibility(f[1], file);
+        if (r.feasibility == Feasibility::kOk) {
+          r.value.total_mm = std::stod(f[2]);
+          for (size_t s = 0; s < 4; ++s) r.value.sub_mm[s] = std::stod(f[3 + s]);
+          r.value.lost_frames = std::stod(f[7]);
+        }
+      } catch (const std::logic_error&) {
+        throw InputError({file, row, 1}, "malformed row");
+      }
+      if (point >= grid_points || records[point]) {
+        throw InputError({file, row, 1}, "grid point " + f[0] + " out of range or repeated");
+      }
+      records[point] = r;
+    }
+  }
+  for (int i = 0; i < count; ++i) {
+    if (!have_shard[static_cast<size_t>(i)]) {
+      throw InputError({"merge", 0, 0}, "shard " + std::to_string(i) + " of " +
+                                            std::to_string(count) + " is missing");
+    }
+  }
+  // The study the shards ran, from their resolved copy.
+  const LoadedStudy loaded =
+      LoadStudyFromString(resolved, merge.shards.front() + "/study.resolved.yaml");
+  const std::vector<Vec3> points =
+      GridPoints(loaded.study.planner.box_min_m, loaded.study.planner.box_max_m, spacing);
+  if (points.size() != grid_points) throw InputError({"merge", 0, 0}, "grid size mismatch");
+  GridSearchResult result;
+  for (size_t i = 0; i < grid_points; ++i) {
+    if (!records[i])
+      throw InputError({"merge", 0, 0}, "grid point " + std::to_string(i) + " missing");
+    GridRecord r = *records[i];
+    r.position_m = points[i];
+    result.records.push_back(r);
+    result.evaluations += r.feasibility == Feasibility::kOk ? 1 : 0;
+  }
+  result.best = BestPerSubTrajectory(result.records);
+  CommonArgs args;
+  args.out_dir = merge.out_dir;
+  args.quiet = merge.quiet;
+  OutputDir out(OutputPathFor(args, loaded.study, "grid"));
+  WriteGridResult(args, loaded, out, result, spacing,
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   return 0;
 }
 

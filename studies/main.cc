@@ -103,6 +103,16 @@ int main(int argc, char** argv) {
   grid_cmd->add_option("--threads", grid.threads, "worker threads")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
+  std::string shard;
+  grid_cmd->add_option("--shard", shard,
+                       "i/N: this machine's part of a dense grid split over N (join with merge)");
+
+  throwcam::MergeArgs merge;
+  CLI::App* merge_cmd = app.add_subcommand(
+      "merge", "join the folders of 'grid --shard i/N' into the result of one run");
+  merge_cmd->add_option("shards", merge.shards, "shard folders")->required();
+  merge_cmd->add_option("--out", merge.out_dir, "output folder (default: runs/<study>/grid)");
+  merge_cmd->add_flag("--quiet", merge.quiet, "print nothing but errors");
 
   throwcam::CommonArgs plan_args;
   throwcam::PlanArgs plan;
@@ -202,7 +212,25 @@ int main(int argc, char** argv) {
     if (calibrate_cmd->parsed()) return throwcam::RunCalibrateNoise(calibrate_args, calibrate);
     if (track_cmd->parsed()) return throwcam::RunTrack(track_args, track);
     if (check_cmd->parsed()) return throwcam::RunCheckModel(check_args, check);
-    if (grid_cmd->parsed()) return throwcam::RunGrid(grid_args, grid);
+    if (grid_cmd->parsed()) {
+      if (!shard.empty()) {
+        const size_t slash = shard.find('/');
+        try {
+          if (slash == std::string::npos) throw std::invalid_argument("no slash");
+          size_t used = 0;
+          grid.shard_index = std::stoi(shard.substr(0, slash), &used);
+          grid.shard_count = std::stoi(shard.substr(slash + 1));
+        } catch (const std::exception&) {
+          grid.shard_count = 0;
+        }
+        if (grid.shard_count < 1 || grid.shard_index < 0 || grid.shard_index >= grid.shard_count) {
+          std::cerr << "--shard: give i/N with 0 <= i < N, found '" << shard << "'\n";
+          return kExitBadInput;
+        }
+      }
+      return throwcam::RunGrid(grid_args, grid);
+    }
+    if (merge_cmd->parsed()) return throwcam::RunMerge(merge);
     if (plan_cmd->parsed()) return throwcam::RunPlan(plan_args, plan);
     if (subsets_cmd->parsed()) return throwcam::RunSubsets(subsets_args, subsets);
     if (observe_cmd->parsed()) return throwcam::RunObserve(observe_args, observe);

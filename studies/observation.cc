@@ -5,6 +5,7 @@
 #include "dynamics/cvode_integrator.h"
 #include "imaging/error_model.h"
 #include "studies/backgrounds.h"
+#include "studies/progress.h"
 
 namespace throwcam {
 namespace {
@@ -61,7 +62,9 @@ std::vector<ThrowObservation> ObserveThrows(const Study& study, const std::vecto
   std::vector<std::unique_ptr<CvodeIntegrator>> integrators;
   for (int w = 0; w < workers; ++w) integrators.push_back(std::make_unique<CvodeIntegrator>());
 
+  Progress progress(options.pipeline + " pipeline, throws", throws, !options.show_progress);
   ParallelFor(throws, workers, [&](int item, int worker) {
+    progress.Tick();
     const int index = options.first_throw + item;
     const Throw t = DrawThrow(study.launch, study.object, seed, index);
     ThrowObservation& obs = out[static_cast<size_t>(item)];

@@ -32,8 +32,9 @@ struct ThrowObservation {
 struct ObserveOptions {
   std::string pipeline = "image";  // or "analytic"
   int threads = 1;
-  int first_throw = 0;  // throws first_throw .. first_throw + throws - 1
-  int throws = -1;      // -1: the study's launch.throws
+  int first_throw = 0;         // throws first_throw .. first_throw + throws - 1
+  int throws = -1;             // -1: the study's launch.throws
+  bool show_progress = false;  // on stderr, when it is a terminal
 };
 
 // Ball positions over the exposure of frame k, centred on the frame time (straight motion:

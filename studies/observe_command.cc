@@ -29,6 +29,7 @@ int RunObserve(const CommonArgs& args, const ObserveArgs& observe) {
   ObserveOptions options;
   options.pipeline = observe.pipeline;
   options.threads = observe.threads;
+  options.show_progress = !args.quiet;
   const std::vector<ThrowObservation> throws = ObserveThrows(study, cameras, indices, options);
 
   const bool analytic = observe.pipeline == "analytic";

@@ -229,6 +229,32 @@ TEST_F(Cli, GridReportsFourPositionsAndRefusesAnInfeasibleProblem) {
   EXPECT_FALSE(fs::exists(work_ / "b"));
 }
 
+TEST_F(Cli, ShardedGridMergesIntoExactlyTheResultOfOneRun) {
+  const std::string study = SmallScene(work_, 2);
+  const std::string grid = "grid " + study + " --quiet --spacing-mm 500";
+  ASSERT_EQ(RunThrowcam(grid + " --out " + (work_ / "one").string()).exit_code, 0);
+  std::string shards;
+  for (int i = 0; i < 3; ++i) {
+    const fs::path dir = work_ / ("s" + std::to_string(i));
+    ASSERT_EQ(
+        RunThrowcam(grid + " --shard " + std::to_string(i) + "/3 --out " + dir.string()).exit_code,
+        0);
+    shards = dir.string() + " " + shards;  // any order
+  }
+  ASSERT_EQ(
+      RunThrowcam("merge " + shards + "--quiet --out " + (work_ / "merged").string()).exit_code, 0);
+  for (const char* file : {"grid.csv", "best.csv", "study.resolved.yaml"}) {
+    EXPECT_EQ(ReadFile(work_ / "one" / file), ReadFile(work_ / "merged" / file)) << file;
+  }
+  const RunResult missing =
+      RunThrowcam("merge " + (work_ / "s0").string() + " " + (work_ / "s1").string() + " --out " +
+                  (work_ / "m2").string());
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("shard 2 of 3 is missing"), std::string::npos) << missing.err;
+  EXPECT_FALSE(fs::exists(work_ / "m2"));
+  EXPECT_EQ(RunThrowcam(grid + " --shard 3/3").exit_code, 2);
+}
+
 TEST_F(Cli, ParamsListsEveryStudyParameter) {
   const RunResult r = RunThrowcam("params");
   ASSERT_EQ(r.exit_code, 0);
