@@ -45,7 +45,8 @@ struct CheckModelArgs {
 struct GridArgs {
   int spacing_mm = 0;  // 0: the paper's 500 -> 250 -> 100 mm stages
   int threads = 2;
-  int shard_index = 0;  // --shard i/N: points i, i + N, ... of a dense grid
+  std::string sensor = "analytic";  // or "image": the objective through the image pipeline
+  int shard_index = 0;              // --shard i/N: points i, i + N, ... of a dense grid
   int shard_count = 1;
 };
 

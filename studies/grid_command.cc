@@ -15,6 +15,7 @@
 #include "planner/grid_search.h"
 #include "studies/command_support.h"
 #include "studies/csv.h"
+#include "studies/observation.h"
 #include "studies/progress.h"
 #include "studies/study_loader.h"
 
@@ -170,10 +171,46 @@ Feasibility ParseFeasibility(const std::string& text, const std::string& file) {
 
 }  // namespace
 
+// The objective measured through the image pipeline: the camera renders and detects the
+// objective's throws, and its reconstructions' errors are summed as the analytic ones are.
+ObjectiveValue ImagePipelineValue(const Study& study, const Camera& camera, const Vec3& position,
+                                  const Vec3& aim) {
+  Study one = study;
+  CameraSpec spec;
+  spec.name = camera.name;
+  spec.position_m = position;
+  spec.look_at_m = aim;
+  one.cameras = {spec};
+  one.calibrated.clear();
+  ObserveOptions options;
+  options.pipeline = "image";
+  options.throws = std::min(study.planner.objective_throws, study.launch.throws);
+  const auto observed = ObserveThrows(one, {camera}, {0}, options);
+  ObjectiveValue value;
+  const double n = static_cast<double>(observed.size());
+  for (const ThrowObservation& t : observed) {
+    const auto ranges = SubTrajectoryRanges(static_cast<int>(t.frames.size()));
+    for (size_t k = 0; k < t.frames.size(); ++k) {
+      const auto& e = t.frames[k].error_mm;
+      const double mm = e ? *e : study.planner.lost_frame_penalty_mm;
+      value.total_mm += mm / n;
+      value.lost_frames += e ? 0.0 : 1.0 / n;
+      for (size_t s = 0; s < 4; ++s) {
+        const int f = static_cast<int>(k);
+        if (f >= ranges[s].first && f < ranges[s].second) value.sub_mm[s] += mm / n;
+      }
+    }
+  }
+  return value;
+}
+
 int RunGrid(const CommonArgs& args, const GridArgs& grid) {
   const auto start = std::chrono::steady_clock::now();
   const LoadedStudy loaded = LoadForCommand(args);
   const Study& study = loaded.study;
+  if (grid.sensor != "analytic" && grid.sensor != "image") {
+    throw InputError({"--sensor", 0, 0}, "must be 'analytic' or 'image'");
+  }
   if (grid.spacing_mm != 0 && grid.spacing_mm < 10) {
     throw InputError({"--spacing-mm", 0, 0}, "must be 0 (the paper's stages) or at least 10");
   }
@@ -210,7 +247,12 @@ int RunGrid(const CommonArgs& args, const GridArgs& grid) {
     camera.intrinsics = Intrinsics::Ideal(study.sensor);
     camera.pose = CameraPose::LookAt(p, aim);
     r.feasibility = constraints.Check(camera);
-    if (r.feasibility == Feasibility::kOk) r.value = objective.Evaluate({camera});
+    if (r.feasibility != Feasibility::kOk) return r;
+    if (grid.sensor == "analytic") {
+      r.value = objective.Evaluate({camera});
+    } else {
+      r.value = ImagePipelineValue(study, camera, p, aim);
+    }
     return r;
   };
   if (sharded) {

@@ -103,6 +103,11 @@ int main(int argc, char** argv) {
   grid_cmd->add_option("--threads", grid.threads, "worker threads")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
+  grid_cmd
+      ->add_option("--sensor", grid.sensor,
+                   "analytic (the error model) or image (render + detect every placement)")
+      ->check(CLI::IsMember({"analytic", "image"}))
+      ->capture_default_str();
   std::string shard;
   grid_cmd->add_option("--shard", shard,
                        "i/N: this machine's part of a dense grid split over N (join with merge)");
