@@ -255,6 +255,21 @@ TEST_F(Cli, ShardedGridMergesIntoExactlyTheResultOfOneRun) {
   EXPECT_EQ(RunThrowcam(grid + " --shard 3/3").exit_code, 2);
 }
 
+TEST_F(Cli, PlanIsTheSameOnOneAndTwoThreadsAndValidatesOnFreshThrows) {
+  const std::string study = SmallScene(work_, 14);
+  const std::string plan = "plan " + study + " --quiet --validate-throws 4";
+  ASSERT_EQ(RunThrowcam(plan + " --threads 1 --out " + (work_ / "one").string()).exit_code, 0);
+  ASSERT_EQ(RunThrowcam(plan + " --threads 2 --out " + (work_ / "two").string()).exit_code, 0);
+  EXPECT_EQ(ReadFile(work_ / "one" / "plan.csv"), ReadFile(work_ / "two" / "plan.csv"));
+  EXPECT_EQ(ReadFile(work_ / "one" / "convergence.csv"),
+            ReadFile(work_ / "two" / "convergence.csv"));
+  const std::string summary = ReadFile(work_ / "two" / "summary.json");
+  EXPECT_NE(summary.find("\"first_throw\": 10"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"measured_total_error_mm\""), std::string::npos);
+  // The plan reads back as a study's cameras.
+  EXPECT_NE(ReadFile(work_ / "one" / "plan.yaml").find("yaw_deg"), std::string::npos);
+}
+
 TEST_F(Cli, ParamsListsEveryStudyParameter) {
   const RunResult r = RunThrowcam("params");
   ASSERT_EQ(r.exit_code, 0);
