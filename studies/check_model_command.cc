@@ -9,7 +9,6 @@
 #include <iostream>
 #include <numeric>
 
-#include "dynamics/cvode_integrator.h"
 #include "imaging/error_model.h"
 #include "imaging/reconstruction.h"
 #include "imaging/sphere_projection.h"
@@ -60,11 +59,7 @@ int RunCheckModel(const CommonArgs& args, const CheckModelArgs& check) {
   // Candidate poses: uniform in the paper's search box, aimed at the launch point, kept when
   // they see at least a quarter of the nominal flight and are clear of it.
   const Launch& l = study.launch.nominal;
-  CvodeIntegrator integrator;
-  Throw nominal;
-  nominal.launch = l;
-  nominal.object = study.object;
-  const Trajectory flight = integrator.Fly(nominal, study.environment, study.capture);
+  const Trajectory flight = NominalFlight(study, 1);
   Rng rng(static_cast<std::uint64_t>(study.seed) ^ kCheckTag, 0);
   study.cameras.clear();
   study.calibrated.clear();

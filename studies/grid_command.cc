@@ -21,17 +21,6 @@
 
 namespace throwcam {
 
-Trajectory NominalFlight(const Study& study, int oversample) {
-  CaptureOptions dense = study.capture;
-  dense.fps = study.capture.fps * oversample;
-  dense.frames = (study.capture.frames - 1) * oversample + 1;
-  CvodeIntegrator integrator;
-  Throw nominal;
-  nominal.launch = study.launch.nominal;
-  nominal.object = study.object;
-  return integrator.Fly(nominal, study.environment, dense);
-}
-
 std::vector<Trajectory> ObjectiveThrows(const Study& study) {
   CvodeIntegrator integrator;
   std::vector<Trajectory> out;

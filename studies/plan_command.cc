@@ -11,7 +11,6 @@
 
 namespace throwcam {
 
-Trajectory NominalFlight(const Study& study, int oversample);
 std::vector<Trajectory> ObjectiveThrows(const Study& study);
 TrajectoryObjective MakeObjective(const Study& study);
 

@@ -1,6 +1,7 @@
 #include "studies/study.h"
 
 #include "core/check.h"
+#include "dynamics/cvode_integrator.h"
 
 namespace throwcam {
 
@@ -30,6 +31,17 @@ std::vector<Camera> Study::MakeCameras() const {
         MakeCamera(cameras[i], sensor, i < calibrated.size() ? calibrated[i] : std::nullopt));
   }
   return out;
+}
+
+Trajectory NominalFlight(const Study& study, int oversample) {
+  CaptureOptions dense = study.capture;
+  dense.fps = study.capture.fps * oversample;
+  dense.frames = (study.capture.frames - 1) * oversample + 1;
+  CvodeIntegrator integrator;
+  Throw nominal;
+  nominal.launch = study.launch.nominal;
+  nominal.object = study.object;
+  return integrator.Fly(nominal, study.environment, dense);
 }
 
 std::string Study::PathInStudy(const std::string& path) const {

@@ -87,6 +87,10 @@ struct Study {
   std::vector<std::optional<Intrinsics>> calibrated;
 };
 
+// The nominal throw (no jitter), sampled `oversample` times per frame interval: for
+// clearances, visibility checks and candidate filters.
+Trajectory NominalFlight(const Study& study, int oversample);
+
 Camera MakeCamera(const CameraSpec& spec, const SensorOptions& shared_sensor,
                   const std::optional<Intrinsics>& calibrated = std::nullopt);
 

@@ -8,7 +8,6 @@
 #include <set>
 #include <sstream>
 
-#include "dynamics/cvode_integrator.h"
 #include "imaging/sphere_projection.h"
 #include "studies/calibration_file.h"
 
@@ -50,19 +49,6 @@ void ValidateCameras(LoadedStudy& loaded) {
   }
 }
 
-// The nominal flight, sampled finely enough to tell whether a camera sits in the ball's path.
-Trajectory DenseNominalFlight(const Study& s) {
-  CaptureOptions dense = s.capture;
-  const int oversample = 10;
-  dense.fps = s.capture.fps * oversample;
-  dense.frames = (s.capture.frames - 1) * oversample + 1;
-  CvodeIntegrator integrator;
-  Throw nominal;
-  nominal.launch = s.launch.nominal;
-  nominal.object = s.object;
-  return integrator.Fly(nominal, s.environment, dense);
-}
-
 void ValidateFlightAndViews(LoadedStudy& loaded) {
   const Study& s = loaded.study;
   const Launch& l = s.launch.nominal;
@@ -80,7 +66,8 @@ void ValidateFlightAndViews(LoadedStudy& loaded) {
     throw InputError(loaded.source.At("launch.azimuth_deg"),
                      "the launch does not head toward the catch plane (+Y)");
   }
-  const Trajectory flight = DenseNominalFlight(s);
+  // Finely enough sampled to tell whether a camera sits in the ball's path.
+  const Trajectory flight = NominalFlight(s, 10);
   if (!flight.catch_event) {
     loaded.warnings.push_back(loaded.source.At("capture.catch_plane_y_m").ToString() +
                               ": warning: the nominal throw never reaches the catch plane");
