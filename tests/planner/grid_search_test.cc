@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "core/random.h"
-#include "dynamics/cvode_integrator.h"
+#include "tests/planner/paper_flight.h"
 
 namespace throwcam {
 namespace {
@@ -74,12 +74,9 @@ TEST(GridSearch, SameResultOnOneAndTwoThreads) {
 class PlannerScene : public ::testing::Test {
  protected:
   void SetUp() override {
-    CvodeIntegrator integrator;
-    CaptureOptions dense;
-    dense.fps = 600;
-    dense.frames = 161;
-    nominal_ = integrator.Fly(Throw{}, Environment{}, dense);
-    throws_.push_back(integrator.Fly(Throw{}, Environment{}, CaptureOptions{}));
+    const PaperFlight flight;
+    nominal_ = flight.nominal;
+    throws_ = flight.throws;
   }
   Camera At(const Vec3& p) const {
     Camera c;

@@ -4,8 +4,8 @@
 
 #include "core/check.h"
 #include "core/random.h"
-#include "dynamics/cvode_integrator.h"
 #include "planner/subset_search.h"
+#include "tests/planner/paper_flight.h"
 
 namespace throwcam {
 namespace {
@@ -13,12 +13,9 @@ namespace {
 class PoseSearch : public ::testing::Test {
  protected:
   void SetUp() override {
-    CvodeIntegrator integrator;
-    CaptureOptions dense;
-    dense.fps = 600;
-    dense.frames = 161;
-    nominal_ = integrator.Fly(Throw{}, Environment{}, dense);
-    throws_.push_back(integrator.Fly(Throw{}, Environment{}, CaptureOptions{}));
+    const PaperFlight flight;
+    nominal_ = flight.nominal;
+    throws_ = flight.throws;
   }
   Trajectory nominal_;
   std::vector<Trajectory> throws_;
