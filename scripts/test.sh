@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is needed, builds, and runs every test: the Release build, then the same
-# suite under AddressSanitizer + UndefinedBehaviorSanitizer.
+# suite under AddressSanitizer + UndefinedBehaviorSanitizer, then the multi-threaded paths
+# (observe, grid and its shards, plan, track; the command-line tests) under ThreadSanitizer.
 #   scripts/test.sh            everything (what CI runs)
 #   scripts/test.sh --fast     the Release build only
 set -euo pipefail
@@ -18,3 +19,8 @@ echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
 scripts/build.sh asan
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/asan --output-on-failure -j"$jobs"
+
+echo "== ThreadSanitizer build and the multi-threaded tests"
+scripts/build.sh tsan
+TSAN_OPTIONS="halt_on_error=1 suppressions=$PWD/scripts/tsan.supp" \
+  ctest --test-dir build/tsan -R 'Cli\.|GridSearch\.SameResult|PoseSearch' --output-on-failure -j"$jobs"

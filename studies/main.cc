@@ -1,5 +1,6 @@
 // throwcam: plans camera networks for catching robots. See README.md.
 #include <CLI/CLI.hpp>
+#include <opencv2/core/utility.hpp>
 #include <iostream>
 
 #include "studies/commands.h"
@@ -19,6 +20,9 @@ void AddCommon(CLI::App* command, throwcam::CommonArgs& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // throwcam parallelises over throws, frames and grid points itself; OpenCV's own thread pool
+  // would only oversubscribe the cores (and hides its synchronisation from ThreadSanitizer).
+  cv::setNumThreads(0);
   CLI::App app{
       "throwcam plans camera networks that watch a thrown ball for a catching robot.\n"
       "Each command reads a study file and writes one output folder (CSV, summary.json,\n"
