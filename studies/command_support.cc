@@ -1,7 +1,10 @@
 #include "studies/command_support.h"
 
+#include <algorithm>
 #include <iostream>
 #include <sstream>
+
+#include "dynamics/cvode_integrator.h"
 
 namespace throwcam {
 
@@ -48,6 +51,25 @@ std::vector<int> SelectCameras(const Study& study, const std::string& names) {
     throw InputError(SourceLocation{"--cameras", 0, 0}, "the study has no cameras to observe with");
   }
   return out;
+}
+
+std::vector<Trajectory> ObjectiveThrows(const Study& study) {
+  CvodeIntegrator integrator;
+  std::vector<Trajectory> out;
+  const int n = std::min(study.planner.objective_throws, study.launch.throws);
+  for (int i = 0; i < n; ++i) {
+    out.push_back(integrator.Fly(
+        DrawThrow(study.launch, study.object, static_cast<std::uint64_t>(study.seed), i),
+        study.environment, study.capture));
+  }
+  return out;
+}
+
+TrajectoryObjective MakeObjective(const Study& study) {
+  NoiseModel noise = study.imaging.noise_model;
+  noise.border_margin_px = std::max(noise.border_margin_px, study.planner.view_margin_px);
+  return TrajectoryObjective(ObjectiveThrows(study), study.object.radius_m, noise,
+                             study.planner.lost_frame_penalty_mm);
 }
 
 }  // namespace throwcam

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "planner/objective.h"
 #include "studies/commands.h"
 #include "studies/output_dir.h"
 #include "studies/study_loader.h"
@@ -18,6 +19,10 @@ std::filesystem::path OutputPathFor(const CommonArgs& args, const Study& study,
 // Study camera indices from a comma-separated list of names ("" = all); InputError naming
 // the unknown name and the known ones.
 std::vector<int> SelectCameras(const Study& study, const std::string& names);
+// The throws the planner's objective averages over (the study's first
+// planner.objective_throws), and that objective, with the plan's view margin.
+std::vector<Trajectory> ObjectiveThrows(const Study& study);
+TrajectoryObjective MakeObjective(const Study& study);
 // Writes study.resolved.yaml and summary.json (pretty, with a trailing newline).
 void WriteStandardFiles(const OutputDir& out, const Study& study, const nlohmann::json& summary);
 

@@ -1,7 +1,7 @@
 // throwcam: plans camera networks for catching robots. See README.md.
 #include <CLI/CLI.hpp>
-#include <opencv2/core/utility.hpp>
 #include <iostream>
+#include <opencv2/core/utility.hpp>
 
 #include "studies/commands.h"
 #include "studies/study_error.h"

@@ -11,9 +11,6 @@
 
 namespace throwcam {
 
-std::vector<Trajectory> ObjectiveThrows(const Study& study);
-TrajectoryObjective MakeObjective(const Study& study);
-
 namespace {
 
 // A study's cameras section on its own, for plan.yaml.

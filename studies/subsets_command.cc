@@ -12,9 +12,6 @@
 
 namespace throwcam {
 
-std::vector<Trajectory> ObjectiveThrows(const Study& study);
-TrajectoryObjective MakeObjective(const Study& study);
-
 int RunSubsets(const CommonArgs& args, const SubsetsArgs& subsets) {
   const LoadedStudy loaded = LoadForCommand(args);
   const Study& study = loaded.study;
