@@ -17,25 +17,20 @@ TrajectoryObjective::TrajectoryObjective(std::vector<Trajectory> throws, double 
   for (const Trajectory& t : throws_) frames_ = std::max(frames_, t.frames());
 }
 
-ObjectiveValue TrajectoryObjective::Evaluate(const std::vector<Camera>& cameras) const {
+ObjectiveValue PenalisedObjective(
+    const std::vector<std::vector<std::optional<double>>>& errors_per_throw, double penalty_mm) {
   ObjectiveValue out;
-  const double n = static_cast<double>(throws_.size());
-  for (const Trajectory& t : throws_) {
-    std::vector<std::optional<double>> errors;
-    errors.reserve(static_cast<size_t>(t.frames()));
-    for (const Vec3& x : t.position_m) {
-      const auto covariance = PredictCovariance(cameras, x, radius_m_, noise_);
-      errors.push_back(covariance ? std::optional<double>(1000.0 * ExpectedErrorNorm(*covariance))
-                                  : std::nullopt);
-    }
+  const double n = static_cast<double>(errors_per_throw.size());
+  for (const std::vector<std::optional<double>>& errors : errors_per_throw) {
     TrajectoryErrors e = SumTrajectoryErrors(errors);
     // Penalties for lost frames, in the sub-trajectory each belongs to.
-    const auto ranges = SubTrajectoryRanges(t.frames());
-    for (int k = 0; k < t.frames(); ++k) {
+    const int frames = static_cast<int>(errors.size());
+    const auto ranges = SubTrajectoryRanges(frames);
+    for (int k = 0; k < frames; ++k) {
       if (errors[static_cast<size_t>(k)]) continue;
-      e.total_mm += penalty_mm_;
+      e.total_mm += penalty_mm;
       for (size_t s = 0; s < 4; ++s) {
-        if (k >= ranges[s].first && k < ranges[s].second) e.sub_mm[s] += penalty_mm_;
+        if (k >= ranges[s].first && k < ranges[s].second) e.sub_mm[s] += penalty_mm;
       }
     }
     out.total_mm += e.total_mm / n;
@@ -43,6 +38,20 @@ ObjectiveValue TrajectoryObjective::Evaluate(const std::vector<Camera>& cameras)
     out.lost_frames += e.lost_frames / n;
   }
   return out;
+}
+
+ObjectiveValue TrajectoryObjective::Evaluate(const std::vector<Camera>& cameras) const {
+  std::vector<std::vector<std::optional<double>>> errors(throws_.size());
+  for (size_t i = 0; i < throws_.size(); ++i) {
+    errors[i].reserve(static_cast<size_t>(throws_[i].frames()));
+    for (const Vec3& x : throws_[i].position_m) {
+      const auto covariance = PredictCovariance(cameras, x, radius_m_, noise_);
+      errors[i].push_back(covariance
+                              ? std::optional<double>(1000.0 * ExpectedErrorNorm(*covariance))
+                              : std::nullopt);
+    }
+  }
+  return PenalisedObjective(errors, penalty_mm_);
 }
 
 }  // namespace throwcam

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "dynamics/trajectory.h"
@@ -19,6 +20,12 @@ struct ObjectiveValue {
   std::array<double, 4> sub_mm = {0, 0, 0, 0};  // Eq. 3.3-3.6 with penalties
   double lost_frames = 0.0;                     // mean over throws
 };
+
+// The objective of per-frame errors, one list per throw (empty: frame lost): Eq. 3.2-3.6 with
+// each lost frame at `penalty_mm`, averaged over the throws. The analytic objective below and
+// the image-pipeline scores of grid, plan and subsets all sum through it.
+ObjectiveValue PenalisedObjective(
+    const std::vector<std::vector<std::optional<double>>>& errors_per_throw, double penalty_mm);
 
 class TrajectoryObjective {
  public:

@@ -155,23 +155,8 @@ ObjectiveValue ImagePipelineValue(const Study& study, const Camera& camera, cons
   ObserveOptions options;
   options.pipeline = "image";
   options.throws = std::min(study.planner.objective_throws, study.launch.throws);
-  const auto observed = ObserveThrows(one, {camera}, {0}, options);
-  ObjectiveValue value;
-  const double n = static_cast<double>(observed.size());
-  for (const ThrowObservation& t : observed) {
-    const auto ranges = SubTrajectoryRanges(static_cast<int>(t.frames.size()));
-    for (size_t k = 0; k < t.frames.size(); ++k) {
-      const auto& e = t.frames[k].error_mm;
-      const double mm = e ? *e : study.planner.lost_frame_penalty_mm;
-      value.total_mm += mm / n;
-      value.lost_frames += e ? 0.0 : 1.0 / n;
-      for (size_t s = 0; s < 4; ++s) {
-        const int f = static_cast<int>(k);
-        if (f >= ranges[s].first && f < ranges[s].second) value.sub_mm[s] += mm / n;
-      }
-    }
-  }
-  return value;
+  return ObservedObjective(ObserveThrows(one, {camera}, {0}, options),
+                           study.planner.lost_frame_penalty_mm);
 }
 
 int RunGrid(const CommonArgs& args, const GridArgs& grid) {

@@ -100,4 +100,16 @@ std::vector<ThrowObservation> ObserveThrows(const Study& study, const std::vecto
   return out;
 }
 
+ObjectiveValue ObservedObjective(const std::vector<ThrowObservation>& throws, double penalty_mm,
+                                 bool predicted) {
+  std::vector<std::vector<std::optional<double>>> errors;
+  for (const ThrowObservation& t : throws) {
+    std::vector<std::optional<double>> e;
+    for (const FrameObservation& f : t.frames)
+      e.push_back(predicted ? f.predicted_error_mm : f.error_mm);
+    errors.push_back(std::move(e));
+  }
+  return PenalisedObjective(errors, penalty_mm);
+}
+
 }  // namespace throwcam

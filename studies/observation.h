@@ -13,6 +13,7 @@
 #include "imaging/image_pipeline.h"
 #include "imaging/measurement.h"
 #include "imaging/reconstruction.h"
+#include "planner/objective.h"
 #include "studies/study.h"
 
 namespace throwcam {
@@ -46,5 +47,10 @@ std::vector<Vec3> ExposurePositions(const Trajectory& t, int k, const RenderOpti
 std::vector<ThrowObservation> ObserveThrows(const Study& study, const std::vector<Camera>& cameras,
                                             const std::vector<int>& camera_indices,
                                             const ObserveOptions& options);
+
+// The planner's objective of observed throws: their measured errors, or with `predicted` the
+// analytic model's, lost frames at `penalty_mm` (PenalisedObjective).
+ObjectiveValue ObservedObjective(const std::vector<ThrowObservation>& throws, double penalty_mm,
+                                 bool predicted = false);
 
 }  // namespace throwcam

@@ -22,23 +22,6 @@ struct CamerasSection {
   }
 };
 
-double MeanTotal(const std::vector<ThrowObservation>& throws, bool predicted, double penalty_mm,
-                 int* lost) {
-  double sum = 0.0;
-  for (const ThrowObservation& t : throws) {
-    for (const FrameObservation& f : t.frames) {
-      const auto& e = predicted ? f.predicted_error_mm : f.error_mm;
-      if (e) {
-        sum += *e;
-      } else {
-        sum += penalty_mm;
-        ++*lost;
-      }
-    }
-  }
-  return sum / static_cast<double>(throws.size());
-}
-
 }  // namespace
 
 int RunPlan(const CommonArgs& args, const PlanArgs& plan) {
@@ -131,16 +114,16 @@ int RunPlan(const CommonArgs& args, const PlanArgs& plan) {
     const auto measured = ObserveThrows(checked, cameras, indices, observe);
     observe.pipeline = "analytic";
     const auto predicted = ObserveThrows(checked, cameras, indices, observe);
-    int lost_measured = 0;
-    int lost_predicted = 0;
     const double penalty = study.planner.lost_frame_penalty_mm;
-    summary["validation"] = {
-        {"throws", plan.validate_throws},
-        {"first_throw", study.planner.objective_throws},
-        {"predicted_total_error_mm", MeanTotal(predicted, true, penalty, &lost_predicted)},
-        {"measured_total_error_mm", MeanTotal(measured, false, penalty, &lost_measured)},
-        {"measured_lost_frames", lost_measured},
-        {"predicted_lost_frames", lost_predicted}};
+    const ObjectiveValue m = ObservedObjective(measured, penalty);
+    const ObjectiveValue p = ObservedObjective(predicted, penalty, /*predicted=*/true);
+    const double n = static_cast<double>(plan.validate_throws);
+    summary["validation"] = {{"throws", plan.validate_throws},
+                             {"first_throw", study.planner.objective_throws},
+                             {"predicted_total_error_mm", p.total_mm},
+                             {"measured_total_error_mm", m.total_mm},
+                             {"measured_lost_frames", std::lround(m.lost_frames * n)},
+                             {"predicted_lost_frames", std::lround(p.lost_frames * n)}};
   }
   WriteStandardFiles(out, study, summary);
   out.Commit();

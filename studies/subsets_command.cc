@@ -70,15 +70,11 @@ int RunSubsets(const CommonArgs& args, const SubsetsArgs& subsets) {
         observe.threads = subsets.threads;
         observe.throws = study.planner.objective_throws;
         const auto measured = ObserveThrows(study, select(s), s, observe);
-        double total = 0;
-        int lost = 0;
-        for (const ThrowObservation& t : measured) {
-          for (const FrameObservation& f : t.frames) {
-            total += f.error_mm ? *f.error_mm : study.planner.lost_frame_penalty_mm;
-            lost += f.error_mm ? 0 : 1;
-          }
-        }
-        total /= static_cast<double>(measured.size());
+        const ObjectiveValue v_measured =
+            ObservedObjective(measured, study.planner.lost_frame_penalty_mm);
+        const double total = v_measured.total_mm;
+        const long lost =
+            std::lround(v_measured.lost_frames * static_cast<double>(measured.size()));
         table.Fixed(total, 3).Int(lost);
         row["measured_total_error_mm"] = total;
       }
