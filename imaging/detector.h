@@ -60,10 +60,6 @@ struct Detection {
   Vec2 hough_center_px = Vec2::Zero();  // the raw circular Hough answer
   double hough_radius_px = 0.0;
   int blobs = 0;
-
-  bool usable() const {
-    return status == DetectionStatus::kFound || status == DetectionStatus::kTouchesBorder;
-  }
 };
 
 class BallDetector {
