@@ -102,7 +102,8 @@ Trajectory CvodeIntegrator::Fly(const Throw& t, const Environment& environment,
 }
 
 Trajectory CvodeIntegrator::Fly(const FlightModel& model, const Vec3& position_m,
-                                const Vec3& velocity_m_s, const CaptureOptions& capture) {
+                                const Vec3& velocity_m_s, const CaptureOptions& capture,
+                                bool follow_to_plane) {
   THROWCAM_CHECK(capture.fps > 0 && capture.frames >= 1, "fps =", capture.fps,
                  "frames =", capture.frames);
   THROWCAM_CHECK(position_m.y() < capture.catch_plane_y_m, "launch y_m =", position_m.y(),
@@ -144,7 +145,7 @@ Trajectory CvodeIntegrator::Fly(const FlightModel& model, const Vec3& position_m
     }
     record(t_reached);
   }
-  if (!out.catch_event) {
+  if (!out.catch_event && follow_to_plane) {
     // All frames were before the plane: fly on until it is crossed, or give up.
     realtype t_reached = 0.0;
     const int flag = CVode(m.cvode, options_.max_flight_s, m.state, &t_reached, CV_NORMAL);

@@ -36,8 +36,10 @@ class CvodeIntegrator {
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
 
   // Precondition: the launch is before the catch plane (y0 < catch_plane_y_m).
+  // With `follow_to_plane`, a flight whose frames all come before the catch plane is flown on
+  // until it crosses it (catch_event); without, it stops at the last frame.
   Trajectory Fly(const FlightModel& model, const Vec3& position_m, const Vec3& velocity_m_s,
-                 const CaptureOptions& capture);
+                 const CaptureOptions& capture, bool follow_to_plane = true);
   Trajectory Fly(const Throw& t, const Environment& environment, const CaptureOptions& capture);
 
   // Counters of the last Fly().

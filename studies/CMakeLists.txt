@@ -5,7 +5,9 @@ throwcam_add_library(studies
           calibrate_noise_command.cc track_command.cc
           check_model_command.cc grid_command.cc
           plan_command.cc subsets_command.cc
-  DEPS throwcam::dynamics throwcam::imaging throwcam::planner yaml-cpp nlohmann_json::nlohmann_json
+          csv_reader.cc prediction_data.cc prediction_commands.cc
+  DEPS throwcam::dynamics throwcam::imaging throwcam::planner throwcam::prediction
+       throwcam::prediction_bilstm yaml-cpp nlohmann_json::nlohmann_json
        opencv_imgcodecs)
 
 add_executable(throwcam main.cc)

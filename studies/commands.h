@@ -77,6 +77,32 @@ struct SubsetsArgs {
   int threads = 2;
 };
 
+struct DatasetArgs {
+  std::string sensor;  // empty: the study's prediction.sensor
+  int threads = 2;
+};
+
+struct TrainArgs {
+  std::string dataset;  // dataset.csv or its folder; empty: runs/<study>/dataset
+};
+
+struct EvaluateArgs {
+  std::string dataset;  // empty: runs/<study>/dataset
+  std::string model;    // model.pt or its folder; empty: runs/<study>/train
+  std::string models = "bilstm,physics,parabola,knn";
+};
+
+struct PredictArgs {
+  std::string observed;  // CSV with frame[,t_s],x_m,y_m,z_m (a track.csv will do)
+  std::string model;     // for bilstm; empty: runs/<study>/train
+  std::string dataset;   // for knn; empty: runs/<study>/dataset
+  std::string models = "physics";
+};
+
+int RunDataset(const CommonArgs& args, const DatasetArgs& dataset);
+int RunTrain(const CommonArgs& args, const TrainArgs& train);
+int RunEvaluate(const CommonArgs& args, const EvaluateArgs& evaluate);
+int RunPredict(const CommonArgs& args, const PredictArgs& predict);
 int RunSimulate(const CommonArgs& args);
 int RunSubsets(const CommonArgs& args, const SubsetsArgs& subsets);
 int RunPlan(const CommonArgs& args, const PlanArgs& plan);

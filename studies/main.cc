@@ -3,6 +3,7 @@
 #include <iostream>
 #include <opencv2/core/utility.hpp>
 
+#include "prediction/bilstm.h"
 #include "studies/commands.h"
 #include "studies/study_error.h"
 
@@ -200,6 +201,57 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
 
+  throwcam::CommonArgs dataset_args;
+  throwcam::DatasetArgs dataset;
+  CLI::App* dataset_cmd = app.add_subcommand(
+      "dataset",
+      "make the prediction dataset: throws whose first frames the cameras observe and whose "
+      "last frames are actual (the paper's Section 4.2)");
+  AddCommon(dataset_cmd, dataset_args);
+  dataset_cmd
+      ->add_option("--sensor", dataset.sensor,
+                   "image (render + detect) or analytic (default: the study's prediction.sensor)")
+      ->check(CLI::IsMember({"image", "analytic"}));
+  dataset_cmd->add_option("--threads", dataset.threads, "worker threads")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+
+  throwcam::CommonArgs train_args;
+  throwcam::TrainArgs train;
+  CLI::App* train_cmd = app.add_subcommand(
+      "train", "train the encoder-decoder Bi-LSTM on the dataset (LibTorch, CPU)");
+  AddCommon(train_cmd, train_args);
+  train_cmd->add_option("--dataset", train.dataset,
+                        "dataset.csv or its folder (default: runs/<study name>/dataset)");
+
+  throwcam::CommonArgs evaluate_args;
+  throwcam::EvaluateArgs evaluate;
+  CLI::App* evaluate_cmd = app.add_subcommand(
+      "evaluate", "score the predictors on the test throws (the paper's Eq. 4.1-4.4)");
+  AddCommon(evaluate_cmd, evaluate_args);
+  evaluate_cmd->add_option("--dataset", evaluate.dataset,
+                           "dataset.csv or its folder (default: runs/<study name>/dataset)");
+  evaluate_cmd->add_option("--model", evaluate.model,
+                           "model.pt or its folder (default: runs/<study name>/train)");
+  evaluate_cmd->add_option("--models", evaluate.models, "predictors, comma-separated")
+      ->capture_default_str();
+
+  throwcam::CommonArgs predict_args;
+  throwcam::PredictArgs predict;
+  CLI::App* predict_cmd = app.add_subcommand(
+      "predict", "predict the last frames and the catch point from observed positions");
+  AddCommon(predict_cmd, predict_args);
+  predict_cmd
+      ->add_option("--observed", predict.observed,
+                   "CSV of observed positions: frame[,t_s],x_m,y_m,z_m (a track.csv will do)")
+      ->required();
+  predict_cmd->add_option("--model", predict.model,
+                          "model.pt or its folder, for bilstm (default: runs/<study name>/train)");
+  predict_cmd->add_option("--dataset", predict.dataset,
+                          "dataset for knn (default: runs/<study name>/dataset)");
+  predict_cmd->add_option("--models", predict.models, "predictors, comma-separated")
+      ->capture_default_str();
+
   app.add_subcommand("params", "print the table of every study-file parameter (Markdown)");
 
   try {
@@ -243,8 +295,15 @@ int main(int argc, char** argv) {
     if (plan_cmd->parsed()) return throwcam::RunPlan(plan_args, plan);
     if (subsets_cmd->parsed()) return throwcam::RunSubsets(subsets_args, subsets);
     if (observe_cmd->parsed()) return throwcam::RunObserve(observe_args, observe);
+    if (dataset_cmd->parsed()) return throwcam::RunDataset(dataset_args, dataset);
+    if (train_cmd->parsed()) return throwcam::RunTrain(train_args, train);
+    if (evaluate_cmd->parsed()) return throwcam::RunEvaluate(evaluate_args, evaluate);
+    if (predict_cmd->parsed()) return throwcam::RunPredict(predict_args, predict);
     if (app.got_subcommand("params")) return throwcam::RunParams();
   } catch (const throwcam::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const throwcam::ModelFileError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {

@@ -15,6 +15,7 @@
 #include "imaging/imaging_options.h"
 #include "imaging/sensor.h"
 #include "planner/planner_options.h"
+#include "prediction/prediction_options.h"
 
 namespace throwcam {
 
@@ -59,6 +60,7 @@ struct Study {
   std::vector<CameraSpec> cameras;
   ImagingOptions imaging;
   PlannerOptions planner;
+  PredictionOptions prediction;
   std::string directory;  // of the study file: relative paths in it start here (not a field)
 
   template <class Archive>
@@ -73,6 +75,7 @@ struct Study {
     a.Field("cameras", cameras, Spec(), "the cameras");
     a.Field("imaging", imaging, Spec(), "rendering, detection, reconstruction, noise model");
     a.Field("planner", planner, Spec(), "search box, keep-outs, clearances, objective");
+    a.Field("prediction", prediction, Spec(), "catch-point prediction: dataset and models");
   }
 
   // Cameras built from their specs (look-at or yaw/pitch pose, own or shared sensor, or the

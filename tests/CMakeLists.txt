@@ -11,3 +11,9 @@ throwcam_add_test(studies_test
 throwcam_add_test(planner_test
   SOURCES planner/grid_search_test.cc planner/pose_search_test.cc
   DEPS throwcam::planner)
+throwcam_add_test(prediction_test
+  SOURCES prediction/predictors_test.cc
+  DEPS throwcam::prediction)
+throwcam_add_test(bilstm_test
+  SOURCES prediction/bilstm_test.cc
+  DEPS throwcam::prediction_bilstm)
