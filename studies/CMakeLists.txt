@@ -6,6 +6,7 @@ throwcam_add_library(studies
           check_model_command.cc grid_command.cc
           plan_command.cc subsets_command.cc
           csv_reader.cc prediction_data.cc prediction_commands.cc
+          report_command.cc
   DEPS throwcam::dynamics throwcam::imaging throwcam::planner throwcam::prediction
        throwcam::prediction_bilstm yaml-cpp nlohmann_json::nlohmann_json
        opencv_imgcodecs)

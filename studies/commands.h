@@ -99,6 +99,17 @@ struct PredictArgs {
   std::string models = "physics";
 };
 
+struct ReportArgs {
+  std::string studies = "studies/paper";
+  std::string out;   // empty: results
+  std::string only;  // comma-separated sections; empty: all (or the fast ones with --fast)
+  bool fast = false;
+  int threads = 2;
+  bool quiet = false;
+};
+
+// Regenerates results/ from the paper's study files.
+int RunReport(const ReportArgs& report);
 int RunDataset(const CommonArgs& args, const DatasetArgs& dataset);
 int RunTrain(const CommonArgs& args, const TrainArgs& train);
 int RunEvaluate(const CommonArgs& args, const EvaluateArgs& evaluate);

@@ -252,6 +252,22 @@ int main(int argc, char** argv) {
   predict_cmd->add_option("--models", predict.models, "predictors, comma-separated")
       ->capture_default_str();
 
+  throwcam::ReportArgs report;
+  CLI::App* report_cmd = app.add_subcommand(
+      "report",
+      "regenerate results/ from the paper's study files: tables beside the paper's, CSV, "
+      "figures");
+  report_cmd->add_option("--studies", report.studies, "folder of the paper's study files")
+      ->capture_default_str();
+  report_cmd->add_option("--out", report.out, "results folder (default: results)");
+  report_cmd->add_option("--only", report.only,
+                         "sections, comma-separated: table3, table4, plan, drag, prediction");
+  report_cmd->add_flag("--fast", report.fast, "the sections CI checks (all but prediction)");
+  report_cmd->add_option("--threads", report.threads, "worker threads")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  report_cmd->add_flag("--quiet", report.quiet, "print nothing but errors");
+
   app.add_subcommand("params", "print the table of every study-file parameter (Markdown)");
 
   try {
@@ -295,6 +311,7 @@ int main(int argc, char** argv) {
     if (plan_cmd->parsed()) return throwcam::RunPlan(plan_args, plan);
     if (subsets_cmd->parsed()) return throwcam::RunSubsets(subsets_args, subsets);
     if (observe_cmd->parsed()) return throwcam::RunObserve(observe_args, observe);
+    if (report_cmd->parsed()) return throwcam::RunReport(report);
     if (dataset_cmd->parsed()) return throwcam::RunDataset(dataset_args, dataset);
     if (train_cmd->parsed()) return throwcam::RunTrain(train_args, train);
     if (evaluate_cmd->parsed()) return throwcam::RunEvaluate(evaluate_args, evaluate);
