@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include "tests/studies/cli_support.h"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,49 +14,7 @@
 
 namespace {
 
-namespace fs = std::filesystem;
-
-struct RunResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-RunResult RunThrowcam(const std::string& arguments) {
-  const fs::path dir = fs::temp_directory_path() / ("throwcam_cli_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  const std::string command = std::string(THROWCAM_EXE) + " " + arguments + " >" +
-                              (dir / "out").string() + " 2>" + (dir / "err").string();
-  const int status = std::system(command.c_str());
-  RunResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = ReadFile(dir / "out");
-  r.err = ReadFile(dir / "err");
-  return r;
-}
-
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    work_ = fs::temp_directory_path() /
-            ("throwcam_cli_test_" + std::to_string(getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(work_);
-    fs::create_directories(work_);
-  }
-  void TearDown() override { fs::remove_all(work_); }
-  std::string PaperScene() const {
-    return std::string(THROWCAM_SOURCE_DIR) + "/studies/paper/scene.yaml";
-  }
-  fs::path work_;
-};
+using namespace throwcam_cli;  // NOLINT(google-build-using-namespace): test helpers
 
 TEST_F(Cli, SimulateWritesTheTrajectoryTableSummaryAndResolvedStudy) {
   const fs::path out = work_ / "sim";
@@ -111,27 +71,6 @@ TEST_F(Cli, MissingStudyAndBadArgumentsExitTwo) {
   const RunResult help = RunThrowcam("--help");
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.out.find("simulate"), std::string::npos);
-}
-
-// The paper scene with fewer throws, for quick end-to-end runs.
-std::string SmallScene(const fs::path& dir, int throws) {
-  std::string text = ReadFile(std::string(THROWCAM_SOURCE_DIR) + "/studies/paper/scene.yaml");
-  text.replace(text.find("throws: 50"), 10, "throws: " + std::to_string(throws));
-  const fs::path path = dir / "small.yaml";
-  std::ofstream(path) << text;
-  return path.string();
-}
-
-std::vector<std::vector<std::string>> ReadCsv(const fs::path& p) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream in(ReadFile(p));
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> row;
-    std::stringstream fields(line);
-    for (std::string f; std::getline(fields, f, ',');) row.push_back(f);
-    rows.push_back(row);
-  }
-  return rows;
 }
 
 TEST_F(Cli, ObserveIsTheSameOnOneAndTwoThreads) {
