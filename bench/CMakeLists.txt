@@ -4,3 +4,6 @@ target_link_libraries(dynamics_bench PRIVATE throwcam::dynamics benchmark::bench
 add_executable(imaging_bench imaging_bench.cc)
 target_link_libraries(imaging_bench PRIVATE throwcam::studies benchmark::benchmark)
 target_compile_definitions(imaging_bench PRIVATE THROWCAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(prediction_bench prediction_bench.cc)
+target_link_libraries(prediction_bench PRIVATE throwcam::prediction_bilstm benchmark::benchmark)

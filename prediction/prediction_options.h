@@ -13,11 +13,13 @@ namespace throwcam {
 // The paper's encoder-decoder Bi-LSTM (Sect. 3.2, Fig. 10) and how it is trained.
 struct BiLstmOptions {
   int units = 50;               // per direction, encoder and decoder
-  int max_epochs = 400;         // stop here at the latest
-  int patience = 40;            // stop after this many epochs without a better validation RMSE
+  int max_epochs = 300;         // stop here at the latest
+  int patience = 30;            // stop after this many epochs without a better validation RMSE
   int batch_size = 32;
   double learning_rate = 1e-3;  // Adam
-  int threads = 2;              // LibTorch intra-op threads
+  // LibTorch intra-op threads. One is fastest for this small model: a second only contends
+  // with OpenBLAS's own (measured: 4 s against 15 s for 10 epochs).
+  int threads = 1;
 
   template <class Archive>
   void Serialize(Archive& a) {

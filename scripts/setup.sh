@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libsundials-dev libnlopt-cxx-dev libopencv-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  clang libclang-rt-14-dev libtorch-dev gnuplot-nox
+  clang libclang-rt-14-dev libtorch-dev libopenblas0-pthread gnuplot-nox
 )
 
 missing=()

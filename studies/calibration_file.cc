@@ -17,6 +17,18 @@ namespace {
 cv::Mat ReadMatrix(const cv::FileStorage& fs, const std::string& name, const char* key) {
   const cv::FileNode node = fs[key];
   if (node.empty()) Fail(name, std::string("missing '") + key + "'");
+  // Check the shape before OpenCV allocates it: a bad 'rows' or 'cols' (fuzzing found
+  // `cols: ~`) would otherwise make it allocate gigabytes.
+  const std::string bad = std::string("'") + key + "' is not an OpenCV matrix";
+  if (!node.isMap() || !node["rows"].isInt() || !node["cols"].isInt() || !node["data"].isSeq() ||
+      !node["dt"].isString()) {
+    Fail(name, bad + " (rows, cols, dt, data)");
+  }
+  const int rows = static_cast<int>(node["rows"]), cols = static_cast<int>(node["cols"]);
+  if (rows < 1 || rows > 16 || cols < 1 || cols > 16 ||
+      node["data"].size() != static_cast<size_t>(rows) * static_cast<size_t>(cols)) {
+    Fail(name, bad + ": rows and cols must be 1-16 and match the data");
+  }
   cv::Mat m;
   try {
     node >> m;

@@ -80,6 +80,8 @@ struct SubsetsArgs {
 struct DatasetArgs {
   std::string sensor;  // empty: the study's prediction.sensor
   int threads = 2;
+  int checkpoint_every = 250;  // throws per checkpointed chunk
+  bool resume = false;         // reuse the chunks of an interrupted run
 };
 
 struct TrainArgs {

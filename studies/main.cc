@@ -215,6 +215,13 @@ int main(int argc, char** argv) {
   dataset_cmd->add_option("--threads", dataset.threads, "worker threads")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
+  dataset_cmd
+      ->add_option("--checkpoint-every", dataset.checkpoint_every,
+                   "throws per checkpoint (kept in <out>.checkpoint until the dataset is whole)")
+      ->check(CLI::Range(1, 10000000))
+      ->capture_default_str();
+  dataset_cmd->add_flag("--resume", dataset.resume,
+                        "continue an interrupted run from its checkpoint (same result)");
 
   throwcam::CommonArgs train_args;
   throwcam::TrainArgs train;

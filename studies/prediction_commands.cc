@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <fstream>
+#include <optional>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -20,6 +22,7 @@
 namespace throwcam {
 namespace {
 
+namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 double SecondsSince(Clock::time_point start) {
@@ -110,6 +113,62 @@ Predictors MakePredictors(const std::vector<std::string>& names, const Study& st
 
 }  // namespace
 
+namespace {
+
+// One checkpointed chunk of a dataset: its CSV rows and its counts.
+struct DatasetChunk {
+  std::string rows;
+  long train = 0, validation = 0, test = 0;
+  int excluded_lost = 0, excluded_short = 0;
+  double error_sum_mm = 0.0;
+  long error_count = 0;
+};
+
+constexpr const char* kChunkMagic = "# throwcam dataset checkpoint 1";
+
+void WriteChunk(const fs::path& path, const DatasetChunk& c) {
+  char counts[256];
+  std::snprintf(counts, sizeof(counts), "counts %ld %ld %ld %d %d %.17g %ld\n", c.train,
+                c.validation, c.test, c.excluded_lost, c.excluded_short, c.error_sum_mm,
+                c.error_count);
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << kChunkMagic << "\n" << counts << c.rows;
+    out.flush();
+    THROWCAM_CHECK(out.good(), "cannot write the checkpoint", tmp.string());
+  }
+  fs::rename(tmp, path);  // a chunk exists whole or not at all
+}
+
+std::optional<DatasetChunk> ReadChunk(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::string magic, counts;
+  if (!std::getline(in, magic) || magic != kChunkMagic || !std::getline(in, counts)) {
+    return std::nullopt;
+  }
+  DatasetChunk c;
+  std::istringstream f(counts);
+  std::string word;
+  f >> word >> c.train >> c.validation >> c.test >> c.excluded_lost >> c.excluded_short >>
+      c.error_sum_mm >> c.error_count;
+  if (!f || word != "counts") return std::nullopt;
+  std::ostringstream rest;
+  rest << in.rdbuf();
+  c.rows = rest.str();
+  return c;
+}
+
+std::string ReadText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
 int RunDataset(const CommonArgs& args, const DatasetArgs& dataset) {
   const auto start = Clock::now();
   if (!dataset.sensor.empty() && dataset.sensor != "image" && dataset.sensor != "analytic") {
@@ -118,40 +177,109 @@ int RunDataset(const CommonArgs& args, const DatasetArgs& dataset) {
   }
   const LoadedStudy loaded = LoadForCommand(args);
   const Study& study = loaded.study;
+  const std::string sensor = dataset.sensor.empty() ? study.prediction.sensor : dataset.sensor;
   OutputDir out(OutputPathFor(args, study, "dataset"));
-  DatasetOptions options;
-  options.sensor = dataset.sensor;
-  options.threads = dataset.threads;
-  options.show_progress = !args.quiet;
-  const DatasetBuild build = BuildDataset(study, options);
-  out.WriteText("dataset.csv", DatasetCsv(build.data));
+
+  // Checkpoints: one file per chunk of throws, beside the output folder, kept until the
+  // dataset is whole. --resume reuses the chunks of an interrupted run of the same study.
+  const fs::path checkpoint = out.final_path().string() + ".checkpoint";
+  const std::string resolved = ResolvedStudyYaml(study) + "# sensor: " + sensor + "\n";
+  if (dataset.resume && fs::exists(checkpoint / "study.resolved.yaml")) {
+    if (ReadText(checkpoint / "study.resolved.yaml") != resolved) {
+      throw InputError(SourceLocation{checkpoint.string(), 0, 0},
+                       "this checkpoint is of another study or sensor; remove it, or run without "
+                       "--resume to start afresh");
+    }
+  } else {
+    fs::remove_all(checkpoint);
+    fs::create_directories(checkpoint);
+    std::ofstream(checkpoint / "study.resolved.yaml", std::ios::binary) << resolved;
+  }
+
+  const int total = study.prediction.throws + study.prediction.TestThrows();
+  const int every = dataset.checkpoint_every;
+  DatasetChunk all;
+  std::vector<std::string> cameras;
+  int reused = 0;
+  for (int first = 0; first < total; first += every) {
+    const int count = std::min(every, total - first);
+    const fs::path file =
+        checkpoint / ("chunk-" + std::to_string(first) + "-" + std::to_string(count) + ".csv");
+    std::optional<DatasetChunk> chunk;
+    if (dataset.resume) chunk = ReadChunk(file);
+    if (chunk) {
+      ++reused;
+    } else {
+      DatasetOptions options;
+      options.sensor = sensor;
+      options.threads = dataset.threads;
+      options.show_progress = !args.quiet;
+      options.first_throw = first;
+      options.throws = count;
+      const DatasetBuild build = BuildDataset(study, options);
+      cameras = build.cameras;
+      chunk = DatasetChunk{};
+      chunk->rows = DatasetCsv(build.data, /*header=*/false);
+      chunk->train = static_cast<long>(build.data.Select(Split::kTrain).size());
+      chunk->validation = static_cast<long>(build.data.Select(Split::kValidation).size());
+      chunk->test = static_cast<long>(build.data.Select(Split::kTest).size());
+      chunk->excluded_lost = build.excluded_lost;
+      chunk->excluded_short = build.excluded_short;
+      chunk->error_sum_mm = build.observed_error_sum_mm;
+      chunk->error_count = build.observed_error_count;
+      WriteChunk(file, *chunk);
+    }
+    all.rows += chunk->rows;
+    all.train += chunk->train;
+    all.validation += chunk->validation;
+    all.test += chunk->test;
+    all.excluded_lost += chunk->excluded_lost;
+    all.excluded_short += chunk->excluded_short;
+    all.error_sum_mm += chunk->error_sum_mm;
+    all.error_count += chunk->error_count;
+    if (!args.quiet && isatty(2)) {
+      std::fprintf(stderr, "\rdataset: %d/%d throws", first + count, total);
+      std::fflush(stderr);
+    }
+  }
+  if (!args.quiet && isatty(2)) std::fprintf(stderr, "\n");
+  if (cameras.empty()) {
+    std::string names;
+    for (const std::string& n : study.prediction.cameras) names += (names.empty() ? "" : ",") + n;
+    for (int i : SelectCameras(study, names)) cameras.push_back(study.cameras[static_cast<size_t>(i)].name);
+  }
+  PredictionDataset empty;
+  out.WriteText("dataset.csv", DatasetCsv(empty) + all.rows);
+  const double mean_error =
+      all.error_count ? all.error_sum_mm / static_cast<double>(all.error_count) : 0.0;
 
   nlohmann::json summary;
   summary["command"] = "dataset";
   summary["study"] = study.name;
-  summary["sensor"] = options.sensor.empty() ? study.prediction.sensor : options.sensor;
-  summary["cameras"] = build.cameras;
-  summary["observed_frames"] = build.data.observed_frames;
-  summary["predicted_frames"] = build.data.predicted_frames;
-  summary["train_throws"] = build.data.Select(Split::kTrain).size();
-  summary["validation_throws"] = build.data.Select(Split::kValidation).size();
-  summary["test_throws"] = build.data.Select(Split::kTest).size();
-  summary["excluded_lost_frames"] = build.excluded_lost;
-  summary["excluded_short_flights"] = build.excluded_short;
-  summary["observed_mean_error_mm"] = build.observed_error_mm;
+  summary["sensor"] = sensor;
+  summary["cameras"] = cameras;
+  summary["observed_frames"] = study.prediction.observed_frames;
+  summary["predicted_frames"] = study.prediction.predicted_frames;
+  summary["train_throws"] = all.train;
+  summary["validation_throws"] = all.validation;
+  summary["test_throws"] = all.test;
+  summary["excluded_lost_frames"] = all.excluded_lost;
+  summary["excluded_short_flights"] = all.excluded_short;
+  summary["observed_mean_error_mm"] = mean_error;
   summary["threads"] = dataset.threads;
   summary["wall_s"] = SecondsSince(start);
   WriteStandardFiles(out, study, summary);
   out.Commit();
+  fs::remove_all(checkpoint);
   if (!args.quiet) {
-    std::printf("dataset: %zu training, %zu validation, %zu test throws observed by %s (%s); "
+    std::printf("dataset: %ld training, %ld validation, %ld test throws observed by %s (%s); "
                 "excluded %d with lost frames, %d short flights; observed frames' mean error "
-                "%.3f mm\nwrote %s/{dataset.csv, summary.json, study.resolved.yaml}\n",
-                build.data.Select(Split::kTrain).size(),
-                build.data.Select(Split::kValidation).size(),
-                build.data.Select(Split::kTest).size(), summary["cameras"].dump().c_str(),
-                summary["sensor"].get<std::string>().c_str(), build.excluded_lost,
-                build.excluded_short, build.observed_error_mm, out.final_path().c_str());
+                "%.3f mm%s\nwrote %s/{dataset.csv, summary.json, study.resolved.yaml}\n",
+                all.train, all.validation, all.test, summary["cameras"].dump().c_str(),
+                sensor.c_str(), all.excluded_lost, all.excluded_short, mean_error,
+                reused ? (" (" + std::to_string(reused) + " chunks from the checkpoint)").c_str()
+                       : "",
+                out.final_path().c_str());
   }
   return 0;
 }

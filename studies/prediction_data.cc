@@ -46,8 +46,12 @@ DatasetBuild BuildDataset(const Study& study, const DatasetOptions& options) {
   ObserveOptions observe;
   observe.pipeline = options.sensor.empty() ? po.sensor : options.sensor;
   observe.threads = options.threads;
-  observe.first_throw = 0;
-  observe.throws = po.throws + po.TestThrows();
+  const int total = po.throws + po.TestThrows();
+  THROWCAM_CHECK(options.first_throw >= 0 && options.first_throw <= total, "first throw",
+                 options.first_throw);
+  observe.first_throw = options.first_throw;
+  observe.throws = options.throws < 0 ? total - options.first_throw
+                                      : std::min(options.throws, total - options.first_throw);
   observe.show_progress = options.show_progress;
   const std::vector<ThrowObservation> throws = ObserveThrows(study, cameras, indices, observe);
 
@@ -68,10 +72,9 @@ DatasetBuild BuildDataset(const Study& study, const DatasetOptions& options) {
   data.predicted_frames = po.predicted_frames;
   data.fps = study.capture.fps;
   const int needed = po.observed_frames + po.predicted_frames;
-  double error_sum = 0.0;
-  long error_count = 0;
-  for (size_t i = 0; i < throws.size(); ++i) {
-    const ThrowObservation& t = throws[i];
+  for (size_t item = 0; item < throws.size(); ++item) {
+    const ThrowObservation& t = throws[item];
+    const auto i = static_cast<size_t>(options.first_throw) + item;
     if (t.truth.frames() < needed) {
       ++out.excluded_short;
       continue;
@@ -106,9 +109,10 @@ DatasetBuild BuildDataset(const Study& study, const DatasetOptions& options) {
       continue;
     }
     for (int k = 0; k < po.observed_frames; ++k) {
-      error_sum += 1000.0 * (s.observed.position_m[static_cast<size_t>(k)] -
-                             s.observed_truth_m[static_cast<size_t>(k)]).norm();
-      ++error_count;
+      out.observed_error_sum_mm += 1000.0 * (s.observed.position_m[static_cast<size_t>(k)] -
+                                             s.observed_truth_m[static_cast<size_t>(k)])
+                                                .norm();
+      ++out.observed_error_count;
     }
     for (int k = po.observed_frames; k < needed; ++k) {
       s.future_t_s.push_back(t.truth.t_s[static_cast<size_t>(k)]);
@@ -116,11 +120,10 @@ DatasetBuild BuildDataset(const Study& study, const DatasetOptions& options) {
     }
     data.samples.push_back(std::move(s));
   }
-  out.observed_error_mm = error_count ? error_sum / static_cast<double>(error_count) : 0.0;
   return out;
 }
 
-std::string DatasetCsv(const PredictionDataset& data) {
+std::string DatasetCsv(const PredictionDataset& data, bool header) {
   CsvWriter csv(kHeader);
   for (const PredictionSample& s : data.samples) {
     auto row = [&](int frame, double t, const char* role, const Vec3* x, double sigma_m,
@@ -144,7 +147,8 @@ std::string DatasetCsv(const PredictionDataset& data) {
           0.0, s.future_m[k]);
     }
   }
-  return csv.str();
+  if (header) return csv.str();
+  return csv.str().substr(csv.str().find('\n') + 1);
 }
 
 PredictionDataset ReadDataset(const std::filesystem::path& path, const Study& study) {

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
 #include <opencv2/core.hpp>
 
 #include "studies/study_error.h"
@@ -59,6 +62,23 @@ TEST(CalibrationFile, NamesTheFileAndFieldAtFault) {
 
 TEST(CalibrationFile, MissingFileIsAnInputError) {
   EXPECT_THROW(LoadOpenCvCalibration("/nonexistent/calib.yaml"), InputError);
+}
+
+// Found by fuzz/calibration_fuzz: `cols: ~` made OpenCV allocate gigabytes.
+TEST(CalibrationFile, FuzzRegressionMatrixWithoutShape) {
+  std::ifstream in(std::string(THROWCAM_SOURCE_DIR) +
+                   "/tests/data/fuzz-regressions/calibration-cols-null.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  ASSERT_FALSE(text.str().empty());
+  EXPECT_EQ(ErrorOf(text.str()),
+            "calib.yaml: 'distortion_coefficients' is not an OpenCV matrix (rows, cols, dt, "
+            "data)");
+  std::string wrong = text.str();
+  wrong.replace(wrong.find("cols: ~"), 7, "cols: 4");
+  EXPECT_EQ(ErrorOf(wrong),
+            "calib.yaml: 'distortion_coefficients' is not an OpenCV matrix: rows and cols must be "
+            "1-16 and match the data");
 }
 
 }  // namespace

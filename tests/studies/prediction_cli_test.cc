@@ -140,3 +140,73 @@ TEST_F(PredictionCommands, BadModelsAndDatasetsExitTwoWithOneMessage) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace throwcam_cli;  // NOLINT(google-build-using-namespace): test helpers
+
+// Kill -9 a dataset run once it has checkpointed some chunks: nothing appears under the final
+// name, and --resume finishes it into exactly the files of an uninterrupted run.
+class Resume : public Cli {};
+
+TEST_F(Resume, KilledDatasetResumesToTheUninterruptedResult) {
+  std::string study = SmallPredictionStudy(work_);
+  {
+    // 20 + 5 throws in 5 chunks, through the image pipeline: slow enough to kill mid-way.
+    std::string text = ReadFile(study);
+    text.replace(text.find("sensor: analytic"), 16, "sensor: image");
+    text.replace(text.find("throws: 60"), 10, "throws: 20");
+    text.replace(text.find("test_sets: [10, 20]"), 19, "test_sets: [5]");
+    std::ofstream(study) << text;
+  }
+  const std::string common = "dataset " + study + " --quiet --threads 1 --checkpoint-every 5";
+  ASSERT_EQ(RunThrowcam(common + " --out " + (work_ / "whole").string()).exit_code, 0);
+
+  const fs::path out = work_ / "killed", checkpoint = work_ / "killed.checkpoint";
+  const std::string pid_file = (work_ / "pid").string();
+  ASSERT_EQ(std::system((std::string(THROWCAM_EXE) + " " + common + " --out " + out.string() +
+                         " >/dev/null 2>&1 & echo $! > " + pid_file)
+                            .c_str()),
+            0);
+  const std::string pid = ReadFile(pid_file).substr(0, ReadFile(pid_file).find('\n'));
+  auto chunks = [&]() {
+    int n = 0;
+    if (fs::exists(checkpoint))
+      for (const auto& e : fs::directory_iterator(checkpoint))
+        n += e.path().extension() == ".csv" ? 1 : 0;
+    return n;
+  };
+  for (int i = 0; i < 6000 && chunks() < 2; ++i) usleep(10000);
+  ASSERT_GE(chunks(), 2) << "the run never checkpointed";
+  ASSERT_EQ(std::system(("kill -9 " + pid).c_str()), 0);
+  usleep(200000);
+  EXPECT_FALSE(fs::exists(out)) << "a killed run left output under the final name";
+  const int kept = chunks();
+  EXPECT_LT(kept, 5) << "the run finished before it was killed";
+
+  const RunResult r = RunThrowcam(common + " --resume --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(ReadFile(out / "dataset.csv"), ReadFile(work_ / "whole" / "dataset.csv"));
+  auto without_timing = [](nlohmann::json j) {
+    j.erase("wall_s");
+    return j.dump();
+  };
+  EXPECT_EQ(without_timing(nlohmann::json::parse(ReadFile(out / "summary.json"))),
+            without_timing(nlohmann::json::parse(ReadFile(work_ / "whole" / "summary.json"))));
+  EXPECT_FALSE(fs::exists(checkpoint)) << "the checkpoint outlived the finished dataset";
+
+  // A checkpoint of another study is refused, not mixed in.
+  ASSERT_EQ(std::system((std::string(THROWCAM_EXE) + " " + common + " --out " + out.string() +
+                         " >/dev/null 2>&1 & echo $! > " + pid_file)
+                            .c_str()),
+            0);
+  for (int i = 0; i < 6000 && chunks() < 1; ++i) usleep(10000);
+  std::system(("kill -9 " + ReadFile(pid_file).substr(0, ReadFile(pid_file).find('\n'))).c_str());
+  usleep(200000);
+  const std::string other = SmallPredictionStudy(work_, 10);
+  const RunResult refused = RunThrowcam("dataset " + other + " --quiet --resume --checkpoint-every 5 --out " + out.string());
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("another study"), std::string::npos) << refused.err;
+}
+
+}  // namespace

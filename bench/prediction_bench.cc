@@ -1,0 +1,96 @@
+// One catch-point prediction (12 frames in, 5 out) per model, as the catching robot calls it:
+// the paper's Bi-LSTM (50 units each way), the physics predictor (fit + fly on), the
+// parabola, and k-NN over 2700 training throws. Noisy observations (0.3 mm) of realistic
+// throws (+/-0.3 m/s, +/-2 degrees, C_d 0.35-0.55).
+#include <benchmark/benchmark.h>
+
+#include "core/random.h"
+#include "dynamics/cvode_integrator.h"
+#include "dynamics/flight_model.h"
+#include "prediction/bilstm.h"
+#include "prediction/knn_predictor.h"
+#include "prediction/physics_predictor.h"
+
+namespace throwcam {
+namespace {
+
+FlightPrior Prior() {
+  FlightPrior p;
+  p.object.drag_coefficient = 0.45;
+  p.capture.catch_plane_y_m = 3.1;
+  p.drag_jitter = 0.1;
+  return p;
+}
+
+PredictionDataset MakeDataset(int throws) {
+  const FlightPrior prior = Prior();
+  LaunchOptions launch;
+  launch.jitter.speed_m_s = 0.3;
+  launch.jitter.azimuth_deg = 2;
+  launch.jitter.inclination_deg = 2;
+  launch.jitter.drag_coefficient = 0.1;
+  CvodeIntegrator integrator;
+  PredictionDataset data;
+  for (int i = 0; i < throws; ++i) {
+    const Throw t = DrawThrow(launch, prior.object, 7, i);
+    const Trajectory f = integrator.Fly(t, prior.environment, prior.capture);
+    Rng rng(7, static_cast<std::uint64_t>(i) + 100000);
+    PredictionSample s;
+    s.throw_index = i;
+    s.split = i % 10 == 0 ? Split::kValidation : Split::kTrain;
+    for (int k = 0; k < 12; ++k) {
+      s.observed.t_s.push_back(f.t_s[static_cast<size_t>(k)]);
+      s.observed.position_m.push_back(f.position_m[static_cast<size_t>(k)] +
+                                      3e-4 * Vec3(rng.Normal(), rng.Normal(), rng.Normal()));
+      s.observed.sigma_m.push_back(3e-4);
+    }
+    for (int k = 12; k < 17; ++k) {
+      s.future_t_s.push_back(f.t_s[static_cast<size_t>(k)]);
+      s.future_m.push_back(f.position_m[static_cast<size_t>(k)]);
+    }
+    data.samples.push_back(s);
+  }
+  return data;
+}
+
+void Run(benchmark::State& state, const Predictor& p, const PredictionDataset& data) {
+  size_t i = 0;
+  for (auto _ : state) {
+    const PredictionSample& s = data.samples[i++ % data.samples.size()];
+    PredictedTrack t = p.Predict(s.observed, s.future_t_s);
+    benchmark::DoNotOptimize(t);
+  }
+}
+
+void BM_PredictBiLstm(benchmark::State& state) {
+  const PredictionDataset data = MakeDataset(100);
+  BiLstmOptions options;  // the paper's 50 units each way; latency does not depend on training
+  options.max_epochs = 1;
+  const BiLstmPredictor model = BiLstmPredictor::Train(data, options, 1, nullptr);
+  Run(state, model, data);
+}
+BENCHMARK(BM_PredictBiLstm)->Unit(benchmark::kMicrosecond);
+
+void BM_PredictPhysics(benchmark::State& state) {
+  const PhysicsPredictor p(Prior(), PhysicsOptions{});
+  Run(state, p, MakeDataset(50));
+}
+BENCHMARK(BM_PredictPhysics)->Unit(benchmark::kMicrosecond);
+
+void BM_PredictParabola(benchmark::State& state) {
+  const ParabolaPredictor p(Prior());
+  Run(state, p, MakeDataset(50));
+}
+BENCHMARK(BM_PredictParabola)->Unit(benchmark::kMicrosecond);
+
+void BM_PredictKnn(benchmark::State& state) {
+  const PredictionDataset data = MakeDataset(2700);
+  const KnnPredictor p(data.Select(Split::kTrain), 5);
+  Run(state, p, data);
+}
+BENCHMARK(BM_PredictKnn)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace throwcam
+
+BENCHMARK_MAIN();

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (clang, ASan + UBSan) and fuzzes each for a while.
+#   scripts/fuzz.sh [seconds per target]     (default 60; CI runs 30; the documented long run
+#                                              is 600 per target)
+# Seeds: the committed study files (study loader), fuzz/corpus/<target>/ (the others). The
+# growing corpora live in build/fuzz/corpus/<target>; a crash leaves its input in
+# build/fuzz/artifacts/ and fails the script: turn it into a regression test.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds="${1:-60}"
+dir=build/fuzz
+if [ ! -f "$dir/build.ninja" ]; then
+  CC=clang CXX=clang++ cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DTHROWCAM_FUZZ=ON -DTHROWCAM_WERROR=OFF -DTHROWCAM_BENCH=OFF >/dev/null
+fi
+cmake --build "$dir" --target study_loader_fuzz calibration_fuzz detector_fuzz -- -j"$(nproc)"
+
+mkdir -p "$dir/artifacts"
+for target in study_loader calibration detector; do
+  corpus="$dir/corpus/$target"
+  mkdir -p "$corpus"
+  if [ "$target" = study_loader ]; then
+    find studies examples -name '*.yaml' -exec cp {} "$corpus/" \; 2>/dev/null || true
+  else
+    cp fuzz/corpus/"$target"/* "$corpus/"
+  fi
+  echo "== fuzzing $target for ${seconds} s (corpus: $(ls "$corpus" | wc -l) inputs)"
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    "$dir/fuzz/${target}_fuzz" "$corpus" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 \
+    -max_len=65536 -artifact_prefix="$dir/artifacts/${target}-" -print_final_stats=1 \
+    2>"$dir/${target}.log" || { tail -50 "$dir/${target}.log"; exit 1; }
+  grep -E "stat::number_of_executed_units|stat::average_exec_per_sec|stat::new_units_added" \
+    "$dir/${target}.log" | tr '\n' ' '
+  echo "corpus now $(ls "$corpus" | wc -l) inputs"
+done
