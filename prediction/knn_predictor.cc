@@ -56,4 +56,22 @@ PredictedTrack KnnPredictor::Predict(const ObservedTrack& observed,
   return out;
 }
 
+MeanFuturePredictor::MeanFuturePredictor(const std::vector<const PredictionSample*>& training) {
+  THROWCAM_CHECK(!training.empty(), "no training throws");
+  mean_.assign(training.front()->future_m.size(), Vec3::Zero());
+  for (const PredictionSample* s : training) {
+    THROWCAM_CHECK(s->future_m.size() == mean_.size(), "throw", s->throw_index,
+                   "has another shape");
+    for (size_t k = 0; k < mean_.size(); ++k)
+      mean_[k] += s->future_m[k] / static_cast<double>(training.size());
+  }
+}
+
+PredictedTrack MeanFuturePredictor::Predict(const ObservedTrack& /*observed*/,
+                                            const std::vector<double>& future_t_s) const {
+  THROWCAM_CHECK(future_t_s.size() == mean_.size(), "predicts", mean_.size(),
+                 "frames, asked for", future_t_s.size());
+  return PredictedTrack{mean_, std::nullopt};
+}
+
 }  // namespace throwcam

@@ -91,7 +91,7 @@ struct TrainArgs {
 struct EvaluateArgs {
   std::string dataset;  // empty: runs/<study>/dataset
   std::string model;    // model.pt or its folder; empty: runs/<study>/train
-  std::string models = "bilstm,physics,parabola,knn";
+  std::string models = "bilstm,physics,parabola,knn,mean";
 };
 
 struct PredictArgs {

@@ -71,9 +71,9 @@ std::vector<std::string> ModelList(const std::string& list) {
   std::vector<std::string> out;
   std::stringstream in(list);
   for (std::string m; std::getline(in, m, ',');) {
-    if (m != "bilstm" && m != "physics" && m != "parabola" && m != "knn") {
+    if (m != "bilstm" && m != "physics" && m != "parabola" && m != "knn" && m != "mean") {
       throw InputError(SourceLocation{"--models", 0, 0},
-                       "unknown model '" + m + "' (bilstm, physics, parabola, knn)");
+                       "unknown model '" + m + "' (bilstm, physics, parabola, knn, mean)");
     }
     out.push_back(m);
   }
@@ -106,6 +106,11 @@ Predictors MakePredictors(const std::vector<std::string>& names, const Study& st
       std::vector<const PredictionSample*> train = data->Select(Split::kTrain);
       for (const PredictionSample* s : data->Select(Split::kValidation)) train.push_back(s);
       p.by_name[name] = std::make_unique<KnnPredictor>(train, study.prediction.knn_neighbours);
+    } else if (name == "mean") {
+      THROWCAM_CHECK(data != nullptr, "the mean baseline needs the dataset");
+      std::vector<const PredictionSample*> train = data->Select(Split::kTrain);
+      for (const PredictionSample* s : data->Select(Split::kValidation)) train.push_back(s);
+      p.by_name[name] = std::make_unique<MeanFuturePredictor>(train);
     }
   }
   return p;
@@ -475,7 +480,7 @@ int RunPredict(const CommonArgs& args, const PredictArgs& predict) {
   }
   const bool complete = observed.frames() == m && lost == 0;
   for (const std::string& name : names) {
-    if ((name == "bilstm" || name == "knn") && !complete) {
+    if ((name == "bilstm" || name == "knn") && !complete) {  // they take every frame
       throw InputError(SourceLocation{predict.observed, 0, 0},
                        "the " + name + " model needs " + std::to_string(m) +
                            " consecutive observed frames; this file gives " +
@@ -490,7 +495,7 @@ int RunPredict(const CommonArgs& args, const PredictArgs& predict) {
   }
   std::unique_ptr<PredictionDataset> data;
   for (const std::string& name : names)
-    if (name == "knn" && !data)
+    if ((name == "knn" || name == "mean") && !data)
       data = std::make_unique<PredictionDataset>(LoadDataset(predict.dataset, args, study));
   Predictors predictors = MakePredictors(names, study, data.get(), predict.model, args);
   std::vector<double> future_t;

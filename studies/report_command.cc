@@ -72,6 +72,12 @@ std::string SetName(const std::string& cameras) {
   return s;
 }
 
+std::string Cameras(const nlohmann::json& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : " + ") + n.get<std::string>();
+  return s;
+}
+
 // A Markdown table and the same rows as CSV.
 class Table {
  public:
@@ -569,6 +575,7 @@ std::string Prediction(const Context& c, const OutputDir& out) {
            "final_rmse_p95_mm"});
   std::string fig24 = "# regime model test_throws final_rmse_mm final_mae_mm rmse_mm mae_mm\n";
   std::string notes;
+  std::map<std::string, std::map<std::string, double>> final_rmse;  // regime -> model -> mm
   bool first = true;
   for (const std::string regime : {"paper", "realistic"}) {
     const std::string file = "prediction-" + regime + ".yaml";
@@ -602,6 +609,7 @@ std::string Prediction(const Context& c, const OutputDir& out) {
                " " + m.Text(r, m.Column("rmse_mm")) + " " + m.Text(r, m.Column("mae_mm")) + "\n";
       if (n != largest) continue;
       const double latency = es["models"][model]["latency_ms"].get<double>();
+      final_rmse[regime][model] = m.Number(r, m.Column("final_rmse_mm"));
       t.Row({regime, model, Fixed(m.Number(r, m.Column("final_rmse_mm")), 2),
              Fixed(m.Number(r, m.Column("final_mae_mm")), 2),
              Fixed(m.Number(r, m.Column("rmse_mm")), 2), Fixed(m.Number(r, m.Column("mae_mm")), 2),
@@ -613,7 +621,7 @@ std::string Prediction(const Context& c, const OutputDir& out) {
     notes += "- " + regime + ": " + std::to_string(dj["train_throws"].get<long>()) +
              " training + " + std::to_string(dj["validation_throws"].get<long>()) +
              " validation throws, " + std::to_string(dj["test_throws"].get<long>()) +
-             " test throws observed by " + SetName(dj["cameras"].dump()) + " through the " +
+             " test throws observed by " + Cameras(dj["cameras"]) + " through the " +
              dj["sensor"].get<std::string>() + " pipeline (mean error of the observed frames " +
              Fixed(dj["observed_mean_error_mm"].get<double>(), 2) + " mm; " +
              std::to_string(dj["excluded_lost_frames"].get<int>()) +
@@ -628,14 +636,20 @@ std::string Prediction(const Context& c, const OutputDir& out) {
   std::string plot =
       "set title 'Final catch-point RMSE (Eq. 4.3) by test set (the paper''s Fig. 24)'\n"
       "set xlabel 'test throws'\nset ylabel 'final-point RMSE (mm, log scale)'\n"
-      "set logscale xy\nset xtics (100, 200, 500, 1000)\nset key outside right top\nplot ";
-  const std::vector<std::string> models = {"bilstm", "physics", "parabola", "knn"};
+      "set logscale xy\nset xrange [80:1250]\nset xtics (100, 200, 500, 1000)\n"
+      "set key outside right top\nplot ";
+  const std::vector<std::string> models = {"bilstm", "physics", "parabola", "knn", "mean"};
+  const std::map<std::string, std::string> colour = {{"bilstm", "#7b2cbf"},
+                                                      {"physics", "#2a9d8f"},
+                                                      {"parabola", "#e76f51"},
+                                                      {"knn", "#264653"},
+                                                      {"mean", "#8d99ae"}};
   bool any = false;
   for (const std::string regime : {"paper", "realistic"}) {
     for (const std::string& model : models) {
       plot += std::string(any ? ", " : "") + "'fig24.dat' using ($1 eq '" + regime + "' && $2 eq '" +
-              model + "' ? $3 : NaN):4 with linespoints lw 2 " +
-              (regime == std::string("paper") ? "dt 1" : "dt 2") + " title '" + model + ", " +
+              model + "' ? $3 : NaN):4 with linespoints lw 2 lc rgb '" + colour.at(model) + "' " +
+              (regime == std::string("paper") ? "dt 1 pt 7" : "dt 2 pt 6") + " title '" + model + ", " +
               regime + "'";
       any = true;
     }
@@ -649,7 +663,20 @@ std::string Prediction(const Context& c, const OutputDir& out) {
         "the largest test set (Eq. 4.1-4.4, pooled over its throws). The paper reports 0.5-2.5 "
         "mm for its Bi-LSTM on simulated throws and a final-point MAE of 5 mm, RMSE of 7 mm on "
         "200 real throws.\n\n";
-  md += t.Markdown() + "\n" + notes + "\n![Fig. 24](prediction/fig24.png)\n";
+  md += t.Markdown() + "\n" + notes;
+  for (const auto& [regime, by_model] : final_rmse) {
+    std::string best;
+    for (const auto& [model, e] : by_model)
+      if (model != "mean" && (best.empty() || e < by_model.at(best))) best = model;
+    if (best.empty() || !by_model.count("mean")) continue;
+    md += "- " + regime + " regime: the best final-point RMSE is " + best + "'s, " +
+          Fixed(by_model.at(best), 2) + " mm; always predicting the mean future of the " +
+          "training throws gives " + Fixed(by_model.at("mean"), 2) + " mm" +
+          (by_model.at("mean") < 5.0 * by_model.at(best)
+               ? ": the throws hardly differ, so this regime hardly tests a predictor.\n"
+               : ".\n");
+  }
+  md += "\n![Fig. 24](prediction/fig24.png)\n";
   return md;
 }
 

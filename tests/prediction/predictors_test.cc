@@ -146,6 +146,16 @@ TEST(KnnPredictor, AveragesTheNearestTrainingThrows) {
   EXPECT_LT((mean.future_m[4] - expected).norm(), 1e-12);
 }
 
+TEST(MeanFuturePredictor, PredictsTheMeanTrainingFuture) {
+  std::vector<PredictionSample> samples(2);
+  samples[0].future_m = {Vec3(0, 1, 0), Vec3(0, 2, 0)};
+  samples[1].future_m = {Vec3(0, 3, 0), Vec3(0, 4, 2)};
+  const MeanFuturePredictor mean({&samples[0], &samples[1]});
+  const PredictedTrack p = mean.Predict(ObservedTrack{}, {0.1, 0.2});
+  EXPECT_EQ(p.future_m[0], Vec3(0, 2, 0));
+  EXPECT_EQ(p.future_m[1], Vec3(0, 3, 1));
+}
+
 TEST(PredictionErrors, FollowThePapersEquations) {
   // Errors of 1, 2, 2 mm in the final point, 0 elsewhere.
   std::vector<Vec3> actual(5, Vec3(0, 1, 0)), predicted = actual;

@@ -59,10 +59,10 @@ TEST_F(PredictionCommands, DatasetTrainEvaluatePredict) {
                   (work_ / "eval").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto metrics = ReadCsv(work_ / "eval" / "metrics.csv");
-  EXPECT_EQ(metrics.size(), 1u + 4u * 2u);  // 4 models x 2 test sets
+  EXPECT_EQ(metrics.size(), 1u + 5u * 2u);  // 5 models x 2 test sets
   const nlohmann::json summary =
       nlohmann::json::parse(ReadFile(work_ / "eval" / "summary.json"));
-  for (const char* m : {"bilstm", "physics", "parabola", "knn"}) {
+  for (const char* m : {"bilstm", "physics", "parabola", "knn", "mean"}) {
     for (const char* n : {"10", "20"}) {
       const auto& e = summary["models"][m]["test_sets"][n];
       for (const char* key : {"rmse_mm", "mae_mm", "final_rmse_mm", "final_mae_mm", "latency_ms"})
