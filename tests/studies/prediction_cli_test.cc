@@ -210,3 +210,43 @@ TEST_F(Resume, KilledDatasetResumesToTheUninterruptedResult) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace throwcam_cli;  // NOLINT(google-build-using-namespace): test helpers
+
+// Same study and seed: the same CSV and JSON bytes on 1 and 2 threads and on a rerun, but for
+// the fields that say how long the run took or how many threads it had.
+TEST_F(Cli, OutputsAreTheSameOnOneAndTwoThreadsAndOnARerun) {
+  const std::string scene = SmallScene(work_, 3);
+  const std::string prediction = SmallPredictionStudy(work_);
+  const std::vector<std::pair<std::string, std::vector<std::string>>> runs = {
+      {"observe " + scene + " --pipeline analytic", {"errors.csv", "measurements.csv"}},
+      {"grid " + scene, {"grid.csv", "best.csv"}},
+      {"dataset " + prediction, {"dataset.csv"}}};
+  auto summary = [](const fs::path& p) {
+    nlohmann::json j = nlohmann::json::parse(ReadFile(p / "summary.json"));
+    j.erase("wall_s");
+    j.erase("threads");
+    return j.dump();
+  };
+  for (const auto& [command, files] : runs) {
+    std::vector<fs::path> outs;
+    for (const char* threads : {"1", "2", "2"}) {
+      outs.push_back(work_ / ("run" + std::to_string(outs.size())));
+      const RunResult r = RunThrowcam(command + " --quiet --threads " + threads + " --out " +
+                                      outs.back().string());
+      ASSERT_EQ(r.exit_code, 0) << command << ": " << r.err;
+    }
+    for (size_t i = 1; i < outs.size(); ++i) {
+      for (const std::string& f : files)
+        EXPECT_EQ(ReadFile(outs[0] / f), ReadFile(outs[i] / f)) << command << " " << f;
+      EXPECT_EQ(summary(outs[0]), summary(outs[i])) << command;
+      EXPECT_EQ(ReadFile(outs[0] / "study.resolved.yaml"),
+                ReadFile(outs[i] / "study.resolved.yaml"));
+    }
+    for (const fs::path& o : outs) fs::remove_all(o);
+  }
+}
+
+}  // namespace
