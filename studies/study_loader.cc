@@ -42,6 +42,15 @@ void ValidateCameras(LoadedStudy& loaded) {
       throw InputError(loaded.source.At(path),
                        "camera " + Quote(c.name) + " needs look_at_m, or yaw_deg and pitch_deg");
     }
+    for (size_t k = 0; k < s.planner.keep_out.size(); ++k) {
+      const KeepOutBox& box = s.planner.keep_out[k];
+      if (box.Contains(c.position_m)) {
+        throw InputError(loaded.source.At(path + ".position_m"),
+                         "camera " + Quote(c.name) + " is inside keep-out " +
+                             Quote(box.name.empty() ? "planner.keep_out[" + std::to_string(k) + "]"
+                                                    : box.name));
+      }
+    }
     if (c.look_at_m && (*c.look_at_m - c.position_m).norm() < 1e-9) {
       throw InputError(loaded.source.At(path + ".look_at_m"),
                        "camera " + Quote(c.name) + " is placed at its own look-at point");

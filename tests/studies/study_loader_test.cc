@@ -122,6 +122,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"camera in the ball's path", "    position_m: [0.2, 2.9, 0.2]\n    look_at_m",
                 "    position_m: [0.0, 1.5, 0.12]\n    look_at_m",
                 "49:17: camera 'C3' is inside the ball's path"},
+        BadCase{"camera in a keep-out", "cameras:",
+                "planner:\n  keep_out:\n    - {name: thrower, min_m: [-0.5, -1, -0.5], max_m: "
+                "[0, -0.3, 0.5]}\ncameras:",
+                "46:17: camera 'C1' is inside keep-out 'thrower'"},
         BadCase{"duplicate camera name", "  - name: C2", "  - name: C1",
                 "45:11: camera name 'C1' is used twice"},
         BadCase{"duplicate key", "  fps: 60", "  fps: 60\n  fps: 61",
