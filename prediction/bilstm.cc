@@ -101,7 +101,8 @@ long BiLstmPredictor::parameters() const {
 
 BiLstmPredictor BiLstmPredictor::Train(const PredictionDataset& data, const BiLstmOptions& options,
                                        std::uint64_t seed, TrainingResult* result,
-                                       const std::function<void(const TrainingEpoch&)>& on_epoch) {
+                                       const std::function<void(const TrainingEpoch&)>& on_epoch,
+                                       const TrainingCheckpoint& checkpointing) {
   const auto start = std::chrono::steady_clock::now();
   const std::vector<const PredictionSample*> train = data.Select(Split::kTrain);
   const std::vector<const PredictionSample*> validation = data.Select(Split::kValidation);
@@ -145,17 +146,98 @@ BiLstmPredictor BiLstmPredictor::Train(const PredictionDataset& data, const BiLs
   torch::optim::Adam optimiser(impl->net->parameters(),
                                torch::optim::AdamOptions(options.learning_rate));
   TrainingResult r;
-  r.history.push_back({0, 0.0, validation_rmse_mm(), elapsed()});
-  r.best_validation_rmse_mm = r.history[0].validation_rmse_mm;
-  if (on_epoch) on_epoch(r.history[0]);
   std::vector<torch::Tensor> best;
-  for (const torch::Tensor& p : impl->net->parameters()) best.push_back(p.detach().clone());
-
   const auto n = static_cast<std::int64_t>(train.size());
   std::vector<std::int64_t> order(static_cast<size_t>(n));
   Rng rng(seed, 0x62696c73746dULL);  // "bilstm"
   int since_best = 0;
-  for (int epoch = 1; epoch <= options.max_epochs; ++epoch) {
+  int first_epoch = 1;
+
+  const bool resuming = checkpointing.resume && !checkpointing.path.empty() &&
+                        std::filesystem::is_regular_file(checkpointing.path);
+  if (resuming) {
+    torch::serialize::InputArchive a;
+    try {
+      a.load_from(checkpointing.path.string());
+      torch::Tensor shape, state, history;
+      a.read("throwcam.shape", shape);
+      if (shape.numel() != 4 || shape[0].item<std::int64_t>() != data.observed_frames ||
+          shape[1].item<std::int64_t>() != data.predicted_frames ||
+          shape[2].item<std::int64_t>() != options.units ||
+          shape[3].item<std::int64_t>() != n) {
+        throw ModelFileError(checkpointing.path.string() +
+                             ": this checkpoint is of another model or dataset; remove it, or "
+                             "train without --resume");
+      }
+      impl->net->load(a);
+      torch::serialize::InputArchive adam;
+      a.read("throwcam.adam", adam);
+      optimiser.load(adam);
+      a.read("throwcam.state", state);  // last epoch, best epoch, epochs since the best
+      a.read("throwcam.history", history);  // [epochs + 1, 4]
+      const auto h = history.accessor<double, 2>();
+      for (std::int64_t i = 0; i < history.size(0); ++i)
+        r.history.push_back({static_cast<int>(h[i][0]), h[i][1], h[i][2], h[i][3]});
+      first_epoch = static_cast<int>(state[0].item<std::int64_t>()) + 1;
+      r.best_epoch = static_cast<int>(state[1].item<std::int64_t>());
+      since_best = static_cast<int>(state[2].item<std::int64_t>());
+      r.best_validation_rmse_mm = r.history[static_cast<size_t>(r.best_epoch)].validation_rmse_mm;
+      const size_t count = impl->net->parameters().size();
+      for (size_t i = 0; i < count; ++i) {
+        torch::Tensor b;
+        a.read("throwcam.best." + std::to_string(i), b);
+        best.push_back(b);
+      }
+    } catch (const ModelFileError&) {
+      throw;
+    } catch (const std::exception& e) {
+      std::string what = e.what();
+      throw ModelFileError(checkpointing.path.string() + ": cannot resume from this checkpoint (" +
+                           what.substr(0, what.find('\n')) + ")");
+    }
+    // The shuffles of the epochs done, drawn again: the stream continues where it stopped.
+    for (int epoch = 1; epoch < first_epoch; ++epoch)
+      for (size_t i = order.size() - 1; i > 0; --i) (void)rng.Bits();
+  } else {
+    r.history.push_back({0, 0.0, validation_rmse_mm(), elapsed()});
+    r.best_validation_rmse_mm = r.history[0].validation_rmse_mm;
+    if (on_epoch) on_epoch(r.history[0]);
+    for (const torch::Tensor& p : impl->net->parameters()) best.push_back(p.detach().clone());
+  }
+
+  auto save_checkpoint = [&](int epoch) {
+    torch::serialize::OutputArchive a;
+    impl->net->save(a);
+    torch::serialize::OutputArchive adam;
+    optimiser.save(adam);
+    a.write("throwcam.adam", adam);
+    a.write("throwcam.shape", torch::tensor({static_cast<std::int64_t>(data.observed_frames),
+                                             static_cast<std::int64_t>(data.predicted_frames),
+                                             static_cast<std::int64_t>(options.units), n},
+                                            torch::kInt64));
+    a.write("throwcam.state",
+            torch::tensor({static_cast<std::int64_t>(epoch), static_cast<std::int64_t>(r.best_epoch),
+                           static_cast<std::int64_t>(since_best)},
+                          torch::kInt64));
+    torch::Tensor history = torch::empty({static_cast<std::int64_t>(r.history.size()), 4},
+                                         torch::kFloat64);
+    auto h = history.accessor<double, 2>();
+    for (size_t i = 0; i < r.history.size(); ++i) {
+      const auto row = static_cast<std::int64_t>(i);
+      h[row][0] = r.history[i].epoch;
+      h[row][1] = r.history[i].train_loss;
+      h[row][2] = r.history[i].validation_rmse_mm;
+      h[row][3] = r.history[i].wall_s;
+    }
+    a.write("throwcam.history", history);
+    for (size_t i = 0; i < best.size(); ++i) a.write("throwcam.best." + std::to_string(i), best[i]);
+    const std::string tmp = checkpointing.path.string() + ".tmp";
+    a.save_to(tmp);
+    std::filesystem::rename(tmp, checkpointing.path);  // whole or not at all
+  };
+
+  const bool already_stopped = resuming && since_best >= options.patience;
+  for (int epoch = first_epoch; epoch <= options.max_epochs && !already_stopped; ++epoch) {
     std::iota(order.begin(), order.end(), 0);
     for (size_t i = order.size() - 1; i > 0; --i) {  // Fisher-Yates, from our own seeded stream
       std::swap(order[i], order[static_cast<size_t>(rng.Bits() % (i + 1))]);
@@ -178,6 +260,7 @@ BiLstmPredictor BiLstmPredictor::Train(const PredictionDataset& data, const BiLs
                           elapsed()};
     r.history.push_back(e);
     if (on_epoch) on_epoch(e);
+    bool stop = false;
     if (e.validation_rmse_mm < r.best_validation_rmse_mm) {
       r.best_validation_rmse_mm = e.validation_rmse_mm;
       r.best_epoch = epoch;
@@ -186,9 +269,13 @@ BiLstmPredictor BiLstmPredictor::Train(const PredictionDataset& data, const BiLs
       for (const torch::Tensor& p : impl->net->parameters()) best[i++] = p.detach().clone();
     } else if (++since_best >= options.patience) {
       r.stopped_early = true;
-      break;
+      stop = true;
     }
+    if (!checkpointing.path.empty() && (epoch % checkpointing.every == 0 || stop))
+      save_checkpoint(epoch);
+    if (stop) break;
   }
+  if (already_stopped) r.stopped_early = true;
   {
     torch::NoGradGuard no_grad;
     size_t i = 0;

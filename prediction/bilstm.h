@@ -39,6 +39,15 @@ struct TrainingResult {
   bool stopped_early = false;
 };
 
+// With a path, the state of training (weights, best weights, Adam's moments, history) is saved
+// there after every `every` epochs, and with `resume` an existing checkpoint is continued: an
+// interrupted and resumed training gives the model an uninterrupted one gives.
+struct TrainingCheckpoint {
+  std::filesystem::path path;  // empty: none
+  int every = 5;               // epochs
+  bool resume = false;
+};
+
 class BiLstmPredictor : public Predictor {
  public:
   ~BiLstmPredictor() override;
@@ -50,7 +59,8 @@ class BiLstmPredictor : public Predictor {
   // give the same model. `on_epoch` sees every epoch (progress).
   static BiLstmPredictor Train(const PredictionDataset& data, const BiLstmOptions& options,
                                std::uint64_t seed, TrainingResult* result,
-                               const std::function<void(const TrainingEpoch&)>& on_epoch = {});
+                               const std::function<void(const TrainingEpoch&)>& on_epoch = {},
+                               const TrainingCheckpoint& checkpointing = {});
   // Throws ModelFileError naming the file when it cannot be read or is not such a model.
   static BiLstmPredictor Load(const std::filesystem::path& path);
   void Save(const std::filesystem::path& path) const;

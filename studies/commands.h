@@ -86,6 +86,8 @@ struct DatasetArgs {
 
 struct TrainArgs {
   std::string dataset;  // dataset.csv or its folder; empty: runs/<study>/dataset
+  int checkpoint_every = 5;  // epochs
+  bool resume = false;       // continue an interrupted training
 };
 
 struct EvaluateArgs {

@@ -230,6 +230,13 @@ int main(int argc, char** argv) {
   AddCommon(train_cmd, train_args);
   train_cmd->add_option("--dataset", train.dataset,
                         "dataset.csv or its folder (default: runs/<study name>/dataset)");
+  train_cmd
+      ->add_option("--checkpoint-every", train.checkpoint_every,
+                   "epochs per checkpoint (kept in <out>.checkpoint until the model is saved)")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  train_cmd->add_flag("--resume", train.resume,
+                      "continue an interrupted training from its checkpoint (same model)");
 
   throwcam::CommonArgs evaluate_args;
   throwcam::EvaluateArgs evaluate;

@@ -301,6 +301,24 @@ int RunTrain(const CommonArgs& args, const TrainArgs& train) {
   OutputDir out(OutputPathFor(args, study, "train"));
   const BiLstmOptions& options = study.prediction.bilstm;
   const bool show = !args.quiet;
+  // The training state is checkpointed beside the output folder until the model is saved.
+  const fs::path checkpoint = out.final_path().string() + ".checkpoint";
+  const std::string resolved = ResolvedStudyYaml(study);
+  if (train.resume && fs::exists(checkpoint / "study.resolved.yaml")) {
+    if (ReadText(checkpoint / "study.resolved.yaml") != resolved) {
+      throw InputError(SourceLocation{checkpoint.string(), 0, 0},
+                       "this checkpoint is of another study; remove it, or run without --resume "
+                       "to start afresh");
+    }
+  } else {
+    fs::remove_all(checkpoint);
+    fs::create_directories(checkpoint);
+    std::ofstream(checkpoint / "study.resolved.yaml", std::ios::binary) << resolved;
+  }
+  TrainingCheckpoint checkpointing;
+  checkpointing.path = checkpoint / "training.pt";
+  checkpointing.every = train.checkpoint_every;
+  checkpointing.resume = train.resume;
   TrainingResult result;
   const BiLstmPredictor model = BiLstmPredictor::Train(
       data, options, static_cast<std::uint64_t>(study.seed), &result,
@@ -309,7 +327,8 @@ int RunTrain(const CommonArgs& args, const TrainArgs& train) {
           std::fprintf(stderr, "train: epoch %d, loss %.5f, validation RMSE %.3f mm (%.0f s)\n",
                        e.epoch, e.train_loss, e.validation_rmse_mm, e.wall_s);
         }
-      });
+      },
+      checkpointing);
   model.Save(out.File("model.pt"));
   CsvWriter csv("epoch,train_loss,validation_rmse_mm");
   for (const TrainingEpoch& e : result.history)
@@ -318,6 +337,7 @@ int RunTrain(const CommonArgs& args, const TrainArgs& train) {
 
   nlohmann::json summary;
   summary["command"] = "train";
+  summary["resumed"] = train.resume && result.history.size() > 1;
   summary["study"] = study.name;
   summary["train_throws"] = data.Select(Split::kTrain).size();
   summary["validation_throws"] = data.Select(Split::kValidation).size();
@@ -331,6 +351,7 @@ int RunTrain(const CommonArgs& args, const TrainArgs& train) {
   summary["wall_s"] = SecondsSince(start);
   WriteStandardFiles(out, study, summary);
   out.Commit();
+  fs::remove_all(checkpoint);
   if (show) {
     std::printf("trained the Bi-LSTM (%ld parameters) on %zu throws: %zu epochs, best validation "
                 "RMSE %.3f mm at epoch %d (untrained %.1f mm), %.0f s\n"

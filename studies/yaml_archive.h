@@ -254,7 +254,7 @@ class DocsWriter {
     if (!value) (*rows_)[first].default_value = "-";
   }
   template <class T>
-  void Describe(const std::string& path, const std::vector<T>& /*value*/, const Spec& spec,
+  void Describe(const std::string& path, const std::vector<T>& value, const Spec& spec,
                 const char* doc) {
     if constexpr (Serializable<T, DocsWriter>) {
       rows_->push_back({path, "list", "[]", "", doc, spec.required});
@@ -262,7 +262,9 @@ class DocsWriter {
       T item{};
       item.Serialize(inner);
     } else {
-      rows_->push_back({path, "list", "[]", "", doc, spec.required});
+      std::string d = "[";
+      for (size_t i = 0; i < value.size(); ++i) d += (i ? ", " : "") + DefaultText(value[i]);
+      rows_->push_back({path, "list", d + "]", RangeText(T{}, spec), doc, spec.required});
     }
   }
 

@@ -126,3 +126,43 @@ TEST(BiLstm, RefusesFilesThatAreNotItsModels) {
 
 }  // namespace
 }  // namespace throwcam
+
+namespace throwcam {
+namespace {
+
+// Training stopped after 3 epochs (its last checkpoint at epoch 2) and resumed to 6 gives the
+// model of 6 epochs without a stop.
+TEST(BiLstm, ResumedTrainingGivesTheUninterruptedModel) {
+  const PredictionDataset data = SmallDataset(30);
+  BiLstmOptions o = TinyOptions();
+  o.max_epochs = 6;
+  TrainingResult whole;
+  const BiLstmPredictor uninterrupted = BiLstmPredictor::Train(data, o, 5, &whole);
+
+  const auto path = std::filesystem::temp_directory_path() / "throwcam_bilstm_resume.pt";
+  std::filesystem::remove(path);
+  TrainingCheckpoint checkpoint{path, 2, false};
+  BiLstmOptions first = o;
+  first.max_epochs = 3;
+  BiLstmPredictor::Train(data, first, 5, nullptr, {}, checkpoint);
+  ASSERT_TRUE(std::filesystem::exists(path));
+  checkpoint.resume = true;
+  TrainingResult resumed_result;
+  const BiLstmPredictor resumed = BiLstmPredictor::Train(data, o, 5, &resumed_result, {}, checkpoint);
+  ASSERT_EQ(resumed_result.history.size(), whole.history.size());
+  for (size_t i = 0; i < whole.history.size(); ++i)
+    EXPECT_EQ(resumed_result.history[i].validation_rmse_mm, whole.history[i].validation_rmse_mm) << i;
+  for (const PredictionSample& s : data.samples) {
+    const PredictedTrack a = uninterrupted.Predict(s.observed, s.future_t_s);
+    const PredictedTrack b = resumed.Predict(s.observed, s.future_t_s);
+    for (size_t k = 0; k < 5; ++k) EXPECT_EQ(a.future_m[k], b.future_m[k]);
+  }
+  // A checkpoint of another model is refused.
+  BiLstmOptions other = o;
+  other.units = 4;
+  EXPECT_THROW(BiLstmPredictor::Train(data, other, 5, nullptr, {}, checkpoint), ModelFileError);
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace throwcam

@@ -250,3 +250,47 @@ TEST_F(Cli, OutputsAreTheSameOnOneAndTwoThreadsAndOnARerun) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace throwcam_cli;  // NOLINT(google-build-using-namespace): test helpers
+
+// Kill -9 a training once it has checkpointed: --resume finishes it into the model and the
+// training history of an uninterrupted run.
+TEST_F(Resume, KilledTrainingResumesToTheUninterruptedModel) {
+  std::string study = SmallPredictionStudy(work_);
+  {
+    std::string text = ReadFile(study);
+    text.replace(text.find("max_epochs: 3"), 13, "max_epochs: 150, patience: 150");
+    std::ofstream(study) << text;
+  }
+  const std::string data = (work_ / "data").string();
+  ASSERT_EQ(RunThrowcam("dataset " + study + " --quiet --out " + data).exit_code, 0);
+  const std::string common = "train " + study + " --quiet --dataset " + data + " --checkpoint-every 5";
+  ASSERT_EQ(RunThrowcam(common + " --out " + (work_ / "whole").string()).exit_code, 0);
+
+  const fs::path out = work_ / "killed", checkpoint = work_ / "killed.checkpoint" / "training.pt";
+  const std::string pid_file = (work_ / "pid").string();
+  ASSERT_EQ(std::system((std::string(THROWCAM_EXE) + " " + common + " --out " + out.string() +
+                         " >/dev/null 2>&1 & echo $! > " + pid_file)
+                            .c_str()),
+            0);
+  for (int i = 0; i < 6000 && !fs::exists(checkpoint); ++i) usleep(10000);
+  ASSERT_TRUE(fs::exists(checkpoint)) << "the training never checkpointed";
+  ASSERT_EQ(std::system(("kill -9 " + ReadFile(pid_file).substr(0, ReadFile(pid_file).find('\n'))).c_str()), 0);
+  usleep(200000);
+  EXPECT_FALSE(fs::exists(out)) << "a killed training left output under the final name";
+
+  const RunResult r = RunThrowcam(common + " --resume --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(ReadFile(out / "training.csv"), ReadFile(work_ / "whole" / "training.csv"));
+  EXPECT_FALSE(fs::exists(work_ / "killed.checkpoint"));
+  // The same weights: the same predictions.
+  const std::string eval = "evaluate " + study + " --quiet --models bilstm --dataset " + data;
+  ASSERT_EQ(RunThrowcam(eval + " --model " + out.string() + " --out " + (work_ / "e1").string()).exit_code, 0);
+  ASSERT_EQ(RunThrowcam(eval + " --model " + (work_ / "whole").string() + " --out " + (work_ / "e2").string()).exit_code, 0);
+  EXPECT_EQ(ReadFile(work_ / "e1" / "metrics.csv"), ReadFile(work_ / "e2" / "metrics.csv"));
+  EXPECT_EQ(ReadFile(work_ / "e1" / "predictions.csv"), ReadFile(work_ / "e2" / "predictions.csv"));
+}
+
+}  // namespace
