@@ -337,7 +337,6 @@ int RunTrain(const CommonArgs& args, const TrainArgs& train) {
 
   nlohmann::json summary;
   summary["command"] = "train";
-  summary["resumed"] = train.resume && result.history.size() > 1;
   summary["study"] = study.name;
   summary["train_throws"] = data.Select(Split::kTrain).size();
   summary["validation_throws"] = data.Select(Split::kValidation).size();
