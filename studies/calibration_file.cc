@@ -63,6 +63,9 @@ Intrinsics ParseOpenCvCalibration(const std::string& text, const std::string& na
     }
   } catch (const cv::Exception& e) {
     Fail(name, "not an OpenCV calibration file (" + e.err + ")");
+  } catch (const std::exception&) {
+    // OpenCV's parser lets std::length_error out of some malformed keys (found by fuzzing).
+    Fail(name, "not an OpenCV calibration file");
   }
   try {
     Intrinsics in;
@@ -95,6 +98,10 @@ Intrinsics ParseOpenCvCalibration(const std::string& text, const std::string& na
     return in;
   } catch (const cv::Exception& e) {
     Fail(name, "cannot read the calibration (" + e.err + ")");
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception&) {
+    Fail(name, "cannot read the calibration");
   }
 }
 

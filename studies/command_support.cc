@@ -1,6 +1,7 @@
 #include "studies/command_support.h"
 
 #include <algorithm>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -20,6 +21,28 @@ std::filesystem::path OutputPathFor(const CommonArgs& args, const Study& study,
                                     const std::string& command) {
   if (!args.out_dir.empty()) return args.out_dir;
   return std::filesystem::path("runs") / study.name / command;
+}
+
+std::filesystem::path PrepareCheckpoint(const OutputDir& out, const std::string& resolved,
+                                        bool resume) {
+  namespace fs = std::filesystem;
+  const fs::path dir = out.final_path().string() + ".checkpoint";
+  const fs::path stamp = dir / "study.resolved.yaml";
+  if (resume && fs::exists(stamp)) {
+    std::ifstream in(stamp, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (text.str() != resolved) {
+      throw InputError(SourceLocation{dir.string(), 0, 0},
+                       "this checkpoint is of another study; remove it, or run without --resume "
+                       "to start afresh");
+    }
+    return dir;
+  }
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(stamp, std::ios::binary) << resolved;
+  return dir;
 }
 
 void WriteStandardFiles(const OutputDir& out, const Study& study, const nlohmann::json& summary) {

@@ -23,6 +23,11 @@ std::vector<int> SelectCameras(const Study& study, const std::string& names);
 // planner.objective_throws), and that objective, with the plan's view margin.
 std::vector<Trajectory> ObjectiveThrows(const Study& study);
 TrajectoryObjective MakeObjective(const Study& study);
+// The checkpoint folder of a long run, beside its output folder (OUT.checkpoint), kept until
+// the run is complete. With `resume`, an existing checkpoint must be of the same study (its
+// resolved text; InputError otherwise) and is kept; without, it is emptied.
+std::filesystem::path PrepareCheckpoint(const OutputDir& out, const std::string& resolved,
+                                        bool resume);
 // Writes study.resolved.yaml and summary.json (pretty, with a trailing newline).
 void WriteStandardFiles(const OutputDir& out, const Study& study, const nlohmann::json& summary);
 

@@ -48,6 +48,7 @@ struct GridArgs {
   std::string sensor = "analytic";  // or "image": the objective through the image pipeline
   int shard_index = 0;              // --shard i/N: points i, i + N, ... of a dense grid
   int shard_count = 1;
+  bool resume = false;  // reuse the points scored by an interrupted run
 };
 
 struct MergeArgs {

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <mutex>
 #include <optional>
 #include <sstream>
 
@@ -139,6 +141,71 @@ Feasibility ParseFeasibility(const std::string& text, const std::string& file) {
   throw InputError({file, 0, 0}, "unknown feasibility '" + text + "'");
 }
 
+// Every scored point of a grid run, appended to OUT.checkpoint/points.csv as it is scored
+// (full precision), so that --resume scores each point once however often the run is killed.
+class PointCache {
+ public:
+  PointCache(const std::filesystem::path& dir, bool resume) : path_(dir / "points.csv") {
+    if (resume) {
+      std::ifstream in(path_);
+      for (std::string line; std::getline(in, line);) {
+        std::vector<std::string> f;
+        std::stringstream fields(line);
+        for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
+        if (f.size() != 11 || f[10] != "end") continue;  // a line cut by the kill
+        try {
+          GridRecord r;
+          const Key k = {std::stoll(f[0]), std::stoll(f[1]), std::stoll(f[2])};
+          r.feasibility = ParseFeasibility(f[3], path_.string());
+          if (r.feasibility == Feasibility::kOk) {
+            r.value.total_mm = std::stod(f[4]);
+            for (size_t s = 0; s < 4; ++s) r.value.sub_mm[s] = std::stod(f[5 + s]);
+            r.value.lost_frames = std::stod(f[9]);
+          }
+          cached_[k] = r;
+        } catch (const std::exception&) {
+        }
+      }
+    }
+    out_.open(path_, std::ios::app);
+  }
+  size_t size() const { return cached_.size(); }
+  std::optional<GridRecord> Find(const Vec3& p) const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = cached_.find(KeyOf(p));
+    if (it == cached_.end()) return std::nullopt;
+    GridRecord r = it->second;
+    r.position_m = p;
+    return r;
+  }
+  void Add(const GridRecord& r) {
+    std::string line;
+    const Key k = KeyOf(r.position_m);
+    line = std::to_string(k[0]) + "," + std::to_string(k[1]) + "," + std::to_string(k[2]) + "," +
+           ToString(r.feasibility);
+    if (r.feasibility == Feasibility::kOk) {
+      line += "," + Exact(r.value.total_mm);
+      for (double e : r.value.sub_mm) line += "," + Exact(e);
+      line += "," + Exact(r.value.lost_frames);
+    } else {
+      line += ",,,,,,";
+    }
+    line += ",end";  // marks a whole line
+    const std::lock_guard<std::mutex> lock(mutex_);
+    out_ << line << "\n" << std::flush;
+  }
+
+ private:
+  using Key = std::array<long long, 3>;  // micrometres
+  static Key KeyOf(const Vec3& p) {
+    return {std::llround(p.x() * 1e6), std::llround(p.y() * 1e6), std::llround(p.z() * 1e6)};
+  }
+  std::filesystem::path path_;
+  std::map<Key, GridRecord> cached_;
+  mutable std::mutex mutex_;
+  std::ofstream out_;
+};
+
 }  // namespace
 
 // The objective measured through the image pipeline: the camera renders and detects the
@@ -183,6 +250,10 @@ int RunGrid(const CommonArgs& args, const GridArgs& grid) {
   const PlanningConstraints constraints(study.planner, NominalFlight(study, 10),
                                         study.object.radius_m);
   const Vec3 aim = study.launch.nominal.position_m;
+  const std::filesystem::path checkpoint =
+      PrepareCheckpoint(out, ResolvedStudyYaml(study) + "# sensor: " + grid.sensor + "\n",
+                        grid.resume);
+  PointCache cache(checkpoint, grid.resume);
   const long expected = grid.spacing_mm == 0
                             ? 600
                             : static_cast<long>(GridPoints(study.planner.box_min_m,
@@ -190,8 +261,7 @@ int RunGrid(const CommonArgs& args, const GridArgs& grid) {
                                                     .size() /
                                                 static_cast<size_t>(grid.shard_count));
   Progress progress("grid", expected, args.quiet);
-  const PlacementScore score = [&](const Vec3& p) {
-    progress.Tick();
+  const auto score_point = [&](const Vec3& p) {
     GridRecord r;
     r.position_m = p;
     // Position first: the launch point, where no aim is possible, is on the grid.
@@ -208,6 +278,13 @@ int RunGrid(const CommonArgs& args, const GridArgs& grid) {
     } else {
       r.value = ImagePipelineValue(study, camera, p, aim);
     }
+    return r;
+  };
+  const PlacementScore score = [&](const Vec3& p) {
+    progress.Tick();
+    if (std::optional<GridRecord> known = cache.Find(p)) return *known;
+    const GridRecord r = score_point(p);
+    cache.Add(r);
     return r;
   };
   if (sharded) {
@@ -248,6 +325,7 @@ int RunGrid(const CommonArgs& args, const GridArgs& grid) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     WriteStandardFiles(out, study, summary);
     out.Commit();
+    std::filesystem::remove_all(checkpoint);
     if (!args.quiet) {
       std::cout << "shard " << grid.shard_index << "/" << grid.shard_count << ": " << records.size()
                 << " of " << all.size() << " grid points\nwrote " << out.final_path().string()
@@ -261,6 +339,7 @@ int RunGrid(const CommonArgs& args, const GridArgs& grid) {
                            : DenseGridSearch(study.planner, grid.spacing_mm, score, grid.threads);
   WriteGridResult(args, loaded, out, result, grid.spacing_mm,
                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  std::filesystem::remove_all(checkpoint);
   return 0;
 }
 

@@ -116,6 +116,9 @@ int main(int argc, char** argv) {
   std::string shard;
   grid_cmd->add_option("--shard", shard,
                        "i/N: this machine's part of a dense grid split over N (join with merge)");
+  grid_cmd->add_flag("--resume", grid.resume,
+                     "continue an interrupted run: points it scored (kept in <out>.checkpoint) "
+                     "are not scored again");
 
   throwcam::MergeArgs merge;
   CLI::App* merge_cmd = app.add_subcommand(

@@ -165,12 +165,6 @@ std::optional<DatasetChunk> ReadChunk(const fs::path& path) {
   return c;
 }
 
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 }  // namespace
 
@@ -187,19 +181,8 @@ int RunDataset(const CommonArgs& args, const DatasetArgs& dataset) {
 
   // Checkpoints: one file per chunk of throws, beside the output folder, kept until the
   // dataset is whole. --resume reuses the chunks of an interrupted run of the same study.
-  const fs::path checkpoint = out.final_path().string() + ".checkpoint";
-  const std::string resolved = ResolvedStudyYaml(study) + "# sensor: " + sensor + "\n";
-  if (dataset.resume && fs::exists(checkpoint / "study.resolved.yaml")) {
-    if (ReadText(checkpoint / "study.resolved.yaml") != resolved) {
-      throw InputError(SourceLocation{checkpoint.string(), 0, 0},
-                       "this checkpoint is of another study or sensor; remove it, or run without "
-                       "--resume to start afresh");
-    }
-  } else {
-    fs::remove_all(checkpoint);
-    fs::create_directories(checkpoint);
-    std::ofstream(checkpoint / "study.resolved.yaml", std::ios::binary) << resolved;
-  }
+  const fs::path checkpoint = PrepareCheckpoint(
+      out, ResolvedStudyYaml(study) + "# sensor: " + sensor + "\n", dataset.resume);
 
   const int total = study.prediction.throws + study.prediction.TestThrows();
   const int every = dataset.checkpoint_every;
@@ -302,19 +285,7 @@ int RunTrain(const CommonArgs& args, const TrainArgs& train) {
   const BiLstmOptions& options = study.prediction.bilstm;
   const bool show = !args.quiet;
   // The training state is checkpointed beside the output folder until the model is saved.
-  const fs::path checkpoint = out.final_path().string() + ".checkpoint";
-  const std::string resolved = ResolvedStudyYaml(study);
-  if (train.resume && fs::exists(checkpoint / "study.resolved.yaml")) {
-    if (ReadText(checkpoint / "study.resolved.yaml") != resolved) {
-      throw InputError(SourceLocation{checkpoint.string(), 0, 0},
-                       "this checkpoint is of another study; remove it, or run without --resume "
-                       "to start afresh");
-    }
-  } else {
-    fs::remove_all(checkpoint);
-    fs::create_directories(checkpoint);
-    std::ofstream(checkpoint / "study.resolved.yaml", std::ios::binary) << resolved;
-  }
+  const fs::path checkpoint = PrepareCheckpoint(out, ResolvedStudyYaml(study), train.resume);
   TrainingCheckpoint checkpointing;
   checkpointing.path = checkpoint / "training.pt";
   checkpointing.every = train.checkpoint_every;

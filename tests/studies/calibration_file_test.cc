@@ -81,5 +81,16 @@ TEST(CalibrationFile, FuzzRegressionMatrixWithoutShape) {
             "1-16 and match the data");
 }
 
+// Found by fuzz/calibration_fuzz: a key written `:dt d` made OpenCV's parser throw
+// std::length_error, which escaped as a crash.
+TEST(CalibrationFile, FuzzRegressionMalformedKey) {
+  std::ifstream in(std::string(THROWCAM_SOURCE_DIR) +
+                   "/tests/data/fuzz-regressions/calibration-bad-key.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  ASSERT_FALSE(text.str().empty());
+  EXPECT_EQ(ErrorOf(text.str()).rfind("calib.yaml: ", 0), 0u);
+}
+
 }  // namespace
 }  // namespace throwcam

@@ -156,7 +156,10 @@ TEST_F(Cli, GridReportsFourPositionsAndRefusesAnInfeasibleProblem) {
   ASSERT_EQ(ok.exit_code, 0) << ok.err;
   EXPECT_EQ(ReadCsv(work_ / "g" / "best.csv").size(), 5u);  // header + 4 sub-trajectories
   EXPECT_NE(ReadFile(work_ / "g" / "summary.json").find("\"evaluations\""), std::string::npos);
+  // A keep-out over the whole search box (the study's own cameras, which would be inside it,
+  // left out).
   std::string text = ReadFile(study);
+  text = text.substr(0, text.find("cameras:"));
   text +=
       "\nplanner:\n  keep_out:\n    - name: everything\n      min_m: [-9, -9, -9]\n"
       "      max_m: [9, 9, 9]\n";

@@ -294,3 +294,43 @@ TEST_F(Resume, KilledTrainingResumesToTheUninterruptedModel) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace throwcam_cli;  // NOLINT(google-build-using-namespace): test helpers
+
+int LinesIn(const fs::path& p) {
+  std::ifstream in(p);
+  int n = 0;
+  for (std::string line; std::getline(in, line);) ++n;
+  return n;
+}
+
+// Kill -9 a grid through the image pipeline once it has scored some points: --resume scores
+// the rest and writes exactly the files of an uninterrupted run.
+TEST_F(Resume, KilledGridResumesToTheUninterruptedResult) {
+  const std::string study = SmallScene(work_, 1);  // one throw per placement
+  const std::string common = "grid " + study + " --quiet --threads 1 --spacing-mm 1000 --sensor image";
+  ASSERT_EQ(RunThrowcam(common + " --out " + (work_ / "whole").string()).exit_code, 0);
+
+  const fs::path out = work_ / "killed", points = work_ / "killed.checkpoint" / "points.csv";
+  const std::string pid_file = (work_ / "pid").string();
+  ASSERT_EQ(std::system((std::string(THROWCAM_EXE) + " " + common + " --out " + out.string() +
+                         " >/dev/null 2>&1 & echo $! > " + pid_file)
+                            .c_str()),
+            0);
+  for (int i = 0; i < 6000 && LinesIn(points) < 15; ++i) usleep(10000);
+  ASSERT_GE(LinesIn(points), 15) << "the grid never checkpointed";
+  ASSERT_EQ(std::system(("kill -9 " + ReadFile(pid_file).substr(0, ReadFile(pid_file).find('\n'))).c_str()), 0);
+  usleep(200000);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_LT(LinesIn(points), 60) << "the grid finished before it was killed";
+
+  const RunResult r = RunThrowcam(common + " --resume --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(ReadFile(out / "grid.csv"), ReadFile(work_ / "whole" / "grid.csv"));
+  EXPECT_EQ(ReadFile(out / "best.csv"), ReadFile(work_ / "whole" / "best.csv"));
+  EXPECT_FALSE(fs::exists(work_ / "killed.checkpoint"));
+}
+
+}  // namespace
