@@ -92,5 +92,16 @@ TEST(CalibrationFile, FuzzRegressionMalformedKey) {
   EXPECT_EQ(ErrorOf(text.str()).rfind("calib.yaml: ", 0), 0u);
 }
 
+// Found by fuzz/calibration_fuzz: OpenCV's own parser did not return on this input.
+TEST(CalibrationFile, FuzzRegressionParserHang) {
+  std::ifstream in(std::string(THROWCAM_SOURCE_DIR) +
+                   "/tests/data/fuzz-regressions/calibration-parser-hang.yaml",
+                   std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  ASSERT_FALSE(text.str().empty());
+  EXPECT_EQ(ErrorOf(text.str()).rfind("calib.yaml: ", 0), 0u);
+}
+
 }  // namespace
 }  // namespace throwcam
