@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <utility>
+#include <vector>
 
 namespace throwcam {
 
@@ -43,6 +45,11 @@ class Rng {
     return radius * std::cos(2.0 * 3.14159265358979323846 * u2);
   }
   std::uint64_t Bits() { return engine_(); }
+  // Fisher-Yates on the engine's own bits (std::shuffle's draws differ between libraries).
+  template <class T>
+  void Shuffle(std::vector<T>& v) {
+    for (size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[static_cast<size_t>(Bits() % i)]);
+  }
 
  private:
   double Unit() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }

@@ -196,8 +196,7 @@ BiLstmPredictor BiLstmPredictor::Train(const PredictionDataset& data, const BiLs
                            what.substr(0, what.find('\n')) + ")");
     }
     // The shuffles of the epochs done, drawn again: the stream continues where it stopped.
-    for (int epoch = 1; epoch < first_epoch; ++epoch)
-      for (size_t i = order.size() - 1; i > 0; --i) (void)rng.Bits();
+    for (int epoch = 1; epoch < first_epoch; ++epoch) rng.Shuffle(order);
   } else {
     r.history.push_back({0, 0.0, validation_rmse_mm(), elapsed()});
     r.best_validation_rmse_mm = r.history[0].validation_rmse_mm;
@@ -239,9 +238,7 @@ BiLstmPredictor BiLstmPredictor::Train(const PredictionDataset& data, const BiLs
   const bool already_stopped = resuming && since_best >= options.patience;
   for (int epoch = first_epoch; epoch <= options.max_epochs && !already_stopped; ++epoch) {
     std::iota(order.begin(), order.end(), 0);
-    for (size_t i = order.size() - 1; i > 0; --i) {  // Fisher-Yates, from our own seeded stream
-      std::swap(order[i], order[static_cast<size_t>(rng.Bits() % (i + 1))]);
-    }
+    rng.Shuffle(order);
     const torch::Tensor index = torch::tensor(order, torch::kInt64);
     double loss_sum = 0.0;
     std::int64_t batches = 0;

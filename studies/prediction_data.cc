@@ -59,8 +59,7 @@ DatasetBuild BuildDataset(const Study& study, const DatasetOptions& options) {
   std::vector<int> order(static_cast<size_t>(po.throws));
   std::iota(order.begin(), order.end(), 0);
   Rng rng(static_cast<std::uint64_t>(study.seed), kSplitTag);
-  for (size_t i = order.size() - 1; i > 0; --i)
-    std::swap(order[i], order[static_cast<size_t>(rng.Bits() % (i + 1))]);
+  rng.Shuffle(order);
   const auto validation_count = static_cast<size_t>(
       std::max(1.0, std::round(po.validation_fraction * po.throws)));
   std::vector<bool> is_validation(static_cast<size_t>(po.throws), false);
