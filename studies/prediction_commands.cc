@@ -101,16 +101,15 @@ Predictors MakePredictors(const std::vector<std::string>& names, const Study& st
           std::make_unique<PhysicsPredictor>(FlightPriorOf(study), study.prediction.physics);
     } else if (name == "parabola") {
       p.by_name[name] = std::make_unique<ParabolaPredictor>(FlightPriorOf(study));
-    } else if (name == "knn") {
-      THROWCAM_CHECK(data != nullptr, "k-NN needs the dataset");
+    } else {  // knn, mean: built from every throw that is not a test throw
+      THROWCAM_CHECK(data != nullptr, "the " + name + " baseline needs the dataset");
       std::vector<const PredictionSample*> train = data->Select(Split::kTrain);
       for (const PredictionSample* s : data->Select(Split::kValidation)) train.push_back(s);
-      p.by_name[name] = std::make_unique<KnnPredictor>(train, study.prediction.knn_neighbours);
-    } else if (name == "mean") {
-      THROWCAM_CHECK(data != nullptr, "the mean baseline needs the dataset");
-      std::vector<const PredictionSample*> train = data->Select(Split::kTrain);
-      for (const PredictionSample* s : data->Select(Split::kValidation)) train.push_back(s);
-      p.by_name[name] = std::make_unique<MeanFuturePredictor>(train);
+      if (name == "knn") {
+        p.by_name[name] = std::make_unique<KnnPredictor>(train, study.prediction.knn_neighbours);
+      } else {
+        p.by_name[name] = std::make_unique<MeanFuturePredictor>(train);
+      }
     }
   }
   return p;
@@ -352,6 +351,7 @@ int RunEvaluate(const CommonArgs& args, const EvaluateArgs& evaluate) {
       "final_rmse_max_mm");
   CsvWriter predictions("model,throw,frame,t_s,x_m,y_m,z_m,true_x_m,true_y_m,true_z_m");
   nlohmann::json models;
+  std::string table;  // what is printed: one line per model and test set
   std::vector<int> sets;
   for (int n : study.prediction.test_sets) sets.push_back(std::min(n, static_cast<int>(test.size())));
   for (const std::string& name : names) {
@@ -383,6 +383,11 @@ int RunEvaluate(const CommonArgs& args, const EvaluateArgs& evaluate) {
       metrics.Text(name).Int(n).Fixed(e.pooled.rmse_mm, 4).Fixed(e.pooled.mae_mm, 4);
       metrics.Fixed(e.pooled.final_rmse_mm, 4).Fixed(e.pooled.final_mae_mm, 4);
       metrics.Fixed(e.final_rmse_p95_mm, 4).Fixed(e.final_rmse_max_mm, 4).EndRow();
+      char line[200];
+      std::snprintf(line, sizeof(line), "%-9s %11d %10.3f %9.3f %16.3f %15.3f %13.3f\n",
+                    name.c_str(), n, e.pooled.rmse_mm, e.pooled.mae_mm, e.pooled.final_rmse_mm,
+                    e.pooled.final_mae_mm, latency_ms);
+      table += line;
       per_set[std::to_string(n)] = {{"rmse_mm", e.pooled.rmse_mm},
                                     {"mae_mm", e.pooled.mae_mm},
                                     {"final_rmse_mm", e.pooled.final_rmse_mm},
@@ -417,22 +422,7 @@ int RunEvaluate(const CommonArgs& args, const EvaluateArgs& evaluate) {
   if (!args.quiet) {
     std::cout << "model     test throws  RMSE (mm)  MAE (mm)  final RMSE (mm)  final MAE (mm)  "
                  "latency (ms)\n";
-    std::istringstream rows(metrics.str());
-    std::string line;
-    std::getline(rows, line);
-    while (std::getline(rows, line)) {
-      std::stringstream f(line);
-      std::string model, n, rmse, mae, frmse, fmae;
-      std::getline(f, model, ',');
-      std::getline(f, n, ',');
-      std::getline(f, rmse, ',');
-      std::getline(f, mae, ',');
-      std::getline(f, frmse, ',');
-      std::getline(f, fmae, ',');
-      std::printf("%-9s %11s %10.3f %9.3f %16.3f %15.3f %13.3f\n", model.c_str(), n.c_str(),
-                  std::stod(rmse), std::stod(mae), std::stod(frmse), std::stod(fmae),
-                  models[model]["latency_ms"].get<double>());
-    }
+    std::cout << table;
     std::cout << "wrote " << out.final_path().string()
               << "/{metrics.csv, predictions.csv, summary.json, study.resolved.yaml}\n";
   }
