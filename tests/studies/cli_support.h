@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -79,5 +80,25 @@ inline std::vector<std::vector<std::string>> ReadCsv(const fs::path& p) {
   return rows;
 }
 
+
+// Runs throwcam with `arguments` in the background and kill -9s it as soon as `ready()` holds
+// (polled every 10 ms, for 60 s at most), then gives the kill 0.2 s to land. Returns whether
+// `ready()` held; the run is killed either way.
+inline bool RunThrowcamAndKillWhen(const std::string& arguments, const fs::path& dir,
+                                   const std::function<bool()>& ready) {
+  const std::string pid_file = (dir / "pid").string();
+  if (std::system((std::string(THROWCAM_EXE) + " " + arguments + " >/dev/null 2>&1 & echo $! > " +
+                   pid_file)
+                      .c_str()) != 0) {
+    return false;
+  }
+  const std::string text = ReadFile(pid_file);
+  const std::string pid = text.substr(0, text.find('\n'));
+  bool was_ready = false;
+  for (int i = 0; i < 6000 && !(was_ready = ready()); ++i) usleep(10000);
+  const int killed = std::system(("kill -9 " + pid).c_str());
+  usleep(200000);
+  return was_ready && killed == 0;
+}
 
 }  // namespace throwcam_cli

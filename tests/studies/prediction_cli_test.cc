@@ -163,12 +163,6 @@ TEST_F(Resume, KilledDatasetResumesToTheUninterruptedResult) {
   ASSERT_EQ(RunThrowcam(common + " --out " + (work_ / "whole").string()).exit_code, 0);
 
   const fs::path out = work_ / "killed", checkpoint = work_ / "killed.checkpoint";
-  const std::string pid_file = (work_ / "pid").string();
-  ASSERT_EQ(std::system((std::string(THROWCAM_EXE) + " " + common + " --out " + out.string() +
-                         " >/dev/null 2>&1 & echo $! > " + pid_file)
-                            .c_str()),
-            0);
-  const std::string pid = ReadFile(pid_file).substr(0, ReadFile(pid_file).find('\n'));
   auto chunks = [&]() {
     int n = 0;
     if (fs::exists(checkpoint))
@@ -176,10 +170,8 @@ TEST_F(Resume, KilledDatasetResumesToTheUninterruptedResult) {
         n += e.path().extension() == ".csv" ? 1 : 0;
     return n;
   };
-  for (int i = 0; i < 6000 && chunks() < 2; ++i) usleep(10000);
+  RunThrowcamAndKillWhen(common + " --out " + out.string(), work_, [&] { return chunks() >= 2; });
   ASSERT_GE(chunks(), 2) << "the run never checkpointed";
-  ASSERT_EQ(std::system(("kill -9 " + pid).c_str()), 0);
-  usleep(200000);
   EXPECT_FALSE(fs::exists(out)) << "a killed run left output under the final name";
   const int kept = chunks();
   EXPECT_LT(kept, 5) << "the run finished before it was killed";
@@ -196,13 +188,7 @@ TEST_F(Resume, KilledDatasetResumesToTheUninterruptedResult) {
   EXPECT_FALSE(fs::exists(checkpoint)) << "the checkpoint outlived the finished dataset";
 
   // A checkpoint of another study is refused, not mixed in.
-  ASSERT_EQ(std::system((std::string(THROWCAM_EXE) + " " + common + " --out " + out.string() +
-                         " >/dev/null 2>&1 & echo $! > " + pid_file)
-                            .c_str()),
-            0);
-  for (int i = 0; i < 6000 && chunks() < 1; ++i) usleep(10000);
-  std::system(("kill -9 " + ReadFile(pid_file).substr(0, ReadFile(pid_file).find('\n'))).c_str());
-  usleep(200000);
+  RunThrowcamAndKillWhen(common + " --out " + out.string(), work_, [&] { return chunks() >= 1; });
   const std::string other = SmallPredictionStudy(work_, 10);
   const RunResult refused = RunThrowcam("dataset " + other + " --quiet --resume --checkpoint-every 5 --out " + out.string());
   EXPECT_EQ(refused.exit_code, 2);
@@ -270,15 +256,9 @@ TEST_F(Resume, KilledTrainingResumesToTheUninterruptedModel) {
   ASSERT_EQ(RunThrowcam(common + " --out " + (work_ / "whole").string()).exit_code, 0);
 
   const fs::path out = work_ / "killed", checkpoint = work_ / "killed.checkpoint" / "training.pt";
-  const std::string pid_file = (work_ / "pid").string();
-  ASSERT_EQ(std::system((std::string(THROWCAM_EXE) + " " + common + " --out " + out.string() +
-                         " >/dev/null 2>&1 & echo $! > " + pid_file)
-                            .c_str()),
-            0);
-  for (int i = 0; i < 6000 && !fs::exists(checkpoint); ++i) usleep(10000);
+  RunThrowcamAndKillWhen(common + " --out " + out.string(), work_,
+                         [&] { return fs::exists(checkpoint); });
   ASSERT_TRUE(fs::exists(checkpoint)) << "the training never checkpointed";
-  ASSERT_EQ(std::system(("kill -9 " + ReadFile(pid_file).substr(0, ReadFile(pid_file).find('\n'))).c_str()), 0);
-  usleep(200000);
   EXPECT_FALSE(fs::exists(out)) << "a killed training left output under the final name";
 
   const RunResult r = RunThrowcam(common + " --resume --out " + out.string());
@@ -314,15 +294,9 @@ TEST_F(Resume, KilledGridResumesToTheUninterruptedResult) {
   ASSERT_EQ(RunThrowcam(common + " --out " + (work_ / "whole").string()).exit_code, 0);
 
   const fs::path out = work_ / "killed", points = work_ / "killed.checkpoint" / "points.csv";
-  const std::string pid_file = (work_ / "pid").string();
-  ASSERT_EQ(std::system((std::string(THROWCAM_EXE) + " " + common + " --out " + out.string() +
-                         " >/dev/null 2>&1 & echo $! > " + pid_file)
-                            .c_str()),
-            0);
-  for (int i = 0; i < 6000 && LinesIn(points) < 15; ++i) usleep(10000);
+  RunThrowcamAndKillWhen(common + " --out " + out.string(), work_,
+                         [&] { return LinesIn(points) >= 15; });
   ASSERT_GE(LinesIn(points), 15) << "the grid never checkpointed";
-  ASSERT_EQ(std::system(("kill -9 " + ReadFile(pid_file).substr(0, ReadFile(pid_file).find('\n'))).c_str()), 0);
-  usleep(200000);
   EXPECT_FALSE(fs::exists(out));
   EXPECT_LT(LinesIn(points), 60) << "the grid finished before it was killed";
 
