@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/check.h"
+#include "imaging/pixel_coverage.h"
 #include "imaging/sphere_projection.h"
 
 namespace throwcam {
@@ -12,6 +13,16 @@ namespace {
 
 constexpr int kBankCount = 4;
 constexpr int kBankPad = 64;
+// Sub-rows per pixel of the coverage quadrature (midpoint rule on the outline's exact chords).
+constexpr int kCoverageRows = 32;
+
+// The rays (x, y, 1) that meet the sphere of radius r centred at c (camera frame, c_z > r)
+// form the cone Q(d) = (d . c)^2 - |d|^2 (|c|^2 - r^2) >= 0: the outline is the conic Q = 0.
+bool InsideOutline(const Vec2& xy, const Vec3& c, double r) {
+  const Vec3 d(xy.x(), xy.y(), 1.0);
+  const double dc = d.dot(c);
+  return dc * dc - d.squaredNorm() * (c.squaredNorm() - r * r) >= 0.0;
+}
 
 }  // namespace
 
@@ -123,9 +134,10 @@ cv::Mat Renderer::Render(const std::vector<Vec3>& positions_world, double radius
   for (size_t b = 0; b < centres_cam.size(); ++b) {
     for (int j = 0; j < ch; ++j) {
       for (int i = 0; i < cw; ++i) {
-        Vec3 unused;
         corner_hit[(b * ch + j) * cw + i] =
-            trace(Ray(region.x + i - 0.5, region.y + j - 0.5), centres_cam[b], &unused) ? 1 : 0;
+            InsideOutline(Ray(region.x + i - 0.5, region.y + j - 0.5), centres_cam[b], radius_m)
+                ? 1
+                : 0;
       }
     }
   }
@@ -142,30 +154,52 @@ cv::Mat Renderer::Render(const std::vector<Vec3>& positions_world, double radius
       Vec3 sum = missing * bg;
       bool any = false;
       for (size_t b = 0; b < centres_cam.size(); ++b) {
+        const Vec3& c = centres_cam[b];
         const unsigned char* hits = &corner_hit[b * ch * cw];
         const int corners = hits[j * cw + i] + hits[j * cw + i + 1] + hits[(j + 1) * cw + i] +
                             hits[(j + 1) * cw + i + 1];
         Vec3 shade;
-        if (corners == 4 && trace(Ray(u, v), centres_cam[b], &shade)) {
+        if (corners == 4 && trace(Ray(u, v), c, &shade)) {
           sum += shade;
           any = true;
           continue;
         }
-        Vec3 part = Vec3::Zero();
+        // The outline crosses the pixel: its area share exactly (up to the row quadrature),
+        // the shade as the mean over the covered ones of n x n rays.
+        const double coverage = PixelCoverage(u, v, c, radius_m);
+        if (coverage <= 0.0) {
+          sum += bg;
+          continue;
+        }
+        Vec3 covered_shade = Vec3::Zero();
         int covered = 0;
         for (int sy = 0; sy < n; ++sy) {
           for (int sx = 0; sx < n; ++sx) {
-            const Vec2 xy = Ray(u + (sx + 0.5) / n - 0.5, v + (sy + 0.5) / n - 0.5);
-            if (trace(xy, centres_cam[b], &shade)) {
-              part += shade;
+            if (trace(Ray(u + (sx + 0.5) / n - 0.5, v + (sy + 0.5) / n - 0.5), c, &shade)) {
+              covered_shade += shade;
               ++covered;
-            } else {
-              part += bg;
             }
           }
         }
-        sum += part / (n * n);
-        any |= covered > 0;
+        if (covered > 0) {
+          covered_shade /= covered;
+        } else {
+          // A sliver between the rays: the shade just inside the outline, on the way from the
+          // pixel's ray toward the ball's centre.
+          const Vec2 outside = Ray(u, v);
+          const Vec2 centre(c.x() / c.z(), c.y() / c.z());
+          double lo = 0.0;
+          double hi = 1.0;
+          for (int step = 0; step < 30; ++step) {
+            const double mid = 0.5 * (lo + hi);
+            (InsideOutline(outside + mid * (centre - outside), c, radius_m) ? hi : lo) = mid;
+          }
+          if (!trace(outside + hi * (centre - outside), c, &covered_shade)) {
+            covered_shade = options_.ambient * colour;
+          }
+        }
+        sum += (1.0 - coverage) * bg + coverage * covered_shade;
+        any = true;
       }
       if (!any) continue;  // background pixel: its noise is already in the frame
       const Vec3 value = sum / positions;
@@ -176,6 +210,32 @@ cv::Mat Renderer::Render(const std::vector<Vec3>& positions_world, double radius
     }
   }
   return frame;
+}
+
+double Renderer::PixelCoverage(int u, int v, const Vec3& c, double r) const {
+  // The pixel's rays as an affine map of its offsets (a, b) in [-1/2, 1/2]^2: exact for a lens
+  // without distortion, to second order in the pixel size with one.
+  const Intrinsics& in = camera_.intrinsics;
+  Vec3 d0;
+  Vec3 eu;
+  Vec3 ev;
+  if (ray_lut_.empty()) {
+    d0 = Vec3((u - in.cx_px) / in.fx_px, (v - in.cy_px) / in.fy_px, 1.0);
+    eu = Vec3(1.0 / in.fx_px, 0.0, 0.0);
+    ev = Vec3(0.0, 1.0 / in.fy_px, 0.0);
+  } else {
+    const Vec2 centre = Ray(u, v);
+    d0 = Vec3(centre.x(), centre.y(), 1.0);
+    const Vec2 du = Ray(u + 0.5, v) - Ray(u - 0.5, v);
+    const Vec2 dv = Ray(u, v + 0.5) - Ray(u, v - 0.5);
+    eu = Vec3(du.x(), du.y(), 0.0);
+    ev = Vec3(dv.x(), dv.y(), 0.0);
+  }
+  // The cone Q(d) = d^T (c c^T - k I) d >= 0 (see InsideOutline) in the pixel's offsets.
+  Mat3 E;
+  E << eu, ev, d0;
+  const Mat3 K = c * c.transpose() - (c.squaredNorm() - r * r) * Mat3::Identity();
+  return ConicPixelCoverage(E.transpose() * K * E, kCoverageRows);
 }
 
 void Renderer::AddNoise(cv::Mat& frame, Rng& rng) const {

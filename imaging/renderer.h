@@ -1,5 +1,5 @@
-// Renders the frames a camera would take of the ball: per-pixel ray-sphere coverage with
-// supersampling (so off-axis balls are ellipses and balls at the border are cut), Lambertian
+// Renders the frames a camera would take of the ball: per-pixel area coverage of the sphere's
+// exact outline (so off-axis balls are ellipses and balls at the border are cut), Lambertian
 // shading plus ambient light, the object's colour over the plant background, optional motion
 // blur over the exposure, Gaussian sensor noise and 8-bit quantisation.
 #pragma once
@@ -18,7 +18,7 @@
 namespace throwcam {
 
 struct RenderOptions {
-  int supersampling = 4;    // n x n rays per pixel
+  int supersampling = 4;    // n x n rays per edge pixel give its shade (coverage is exact)
   double exposure_s = 0.0;  // 0: no motion blur
   int blur_samples = 8;     // ball positions averaged over the exposure
   double ambient = 0.6;     // share of light that does not depend on the surface normal
@@ -27,7 +27,8 @@ struct RenderOptions {
 
   template <class Archive>
   void Serialize(Archive& a) {
-    a.Field("supersampling", supersampling, Spec().InRange(1, 16), "n x n rays per pixel");
+    a.Field("supersampling", supersampling, Spec().InRange(1, 16),
+            "n x n rays per edge pixel for its shade; its coverage is exact");
     a.Field("exposure_s", exposure_s, Spec().InRange(0, 0.1), "exposure time (motion blur)");
     a.Field("blur_samples", blur_samples, Spec().InRange(1, 64),
             "positions averaged over the exposure");
@@ -56,6 +57,9 @@ class Renderer {
  private:
   // Normalised ray (x, y) through pixel coordinates (u, v), honouring distortion.
   Vec2 Ray(double u, double v) const;
+  // Share of pixel (u, v) the ball centred at c (camera frame) covers: the exact chords of
+  // its outline along 32 sub-rows.
+  double PixelCoverage(int u, int v, const Vec3& c, double r) const;
   // Background plus a window of the noise bank.
   void AddNoise(cv::Mat& frame, Rng& rng) const;
 
