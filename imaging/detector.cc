@@ -1,5 +1,6 @@
 #include "imaging/detector.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
@@ -7,6 +8,7 @@
 #include <vector>
 
 #include "core/check.h"
+#include "imaging/pixel_coverage.h"
 
 namespace throwcam {
 
@@ -208,14 +210,117 @@ struct OutlineFrame {
     return Vec2(in.fx_px * xy.x() + in.cx_px, in.fy_px * xy.y() + in.cy_px);
   }
   Vec2 ToCircle(const Vec2& p) const { return pivot + to_circle * (Ideal(p) - pivot); }
-  Vec2 FromCircle(const Vec2& p) const {
-    const Vec2 ideal = pivot + from_circle * (p - pivot);
+  Vec2 FromIdeal(const Vec2& ideal) const {
     if (!*intrinsics || !(*intrinsics)->HasDistortion()) return ideal;
     const Intrinsics& in = **intrinsics;
     return in.PixelFromNormalized(
         Vec2((ideal.x() - in.cx_px) / in.fx_px, (ideal.y() - in.cy_px) / in.fy_px));
   }
+  Vec2 FromCircle(const Vec2& p) const { return FromIdeal(pivot + from_circle * (p - pivot)); }
+  // d Ideal / d pixel at p (the identity for a lens without distortion).
+  Mat2 IdealJacobian(const Vec2& p) const {
+    if (!*intrinsics || !(*intrinsics)->HasDistortion()) return Mat2::Identity();
+    Mat2 j;
+    j.col(0) = Ideal(p + Vec2(0.5, 0)) - Ideal(p - Vec2(0.5, 0));
+    j.col(1) = Ideal(p + Vec2(0, 0.5)) - Ideal(p - Vec2(0, 0.5));
+    return j;
+  }
 };
+
+// Sub-rows of the coverage quadrature: the renderer's.
+constexpr int kCoverageRows = 16;
+
+// Fits the outline model to the measured coverage of the pixels near the edge: the ellipse
+// {x : |T (x - m)| <= rho} in ideal pixels, T the stretch the camera fixes (OutlineFrame),
+// centre m and size rho free, each pixel predicted as the area share of it inside
+// (pixel_coverage.h). Weighted Gauss-Newton, the weights the pixels' coverage precision, cut
+// down for residuals far above the noise (what the background model misses). Free of the
+// edge-crossing method's dependence on where the outline falls on the pixel grid.
+bool FitCoverage(const cv::Mat& coverage, const cv::Mat& precision, const cv::Rect& window,
+                 const OutlineFrame& frame, Vec2* m, double* rho) {
+  const Mat2 T = frame.to_circle;
+  const Mat2 M = T.transpose() * T;
+  // Only pixels the outline crosses carry information on it; |T v| <= |T| |v| bounds how far
+  // (circle frame) a pixel's corners lie from its centre. The outline may move half a pixel.
+  const double crossing = 0.75 * T.norm() + 0.05;
+  constexpr double kMoves = 0.5;
+  constexpr double kHuber = 0.1;  // residuals in coverage beyond this are down-weighted
+  struct Pixel {
+    Vec2 ideal;
+    Mat2 jacobian;
+    double coverage;
+    double precision;
+  };
+  // The pixels near the outline, gathered again whenever it has moved by more than kMoves.
+  std::vector<Pixel> pixels;
+  Vec2 gathered_m = *m;
+  double gathered_rho = *rho;
+  auto gather = [&]() {
+    pixels.clear();
+    gathered_m = *m;
+    gathered_rho = *rho;
+    for (int y = 0; y < window.height; ++y) {
+      const auto* c = coverage.ptr<float>(y);
+      const auto* w = precision.ptr<float>(y);
+      for (int x = 0; x < window.width; ++x) {
+        if (w[x] <= 0.0F) continue;
+        const Vec2 pixel(window.x + x, window.y + y);
+        const Vec2 ideal = frame.Ideal(pixel);
+        if (std::abs((T * (ideal - *m)).norm() - *rho) > crossing + kMoves) continue;
+        pixels.push_back({ideal, frame.IdealJacobian(pixel), c[x], w[x]});
+      }
+    }
+  };
+  gather();
+  for (int iteration = 0; iteration < 16; ++iteration) {
+    if ((*m - gathered_m).norm() + std::abs(*rho - gathered_rho) > kMoves) gather();
+    Mat3 normal = Mat3::Zero();
+    Vec3 rhs = Vec3::Zero();
+    for (const Pixel& p : pixels) {
+      const Vec2 q = p.ideal - *m;
+      const double distance = (T * q).norm() - *rho;
+      double model = distance < 0 ? 1.0 : 0.0;
+      Vec3 gradient = Vec3::Zero();
+      if (std::abs(distance) < crossing) {
+        const Mat2& J = p.jacobian;
+        Mat3 S;
+        S.topLeftCorner<2, 2>() = -J.transpose() * M * J;
+        S.topRightCorner<2, 1>() = -J.transpose() * M * q;
+        S.bottomLeftCorner<1, 2>() = S.topRightCorner<2, 1>().transpose();
+        S(2, 2) = *rho * *rho - q.dot(M * q);
+        std::array<Mat3, 3> dS;
+        for (int k = 0; k < 2; ++k) {
+          const Vec2 mk = M.col(k);
+          Mat3& d = dS[static_cast<size_t>(k)];
+          d.setZero();
+          d.topRightCorner<2, 1>() = J.transpose() * mk;
+          d.bottomLeftCorner<1, 2>() = d.topRightCorner<2, 1>().transpose();
+          d(2, 2) = 2.0 * q.dot(mk);
+        }
+        dS[2].setZero();
+        dS[2](2, 2) = 2.0 * *rho;
+        model = ConicPixelCoverage(S, kCoverageRows, dS, &gradient);
+      }
+      const double residual = p.coverage - model;
+      double weight = p.precision;
+      if (std::abs(residual) > kHuber) weight *= kHuber / std::abs(residual);
+      normal += weight * gradient * gradient.transpose();
+      rhs += weight * residual * gradient;
+    }
+    // Too little of the outline to fix all three (e.g. most of it over the ball's own hue).
+    const Eigen::SelfAdjointEigenSolver<Mat3> eigen(normal);
+    if (!(eigen.eigenvalues()(0) > 1e-6 * eigen.eigenvalues()(2)) ||
+        !(eigen.eigenvalues()(2) > 0.0)) {
+      return false;
+    }
+    const Vec3 step = normal.ldlt().solve(rhs);
+    if (!step.allFinite()) return false;
+    *m += step.head<2>();
+    *rho += step.z();
+    if (step.norm() < 1e-4) return *rho > 0;
+  }
+  return *rho > 0;
+}
 
 OutlineFrame MakeOutlineFrame(const std::optional<Intrinsics>& intrinsics, const Vec2& centre) {
   OutlineFrame f;
@@ -349,11 +454,15 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
   // parallel, (c s, c) is the least-squares solution of [F, -B] (a, b) = I - B, free of the
   // shading. Where they are nearly parallel, c is the projection on F - B (s taken as 1).
   cv::Mat coverage(window.size(), CV_32F);
+  // Each pixel's coverage precision, 1 / var(c) up to the sensor's noise variance; zero where
+  // the coverage cannot be told from shading.
+  cv::Mat precision(window.size(), CV_32F);
   const double ff = ball.squaredNorm();
   for (int y = 0; y < window.height; ++y) {
     const auto* f = frame.ptr<cv::Vec3b>(window.y + y) + window.x;
     const auto* b = background_.ptr<cv::Vec3b>(window.y + y) + window.x;
     auto* c = coverage.ptr<float>(y);
+    auto* w = precision.ptr<float>(y);
     for (int x = 0; x < window.width; ++x) {
       const Vec3 bg(b[x][0], b[x][1], b[x][2]);
       const Vec3 diff = Vec3(f[x][0], f[x][1], f[x][2]) - bg;
@@ -362,9 +471,11 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
       const double det = ff * bb - fb * fb;
       if (det > 0.05 * ff * bb) {
         c[x] = static_cast<float>((ff * -bg.dot(diff) + fb * ball.dot(diff)) / det);
+        w[x] = static_cast<float>(det / ff);
       } else {
         const Vec3 e = ball - bg;
         c[x] = static_cast<float>(diff.dot(e) / std::max(e.squaredNorm(), 100.0));
+        w[x] = 0.0F;
       }
     }
   }
@@ -389,8 +500,35 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
     d.radius_px = std::sqrt(m00 / kPi);
   };
 
+  // Whether the outline found accounts for the ball: just outside it, the coverage must be
+  // measurable and near zero. A fragment of a ball whose rest lies over clutter of its own
+  // hue (or that the mask cut) fails, and is reported rather than measured.
+  auto check_outline = [&]() {
+    int ring = 0;
+    int ball_outside = 0;
+    int unknown = 0;
+    for (int y = 0; y < window.height; ++y) {
+      const auto* c = coverage.ptr<float>(y);
+      const auto* w = precision.ptr<float>(y);
+      for (int x = 0; x < window.width; ++x) {
+        const double distance =
+            (Vec2(window.x + x, window.y + y) - d.center_px).norm() - d.radius_px;
+        if (distance < 0.75 || distance > 2.5) continue;
+        ++ring;
+        if (w[x] <= 0.0F) {
+          ++unknown;
+        } else if (c[x] > 0.5F) {
+          ++ball_outside;
+        }
+      }
+    }
+    const bool whole =
+        ring > 0 && ball_outside <= 0.15 * ring && ball_outside + unknown <= 0.5 * ring;
+    if (!whole && d.status == DetectionStatus::kFound) d.status = DetectionStatus::kLowContrast;
+  };
   if (options_.refinement == "moments" || r0 < 3.0) {
     moments();
+    check_outline();
     return;
   }
   // Fits the outline from rays cast from (cs, rs).
@@ -488,10 +626,29 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
   }
   if (!(radius > 0.5 * r0 && radius < 2.0 * r0 + 2.0)) {
     moments();
+    check_outline();
     return;
+  }
+  // Polish: the outline model fitted to every pixel's coverage near the edge.
+  {
+    const OutlineFrame frame_map = MakeOutlineFrame(intrinsics_, centre);
+    Vec2 m = frame_map.Ideal(centre);
+    double rho = radius / frame_map.radius_scale;
+    if (FitCoverage(coverage, precision, window, frame_map, &m, &rho)) {
+      const Vec2 polished = frame_map.FromIdeal(m);
+      const double polished_radius = rho * frame_map.radius_scale;
+      // The edge points placed the outline to a fraction of a pixel; a fit that runs far off
+      // has found something else.
+      const double reach = 0.5 + 0.25 * radius;
+      if ((polished - centre).norm() < reach && std::abs(polished_radius - radius) < reach) {
+        centre = polished;
+        radius = polished_radius;
+      }
+    }
   }
   d.center_px = centre;
   d.radius_px = radius;
+  check_outline();
 }
 
 }  // namespace throwcam

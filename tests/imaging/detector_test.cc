@@ -58,14 +58,69 @@ Errors Measure(const Scene& s, const DetectorOptions& options, double distance, 
   return e;
 }
 
-TEST(Detector, RefinedRecoversTheOutlineToHundredthsOfAPixel) {
+TEST(Detector, RefinedRecoversTheOutlineToThousandthsOfAPixel) {
   const Scene s = MakeScene(false);
   for (double distance : {1.0, 3.0}) {
     const Errors e = Measure(s, DetectorOptions{}, distance, 20);
     EXPECT_GE(e.found, 15);
-    EXPECT_LT(e.center_rms, 0.04) << distance;
-    EXPECT_LT(e.radius_rms, 0.04) << distance;
+    EXPECT_LT(e.center_rms, 0.01) << distance;
+    EXPECT_LT(e.radius_rms, 0.01) << distance;
   }
+}
+
+// Wherever the outline falls on the pixel grid, the refined detector finds it without bias:
+// noise-free frames of the ball stepped across one pixel, at three sizes.
+TEST(Detector, RefinedIsUnbiasedWhereverTheOutlineFallsOnThePixelGrid) {
+  const Scene s = MakeScene(false);
+  Renderer renderer(s.camera, s.background, RenderOptions{}, 0.0, 7);
+  BallDetector detector(s.background, DetectorOptions{}, s.camera.intrinsics);
+  Rng rng(54, 1);
+  for (double distance : {0.8, 2.0, 4.5}) {
+    double worst_center = 0;
+    double worst_radius = 0;
+    const double pixel_m = distance / 1000.0;  // one pixel at this distance (f = 1000 px)
+    for (int step = 0; step < 16; ++step) {
+      const Vec3 x(0.03 + pixel_m * (step % 4) / 4.0, distance - 0.5,
+                   0.1 + 0.02 + pixel_m * (step / 4) / 4.0);
+      const auto truth = PredictSphere(s.camera, x, kRadius);
+      const Detection d = detector.Detect(renderer.Render({x}, kRadius, kYellow, rng));
+      ASSERT_EQ(d.status, DetectionStatus::kFound) << distance << " " << step;
+      worst_center = std::max(worst_center, (d.center_px - truth->center_px).norm());
+      worst_radius = std::max(worst_radius, std::abs(d.radius_px - truth->radius_px));
+    }
+    // 8-bit rounding of the edge pixels, without noise to dither it, leaves up to 2.5 mpx
+    // (the edge-crossing fit alone: 30 mpx).
+    EXPECT_LT(worst_center, 0.003) << distance;
+    EXPECT_LT(worst_radius, 0.003) << distance;
+  }
+}
+
+// Half of the outline over a patch of the ball's own colour: either the rest places it to
+// the noise, or the detector says it cannot; never a fragment passed off as the ball.
+TEST(Detector, ABallOverItsOwnColourIsMeasuredOrReportedNeverGuessed) {
+  Scene s = MakeScene(false);
+  const cv::Scalar own(kYellow[2], kYellow[1], kYellow[0]);
+  Rng rng(56, 1);
+  int measured = 0;
+  for (int trial = 0; trial < 24; ++trial) {
+    const Vec3 x(rng.Symmetric(0.05), 1.0 + rng.Uniform(0, 1.5), 0.1 + rng.Symmetric(0.05));
+    const auto truth = PredictSphere(s.camera, x, kRadius);
+    cv::Mat background = s.background.clone();
+    // A patch of the ball's colour up to a line through the ball, a varying share of it.
+    const int cut = static_cast<int>(truth->center_px.x() + rng.Symmetric(0.8) * truth->radius_px);
+    cv::rectangle(background, cv::Rect(0, 0, cut, 480), own, cv::FILLED);
+    Renderer renderer(s.camera, background, RenderOptions{}, 2.0, 7);
+    BallDetector detector(background, DetectorOptions{}, s.camera.intrinsics);
+    const Detection d = detector.Detect(renderer.Render({x}, kRadius, kYellow, rng));
+    if (d.status != DetectionStatus::kFound) {
+      EXPECT_EQ(d.status, DetectionStatus::kLowContrast) << trial;
+      continue;
+    }
+    ++measured;
+    EXPECT_LT((d.center_px - truth->center_px).norm(), 0.1) << trial;
+    EXPECT_LT(std::abs(d.radius_px - truth->radius_px), 0.1) << trial;
+  }
+  EXPECT_GE(measured, 6);
 }
 
 TEST(Detector, RefinedBeatsThePapersHoughOnAClutteredPlant) {
@@ -127,7 +182,8 @@ TEST(Renderer, CoverageIsExactlyTheOutlineArea) {
   const double green_contrast = kYellow[1] - 120.0;
   const double area = cv::sum(diff)[1] / green_contrast;
   const auto truth = PredictSphere(s.camera, x, kRadius);
-  EXPECT_NEAR(area, kPi * truth->radius_px * truth->radius_px, 0.01 * area);
+  // Coverage is exact; what is left is 8-bit rounding of the edge pixels.
+  EXPECT_NEAR(area, kPi * truth->radius_px * truth->radius_px, 1e-4 * area);
 }
 
 TEST(Renderer, MotionBlurSpreadsTheBallAlongItsPathAndKeepsItsArea) {
