@@ -22,15 +22,15 @@ namespace throwcam {
 // `throwcam calibrate-noise studies/paper/scene.yaml --samples 20000` (sigma matched to the
 // mean absolute error; see calibrate_noise_command.cc).
 struct NoiseModel {
-  std::vector<double> radius_px = {5.767,  6.903,  9.779,  13.856, 19.608,
-                                   27.663, 39.257, 55.130, 77.516, 102.864};
-  std::vector<double> sigma_center_px = {0.0430, 0.0314, 0.0169, 0.0145, 0.0127,
-                                         0.0121, 0.0118, 0.0124, 0.0133, 0.0137};
-  std::vector<double> sigma_radius_px = {0.0543, 0.0335, 0.0134, 0.0116, 0.0099,
-                                         0.0104, 0.0098, 0.0105, 0.0107, 0.0110};
+  std::vector<double> radius_px = {5.766,  6.903,  9.782,  13.857, 19.605,
+                                   27.664, 39.254, 55.137, 77.447, 102.686};
+  std::vector<double> sigma_center_px = {0.00584, 0.00552, 0.00441, 0.00379, 0.00317,
+                                         0.00268, 0.00221, 0.00183, 0.00175, 0.00191};
+  std::vector<double> sigma_radius_px = {0.00482, 0.00472, 0.00366, 0.00290, 0.00241,
+                                         0.00201, 0.00164, 0.00134, 0.00127, 0.00135};
   // The detector's mean radius error, removed from every image-pipeline measurement.
-  std::vector<double> bias_radius_px = {-0.0450, -0.0308, -0.0151, -0.0100, -0.0073,
-                                        -0.0063, -0.0053, -0.0054, -0.0045, -0.0039};
+  std::vector<double> bias_radius_px = {0.00007,  -0.00012, -0.00005, -0.00003, 0.00000,
+                                        -0.00008, -0.00001, -0.00003, -0.00013, -0.00030};
   double min_radius_px = 1.5;     // smaller balls are not detected
   double border_margin_px = 1.5;  // outlines closer to the border are taken as cut by it
 
