@@ -504,6 +504,10 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
   // measurable and near zero. A fragment of a ball whose rest lies over clutter of its own
   // hue (or that the mask cut) fails, and is reported rather than measured.
   auto check_outline = [&]() {
+    // Distances to the outline in the frame where it is a circle (an off-axis ball's outline
+    // is an ellipse: 4 % longer one way at 16 degrees, 2 px at a radius of 100 px).
+    const OutlineFrame outline = MakeOutlineFrame(intrinsics_, d.center_px);
+    const double rho = d.radius_px / outline.radius_scale;
     int ring = 0;
     int ball_outside = 0;
     int unknown = 0;
@@ -512,7 +516,7 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
       const auto* w = precision.ptr<float>(y);
       for (int x = 0; x < window.width; ++x) {
         const double distance =
-            (Vec2(window.x + x, window.y + y) - d.center_px).norm() - d.radius_px;
+            (outline.ToCircle(Vec2(window.x + x, window.y + y)) - outline.pivot).norm() - rho;
         if (distance < 0.75 || distance > 2.5) continue;
         ++ring;
         if (w[x] <= 0.0F) {

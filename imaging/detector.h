@@ -8,6 +8,11 @@
 //            F: the ball's colour): an ellipse fitted to the c = 1/2 crossings along rays from
 //            the centre ("edge_ellipse": the ellipse whose shape the camera fixes, so three
 //            parameters, fitted robustly), or the zeroth and first moments of c ("moments").
+//            The ellipse is then polished by fitting every edge pixel's predicted area
+//            coverage (pixel_coverage.h) to c, weighted by its colour contrast: free of the
+//            edge crossings' dependence on where the outline falls on the pixel grid. An
+//            outline with ball, or unmeasurable pixels, just outside it is a fragment of the
+//            ball and is reported as low contrast.
 // Either way the result is the outline's centre and sqrt(a b), which the sphere model predicts.
 #pragma once
 

@@ -95,6 +95,29 @@ TEST(Detector, RefinedIsUnbiasedWhereverTheOutlineFallsOnThePixelGrid) {
   }
 }
 
+// A near ball far off the optical axis of a wide lens (f = 500 px): an outline of 60 px
+// radius that is 10 % longer one way than the other. Found, and placed to the noise (the
+// fragment check works in the ellipse's own frame; on a circle of radius sqrt(a b) the ball
+// would reach 3 px beyond it and be taken for a fragment).
+TEST(Detector, ALargeOffAxisBallIsFoundAndPlacedToTheNoise) {
+  Scene s = MakeScene(false);
+  SensorOptions wide;
+  wide.focal_length_m = 3e-3;
+  s.camera.intrinsics = Intrinsics::Ideal(wide);
+  s.camera.pose = CameraPose::LookAt(Vec3::Zero(), Vec3(0, 1, 0));
+  Renderer renderer(s.camera, s.background, RenderOptions{}, 2.0, 7);
+  BallDetector detector(s.background, DetectorOptions{}, s.camera.intrinsics);
+  Rng rng(57, 1);
+  for (const Vec3& x : {Vec3(-0.12, 0.27, -0.03), Vec3(0.115, 0.26, 0.04)}) {
+    const auto truth = PredictSphere(s.camera, x, kRadius);
+    ASSERT_GT(truth->radius_px, 55.0);
+    const Detection d = detector.Detect(renderer.Render({x}, kRadius, kYellow, rng));
+    ASSERT_EQ(d.status, DetectionStatus::kFound);
+    EXPECT_LT((d.center_px - truth->center_px).norm(), 0.01);
+    EXPECT_LT(std::abs(d.radius_px - truth->radius_px), 0.01);
+  }
+}
+
 // Half of the outline over a patch of the ball's own colour: either the rest places it to
 // the noise, or the detector says it cannot; never a fragment passed off as the ball.
 TEST(Detector, ABallOverItsOwnColourIsMeasuredOrReportedNeverGuessed) {
