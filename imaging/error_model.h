@@ -22,15 +22,15 @@ namespace throwcam {
 // `throwcam calibrate-noise studies/paper/scene.yaml --samples 20000` (sigma matched to the
 // mean absolute error; see calibrate_noise_command.cc).
 struct NoiseModel {
-  std::vector<double> radius_px = {5.766,  6.903,  9.782,  13.857, 19.605,
-                                   27.664, 39.254, 55.137, 77.447, 102.686};
-  std::vector<double> sigma_center_px = {0.00584, 0.00552, 0.00441, 0.00379, 0.00317,
-                                         0.00268, 0.00221, 0.00183, 0.00175, 0.00191};
-  std::vector<double> sigma_radius_px = {0.00482, 0.00472, 0.00366, 0.00290, 0.00241,
-                                         0.00201, 0.00164, 0.00134, 0.00127, 0.00135};
+  std::vector<double> radius_px = {5.766,  6.902,  9.781,  13.855, 19.604,
+                                   27.664, 39.253, 55.137, 77.510, 102.864};
+  std::vector<double> sigma_center_px = {0.00584, 0.00548, 0.00441, 0.00379, 0.00317,
+                                         0.00268, 0.00221, 0.00183, 0.00176, 0.00197};
+  std::vector<double> sigma_radius_px = {0.00482, 0.00468, 0.00366, 0.00291, 0.00240,
+                                         0.00201, 0.00164, 0.00134, 0.00128, 0.00138};
   // The detector's mean radius error, removed from every image-pipeline measurement.
-  std::vector<double> bias_radius_px = {0.00007,  -0.00012, -0.00005, -0.00003, 0.00000,
-                                        -0.00008, -0.00001, -0.00003, -0.00013, -0.00030};
+  std::vector<double> bias_radius_px = {0.00007,  -0.00011, -0.00004, -0.00003, -0.00000,
+                                        -0.00008, -0.00001, -0.00003, -0.00013, -0.00032};
   double min_radius_px = 1.5;     // smaller balls are not detected
   double border_margin_px = 1.5;  // outlines closer to the border are taken as cut by it
 
