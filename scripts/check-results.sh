@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates the fast sections of results/ (all but prediction) into build/results-check
 # and checks that they equal the committed ones byte for byte, timings aside (the wall_s and
-# latency_ms fields of summary.json).
+# latency_ms fields of summary.json), and that every committed CSV has no blank lines.
 #   scripts/check-results.sh [build dir]     (default build/release)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -33,6 +33,10 @@ for section in table3 table4 plan drag; do
     [ -f "results/$rel" ] || { echo "check-results: $rel is generated but not committed"; status=1; }
   done < <(find "$out/$section" -type f -print0)
 done
+# Every published table reads as CSV: a header and one line per row, no blank lines.
+while IFS= read -r -d '' file; do
+  if grep -qn '^$' "$file"; then echo "check-results: $file has blank lines"; status=1; fi
+done < <(find results -name '*.csv' -print0)
 if [ "$status" -ne 0 ]; then
   echo "check-results: regenerate with 'build/release/studies/throwcam report' and commit results/"
 fi

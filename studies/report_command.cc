@@ -85,7 +85,7 @@ class Table {
       : header_(std::move(header)), csv_(Join(csv_header, ",")) {}
   void Row(const std::vector<std::string>& markdown, const std::vector<std::string>& csv) {
     rows_.push_back(markdown);
-    csv_ += Join(csv, ",") + "\n";
+    csv_ += Join(csv, ",");  // Join ends a CSV line
   }
   std::string Markdown() const {
     std::string s = "| " + Join(header_, " | ") + " |\n|";
