@@ -146,6 +146,32 @@ TEST(Detector, ABallOverItsOwnColourIsMeasuredOrReportedNeverGuessed) {
   EXPECT_GE(measured, 6);
 }
 
+// Most of the outline over a cardboard box whose colour is nearly parallel to the ball's in
+// RGB (little contrast once shading is taken out): still measured, to the noise, in at least
+// three trials of four.
+TEST(Detector, ABallOverANearlyMatchingBoxIsStillMeasured) {
+  Scene s = MakeScene(false);
+  const cv::Scalar cardboard(80, 125, 170);  // BGR
+  Rng rng(58, 1);
+  int measured = 0;
+  const int trials = 16;
+  for (int trial = 0; trial < trials; ++trial) {
+    const Vec3 x(rng.Symmetric(0.05), 1.0 + rng.Uniform(0, 1.5), 0.1 + rng.Symmetric(0.05));
+    const auto truth = PredictSphere(s.camera, x, kRadius);
+    cv::Mat background = s.background.clone();
+    const int cut = static_cast<int>(truth->center_px.x() + rng.Uniform(0.3, 0.7) * truth->radius_px);
+    cv::rectangle(background, cv::Rect(0, 0, cut, 480), cardboard, cv::FILLED);
+    Renderer renderer(s.camera, background, RenderOptions{}, 2.0, 7);
+    BallDetector detector(background, DetectorOptions{}, s.camera.intrinsics);
+    const Detection d = detector.Detect(renderer.Render({x}, kRadius, kYellow, rng));
+    if (d.status != DetectionStatus::kFound) continue;
+    ++measured;
+    EXPECT_LT((d.center_px - truth->center_px).norm(), 0.05) << trial;
+    EXPECT_LT(std::abs(d.radius_px - truth->radius_px), 0.05) << trial;
+  }
+  EXPECT_GE(measured, trials * 3 / 4);
+}
+
 TEST(Detector, RefinedBeatsThePapersHoughOnAClutteredPlant) {
   const Scene s = MakeScene(true);
   DetectorOptions paper;
