@@ -2,6 +2,7 @@
 // error model, or a dense grid at any spacing: the four best positions, one per
 // sub-trajectory, with their errors and the number of objective evaluations.
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -17,6 +18,7 @@
 #include "planner/grid_search.h"
 #include "studies/command_support.h"
 #include "studies/csv.h"
+#include "studies/csv_reader.h"
 #include "studies/observation.h"
 #include "studies/progress.h"
 #include "studies/study_loader.h"
@@ -132,13 +134,13 @@ std::string Exact(double v) {
   return buffer;
 }
 
-Feasibility ParseFeasibility(const std::string& text, const std::string& file) {
+Feasibility ParseFeasibility(const std::string& text, const SourceLocation& where) {
   for (Feasibility f : {Feasibility::kOk, Feasibility::kOutsideBox, Feasibility::kInKeepOut,
                         Feasibility::kTooCloseToFlight, Feasibility::kTooCloseToCatch,
                         Feasibility::kSeesTooLittle}) {
     if (text == ToString(f)) return f;
   }
-  throw InputError({file, 0, 0}, "unknown feasibility '" + text + "'");
+  throw InputError(where, "unknown feasibility '" + text + "'");
 }
 
 // Every scored point of a grid run, appended to OUT.checkpoint/points.csv as it is scored
@@ -156,7 +158,7 @@ class PointCache {
         try {
           GridRecord r;
           const Key k = {std::stoll(f[0]), std::stoll(f[1]), std::stoll(f[2])};
-          r.feasibility = ParseFeasibility(f[3], path_.string());
+          r.feasibility = ParseFeasibility(f[3], {path_.string(), 0, 0});
           if (r.feasibility == Feasibility::kOk) {
             r.value.total_mm = std::stod(f[4]);
             for (size_t s = 0; s < 4; ++s) r.value.sub_mm[s] = std::stod(f[5 + s]);
@@ -250,9 +252,8 @@ int RunGrid(const CommonArgs& args, const GridArgs& grid) {
   const PlanningConstraints constraints(study.planner, NominalFlight(study, 10),
                                         study.object.radius_m);
   const Vec3 aim = study.launch.nominal.position_m;
-  const std::filesystem::path checkpoint =
-      PrepareCheckpoint(out, ResolvedStudyYaml(study) + "# sensor: " + grid.sensor + "\n",
-                        grid.resume);
+  const std::filesystem::path checkpoint = PrepareCheckpoint(
+      out, ResolvedStudyYaml(study) + "# sensor: " + grid.sensor + "\n", grid.resume);
   PointCache cache(checkpoint, grid.resume);
   const long expected = grid.spacing_mm == 0
                             ? 600
@@ -389,36 +390,30 @@ int RunMerge(const MergeArgs& merge) {
                        "shard " + std::to_string(index) + " given twice or out of range");
     }
     have_shard[static_cast<size_t>(index)] = true;
-    std::istringstream lines(read("shard.csv"));
-    std::string line;
-    std::getline(lines, line);
-    if (line != kShardHeader)
-      throw InputError({(d / "shard.csv").string(), 1, 1}, "not a shard table");
-    int row = 1;
-    while (std::getline(lines, line)) {
-      ++row;
-      std::vector<std::string> f;
-      std::stringstream fields(line);
-      for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
-      while (f.size() < 8) f.emplace_back();
-      const std::string file = (d / "shard.csv").string();
+    const CsvTable shard = CsvTable::Read(d / "shard.csv");
+    const size_t c_point = shard.Column("point");
+    const size_t c_feasibility = shard.Column("feasibility");
+    const size_t c_total = shard.Column("total_error_mm");
+    const size_t c_lost = shard.Column("lost_frames");
+    std::array<size_t, 4> c_sub{};
+    for (size_t s = 0; s < 4; ++s)
+      c_sub[s] = shard.Column("sub" + std::to_string(s + 1) + "_error_mm");
+    for (size_t row = 0; row < shard.rows(); ++row) {
       GridRecord r;
-      size_t point = 0;
-      try {
-        point = std::stoul(f[0]);
-        r.feasibility = ParseFeasibility(f[1], file);
-        if (r.feasibility == Feasibility::kOk) {
-          r.value.total_mm = std::stod(f[2]);
-          for (size_t s = 0; s < 4; ++s) r.value.sub_mm[s] = std::stod(f[3 + s]);
-          r.value.lost_frames = std::stod(f[7]);
-        }
-      } catch (const std::logic_error&) {
-        throw InputError({file, row, 1}, "malformed row");
+      const long long point = shard.Integer(row, c_point);
+      r.feasibility =
+          ParseFeasibility(shard.Text(row, c_feasibility), shard.At(row, c_feasibility));
+      if (r.feasibility == Feasibility::kOk) {
+        r.value.total_mm = shard.Number(row, c_total);
+        for (size_t s = 0; s < 4; ++s) r.value.sub_mm[s] = shard.Number(row, c_sub[s]);
+        r.value.lost_frames = shard.Number(row, c_lost);
       }
-      if (point >= grid_points || records[point]) {
-        throw InputError({file, row, 1}, "grid point " + f[0] + " out of range or repeated");
+      if (point < 0 || static_cast<size_t>(point) >= grid_points ||
+          records[static_cast<size_t>(point)]) {
+        throw InputError(shard.At(row, c_point),
+                         "grid point " + shard.Text(row, c_point) + " out of range or repeated");
       }
-      records[point] = r;
+      records[static_cast<size_t>(point)] = r;
     }
   }
   for (int i = 0; i < count; ++i) {

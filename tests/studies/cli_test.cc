@@ -195,6 +195,20 @@ TEST_F(Cli, ShardedGridMergesIntoExactlyTheResultOfOneRun) {
   EXPECT_NE(missing.err.find("shard 2 of 3 is missing"), std::string::npos) << missing.err;
   EXPECT_FALSE(fs::exists(work_ / "m2"));
   EXPECT_EQ(RunThrowcam(grid + " --shard 3/3").exit_code, 2);
+  // A damaged shard table: one line naming the file, line and field.
+  fs::copy(work_ / "s2", work_ / "s2bad", fs::copy_options::recursive);
+  std::string table = ReadFile(work_ / "s2bad" / "shard.csv");
+  const size_t second_row = table.find('\n', table.find('\n') + 1) + 1;
+  const size_t field = table.find(',', second_row) + 1;  // the feasibility of the second row
+  table.replace(field, table.find(',', field) - field, "maybe");
+  std::ofstream(work_ / "s2bad" / "shard.csv", std::ios::binary) << table;
+  const RunResult damaged =
+      RunThrowcam("merge " + (work_ / "s0").string() + " " + (work_ / "s1").string() + " " +
+                  (work_ / "s2bad").string() + " --out " + (work_ / "m3").string());
+  EXPECT_EQ(damaged.exit_code, 2);
+  EXPECT_NE(damaged.err.find("shard.csv:3:"), std::string::npos) << damaged.err;
+  EXPECT_NE(damaged.err.find("unknown feasibility 'maybe'"), std::string::npos) << damaged.err;
+  EXPECT_FALSE(fs::exists(work_ / "m3"));
 }
 
 TEST_F(Cli, PlanIsTheSameOnOneAndTwoThreadsAndValidatesOnFreshThrows) {
