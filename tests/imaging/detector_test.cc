@@ -118,6 +118,32 @@ TEST(Detector, ALargeOffAxisBallIsFoundAndPlacedToTheNoise) {
   }
 }
 
+// Through a lens with strong barrel distortion the outline is no longer an ellipse in the
+// camera's pixels: the renderer maps each edge pixel through the lens, the detector undoes
+// it, and the result matches the exact outline as the distorted sensor sees it
+// (FromIdealPixels: the ideal centre distorted, the radius times the lens's local scale).
+TEST(Detector, ThroughADistortingLensTheOutlineIsRecovered) {
+  Scene s = MakeScene(false);
+  s.camera.intrinsics.distortion = {-0.25, 0.08, 0.001, -0.0015, -0.01};
+  s.camera.pose = CameraPose::LookAt(Vec3::Zero(), Vec3(0, 1, 0));
+  Renderer renderer(s.camera, s.background, RenderOptions{}, 2.0, 7);
+  BallDetector detector(s.background, DetectorOptions{}, s.camera.intrinsics);
+  Rng rng(59, 1);
+  for (const Vec3& x : {Vec3(0.0, 0.8, 0.0), Vec3(0.2, 1.0, 0.1), Vec3(-0.35, 1.2, -0.2),
+                        Vec3(0.5, 2.0, 0.3), Vec3(-0.1, 0.5, 0.05)}) {
+    const auto ideal = PredictSphere(s.camera, x, kRadius);
+    Measurement m;
+    m.visible = true;
+    m.center_px = ideal->center_px;
+    m.radius_px = ideal->radius_px;
+    const Measurement truth = FromIdealPixels(s.camera, m);
+    const Detection d = detector.Detect(renderer.Render({x}, kRadius, kYellow, rng));
+    ASSERT_EQ(d.status, DetectionStatus::kFound) << x.transpose();
+    EXPECT_LT((d.center_px - truth.center_px).norm(), 0.01) << x.transpose();
+    EXPECT_LT(std::abs(d.radius_px - truth.radius_px), 0.01) << x.transpose();
+  }
+}
+
 // Half of the outline over a patch of the ball's own colour: either the rest places it to
 // the noise, or the detector says it cannot; never a fragment passed off as the ball.
 TEST(Detector, ABallOverItsOwnColourIsMeasuredOrReportedNeverGuessed) {
