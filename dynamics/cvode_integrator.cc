@@ -57,6 +57,7 @@ struct CvodeIntegrator::Impl {
     std::string text = std::string(call) + " failed with " + name;
     std::free(name);
     if (!last_error.empty()) text += " (" + last_error + ")";
+    if (std::string(call) == "CVode") throw FlightError(text);
     throw Error(text);
   }
 };

@@ -8,11 +8,19 @@
 #include <memory>
 #include <string>
 
+#include "core/check.h"
 #include "dynamics/flight_model.h"
 #include "dynamics/launch.h"
 #include "dynamics/trajectory.h"
 
 namespace throwcam {
+
+// CVODE could not follow a flight (values that make it extremely stiff: a feather-light ball
+// in thick air). The study's object, environment or launch is at fault, not the program.
+class FlightError : public Error {
+ public:
+  using Error::Error;
+};
 
 struct CvodeOptions {
   double relative_tolerance = 1e-9;

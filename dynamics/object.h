@@ -38,8 +38,8 @@ struct Environment {
 
   template <class Archive>
   void Serialize(Archive& a) {
-    a.Field("gravity_m_s2", gravity_m_s2, Spec().NonNegative(), "gravity, acting along -Z");
-    a.Field("air_density_kg_m3", air_density_kg_m3, Spec().NonNegative(), "air density");
+    a.Field("gravity_m_s2", gravity_m_s2, Spec().InRange(0, 100), "gravity, acting along -Z");
+    a.Field("air_density_kg_m3", air_density_kg_m3, Spec().InRange(0, 100), "air density");
   }
 };
 

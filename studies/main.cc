@@ -3,6 +3,7 @@
 #include <iostream>
 #include <opencv2/core/utility.hpp>
 
+#include "dynamics/cvode_integrator.h"
 #include "prediction/bilstm.h"
 #include "studies/commands.h"
 #include "studies/study_error.h"
@@ -339,6 +340,11 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   } catch (const throwcam::ModelFileError& e) {
     std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const throwcam::FlightError& e) {
+    std::cerr << "throwcam: the study's throws cannot be flown with its object, environment "
+                 "and launch values ("
+              << e.what() << ")\n";
     return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "throwcam: error: " << e.what() << "\n";

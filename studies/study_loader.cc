@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "dynamics/cvode_integrator.h"
 #include "imaging/sphere_projection.h"
 #include "studies/calibration_file.h"
 
@@ -45,10 +46,10 @@ void ValidateCameras(LoadedStudy& loaded) {
     for (size_t k = 0; k < s.planner.keep_out.size(); ++k) {
       const KeepOutBox& box = s.planner.keep_out[k];
       if (box.Contains(c.position_m)) {
-        throw InputError(loaded.source.At(path + ".position_m"),
-                         "camera " + Quote(c.name) + " is inside keep-out " +
-                             Quote(box.name.empty() ? "planner.keep_out[" + std::to_string(k) + "]"
-                                                    : box.name));
+        throw InputError(
+            loaded.source.At(path + ".position_m"),
+            "camera " + Quote(c.name) + " is inside keep-out " +
+                Quote(box.name.empty() ? "planner.keep_out[" + std::to_string(k) + "]" : box.name));
       }
     }
     if (c.look_at_m && (*c.look_at_m - c.position_m).norm() < 1e-9) {
@@ -75,8 +76,18 @@ void ValidateFlightAndViews(LoadedStudy& loaded) {
     throw InputError(loaded.source.At("launch.azimuth_deg"),
                      "the launch does not head toward the catch plane (+Y)");
   }
-  // Finely enough sampled to tell whether a camera sits in the ball's path.
-  const Trajectory flight = NominalFlight(s, 10);
+  // Finely enough sampled to tell whether a camera sits in the ball's path. Values each in
+  // range can still make a flight the integrator cannot follow (a feather-light ball in thick
+  // air): that is the study's fault, reported as such.
+  Trajectory flight;
+  try {
+    flight = NominalFlight(s, 10);
+  } catch (const FlightError& e) {
+    throw InputError(loaded.source.At("launch"),
+                     std::string("the nominal throw cannot be flown with these object, "
+                                 "environment and launch values (") +
+                         e.what() + ")");
+  }
   if (!flight.catch_event) {
     loaded.warnings.push_back(loaded.source.At("capture.catch_plane_y_m").ToString() +
                               ": warning: the nominal throw never reaches the catch plane");

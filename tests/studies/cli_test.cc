@@ -64,6 +64,23 @@ TEST_F(Cli, BadStudyEndsInOneLineExitTwoAndNoOutput) {
   EXPECT_EQ(entries, 1);  // only bad.yaml: no temporary folder left
 }
 
+// Values each in range that make the flight too stiff for CVODE (a ball of a picogram in air
+// a hundred times denser): one line blaming the study, exit 2, nothing written.
+TEST_F(Cli, AFlightCvodeCannotFollowIsTheStudysFault) {
+  std::string text = ReadFile(PaperScene());
+  text.replace(text.find("mass_kg: 0.056"), 14, "mass_kg: 1.0e-12");
+  text.replace(text.find("drag_coefficient: 0.35"), 22, "drag_coefficient: 50");
+  text.replace(text.find("air_density_kg_m3: 1.204"), 24, "air_density_kg_m3: 100");
+  const fs::path stiff = work_ / "stiff.yaml";
+  std::ofstream(stiff) << text;
+  const fs::path out = work_ / "out";
+  const RunResult r = RunThrowcam("simulate " + stiff.string() + " --quiet --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("the study's throws cannot be flown"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("CV_TOO_MUCH_WORK"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST_F(Cli, MissingStudyAndBadArgumentsExitTwo) {
   EXPECT_EQ(RunThrowcam("simulate " + (work_ / "none.yaml").string()).exit_code, 2);
   EXPECT_EQ(RunThrowcam("simulate").exit_code, 2);

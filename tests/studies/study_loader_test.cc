@@ -128,6 +128,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "46:17: camera 'C1' is inside keep-out 'thrower'"},
         BadCase{"duplicate camera name", "  - name: C2", "  - name: C1",
                 "45:11: camera name 'C1' is used twice"},
+        BadCase{"gravity out of range", "  gravity_m_s2: 9.81", "  gravity_m_s2: 1e16",
+                "15:17: 'environment.gravity_m_s2' must be >= 0 and <= 100, found 1e16"},
         BadCase{"duplicate key", "  fps: 60", "  fps: 60\n  fps: 61",
                 "32:3: duplicate key 'capture.fps'"},
         BadCase{"syntax error", "  fps: 60", "  fps: [60", "32:9: YAML syntax error"}),
@@ -191,6 +193,18 @@ TEST(StudyLoader, UnreadableFile) {
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "/nonexistent/study.yaml: cannot open the study file");
   }
+}
+
+// Found by fuzz/study_loader_fuzz: gravity of 1e16 m/s^2 made CVODE give up inside the
+// loader's own nominal flight, and its error escaped as a crash. It is now out of range; and a
+// flight CVODE cannot follow with values each in range is an InputError at 'launch'.
+TEST(StudyLoader, FuzzRegressionHugeGravity) {
+  std::ifstream in(std::string(THROWCAM_SOURCE_DIR) +
+                   "/tests/data/fuzz-regressions/study-huge-gravity.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  ASSERT_FALSE(text.str().empty());
+  EXPECT_THROW(LoadStudyFromString(text.str(), "fuzz.yaml"), InputError);
 }
 
 }  // namespace
