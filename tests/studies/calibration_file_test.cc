@@ -3,12 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <sstream>
-
 #include <opencv2/core.hpp>
+#include <sstream>
 
 #include "studies/study_error.h"
 #include "studies/study_loader.h"
+#include "tests/studies/cli_support.h"
 
 namespace throwcam {
 namespace {
@@ -66,15 +66,13 @@ TEST(CalibrationFile, MissingFileIsAnInputError) {
 
 // Found by fuzz/calibration_fuzz: `cols: ~` made OpenCV allocate gigabytes.
 TEST(CalibrationFile, FuzzRegressionMatrixWithoutShape) {
-  std::ifstream in(std::string(THROWCAM_SOURCE_DIR) +
-                   "/tests/data/fuzz-regressions/calibration-cols-null.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  ASSERT_FALSE(text.str().empty());
-  EXPECT_EQ(ErrorOf(text.str()),
+  const std::string text =
+      throwcam_cli::ReadSourceFile("tests/data/fuzz-regressions/calibration-cols-null.yaml");
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(ErrorOf(text),
             "calib.yaml: 'distortion_coefficients' is not an OpenCV matrix (rows, cols, dt, "
             "data)");
-  std::string wrong = text.str();
+  std::string wrong = text;
   wrong.replace(wrong.find("cols: ~"), 7, "cols: 4");
   EXPECT_EQ(ErrorOf(wrong),
             "calib.yaml: 'distortion_coefficients' is not an OpenCV matrix: rows and cols must be "
@@ -84,23 +82,18 @@ TEST(CalibrationFile, FuzzRegressionMatrixWithoutShape) {
 // Found by fuzz/calibration_fuzz: a key written `:dt d` made OpenCV's parser throw
 // std::length_error, which escaped as a crash.
 TEST(CalibrationFile, FuzzRegressionMalformedKey) {
-  std::ifstream in(std::string(THROWCAM_SOURCE_DIR) +
-                   "/tests/data/fuzz-regressions/calibration-bad-key.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  ASSERT_FALSE(text.str().empty());
-  EXPECT_EQ(ErrorOf(text.str()).rfind("calib.yaml: ", 0), 0u);
+  const std::string text =
+      throwcam_cli::ReadSourceFile("tests/data/fuzz-regressions/calibration-bad-key.yaml");
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(ErrorOf(text).rfind("calib.yaml: ", 0), 0u);
 }
 
 // Found by fuzz/calibration_fuzz: OpenCV's own parser did not return on this input.
 TEST(CalibrationFile, FuzzRegressionParserHang) {
-  std::ifstream in(std::string(THROWCAM_SOURCE_DIR) +
-                   "/tests/data/fuzz-regressions/calibration-parser-hang.yaml",
-                   std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  ASSERT_FALSE(text.str().empty());
-  EXPECT_EQ(ErrorOf(text.str()).rfind("calib.yaml: ", 0), 0u);
+  const std::string text =
+      throwcam_cli::ReadSourceFile("tests/data/fuzz-regressions/calibration-parser-hang.yaml");
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(ErrorOf(text).rfind("calib.yaml: ", 0), 0u);
 }
 
 }  // namespace

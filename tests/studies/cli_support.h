@@ -30,6 +30,11 @@ inline std::string ReadFile(const fs::path& p) {
   return s.str();
 }
 
+// A file of the source tree (test data, the paper's studies), by its path from the top.
+inline std::string ReadSourceFile(const std::string& relative) {
+  return ReadFile(std::string(THROWCAM_SOURCE_DIR) + "/" + relative);
+}
+
 inline RunResult RunThrowcam(const std::string& arguments) {
   const fs::path dir = fs::temp_directory_path() / ("throwcam_cli_" + std::to_string(getpid()));
   fs::create_directories(dir);

@@ -8,15 +8,12 @@
 #include <opencv2/core.hpp>
 #include <sstream>
 
+#include "tests/studies/cli_support.h"
+
 namespace throwcam {
 namespace {
 
-std::string PaperSceneText() {
-  std::ifstream in(std::string(THROWCAM_SOURCE_DIR) + "/studies/paper/scene.yaml");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string PaperSceneText() { return throwcam_cli::ReadSourceFile("studies/paper/scene.yaml"); }
 
 std::string Replace(std::string text, const std::string& from, const std::string& to) {
   const size_t at = text.find(from);
@@ -199,12 +196,10 @@ TEST(StudyLoader, UnreadableFile) {
 // loader's own nominal flight, and its error escaped as a crash. It is now out of range; and a
 // flight CVODE cannot follow with values each in range is an InputError at 'launch'.
 TEST(StudyLoader, FuzzRegressionHugeGravity) {
-  std::ifstream in(std::string(THROWCAM_SOURCE_DIR) +
-                   "/tests/data/fuzz-regressions/study-huge-gravity.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  ASSERT_FALSE(text.str().empty());
-  EXPECT_THROW(LoadStudyFromString(text.str(), "fuzz.yaml"), InputError);
+  const std::string text =
+      throwcam_cli::ReadSourceFile("tests/data/fuzz-regressions/study-huge-gravity.yaml");
+  ASSERT_FALSE(text.empty());
+  EXPECT_THROW(LoadStudyFromString(text, "fuzz.yaml"), InputError);
 }
 
 }  // namespace
