@@ -23,7 +23,7 @@ bool RowsAlongTheEdge(const Mat3& S) { return std::abs(S(1, 2)) > std::abs(S(0, 
 template <bool kGradient>
 double RowCoverage(const Mat3& S, int rows, const std::array<Mat3, 3>* dS, Vec3* gradient) {
   const double alpha = S(0, 0);
-  if (kGradient) gradient->setZero();
+  if constexpr (kGradient) gradient->setZero();
   if (!(alpha < 0.0)) return 0.0;
   double covered = 0.0;
   for (int row = 0; row < rows; ++row) {

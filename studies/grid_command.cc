@@ -134,6 +134,15 @@ std::string Exact(double v) {
   return buffer;
 }
 
+// ",total,sub1,...,sub4,lost" at full precision for a scored point, empty fields otherwise:
+// the value columns of the checkpoint and of a shard table.
+std::string ValueFields(const GridRecord& r) {
+  if (r.feasibility != Feasibility::kOk) return ",,,,,,";
+  std::string fields = "," + Exact(r.value.total_mm);
+  for (double e : r.value.sub_mm) fields += "," + Exact(e);
+  return fields + "," + Exact(r.value.lost_frames);
+}
+
 Feasibility ParseFeasibility(const std::string& text, const SourceLocation& where) {
   for (Feasibility f : {Feasibility::kOk, Feasibility::kOutsideBox, Feasibility::kInKeepOut,
                         Feasibility::kTooCloseToFlight, Feasibility::kTooCloseToCatch,
@@ -181,18 +190,10 @@ class PointCache {
     return r;
   }
   void Add(const GridRecord& r) {
-    std::string line;
     const Key k = KeyOf(r.position_m);
-    line = std::to_string(k[0]) + "," + std::to_string(k[1]) + "," + std::to_string(k[2]) + "," +
-           ToString(r.feasibility);
-    if (r.feasibility == Feasibility::kOk) {
-      line += "," + Exact(r.value.total_mm);
-      for (double e : r.value.sub_mm) line += "," + Exact(e);
-      line += "," + Exact(r.value.lost_frames);
-    } else {
-      line += ",,,,,,";
-    }
-    line += ",end";  // marks a whole line
+    const std::string line = std::to_string(k[0]) + "," + std::to_string(k[1]) + "," +
+                             std::to_string(k[2]) + "," + ToString(r.feasibility) + ValueFields(r) +
+                             ",end";  // "end" marks a whole line
     const std::lock_guard<std::mutex> lock(mutex_);
     out_ << line << "\n" << std::flush;
   }
@@ -303,15 +304,7 @@ int RunGrid(const CommonArgs& args, const GridArgs& grid) {
     std::string text = std::string(kShardHeader) + "\n";
     for (size_t k = 0; k < records.size(); ++k) {
       const GridRecord& r = records[k];
-      text += std::to_string(index[k]) + "," + ToString(r.feasibility);
-      if (r.feasibility == Feasibility::kOk) {
-        text += "," + Exact(r.value.total_mm);
-        for (double e : r.value.sub_mm) text += "," + Exact(e);
-        text += "," + Exact(r.value.lost_frames);
-      } else {
-        text += ",,,,,,";
-      }
-      text += "\n";
+      text += std::to_string(index[k]) + "," + ToString(r.feasibility) + ValueFields(r) + "\n";
     }
     out.WriteText("shard.csv", text);
     nlohmann::json summary;
