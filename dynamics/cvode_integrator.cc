@@ -51,14 +51,20 @@ struct CvodeIntegrator::Impl {
     self->last_error = std::string(module) + "/" + function + ": " + message;
   }
 
-  void Check(int flag, const char* call) const {
-    if (flag >= 0) return;
+  std::string Failure(int flag, const char* call) const {
     char* name = CVodeGetReturnFlagName(flag);
     std::string text = std::string(call) + " failed with " + name;
     std::free(name);
     if (!last_error.empty()) text += " (" + last_error + ")";
-    if (std::string(call) == "CVode") throw FlightError(text);
-    throw Error(text);
+    return text;
+  }
+  // Setting the solver up: a failure is the program's.
+  void Check(int flag, const char* call) const {
+    if (flag < 0) throw Error(Failure(flag, call));
+  }
+  // A step of the flight: a failure is the flight's (the study's values).
+  void CheckStep(int flag) const {
+    if (flag < 0) throw FlightError(Failure(flag, "CVode"));
   }
 };
 
@@ -139,7 +145,7 @@ Trajectory CvodeIntegrator::Fly(const FlightModel& model, const Vec3& position_m
   for (int k = 1; k < capture.frames; ++k) {
     realtype t_reached = 0.0;
     const int flag = CVode(m.cvode, capture.FrameTimeS(k), m.state, &t_reached, CV_NORMAL);
-    m.Check(flag, "CVode");
+    m.CheckStep(flag);
     if (flag == CV_ROOT_RETURN) {
       record_catch(t_reached);
       break;
@@ -153,7 +159,7 @@ Trajectory CvodeIntegrator::Fly(const FlightModel& model, const Vec3& position_m
     if (flag == CV_ROOT_RETURN) {
       record_catch(t_reached);
     } else if (flag < 0 && flag != CV_TOO_MUCH_WORK) {
-      m.Check(flag, "CVode");
+      m.CheckStep(flag);
     }
   }
   long value = 0;
