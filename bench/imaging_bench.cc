@@ -8,7 +8,7 @@
 #include "imaging/plant_background.h"
 #include "imaging/renderer.h"
 #include "planner/objective.h"
-#include "studies/observation.h"
+#include "workflows/observe.h"
 #include "studies/study_loader.h"
 
 namespace throwcam {
@@ -42,10 +42,10 @@ void BM_Detect(benchmark::State& state) {
   Rng rng(1, 1);
   const cv::Mat frame = renderer.Render({kBall}, 0.0322, kYellow, rng);
   DetectorOptions options;
-  options.method = state.range(0) == 0 ? "refined" : "paper";
+  options.method = state.range(0) == 0 ? DetectorMethod::kRefined : DetectorMethod::kPaper;
   const BallDetector detector(f.background, options, f.camera.intrinsics);
   for (auto _ : state) benchmark::DoNotOptimize(detector.Detect(frame));
-  state.SetLabel(options.method);
+  state.SetLabel(std::string(ToString(options.method)));
 }
 BENCHMARK(BM_Detect)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
@@ -94,11 +94,10 @@ BENCHMARK(BM_ObjectiveOneCamera)->Unit(benchmark::kMicrosecond);
 void BM_ObserveImagePipeline50x4(benchmark::State& state) {
   const LoadedStudy loaded =
       LoadStudy(std::string(THROWCAM_SOURCE_DIR) + "/studies/paper/scene.yaml");
-  const std::vector<Camera> cameras = loaded.study.MakeCameras();
   ObserveOptions options;
   options.threads = static_cast<int>(state.range(0));
   for (auto _ : state) {
-    benchmark::DoNotOptimize(ObserveThrows(loaded.study, cameras, {0, 1, 2, 3}, options));
+    benchmark::DoNotOptimize(ObserveThrows(loaded.study, StudyCameras(loaded.study), options, {}));
   }
 }
 BENCHMARK(BM_ObserveImagePipeline50x4)

@@ -35,10 +35,6 @@ BallDetector::BallDetector(cv::Mat background, DetectorOptions options,
       intrinsics_(std::move(intrinsics)) {
   THROWCAM_CHECK(background_.type() == CV_8UC3 && !background_.empty(),
                  "background must be a BGR 8-bit image");
-  THROWCAM_CHECK(options_.method == "refined" || options_.method == "paper",
-                 "detector method must be 'refined' or 'paper', got", options_.method);
-  THROWCAM_CHECK(options_.refinement == "edge_ellipse" || options_.refinement == "moments",
-                 "refinement must be 'edge_ellipse' or 'moments', got", options_.refinement);
   THROWCAM_CHECK(options_.median_kernel_px % 2 == 1, "median_kernel_px must be odd, got",
                  options_.median_kernel_px);
   cv::cvtColor(background_, background_hsv_, cv::COLOR_BGR2HSV);
@@ -47,7 +43,7 @@ BallDetector::BallDetector(cv::Mat background, DetectorOptions options,
 cv::Mat BallDetector::ChangeMask(const cv::Mat& frame) const {
   cv::Mat mask(frame.size(), CV_8U);
   const int t = static_cast<int>(std::lround(options_.change_threshold_dn));
-  if (options_.method == "paper") {
+  if (options_.method == DetectorMethod::kPaper) {
     cv::Mat hsv;
     cv::cvtColor(frame, hsv, cv::COLOR_BGR2HSV);
     for (int y = 0; y < frame.rows; ++y) {
@@ -156,7 +152,7 @@ Detection BallDetector::Detect(const cv::Mat& frame) const {
   d.status = comparable > 1 ? DetectionStatus::kAmbiguous
              : border       ? DetectionStatus::kTouchesBorder
                             : DetectionStatus::kFound;
-  if (options_.method == "refined") Refine(frame, d);
+  if (options_.method == DetectorMethod::kRefined) Refine(frame, d);
   if (d.radius_px < options_.min_radius_px * 0.5 || d.radius_px > options_.max_radius_px) {
     d.status = DetectionStatus::kNotFound;
   }
@@ -531,7 +527,7 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
         ring > 0 && ball_outside <= 0.15 * ring && ball_outside + unknown <= 0.5 * ring;
     if (!whole && d.status == DetectionStatus::kFound) d.status = DetectionStatus::kLowContrast;
   };
-  if (options_.refinement == "moments" || r0 < 3.0) {
+  if (options_.refinement == Refinement::kMoments || r0 < 3.0) {
     moments();
     check_outline();
     return;

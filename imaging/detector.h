@@ -16,19 +16,35 @@
 // Either way the result is the outline's centre and sqrt(a b), which the sphere model predicts.
 #pragma once
 
+#include <array>
 #include <opencv2/core.hpp>
 #include <optional>
-#include <string>
+#include <string_view>
+#include <utility>
 
+#include "core/enum_names.h"
 #include "core/params.h"
 #include "core/types.h"
 #include "imaging/sensor.h"
 
 namespace throwcam {
 
+enum class DetectorMethod { kRefined, kPaper };
+enum class Refinement { kEdgeEllipse, kMoments };
+template <>
+struct EnumNames<DetectorMethod> {
+  static constexpr std::array<std::pair<DetectorMethod, std::string_view>, 2> kNames = {
+      {{DetectorMethod::kRefined, "refined"}, {DetectorMethod::kPaper, "paper"}}};
+};
+template <>
+struct EnumNames<Refinement> {
+  static constexpr std::array<std::pair<Refinement, std::string_view>, 2> kNames = {
+      {{Refinement::kEdgeEllipse, "edge_ellipse"}, {Refinement::kMoments, "moments"}}};
+};
+
 struct DetectorOptions {
-  std::string method = "refined";           // "refined" or "paper"
-  std::string refinement = "edge_ellipse";  // "edge_ellipse" or "moments"
+  DetectorMethod method = DetectorMethod::kRefined;
+  Refinement refinement = Refinement::kEdgeEllipse;
   double change_threshold_dn = 30.0;        // a pixel differs from the background by more
   int median_kernel_px = 5;
   double min_radius_px = 1.5;

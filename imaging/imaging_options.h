@@ -2,11 +2,10 @@
 // position is reconstructed, and the measurement noise the analytic model assumes.
 #pragma once
 
-#include <string>
-
 #include "core/params.h"
 #include "imaging/detector.h"
 #include "imaging/error_model.h"
+#include "imaging/reconstruction.h"
 #include "imaging/renderer.h"
 
 namespace throwcam {
@@ -14,7 +13,7 @@ namespace throwcam {
 struct ImagingOptions {
   RenderOptions render;
   DetectorOptions detector;
-  std::string reconstruction = "fused";  // or "paper"
+  ReconstructionMethod reconstruction = ReconstructionMethod::kFused;
   NoiseModel noise_model;
 
   template <class Archive>

@@ -199,11 +199,11 @@ Reconstruction ReconstructPaper(const std::vector<Camera>& cameras,
   return out;
 }
 
-Reconstruction Reconstruct(const std::string& method, const std::vector<Camera>& cameras,
+Reconstruction Reconstruct(ReconstructionMethod method, const std::vector<Camera>& cameras,
                            const std::vector<Measurement>& measurements, double radius_m) {
-  if (method == "paper") return ReconstructPaper(cameras, measurements, radius_m);
-  THROWCAM_CHECK(method == "fused", "reconstruction method must be 'fused' or 'paper', got",
-                 method);
+  if (method == ReconstructionMethod::kPaper) {
+    return ReconstructPaper(cameras, measurements, radius_m);
+  }
   return ReconstructFused(cameras, measurements, radius_m);
 }
 

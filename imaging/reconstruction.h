@@ -9,15 +9,25 @@
 //     centres, without the size cue.
 #pragma once
 
+#include <array>
 #include <optional>
-#include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
+#include "core/enum_names.h"
 #include "core/types.h"
 #include "imaging/camera.h"
 #include "imaging/measurement.h"
 
 namespace throwcam {
+
+enum class ReconstructionMethod { kFused, kPaper };
+template <>
+struct EnumNames<ReconstructionMethod> {
+  static constexpr std::array<std::pair<ReconstructionMethod, std::string_view>, 2> kNames = {
+      {{ReconstructionMethod::kFused, "fused"}, {ReconstructionMethod::kPaper, "paper"}}};
+};
 
 enum class ReconstructionStatus {
   kOk,
@@ -42,7 +52,7 @@ Reconstruction ReconstructFused(const std::vector<Camera>& cameras,
                                 const std::vector<Measurement>& measurements, double radius_m);
 Reconstruction ReconstructPaper(const std::vector<Camera>& cameras,
                                 const std::vector<Measurement>& measurements, double radius_m);
-Reconstruction Reconstruct(const std::string& method, const std::vector<Camera>& cameras,
+Reconstruction Reconstruct(ReconstructionMethod method, const std::vector<Camera>& cameras,
                            const std::vector<Measurement>& measurements, double radius_m);
 
 // The paper's on-axis size formula for one camera (Algorithm 3, steps 6-9).

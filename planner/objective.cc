@@ -30,7 +30,10 @@ ObjectiveValue PenalisedObjective(
       if (errors[static_cast<size_t>(k)]) continue;
       e.total_mm += penalty_mm;
       for (size_t s = 0; s < 4; ++s) {
-        if (k >= ranges[s].first && k < ranges[s].second) e.sub_mm[s] += penalty_mm;
+        if (k >= ranges[s].first && k < ranges[s].second) {
+          e.sub_mm[s] += penalty_mm;
+          out.sub_lost_frames[s] += 1.0 / n;
+        }
       }
     }
     out.total_mm += e.total_mm / n;

@@ -19,6 +19,7 @@ struct ObjectiveValue {
   double total_mm = 0.0;                        // Eq. 3.2 with penalties, mean over throws
   std::array<double, 4> sub_mm = {0, 0, 0, 0};  // Eq. 3.3-3.6 with penalties
   double lost_frames = 0.0;                     // mean over throws
+  std::array<double, 4> sub_lost_frames = {0, 0, 0, 0};  // per sub-trajectory, mean over throws
 };
 
 // The objective of per-frame errors, one list per throw (empty: frame lost): Eq. 3.2-3.6 with

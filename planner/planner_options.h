@@ -2,13 +2,26 @@
 // a camera set is scored.
 #pragma once
 
+#include <array>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
+#include "core/enum_names.h"
 #include "core/params.h"
 #include "core/types.h"
 
 namespace throwcam {
+
+// How a camera is aimed: at the launch point (the paper's choice; its position is the pose) or
+// freely (yaw and pitch are searched too).
+enum class Aim { kLaunch, kFree };
+template <>
+struct EnumNames<Aim> {
+  static constexpr std::array<std::pair<Aim, std::string_view>, 2> kNames = {
+      {{Aim::kLaunch, "launch"}, {Aim::kFree, "free"}}};
+};
 
 struct KeepOutBox {
   std::string name;
@@ -35,7 +48,7 @@ struct PlannerOptions {
   double flight_clearance_m = 0.15;       // camera centre to the nominal flight path, at least
   double catch_clearance_m = 0.3;         // camera centre to the nominal catch point, at least
   int min_visible_frames = 1;             // a camera must see at least this many frames whole
-  std::string aim = "launch";             // "launch" (the paper's fixed aim) or "free" (yaw, pitch)
+  Aim aim = Aim::kLaunch;
   double lost_frame_penalty_mm = 1000.0;  // added per frame no camera set can reconstruct
   int objective_throws = 10;              // throws the objective averages over (the first ones)
   double view_margin_px = 8.0;            // a plan keeps the ball this far inside the image

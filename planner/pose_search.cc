@@ -11,19 +11,30 @@
 namespace throwcam {
 namespace {
 
-nlopt::algorithm GlobalAlgorithm(const std::string& name) {
-  if (name == "DIRECT_L") return nlopt::GN_DIRECT_L;
-  if (name == "CRS2") return nlopt::GN_CRS2_LM;
-  if (name == "MLSL") return nlopt::G_MLSL_LDS;
-  if (name == "ISRES") return nlopt::GN_ISRES;
-  throw Error("unknown global algorithm '" + name + "' (DIRECT_L, CRS2, MLSL, ISRES)");
+nlopt::algorithm GlobalAlgorithm(GlobalSearch search) {
+  switch (search) {
+    case GlobalSearch::kDirectL:
+      return nlopt::GN_DIRECT_L;
+    case GlobalSearch::kCrs2:
+      return nlopt::GN_CRS2_LM;
+    case GlobalSearch::kMlsl:
+      return nlopt::G_MLSL_LDS;
+    case GlobalSearch::kIsres:
+      break;
+  }
+  return nlopt::GN_ISRES;
 }
 
-nlopt::algorithm LocalAlgorithm(const std::string& name) {
-  if (name == "SBPLX") return nlopt::LN_SBPLX;
-  if (name == "BOBYQA") return nlopt::LN_BOBYQA;
-  if (name == "COBYLA") return nlopt::LN_COBYLA;
-  throw Error("unknown local algorithm '" + name + "' (SBPLX, BOBYQA, COBYLA)");
+nlopt::algorithm LocalAlgorithm(LocalSearch search) {
+  switch (search) {
+    case LocalSearch::kBobyqa:
+      return nlopt::LN_BOBYQA;
+    case LocalSearch::kCobyla:
+      return nlopt::LN_COBYLA;
+    case LocalSearch::kSbplx:
+      break;
+  }
+  return nlopt::LN_SBPLX;
 }
 
 const char* ResultText(nlopt::result r) {
@@ -61,7 +72,7 @@ class Problem {
     worst_mm_ = 2.0 * constraints.options().lost_frame_penalty_mm * objective.frames() + 1.0;
   }
 
-  int per_camera() const { return options_.aim == "free" ? 5 : 3; }
+  int per_camera() const { return options_.aim == Aim::kFree ? 5 : 3; }
   int dimension() const { return per_camera() * count_; }
 
   std::vector<double> Lower() const {
@@ -230,7 +241,7 @@ void Optimise(Problem& problem, const PoseSearchOptions& options, std::uint64_t 
     global.set_upper_bounds(ub);
     global.set_min_objective(&Problem::Callback, &problem);
     global.set_maxeval(options.global_evaluations);
-    if (options.global == "MLSL") {
+    if (options.global == GlobalSearch::kMlsl) {
       nlopt::opt local(LocalAlgorithm(options.local), n);
       local.set_xtol_abs(1e-3);
       local.set_maxeval(std::max(20, options.local_evaluations / 4));
@@ -267,14 +278,9 @@ PoseSearchSummary SearchPoses(const TrajectoryObjective& objective,
                               const PlanningConstraints& constraints,
                               const PoseSearchOptions& options, const std::vector<Camera>& fixed) {
   THROWCAM_CHECK(options.cameras >= 1, "cameras =", options.cameras);
-  THROWCAM_CHECK(options.aim == "launch" || options.aim == "free", "aim must be launch or free");
-  THROWCAM_CHECK(options.strategy == "joint" || options.strategy == "greedy",
-                 "strategy must be joint or greedy");
-  GlobalAlgorithm(options.global);
-  LocalAlgorithm(options.local);
   const auto start = std::chrono::steady_clock::now();
   PoseSearchSummary summary;
-  if (options.strategy == "joint") {
+  if (options.strategy == Strategy::kJoint) {
     Problem problem(objective, constraints, options, fixed, options.cameras, &summary);
     Optimise(problem, options, 0, &summary);
   } else {
@@ -301,7 +307,7 @@ PoseSearchSummary SearchPoses(const TrajectoryObjective& objective,
       std::vector<double> x;
       for (const PlannedCamera& p : chosen) {
         x.insert(x.end(), {p.position_m.x(), p.position_m.y(), p.position_m.z()});
-        if (options.aim == "free") x.insert(x.end(), {p.yaw_rad, p.pitch_rad});
+        if (options.aim == Aim::kFree) x.insert(x.end(), {p.yaw_rad, p.pitch_rad});
       }
       problem.Value(x);
       nlopt::opt local(LocalAlgorithm(options.local), static_cast<unsigned>(x.size()));

@@ -5,21 +5,48 @@
 // one at a time with the earlier ones fixed, then polishes all jointly.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
+
+#include "core/enum_names.h"
 
 #include "planner/constraints.h"
 #include "planner/objective.h"
 
 namespace throwcam {
 
+enum class Strategy { kJoint, kGreedy };
+enum class GlobalSearch { kDirectL, kCrs2, kMlsl, kIsres };
+enum class LocalSearch { kSbplx, kBobyqa, kCobyla };
+template <>
+struct EnumNames<Strategy> {
+  static constexpr std::array<std::pair<Strategy, std::string_view>, 2> kNames = {
+      {{Strategy::kJoint, "joint"}, {Strategy::kGreedy, "greedy"}}};
+};
+template <>
+struct EnumNames<GlobalSearch> {
+  static constexpr std::array<std::pair<GlobalSearch, std::string_view>, 4> kNames = {
+      {{GlobalSearch::kDirectL, "DIRECT_L"},
+       {GlobalSearch::kCrs2, "CRS2"},
+       {GlobalSearch::kMlsl, "MLSL"},
+       {GlobalSearch::kIsres, "ISRES"}}};
+};
+template <>
+struct EnumNames<LocalSearch> {
+  static constexpr std::array<std::pair<LocalSearch, std::string_view>, 3> kNames = {
+      {{LocalSearch::kSbplx, "SBPLX"}, {LocalSearch::kBobyqa, "BOBYQA"}, {LocalSearch::kCobyla, "COBYLA"}}};
+};
+
 struct PoseSearchOptions {
   int cameras = 1;
-  std::string aim = "launch";      // or "free"
-  std::string global = "ISRES";    // DIRECT_L, CRS2, MLSL, ISRES (ISRES: measured best)
-  std::string local = "SBPLX";     // SBPLX, BOBYQA, COBYLA
-  std::string strategy = "joint";  // or "greedy"
+  Aim aim = Aim::kLaunch;
+  GlobalSearch global = GlobalSearch::kIsres;  // ISRES: measured best
+  LocalSearch local = LocalSearch::kSbplx;
+  Strategy strategy = Strategy::kJoint;
   int global_evaluations = 150;    // per global search
   int local_evaluations = 100;     // per local polish
   int starts = 3;                  // local polishes: from the global best and random starts
@@ -46,7 +73,6 @@ struct PoseSearchSummary {
   std::vector<std::pair<int, double>> convergence;  // (evaluation, best total so far)
 };
 
-// Throws throwcam::Error for an unknown algorithm name.
 PoseSearchSummary SearchPoses(const TrajectoryObjective& objective,
                               const PlanningConstraints& constraints,
                               const PoseSearchOptions& options,

@@ -24,7 +24,7 @@ std::vector<std::vector<int>> AllSubsets(int n, int size) {
   return out;
 }
 
-SubsetResult ExhaustiveSubset(int n, int size, const SubsetScore& score) {
+SubsetResult ExhaustiveSubset(int n, int size, const SubsetScoreFn& score) {
   SubsetResult out;
   out.value = INFINITY;
   for (const std::vector<int>& s : AllSubsets(n, size)) {
@@ -41,7 +41,7 @@ SubsetResult ExhaustiveSubset(int n, int size, const SubsetScore& score) {
 namespace {
 
 // Greedy from a forced first camera, then best-improvement single swaps until none helps.
-SubsetResult GreedyFrom(int n, int size, int first, const SubsetScore& score, int* evaluations) {
+SubsetResult GreedyFrom(int n, int size, int first, const SubsetScoreFn& score, int* evaluations) {
   std::vector<int> chosen = {first};
   double value = score(chosen);
   ++*evaluations;
@@ -93,7 +93,7 @@ SubsetResult GreedyFrom(int n, int size, int first, const SubsetScore& score, in
 
 }  // namespace
 
-SubsetResult GreedySwapSubset(int n, int size, const SubsetScore& score) {
+SubsetResult GreedySwapSubset(int n, int size, const SubsetScoreFn& score) {
   THROWCAM_CHECK(size >= 1 && size <= n, "subset size", size, "of", n);
   // Rank the single cameras; run the greedy chain from each of the best three, keep the best.
   int evaluations = 0;

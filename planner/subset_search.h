@@ -10,7 +10,7 @@
 
 namespace throwcam {
 
-using SubsetScore = std::function<double(const std::vector<int>& subset)>;
+using SubsetScoreFn = std::function<double(const std::vector<int>& subset)>;
 
 struct SubsetResult {
   std::vector<int> best;  // ascending indices
@@ -20,7 +20,7 @@ struct SubsetResult {
 
 // Every subset of `size` of 0..n-1, in lexicographic order.
 std::vector<std::vector<int>> AllSubsets(int n, int size);
-SubsetResult ExhaustiveSubset(int n, int size, const SubsetScore& score);
-SubsetResult GreedySwapSubset(int n, int size, const SubsetScore& score);
+SubsetResult ExhaustiveSubset(int n, int size, const SubsetScoreFn& score);
+SubsetResult GreedySwapSubset(int n, int size, const SubsetScoreFn& score);
 
 }  // namespace throwcam

@@ -1,6 +1,6 @@
 throwcam_add_library(prediction
   SOURCES dataset.cc physics_predictor.cc knn_predictor.cc
-  DEPS throwcam::dynamics Eigen3::Eigen)
+  DEPS throwcam::dynamics throwcam::imaging Eigen3::Eigen)
 
 # LibTorch stays here: only bilstm.cc includes it.
 throwcam_add_library(prediction_bilstm

@@ -58,13 +58,10 @@ std::vector<int> FrameOffsets(const std::vector<double>& t_s, double t0, double 
 PhysicsPredictor::PhysicsPredictor(FlightPrior prior, PhysicsOptions options)
     : prior_(std::move(prior)),
       options_(std::move(options)),
-      integrator_(std::make_unique<CvodeIntegrator>()) {
-  THROWCAM_CHECK(options_.drag == "fit" || options_.drag == "fixed",
-                 "physics.drag must be 'fit' or 'fixed', got", options_.drag);
-}
+      integrator_(std::make_unique<CvodeIntegrator>()) {}
 
 bool PhysicsPredictor::FitsDrag() const {
-  return options_.drag == "fit" && prior_.drag_jitter > 0;
+  return options_.drag == DragMode::kFit && prior_.drag_jitter > 0;
 }
 
 std::vector<Vec3> PhysicsPredictor::Positions(const Vec3& p, const Vec3& v, double c_d,

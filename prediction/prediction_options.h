@@ -3,10 +3,15 @@
 // on it.
 #pragma once
 
+#include <array>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
+#include "core/enum_names.h"
 #include "core/params.h"
+#include "imaging/sensor_kind.h"
 
 namespace throwcam {
 
@@ -33,11 +38,18 @@ struct BiLstmOptions {
   }
 };
 
+// "fit": estimate the drag coefficient with the study's drag jitter as its prior; "fixed":
+// use the study's object.drag_coefficient. With no drag jitter the drag is always fixed.
+enum class DragMode { kFit, kFixed };
+template <>
+struct EnumNames<DragMode> {
+  static constexpr std::array<std::pair<DragMode, std::string_view>, 2> kNames = {
+      {{DragMode::kFit, "fit"}, {DragMode::kFixed, "fixed"}}};
+};
+
 // Fitting the launch state (and the drag) to the observed frames through the flight model.
 struct PhysicsOptions {
-  // "fit": estimate the drag coefficient with the study's drag jitter as its prior; "fixed":
-  // use the study's object.drag_coefficient. With no drag jitter the drag is always fixed.
-  std::string drag = "fit";
+  DragMode drag = DragMode::kFit;
   int max_iterations = 30;  // Levenberg-Marquardt
 
   template <class Archive>
@@ -55,7 +67,7 @@ struct PredictionOptions {
   double validation_fraction = 0.1;
   std::vector<int> test_sets = {100, 200, 500, 1000};  // the paper's Fig. 24; nested, from
                                                        // throws the training never sees
-  std::string sensor = "image";      // how the observed frames are measured: image | analytic
+  SensorKind sensor = SensorKind::kImage;  // how the observed frames are measured
   std::vector<std::string> cameras;  // the cameras that observe (empty: all of the study's)
   int knn_neighbours = 5;
   BiLstmOptions bilstm;

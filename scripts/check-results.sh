@@ -5,7 +5,7 @@
 #   scripts/check-results.sh [build dir]     (default build/release)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-exe="${1:-build/release}/studies/throwcam"
+exe="${1:-build/release}/app/throwcam"
 out=build/results-check
 rm -rf "$out"
 "$exe" report --fast --quiet --out "$out"
@@ -24,7 +24,9 @@ for section in table3 table4 plan drag; do
     fi
     if ! same "$file" "$out/$rel"; then
       echo "check-results: $rel differs from what throwcam report generates now"
-      [[ "$file" == *.png ]] || diff "$file" "$out/$rel" | grep -vE '"(wall_s|latency_ms)"' | head -10
+      # (a long diff cut by head must not end the script under pipefail)
+      [[ "$file" == *.png ]] || { diff "$file" "$out/$rel" | grep -vE '"(wall_s|latency_ms)"' | head -10; } || true
+
       status=1
     fi
   done < <(find "results/$section" -type f -print0)
@@ -38,6 +40,6 @@ while IFS= read -r -d '' file; do
   if grep -qn '^$' "$file"; then echo "check-results: $file has blank lines"; status=1; fi
 done < <(find results -name '*.csv' -print0)
 if [ "$status" -ne 0 ]; then
-  echo "check-results: regenerate with 'build/release/studies/throwcam report' and commit results/"
+  echo "check-results: regenerate with 'build/release/app/throwcam report' and commit results/"
 fi
 exit "$status"

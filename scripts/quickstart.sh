@@ -5,5 +5,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/build.sh release
-build/release/studies/throwcam plan studies/paper/scene.yaml --cameras 3 --aim free \
+build/release/app/throwcam plan studies/paper/scene.yaml --cameras 3 --aim free \
   --strategy greedy --global-evaluations 1500 --local-evaluations 600 "$@"

@@ -1,12 +1,11 @@
 #include "studies/calibration_file.h"
 
 #include <cmath>
-#include <fstream>
 #include <vector>
 #include <yaml-cpp/yaml.h>
-#include <sstream>
 
 #include "studies/study_error.h"
+#include "studies/text_file.h"
 
 namespace throwcam {
 namespace {
@@ -120,11 +119,7 @@ Intrinsics ParseOpenCvCalibration(const std::string& text, const std::string& na
 }
 
 Intrinsics LoadOpenCvCalibration(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) Fail(path, "cannot open the calibration file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseOpenCvCalibration(text.str(), path);
+  return ParseOpenCvCalibration(ReadTextFile(path, "calibration file", 1u << 20), path);
 }
 
 }  // namespace throwcam

@@ -5,12 +5,12 @@
 
 namespace throwcam {
 
-Camera MakeCamera(const CameraSpec& spec, const SensorOptions& shared_sensor,
-                  const std::optional<Intrinsics>& calibrated) {
+Camera MakeCamera(const CameraSpec& spec, const SensorOptions& shared_sensor) {
   Camera camera;
   camera.name = spec.name;
   camera.intrinsics =
-      calibrated ? *calibrated : Intrinsics::Ideal(spec.sensor ? *spec.sensor : shared_sensor);
+      spec.calibrated ? *spec.calibrated
+                      : Intrinsics::Ideal(spec.sensor ? *spec.sensor : shared_sensor);
   const double roll = DegToRad(spec.roll_deg);
   if (spec.look_at_m) {
     camera.pose = CameraPose::LookAt(spec.position_m, *spec.look_at_m, roll);
@@ -26,11 +26,13 @@ Camera MakeCamera(const CameraSpec& spec, const SensorOptions& shared_sensor,
 std::vector<Camera> Study::MakeCameras() const {
   std::vector<Camera> out;
   out.reserve(cameras.size());
-  for (size_t i = 0; i < cameras.size(); ++i) {
-    out.push_back(
-        MakeCamera(cameras[i], sensor, i < calibrated.size() ? calibrated[i] : std::nullopt));
-  }
+  for (const CameraSpec& spec : cameras) out.push_back(MakeCamera(spec, sensor));
   return out;
+}
+
+SourceLocation Study::Where(const std::string& path) const {
+  if (!source) return SourceLocation{"study '" + name + "'", 0, 0};
+  return source->At(path);
 }
 
 Trajectory NominalFlight(const Study& study, int oversample) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "imaging/sensor.h"
 #include "planner/planner_options.h"
 #include "prediction/prediction_options.h"
+#include "studies/study_error.h"
 
 namespace throwcam {
 
@@ -31,6 +33,8 @@ struct CameraSpec {
   // An OpenCV calibration file (camera_matrix, distortion_coefficients, image_width,
   // image_height): its intrinsics and distortion replace the sensor's ideal ones.
   std::optional<std::string> calibration_file;
+  // The intrinsics read from calibration_file by the loader (not a field of the study file).
+  std::optional<Intrinsics> calibrated;
 
   template <class Archive>
   void Serialize(Archive& a) {
@@ -62,6 +66,8 @@ struct Study {
   PlannerOptions planner;
   PredictionOptions prediction;
   std::string directory;  // of the study file: relative paths in it start here (not a field)
+  // Where each field came from, for errors found after loading (not a field).
+  std::shared_ptr<const SourceMap> source;
 
   template <class Archive>
   void Serialize(Archive& a) {
@@ -81,20 +87,20 @@ struct Study {
   // Cameras built from their specs (look-at or yaw/pitch pose, own or shared sensor, or the
   // intrinsics of their calibration file, which must have been loaded: see study_loader.h).
   std::vector<Camera> MakeCameras() const;
+  // The file:line:col of a field by its dotted path ("prediction.cameras[1]"), for errors
+  // about it found after loading; the study's file alone for a field it does not give.
+  SourceLocation Where(const std::string& path) const;
   const SensorOptions& SensorOf(const CameraSpec& spec) const {
     return spec.sensor ? *spec.sensor : sensor;
   }
   // Resolves a path given in the study file.
   std::string PathInStudy(const std::string& path) const;
-  // Calibrated intrinsics per camera (same order), filled by the loader from calibration files.
-  std::vector<std::optional<Intrinsics>> calibrated;
 };
 
 // The nominal throw (no jitter), sampled `oversample` times per frame interval: for
 // clearances, visibility checks and candidate filters.
 Trajectory NominalFlight(const Study& study, int oversample);
 
-Camera MakeCamera(const CameraSpec& spec, const SensorOptions& shared_sensor,
-                  const std::optional<Intrinsics>& calibrated = std::nullopt);
+Camera MakeCamera(const CameraSpec& spec, const SensorOptions& shared_sensor);
 
 }  // namespace throwcam

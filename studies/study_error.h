@@ -1,6 +1,7 @@
 // A bad study file (or other user input): what() is "file:line:col: message".
 #pragma once
 
+#include <map>
 #include <string>
 
 #include "core/check.h"
@@ -15,6 +16,19 @@ struct SourceLocation {
   std::string ToString() const {
     if (line <= 0) return file;
     return file + ":" + std::to_string(line) + ":" + std::to_string(column);
+  }
+};
+
+// Where each field of a loaded study came from, by dotted path ("cameras[2].look_at_m").
+struct SourceMap {
+  std::string file;
+  std::map<std::string, SourceLocation> fields;
+
+  // The field's place; the file alone when the field was not in it (a default).
+  SourceLocation At(const std::string& path) const {
+    auto it = fields.find(path);
+    if (it != fields.end()) return it->second;
+    return SourceLocation{file, 0, 0};
   }
 };
 

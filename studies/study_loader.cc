@@ -4,13 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "dynamics/cvode_integrator.h"
 #include "imaging/sphere_projection.h"
 #include "studies/calibration_file.h"
+#include "studies/text_file.h"
 
 namespace throwcam {
 namespace {
@@ -30,30 +29,30 @@ void ValidateCameras(LoadedStudy& loaded) {
     const CameraSpec& c = s.cameras[i];
     const std::string path = "cameras[" + std::to_string(i) + "]";
     if (!names.insert(c.name).second) {
-      throw InputError(loaded.source.At(path + ".name"),
+      throw InputError(loaded.study.Where(path + ".name"),
                        "camera name " + Quote(c.name) + " is used twice");
     }
     const bool has_angles = c.yaw_deg.has_value() || c.pitch_deg.has_value();
     if (c.look_at_m && has_angles) {
       throw InputError(
-          loaded.source.At(path + ".look_at_m"),
+          loaded.study.Where(path + ".look_at_m"),
           "camera " + Quote(c.name) + " gives both look_at_m and yaw_deg/pitch_deg; give one");
     }
     if (!c.look_at_m && !(c.yaw_deg && c.pitch_deg)) {
-      throw InputError(loaded.source.At(path),
+      throw InputError(loaded.study.Where(path),
                        "camera " + Quote(c.name) + " needs look_at_m, or yaw_deg and pitch_deg");
     }
     for (size_t k = 0; k < s.planner.keep_out.size(); ++k) {
       const KeepOutBox& box = s.planner.keep_out[k];
       if (box.Contains(c.position_m)) {
         throw InputError(
-            loaded.source.At(path + ".position_m"),
+            loaded.study.Where(path + ".position_m"),
             "camera " + Quote(c.name) + " is inside keep-out " +
                 Quote(box.name.empty() ? "planner.keep_out[" + std::to_string(k) + "]" : box.name));
       }
     }
     if (c.look_at_m && (*c.look_at_m - c.position_m).norm() < 1e-9) {
-      throw InputError(loaded.source.At(path + ".look_at_m"),
+      throw InputError(loaded.study.Where(path + ".look_at_m"),
                        "camera " + Quote(c.name) + " is placed at its own look-at point");
     }
   }
@@ -64,16 +63,16 @@ void ValidateFlightAndViews(LoadedStudy& loaded) {
   const Launch& l = s.launch.nominal;
   if (!(l.position_m.y() < s.capture.catch_plane_y_m)) {
     throw InputError(
-        loaded.source.At("capture.catch_plane_y_m"),
+        loaded.study.Where("capture.catch_plane_y_m"),
         "the catch plane y = " + FormatDouble(s.capture.catch_plane_y_m) +
             " m is not ahead of the launch point (y = " + FormatDouble(l.position_m.y()) + " m)");
   }
   if (!(l.speed_m_s - s.launch.jitter.speed_m_s > 0)) {
-    throw InputError(loaded.source.At("launch.jitter.speed_m_s"),
+    throw InputError(loaded.study.Where("launch.jitter.speed_m_s"),
                      "jitter of the launch speed would allow speeds <= 0");
   }
   if (l.VelocityMS().y() <= 0) {
-    throw InputError(loaded.source.At("launch.azimuth_deg"),
+    throw InputError(loaded.study.Where("launch.azimuth_deg"),
                      "the launch does not head toward the catch plane (+Y)");
   }
   // Finely enough sampled to tell whether a camera sits in the ball's path. Values each in
@@ -83,13 +82,13 @@ void ValidateFlightAndViews(LoadedStudy& loaded) {
   try {
     flight = NominalFlight(s, 10);
   } catch (const FlightError& e) {
-    throw InputError(loaded.source.At("launch"),
+    throw InputError(loaded.study.Where("launch"),
                      std::string("the nominal throw cannot be flown with these object, "
                                  "environment and launch values (") +
                          e.what() + ")");
   }
   if (!flight.catch_event) {
-    loaded.warnings.push_back(loaded.source.At("capture.catch_plane_y_m").ToString() +
+    loaded.warnings.push_back(loaded.study.Where("capture.catch_plane_y_m").ToString() +
                               ": warning: the nominal throw never reaches the catch plane");
   }
   std::vector<Vec3> path = flight.position_m;
@@ -108,7 +107,7 @@ void ValidateFlightAndViews(LoadedStudy& loaded) {
       nearest = std::min(nearest, (a + t * ab - centre).norm());
     }
     if (nearest <= s.object.radius_m) {
-      throw InputError(loaded.source.At(at + ".position_m"),
+      throw InputError(loaded.study.Where(at + ".position_m"),
                        "camera " + Quote(cameras[i].name) + " is inside the ball's path (" +
                            FixedText(nearest * 1000, 1) +
                            " mm from the nominal flight's centre line)");
@@ -122,7 +121,7 @@ void ValidateFlightAndViews(LoadedStudy& loaded) {
       }
     }
     if (seen == 0) {
-      loaded.warnings.push_back(loaded.source.At(at).ToString() + ": warning: camera " +
+      loaded.warnings.push_back(loaded.study.Where(at).ToString() + ": warning: camera " +
                                 Quote(cameras[i].name) + " sees none of the nominal flight");
     }
   }
@@ -131,14 +130,16 @@ void ValidateFlightAndViews(LoadedStudy& loaded) {
 LoadedStudy Parse(const std::string& text, const std::string& file_name,
                   const std::string& directory) {
   LoadedStudy loaded;
-  loaded.source.file = file_name;
+  auto source = std::make_shared<SourceMap>();
+  source->file = file_name;
   YAML::Node root;
   try {
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    throw InputError(loaded.source.Locate(e.mark), "YAML syntax error: " + e.msg);
+    throw InputError(Locate(*source, e.mark), "YAML syntax error: " + e.msg);
   }
-  YamlReader::Load(root, loaded.study, &loaded.source);
+  YamlReader::Load(root, loaded.study, source.get());
+  loaded.study.source = std::move(source);
   loaded.study.directory = directory;
   ValidateStudy(loaded);
   return loaded;
@@ -150,95 +151,93 @@ namespace {
 
 void LoadCalibrations(LoadedStudy& loaded) {
   Study& s = loaded.study;
-  s.calibrated.assign(s.cameras.size(), std::nullopt);
   for (size_t i = 0; i < s.cameras.size(); ++i) {
-    const CameraSpec& c = s.cameras[i];
+    CameraSpec& c = s.cameras[i];
     if (!c.calibration_file) continue;
     const std::string at = "cameras[" + std::to_string(i) + "].calibration_file";
     if (c.sensor) {
-      throw InputError(loaded.source.At(at),
+      throw InputError(loaded.study.Where(at),
                        "camera " + Quote(c.name) + " gives both a sensor and a calibration_file");
     }
-    s.calibrated[i] = LoadOpenCvCalibration(s.PathInStudy(*c.calibration_file));
+    c.calibrated = LoadOpenCvCalibration(s.PathInStudy(*c.calibration_file));
   }
 }
 
 void ValidateImaging(LoadedStudy& loaded) {
   const ImagingOptions& im = loaded.study.imaging;
-  if (im.reconstruction != "fused" && im.reconstruction != "paper") {
-    throw InputError(
-        loaded.source.At("imaging.reconstruction"),
-        "'imaging.reconstruction' must be 'fused' or 'paper', found " + Quote(im.reconstruction));
-  }
-  if (im.detector.method != "refined" && im.detector.method != "paper") {
-    throw InputError(loaded.source.At("imaging.detector.method"),
-                     "'imaging.detector.method' must be 'refined' or 'paper', found " +
-                         Quote(im.detector.method));
-  }
-  if (im.detector.refinement != "edge_ellipse" && im.detector.refinement != "moments") {
-    throw InputError(loaded.source.At("imaging.detector.refinement"),
-                     "'imaging.detector.refinement' must be 'edge_ellipse' or 'moments', found " +
-                         Quote(im.detector.refinement));
-  }
   if (im.detector.median_kernel_px % 2 == 0) {
-    throw InputError(loaded.source.At("imaging.detector.median_kernel_px"),
+    throw InputError(loaded.study.Where("imaging.detector.median_kernel_px"),
                      "'imaging.detector.median_kernel_px' must be odd");
   }
   const NoiseModel& n = im.noise_model;
   if (n.radius_px.empty() || n.radius_px.size() != n.sigma_center_px.size() ||
       n.radius_px.size() != n.sigma_radius_px.size() ||
       (!n.bias_radius_px.empty() && n.bias_radius_px.size() != n.radius_px.size())) {
-    throw InputError(loaded.source.At("imaging.noise_model"),
+    throw InputError(loaded.study.Where("imaging.noise_model"),
                      "'imaging.noise_model' lists must be non-empty and of equal length");
   }
   for (size_t i = 1; i < n.radius_px.size(); ++i) {
     if (!(n.radius_px[i] > n.radius_px[i - 1])) {
-      throw InputError(loaded.source.At("imaging.noise_model.radius_px[" + std::to_string(i) + "]"),
+      throw InputError(loaded.study.Where("imaging.noise_model.radius_px[" + std::to_string(i) + "]"),
                        "'imaging.noise_model.radius_px' must increase");
     }
   }
   if (im.render.light_direction.norm() < 1e-9) {
-    throw InputError(loaded.source.At("imaging.render.light_direction"),
+    throw InputError(loaded.study.Where("imaging.render.light_direction"),
                      "'imaging.render.light_direction' must not be zero");
   }
 }
 
 void ValidatePlanner(LoadedStudy& loaded) {
   const PlannerOptions& p = loaded.study.planner;
-  if (p.aim != "launch" && p.aim != "free") {
-    throw InputError(loaded.source.At("planner.aim"),
-                     "'planner.aim' must be 'launch' or 'free', found " + Quote(p.aim));
-  }
   if (!((p.box_max_m - p.box_min_m).array() > 0).all()) {
-    throw InputError(loaded.source.At("planner.box_max_m"),
+    throw InputError(loaded.study.Where("planner.box_max_m"),
                      "'planner.box_max_m' must exceed 'planner.box_min_m' on every axis");
   }
   for (size_t i = 0; i < p.keep_out.size(); ++i) {
     if (!((p.keep_out[i].max_m - p.keep_out[i].min_m).array() >= 0).all()) {
-      throw InputError(loaded.source.At("planner.keep_out[" + std::to_string(i) + "].max_m"),
+      throw InputError(loaded.study.Where("planner.keep_out[" + std::to_string(i) + "].max_m"),
                        "a keep-out box's max_m must not be below its min_m");
+    }
+  }
+}
+
+// The prediction cameras are study cameras: a name that is not one is the field's error.
+void ValidatePrediction(LoadedStudy& loaded) {
+  const Study& s = loaded.study;
+  const std::vector<std::string>& names = s.prediction.cameras;
+  for (size_t i = 0; i < names.size(); ++i) {
+    const bool known = std::any_of(s.cameras.begin(), s.cameras.end(),
+                                   [&](const CameraSpec& c) { return c.name == names[i]; });
+    if (!known) {
+      throw InputError(s.Where("prediction.cameras[" + std::to_string(i) + "]"),
+                       UnknownCameraMessage(s, names[i]));
     }
   }
 }
 
 }  // namespace
 
+std::string UnknownCameraMessage(const Study& study, const std::string& name) {
+  std::string known;
+  for (const CameraSpec& c : study.cameras) known += (known.empty() ? "" : ", ") + c.name;
+  return "no camera named " + Quote(name) + " in the study (cameras: " +
+         (known.empty() ? "none" : known) + ")";
+}
+
 void ValidateStudy(LoadedStudy& loaded) {
   ValidateCameras(loaded);
   LoadCalibrations(loaded);
   ValidateImaging(loaded);
   ValidatePlanner(loaded);
+  ValidatePrediction(loaded);
   ValidateFlightAndViews(loaded);
 }
 
 LoadedStudy LoadStudy(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(SourceLocation{path, 0, 0}, "cannot open the study file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(SourceLocation{path, 0, 0}, "cannot read the study file");
+  const std::string text = ReadTextFile(path, "study file");
   const std::string directory = std::filesystem::path(path).parent_path().string();
-  return Parse(text.str(), path, directory.empty() ? "." : directory);
+  return Parse(text, path, directory.empty() ? "." : directory);
 }
 
 LoadedStudy LoadStudyFromString(const std::string& text, const std::string& file_name) {

@@ -11,8 +11,7 @@
 namespace throwcam {
 
 struct LoadedStudy {
-  Study study;
-  SourceMap source;
+  Study study;                        // study.source holds where each field came from
   std::vector<std::string> warnings;  // "file:line:col: warning: ..."
 };
 
@@ -24,6 +23,9 @@ LoadedStudy LoadStudyFromString(const std::string& text, const std::string& file
 // before the catch plane, cameras in the ball's path (errors) and cameras that see none of
 // the nominal flight (warnings).
 void ValidateStudy(LoadedStudy& loaded);
+
+// "no camera named 'C9' in the study (cameras: C1, C2)".
+std::string UnknownCameraMessage(const Study& study, const std::string& name);
 
 // The resolved study: every parameter after defaults, as YAML.
 std::string ResolvedStudyYaml(const Study& study);

@@ -16,12 +16,12 @@ std::string ScalarText(const YAML::Node& node, const std::string& path, const ch
                        const SourceMap& source) {
   if (!node.IsScalar()) {
     const char* found = node.IsSequence() ? "a list" : node.IsMap() ? "a map" : "nothing";
-    throw InputError(source.Locate(node.Mark()),
+    throw InputError(Locate(source, node.Mark()),
                      Quote(path) + " must be " + expected + ", found " + found);
   }
   if (node.Tag() == "!") {  // a quoted scalar is a string, even if it looks like a number
     throw InputError(
-        source.Locate(node.Mark()),
+        Locate(source, node.Mark()),
         Quote(path) + " must be " + expected + ", found the string \"" + node.Scalar() + "\"");
   }
   return node.Scalar();

@@ -16,6 +16,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "core/enum_names.h"
 #include "core/params.h"
 #include "core/types.h"
 #include "studies/study_error.h"
@@ -31,21 +32,11 @@ concept Serializable = requires(T& t, Archive& a) {
 std::string FormatDouble(double value);
 std::string DescribeRange(const Spec& spec);
 
-// Where each field of a loaded study came from, by dotted path ("cameras[2].look_at_m").
-struct SourceMap {
-  std::string file;
-  std::map<std::string, SourceLocation> fields;
-
-  SourceLocation At(const std::string& path) const {
-    auto it = fields.find(path);
-    if (it != fields.end()) return it->second;
-    return SourceLocation{file, 0, 0};
-  }
-  SourceLocation Locate(const YAML::Mark& mark) const {
-    if (mark.line < 0) return SourceLocation{file, 0, 0};
-    return SourceLocation{file, mark.line + 1, mark.column + 1};
-  }
-};
+// Where a YAML node is in `source`'s file.
+inline SourceLocation Locate(const SourceMap& source, const YAML::Mark& mark) {
+  if (mark.line < 0) return SourceLocation{source.file, 0, 0};
+  return SourceLocation{source.file, mark.line + 1, mark.column + 1};
+}
 
 class YamlReader {
  public:
@@ -62,7 +53,7 @@ class YamlReader {
       if (spec.required && missing_.empty()) missing_ = path;
       return;
     }
-    source_->fields[path] = source_->Locate(child.Mark());
+    source_->fields[path] = Locate(*source_, child.Mark());
     Read(child, value, spec, path);
   }
 
@@ -73,7 +64,7 @@ class YamlReader {
   template <class T>
   static void Load(const YAML::Node& root, T& value, SourceMap* source) {
     if (!root.IsMap()) {
-      throw InputError(source->Locate(root.Mark()).line > 0 ? source->Locate(root.Mark())
+      throw InputError(Locate(*source, root.Mark()).line > 0 ? Locate(*source, root.Mark())
                                                             : SourceLocation{source->file, 1, 1},
                        "a study file must be a YAML map of sections");
     }
@@ -85,7 +76,7 @@ class YamlReader {
  private:
   std::string Join(const char* key) const { return path_.empty() ? key : path_ + "." + key; }
   [[noreturn]] void Fail(const YAML::Mark& mark, const std::string& message) const {
-    throw InputError(source_->Locate(mark), message);
+    throw InputError(Locate(*source_, mark), message);
   }
 
   void Read(const YAML::Node& node, double& value, const Spec& spec, const std::string& path);
@@ -97,6 +88,16 @@ class YamlReader {
     std::array<double, 3> a{};
     Read(node, a, spec, path);
     value = Vec3(a[0], a[1], a[2]);
+  }
+  template <NamedEnum E>
+  void Read(const YAML::Node& node, E& value, const Spec& /*spec*/, const std::string& path) {
+    if (!node.IsScalar()) Fail(node.Mark(), "'" + path + "' must be " + EnumChoices<E>());
+    const std::optional<E> parsed = ParseEnum<E>(node.Scalar());
+    if (!parsed) {
+      Fail(node.Mark(),
+           "'" + path + "' must be " + EnumChoices<E>() + ", found '" + node.Scalar() + "'");
+    }
+    value = *parsed;
   }
   template <class T, size_t N>
   void Read(const YAML::Node& node, std::array<T, N>& value, const Spec& spec,
@@ -122,7 +123,7 @@ class YamlReader {
     value.clear();
     for (size_t i = 0; i < node.size(); ++i) {
       const std::string item_path = path + "[" + std::to_string(i) + "]";
-      source_->fields[item_path] = source_->Locate(node[i].Mark());
+      source_->fields[item_path] = Locate(*source_, node[i].Mark());
       T item{};
       Read(node[i], item, spec, item_path);
       value.push_back(std::move(item));
@@ -177,6 +178,10 @@ class YamlWriter {
   static YAML::Node ToNode(std::int64_t v) { return YAML::Node(v); }
   static YAML::Node ToNode(bool v) { return YAML::Node(v); }
   static YAML::Node ToNode(const std::string& v) { return YAML::Node(v); }
+  template <NamedEnum E>
+  static YAML::Node ToNode(E v) {
+    return YAML::Node(std::string(ToString(v)));
+  }
   static YAML::Node ToNode(const Vec3& v) {
     return ToNode(std::array<double, 3>{v.x(), v.y(), v.z()});
   }
@@ -274,6 +279,10 @@ class DocsWriter {
   static std::string TypeName(bool) { return "bool"; }
   static std::string TypeName(const std::string&) { return "string"; }
   static std::string TypeName(const Vec3&) { return "[x, y, z]"; }
+  template <NamedEnum E>
+  static std::string TypeName(E) {
+    return "choice";
+  }
   template <class T, size_t N>
   static std::string TypeName(const std::array<T, N>&) {
     return "list of " + std::to_string(N);
@@ -283,6 +292,10 @@ class DocsWriter {
   static std::string DefaultText(std::int64_t v) { return std::to_string(v); }
   static std::string DefaultText(bool v) { return v ? "true" : "false"; }
   static std::string DefaultText(const std::string& v) { return v.empty() ? "\"\"" : v; }
+  template <NamedEnum E>
+  static std::string DefaultText(E v) {
+    return std::string(ToString(v));
+  }
   static std::string DefaultText(const Vec3& v) {
     return "[" + FormatDouble(v.x()) + ", " + FormatDouble(v.y()) + ", " + FormatDouble(v.z()) +
            "]";
@@ -295,7 +308,11 @@ class DocsWriter {
   }
   template <class T>
   static std::string RangeText(const T&, const Spec& spec) {
-    if constexpr (std::is_same_v<T, std::string> || std::is_same_v<T, bool>) {
+    if constexpr (NamedEnum<T>) {
+      std::string names;
+      for (const std::string& n : EnumNameList<T>()) names += (names.empty() ? "" : ", ") + n;
+      return names;
+    } else if constexpr (std::is_same_v<T, std::string> || std::is_same_v<T, bool>) {
       return "";
     } else {
       return DescribeRange(spec);

@@ -201,7 +201,7 @@ TEST(Detector, ABallOverANearlyMatchingBoxIsStillMeasured) {
 TEST(Detector, RefinedBeatsThePapersHoughOnAClutteredPlant) {
   const Scene s = MakeScene(true);
   DetectorOptions paper;
-  paper.method = "paper";
+  paper.method = DetectorMethod::kPaper;
   for (double distance : {1.5, 3.0}) {
     const Errors refined = Measure(s, DetectorOptions{}, distance, 20);
     const Errors hough = Measure(s, paper, distance, 20);
@@ -238,7 +238,7 @@ TEST(Detector, RejectsFramesOfTheWrongSize) {
   BallDetector detector(s.background, DetectorOptions{});
   EXPECT_THROW(detector.Detect(cv::Mat(100, 100, CV_8UC3)), Error);
   DetectorOptions bad;
-  bad.method = "magic";
+  bad.median_kernel_px = 4;
   EXPECT_THROW(BallDetector(s.background, bad), Error);
 }
 

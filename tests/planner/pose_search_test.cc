@@ -28,7 +28,7 @@ TEST_F(PoseSearch, SameSeedSamePlanAndEveryPlanIsFeasible) {
   const TrajectoryObjective objective(throws_, 0.0322, NoiseModel{}, 1000.0);
   PoseSearchOptions options;
   options.seed = 7;
-  for (const char* aim : {"launch", "free"}) {
+  for (const Aim aim : {Aim::kLaunch, Aim::kFree}) {
     options.aim = aim;
     const PoseSearchSummary a = SearchPoses(objective, constraints, options);
     const PoseSearchSummary b = SearchPoses(objective, constraints, options);
@@ -61,12 +61,14 @@ TEST_F(PoseSearch, AnInfeasibleProblemSaysSo) {
   EXPECT_TRUE(s.cameras.empty());
 }
 
-TEST_F(PoseSearch, UnknownAlgorithmsAreRejected) {
-  const PlanningConstraints constraints(PlannerOptions{}, nominal_, 0.0322);
-  const TrajectoryObjective objective(throws_, 0.0322, NoiseModel{}, 1000.0);
-  PoseSearchOptions options;
-  options.global = "SIMPLEX";
-  EXPECT_THROW(SearchPoses(objective, constraints, options), Error);
+TEST(NamedEnums, ParseWhatToStringGivesAndNothingElse) {
+  for (const GlobalSearch g : {GlobalSearch::kDirectL, GlobalSearch::kCrs2, GlobalSearch::kMlsl,
+                               GlobalSearch::kIsres}) {
+    EXPECT_EQ(ParseEnum<GlobalSearch>(ToString(g)), g);
+  }
+  EXPECT_FALSE(ParseEnum<GlobalSearch>("SIMPLEX").has_value());
+  EXPECT_EQ(EnumChoices<Strategy>(), "'joint' or 'greedy'");
+  EXPECT_EQ(EnumChoices<LocalSearch>(), "'SBPLX', 'BOBYQA' or 'COBYLA'");
 }
 
 TEST(SubsetSearch, EnumeratesAllSubsetsInOrder) {

@@ -48,7 +48,7 @@ std::vector<double> FutureTimes(const Trajectory& t, int from) {
 TEST(PhysicsPredictor, RecoversTheLaunchStateOfNoiseFreeThrows) {
   const FlightPrior prior = PaperPrior(0.0);
   PhysicsOptions options;
-  options.drag = "fixed";
+  options.drag = DragMode::kFixed;
   const PhysicsPredictor predictor(prior, options);
   const Vec3 launches[][2] = {{Vec3(0, 0, 0), Vec3(0, 10.9, 1.5)},
                               {Vec3(0.05, -0.02, 0.1), Vec3(0.4, 11.3, 1.1)},
@@ -80,7 +80,7 @@ TEST(PhysicsPredictor, FitsTheDragCoefficient) {
   EXPECT_LT((fit.velocity_m_s - v0).norm(), 1e-6);
   // With fixed drag the same flight is fitted worse: the drag matters at this accuracy.
   PhysicsOptions fixed;
-  fixed.drag = "fixed";
+  fixed.drag = DragMode::kFixed;
   const PredictedTrack wrong = PhysicsPredictor(prior, fixed).Predict(Observe(t, 12, 1e-6),
                                                                        FutureTimes(t, 12));
   EXPECT_GT((wrong.future_m.back() - t.position_m.back()).norm(), 1e-3);
@@ -89,7 +89,7 @@ TEST(PhysicsPredictor, FitsTheDragCoefficient) {
 TEST(PhysicsPredictor, HandlesLostFramesAndRejectsTimesOffTheClock) {
   const FlightPrior prior = PaperPrior(0.0);
   PhysicsOptions options;
-  options.drag = "fixed";
+  options.drag = DragMode::kFixed;
   const PhysicsPredictor predictor(prior, options);
   const Trajectory t = Flight(prior, Vec3::Zero(), Vec3(0, 11, 1.5), 0.35);
   ObservedTrack o = Observe(t, 12, 0.0);

@@ -8,7 +8,7 @@
 
 #include "studies/study_error.h"
 #include "studies/study_loader.h"
-#include "tests/studies/cli_support.h"
+#include "tests/app/cli_support.h"
 
 namespace throwcam {
 namespace {

@@ -8,7 +8,7 @@
 #include <opencv2/core.hpp>
 #include <sstream>
 
-#include "tests/studies/cli_support.h"
+#include "tests/app/cli_support.h"
 
 namespace throwcam {
 namespace {

@@ -1,0 +1,131 @@
+#include "app/command.h"
+
+#include <cstdarg>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+namespace throwcam {
+
+void AddStudyArgs(CLI::App& cmd, StudyArgs& args) {
+  cmd.add_option("study", args.study, "study file (YAML)")->required();
+  AddOut(cmd, args.out);
+  AddQuiet(cmd, args.quiet);
+}
+
+void AddOut(CLI::App& cmd, std::string& out) {
+  cmd.add_option("--out", out, "output folder (default: runs/<study name>/<command>)");
+}
+
+void AddQuiet(CLI::App& cmd, bool& quiet) {
+  cmd.add_flag("--quiet", quiet, "print nothing but errors");
+}
+
+void AddThreads(CLI::App& cmd, int& threads) {
+  cmd.add_option("--threads", threads, "worker threads (results do not depend on them)")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+}
+
+void AddResume(CLI::App& cmd, bool& resume) {
+  cmd.add_flag("--resume", resume,
+               "continue an interrupted run from its checkpoint (<out>.checkpoint): the same "
+               "result as an uninterrupted run");
+}
+
+CLI::Option* AddCheckpointEvery(CLI::App& cmd, int& every, const std::string& unit) {
+  return cmd
+      .add_option("--checkpoint-every", every,
+                  unit + " per checkpoint (kept in <out>.checkpoint until the run is done)")
+      ->check(CLI::Range(1, 10000000))
+      ->capture_default_str();
+}
+
+void AddSensor(CLI::App& cmd, SensorKind& sensor) {
+  AddEnum(cmd, "--sensor", sensor,
+          "image (render + detect every frame) or analytic (the calibrated noise model)");
+}
+
+void AddSensor(CLI::App& cmd, std::optional<SensorKind>& sensor) {
+  AddEnum(cmd, "--sensor", sensor,
+          "image (render + detect every frame) or analytic (the calibrated noise model); "
+          "default: the study's");
+}
+
+std::vector<std::string> SplitList(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream in(list);
+  for (std::string item; std::getline(in, item, ',');) out.push_back(item);
+  return out;
+}
+
+std::vector<std::string> CameraNames(const Study& study, const std::string& list) {
+  if (!list.empty()) {
+    std::vector<std::string> names = SplitList(list);
+    for (const std::string& name : names) {
+      bool known = false;
+      for (const CameraSpec& c : study.cameras) known = known || c.name == name;
+      if (!known) throw InputError({"--cameras", 0, 0}, UnknownCameraMessage(study, name));
+    }
+    if (!names.empty()) return names;
+  }
+  std::vector<std::string> all;
+  for (const CameraSpec& c : study.cameras) all.push_back(c.name);
+  if (all.empty()) throw InputError(study.Where("cameras"), "the study has no cameras");
+  return all;
+}
+
+LoadedStudy LoadForCommand(const StudyArgs& args) {
+  LoadedStudy loaded = LoadStudy(args.study);
+  if (!args.quiet) {
+    for (const std::string& w : loaded.warnings) std::cerr << w << "\n";
+  }
+  return loaded;
+}
+
+std::filesystem::path DefaultOutput(const Study& study, const std::string& command) {
+  return std::filesystem::path("runs") / study.name / command;
+}
+
+CommandRun::CommandRun(const StudyArgs& args, const std::string& command)
+    : quiet_(args.quiet),
+      loaded_(LoadForCommand(args)),
+      out_(args.out.empty() ? DefaultOutput(loaded_.study, command)
+                            : std::filesystem::path(args.out)),
+      progress_(args.quiet) {}
+
+std::filesystem::path CommandRun::CheckpointPath() const {
+  return out_.final_path().string() + ".checkpoint";
+}
+
+void CommandRun::Finish(const nlohmann::json& summary) {
+  WriteStandardFiles(out_, study(), summary);
+  Commit();
+  SayWrote();
+}
+
+void CommandRun::SayWrote() const {
+  if (!quiet_) std::cout << out_.WroteLine() << "\n";
+}
+
+void WriteStandardFiles(OutputDir& out, const Study& study, const nlohmann::json& summary) {
+  out.WriteText("summary.json", summary.dump(2) + "\n");
+  out.WriteText("study.resolved.yaml", ResolvedStudyYaml(study));
+}
+
+nlohmann::json JsonVec(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+std::string Format(const char* format, ...) {
+  va_list args;
+  va_start(args, format);
+  va_list copy;
+  va_copy(copy, args);
+  const int n = std::vsnprintf(nullptr, 0, format, copy);
+  va_end(copy);
+  std::string out(static_cast<size_t>(std::max(n, 0)), '\0');
+  std::vsnprintf(out.data(), out.size() + 1, format, args);
+  va_end(args);
+  return out;
+}
+
+}  // namespace throwcam

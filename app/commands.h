@@ -1,0 +1,58 @@
+// The throwcam commands (one file each under app/commands/) and the writers of their output
+// folders, which `report` shares so that results/ holds exactly what the commands write.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "app/command.h"
+#include "workflows/dataset.h"
+#include "workflows/grid_run.h"
+#include "workflows/observe.h"
+#include "workflows/plan.h"
+#include "workflows/simulate.h"
+#include "workflows/subsets.h"
+
+namespace throwcam {
+
+struct Evaluation;
+struct Training;
+
+Command SimulateCommand();
+Command RenderCommand();
+Command ObserveCommand();
+Command TrackCommand();
+Command CalibrateNoiseCommand();
+Command CheckModelCommand();
+Command GridCommand();
+Command MergeCommand();
+Command PlanCommand();
+Command SubsetsCommand();
+Command DatasetCommand();
+Command TrainCommand();
+Command EvaluateCommand();
+Command PredictCommand();
+Command ReportCommand();
+Command ParamsCommand();
+
+// Each writes its command's tables, summary.json and study.resolved.yaml into `out` (not
+// committed). With `rows` false the per-throw tables are left out (the report keeps summaries).
+SimulateSummary WriteSimulate(OutputDir& out, const Study& study, const ProgressFn& progress,
+                              bool rows);
+ObserveSummary WriteObserve(OutputDir& out, const Study& study,
+                            const std::vector<std::string>& cameras, const ObserveOptions& options,
+                            bool rows);
+void WriteGrid(OutputDir& out, const Study& study, const GridRun& run, double wall_s);
+void WritePlan(OutputDir& out, const Study& study, const PlanResult& plan);
+// plan.csv: camera,x_m,y_m,z_m,yaw_deg,pitch_deg.
+std::string PlanCsv(const PlanResult& plan);
+DatasetSummary WriteDataset(OutputDir& out, const Study& study, const DatasetOptions& options,
+                            bool rows);
+void WriteDatasetSummary(OutputDir& out, const Study& study, const DatasetSummary& summary,
+                         int threads, double wall_s);
+void WriteTraining(OutputDir& out, const Study& study, const PredictionDataset& data,
+                   const Training& training, double wall_s);
+void WriteEvaluation(OutputDir& out, const Study& study, const Evaluation& evaluation,
+                     double wall_s);
+
+}  // namespace throwcam

@@ -1,0 +1,106 @@
+// throwcam calibrate-noise: the image pipeline's measurement noise by apparent radius, written
+// as a ready `imaging.noise_model` section.
+#include <iostream>
+#include <sstream>
+
+#include "app/commands.h"
+#include "studies/csv_writer.h"
+#include "studies/yaml_archive.h"
+#include "workflows/calibrate_noise.h"
+
+namespace throwcam {
+namespace {
+
+struct CalibrateArgs {
+  StudyArgs study;
+  CalibrateNoiseOptions options;
+};
+
+// The fitted table as a section to paste under `imaging:`.
+std::string NoiseModelYaml(NoiseModel fitted) {
+  std::string text =
+      "# imaging.noise_model measured by throwcam calibrate-noise; paste under 'imaging:'.\n"
+      "noise_model:\n";
+  std::istringstream body(YamlWriter::Write(fitted));
+  for (std::string line; std::getline(body, line);) {
+    if (!line.empty()) text += "  " + line + "\n";
+  }
+  return text;
+}
+
+int Run(const CalibrateArgs& a) {
+  CommandRun run(a.study, "calibrate-noise");
+  const Study& study = run.study();
+  CalibrateNoiseOptions options = a.options;
+  options.progress = run.progress();
+  const NoiseCalibration c = CalibrateNoise(study, options);
+  CsvWriter raw("sample,true_radius_px,detected,du_px,dv_px,dr_px");
+  for (size_t i = 0; i < c.samples.size(); ++i) {
+    const NoiseSample& s = c.samples[i];
+    raw.Int(static_cast<long long>(i)).Fixed(s.true_radius_px, 4).Int(s.found ? 1 : 0);
+    if (s.found) {
+      raw.Fixed(s.center_error_px.x(), 4).Fixed(s.center_error_px.y(), 4);
+      raw.Fixed(s.radius_error_px, 4);
+    } else {
+      raw.Text("").Text("").Text("");
+    }
+    raw.EndRow();
+  }
+  run.out().WriteText("samples.csv", raw.str());
+  CsvWriter table(
+      "radius_px,sigma_center_px,sigma_radius_px,rms_center_px,rms_radius_px,bias_radius_px,"
+      "detected,samples");
+  nlohmann::json rows = nlohmann::json::array();
+  for (const NoiseBin& b : c.bins) {
+    table.Fixed(b.radius_px, 3).Fixed(b.sigma_center_px, 4).Fixed(b.sigma_radius_px, 4);
+    table.Fixed(b.rms_center_px, 4).Fixed(b.rms_radius_px, 4).Fixed(b.bias_radius_px, 4);
+    table.Int(b.detected).Int(b.samples).EndRow();
+    rows.push_back({{"radius_px", b.radius_px},
+                    {"sigma_center_px", b.sigma_center_px},
+                    {"sigma_radius_px", b.sigma_radius_px},
+                    {"detected", b.detected},
+                    {"samples", b.samples}});
+  }
+  run.out().WriteText("noise_model.csv", table.str());
+  run.out().WriteText("noise_model.yaml", NoiseModelYaml(c.fitted));
+  nlohmann::json summary;
+  summary["command"] = "calibrate-noise";
+  summary["study"] = study.name;
+  summary["samples"] = options.samples;
+  summary["detector"] = std::string(ToString(study.imaging.detector.method)) + "/" +
+                        std::string(ToString(study.imaging.detector.refinement));
+  summary["rows"] = rows;
+  if (!run.quiet()) {
+    std::cout << "radius_px  sigma_center_px  sigma_radius_px  detected/samples\n";
+    for (const NoiseBin& b : c.bins) {
+      std::cout << Format("%9.2f  %15.4f  %15.4f  %d/%d\n", b.radius_px, b.sigma_center_px,
+                          b.sigma_radius_px, b.detected, b.samples);
+    }
+  }
+  run.Finish(summary);
+  return 0;
+}
+
+}  // namespace
+
+Command CalibrateNoiseCommand() {
+  return {"calibrate-noise",
+          "measure the image pipeline's noise by ball size, for the analytic error model",
+          [](CLI::App& cmd) -> RunFn {
+            auto a = std::make_shared<CalibrateArgs>();
+            AddStudyArgs(cmd, a->study);
+            cmd.add_option("--samples", a->options.samples, "rendered frames")
+                ->check(CLI::Range(100, 10000000))
+                ->capture_default_str();
+            cmd.add_option("--min-distance", a->options.min_distance_m, "nearest ball (m)")
+                ->check(CLI::Range(0.05, 100.0))
+                ->capture_default_str();
+            cmd.add_option("--max-distance", a->options.max_distance_m, "farthest ball (m)")
+                ->check(CLI::Range(0.05, 100.0))
+                ->capture_default_str();
+            AddThreads(cmd, a->options.threads);
+            return [a] { return Run(*a); };
+          }};
+}
+
+}  // namespace throwcam

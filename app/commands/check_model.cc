@@ -1,0 +1,80 @@
+// throwcam check-model: the analytic error model against the image pipeline over random
+// single-camera poses, and the paper's on-axis size formula against the exact geometry.
+#include <iostream>
+
+#include "app/commands.h"
+#include "studies/csv_writer.h"
+#include "workflows/check_model.h"
+
+namespace throwcam {
+namespace {
+
+struct CheckArgs {
+  StudyArgs study;
+  CheckModelOptions options;
+};
+
+int Run(const CheckArgs& a) {
+  CommandRun run(a.study, "check-model");
+  CheckModelOptions options = a.options;
+  options.progress = run.progress();
+  const ModelCheck c = CheckModel(run.study(), options);
+  CsvWriter table(
+      "pose,x_m,y_m,z_m,frames_compared,predicted_mean_error_mm,measured_mean_error_mm,ratio");
+  for (const PoseCheck& p : c.poses) {
+    table.Text(p.name).Fixed(p.position_m.x(), 3).Fixed(p.position_m.y(), 3);
+    table.Fixed(p.position_m.z(), 3).Int(p.frames_compared);
+    table.Fixed(p.predicted_mean_error_mm, 3).Fixed(p.measured_mean_error_mm, 3);
+    table.Fixed(p.Ratio(), 3).EndRow();
+  }
+  run.out().WriteText("model_check.csv", table.str());
+  CsvWriter bias("off_axis_deg,distance_m,on_axis_error_mm,exact_error_mm");
+  for (const OnAxisBias& b : c.on_axis) {
+    bias.Fixed(b.off_axis_deg, 1).Fixed(b.distance_m, 2).Fixed(b.on_axis_error_mm, 3);
+    bias.Fixed(b.exact_error_mm, 6).EndRow();
+  }
+  run.out().WriteText("on_axis_bias.csv", bias.str());
+  nlohmann::json summary;
+  summary["command"] = "check-model";
+  summary["study"] = c.checked.name;
+  summary["poses"] = c.poses.size();
+  summary["throws"] = c.checked.launch.throws;
+  summary["spearman_rank_correlation"] = c.spearman;
+  summary["ratio_measured_over_predicted"] = {{"overall", c.ratio_overall},
+                                              {"median", c.ratio_median},
+                                              {"min", c.ratio_min},
+                                              {"max", c.ratio_max},
+                                              {"poses_within_0.67_1.5", c.poses_within}};
+  WriteStandardFiles(run.out(), c.checked, summary);
+  run.Commit();
+  if (!run.quiet()) {
+    std::cout << Format(
+        "%zu poses, %d throws each: Spearman rank correlation %.3f; measured / predicted mean "
+        "error: overall %.2f, median %.2f (%.2f-%.2f), %d of %zu poses within 0.67-1.5\n",
+        c.poses.size(), c.checked.launch.throws, c.spearman, c.ratio_overall, c.ratio_median,
+        c.ratio_min, c.ratio_max, c.poses_within, c.poses.size());
+  }
+  run.SayWrote();
+  return 0;
+}
+
+}  // namespace
+
+Command CheckModelCommand() {
+  return {"check-model",
+          "compare the analytic error model with the image pipeline over random camera poses",
+          [](CLI::App& cmd) -> RunFn {
+            auto a = std::make_shared<CheckArgs>();
+            AddStudyArgs(cmd, a->study);
+            cmd.add_option("--poses", a->options.poses, "camera poses")
+                ->check(CLI::Range(3, 10000))
+                ->capture_default_str();
+            cmd.add_option("--throws", a->options.throws, "throws per pose (at most the study's)")
+                ->check(CLI::Range(1, 100000))
+                ->capture_default_str();
+            AddThreads(cmd, a->options.threads);
+            return [a] { return Run(*a); };
+          }};
+}
+
+}  // namespace throwcam

@@ -1,0 +1,153 @@
+// throwcam plan: place k cameras with NLopt on the analytic error model, then re-check the
+// plan with the full image pipeline on fresh throws.
+#include <iostream>
+
+#include "app/commands.h"
+#include "studies/csv_writer.h"
+#include "studies/yaml_archive.h"
+
+namespace throwcam {
+namespace {
+
+// A study's cameras section on its own, for plan.yaml.
+struct CamerasSection {
+  std::vector<CameraSpec> cameras;
+  template <class Archive>
+  void Serialize(Archive& a) {
+    a.Field("cameras", cameras, Spec(), "the planned cameras");
+  }
+};
+
+struct PlanArgs {
+  StudyArgs study;
+  PlanOptions options;
+};
+
+void PrintPlan(const PlanResult& plan) {
+  const PoseSearchOptions& o = plan.search_options;
+  const PoseSearchSummary& s = plan.search;
+  std::cout << Format(
+      "%d camera(s), %s aim, %s + %s (%s): %d evaluations in %.2f s (%s)\n"
+      "predicted total trajectory error: %.2f mm\n",
+      o.cameras, std::string(ToString(o.aim)).c_str(), std::string(ToString(o.global)).c_str(),
+      std::string(ToString(o.local)).c_str(), std::string(ToString(o.strategy)).c_str(),
+      s.evaluations, s.wall_s, s.termination.c_str(), s.total_error_mm);
+  for (size_t i = 0; i < s.cameras.size(); ++i) {
+    const PlannedCamera& p = s.cameras[i];
+    std::cout << Format("  P%zu at (%.3f, %.3f, %.3f) m, yaw %.1f deg, pitch %.1f deg\n", i + 1,
+                        p.position_m.x(), p.position_m.y(), p.position_m.z(), RadToDeg(p.yaw_rad),
+                        RadToDeg(p.pitch_rad));
+  }
+  if (const auto& v = plan.validation) {
+    std::cout << Format(
+        "validation on %d fresh throws: predicted %.2f mm, image pipeline %.2f mm (%ld lost "
+        "frames)\n",
+        v->throws, v->predicted_total_error_mm, v->measured_total_error_mm,
+        v->measured_lost_frames);
+  }
+}
+
+int Run(const PlanArgs& a) {
+  CommandRun run(a.study, "plan");
+  PlanOptions options = a.options;
+  options.progress = run.progress();
+  const PlanResult plan = PlanCameras(run.study(), options);
+  WritePlan(run.out(), run.study(), plan);
+  run.Commit();
+  if (!run.quiet()) PrintPlan(plan);
+  run.SayWrote();
+  return 0;
+}
+
+}  // namespace
+
+std::string PlanCsv(const PlanResult& plan) {
+  CsvWriter poses("camera,x_m,y_m,z_m,yaw_deg,pitch_deg");
+  for (const CameraSpec& spec : plan.cameras) {
+    poses.Text(spec.name);
+    for (int c = 0; c < 3; ++c) poses.Fixed(spec.position_m[c], 4);
+    poses.Fixed(*spec.yaw_deg, 3).Fixed(*spec.pitch_deg, 3).EndRow();
+  }
+  return poses.str();
+}
+
+void WritePlan(OutputDir& out, const Study& study, const PlanResult& plan) {
+  CamerasSection section{plan.cameras};
+  out.WriteText("plan.csv", PlanCsv(plan));
+  out.WriteText("plan.yaml", "# Cameras chosen by throwcam plan; paste into a study.\n" +
+                                 YamlWriter::Write(section));
+  CsvWriter convergence("evaluation,best_total_error_mm");
+  for (const auto& [e, v] : plan.search.convergence) convergence.Int(e).Fixed(v, 4).EndRow();
+  out.WriteText("convergence.csv", convergence.str());
+  const PoseSearchOptions& o = plan.search_options;
+  const PoseSearchSummary& s = plan.search;
+  nlohmann::json summary;
+  summary["command"] = "plan";
+  summary["study"] = study.name;
+  summary["cameras"] = o.cameras;
+  summary["aim"] = ToString(o.aim);
+  summary["global"] = ToString(o.global);
+  summary["local"] = ToString(o.local);
+  summary["strategy"] = ToString(o.strategy);
+  summary["termination"] = s.termination;
+  summary["evaluations"] = s.evaluations;
+  summary["wall_s"] = s.wall_s;
+  summary["total_error_mm"] = s.total_error_mm;
+  summary["sub_trajectory_error_mm"] = s.value.sub_mm;
+  summary["lost_frames"] = s.value.lost_frames;
+  nlohmann::json poses = nlohmann::json::array();
+  for (const PlannedCamera& p : s.cameras) {
+    poses.push_back({{"position_m", JsonVec(p.position_m)},
+                     {"yaw_deg", RadToDeg(p.yaw_rad)},
+                     {"pitch_deg", RadToDeg(p.pitch_rad)}});
+  }
+  summary["poses"] = poses;
+  if (const auto& v = plan.validation) {
+    summary["validation"] = {{"throws", v->throws},
+                             {"first_throw", v->first_throw},
+                             {"predicted_total_error_mm", v->predicted_total_error_mm},
+                             {"measured_total_error_mm", v->measured_total_error_mm},
+                             {"measured_lost_frames", v->measured_lost_frames},
+                             {"predicted_lost_frames", v->predicted_lost_frames}};
+  }
+  WriteStandardFiles(out, study, summary);
+}
+
+Command PlanCommand() {
+  return {"plan",
+          "place k cameras with NLopt (global + local search), then validate on fresh throws",
+          [](CLI::App& cmd) -> RunFn {
+            auto a = std::make_shared<PlanArgs>();
+            PlanOptions& o = a->options;
+            AddStudyArgs(cmd, a->study);
+            cmd.add_option("--cameras", o.cameras, "how many cameras")
+                ->check(CLI::Range(1, 8))
+                ->capture_default_str();
+            AddEnum(cmd, "--aim", o.aim,
+                    "launch (aimed at the launch point) or free (yaw, pitch); default: the "
+                    "study's planner.aim");
+            AddEnum(cmd, "--global", o.global, "the global search");
+            AddEnum(cmd, "--local", o.local, "the local polish");
+            AddEnum(cmd, "--strategy", o.strategy,
+                    "joint (all cameras at once) or greedy (one by one, then a joint polish)");
+            cmd.add_option("--global-evaluations", o.global_evaluations,
+                           "budget of the global search")
+                ->check(CLI::Range(10, 10000000))
+                ->capture_default_str();
+            cmd.add_option("--local-evaluations", o.local_evaluations,
+                           "budget of each local polish")
+                ->check(CLI::Range(0, 10000000))
+                ->capture_default_str();
+            cmd.add_option("--starts", o.starts, "local polishes (the first from the global best)")
+                ->check(CLI::Range(0, 1000))
+                ->capture_default_str();
+            cmd.add_option("--validate-throws", o.validate_throws,
+                           "fresh throws for the image-pipeline check (0: none)")
+                ->check(CLI::Range(0, 100000))
+                ->capture_default_str();
+            AddThreads(cmd, o.threads);
+            return [a] { return Run(*a); };
+          }};
+}
+
+}  // namespace throwcam

@@ -1,0 +1,403 @@
+// throwcam dataset / train / evaluate / predict: the catch-point prediction of Section 4.2 of
+// the paper, and the predictors that compete with its Bi-LSTM.
+#include <chrono>
+#include <iostream>
+
+#include "app/commands.h"
+#include "studies/csv_writer.h"
+#include "studies/dataset_file.h"
+#include "workflows/evaluate.h"
+#include "workflows/predict.h"
+#include "workflows/train.h"
+
+namespace throwcam {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// A file given as itself or as the run folder that holds it; the default run folder when empty.
+fs::path FileIn(const std::string& given, const Study& study, const std::string& command,
+                const std::string& file) {
+  fs::path p = given.empty() ? DefaultOutput(study, command) : fs::path(given);
+  if (fs::is_directory(p)) p /= file;
+  return p;
+}
+
+PredictionDataset LoadDataset(const std::string& given, const StudyArgs& args, const Study& study) {
+  const fs::path path = FileIn(given, study, "dataset", "dataset.csv");
+  if (!fs::exists(path)) {
+    throw InputError({path.string(), 0, 0},
+                     "no dataset here; make one with `throwcam dataset " + args.study + "`");
+  }
+  return ReadDataset(path, study);
+}
+
+std::vector<ModelKind> ModelList(const std::string& list) {
+  std::vector<ModelKind> out;
+  for (const std::string& m : SplitList(list)) {
+    const std::optional<ModelKind> kind = ParseEnum<ModelKind>(m);
+    if (!kind) {
+      throw InputError({"--models", 0, 0},
+                       "unknown model '" + m + "' (" + EnumChoices<ModelKind>() + ")");
+    }
+    out.push_back(*kind);
+  }
+  if (out.empty()) throw InputError({"--models", 0, 0}, "no model named");
+  return out;
+}
+
+// The predictors asked for, with the dataset and model file they need.
+struct Predictors {
+  std::optional<PredictionDataset> data;
+  PredictorSet set;
+};
+Predictors BuildPredictors(const std::vector<ModelKind>& kinds, const StudyArgs& args,
+                           const Study& study, const std::string& dataset,
+                           const std::string& model, std::optional<PredictionDataset> data) {
+  Predictors p;
+  std::optional<BiLstmPredictor> bilstm;
+  for (ModelKind k : kinds) {
+    if (NeedsDataset(k) && !data) data = LoadDataset(dataset, args, study);
+    if (NeedsModelFile(k)) bilstm = LoadModel(FileIn(model, study, "train", "model.pt"), study);
+  }
+  p.data = std::move(data);
+  p.set = MakePredictors(kinds, study, p.data ? &*p.data : nullptr, std::move(bilstm));
+  return p;
+}
+
+// --- dataset ---
+
+struct DatasetArgs {
+  StudyArgs study;
+  DatasetOptions options;
+};
+
+int RunDataset(const DatasetArgs& a) {
+  CommandRun run(a.study, "dataset");
+  DatasetOptions options = a.options;
+  options.checkpoint = run.CheckpointPath();
+  options.progress = run.progress();
+  const DatasetSummary s = WriteDataset(run.out(), run.study(), options, true);
+  run.Commit();
+  if (!run.quiet()) {
+    const DatasetCounts& c = s.counts;
+    std::cout << Format(
+        "dataset: %ld training, %ld validation, %ld test throws observed by %s (%s); excluded %d "
+        "with lost frames, %d short flights; observed frames' mean error %.3f mm%s\n",
+        c.train, c.validation, c.test, nlohmann::json(s.cameras).dump().c_str(),
+        std::string(ToString(s.sensor)).c_str(), c.excluded_lost, c.excluded_short,
+        c.ObservedMeanErrorMm(),
+        s.reused_chunks ? (" (" + std::to_string(s.reused_chunks) + " chunks from the checkpoint)")
+                              .c_str()
+                        : "");
+  }
+  run.SayWrote();
+  return 0;
+}
+
+// --- train ---
+
+struct TrainArgs {
+  StudyArgs study;
+  std::string dataset;
+  TrainOptions options;
+};
+
+int RunTrain(const TrainArgs& a) {
+  const auto start = Clock::now();
+  CommandRun run(a.study, "train");
+  const Study& study = run.study();
+  TrainOptions options = a.options;
+  options.dataset_name = a.dataset.empty() ? "dataset" : a.dataset;
+  options.checkpoint = run.CheckpointPath();
+  if (!run.quiet()) {
+    options.on_epoch = [](const TrainingEpoch& e) {
+      if (e.epoch % 10 != 0) return;
+      std::cerr << Format("train: epoch %d, loss %.5f, validation RMSE %.3f mm (%.0f s)\n",
+                          e.epoch, e.train_loss, e.validation_rmse_mm, e.wall_s);
+    };
+  }
+  const PredictionDataset data = LoadDataset(a.dataset, a.study, study);
+  const Training t = TrainBiLstm(study, data, options);
+  WriteTraining(run.out(), study, data, t, SecondsSince(start));
+  run.Commit();
+  if (!run.quiet()) {
+    std::cout << Format(
+        "trained the Bi-LSTM (%ld parameters) on %zu throws: %zu epochs, best validation RMSE "
+        "%.3f mm at epoch %d (untrained %.1f mm), %.0f s\n",
+        t.model.parameters(), data.Select(Split::kTrain).size(), t.result.history.size() - 1,
+        t.result.best_validation_rmse_mm, t.result.best_epoch,
+        t.result.history.front().validation_rmse_mm, SecondsSince(start));
+  }
+  run.SayWrote();
+  return 0;
+}
+
+// --- evaluate ---
+
+struct EvaluateArgs {
+  StudyArgs study;
+  std::string dataset, model;
+  std::string models = "bilstm,physics,parabola,knn,mean";
+};
+
+int RunEvaluate(const EvaluateArgs& a) {
+  const auto start = Clock::now();
+  const std::vector<ModelKind> kinds = ModelList(a.models);
+  CommandRun run(a.study, "evaluate");
+  const Study& study = run.study();
+  PredictionDataset data = LoadDataset(a.dataset, a.study, study);
+  const Predictors p = BuildPredictors(kinds, a.study, study, a.dataset, a.model, std::move(data));
+  const Evaluation e = EvaluatePredictors(study, *p.data, p.set);
+  WriteEvaluation(run.out(), study, e, SecondsSince(start));
+  run.Commit();
+  if (!run.quiet()) {
+    std::cout << "model     test throws  RMSE (mm)  MAE (mm)  final RMSE (mm)  final MAE (mm)  "
+                 "latency (ms)\n";
+    for (const ModelEvaluation& m : e.models) {
+      for (const auto& [n, s] : m.test_sets) {
+        std::cout << Format("%-9s %11d %10.3f %9.3f %16.3f %15.3f %13.3f\n",
+                            std::string(ToString(m.model)).c_str(), n, s.pooled.rmse_mm,
+                            s.pooled.mae_mm, s.pooled.final_rmse_mm, s.pooled.final_mae_mm,
+                            m.latency_ms);
+      }
+    }
+  }
+  run.SayWrote();
+  return 0;
+}
+
+// --- predict ---
+
+struct PredictArgs {
+  StudyArgs study;
+  std::string observed, model, dataset;
+  std::string models = "physics";
+};
+
+int RunPredict(const PredictArgs& a) {
+  const std::vector<ModelKind> kinds = ModelList(a.models);
+  CommandRun run(a.study, "predict");
+  const Study& study = run.study();
+  const ObservedTrackFile observed = ReadObservedTrack(a.observed, study);
+  const Predictors p = BuildPredictors(kinds, a.study, study, a.dataset, a.model, std::nullopt);
+  const FlightPrediction f = PredictFlight(study, observed, p.set, {a.observed, 0, 0});
+  CsvWriter frames("model,frame,t_s,x_m,y_m,z_m");
+  nlohmann::json models = nlohmann::json::object();
+  for (const ModelPrediction& m : f.models) {
+    const std::string name(ToString(m.model));
+    for (size_t k = 0; k < f.frames.size(); ++k) {
+      frames.Text(name).Int(f.frames[k]).Fixed(f.t_s[k], 6);
+      for (int c = 0; c < 3; ++c) frames.Fixed(m.track.future_m[k][c], 6);
+      frames.EndRow();
+    }
+    models[name] = {{"latency_ms", m.latency_ms}};
+    if (m.track.catch_m) models[name]["catch_point_m"] = JsonVec(*m.track.catch_m);
+  }
+  run.out().WriteText("predictions.csv", frames.str());
+  nlohmann::json summary;
+  summary["command"] = "predict";
+  summary["study"] = study.name;
+  summary["observed"] = a.observed;
+  summary["observed_frames"] = observed.track.frames();
+  summary["lost_frames"] = observed.lost_frames;
+  summary["catch_plane_y_m"] = study.capture.catch_plane_y_m;
+  summary["models"] = models;
+  if (!run.quiet()) {
+    std::cout << Format("from %d observed frames (%d lost) of %s:\n", observed.track.frames(),
+                        observed.lost_frames, a.observed.c_str());
+    for (const ModelPrediction& m : f.models) {
+      std::cout << Format("%s (%.2f ms):\n", std::string(ToString(m.model)).c_str(), m.latency_ms);
+      for (size_t k = 0; k < f.frames.size(); ++k) {
+        const Vec3& x = m.track.future_m[k];
+        std::cout << Format("  frame %lld  t = %.4f s  x = %.4f  y = %.4f  z = %.4f m\n",
+                            f.frames[k], f.t_s[k], x.x(), x.y(), x.z());
+      }
+      if (m.track.catch_m) {
+        std::cout << Format("  catch point (y = %.3f m): x = %.4f  z = %.4f m\n",
+                            study.capture.catch_plane_y_m, m.track.catch_m->x(),
+                            m.track.catch_m->z());
+      }
+    }
+  }
+  run.Finish(summary);
+  return 0;
+}
+
+}  // namespace
+
+DatasetSummary WriteDataset(OutputDir& out, const Study& study, const DatasetOptions& options,
+                            bool rows) {
+  const auto start = Clock::now();
+  std::optional<std::ofstream> csv;
+  if (rows) {
+    csv.emplace(out.Path("dataset.csv"), std::ios::binary);
+    *csv << DatasetCsv(PredictionDataset{});
+  }
+  const DatasetSummary s =
+      MakeDataset(study, options, [&](const std::string& text) { if (csv) *csv << text; });
+  if (csv) {
+    csv->close();
+    if (!*csv) throw Error("cannot write " + out.Path("dataset.csv").string());
+  }
+  WriteDatasetSummary(out, study, s, options.threads, SecondsSince(start));
+  return s;
+}
+
+void WriteDatasetSummary(OutputDir& out, const Study& study, const DatasetSummary& s, int threads,
+                         double wall_s) {
+  const DatasetCounts& c = s.counts;
+  nlohmann::json summary;
+  summary["command"] = "dataset";
+  summary["study"] = study.name;
+  summary["sensor"] = ToString(s.sensor);
+  summary["cameras"] = s.cameras;
+  summary["observed_frames"] = study.prediction.observed_frames;
+  summary["predicted_frames"] = study.prediction.predicted_frames;
+  summary["train_throws"] = c.train;
+  summary["validation_throws"] = c.validation;
+  summary["test_throws"] = c.test;
+  summary["excluded_lost_frames"] = c.excluded_lost;
+  summary["excluded_short_flights"] = c.excluded_short;
+  summary["observed_mean_error_mm"] = c.ObservedMeanErrorMm();
+  summary["threads"] = threads;
+  summary["wall_s"] = wall_s;
+  WriteStandardFiles(out, study, summary);
+}
+
+void WriteTraining(OutputDir& out, const Study& study, const PredictionDataset& data,
+                   const Training& t, double wall_s) {
+  t.model.Save(out.Path("model.pt"));
+  CsvWriter csv("epoch,train_loss,validation_rmse_mm");
+  for (const TrainingEpoch& e : t.result.history)
+    csv.Int(e.epoch).Fixed(e.train_loss, 8).Fixed(e.validation_rmse_mm, 4).EndRow();
+  out.WriteText("training.csv", csv.str());
+  nlohmann::json summary;
+  summary["command"] = "train";
+  summary["study"] = study.name;
+  summary["train_throws"] = data.Select(Split::kTrain).size();
+  summary["validation_throws"] = data.Select(Split::kValidation).size();
+  summary["parameters"] = t.model.parameters();
+  summary["epochs"] = t.result.history.size() - 1;
+  summary["best_epoch"] = t.result.best_epoch;
+  summary["stopped_early"] = t.result.stopped_early;
+  summary["untrained_validation_rmse_mm"] = t.result.history.front().validation_rmse_mm;
+  summary["best_validation_rmse_mm"] = t.result.best_validation_rmse_mm;
+  summary["threads"] = study.prediction.bilstm.threads;
+  summary["wall_s"] = wall_s;
+  WriteStandardFiles(out, study, summary);
+}
+
+void WriteEvaluation(OutputDir& out, const Study& study, const Evaluation& e, double wall_s) {
+  CsvWriter metrics(
+      "model,test_throws,rmse_mm,mae_mm,final_rmse_mm,final_mae_mm,final_rmse_p95_mm,"
+      "final_rmse_max_mm");
+  CsvWriter predictions("model,throw,frame,t_s,x_m,y_m,z_m,true_x_m,true_y_m,true_z_m");
+  nlohmann::json models;
+  for (const ModelEvaluation& m : e.models) {
+    const std::string name(ToString(m.model));
+    nlohmann::json per_set;
+    for (const auto& [n, s] : m.test_sets) {
+      metrics.Text(name).Int(n).Fixed(s.pooled.rmse_mm, 4).Fixed(s.pooled.mae_mm, 4);
+      metrics.Fixed(s.pooled.final_rmse_mm, 4).Fixed(s.pooled.final_mae_mm, 4);
+      metrics.Fixed(s.final_rmse_p95_mm, 4).Fixed(s.final_rmse_max_mm, 4).EndRow();
+      per_set[std::to_string(n)] = {{"rmse_mm", s.pooled.rmse_mm},
+                                    {"mae_mm", s.pooled.mae_mm},
+                                    {"final_rmse_mm", s.pooled.final_rmse_mm},
+                                    {"final_mae_mm", s.pooled.final_mae_mm},
+                                    {"final_rmse_p95_mm", s.final_rmse_p95_mm},
+                                    {"latency_ms", m.latency_ms}};
+    }
+    models[name] = {{"test_sets", per_set}, {"latency_ms", m.latency_ms}};
+    // The first test throws in full (the paper's Fig. 25).
+    for (size_t i = 0; i < e.shown.size(); ++i) {
+      const PredictionSample& s = e.shown[i];
+      for (size_t k = 0; k < s.future_m.size(); ++k) {
+        predictions.Text(name).Int(s.throw_index);
+        predictions.Int(static_cast<long long>(s.observed.position_m.size() + k));
+        predictions.Fixed(s.future_t_s[k], 6);
+        for (int c = 0; c < 3; ++c) predictions.Fixed(m.shown[i][k][c], 6);
+        for (int c = 0; c < 3; ++c) predictions.Fixed(s.future_m[k][c], 6);
+        predictions.EndRow();
+      }
+    }
+  }
+  out.WriteText("metrics.csv", metrics.str());
+  out.WriteText("predictions.csv", predictions.str());
+  nlohmann::json summary;
+  summary["command"] = "evaluate";
+  summary["study"] = study.name;
+  summary["test_throws"] = e.test_throws;
+  summary["models"] = models;
+  summary["wall_s"] = wall_s;
+  WriteStandardFiles(out, study, summary);
+}
+
+Command DatasetCommand() {
+  return {"dataset",
+          "make the prediction dataset: throws whose first frames the cameras observe and whose "
+          "last frames are actual (the paper's Section 4.2)",
+          [](CLI::App& cmd) -> RunFn {
+            auto a = std::make_shared<DatasetArgs>();
+            AddStudyArgs(cmd, a->study);
+            AddSensor(cmd, a->options.sensor);
+            AddThreads(cmd, a->options.threads);
+            AddCheckpointEvery(cmd, a->options.checkpoint_every, "throws");
+            AddResume(cmd, a->options.resume);
+            return [a] { return RunDataset(*a); };
+          }};
+}
+
+Command TrainCommand() {
+  return {"train", "train the encoder-decoder Bi-LSTM on the dataset (LibTorch, CPU)",
+          [](CLI::App& cmd) -> RunFn {
+            auto a = std::make_shared<TrainArgs>();
+            AddStudyArgs(cmd, a->study);
+            cmd.add_option("--dataset", a->dataset,
+                           "dataset.csv or its folder (default: runs/<study name>/dataset)");
+            AddCheckpointEvery(cmd, a->options.checkpoint_every, "epochs");
+            AddResume(cmd, a->options.resume);
+            return [a] { return RunTrain(*a); };
+          }};
+}
+
+Command EvaluateCommand() {
+  return {"evaluate", "score the predictors on the test throws (the paper's Eq. 4.1-4.4)",
+          [](CLI::App& cmd) -> RunFn {
+            auto a = std::make_shared<EvaluateArgs>();
+            AddStudyArgs(cmd, a->study);
+            cmd.add_option("--dataset", a->dataset,
+                           "dataset.csv or its folder (default: runs/<study name>/dataset)");
+            cmd.add_option("--model", a->model,
+                           "model.pt or its folder (default: runs/<study name>/train)");
+            cmd.add_option("--models", a->models, "predictors, comma-separated")
+                ->capture_default_str();
+            return [a] { return RunEvaluate(*a); };
+          }};
+}
+
+Command PredictCommand() {
+  return {"predict", "predict the last frames and the catch point from observed positions",
+          [](CLI::App& cmd) -> RunFn {
+            auto a = std::make_shared<PredictArgs>();
+            AddStudyArgs(cmd, a->study);
+            cmd.add_option("--observed", a->observed,
+                           "CSV of observed positions: frame[,t_s],x_m,y_m,z_m (a track.csv will "
+                           "do)")
+                ->required();
+            cmd.add_option("--model", a->model,
+                           "model.pt or its folder, for bilstm (default: runs/<study name>/train)");
+            cmd.add_option("--dataset", a->dataset,
+                           "dataset for knn and mean (default: runs/<study name>/dataset)");
+            cmd.add_option("--models", a->models, "predictors, comma-separated")
+                ->capture_default_str();
+            return [a] { return RunPredict(*a); };
+          }};
+}
+
+}  // namespace throwcam

@@ -1,0 +1,796 @@
+// throwcam report: regenerates results/ from the committed paper studies (studies/paper/):
+// each section runs the workflows, writes their runs into results/<section>/ with the same
+// writers the commands use, and formats its tables (Markdown with the paper's published values
+// beside ours, and CSV) and figures (gnuplot, from data files written beside them) from the
+// workflows' structs. results/README.md indexes every section present.
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "app/commands.h"
+#include "studies/text_file.h"
+#include "workflows/evaluate.h"
+#include "workflows/train.h"
+
+namespace throwcam {
+namespace fs = std::filesystem;
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// The paper's published figures (Qadeer et al.; docs/architecture.md cites the paper).
+struct PaperCamera {
+  const char* name;
+  std::array<long, 3> position_mm;
+};
+constexpr PaperCamera kTable3[] = {{"C1", {-200, -500, 100}},
+                                   {"C2", {-400, -600, 200}},
+                                   {"C3", {200, 2900, 200}},
+                                   {"C4", {100, 3000, 400}}};
+const std::vector<std::pair<std::string, double>> kTable4 = {
+    {"C1,C3", 65},    {"C1,C4", 79},    {"C2,C3", 72},    {"C1,C2,C3", 43},
+    {"C1,C2,C4", 47}, {"C1,C3,C4", 31}, {"C2,C3,C4", 38}, {"C1,C2,C3,C4", 34}};
+
+const std::vector<std::string> kSections = {"table3", "table4", "plan", "drag", "prediction"};
+const std::set<std::string> kFastSections = {"table3", "table4", "plan", "drag"};
+
+struct Context {
+  fs::path studies;  // studies/paper
+  int threads = 2;
+  bool quiet = false;
+  const LoadedStudy& Load(const std::string& file) {
+    auto it = loaded.find(file);
+    if (it == loaded.end()) it = loaded.emplace(file, LoadStudy((studies / file).string())).first;
+    return it->second;
+  }
+  std::map<std::string, LoadedStudy> loaded;
+};
+
+std::string Fixed(double v, int decimals) { return Format("%.*f", decimals, v); }
+
+std::array<long, 3> Mm(const Vec3& p) {
+  return {std::lround(p.x() * 1000), std::lround(p.y() * 1000), std::lround(p.z() * 1000)};
+}
+
+std::string MmText(const std::array<long, 3>& p) {
+  return "(" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " + std::to_string(p[2]) +
+         ")";
+}
+
+std::string Point(const Vec3& p) {
+  return Fixed(p.x(), 4) + " " + Fixed(p.y(), 4) + " " + Fixed(p.z(), 4);
+}
+
+std::string SetName(const std::string& cameras) {
+  std::string s;
+  for (const std::string& c : SplitList(cameras)) s += (s.empty() ? "" : " + ") + c;
+  return s;
+}
+
+std::string Joined(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "" : " + ") + n;
+  return s;
+}
+
+// A Markdown table and the same rows as CSV.
+class Table {
+ public:
+  Table(std::vector<std::string> header, std::vector<std::string> csv_header)
+      : header_(std::move(header)), csv_(Join(csv_header, ",")) {}
+  void Row(const std::vector<std::string>& markdown, const std::vector<std::string>& csv) {
+    rows_.push_back(markdown);
+    csv_ += Join(csv, ",");  // Join ends a CSV line
+  }
+  std::string Markdown() const {
+    std::string s = "| " + Join(header_, " | ") + " |\n|";
+    for (size_t i = 0; i < header_.size(); ++i) s += i == 0 ? "---|" : "---:|";
+    s += "\n";
+    for (const auto& r : rows_) s += "| " + Join(r, " | ") + " |\n";
+    return s;
+  }
+  const std::string& Csv() const { return csv_; }
+
+ private:
+  static std::string Join(const std::vector<std::string>& v, const std::string& sep) {
+    std::string s;
+    for (size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
+    return s + (sep == "," ? "\n" : "");
+  }
+  std::vector<std::string> header_;
+  std::vector<std::vector<std::string>> rows_;
+  std::string csv_;
+};
+
+// Runs gnuplot on `script` inside the section's folder (data paths are relative to it).
+void Plot(OutputDir& out, const std::string& name, const std::string& script) {
+  const std::string preamble =
+      "set terminal pngcairo size 960,600 enhanced font 'DejaVu Sans,12'\n"
+      "set output '" + name + ".png'\nset encoding utf8\nset key box opaque\nset grid\n";
+  out.WriteText(name + ".gp", preamble + script);
+  out.Path(name + ".png");
+  const std::string command =
+      "cd '" + out.temp_path().string() + "' && gnuplot '" + name + ".gp'";
+  if (std::system(command.c_str()) != 0) {
+    throw Error("gnuplot failed on " + (out.temp_path() / (name + ".gp")).string() +
+                " (is gnuplot installed? scripts/setup.sh installs gnuplot-nox)");
+  }
+}
+
+void Say(const Context& c, const std::string& s) {
+  if (!c.quiet) std::cerr << "report: " << s << "\n";
+}
+
+// A run's folder inside the section, written by `write` and committed.
+template <class Write>
+void RunFolder(OutputDir& section, const std::string& name, Write&& write) {
+  OutputDir run(section.Path(name));
+  write(run);
+  run.Commit();
+}
+
+// The best total so far of a grid, in the order it evaluated its points.
+std::string GridConvergence(const GridRun& grid) {
+  std::string s;
+  double best = INFINITY;
+  for (size_t r = 0; r < grid.result.records.size(); ++r) {
+    const GridRecord& g = grid.result.records[r];
+    if (g.feasibility == Feasibility::kOk) best = std::min(best, g.value.total_mm);
+    if (std::isfinite(best)) s += std::to_string(r + 1) + " " + Fixed(best, 4) + "\n";
+  }
+  return s;
+}
+
+GridRun Grid(const Context& c, const Study& study, int spacing_mm, OutputDir& out,
+             const std::string& folder) {
+  const auto start = Clock::now();
+  GridRunOptions options;
+  options.spacing_mm = spacing_mm;
+  options.threads = c.threads;
+  const GridRun grid = RunGrid(study, options);
+  RunFolder(out, folder, [&](OutputDir& run) { WriteGrid(run, study, grid, SecondsSince(start)); });
+  return grid;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Table 3: the paper's coarse-to-fine single-camera search, a dense grid, and NLopt.
+
+// The sub-trajectory error the dense grid gives one of the paper's positions (they lie on it),
+// or why it has none.
+std::string PaperPositionError(const GridRun& dense, const std::array<long, 3>& p, size_t s) {
+  for (const GridRecord& r : dense.result.records) {
+    if (Mm(r.position_m) != p) continue;
+    if (r.feasibility != Feasibility::kOk) {
+      std::string why = ToString(r.feasibility);
+      std::replace(why.begin(), why.end(), '_', ' ');
+      return why;
+    }
+    return r.value.sub_lost_frames[s] > 0 ? "frames lost" : Fixed(r.value.sub_mm[s], 2);
+  }
+  return "outside the search box";
+}
+
+void HeatMaps(OutputDir& out, const Study& study, const GridRun& dense) {
+  // The objective over a horizontal slice, per sub-trajectory (the paper's Figs. 13-17 in
+  // spirit). A frame the camera cannot see whole costs the lost-frame penalty.
+  const long z = 100;
+  std::string data = "# x_mm y_mm sub1_error_mm sub2_error_mm sub3_error_mm sub4_error_mm\n";
+  for (const GridRecord& r : dense.result.records) {
+    const std::array<long, 3> p = Mm(r.position_m);
+    if (p[2] != z || r.feasibility != Feasibility::kOk) continue;
+    data += std::to_string(p[0]) + " " + std::to_string(p[1]);
+    for (double e : r.value.sub_mm) data += " " + Fixed(e, 3);
+    data += "\n";
+  }
+  out.WriteText("heatmap-z100.dat", data);
+  const auto ranges = SubTrajectoryRanges(study.capture.frames);
+  for (int sub : {1, 4}) {
+    const auto& range = ranges[static_cast<size_t>(sub - 1)];
+    const std::string name = "heatmap-sub" + std::to_string(sub) + "-z100";
+    Plot(out, name,
+         "set title 'One camera at z = 100 mm aimed at the launch point: error of "
+         "sub-trajectory " + std::to_string(sub) + " (frames " + std::to_string(range.first + 1) +
+             "-" + std::to_string(range.second) +
+             ")'\nset xlabel 'camera x (mm)'\nset ylabel 'camera y (mm)'\n"
+             "set cblabel 'sum of the frames'' errors (mm, log scale; 1000 per lost frame)'\n"
+             "set logscale cb\nset cbrange [0.1:10000]\nset size ratio -1\n"
+             "set palette defined (0 '#0b3d91', 1 '#2a9d8f', 2 '#e9c46a', 3 '#e76f51', 4 "
+             "'#9b2226')\nset xrange [-1600:1600]\nset yrange [-600:3600]\nset key off\n"
+             "set label 1 'launch' at 0,0 point pt 7 ps 1.5 lc rgb 'black' offset 1,0.5 front\n"
+             "set label 2 'catch plane' at 600,2900 offset 0,0.8 front\n"
+             "set arrow 1 from -1500,2900 to 1500,2900 nohead dt 2 lw 2 lc rgb 'black' front\n"
+             "plot 'heatmap-z100.dat' using 1:2:" + std::to_string(sub + 2) +
+             " with points pt 5 ps 1.3 lc palette\n");
+  }
+}
+
+void ConvergencePlot(OutputDir& out, const GridRun& paper, const GridRun& dense,
+                     const PlanResult& plan) {
+  out.WriteText("convergence-grid-paper.dat", GridConvergence(paper));
+  out.WriteText("convergence-grid-100mm.dat", GridConvergence(dense));
+  std::string nlopt;
+  for (const auto& [e, v] : plan.search.convergence) nlopt += std::to_string(e) + " " + Fixed(v, 4) + "\n";
+  out.WriteText("convergence-nlopt.dat", nlopt);
+  Plot(out, "convergence",
+       "set title 'Searching one camera position: best total error against evaluations'\n"
+       "set xlabel 'objective evaluations'\nset ylabel 'best total error so far (mm)'\n"
+       "set logscale xy\nset key top right\n"
+       "plot 'convergence-grid-100mm.dat' using 1:2 with steps lw 2 title 'dense 100 mm grid', "
+       "'convergence-grid-paper.dat' using 1:2 with steps lw 2 title \"paper's grid (500, 250, "
+       "100 mm)\", 'convergence-nlopt.dat' using 1:2 with steps lw 2 title 'NLopt ISRES + "
+       "SBPLX (throwcam plan)'\n");
+}
+
+std::string Table3(Context& c, OutputDir& out) {
+  Say(c, "table3: grids and the single-camera plan on scene.yaml");
+  const Study& study = c.Load("scene.yaml").study;
+  const GridRun paper = Grid(c, study, 0, out, "grid-paper");
+  const GridRun dense = Grid(c, study, 100, out, "grid-100mm");
+  PlanOptions options;
+  options.cameras = 1;
+  options.aim = Aim::kLaunch;
+  options.threads = c.threads;
+  const PlanResult plan = PlanCameras(study, options);
+  RunFolder(out, "plan-1-camera", [&](OutputDir& run) { WritePlan(run, study, plan); });
+  out.WriteText("study.resolved.yaml", ResolvedStudyYaml(study));
+
+  Table t({"Sub-trajectory (frames)", "Paper's camera", "Paper's position (mm)",
+           "its error, our model (mm)", "Ours: paper's grid (mm)", "its error (mm)",
+           "Ours: dense 100 mm grid (mm)", "its error (mm)"},
+          {"sub_trajectory", "frames", "paper_camera", "paper_x_mm", "paper_y_mm", "paper_z_mm",
+           "paper_sub_error_mm", "grid_x_mm", "grid_y_mm", "grid_z_mm", "grid_sub_error_mm",
+           "dense_x_mm", "dense_y_mm", "dense_z_mm", "dense_sub_error_mm"});
+  const auto ranges = SubTrajectoryRanges(study.capture.frames);
+  for (size_t s = 0; s < 4; ++s) {
+    const PaperCamera& p = kTable3[s];
+    const GridRecord& gr = paper.result.records[static_cast<size_t>(paper.result.best[s])];
+    const GridRecord& dr = dense.result.records[static_cast<size_t>(dense.result.best[s])];
+    const auto g = Mm(gr.position_m), d = Mm(dr.position_m);
+    const std::string frames =
+        std::to_string(ranges[s].first + 1) + "-" + std::to_string(ranges[s].second);
+    const std::string ge = Fixed(gr.value.sub_mm[s], 2), de = Fixed(dr.value.sub_mm[s], 2);
+    const std::string pe = PaperPositionError(dense, p.position_mm, s);
+    t.Row({std::to_string(s + 1) + " (" + frames + ")", p.name, MmText(p.position_mm), pe,
+           MmText(g), ge, MmText(d), de},
+          {std::to_string(s + 1), frames, p.name, std::to_string(p.position_mm[0]),
+           std::to_string(p.position_mm[1]), std::to_string(p.position_mm[2]), pe,
+           std::to_string(g[0]), std::to_string(g[1]), std::to_string(g[2]), ge,
+           std::to_string(d[0]), std::to_string(d[1]), std::to_string(d[2]), de});
+  }
+  out.WriteText("table3.csv", t.Csv());
+  HeatMaps(out, study, dense);
+  ConvergencePlot(out, paper, dense, plan);
+
+  auto best_total = [](const GridRun& g) {
+    return g.result.records[static_cast<size_t>(g.best_total)].value.total_mm;
+  };
+  std::string md = "## Table 3: the best single-camera positions\n\n";
+  md += "One camera aimed at the launch point, scored by the analytic error model over " +
+        std::to_string(paper.objective_throws) +
+        " throws of `studies/paper/scene.yaml`; the best position for each sub-trajectory "
+        "(Algorithm 2).\n\n";
+  md += t.Markdown();
+  md += "\nBest total error over the whole flight: paper's grid " + Fixed(best_total(paper), 2) +
+        " mm in " + std::to_string(paper.result.evaluations) + " evaluations; dense 100 mm grid " +
+        Fixed(best_total(dense), 2) + " mm in " + std::to_string(dense.result.evaluations) +
+        "; NLopt (ISRES + SBPLX) " + Fixed(plan.search.total_error_mm, 2) + " mm in " +
+        std::to_string(plan.search.evaluations) + ".\n\n";
+  md += "![heat map, sub-trajectory 1](table3/heatmap-sub1-z100.png)\n\n"
+        "![heat map, sub-trajectory 4](table3/heatmap-sub4-z100.png)\n\n"
+        "![convergence](table3/convergence.png)\n";
+  return md;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Table 4: the paper's camera sets through the image pipeline, the analytic model, and the
+// paper's own detector and reconstruction.
+ObserveSummary Observe(Context& c, const std::string& file, const std::string& cameras,
+                       SensorKind sensor, OutputDir& out, const std::string& folder) {
+  const Study& study = c.Load(file).study;
+  ObserveOptions options;
+  options.sensor = sensor;
+  options.threads = c.threads;
+  ObserveSummary s;
+  // The per-throw tables are large and regenerated by `throwcam observe`: the summaries stay.
+  RunFolder(out, folder, [&](OutputDir& run) {
+    s = WriteObserve(run, study, SplitList(cameras), options, /*rows=*/false);
+  });
+  return s;
+}
+
+void ErrorPerFramePlot(OutputDir& out, const std::vector<ObserveSummary>& image) {
+  std::string data = "# frame";
+  for (const auto& [cameras, paper] : kTable4) {
+    std::string id = cameras;
+    std::replace(id.begin(), id.end(), ',', '-');
+    data += " " + id;
+  }
+  data += "\n";
+  for (size_t k = 0; k < image.front().mean_error_mm_per_frame.size(); ++k) {
+    data += std::to_string(k + 1);
+    for (const ObserveSummary& s : image) {
+      const std::optional<double>& e = s.mean_error_mm_per_frame[k];
+      data += " " + (e ? Fixed(*e, 4) : std::string("NaN"));
+    }
+    data += "\n";
+  }
+  out.WriteText("error-per-frame.dat", data);
+  std::string plot =
+      "set title 'Reconstruction error per frame, image pipeline, 50 throws'\n"
+      "set xlabel 'frame (60 fps; 1 = launch)'\nset ylabel 'mean error (mm, log scale)'\n"
+      "set logscale y\nset xrange [0.5:17.5]\nset xtics 1\nset key outside right top\n"
+      "set datafile missing 'NaN'\nplot ";
+  for (size_t i = 0; i < kTable4.size(); ++i) {
+    plot += std::string(i ? ", " : "") + "'error-per-frame.dat' using 1:" + std::to_string(i + 2) +
+            " with linespoints lw 2 title '" + SetName(kTable4[i].first) + "'";
+  }
+  Plot(out, "error-per-frame", plot + "\n");
+}
+
+std::string Table4(Context& c, OutputDir& out) {
+  Say(c, "table4: 8 camera sets x (image, analytic, paper's method), 50 throws each");
+  Table t({"Cameras", "Paper (mm)", "Ours: image pipeline (mm)", "lost frames",
+           "Ours: analytic model (mm)", "Ours: paper's detector + on-axis (mm)"},
+          {"cameras", "paper_total_error_mm", "image_total_error_mm", "image_lost_frames",
+           "analytic_total_error_mm", "paper_method_total_error_mm", "paper_method_lost_frames"});
+  OutputDir observe(out.Path("observe"));  // the runs' folder, committed into the section's
+  std::vector<ObserveSummary> image_runs;
+  for (const auto& [cameras, paper] : kTable4) {
+    std::string id = cameras;
+    std::replace(id.begin(), id.end(), ',', '-');
+    const ObserveSummary im =
+        Observe(c, "scene.yaml", cameras, SensorKind::kImage, observe, id + "-image");
+    const ObserveSummary pm = Observe(c, "paper-method.yaml", cameras, SensorKind::kImage,
+                                      observe, id + "-paper-method");
+    const ObserveSummary an =
+        Observe(c, "scene.yaml", cameras, SensorKind::kAnalytic, observe, id + "-analytic");
+    const int lost = im.mean.lost_frames, pm_lost = pm.mean.lost_frames;
+    t.Row({SetName(cameras), Fixed(paper, 0), Fixed(im.mean.total_mm, 1), std::to_string(lost),
+           Fixed(*an.predicted_total_error_mm, 1),
+           Fixed(pm.mean.total_mm, 1) +
+               (pm_lost ? " (" + std::to_string(pm_lost) + " lost)" : "")},
+          {SetName(cameras), Fixed(paper, 0), Fixed(im.mean.total_mm, 3), std::to_string(lost),
+           Fixed(*an.predicted_total_error_mm, 3), Fixed(pm.mean.total_mm, 3),
+           std::to_string(pm_lost)});
+    image_runs.push_back(im);
+  }
+  observe.Commit();
+  out.WriteText("study.resolved.yaml", ResolvedStudyYaml(c.Load("scene.yaml").study));
+  out.WriteText("table4.csv", t.Csv());
+  ErrorPerFramePlot(out, image_runs);
+  std::string md = "## Table 4: camera sets\n\n";
+  md += "Mean total trajectory error (Eq. 3.2, the sum over the 17 frames) of 50 throws of "
+        "`studies/paper/scene.yaml` with the paper's camera positions (Table 3). Lost frames "
+        "(none of the set's cameras could reconstruct the ball) are not in the sum and are "
+        "counted over all 50 throws. The last column is `studies/paper/paper-method.yaml`: the "
+        "paper's Hough detector and on-axis size formula.\n\n";
+  md += t.Markdown() + "\n![error per frame](table4/error-per-frame.png)\n";
+  return md;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The planner's own answer for the paper's scene, and the scene as a picture.
+struct SceneCamera {
+  Camera camera;
+  bool planned = false;
+};
+
+// The scene from above and from the side: the nominal flight, the paper's cameras and the
+// planned ones with their frusta to 1 m, the keep-outs.
+void ScenePlots(OutputDir& out, const Study& study, const std::vector<SceneCamera>& cams) {
+  const Trajectory flight = NominalFlight(study, 10);
+  std::string path = "# x_m y_m z_m\n";
+  for (const Vec3& p : flight.position_m) path += Point(p) + "\n";
+  if (flight.catch_event) path += Point(flight.catch_event->position_m) + "\n";
+  out.WriteText("scene-flight.dat", path);
+  std::string paper_cams = "# x_m y_m z_m name\n", plan_cams = paper_cams,
+              paper_frusta = "# frustum edges to 1 m\n", plan_frusta = paper_frusta;
+  for (const SceneCamera& sc : cams) {
+    const Vec3 o = sc.camera.pose.Center();
+    (sc.planned ? plan_cams : paper_cams) += Point(o) + " " + sc.camera.name + "\n";
+    std::string& fr = sc.planned ? plan_frusta : paper_frusta;
+    const Intrinsics& in = sc.camera.intrinsics;
+    const double w = in.width_px - 0.5, h = in.height_px - 0.5;  // pixel centres are integers
+    const std::array<Vec2, 4> corners = {Vec2(-0.5, -0.5), Vec2(w, -0.5), Vec2(w, h), Vec2(-0.5, h)};
+    std::array<Vec3, 4> far{};
+    for (size_t i = 0; i < 4; ++i) {
+      const Vec3 ray((corners[i].x() - in.cx_px) / in.fx_px, (corners[i].y() - in.cy_px) / in.fy_px,
+                     1.0);
+      far[i] = sc.camera.pose.WorldFromCam(ray);  // 1 m in front of the camera
+    }
+    for (size_t i = 0; i < 4; ++i) fr += Point(o) + "\n" + Point(far[i]) + "\n\n";
+    for (size_t i = 0; i <= 4; ++i) fr += Point(far[i % 4]) + "\n";
+    fr += "\n";
+  }
+  out.WriteText("scene-paper-cameras.dat", paper_cams);
+  out.WriteText("scene-planned-cameras.dat", plan_cams);
+  out.WriteText("scene-paper-frusta.dat", paper_frusta);
+  out.WriteText("scene-planned-frusta.dat", plan_frusta);
+  std::string boxes = "# keep-out box edges\n";
+  for (const KeepOutBox& k : study.planner.keep_out) {
+    const Vec3 a = k.min_m, b = k.max_m;
+    for (const Vec3& p : {a, Vec3(b.x(), a.y(), a.z()), Vec3(b.x(), b.y(), a.z()),
+                          Vec3(a.x(), b.y(), a.z()), a}) {
+      boxes += Point(p) + "\n";
+    }
+    boxes += "\n";
+  }
+  out.WriteText("scene-keep-out.dat", boxes);
+  const std::string catch_y = Fixed(study.capture.catch_plane_y_m, 2);
+  const std::string layers =
+      "'scene-paper-frusta.dat' using {A}:{B} with lines lc rgb '#7f7f7f' dt 2 title \"paper's "
+      "cameras' view (1 m)\", 'scene-planned-frusta.dat' using {A}:{B} with lines lc rgb "
+      "'#e76f51' title 'planned cameras'' view (1 m)', 'scene-flight.dat' using {A}:{B} with "
+      "lines lw 3 lc rgb '#2a9d8f' title 'nominal flight', 'scene-paper-cameras.dat' using "
+      "{A}:{B} with points pt 7 ps 1.6 lc rgb '#264653' title \"paper's cameras (Table 3)\", "
+      "'scene-paper-cameras.dat' using {A}:{B}:4 with labels offset 1.2,0.8 notitle, "
+      "'scene-planned-cameras.dat' using {A}:{B} with points pt 9 ps 1.8 lc rgb '#e76f51' "
+      "title 'throwcam plan (3 free-aim cameras)', 'scene-planned-cameras.dat' using {A}:{B}:4 "
+      "with labels offset 1.2,-0.8 notitle";
+  auto with_axes = [&](const std::string& a, const std::string& b) {
+    std::string text = layers;
+    for (size_t at; (at = text.find("{A}")) != std::string::npos;) text.replace(at, 3, a);
+    for (size_t at; (at = text.find("{B}")) != std::string::npos;) text.replace(at, 3, b);
+    return text;
+  };
+  const std::string keep_out =
+      study.planner.keep_out.empty() ? "" : ", 'scene-keep-out.dat' using 1:2 with lines lw 2 "
+                                            "lc rgb '#9b2226' title 'keep-out'";
+  Plot(out, "scene-top",
+       "set title 'The paper''s scene from above'\nset xlabel 'x (m)'\nset ylabel 'y (m, "
+       "throw direction)'\nset size ratio -1\nset xrange [-1.6:1.6]\nset yrange [-0.8:3.6]\n"
+       "set key outside right top\nset arrow 1 from -1.5," + catch_y + " to 1.5," + catch_y +
+       " nohead dt 3 lc rgb 'black'\nset label 1 'catch plane' at 0.5," + catch_y +
+       " offset 0,0.7\nplot " + with_axes("1", "2") + keep_out + "\n");
+  Plot(out, "scene-side",
+       "set title 'The paper''s scene from the side'\nset xlabel 'y (m, throw direction)'\n"
+       "set ylabel 'z (m)'\nset size ratio -1\nset xrange [-0.8:3.6]\nset yrange [-0.6:1.6]\n"
+       "set key inside left top\nset arrow 1 from " + catch_y + ",-0.5 to " + catch_y +
+       ",1.1 nohead dt 3 lc rgb 'black'\nplot " + with_axes("2", "3") + "\n");
+}
+
+std::string PlanSection(Context& c, OutputDir& out) {
+  Say(c, "plan: three free-aim cameras (greedy), validated through the image pipeline");
+  const Study& study = c.Load("scene.yaml").study;
+  PlanOptions options;
+  options.cameras = 3;
+  options.aim = Aim::kFree;
+  options.strategy = Strategy::kGreedy;
+  options.global_evaluations = 1500;
+  options.local_evaluations = 600;
+  options.threads = c.threads;
+  const PlanResult plan = PlanCameras(study, options);
+  RunFolder(out, "plan-3-cameras", [&](OutputDir& run) { WritePlan(run, study, plan); });
+  out.WriteText("study.resolved.yaml", ResolvedStudyYaml(study));
+
+  std::vector<SceneCamera> cams;
+  for (const Camera& cam : study.MakeCameras()) cams.push_back({cam, false});
+  Table t({"Camera", "position (mm)", "yaw (deg)", "pitch (deg)"},
+          {"camera", "x_mm", "y_mm", "z_mm", "yaw_deg", "pitch_deg"});
+  for (const CameraSpec& spec : plan.cameras) {
+    cams.push_back({MakeCamera(spec, study.sensor), true});
+    const std::array<long, 3> mm = Mm(spec.position_m);
+    t.Row({spec.name, MmText(mm), Fixed(*spec.yaw_deg, 1), Fixed(*spec.pitch_deg, 1)},
+          {spec.name, std::to_string(mm[0]), std::to_string(mm[1]), std::to_string(mm[2]),
+           Fixed(*spec.yaw_deg, 3), Fixed(*spec.pitch_deg, 3)});
+  }
+  out.WriteText("plan.csv", t.Csv());
+  ScenePlots(out, study, cams);
+  const PlanValidation& v = *plan.validation;
+  std::string md = "## The planner's answer for the paper's scene\n\n";
+  md += "`throwcam plan studies/paper/scene.yaml --cameras 3 --aim free --strategy greedy "
+        "--global-evaluations 1500 --local-evaluations 600` (the quick-start command): " +
+        std::to_string(plan.search.evaluations) + " evaluations, analytic total error " +
+        Fixed(plan.search.total_error_mm, 2) + " mm. Checked through the image pipeline on " +
+        std::to_string(v.throws) + " fresh throws: " + Fixed(v.measured_total_error_mm, 2) +
+        " mm measured against " + Fixed(v.predicted_total_error_mm, 2) + " mm predicted, " +
+        std::to_string(v.measured_lost_frames) +
+        " lost frames. The paper's best set, C1 + C3 + C4, is in Table 4.\n\n";
+  md += t.Markdown() + "\n![scene from above](plan/scene-top.png)\n\n"
+        "![scene from the side](plan/scene-side.png)\n";
+  return md;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Drag sensitivity: the paper's C_d = 0.35 against 0.5-0.55 measured for tennis balls.
+std::string Drag(Context& c, OutputDir& out) {
+  Say(c, "drag: C_d 0.35, 0.50, 0.55");
+  const std::vector<std::pair<std::string, std::string>> studies = {
+      {"0.35", "scene.yaml"}, {"0.50", "drag-0.50.yaml"}, {"0.55", "drag-0.55.yaml"}};
+  Table t({"C_d", "catch time (ms)", "catch point (x, y, z) (mm)", "drop vs 0.35 (mm)",
+           "frames before the plane", "best single-camera positions, sub-trajectories 1-4 (mm)",
+           "best total error (mm)"},
+          {"drag_coefficient", "catch_time_ms", "catch_x_mm", "catch_y_mm", "catch_z_mm",
+           "drop_vs_paper_mm", "frames", "best_sub1", "best_sub2", "best_sub3", "best_sub4",
+           "best_total_error_mm"});
+  double z_paper = 0.0;
+  for (const auto& [cd, file] : studies) {
+    const Study& study = c.Load(file).study;
+    SimulateSummary sim;
+    int frames0 = 0;  // of the first throw
+    // trajectory.csv is large and regenerated by `throwcam simulate`: catch.csv stays.
+    RunFolder(out, "simulate-" + cd, [&](OutputDir& run) {
+      sim = WriteSimulate(run, study, {}, /*rows=*/false);
+    });
+    frames0 = CvodeIntegrator()
+                  .Fly(DrawThrow(study.launch, study.object,
+                                 static_cast<std::uint64_t>(study.seed), 0),
+                       study.environment, study.capture)
+                  .frames();
+    const GridRun grid = Grid(c, study, 0, out, "grid-" + cd);
+    if (cd == "0.35") out.WriteText("study.resolved.yaml", ResolvedStudyYaml(study));
+    const double t_ms = 1000.0 * sim.catch_t_mean_s;
+    const Vec3 p = 1000.0 * sim.catch_mean_m;
+    if (cd == "0.35") z_paper = p.z();
+    std::vector<std::string> subs_csv;
+    std::string joined;
+    for (size_t s = 0; s < 4; ++s) {
+      const GridRecord& r = grid.result.records[static_cast<size_t>(grid.result.best[s])];
+      const std::array<long, 3> q = Mm(r.position_m);
+      joined += (s ? " " : "") + MmText(q);
+      subs_csv.push_back(std::to_string(q[0]) + " " + std::to_string(q[1]) + " " +
+                         std::to_string(q[2]));
+    }
+    const double total = grid.result.records[static_cast<size_t>(grid.best_total)].value.total_mm;
+    const std::array<long, 3> pm = {std::lround(p.x()), std::lround(p.y()), std::lround(p.z())};
+    t.Row({cd, Fixed(t_ms, 1), MmText(pm), Fixed(z_paper - p.z(), 1), std::to_string(frames0),
+           joined, Fixed(total, 2)},
+          {cd, Fixed(t_ms, 3), Fixed(p.x(), 2), Fixed(p.y(), 2), Fixed(p.z(), 2),
+           Fixed(z_paper - p.z(), 2), std::to_string(frames0), subs_csv[0], subs_csv[1],
+           subs_csv[2], subs_csv[3], Fixed(total, 3)});
+  }
+  out.WriteText("drag.csv", t.Csv());
+  std::string md = "## Drag sensitivity\n\n";
+  md += "The paper flies its ball with C_d = 0.35; free-flight measurements of tennis balls give "
+        "0.5-0.55. Same launch (`studies/paper/scene.yaml`, 50 throws), three drag "
+        "coefficients: where the ball crosses the catch plane, and the paper's grid search "
+        "(Table 3) rerun.\n\n";
+  return md + t.Markdown();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Catch-point prediction: the paper's Table 5 and Fig. 24, in the paper's regime and a
+// realistic one.
+
+// One regime's dataset, training and evaluation, their runs written beside the tables.
+struct RegimeRun {
+  DatasetSummary dataset;
+  TrainingResult training;
+  Evaluation evaluation;
+};
+
+RegimeRun RunRegime(Context& c, const std::string& regime, OutputDir& out) {
+  const Study& study = c.Load("prediction-" + regime + ".yaml").study;
+  RegimeRun r;
+  auto start = Clock::now();
+  const SensorKind sensor = study.prediction.sensor;
+  DatasetBuild build = BuildDataset(study, sensor, 0, -1, c.threads);
+  r.dataset = {sensor, build.cameras, build.counts, 0};
+  // dataset.csv is large and regenerated by `throwcam dataset`: the summary stays.
+  RunFolder(out, "dataset-" + regime, [&](OutputDir& run) {
+    WriteDatasetSummary(run, study, r.dataset, c.threads, SecondsSince(start));
+  });
+  start = Clock::now();
+  Training training = TrainBiLstm(study, build.data, {});
+  RunFolder(out, "train-" + regime, [&](OutputDir& run) {
+    WriteTraining(run, study, build.data, training, SecondsSince(start));
+  });
+  r.training = training.result;
+  start = Clock::now();
+  const std::vector<ModelKind> kinds = {ModelKind::kBilstm, ModelKind::kPhysics,
+                                        ModelKind::kParabola, ModelKind::kKnn, ModelKind::kMean};
+  const PredictorSet predictors = MakePredictors(kinds, study, &build.data, std::move(training.model));
+  r.evaluation = EvaluatePredictors(study, build.data, predictors);
+  RunFolder(out, "evaluate-" + regime, [&](OutputDir& run) {
+    WriteEvaluation(run, study, r.evaluation, SecondsSince(start));
+  });
+  return r;
+}
+
+void Fig24(OutputDir& out, const std::string& data) {
+  out.WriteText("fig24.dat", data);
+  std::string plot =
+      "set title 'Final catch-point RMSE (Eq. 4.3) by test set (the paper''s Fig. 24)'\n"
+      "set xlabel 'test throws'\nset ylabel 'final-point RMSE (mm, log scale)'\n"
+      "set logscale xy\nset xrange [80:1250]\nset xtics (100, 200, 500, 1000)\n"
+      "set key outside right top\nplot ";
+  const std::map<std::string, std::string> colour = {{"bilstm", "#7b2cbf"},
+                                                      {"physics", "#2a9d8f"},
+                                                      {"parabola", "#e76f51"},
+                                                      {"knn", "#264653"},
+                                                      {"mean", "#8d99ae"}};
+  bool any = false;
+  for (const std::string regime : {"paper", "realistic"}) {
+    for (const std::string& model : EnumNameList<ModelKind>()) {
+      // gnuplot compares string columns with strcol.
+      plot += std::string(any ? ", " : "") + "'fig24.dat' using (strcol(1) eq '" + regime +
+              "' && strcol(2) eq '" + model + "' ? $3 : NaN):4 with linespoints lw 2 lc rgb '" +
+              colour.at(model) + "' " + (regime == std::string("paper") ? "dt 1 pt 7" : "dt 2 pt 6") +
+              " title '" + model + ", " + regime + "'";
+      any = true;
+    }
+  }
+  Plot(out, "fig24", plot + "\n");
+}
+
+std::string Prediction(Context& c, OutputDir& out) {
+  Table t({"Regime", "Model", "final-point RMSE (mm)", "final-point MAE (mm)",
+           "5-frame RMSE (mm)", "5-frame MAE (mm)", "95th pct. final RMSE (mm)",
+           "latency (ms)"},
+          {"regime", "model", "test_throws", "final_rmse_mm", "final_mae_mm", "rmse_mm", "mae_mm",
+           "final_rmse_p95_mm"});
+  std::string fig24 = "# regime model test_throws final_rmse_mm final_mae_mm rmse_mm mae_mm\n";
+  std::string notes;
+  std::map<std::string, std::map<std::string, double>> final_rmse;  // regime -> model -> mm
+  for (const std::string regime : {"paper", "realistic"}) {
+    Say(c, "prediction (" + regime + "): dataset, training, evaluation");
+    const RegimeRun r = RunRegime(c, regime, out);
+    if (regime == "paper") {
+      out.WriteText("study.resolved.yaml",
+                    ResolvedStudyYaml(c.Load("prediction-paper.yaml").study));
+    }
+    for (const ModelEvaluation& m : r.evaluation.models) {
+      const std::string model(ToString(m.model));
+      int largest = 0;
+      for (const auto& [n, e] : m.test_sets) largest = std::max(largest, n);
+      for (const auto& [n, e] : m.test_sets) {
+        const PredictionErrors& p = e.pooled;
+        fig24 += regime + " " + model + " " + std::to_string(n) + " " + Fixed(p.final_rmse_mm, 4) +
+                 " " + Fixed(p.final_mae_mm, 4) + " " + Fixed(p.rmse_mm, 4) + " " +
+                 Fixed(p.mae_mm, 4) + "\n";
+        if (n != largest) continue;
+        final_rmse[regime][model] = p.final_rmse_mm;
+        t.Row({regime, model, Fixed(p.final_rmse_mm, 2), Fixed(p.final_mae_mm, 2),
+               Fixed(p.rmse_mm, 2), Fixed(p.mae_mm, 2), Fixed(e.final_rmse_p95_mm, 2),
+               Fixed(m.latency_ms, 3)},
+              {regime, model, std::to_string(n), Fixed(p.final_rmse_mm, 4),
+               Fixed(p.final_mae_mm, 4), Fixed(p.rmse_mm, 4), Fixed(p.mae_mm, 4),
+               Fixed(e.final_rmse_p95_mm, 4)});
+      }
+    }
+    const DatasetCounts& d = r.dataset.counts;
+    notes += "- " + regime + ": " + std::to_string(d.train) + " training + " +
+             std::to_string(d.validation) + " validation throws, " + std::to_string(d.test) +
+             " test throws observed by " + Joined(r.dataset.cameras) + " through the " +
+             std::string(ToString(r.dataset.sensor)) +
+             " pipeline (mean error of the observed frames " + Fixed(d.ObservedMeanErrorMm(), 2) +
+             " mm; " + std::to_string(d.excluded_lost) +
+             " throws excluded for lost frames). Bi-LSTM: " +
+             std::to_string(r.training.history.size() - 1) + " epochs, best validation RMSE " +
+             Fixed(r.training.best_validation_rmse_mm, 2) + " mm at epoch " +
+             std::to_string(r.training.best_epoch) + ".\n";
+  }
+  out.WriteText("table5.csv", t.Csv());
+  Fig24(out, fig24);
+  std::string md = "## Table 5: catch-point prediction\n\n";
+  md += "From the first 12 frames observed by the cameras, the last 5 (Section 4.2); errors over "
+        "the largest test set (Eq. 4.1-4.4, pooled over its throws). The paper reports 0.5-2.5 "
+        "mm for its Bi-LSTM on simulated throws and a final-point MAE of 5 mm, RMSE of 7 mm on "
+        "200 real throws.\n\n";
+  md += t.Markdown() + "\n" + notes;
+  for (const auto& [regime, by_model] : final_rmse) {
+    std::string best;
+    for (const auto& [model, e] : by_model)
+      if (model != "mean" && (best.empty() || e < by_model.at(best))) best = model;
+    if (best.empty() || !by_model.count("mean")) continue;
+    md += "- " + regime + " regime: the best final-point RMSE is " + best + "'s, " +
+          Fixed(by_model.at(best), 2) + " mm; always predicting the mean future of the " +
+          "training throws gives " + Fixed(by_model.at("mean"), 2) + " mm" +
+          (by_model.at("mean") < 5.0 * by_model.at(best)
+               ? ": the throws hardly differ, so this regime hardly tests a predictor.\n"
+               : ".\n");
+  }
+  md += "\n![Fig. 24](prediction/fig24.png)\n";
+  return md;
+}
+
+std::string SourceCommit() {
+  FILE* p = popen("git log -1 --format=%H -- . ':(exclude)results' 2>/dev/null", "r");
+  if (!p) return "unknown";
+  char buffer[128] = {};
+  std::string s = std::fgets(buffer, sizeof(buffer), p) ? buffer : "";
+  pclose(p);
+  while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
+  return s.empty() ? "unknown" : s;
+}
+
+struct ReportArgs {
+  std::string studies = "studies/paper";
+  std::string out;   // empty: results
+  std::string only;  // comma-separated sections; empty: all (or the fast ones with --fast)
+  bool fast = false;
+  int threads = 2;
+  bool quiet = false;
+};
+
+std::vector<std::string> WantedSections(const ReportArgs& a) {
+  if (a.only.empty()) {
+    return a.fast ? std::vector<std::string>(kFastSections.begin(), kFastSections.end())
+                  : kSections;
+  }
+  std::vector<std::string> wanted = SplitList(a.only);
+  for (const std::string& s : wanted) {
+    if (std::find(kSections.begin(), kSections.end(), s) == kSections.end()) {
+      throw InputError({"--only", 0, 0},
+                       "unknown section '" + s + "' (table3, table4, plan, drag, prediction)");
+    }
+  }
+  return wanted;
+}
+
+int RunReport(const ReportArgs& a) {
+  Context c;
+  c.studies = a.studies;
+  c.threads = a.threads;
+  c.quiet = a.quiet;
+  if (!fs::is_regular_file(c.studies / "scene.yaml")) {
+    throw InputError({"--studies", 0, 0},
+                     "no scene.yaml in '" + c.studies.string() +
+                         "': run from the repository root or give the paper's studies folder");
+  }
+  const std::vector<std::string> wanted = WantedSections(a);
+  const fs::path results = a.out.empty() ? fs::path("results") : fs::path(a.out);
+  fs::create_directories(results);
+  using Section = std::string (*)(Context&, OutputDir&);
+  const std::map<std::string, Section> sections = {{"table3", Table3},
+                                                   {"table4", Table4},
+                                                   {"plan", PlanSection},
+                                                   {"drag", Drag},
+                                                   {"prediction", Prediction}};
+  for (const std::string& section : kSections) {
+    if (std::find(wanted.begin(), wanted.end(), section) == wanted.end()) continue;
+    OutputDir out(results / section);
+    out.WriteText(section + ".md", sections.at(section)(c, out));
+    out.Commit();
+    Say(c, "wrote " + (results / section).string());
+  }
+  // The index: every section present, in order.
+  std::string index =
+      "# Results\n\nGenerated by `throwcam report` from the study files in `studies/paper/` "
+      "(never edited by hand). Source commit: `" + SourceCommit() +
+      "` (the last commit outside results/). Each section's folder holds its tables as CSV, "
+      "the resolved study, the runs behind it (summary.json, study.resolved.yaml) and its "
+      "figures with their gnuplot scripts and data.\n\n";
+  for (const std::string& section : kSections) {
+    const fs::path md = results / section / (section + ".md");
+    if (fs::exists(md)) index += ReadTextFile(md, "section") + "\n";
+  }
+  const fs::path tmp = results / ".README.md.tmp";
+  std::ofstream(tmp) << index;
+  fs::rename(tmp, results / "README.md");
+  if (!a.quiet) std::cout << "wrote " << (results / "README.md").string() << "\n";
+  return 0;
+}
+
+}  // namespace
+
+Command ReportCommand() {
+  return {"report",
+          "regenerate results/ from the paper's study files: tables beside the paper's, CSV, "
+          "figures",
+          [](CLI::App& cmd) -> RunFn {
+            auto a = std::make_shared<ReportArgs>();
+            cmd.add_option("--studies", a->studies, "folder of the paper's study files")
+                ->capture_default_str();
+            AddOut(cmd, a->out);
+            cmd.add_option("--only", a->only,
+                           "sections, comma-separated: table3, table4, plan, drag, prediction");
+            cmd.add_flag("--fast", a->fast, "the sections CI checks (all but prediction)");
+            AddThreads(cmd, a->threads);
+            AddQuiet(cmd, a->quiet);
+            return [a] { return RunReport(*a); };
+          }};
+}
+
+}  // namespace throwcam

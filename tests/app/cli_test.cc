@@ -1,0 +1,259 @@
+// Runs the throwcam executable as a user would.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include "tests/app/cli_support.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace throwcam_cli;  // NOLINT(google-build-using-namespace): test helpers
+
+TEST_F(Cli, SimulateWritesTheTrajectoryTableSummaryAndResolvedStudy) {
+  const fs::path out = work_ / "sim";
+  const RunResult r = RunThrowcam("simulate " + PaperScene() + " --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string csv = ReadFile(out / "trajectory.csv");
+  std::istringstream lines(csv);
+  std::string header;
+  std::getline(lines, header);
+  EXPECT_EQ(header, "throw,frame,t_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s");
+  int rows = 0;
+  for (std::string line; std::getline(lines, line);) ++rows;
+  EXPECT_EQ(rows, 50 * 17);
+  EXPECT_TRUE(fs::exists(out / "summary.json"));
+  EXPECT_TRUE(fs::exists(out / "catch.csv"));
+  EXPECT_NE(ReadFile(out / "study.resolved.yaml").find("name: paper-scene"), std::string::npos);
+  // Nothing but the output folder itself is left behind.
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(work_)) ++entries;
+  EXPECT_EQ(entries, 1);
+}
+
+TEST_F(Cli, SameSeedGivesByteIdenticalOutput) {
+  ASSERT_EQ(RunThrowcam("simulate " + PaperScene() + " --quiet --out " + (work_ / "a").string())
+                .exit_code,
+            0);
+  ASSERT_EQ(RunThrowcam("simulate " + PaperScene() + " --quiet --out " + (work_ / "b").string())
+                .exit_code,
+            0);
+  EXPECT_EQ(ReadFile(work_ / "a" / "trajectory.csv"), ReadFile(work_ / "b" / "trajectory.csv"));
+  EXPECT_EQ(ReadFile(work_ / "a" / "study.resolved.yaml"),
+            ReadFile(work_ / "b" / "study.resolved.yaml"));
+}
+
+TEST_F(Cli, BadStudyEndsInOneLineExitTwoAndNoOutput) {
+  std::string text = ReadFile(PaperScene());
+  text.replace(text.find("radius_m: 0.0322"), 16, "radius_m: -1");
+  const fs::path bad = work_ / "bad.yaml";
+  std::ofstream(bad) << text;
+  const fs::path out = work_ / "out";
+  const RunResult r = RunThrowcam("simulate " + bad.string() + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, bad.string() + ":8:13: 'object.radius_m' must be > 0, found -1\n");
+  EXPECT_FALSE(fs::exists(out));
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(work_)) ++entries;
+  EXPECT_EQ(entries, 1);  // only bad.yaml: no temporary folder left
+}
+
+// Values each in range that make the flight too stiff for CVODE (a ball of a picogram in air
+// a hundred times denser): one line blaming the study, exit 2, nothing written.
+TEST_F(Cli, AFlightCvodeCannotFollowIsTheStudysFault) {
+  std::string text = ReadFile(PaperScene());
+  text.replace(text.find("mass_kg: 0.056"), 14, "mass_kg: 1.0e-12");
+  text.replace(text.find("drag_coefficient: 0.35"), 22, "drag_coefficient: 50");
+  text.replace(text.find("air_density_kg_m3: 1.204"), 24, "air_density_kg_m3: 100");
+  const fs::path stiff = work_ / "stiff.yaml";
+  std::ofstream(stiff) << text;
+  const fs::path out = work_ / "out";
+  const RunResult r = RunThrowcam("simulate " + stiff.string() + " --quiet --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("the study's throws cannot be flown"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("CV_TOO_MUCH_WORK"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(Cli, MissingStudyAndBadArgumentsExitTwo) {
+  EXPECT_EQ(RunThrowcam("simulate " + (work_ / "none.yaml").string()).exit_code, 2);
+  EXPECT_EQ(RunThrowcam("simulate").exit_code, 2);
+  EXPECT_EQ(RunThrowcam("frobnicate x").exit_code, 2);
+  const RunResult help = RunThrowcam("--help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("simulate"), std::string::npos);
+}
+
+TEST_F(Cli, ObserveIsTheSameOnOneAndTwoThreads) {
+  const std::string study = SmallScene(work_, 3);
+  for (const char* pipeline : {"analytic", "image"}) {
+    const std::string common = "observe " + study + " --quiet --sensor " + pipeline;
+    ASSERT_EQ(RunThrowcam(common + " --threads 1 --out " + (work_ / "one").string()).exit_code, 0);
+    ASSERT_EQ(RunThrowcam(common + " --threads 2 --out " + (work_ / "two").string()).exit_code, 0);
+    EXPECT_EQ(ReadFile(work_ / "one" / "errors.csv"), ReadFile(work_ / "two" / "errors.csv"));
+    EXPECT_EQ(ReadFile(work_ / "one" / "measurements.csv"),
+              ReadFile(work_ / "two" / "measurements.csv"));
+  }
+  EXPECT_EQ(ReadCsv(work_ / "two" / "errors.csv")[0].size(), 9u);
+}
+
+TEST_F(Cli, ObserveRejectsUnknownCamerasAndPipelines) {
+  const std::string study = SmallScene(work_, 1);
+  RunResult r =
+      RunThrowcam("observe " + study + " --cameras C1,C9 --out " + (work_ / "o").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no camera named 'C9'"), std::string::npos) << r.err;
+  r = RunThrowcam("observe " + study + " --sensor magic --out " + (work_ / "o").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_FALSE(fs::exists(work_ / "o"));
+}
+
+TEST_F(Cli, RenderThenTrackRecoversTheFlight) {
+  const std::string study = SmallScene(work_, 1);
+  const fs::path images = work_ / "rec";
+  ASSERT_EQ(RunThrowcam("render " + study + " --camera C1,C3,C4 --quiet --out " + images.string())
+                .exit_code,
+            0);
+  ASSERT_TRUE(fs::exists(images / "C3" / "16.png"));
+  // One camera without its empty scene: track estimates it from the sequence.
+  fs::remove(images / "C4" / "background.png");
+  const fs::path out = work_ / "track";
+  const RunResult r = RunThrowcam("track " + study + " --images " + images.string() +
+                                  " --quiet --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto truth = ReadCsv(images / "positions.csv");
+  const auto track = ReadCsv(out / "track.csv");
+  ASSERT_EQ(truth.size(), track.size());
+  ASSERT_EQ(track[0][0], "frame");
+  int close = 0;
+  for (size_t k = 1; k < track.size(); ++k) {
+    ASSERT_FALSE(track[k][2].empty()) << "frame " << k - 1 << " not reconstructed";
+    double e2 = 0;
+    for (int c = 0; c < 3; ++c)
+      e2 += std::pow(std::stod(track[k][2 + c]) - std::stod(truth[k][2 + c]), 2);
+    close += std::sqrt(e2) < 0.005 ? 1 : 0;
+  }
+  EXPECT_GE(close, 15);  // of 17 frames within 5 mm
+}
+
+TEST_F(Cli, TrackRejectsMissingFramesAndBadImages) {
+  const std::string study = SmallScene(work_, 1);
+  const fs::path images = work_ / "rec";
+  ASSERT_EQ(
+      RunThrowcam("render " + study + " --camera C1 --quiet --out " + images.string()).exit_code,
+      0);
+  const std::string track =
+      "track " + study + " --images " + images.string() + " --out " + (work_ / "t").string();
+  fs::remove(images / "C1" / "5.png");
+  RunResult r = RunThrowcam(track);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("5.png: frame 5 is missing"), std::string::npos) << r.err;
+  std::ofstream(images / "C1" / "5.png") << "not an image";
+  r = RunThrowcam(track);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("5.png: cannot read the image"), std::string::npos) << r.err;
+  fs::copy_file(images / "C1" / "background.png", images / "C1" / "5.png",
+                fs::copy_options::overwrite_existing);
+  r = RunThrowcam(track + " --quiet");
+  EXPECT_EQ(r.exit_code, 0) << r.err;  // a frame without the ball is an outcome, not an error
+  fs::remove_all(work_ / "t");
+  EXPECT_EQ(RunThrowcam("track " + study + " --images " + (work_ / "none").string()).exit_code, 2);
+  EXPECT_FALSE(fs::exists(work_ / "t"));
+}
+
+TEST_F(Cli, GridReportsFourPositionsAndRefusesAnInfeasibleProblem) {
+  const std::string study = SmallScene(work_, 2);
+  const RunResult ok = RunThrowcam("grid " + study + " --quiet --out " + (work_ / "g").string());
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_EQ(ReadCsv(work_ / "g" / "best.csv").size(), 5u);  // header + 4 sub-trajectories
+  EXPECT_NE(ReadFile(work_ / "g" / "summary.json").find("\"evaluations\""), std::string::npos);
+  // A keep-out over the whole search box (the study's own cameras, which would be inside it,
+  // left out).
+  std::string text = ReadFile(study);
+  text = text.substr(0, text.find("cameras:"));
+  text +=
+      "\nplanner:\n  keep_out:\n    - name: everything\n      min_m: [-9, -9, -9]\n"
+      "      max_m: [9, 9, 9]\n";
+  std::ofstream(work_ / "blocked.yaml") << text;
+  const RunResult blocked =
+      RunThrowcam("grid " + (work_ / "blocked.yaml").string() + " --out " + (work_ / "b").string());
+  EXPECT_EQ(blocked.exit_code, 2);
+  EXPECT_NE(blocked.err.find("no grid position is feasible"), std::string::npos) << blocked.err;
+  EXPECT_FALSE(fs::exists(work_ / "b"));
+}
+
+TEST_F(Cli, ShardedGridMergesIntoExactlyTheResultOfOneRun) {
+  const std::string study = SmallScene(work_, 2);
+  const std::string grid = "grid " + study + " --quiet --spacing-mm 500";
+  ASSERT_EQ(RunThrowcam(grid + " --out " + (work_ / "one").string()).exit_code, 0);
+  std::string shards;
+  for (int i = 0; i < 3; ++i) {
+    const fs::path dir = work_ / ("s" + std::to_string(i));
+    ASSERT_EQ(
+        RunThrowcam(grid + " --shard " + std::to_string(i) + "/3 --out " + dir.string()).exit_code,
+        0);
+    shards = dir.string() + " " + shards;  // any order
+  }
+  ASSERT_EQ(
+      RunThrowcam("merge " + shards + "--quiet --out " + (work_ / "merged").string()).exit_code, 0);
+  for (const char* file : {"grid.csv", "best.csv", "study.resolved.yaml"}) {
+    EXPECT_EQ(ReadFile(work_ / "one" / file), ReadFile(work_ / "merged" / file)) << file;
+  }
+  const RunResult missing =
+      RunThrowcam("merge " + (work_ / "s0").string() + " " + (work_ / "s1").string() + " --out " +
+                  (work_ / "m2").string());
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("shard 2 of 3 is missing"), std::string::npos) << missing.err;
+  EXPECT_FALSE(fs::exists(work_ / "m2"));
+  EXPECT_EQ(RunThrowcam(grid + " --shard 3/3").exit_code, 2);
+  // A damaged shard table: one line naming the file, line and field.
+  fs::copy(work_ / "s2", work_ / "s2bad", fs::copy_options::recursive);
+  std::string table = ReadFile(work_ / "s2bad" / "shard.csv");
+  const size_t second_row = table.find('\n', table.find('\n') + 1) + 1;
+  const size_t field = table.find(',', second_row) + 1;  // the feasibility of the second row
+  table.replace(field, table.find(',', field) - field, "maybe");
+  std::ofstream(work_ / "s2bad" / "shard.csv", std::ios::binary) << table;
+  const RunResult damaged =
+      RunThrowcam("merge " + (work_ / "s0").string() + " " + (work_ / "s1").string() + " " +
+                  (work_ / "s2bad").string() + " --out " + (work_ / "m3").string());
+  EXPECT_EQ(damaged.exit_code, 2);
+  EXPECT_NE(damaged.err.find("shard.csv:3:"), std::string::npos) << damaged.err;
+  EXPECT_NE(damaged.err.find("unknown feasibility 'maybe'"), std::string::npos) << damaged.err;
+  EXPECT_FALSE(fs::exists(work_ / "m3"));
+}
+
+TEST_F(Cli, PlanIsTheSameOnOneAndTwoThreadsAndValidatesOnFreshThrows) {
+  const std::string study = SmallScene(work_, 14);
+  const std::string plan = "plan " + study + " --quiet --validate-throws 4";
+  ASSERT_EQ(RunThrowcam(plan + " --threads 1 --out " + (work_ / "one").string()).exit_code, 0);
+  ASSERT_EQ(RunThrowcam(plan + " --threads 2 --out " + (work_ / "two").string()).exit_code, 0);
+  EXPECT_EQ(ReadFile(work_ / "one" / "plan.csv"), ReadFile(work_ / "two" / "plan.csv"));
+  EXPECT_EQ(ReadFile(work_ / "one" / "convergence.csv"),
+            ReadFile(work_ / "two" / "convergence.csv"));
+  const std::string summary = ReadFile(work_ / "two" / "summary.json");
+  EXPECT_NE(summary.find("\"first_throw\": 10"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"measured_total_error_mm\""), std::string::npos);
+  // The plan reads back as a study's cameras.
+  EXPECT_NE(ReadFile(work_ / "one" / "plan.yaml").find("yaw_deg"), std::string::npos);
+}
+
+TEST_F(Cli, ParamsListsEveryStudyParameter) {
+  const RunResult r = RunThrowcam("params");
+  ASSERT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("| `object.radius_m` | number | required | > 0 |"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("`cameras[].look_at_m`"), std::string::npos);
+  // docs/parameters.md is this output, regenerated whenever a parameter changes.
+  const std::string doc = ReadFile(std::string(THROWCAM_SOURCE_DIR) + "/docs/parameters.md");
+  ASSERT_GE(doc.size(), r.out.size());
+  EXPECT_EQ(doc.substr(doc.size() - r.out.size()), r.out)
+      << "regenerate docs/parameters.md with 'throwcam params'";
+}
+
+}  // namespace

@@ -1,0 +1,56 @@
+// The noise calibration workflow: the image pipeline's measurement noise by apparent radius,
+// for the analytic error model. The ball is rendered at random places in front of the study's
+// cameras (log-uniform distances, anywhere wholly in view), detected, and compared with the
+// exact outline; the errors are binned by radius into a NoiseModel table.
+#pragma once
+
+#include <vector>
+
+#include "imaging/error_model.h"
+#include "studies/study.h"
+#include "workflows/progress.h"
+
+namespace throwcam {
+
+struct CalibrateNoiseOptions {
+  int samples = 4000;
+  double min_distance_m = 0.3;
+  double max_distance_m = 6.0;
+  int threads = 2;
+  ProgressFn progress;
+};
+
+struct NoiseSample {
+  double true_radius_px = 0.0;
+  bool found = false;
+  Vec2 center_error_px = Vec2::Zero();  // the raw detection against the exact outline
+  double radius_error_px = 0.0;
+};
+
+// One row of the table: the samples whose true radius falls in a log-spaced bin.
+struct NoiseBin {
+  double radius_px = 0.0;  // geometric mean of the bin's detected samples
+  double sigma_center_px = 0.0;
+  double sigma_radius_px = 0.0;
+  double rms_center_px = 0.0;
+  double rms_radius_px = 0.0;
+  double bias_radius_px = 0.0;
+  int detected = 0;
+  int samples = 0;
+};
+
+struct NoiseCalibration {
+  std::vector<NoiseSample> samples;
+  std::vector<NoiseBin> bins;
+  NoiseModel fitted;  // the bins as the analytic model's table
+};
+
+// InputError at the study's cameras when it has none; Error when no bin has 10 detections.
+NoiseCalibration CalibrateNoise(const Study& study, const CalibrateNoiseOptions& options);
+// The table from samples (bins with fewer than 10 detections are left out). sigma is matched
+// to the mean absolute error (sigma = sqrt(pi / 2) E|e| for a Gaussian): the paper's objective
+// sums Euclidean errors, and rare gross errors would make an RMS sigma overstate every typical
+// one.
+std::vector<NoiseBin> BinNoiseSamples(const std::vector<NoiseSample>& samples);
+
+}  // namespace throwcam

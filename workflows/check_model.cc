@@ -1,0 +1,126 @@
+#include "workflows/check_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "imaging/error_model.h"
+#include "imaging/reconstruction.h"
+#include "imaging/sphere_projection.h"
+#include "workflows/observe.h"
+#include "workflows/rank_statistics.h"
+
+namespace throwcam {
+namespace {
+
+constexpr std::uint64_t kCheckTag = 0x636865636bULL;  // "check"
+
+// Poses uniform in the search box, aimed at the launch point, kept when they see at least a
+// quarter of the nominal flight and are clear of it.
+std::vector<CameraSpec> DrawPoses(const Study& study, int poses) {
+  const Vec3 aim = study.launch.nominal.position_m;
+  const Trajectory flight = NominalFlight(study, 1);
+  const Vec3& lo = study.planner.box_min_m;
+  const Vec3& hi = study.planner.box_max_m;
+  Rng rng(static_cast<std::uint64_t>(study.seed) ^ kCheckTag, 0);
+  std::vector<CameraSpec> out;
+  int attempts = 0;
+  while (static_cast<int>(out.size()) < poses && attempts++ < 100000) {
+    CameraSpec spec;
+    spec.name = "P" + std::to_string(out.size());
+    const double x = rng.Uniform(lo.x(), hi.x());
+    const double y = rng.Uniform(lo.y(), hi.y());
+    const double z = rng.Uniform(lo.z(), hi.z());
+    spec.position_m = Vec3(x, y, z);
+    spec.look_at_m = aim;
+    if ((spec.position_m - aim).norm() < 0.2) continue;
+    const Camera camera = MakeCamera(spec, study.sensor);
+    int seen = 0;
+    double nearest = INFINITY;
+    for (const Vec3& p : flight.position_m) {
+      seen += ProjectSphere(camera, p, study.object.radius_m).visibility == Visibility::kInImage;
+      nearest = std::min(nearest, (p - spec.position_m).norm());
+    }
+    if (4 * seen < flight.frames() || nearest < 0.15) continue;
+    out.push_back(spec);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<OnAxisBias> OnAxisBiasTable(const Study& study) {
+  Camera axis;
+  axis.intrinsics = Intrinsics::Ideal(study.sensor);
+  axis.pose = CameraPose::LookAt(Vec3::Zero(), Vec3(0, 1, 0));
+  std::vector<OnAxisBias> out;
+  for (double angle : {0.0, 5.0, 10.0, 15.0, 20.0}) {
+    for (double distance : {0.5, 1.0, 2.0, 3.0}) {
+      const double a = DegToRad(angle);
+      const Vec3 x(distance * std::sin(a), distance * std::cos(a), 0.0);
+      const auto m = AnalyticMeasurement(axis, 0, x, study.object.radius_m, NoiseModel{});
+      if (!m) continue;
+      const auto on_axis = OnAxisSizeEstimate(axis, *m, study.object.radius_m);
+      const Reconstruction exact = ReconstructFused({axis}, {*m}, study.object.radius_m);
+      out.push_back({angle, distance, 1000 * (*on_axis - x).norm(),
+                     exact.ok() ? 1000 * (exact.position_m - x).norm() : NAN});
+    }
+  }
+  return out;
+}
+
+ModelCheck CheckModel(const Study& study, const CheckModelOptions& options) {
+  ModelCheck out;
+  out.checked = study;
+  Study& checked = out.checked;
+  checked.launch.throws = std::min(study.launch.throws, options.throws);
+  checked.cameras = DrawPoses(study, options.poses);
+  const std::vector<ObservedCamera> cameras = StudyCameras(checked);
+  std::vector<double> predicted;
+  std::vector<double> measured;
+  ProgressCounter progress(options.progress, "check-model", static_cast<long>(cameras.size()));
+  for (const ObservedCamera& camera : cameras) {
+    ObserveOptions observe;
+    observe.threads = options.threads;
+    observe.sensor = SensorKind::kImage;
+    const auto image = ObserveAll(checked, {camera}, observe);
+    observe.sensor = SensorKind::kAnalytic;
+    const auto analytic = ObserveAll(checked, {camera}, observe);
+    PoseCheck pose;
+    pose.name = camera.camera.name;
+    pose.position_m = checked.cameras[static_cast<size_t>(camera.study_index)].position_m;
+    double sum_measured = 0, sum_predicted = 0;
+    for (size_t t = 0; t < image.size(); ++t) {
+      for (size_t k = 0; k < image[t].frames.size(); ++k) {
+        const auto& e = image[t].frames[k].error_mm;
+        const auto& q = analytic[t].frames[k].predicted_error_mm;
+        if (!e || !q) continue;
+        sum_measured += *e;
+        sum_predicted += *q;
+        ++pose.frames_compared;
+      }
+    }
+    progress.Tick();
+    if (pose.frames_compared == 0) continue;
+    pose.predicted_mean_error_mm = sum_predicted / pose.frames_compared;
+    pose.measured_mean_error_mm = sum_measured / pose.frames_compared;
+    predicted.push_back(pose.predicted_mean_error_mm);
+    measured.push_back(pose.measured_mean_error_mm);
+    out.poses.push_back(pose);
+  }
+  if (out.poses.size() < 3) throw Error("fewer than 3 usable poses; check more poses");
+  out.spearman = Spearman(predicted, measured);
+  std::vector<double> ratios;
+  for (const PoseCheck& p : out.poses) ratios.push_back(p.Ratio());
+  for (double r : ratios) out.poses_within += (r >= 0.67 && r <= 1.5) ? 1 : 0;
+  std::sort(ratios.begin(), ratios.end());
+  out.ratio_overall = std::accumulate(measured.begin(), measured.end(), 0.0) /
+                      std::accumulate(predicted.begin(), predicted.end(), 0.0);
+  out.ratio_median = ratios[ratios.size() / 2];
+  out.ratio_min = ratios.front();
+  out.ratio_max = ratios.back();
+  out.on_axis = OnAxisBiasTable(study);
+  return out;
+}
+
+}  // namespace throwcam

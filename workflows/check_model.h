@@ -1,0 +1,58 @@
+// The model check: is the analytic error model a faithful stand-in for the image pipeline?
+// Single cameras at random positions in the study's search box, each aimed at the launch point
+// as in the paper's grid, observe the same throws with both sensors; the analytic model's
+// predicted mean error is compared with the image pipeline's measured one (rank correlation
+// over the poses, ratio per pose). And the paper's on-axis size formula against the exact
+// sphere-cone geometry.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "studies/study.h"
+#include "workflows/progress.h"
+
+namespace throwcam {
+
+struct CheckModelOptions {
+  int poses = 30;
+  int throws = 10;  // per pose, at most the study's
+  int threads = 2;
+  ProgressFn progress;
+};
+
+struct PoseCheck {
+  std::string name;
+  Vec3 position_m = Vec3::Zero();
+  int frames_compared = 0;  // frames both sensors reconstructed
+  double predicted_mean_error_mm = 0.0;
+  double measured_mean_error_mm = 0.0;
+  double Ratio() const { return measured_mean_error_mm / predicted_mean_error_mm; }
+};
+
+struct OnAxisBias {
+  double off_axis_deg = 0.0;
+  double distance_m = 0.0;
+  double on_axis_error_mm = 0.0;  // d = f R / (r pitch), back-projected along the centre
+  double exact_error_mm = 0.0;    // the fused reconstruction of the exact outline
+};
+
+struct ModelCheck {
+  Study checked;  // the study as checked: the poses as its cameras, the throws it used
+  std::vector<PoseCheck> poses;
+  double spearman = 0.0;
+  double ratio_overall = 0.0;  // sum measured / sum predicted
+  double ratio_median = 0.0;
+  double ratio_min = 0.0;
+  double ratio_max = 0.0;
+  int poses_within = 0;  // with a ratio in 0.67-1.5
+  std::vector<OnAxisBias> on_axis;
+};
+
+// Error when fewer than 3 poses could be compared.
+ModelCheck CheckModel(const Study& study, const CheckModelOptions& options);
+// The on-axis formula's error for noise-free outlines of the study's ball off the optical axis
+// of an ideal study sensor.
+std::vector<OnAxisBias> OnAxisBiasTable(const Study& study);
+
+}  // namespace throwcam

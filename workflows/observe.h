@@ -1,0 +1,75 @@
+// Observing a study's throws with cameras: fly each throw, measure every frame with the image
+// pipeline or the analytic sensor, reconstruct, compare with the truth; and the paper's errors
+// of what was observed (Eq. 3.1-3.6). The core of `observe`, and of the planner's validation,
+// the model check, the image-pipeline grid and the prediction dataset.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "dynamics/trajectory.h"
+#include "imaging/measurement.h"
+#include "imaging/reconstruction.h"
+#include "imaging/renderer.h"
+#include "imaging/sensor_kind.h"
+#include "imaging/trajectory_errors.h"
+#include "planner/objective.h"
+#include "studies/study.h"
+#include "workflows/observed_camera.h"
+#include "workflows/progress.h"
+
+namespace throwcam {
+
+struct FrameObservation {
+  std::vector<Measurement> measurements;  // one per camera, in the cameras' order
+  Reconstruction reconstruction;
+  std::optional<double> error_mm;            // Eq. 3.1; empty when not reconstructed
+  std::optional<double> predicted_error_mm;  // the analytic model's E|e| (analytic sensor)
+};
+
+struct ThrowObservation {
+  int throw_index = 0;  // in the study
+  Trajectory truth;
+  std::vector<FrameObservation> frames;
+};
+
+struct ObserveOptions {
+  SensorKind sensor = SensorKind::kImage;
+  int threads = 1;
+  int first_throw = 0;  // throws first_throw .. first_throw + throws - 1
+  int throws = -1;      // -1: the study's launch.throws
+  ProgressFn progress;
+};
+
+// Running means over the observed throws, in the paper's measures.
+struct ObserveSummary {
+  int throws = 0;
+  // Eq. 3.1 per frame, averaged over the throws that reconstructed it (empty: none did).
+  std::vector<std::optional<double>> mean_error_mm_per_frame;
+  // Eq. 3.2-3.6 averaged over the throws; lost_frames summed over them.
+  TrajectoryErrors mean;
+  // The analytic model's predicted Eq. 3.2, averaged over the throws (analytic sensor only).
+  std::optional<double> predicted_total_error_mm;
+};
+
+// Ball positions over the exposure of frame k, centred on the frame time (straight motion:
+// an exposure lasts a few milliseconds); one position without motion blur.
+std::vector<Vec3> ExposurePositions(const Trajectory& t, int k, const RenderOptions& render);
+
+// Observes the throws, handing each to `on_throw` in throw order as it is done (streaming:
+// memory does not grow with the number of throws), and returns their summary. Deterministic
+// in the study seed, whatever `threads`.
+ObserveSummary ObserveThrows(const Study& study, std::vector<ObservedCamera> cameras,
+                             const ObserveOptions& options,
+                             const std::function<void(const ThrowObservation&)>& on_throw);
+// The same, every throw kept (for a few throws).
+std::vector<ThrowObservation> ObserveAll(const Study& study, std::vector<ObservedCamera> cameras,
+                                         const ObserveOptions& options);
+
+// The planner's objective of observed throws: their measured errors, or with `predicted` the
+// analytic model's, lost frames at `penalty_mm` (PenalisedObjective).
+ObjectiveValue ObservedObjective(const std::vector<ThrowObservation>& throws, double penalty_mm,
+                                 bool predicted = false);
+
+}  // namespace throwcam

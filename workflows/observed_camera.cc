@@ -1,0 +1,57 @@
+#include "workflows/observed_camera.h"
+
+#include "studies/backgrounds.h"
+#include "studies/study_loader.h"
+
+namespace throwcam {
+
+std::vector<ObservedCamera> StudyCameras(const Study& study) {
+  const std::vector<Camera> cameras = study.MakeCameras();
+  std::vector<ObservedCamera> out;
+  for (size_t i = 0; i < cameras.size(); ++i) {
+    out.push_back({cameras[i], static_cast<int>(i),
+                   study.SensorOf(study.cameras[i]).noise_sigma_dn, cv::Mat()});
+  }
+  return out;
+}
+
+std::vector<ObservedCamera> SelectCameras(const Study& study, const std::vector<std::string>& names,
+                                          const std::function<SourceLocation(size_t)>& where) {
+  const std::vector<ObservedCamera> all = StudyCameras(study);
+  std::vector<ObservedCamera> out;
+  for (size_t n = 0; n < names.size(); ++n) {
+    bool found = false;
+    for (const ObservedCamera& c : all) {
+      if (c.camera.name != names[n]) continue;
+      out.push_back(c);
+      found = true;
+      break;
+    }
+    if (!found) throw InputError(where(n), UnknownCameraMessage(study, names[n]));
+  }
+  return out;
+}
+
+ObservedCamera CandidateCamera(const Study& study, Camera camera, int study_index) {
+  return {std::move(camera), study_index, study.sensor.noise_sigma_dn, cv::Mat()};
+}
+
+void AttachBackgrounds(const Study& study, std::vector<ObservedCamera>& cameras) {
+  for (ObservedCamera& c : cameras) {
+    if (c.background.empty()) c.background = BackgroundFor(study, c.camera, c.study_index);
+  }
+}
+
+std::vector<Camera> CamerasOf(const std::vector<ObservedCamera>& cameras) {
+  std::vector<Camera> out;
+  for (const ObservedCamera& c : cameras) out.push_back(c.camera);
+  return out;
+}
+
+std::vector<std::string> NamesOf(const std::vector<ObservedCamera>& cameras) {
+  std::vector<std::string> out;
+  for (const ObservedCamera& c : cameras) out.push_back(c.camera.name);
+  return out;
+}
+
+}  // namespace throwcam

@@ -1,0 +1,40 @@
+// A camera as a workflow observes with it: the camera, its place in the study (which seeds
+// its sensor noise and its generated background, so that a camera gives the same frames
+// whatever other cameras take part), its sensor noise and the empty scene it sees.
+#pragma once
+
+#include <functional>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "imaging/camera.h"
+#include "studies/study.h"
+
+namespace throwcam {
+
+struct ObservedCamera {
+  Camera camera;
+  int study_index = 0;
+  double noise_sigma_dn = 0.0;
+  cv::Mat background;  // BGR 8-bit; empty until an image sensor needs it (AttachBackgrounds)
+};
+
+// Every camera of the study, in order.
+std::vector<ObservedCamera> StudyCameras(const Study& study);
+// The study's cameras of these names, in the order given. `where(i)` is where name i was
+// given (a study field, or a flag of the caller's), for the InputError of an unknown name.
+std::vector<ObservedCamera> SelectCameras(const Study& study, const std::vector<std::string>& names,
+                                          const std::function<SourceLocation(size_t)>& where);
+// A camera that is not in the study (a planned or candidate pose) with the study's shared
+// sensor, observed as if it were the study's camera number `study_index`.
+ObservedCamera CandidateCamera(const Study& study, Camera camera, int study_index);
+
+// Gives every camera without one its background (the study's generated plant scene or its
+// image file; InputError naming the file when that is unreadable).
+void AttachBackgrounds(const Study& study, std::vector<ObservedCamera>& cameras);
+
+std::vector<Camera> CamerasOf(const std::vector<ObservedCamera>& cameras);
+std::vector<std::string> NamesOf(const std::vector<ObservedCamera>& cameras);
+
+}  // namespace throwcam

@@ -1,0 +1,75 @@
+#include "workflows/plan.h"
+
+#include <cmath>
+
+#include "workflows/observe.h"
+#include "workflows/planning.h"
+
+namespace throwcam {
+
+PlanValidation ValidateCameras(const Study& study, const std::vector<CameraSpec>& specs,
+                               int first_throw, int throws, int threads,
+                               const ProgressFn& progress) {
+  Study checked = study;
+  checked.cameras = specs;
+  checked.launch.throws = first_throw + throws;
+  ObserveOptions observe;
+  observe.threads = threads;
+  observe.first_throw = first_throw;
+  observe.throws = throws;
+  observe.progress = progress;
+  observe.sensor = SensorKind::kImage;
+  const auto measured = ObserveAll(checked, StudyCameras(checked), observe);
+  observe.sensor = SensorKind::kAnalytic;
+  const auto predicted = ObserveAll(checked, StudyCameras(checked), observe);
+  const double penalty = study.planner.lost_frame_penalty_mm;
+  const ObjectiveValue m = ObservedObjective(measured, penalty);
+  const ObjectiveValue p = ObservedObjective(predicted, penalty, /*predicted=*/true);
+  const double n = static_cast<double>(throws);
+  PlanValidation v;
+  v.throws = throws;
+  v.first_throw = first_throw;
+  v.predicted_total_error_mm = p.total_mm;
+  v.measured_total_error_mm = m.total_mm;
+  v.measured_lost_frames = std::lround(m.lost_frames * n);
+  v.predicted_lost_frames = std::lround(p.lost_frames * n);
+  return v;
+}
+
+PlanResult PlanCameras(const Study& study, const PlanOptions& options) {
+  PlanResult plan;
+  PoseSearchOptions& search = plan.search_options;
+  search.cameras = options.cameras;
+  search.aim = options.aim.value_or(study.planner.aim);
+  search.global = options.global;
+  search.local = options.local;
+  search.strategy = options.strategy;
+  search.global_evaluations = options.global_evaluations;
+  search.local_evaluations = options.local_evaluations;
+  search.starts = options.starts;
+  search.seed = static_cast<std::uint64_t>(study.seed);
+  search.aim_point_m = study.launch.nominal.position_m;
+  search.sensor = study.sensor;
+  plan.search = SearchPoses(MakeObjective(study), MakeConstraints(study), search);
+  if (!plan.search.feasible) {
+    throw InputError(study.Where("planner"),
+                     "no feasible placement found: every pose tried breaks the search box, a "
+                     "keep-out, a clearance or the visibility rule");
+  }
+  for (size_t i = 0; i < plan.search.cameras.size(); ++i) {
+    const PlannedCamera& p = plan.search.cameras[i];
+    CameraSpec spec;
+    spec.name = "P" + std::to_string(i + 1);
+    spec.position_m = p.position_m;
+    spec.yaw_deg = RadToDeg(p.yaw_rad);
+    spec.pitch_deg = RadToDeg(p.pitch_rad);
+    plan.cameras.push_back(spec);
+  }
+  if (options.validate_throws > 0) {
+    plan.validation = ValidateCameras(study, plan.cameras, study.planner.objective_throws,
+                                      options.validate_throws, options.threads, options.progress);
+  }
+  return plan;
+}
+
+}  // namespace throwcam

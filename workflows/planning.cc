@@ -1,0 +1,35 @@
+#include "workflows/planning.h"
+
+#include <algorithm>
+
+#include "dynamics/cvode_integrator.h"
+
+namespace throwcam {
+
+int ObjectiveThrowCount(const Study& study) {
+  return std::min(study.planner.objective_throws, study.launch.throws);
+}
+
+std::vector<Trajectory> ObjectiveThrows(const Study& study) {
+  CvodeIntegrator integrator;
+  std::vector<Trajectory> out;
+  for (int i = 0; i < ObjectiveThrowCount(study); ++i) {
+    out.push_back(integrator.Fly(
+        DrawThrow(study.launch, study.object, static_cast<std::uint64_t>(study.seed), i),
+        study.environment, study.capture));
+  }
+  return out;
+}
+
+TrajectoryObjective MakeObjective(const Study& study) {
+  NoiseModel noise = study.imaging.noise_model;
+  noise.border_margin_px = std::max(noise.border_margin_px, study.planner.view_margin_px);
+  return TrajectoryObjective(ObjectiveThrows(study), study.object.radius_m, noise,
+                             study.planner.lost_frame_penalty_mm);
+}
+
+PlanningConstraints MakeConstraints(const Study& study) {
+  return PlanningConstraints(study.planner, NominalFlight(study, 10), study.object.radius_m);
+}
+
+}  // namespace throwcam

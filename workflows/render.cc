@@ -1,0 +1,59 @@
+#include "workflows/render.h"
+
+#include "dynamics/cvode_integrator.h"
+#include "imaging/renderer.h"
+#include "imaging/sphere_model.h"
+#include "imaging/sphere_projection.h"
+#include "workflows/observe.h"
+
+namespace throwcam {
+namespace {
+constexpr std::uint64_t kRenderTag = 0x72656e646572ULL;  // "render"
+}  // namespace
+
+Trajectory RenderThrow(const Study& study, const std::vector<ObservedCamera>& cameras,
+                       int throw_index,
+                       const std::function<void(const ObservedCamera&, const cv::Mat&)>& on_camera,
+                       const std::function<void(const ObservedCamera&, const RenderedFrame&)>&
+                           on_frame) {
+  THROWCAM_CHECK(throw_index >= 0 && throw_index < study.launch.throws, "throw", throw_index,
+                 "of", study.launch.throws);
+  const auto seed = static_cast<std::uint64_t>(study.seed);
+  CvodeIntegrator integrator;
+  const Trajectory flight = integrator.Fly(DrawThrow(study.launch, study.object, seed, throw_index),
+                                           study.environment, study.capture);
+  std::vector<ObservedCamera> observed = cameras;
+  AttachBackgrounds(study, observed);
+  for (const ObservedCamera& oc : observed) {
+    const Camera& camera = oc.camera;
+    const auto index = static_cast<std::uint64_t>(oc.study_index);
+    const Renderer renderer(camera, oc.background, study.imaging.render, oc.noise_sigma_dn,
+                            MixSeed(seed ^ kRenderTag, index));
+    if (on_camera) on_camera(oc, oc.background);
+    for (int k = 0; k < flight.frames(); ++k) {
+      const Vec3& x = flight.position_m[static_cast<size_t>(k)];
+      Rng rng(seed ^ kRenderTag,
+              (static_cast<std::uint64_t>(throw_index) * 1000 + static_cast<std::uint64_t>(k)) * 64 +
+                  index);
+      RenderedFrame f;
+      f.frame = k;
+      f.t_s = flight.t_s[static_cast<size_t>(k)];
+      f.image = renderer.Render(ExposurePositions(flight, k, study.imaging.render),
+                                study.object.radius_m, study.object.color_rgb, rng);
+      const SphereImage image = ProjectSphere(camera, x, study.object.radius_m);
+      f.visibility = image.visibility;
+      const auto predicted = PredictSphere(camera, x, study.object.radius_m);
+      if (image.Visible() && predicted) {
+        Measurement m;
+        m.visible = true;
+        m.center_px = predicted->center_px;
+        m.radius_px = predicted->radius_px;
+        f.outline = FromIdealPixels(camera, m);
+      }
+      on_frame(oc, f);
+    }
+  }
+  return flight;
+}
+
+}  // namespace throwcam

@@ -1,0 +1,36 @@
+// The render workflow: the frames the cameras take of one throw, with the empty scene and the
+// exact outline of the ball in each frame (the truth a detector is checked against), in the
+// layout the track workflow reads.
+#pragma once
+
+#include <functional>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <vector>
+
+#include "dynamics/trajectory.h"
+#include "imaging/camera.h"
+#include "imaging/measurement.h"
+#include "studies/study.h"
+#include "workflows/observed_camera.h"
+
+namespace throwcam {
+
+struct RenderedFrame {
+  int frame = 0;
+  double t_s = 0.0;
+  cv::Mat image;                       // BGR 8-bit
+  Visibility visibility = Visibility::kOutsideImage;
+  std::optional<Measurement> outline;  // the exact outline in the camera's own pixels, if seen
+};
+
+// One throw's flight, and for each camera its background and frames handed to `on_frame` as
+// they are rendered. InputError when the throw is not one of the study's.
+Trajectory RenderThrow(const Study& study, const std::vector<ObservedCamera>& cameras,
+                       int throw_index,
+                       const std::function<void(const ObservedCamera&, const cv::Mat& background)>&
+                           on_camera,
+                       const std::function<void(const ObservedCamera&, const RenderedFrame&)>&
+                           on_frame);
+
+}  // namespace throwcam

@@ -1,0 +1,136 @@
+#include "workflows/track.h"
+
+#include <algorithm>
+
+#include "core/parallel.h"
+#include "imaging/image_pipeline.h"
+#include "studies/backgrounds.h"
+#include "workflows/observed_camera.h"
+
+namespace throwcam {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Sequence {
+  Camera camera;
+  fs::path dir;
+  int frames = 0;
+  cv::Mat background;
+};
+
+fs::path FramePath(const fs::path& dir, int k) { return dir / (std::to_string(k) + ".png"); }
+
+// Frame files of one camera; InputError for gaps.
+int CountFrames(const fs::path& dir) {
+  std::vector<int> indices;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    // "<digits>.png"; anything else (background.png, notes) is not a frame.
+    if (name.size() <= 4 || name.compare(name.size() - 4, 4, ".png") != 0) continue;
+    const std::string stem = name.substr(0, name.size() - 4);
+    if (stem.find_first_not_of("0123456789") != std::string::npos) continue;
+    if (stem.size() > 7) throw InputError({entry.path().string(), 0, 0}, "frame index too large");
+    indices.push_back(std::stoi(stem));
+  }
+  std::sort(indices.begin(), indices.end());
+  for (size_t i = 0; i < indices.size(); ++i) {
+    if (indices[i] != static_cast<int>(i)) {
+      throw InputError({FramePath(dir, static_cast<int>(i)).string(), 0, 0},
+                       "frame " + std::to_string(i) +
+                           " is missing (frames must be numbered 0, 1, 2, ... without gaps)");
+    }
+  }
+  return static_cast<int>(indices.size());
+}
+
+cv::Mat MedianBackground(const fs::path& dir, int frames, int width, int height) {
+  const int used = std::min(frames, 25);
+  std::vector<cv::Mat> images;
+  for (int i = 0; i < used; ++i) {
+    const int k = used == 1 ? 0 : i * (frames - 1) / (used - 1);
+    images.push_back(ReadImage(FramePath(dir, k).string(), width, height));
+  }
+  cv::Mat out(height, width, CV_8UC3);
+  std::vector<uchar> values(images.size());
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      for (int c = 0; c < 3; ++c) {
+        for (size_t i = 0; i < images.size(); ++i) values[i] = images[i].at<cv::Vec3b>(y, x)[c];
+        std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+        out.at<cv::Vec3b>(y, x)[c] = values[values.size() / 2];
+      }
+    }
+  }
+  return out;
+}
+
+// The recordings of the study's cameras under `root`, with their backgrounds.
+std::vector<Sequence> FindSequences(const Study& study, const fs::path& root, TrackResult& result) {
+  if (!fs::is_directory(root)) {
+    throw InputError({root.string(), 0, 0}, "not a folder of image sequences");
+  }
+  std::vector<Sequence> sequences;
+  for (const ObservedCamera& c : StudyCameras(study)) {
+    const fs::path dir = root / c.camera.name;
+    if (!fs::is_directory(dir)) {
+      result.warnings.push_back(dir.string() + ": warning: no recording of camera '" +
+                                c.camera.name + "'");
+      continue;
+    }
+    Sequence s{c.camera, dir, CountFrames(dir), cv::Mat()};
+    if (s.frames == 0) throw InputError({dir.string(), 0, 0}, "no frames (0.png, 1.png, ...)");
+    sequences.push_back(s);
+  }
+  if (sequences.empty()) {
+    std::string names;
+    for (const CameraSpec& c : study.cameras) names += (names.empty() ? "" : ", ") + c.name;
+    throw InputError({root.string(), 0, 0}, "no folder named after a study camera (" + names + ")");
+  }
+  for (Sequence& s : sequences) {
+    const Intrinsics& in = s.camera.intrinsics;
+    const fs::path bg = s.dir / "background.png";
+    const bool median = !fs::exists(bg);
+    s.background = median ? MedianBackground(s.dir, s.frames, in.width_px, in.height_px)
+                          : ReadImage(bg.string(), in.width_px, in.height_px);
+    result.cameras.push_back({s.camera.name, s.frames, median});
+  }
+  return sequences;
+}
+
+}  // namespace
+
+TrackResult TrackRecordings(const Study& study, const TrackOptions& options) {
+  TrackResult result;
+  const std::vector<Sequence> sequences = FindSequences(study, options.images, result);
+  std::vector<Camera> cameras;
+  std::vector<BallDetector> detectors;
+  int frames = 0;
+  for (const Sequence& s : sequences) {
+    cameras.push_back(s.camera);
+    detectors.emplace_back(s.background, study.imaging.detector, s.camera.intrinsics);
+    frames = std::max(frames, s.frames);
+  }
+  result.frames.resize(static_cast<size_t>(frames));
+  ProgressCounter progress(options.progress, "track", frames);
+  ParallelFor(frames, options.threads, [&](int k, int) {
+    TrackedFrame& f = result.frames[static_cast<size_t>(k)];
+    std::vector<Measurement> ms;
+    for (size_t c = 0; c < sequences.size(); ++c) {
+      const Sequence& s = sequences[c];
+      Detection d;
+      if (k < s.frames) {
+        const Intrinsics& in = s.camera.intrinsics;
+        d = detectors[c].Detect(ReadImage(FramePath(s.dir, k).string(), in.width_px, in.height_px));
+      }
+      f.detections.push_back(d);
+      ms.push_back(MeasurementFromDetection(static_cast<int>(c), d, study.imaging.noise_model));
+    }
+    f.reconstruction = Reconstruct(study.imaging.reconstruction, cameras, ms, study.object.radius_m);
+    progress.Tick();
+  });
+  for (const TrackedFrame& f : result.frames) result.tracked_frames += f.reconstruction.ok();
+  return result;
+}
+
+}  // namespace throwcam
