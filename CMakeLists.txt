@@ -51,3 +51,13 @@ if(THROWCAM_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+
+# The link lists of the library targets, for tests/architecture_test.cc: no library may link
+# the command-line or JSON libraries, and each links only the layers below it.
+set(THROWCAM_LAYER_TARGETS dynamics imaging planner prediction prediction_bilstm studies workflows
+    workflows_prediction)
+set(THROWCAM_LINKS "core: $<TARGET_PROPERTY:throwcam_core,INTERFACE_LINK_LIBRARIES>\n")
+foreach(lib IN LISTS THROWCAM_LAYER_TARGETS)
+  string(APPEND THROWCAM_LINKS "${lib}: $<TARGET_PROPERTY:throwcam_${lib},LINK_LIBRARIES>\n")
+endforeach()
+file(GENERATE OUTPUT "${PROJECT_BINARY_DIR}/library_links.txt" CONTENT "${THROWCAM_LINKS}")

@@ -1,7 +1,7 @@
 // The flight ODE of a spinning sphere:
 //   p' = v
 //   v' = g - k |v| v + k_L |v|^2 (w x v) / |w x v|
-// with k = rho C_d A / (2m), k_L = rho C_L A / (2m), A = pi R^2 (DESIGN.md, Physics notes).
+// with k = rho C_d A / (2m), k_L = rho C_L A / (2m), A = pi R^2 (docs/architecture.md, physics).
 // The lift term vanishes when w = 0 or w is parallel to v.
 #pragma once
 

@@ -17,7 +17,7 @@ struct Launch {
   double inclination_deg = 8.0;  // above the X-Y plane
   Vec3 spin_rad_s = Vec3::Zero();
 
-  // v = speed (sin az cos inc, cos az cos inc, sin inc)   (DESIGN.md, Launch)
+  // v = speed (sin az cos inc, cos az cos inc, sin inc)   (docs/architecture.md)
   Vec3 VelocityMS() const;
 };
 

@@ -2,7 +2,7 @@
 // rendering a frame. Each camera that sees the ball contributes the Fisher information
 // J_i^T W_i J_i of its (u, v, r) measurement (J_i from sphere_model.h, W_i from the measurement
 // noise sigma(r_px) calibrated from the image pipeline); the covariance of the fused estimate
-// is (sum_i J_i^T W_i J_i)^-1 (DESIGN.md, Physics notes).
+// is (sum_i J_i^T W_i J_i)^-1 (docs/architecture.md, physics).
 #pragma once
 
 #include <optional>

@@ -21,3 +21,8 @@ throwcam_add_test(prediction_test
 throwcam_add_test(bilstm_test
   SOURCES prediction/bilstm_test.cc
   DEPS throwcam::prediction_bilstm)
+throwcam_add_test(architecture_test
+  SOURCES architecture_test.cc
+  DEPS throwcam::core)
+target_compile_definitions(architecture_test PRIVATE
+  THROWCAM_LINKS_FILE="${PROJECT_BINARY_DIR}/library_links.txt")

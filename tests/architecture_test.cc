@@ -1,0 +1,113 @@
+// The layers of docs/architecture.md, enforced: what each library folder's files include, and
+// what each library target links.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Each library folder and the project folders its files may include.
+const std::map<std::string, std::set<std::string>> kAllowed = {
+    {"core", {"core"}},
+    {"dynamics", {"core", "dynamics"}},
+    {"imaging", {"core", "imaging"}},
+    {"planner", {"core", "dynamics", "imaging", "planner"}},
+    {"prediction", {"core", "dynamics", "imaging", "prediction"}},
+    {"studies", {"core", "dynamics", "imaging", "planner", "prediction", "studies"}},
+    {"workflows", {"core", "dynamics", "imaging", "planner", "prediction", "studies", "workflows"}},
+};
+const std::set<std::string> kProjectFolders = {"core",    "dynamics",  "imaging", "planner",
+                                               "prediction", "studies", "workflows", "app",
+                                               "python",  "tests",     "bench",   "fuzz"};
+
+struct Include {
+  std::string file;
+  int line = 0;
+  std::string target;  // what is included, as written
+};
+
+std::vector<Include> IncludesOf(const fs::path& folder) {
+  std::vector<Include> out;
+  const std::regex include(R"(^\s*#\s*include\s*[<"]([^>"]+)[>"])");
+  for (const auto& entry : fs::recursive_directory_iterator(folder)) {
+    const std::string ext = entry.path().extension().string();
+    if (ext != ".h" && ext != ".cc") continue;
+    std::ifstream in(entry.path());
+    int number = 0;
+    for (std::string line; std::getline(in, line);) {
+      ++number;
+      std::smatch m;
+      if (std::regex_search(line, m, include)) out.push_back({entry.path().string(), number, m[1]});
+    }
+  }
+  return out;
+}
+
+TEST(Architecture, LibrariesIncludeOnlyTheLayersBelowThemAndNoCliOrJson) {
+  int checked = 0;
+  for (const auto& [folder, allowed] : kAllowed) {
+    for (const Include& inc : IncludesOf(fs::path(THROWCAM_SOURCE_DIR) / folder)) {
+      ++checked;
+      const std::string where = inc.file + ":" + std::to_string(inc.line) + ": " + inc.target;
+      EXPECT_EQ(inc.target.rfind("CLI/", 0), std::string::npos) << where;
+      EXPECT_EQ(inc.target.rfind("nlohmann/", 0), std::string::npos) << where;
+      EXPECT_EQ(inc.target.rfind("pybind11/", 0), std::string::npos) << where;
+      const std::string top = inc.target.substr(0, inc.target.find('/'));
+      if (kProjectFolders.count(top)) {
+        EXPECT_TRUE(allowed.count(top)) << where;
+      }
+      // LibTorch stays inside the Bi-LSTM's one file.
+      if (inc.target.rfind("torch/", 0) == 0) {
+        EXPECT_EQ(fs::path(inc.file).filename(), "bilstm.cc") << where;
+      }
+    }
+  }
+  EXPECT_GT(checked, 200);
+}
+
+std::map<std::string, std::string> LinkLists() {
+  std::ifstream in(THROWCAM_LINKS_FILE);
+  std::map<std::string, std::string> out;
+  for (std::string line; std::getline(in, line);) {
+    const size_t colon = line.find(':');
+    if (colon != std::string::npos) out[line.substr(0, colon)] = line.substr(colon + 1);
+  }
+  return out;
+}
+
+TEST(Architecture, LibraryTargetsLinkNoCliJsonOrApp) {
+  const std::map<std::string, std::string> links = LinkLists();
+  ASSERT_EQ(links.size(), 9u) << "library_links.txt lists every library target";
+  for (const auto& [target, list] : links) {
+    EXPECT_EQ(list.find("CLI11"), std::string::npos) << target << ":" << list;
+    EXPECT_EQ(list.find("nlohmann"), std::string::npos) << target << ":" << list;
+    EXPECT_EQ(list.find("pybind11"), std::string::npos) << target << ":" << list;
+  }
+  // Each links only layers below it (and LibTorch only where the Bi-LSTM is).
+  const std::map<std::string, std::vector<std::string>> forbidden = {
+      {"dynamics", {"imaging", "planner", "prediction", "studies", "workflows"}},
+      {"imaging", {"dynamics", "planner", "prediction", "studies", "workflows"}},
+      {"planner", {"prediction", "studies", "workflows"}},
+      {"prediction", {"planner", "studies", "workflows", "torch"}},
+      {"studies", {"workflows", "prediction_bilstm", "torch"}},
+      {"workflows", {"prediction_bilstm", "workflows_prediction", "torch"}},
+  };
+  for (const auto& [target, names] : forbidden) {
+    for (const std::string& name : names) {
+      EXPECT_EQ(links.at(target).find("throwcam::" + name), std::string::npos)
+          << target << " links " << name << ":" << links.at(target);
+    }
+  }
+  EXPECT_EQ(links.at("prediction").find("torch"), std::string::npos);
+}
+
+}  // namespace
