@@ -14,6 +14,7 @@ option(THROWCAM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitiz
 option(THROWCAM_TSAN "Build with ThreadSanitizer" OFF)
 option(THROWCAM_BENCH "Build the Google Benchmark programs" ON)
 option(THROWCAM_FUZZ "Build the libFuzzer targets (clang; ASan + UBSan)" OFF)
+option(THROWCAM_PYTHON "Build the Python module (pybind11) and its pytest suite" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -21,6 +22,18 @@ if(CCACHE_PROGRAM)
 endif()
 
 include(cmake/throwcam.cmake)
+
+if(THROWCAM_PYTHON)
+  # The module is a shared library over the static ones. Debian's interpreter, which has
+  # python3-numpy and python3-pytest, unless another is named.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG REQUIRED)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6 REQUIRED)
@@ -43,6 +56,9 @@ add_subdirectory(prediction)
 add_subdirectory(studies)
 add_subdirectory(workflows)
 add_subdirectory(app)
+if(THROWCAM_PYTHON)
+  add_subdirectory(python)
+endif()
 add_subdirectory(tests)
 if(THROWCAM_FUZZ)
   add_subdirectory(fuzz)

@@ -7,8 +7,8 @@ flavour="${1:-release}"
 shift || true
 case "$flavour" in
   release) flags=(-DCMAKE_BUILD_TYPE=Release) ;;
-  asan) flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DTHROWCAM_SANITIZE=ON -DTHROWCAM_BENCH=OFF) ;;
-  tsan) flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DTHROWCAM_TSAN=ON -DTHROWCAM_BENCH=OFF) ;;
+  asan) flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DTHROWCAM_SANITIZE=ON -DTHROWCAM_BENCH=OFF -DTHROWCAM_PYTHON=OFF) ;;
+  tsan) flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DTHROWCAM_TSAN=ON -DTHROWCAM_BENCH=OFF -DTHROWCAM_PYTHON=OFF) ;;
   *) echo "build.sh: unknown flavour '$flavour' (release, asan, tsan)" >&2; exit 2 ;;
 esac
 dir="build/$flavour"

@@ -1,0 +1,104 @@
+"""The workflows through Python against the same work through the command line."""
+import csv
+import json
+import math
+
+import numpy as np
+import pytest
+
+from conftest import SCENE, run_cli
+
+
+def read_csv(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def test_simulate_gives_the_cli_trajectories(throwcam, small_scene, tmp_path):
+    r = throwcam.simulate(throwcam.load_study(str(small_scene)))
+    code, _, err = run_cli("simulate", small_scene, "--quiet", "--out", tmp_path / "sim")
+    assert code == 0, err
+    rows = read_csv(tmp_path / "sim/trajectory.csv")
+    assert r["position_m"].shape == (len(rows), 3)
+    cli = np.array([[float(x[k]) for k in ("x_m", "y_m", "z_m")] for x in rows])
+    np.testing.assert_allclose(r["position_m"], cli, atol=1e-9)
+    assert r["throw"][-1] == 5
+    # The catch points cross the plane y = 2.9 m.
+    np.testing.assert_allclose(r["catch_m"][:, 1], 2.9, atol=1e-9)
+    assert r["throws_reaching_catch_plane"] == 6
+
+
+def test_observe_gives_the_cli_summary(throwcam, small_scene, tmp_path):
+    s = throwcam.load_study(str(small_scene))
+    for sensor in ("analytic", "image"):
+        r = throwcam.observe(s, cameras=["C1", "C3"], sensor=sensor)
+        out = tmp_path / sensor
+        code, _, err = run_cli("observe", small_scene, "--cameras", "C1,C3", "--sensor", sensor,
+                               "--quiet", "--out", out)
+        assert code == 0, err
+        summary = json.loads((out / "summary.json").read_text())
+        assert r["total_error_mm"] == summary["total_error_mm"]
+        assert r["lost_frames"] == summary["lost_frames"]
+        errors = [float(x["error_mm"]) for x in read_csv(out / "errors.csv")]
+        np.testing.assert_allclose(r["error_mm"], errors, atol=5e-4)
+    # Eq. 3.2: the total is the sum over frames of the per-frame errors, averaged over throws.
+    per_throw = [np.nansum(r["error_mm"][r["throw"] == t]) for t in range(6)]
+    assert math.isclose(np.mean(per_throw), r["total_error_mm"], rel_tol=1e-12)
+
+
+def test_grid_gives_the_cli_best_positions(throwcam, small_scene, tmp_path):
+    r = throwcam.grid(throwcam.load_study(str(small_scene)))
+    code, _, err = run_cli("grid", small_scene, "--quiet", "--out", tmp_path / "g")
+    assert code == 0, err
+    best = read_csv(tmp_path / "g/best.csv")
+    for s, row in enumerate(best):
+        p = r["position_m"][r["best_per_sub_trajectory"][s]]
+        assert [round(v * 1000) for v in p] == [int(row[k]) for k in ("x_mm", "y_mm", "z_mm")]
+    summary = json.loads((tmp_path / "g/summary.json").read_text())
+    assert r["evaluations"] == summary["evaluations"]
+    assert r["total_error_mm"][r["best_total"]] == summary["total_error_mm"]
+
+
+def test_plan_of_three_free_cameras_equals_the_cli_plan_byte_for_byte(throwcam, scene, tmp_path):
+    options = dict(cameras=3, aim="free", strategy="greedy", global_evaluations=1500,
+                   local_evaluations=600, validate_throws=2)
+    r = throwcam.plan(scene, **options)
+    code, _, err = run_cli("plan", SCENE, "--cameras", 3, "--aim", "free", "--strategy", "greedy",
+                           "--global-evaluations", 1500, "--local-evaluations", 600,
+                           "--validate-throws", 2, "--quiet", "--out", tmp_path / "p")
+    assert code == 0, err
+    lines = ["camera,x_m,y_m,z_m,yaw_deg,pitch_deg"]
+    for c in r["cameras"]:
+        x, y, z = c["position_m"]
+        lines.append(f"{c['name']},{x:.4f},{y:.4f},{z:.4f},{c['yaw_deg']:.3f},{c['pitch_deg']:.3f}")
+    assert "\n".join(lines) + "\n" == (tmp_path / "p/plan.csv").read_text()
+    summary = json.loads((tmp_path / "p/summary.json").read_text())
+    for mine, theirs in zip(r["cameras"], summary["poses"]):
+        assert mine["position_m"] == theirs["position_m"]  # exactly, not to 4 decimals
+    assert r["total_error_mm"] == summary["total_error_mm"]
+    assert r["validation"]["measured_total_error_mm"] == \
+        summary["validation"]["measured_total_error_mm"]
+
+
+def test_subsets_and_analytic_error_agree(throwcam, scene):
+    r = throwcam.subsets(scene, min_size=2, max_size=3)
+    assert r["best_by_size"][3]["cameras"] == "C1+C3+C4"
+    row = next(x for x in r["subsets"] if x["cameras"] == "C1+C3+C4")
+    direct = throwcam.analytic_error(scene, ["C1", "C3", "C4"])
+    assert direct["total_error_mm"] == row["total_error_mm"]
+    # A camera given as a pose is the same camera.
+    c1 = {"position_m": [-0.2, -0.5, 0.1], "look_at_m": [0, 0, 0]}
+    assert throwcam.analytic_error(scene, [c1])["total_error_mm"] == \
+        throwcam.analytic_error(scene, ["C1"])["total_error_mm"]
+
+
+def test_predict_recovers_a_noise_free_flight(throwcam, scene):
+    sim = throwcam.simulate(scene)
+    first = sim["throw"] == 0
+    positions = sim["position_m"][first]
+    r = throwcam.predict(scene, positions[:12], models=["physics", "parabola"])
+    assert r["frames"] == [12, 13, 14, 15, 16]
+    np.testing.assert_allclose(r["physics"]["future_m"], positions[12:17], atol=1e-5)
+    np.testing.assert_allclose(r["physics"]["catch_m"], sim["catch_m"][0], atol=1e-5)
+    # The drag-free parabola misses by the drag's centimetres.
+    assert np.abs(r["parabola"]["future_m"] - positions[12:17]).max() > 1e-3

@@ -1,0 +1,512 @@
+// The throwcam Python module: the workflows with numpy at the edge, the way pycolmap sits over
+// COLMAP (docs/architecture.md). Every function takes a Study (load_study) and plain values,
+// releases the GIL while it works, and returns dicts of numpy arrays and numbers. Bad input
+// raises throwcam.InputError (a ValueError) with the one-line message the command line prints.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <limits>
+
+#include "dynamics/cvode_integrator.h"
+#include "prediction/bilstm.h"
+#include "studies/study_loader.h"
+#include "workflows/grid_run.h"
+#include "workflows/observe.h"
+#include "workflows/plan.h"
+#include "workflows/planning.h"
+#include "workflows/predict.h"
+#include "workflows/simulate.h"
+#include "workflows/subsets.h"
+
+namespace py = pybind11;
+using namespace throwcam;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// A loaded study and the warnings the loader gave.
+struct PyStudy {
+  LoadedStudy loaded;
+  const Study& study() const { return loaded.study; }
+};
+
+template <NamedEnum E>
+E EnumArg(const std::string& text, const char* argument) {
+  const std::optional<E> value = ParseEnum<E>(text);
+  if (!value) {
+    throw InputError({argument, 0, 0}, "must be " + EnumChoices<E>() + ", found '" + text + "'");
+  }
+  return *value;
+}
+
+py::array_t<double> Matrix(const std::vector<double>& values, size_t rows, size_t cols) {
+  py::array_t<double> out({rows, cols});
+  std::copy(values.begin(), values.end(), out.mutable_data());
+  return out;
+}
+
+py::array_t<double> Vector(const std::vector<double>& values) {
+  py::array_t<double> out(values.size());
+  std::copy(values.begin(), values.end(), out.mutable_data());
+  return out;
+}
+
+py::list VecList(const Vec3& v) { return py::cast(std::vector<double>{v.x(), v.y(), v.z()}); }
+
+Vec3 VecArg(const py::handle& h, const char* what) {
+  const std::vector<double> v = py::cast<std::vector<double>>(h);
+  if (v.size() != 3) throw InputError({what, 0, 0}, "must be a list of 3 values");
+  return Vec3(v[0], v[1], v[2]);
+}
+
+// A Python dict / list / scalar as YAML, for a study given as a dict.
+YAML::Node ToYaml(const py::handle& h) {
+  if (py::isinstance<py::dict>(h)) {
+    YAML::Node node(YAML::NodeType::Map);
+    for (const auto& [k, v] : py::reinterpret_borrow<py::dict>(h)) {
+      node[py::str(k).cast<std::string>()] = ToYaml(v);
+    }
+    return node;
+  }
+  if (py::isinstance<py::list>(h) || py::isinstance<py::tuple>(h)) {
+    YAML::Node node(YAML::NodeType::Sequence);
+    for (const py::handle& v : h) node.push_back(ToYaml(v));
+    return node;
+  }
+  if (py::isinstance<py::bool_>(h)) return YAML::Node(h.cast<bool>());
+  if (py::isinstance<py::int_>(h)) return YAML::Node(h.cast<long long>());
+  if (py::isinstance<py::float_>(h)) return YAML::Node(FormatDouble(h.cast<double>()));
+  if (h.is_none()) return YAML::Node(YAML::NodeType::Null);
+  YAML::Node node(py::str(h).cast<std::string>());
+  node.SetTag("!");  // a Python string stays a string, even one that looks like a number
+  return node;
+}
+
+py::object FromYaml(const YAML::Node& n) {
+  if (n.IsMap()) {
+    py::dict d;
+    for (const auto& kv : n) d[py::str(kv.first.Scalar())] = FromYaml(kv.second);
+    return d;
+  }
+  if (n.IsSequence()) {
+    py::list l;
+    for (const auto& v : n) l.append(FromYaml(v));
+    return l;
+  }
+  if (!n.IsScalar()) return py::none();
+  const std::string s = n.Scalar();
+  if (n.Tag() != "!") {
+    if (s == "true" || s == "false") return py::bool_(s == "true");
+    try {
+      size_t used = 0;
+      const long long i = std::stoll(s, &used);
+      if (used == s.size()) return py::int_(i);
+      const double d = std::stod(s, &used);
+      if (used == s.size()) return py::float_(d);
+    } catch (const std::exception&) {
+    }
+  }
+  return py::str(s);
+}
+
+PyStudy LoadStudyArg(const py::object& source) {
+  if (py::isinstance<py::dict>(source)) {
+    YAML::Emitter out;
+    out << ToYaml(source);
+    return {LoadStudyFromString(std::string(out.c_str()) + "\n", "<study dict>")};
+  }
+  const std::string path = py::str(source).cast<std::string>();
+  return {LoadStudy(path)};
+}
+
+std::vector<ObservedCamera> CamerasArg(const Study& study, const py::object& cameras) {
+  if (cameras.is_none()) return StudyCameras(study);
+  const std::vector<std::string> names = py::cast<std::vector<std::string>>(cameras);
+  return SelectCameras(study, names, [](size_t i) {
+    return SourceLocation{"cameras[" + std::to_string(i) + "]", 0, 0};
+  });
+}
+
+// A camera given as a dict: position_m and look_at_m, or yaw_deg and pitch_deg (roll_deg).
+CameraSpec SpecArg(const py::dict& d, size_t i) {
+  CameraSpec spec;
+  spec.name = d.contains("name") ? d["name"].cast<std::string>() : "P" + std::to_string(i + 1);
+  spec.position_m = VecArg(d["position_m"], "position_m");
+  if (d.contains("look_at_m")) spec.look_at_m = VecArg(d["look_at_m"], "look_at_m");
+  if (d.contains("yaw_deg")) spec.yaw_deg = d["yaw_deg"].cast<double>();
+  if (d.contains("pitch_deg")) spec.pitch_deg = d["pitch_deg"].cast<double>();
+  if (d.contains("roll_deg")) spec.roll_deg = d["roll_deg"].cast<double>();
+  if (!spec.look_at_m && !(spec.yaw_deg && spec.pitch_deg)) {
+    throw InputError({"cameras[" + std::to_string(i) + "]", 0, 0},
+                     "needs look_at_m, or yaw_deg and pitch_deg");
+  }
+  return spec;
+}
+
+py::dict ObjectiveDict(const ObjectiveValue& v) {
+  py::dict d;
+  d["total_error_mm"] = v.total_mm;
+  d["sub_trajectory_error_mm"] = py::cast(std::vector<double>(v.sub_mm.begin(), v.sub_mm.end()));
+  d["lost_frames"] = v.lost_frames;
+  return d;
+}
+
+// --- the module's functions ---
+
+py::dict PySimulate(const PyStudy& s) {
+  std::vector<double> throw_i, frame, t, pos, vel, catch_p, catch_t;
+  SimulateSummary summary;
+  {
+    py::gil_scoped_release release;
+    summary = Simulate(s.study(), [&](const Throw& th, const Trajectory& f) {
+      for (int k = 0; k < f.frames(); ++k) {
+        const auto i = static_cast<size_t>(k);
+        throw_i.push_back(th.index);
+        frame.push_back(k);
+        t.push_back(f.t_s[i]);
+        for (int c = 0; c < 3; ++c) pos.push_back(f.position_m[i][c]);
+        for (int c = 0; c < 3; ++c) vel.push_back(f.velocity_m_s[i][c]);
+      }
+      for (int c = 0; c < 3; ++c) catch_p.push_back(f.catch_event ? f.catch_event->position_m[c] : kNaN);
+      catch_t.push_back(f.catch_event ? f.catch_event->t_s : kNaN);
+    });
+  }
+  py::dict d;
+  d["throw"] = Vector(throw_i);
+  d["frame"] = Vector(frame);
+  d["t_s"] = Vector(t);
+  d["position_m"] = Matrix(pos, t.size(), 3);
+  d["velocity_m_s"] = Matrix(vel, t.size(), 3);
+  d["catch_t_s"] = Vector(catch_t);
+  d["catch_m"] = Matrix(catch_p, catch_t.size(), 3);
+  d["throws_reaching_catch_plane"] = summary.caught;
+  return d;
+}
+
+py::dict PyObserve(const PyStudy& s, const py::object& cameras, const std::string& sensor,
+                 int threads, int throws) {
+  ObserveOptions options;
+  options.sensor = EnumArg<SensorKind>(sensor, "sensor");
+  options.threads = threads;
+  options.throws = throws;
+  const std::vector<ObservedCamera> observed = CamerasArg(s.study(), cameras);
+  std::vector<double> throw_i, frame, truth, estimate, error, predicted;
+  ObserveSummary summary;
+  {
+    py::gil_scoped_release release;
+    summary = ObserveThrows(s.study(), observed, options, [&](const ThrowObservation& t) {
+      for (size_t k = 0; k < t.frames.size(); ++k) {
+        const FrameObservation& f = t.frames[k];
+        throw_i.push_back(t.throw_index);
+        frame.push_back(static_cast<double>(k));
+        for (int c = 0; c < 3; ++c) truth.push_back(t.truth.position_m[k][c]);
+        for (int c = 0; c < 3; ++c) estimate.push_back(f.error_mm ? f.reconstruction.position_m[c] : kNaN);
+        error.push_back(f.error_mm.value_or(kNaN));
+        predicted.push_back(f.predicted_error_mm.value_or(kNaN));
+      }
+    });
+  }
+  py::dict d;
+  d["throw"] = Vector(throw_i);
+  d["frame"] = Vector(frame);
+  d["position_m"] = Matrix(truth, frame.size(), 3);
+  d["estimate_m"] = Matrix(estimate, frame.size(), 3);
+  d["error_mm"] = Vector(error);
+  if (options.sensor == SensorKind::kAnalytic) d["predicted_error_mm"] = Vector(predicted);
+  d["total_error_mm"] = summary.mean.total_mm;
+  d["sub_trajectory_error_mm"] =
+      py::cast(std::vector<double>(summary.mean.sub_mm.begin(), summary.mean.sub_mm.end()));
+  d["lost_frames"] = summary.mean.lost_frames;
+  std::vector<double> per_frame;
+  for (const auto& e : summary.mean_error_mm_per_frame) per_frame.push_back(e.value_or(kNaN));
+  d["mean_error_mm_per_frame"] = Vector(per_frame);
+  if (summary.predicted_total_error_mm) d["predicted_total_error_mm"] = *summary.predicted_total_error_mm;
+  return d;
+}
+
+py::dict PyGrid(const PyStudy& s, int spacing_mm, const std::string& sensor, int threads) {
+  GridRunOptions options;
+  options.spacing_mm = spacing_mm;
+  options.sensor = EnumArg<SensorKind>(sensor, "sensor");
+  options.threads = threads;
+  if (spacing_mm != 0 && spacing_mm < 10) {
+    throw InputError({"spacing_mm", 0, 0}, "must be 0 (the paper's stages) or at least 10");
+  }
+  GridRun run;
+  {
+    py::gil_scoped_release release;
+    run = RunGrid(s.study(), options);
+  }
+  std::vector<double> pos, total, sub;
+  std::vector<std::string> feasibility;
+  for (const GridRecord& r : run.result.records) {
+    for (int c = 0; c < 3; ++c) pos.push_back(r.position_m[c]);
+    feasibility.push_back(ToString(r.feasibility));
+    const bool ok = r.feasibility == Feasibility::kOk;
+    total.push_back(ok ? r.value.total_mm : kNaN);
+    for (double e : r.value.sub_mm) sub.push_back(ok ? e : kNaN);
+  }
+  py::dict d;
+  d["position_m"] = Matrix(pos, total.size(), 3);
+  d["feasibility"] = feasibility;
+  d["total_error_mm"] = Vector(total);
+  d["sub_trajectory_error_mm"] = Matrix(sub, total.size(), 4);
+  d["best_per_sub_trajectory"] =
+      py::cast(std::vector<int>(run.result.best.begin(), run.result.best.end()));
+  d["best_total"] = run.best_total;
+  d["evaluations"] = run.result.evaluations;
+  return d;
+}
+
+py::dict PyPlan(const PyStudy& s, int cameras, const py::object& aim, const std::string& global,
+              const std::string& local, const std::string& strategy, int global_evaluations,
+              int local_evaluations, int starts, int validate_throws, int threads) {
+  PlanOptions options;
+  options.cameras = cameras;
+  if (!aim.is_none()) options.aim = EnumArg<Aim>(aim.cast<std::string>(), "aim");
+  options.global = EnumArg<GlobalSearch>(global, "global_search");
+  options.local = EnumArg<LocalSearch>(local, "local_search");
+  options.strategy = EnumArg<Strategy>(strategy, "strategy");
+  options.global_evaluations = global_evaluations;
+  options.local_evaluations = local_evaluations;
+  options.starts = starts;
+  options.validate_throws = validate_throws;
+  options.threads = threads;
+  if (cameras < 1 || cameras > 8) throw InputError({"cameras", 0, 0}, "must be 1-8");
+  PlanResult plan;
+  {
+    py::gil_scoped_release release;
+    plan = PlanCameras(s.study(), options);
+  }
+  py::list poses;
+  for (const CameraSpec& spec : plan.cameras) {
+    py::dict p;
+    p["name"] = spec.name;
+    p["position_m"] = VecList(spec.position_m);
+    p["yaw_deg"] = *spec.yaw_deg;
+    p["pitch_deg"] = *spec.pitch_deg;
+    poses.append(p);
+  }
+  py::dict d = ObjectiveDict(plan.search.value);
+  d["total_error_mm"] = plan.search.total_error_mm;
+  d["cameras"] = poses;
+  d["evaluations"] = plan.search.evaluations;
+  d["termination"] = plan.search.termination;
+  d["aim"] = std::string(ToString(plan.search_options.aim));
+  if (const auto& v = plan.validation) {
+    py::dict vd;
+    vd["throws"] = v->throws;
+    vd["first_throw"] = v->first_throw;
+    vd["predicted_total_error_mm"] = v->predicted_total_error_mm;
+    vd["measured_total_error_mm"] = v->measured_total_error_mm;
+    vd["predicted_lost_frames"] = v->predicted_lost_frames;
+    vd["measured_lost_frames"] = v->measured_lost_frames;
+    d["validation"] = vd;
+  }
+  return d;
+}
+
+py::dict PySubsets(const PyStudy& s, int min_size, int max_size, const std::string& sensor,
+                 int exhaustive_limit, int threads) {
+  if (min_size < 1 || max_size < min_size) {
+    throw InputError({"max_size", 0, 0}, "give 1 <= min_size <= max_size");
+  }
+  SubsetsOptions options;
+  options.min_size = min_size;
+  options.max_size = max_size;
+  options.measure = EnumArg<SensorKind>(sensor, "sensor") == SensorKind::kImage;
+  options.exhaustive_limit = exhaustive_limit;
+  options.threads = threads;
+  SubsetsResult r;
+  {
+    py::gil_scoped_release release;
+    r = ScoreSubsets(s.study(), options);
+  }
+  py::list rows;
+  for (const SubsetScore& sc : r.subsets) {
+    py::dict row = ObjectiveDict(sc.value);
+    row["cameras"] = sc.names;
+    if (sc.measured) {
+      row["measured_total_error_mm"] = sc.measured->total_mm;
+      row["measured_lost_frames"] = sc.measured_lost_frames;
+    }
+    rows.append(row);
+  }
+  py::dict best;
+  for (const SubsetSizeBest& b : r.best) {
+    py::dict entry;
+    entry["cameras"] = b.names;
+    entry["total_error_mm"] = b.total_error_mm;
+    entry["method"] = b.exhaustive ? "exhaustive" : "greedy + swaps";
+    entry["evaluations"] = b.evaluations;
+    best[py::int_(b.size)] = entry;
+  }
+  py::dict d;
+  d["subsets"] = rows;
+  d["best_by_size"] = best;
+  return d;
+}
+
+py::dict PyAnalyticError(const PyStudy& s, const py::list& cameras) {
+  const Study& study = s.study();
+  std::vector<Camera> chosen;
+  for (size_t i = 0; i < cameras.size(); ++i) {
+    if (py::isinstance<py::dict>(cameras[i])) {
+      chosen.push_back(MakeCamera(SpecArg(cameras[i].cast<py::dict>(), i), study.sensor));
+    } else {
+      const std::string name = cameras[i].cast<std::string>();
+      const auto observed = SelectCameras(study, {name}, [i](size_t) {
+        return SourceLocation{"cameras[" + std::to_string(i) + "]", 0, 0};
+      });
+      chosen.push_back(observed.front().camera);
+    }
+  }
+  if (chosen.empty()) throw InputError({"cameras", 0, 0}, "give at least one camera");
+  ObjectiveValue v;
+  {
+    py::gil_scoped_release release;
+    v = MakeObjective(study).Evaluate(chosen);
+  }
+  return ObjectiveDict(v);
+}
+
+py::dict PyPredict(const PyStudy& s, const py::array_t<double>& observed, const py::object& t_s,
+                 const std::vector<std::string>& models, const py::object& model_file) {
+  const Study& study = s.study();
+  const auto x = observed.unchecked<2>();
+  if (observed.ndim() != 2 || x.shape(1) != 3) {
+    throw InputError({"observed", 0, 0}, "must be an (n, 3) array of positions in metres");
+  }
+  ObservedTrackFile track;
+  const int m = study.prediction.observed_frames;
+  std::vector<double> times = t_s.is_none() ? std::vector<double>() : t_s.cast<std::vector<double>>();
+  for (py::ssize_t k = 0; k < x.shape(0) && k < m; ++k) {
+    const Vec3 p(x(k, 0), x(k, 1), x(k, 2));
+    if (!p.allFinite()) {
+      ++track.lost_frames;
+      continue;
+    }
+    track.track.t_s.push_back(static_cast<size_t>(k) < times.size() ? times[static_cast<size_t>(k)]
+                                                                   : static_cast<double>(k) / study.capture.fps);
+    track.track.position_m.push_back(p);
+    track.track.sigma_m.push_back(0.0);
+  }
+  track.complete = track.track.frames() == m && track.lost_frames == 0;
+  if (track.track.frames() < 3) {
+    throw InputError({"observed", 0, 0}, "at least 3 observed positions are needed, found " +
+                                             std::to_string(track.track.frames()));
+  }
+  std::vector<ModelKind> kinds;
+  for (const std::string& name : models) kinds.push_back(EnumArg<ModelKind>(name, "models"));
+  std::optional<BiLstmPredictor> bilstm;
+  for (ModelKind k : kinds) {
+    if (NeedsDataset(k)) {
+      throw InputError({"models", 0, 0}, "the " + std::string(ToString(k)) +
+                                             " baseline needs a dataset: use the command line");
+    }
+    if (NeedsModelFile(k)) {
+      if (model_file.is_none()) throw InputError({"model_file", 0, 0}, "bilstm needs model_file");
+      bilstm = LoadModel(py::str(model_file).cast<std::string>(), study);
+    }
+  }
+  const PredictorSet predictors = MakePredictors(kinds, study, nullptr, std::move(bilstm));
+  FlightPrediction f;
+  {
+    py::gil_scoped_release release;
+    f = PredictFlight(study, track, predictors, {"observed", 0, 0});
+  }
+  py::dict d;
+  d["frames"] = f.frames;
+  d["t_s"] = Vector(f.t_s);
+  for (const ModelPrediction& p : f.models) {
+    py::dict md;
+    std::vector<double> future;
+    for (const Vec3& v : p.track.future_m) future.insert(future.end(), {v.x(), v.y(), v.z()});
+    md["future_m"] = Matrix(future, p.track.future_m.size(), 3);
+    if (p.track.catch_m) md["catch_m"] = VecList(*p.track.catch_m);
+    md["latency_ms"] = p.latency_ms;
+    d[py::str(std::string(ToString(p.model)))] = md;
+  }
+  return d;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(throwcam, m) {
+  m.doc() = "throwcam: camera networks for catching robots (the workflows of the throwcam tool)";
+  static py::exception<Error> error(m, "Error", PyExc_RuntimeError);
+  static py::object input_error = [&] {
+    py::object base = py::reinterpret_borrow<py::object>(PyExc_ValueError);
+    py::object e = py::reinterpret_steal<py::object>(
+        PyErr_NewException("throwcam.InputError", py::make_tuple(error, base).ptr(), nullptr));
+    m.attr("InputError") = e;
+    return e;
+  }();
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      PyErr_SetString(input_error.ptr(), e.what());
+    } catch (const ModelFileError& e) {
+      PyErr_SetString(input_error.ptr(), e.what());
+    } catch (const FlightError& e) {
+      PyErr_SetString(input_error.ptr(),
+                      (std::string("the study's throws cannot be flown with its object, "
+                                   "environment and launch values (") + e.what() + ")").c_str());
+    } catch (const Error& e) {
+      PyErr_SetString(error.ptr(), e.what());
+    }
+  });
+
+  py::class_<PyStudy>(m, "Study", "A loaded, validated study (load_study).")
+      .def_property_readonly("name", [](const PyStudy& s) { return s.study().name; })
+      .def_property_readonly("seed", [](const PyStudy& s) { return s.study().seed; })
+      .def_property_readonly("cameras",
+                             [](const PyStudy& s) {
+                               std::vector<std::string> names;
+                               for (const CameraSpec& c : s.study().cameras) names.push_back(c.name);
+                               return names;
+                             })
+      .def_property_readonly("warnings", [](const PyStudy& s) { return s.loaded.warnings; })
+      .def("to_yaml", [](const PyStudy& s) { return ResolvedStudyYaml(s.study()); },
+           "every parameter after defaults, as study.resolved.yaml holds it")
+      .def("to_dict", [](const PyStudy& s) { return FromYaml(YAML::Load(ResolvedStudyYaml(s.study()))); },
+           "every parameter after defaults, as a dict load_study accepts")
+      .def("__repr__", [](const PyStudy& s) { return "<throwcam.Study '" + s.study().name + "'>"; });
+
+  m.def("load_study", &LoadStudyArg, py::arg("source"),
+        "A study from a YAML file's path or from a dict of its sections; InputError with "
+        "file:line:col and the field at fault otherwise.");
+  m.def("simulate", &PySimulate, py::arg("study"),
+        "Fly the study's throws: one row per frame (throw, frame, t_s, position_m, "
+        "velocity_m_s) and each throw's catch-plane crossing.");
+  m.def("observe", &PyObserve, py::arg("study"), py::arg("cameras") = py::none(),
+        py::arg("sensor") = "image", py::arg("threads") = 2, py::arg("throws") = -1,
+        "Watch the throws with the cameras (names; default all) through the image pipeline or "
+        "the analytic sensor: the error of every frame and the paper's sums (Eq. 3.1-3.6).");
+  m.def("grid", &PyGrid, py::arg("study"), py::arg("spacing_mm") = 0,
+        py::arg("sensor") = "analytic", py::arg("threads") = 2,
+        "The paper's single-camera grid search (spacing_mm 0) or a dense grid.");
+  m.def("plan", &PyPlan, py::arg("study"), py::arg("cameras") = 1, py::arg("aim") = py::none(),
+        py::arg("global_search") = "ISRES", py::arg("local_search") = "SBPLX",
+        py::arg("strategy") = "joint", py::arg("global_evaluations") = 150,
+        py::arg("local_evaluations") = 100, py::arg("starts") = 3,
+        py::arg("validate_throws") = 20, py::arg("threads") = 2,
+        "Place cameras with NLopt on the analytic model, then validate through the image "
+        "pipeline on fresh throws (as throwcam plan).");
+  m.def("subsets", &PySubsets, py::arg("study"), py::arg("min_size") = 2, py::arg("max_size") = 4,
+        py::arg("sensor") = "analytic", py::arg("exhaustive_limit") = 5000,
+        py::arg("threads") = 2, "Score the subsets of the study's cameras (the paper's Table 4).");
+  m.def("analytic_error", &PyAnalyticError, py::arg("study"), py::arg("cameras"),
+        "The analytic objective of a camera set: study camera names, or dicts with position_m "
+        "and look_at_m (or yaw_deg, pitch_deg).");
+  m.def("predict", &PyPredict, py::arg("study"), py::arg("observed"), py::arg("t_s") = py::none(),
+        py::arg("models") = std::vector<std::string>{"physics"},
+        py::arg("model_file") = py::none(),
+        "The next frames and the catch point from observed positions ((n, 3) metres; NaN rows "
+        "are lost frames).");
+}
