@@ -36,10 +36,20 @@ cv::Mat BackgroundFor(const Study& study, const Camera& camera, int camera_index
         MixSeed(static_cast<std::uint64_t>(study.seed), static_cast<std::uint64_t>(camera_index)),
         study.object.color_rgb);
   }
-  std::string path = spec;
+  const std::string path = BackgroundPath(study, camera.name);
+  try {
+    return ReadImage(path, in.width_px, in.height_px);
+  } catch (const InputError& e) {
+    throw InputError(study.Where("imaging.render.background"),
+                     "'imaging.render.background' of camera '" + camera.name + "': " + e.what());
+  }
+}
+
+std::string BackgroundPath(const Study& study, const std::string& camera_name) {
+  std::string path = study.imaging.render.background;
   const size_t at = path.find("{camera}");
-  if (at != std::string::npos) path.replace(at, 8, camera.name);
-  return ReadImage(study.PathInStudy(path), in.width_px, in.height_px);
+  if (at != std::string::npos) path.replace(at, 8, camera_name);
+  return study.PathInStudy(path);
 }
 
 std::vector<cv::Mat> BackgroundsFor(const Study& study, const std::vector<Camera>& cameras) {

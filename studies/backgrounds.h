@@ -12,6 +12,9 @@ namespace throwcam {
 // unreadable or of the wrong size.
 cv::Mat BackgroundFor(const Study& study, const Camera& camera, int camera_index);
 std::vector<cv::Mat> BackgroundsFor(const Study& study, const std::vector<Camera>& cameras);
+// The image file of a camera's background ({camera} replaced by its name), relative to the
+// study; for a study whose background is not "generated".
+std::string BackgroundPath(const Study& study, const std::string& camera_name);
 
 // Reads a colour image, BGR 8-bit, of the given size; InputError otherwise.
 cv::Mat ReadImage(const std::string& path, int width_px, int height_px);

@@ -8,6 +8,7 @@
 
 #include "dynamics/cvode_integrator.h"
 #include "imaging/sphere_projection.h"
+#include "studies/backgrounds.h"
 #include "studies/calibration_file.h"
 #include "studies/text_file.h"
 
@@ -180,6 +181,18 @@ void ValidateImaging(LoadedStudy& loaded) {
     if (!(n.radius_px[i] > n.radius_px[i - 1])) {
       throw InputError(loaded.study.Where("imaging.noise_model.radius_px[" + std::to_string(i) + "]"),
                        "'imaging.noise_model.radius_px' must increase");
+    }
+  }
+  // Background images must be there before any work (their content is read when used).
+  if (im.render.background != "generated") {
+    for (const CameraSpec& c : loaded.study.cameras) {
+      const std::string path = BackgroundPath(loaded.study, c.name);
+      if (!std::filesystem::is_regular_file(path)) {
+        throw InputError(loaded.study.Where("imaging.render.background"),
+                         "no background image " + path + " for camera " + Quote(c.name) +
+                             " (give 'generated' or an image file per camera, {camera} standing "
+                             "for its name)");
+      }
     }
   }
   if (im.render.light_direction.norm() < 1e-9) {

@@ -3,6 +3,7 @@ throwcam_add_test(dynamics_test
   DEPS throwcam::dynamics)
 throwcam_add_test(imaging_test
   SOURCES imaging/camera_test.cc imaging/sphere_projection_test.cc imaging/sphere_model_test.cc
+          imaging/trajectory_errors_test.cc
           imaging/reconstruction_test.cc imaging/error_model_test.cc imaging/detector_test.cc
           imaging/pixel_coverage_test.cc
   DEPS throwcam::imaging opencv_core opencv_calib3d)
@@ -10,10 +11,10 @@ throwcam_add_test(studies_test
   SOURCES studies/study_loader_test.cc studies/calibration_file_test.cc
   DEPS throwcam::studies opencv_core)
 throwcam_add_test(app_test
-  SOURCES app/cli_test.cc app/prediction_cli_test.cc
+  SOURCES app/cli_test.cc app/prediction_cli_test.cc app/commands_test.cc
   DEPS throwcam::core)
 throwcam_add_test(planner_test
-  SOURCES planner/grid_search_test.cc planner/pose_search_test.cc
+  SOURCES planner/grid_search_test.cc planner/pose_search_test.cc planner/objective_test.cc
   DEPS throwcam::planner)
 throwcam_add_test(prediction_test
   SOURCES prediction/predictors_test.cc
@@ -26,3 +27,8 @@ throwcam_add_test(architecture_test
   DEPS throwcam::core)
 target_compile_definitions(architecture_test PRIVATE
   THROWCAM_LINKS_FILE="${PROJECT_BINARY_DIR}/library_links.txt")
+throwcam_add_test(workflows_test
+  SOURCES workflows/observe_test.cc workflows/dataset_test.cc workflows/grid_run_test.cc
+          workflows/plan_test.cc workflows/calibrate_noise_test.cc workflows/check_model_test.cc
+          workflows/checkpoint_test.cc
+  DEPS throwcam::workflows)

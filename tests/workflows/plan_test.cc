@@ -1,0 +1,91 @@
+// The plan workflow: its validation's prediction is the analytic objective of the same fresh
+// throws, computed apart; subsets score as the objective does.
+#include "workflows/plan.h"
+
+#include <gtest/gtest.h>
+
+#include "dynamics/cvode_integrator.h"
+#include "tests/workflows/test_studies.h"
+#include "workflows/planning.h"
+#include "workflows/subsets.h"
+
+namespace throwcam {
+namespace {
+
+TEST(Plan, ValidationPredictsWhatTheObjectiveGivesOnTheSameFreshThrows) {
+  const Study study = PaperScene(12);
+  PlanOptions options;
+  options.cameras = 2;
+  options.aim = Aim::kFree;
+  options.validate_throws = 3;
+  const PlanResult plan = PlanCameras(study, options);
+  ASSERT_EQ(plan.cameras.size(), 2u);
+  ASSERT_TRUE(plan.validation.has_value());
+  EXPECT_EQ(plan.validation->first_throw, study.planner.objective_throws);
+  // The fresh throws flown apart and scored by the objective with the study's own margin.
+  CvodeIntegrator integrator;
+  std::vector<Trajectory> fresh;
+  for (int i = 0; i < 3; ++i) {
+    fresh.push_back(integrator.Fly(DrawThrow(study.launch, study.object, 42, 10 + i),
+                                   study.environment, study.capture));
+  }
+  const TrajectoryObjective objective(fresh, study.object.radius_m, study.imaging.noise_model,
+                                      study.planner.lost_frame_penalty_mm);
+  std::vector<Camera> cameras;
+  for (const CameraSpec& spec : plan.cameras) cameras.push_back(MakeCamera(spec, study.sensor));
+  EXPECT_NEAR(plan.validation->predicted_total_error_mm, objective.Evaluate(cameras).total_mm,
+              1e-9);
+  // The search's own score is the objective's over its throws.
+  EXPECT_NEAR(plan.search.total_error_mm, MakeObjective(study).Evaluate(cameras).total_mm, 1e-9);
+}
+
+TEST(Plan, NoFeasiblePlacementIsThePlannerSectionsError) {
+  const Study study = PaperScene(3, "planner:\n  catch_clearance_m: 100\n");
+  PlanOptions options;
+  options.validate_throws = 0;
+  try {
+    PlanCameras(study, options);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_GT(e.where().line, 0) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no feasible placement"), std::string::npos);
+  }
+}
+
+TEST(Subsets, ScoresAreTheObjectivesAndGreedyFindsThePapersBestSet) {
+  const Study study = PaperScene(5);
+  SubsetsOptions options;
+  options.min_size = 2;
+  options.max_size = 4;
+  const SubsetsResult r = ScoreSubsets(study, options);
+  EXPECT_EQ(r.subsets.size(), 6u + 4u + 1u);  // C(4,2) + C(4,3) + C(4,4)
+  const std::vector<Camera> all = study.MakeCameras();
+  const TrajectoryObjective objective = MakeObjective(study);
+  for (const SubsetScore& s : r.subsets) {
+    std::vector<Camera> chosen;
+    for (int i : s.cameras) chosen.push_back(all[static_cast<size_t>(i)]);
+    EXPECT_EQ(s.value.total_mm, objective.Evaluate(chosen).total_mm) << s.names;
+  }
+  ASSERT_EQ(r.best.size(), 3u);
+  EXPECT_EQ(r.best[1].names, "C1+C3+C4");
+  for (const SubsetSizeBest& b : r.best) {
+    EXPECT_TRUE(b.exhaustive);
+    EXPECT_EQ(b.greedy_total_error_mm, b.total_error_mm) << b.size;
+  }
+}
+
+TEST(Subsets, OneCameraIsTheCamerasFieldsError) {
+  std::string text = PaperSceneText(3);
+  text = text.substr(0, text.find("  - name: C2"));
+  const Study study = LoadStudyFromString(text, "one.yaml").study;
+  try {
+    ScoreSubsets(study, {});
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, "one.yaml");
+    EXPECT_GT(e.where().line, 0) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace throwcam

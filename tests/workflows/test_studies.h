@@ -1,0 +1,25 @@
+// Studies for the workflow tests: the paper's scene as committed, with a few throws.
+#pragma once
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "studies/study_loader.h"
+
+namespace throwcam {
+
+inline std::string PaperSceneText(int throws) {
+  std::ifstream in(std::string(THROWCAM_SOURCE_DIR) + "/studies/paper/scene.yaml");
+  std::stringstream s;
+  s << in.rdbuf();
+  std::string text = s.str();
+  text.replace(text.find("throws: 50"), 10, "throws: " + std::to_string(throws));
+  return text;
+}
+
+inline Study PaperScene(int throws, const std::string& extra = "") {
+  return LoadStudyFromString(PaperSceneText(throws) + extra, "scene.yaml").study;
+}
+
+}  // namespace throwcam
