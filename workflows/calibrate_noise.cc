@@ -16,6 +16,21 @@ constexpr std::uint64_t kCalibrateTag = 0x63616c6962ULL;  // "calib"
 // Log-spaced bins of the true radius.
 const std::vector<double> kBinEdgesPx = {1.5, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 256};
 
+// A place wholly in view: distance log-uniform, direction uniform over the image.
+Vec3 PlaceInView(const Camera& camera, double radius_m, const CalibrateNoiseOptions& options,
+                 Rng& rng) {
+  for (;;) {
+    const double distance =
+        options.min_distance_m *
+        std::pow(options.max_distance_m / options.min_distance_m, rng.Uniform(0, 1));
+    const Vec2 uv(rng.Uniform(0, camera.intrinsics.width_px - 1),
+                  rng.Uniform(0, camera.intrinsics.height_px - 1));
+    const Vec2 xy = camera.intrinsics.NormalizedFromPixel(uv);
+    const Vec3 x = camera.pose.WorldFromCam(distance * Vec3(xy.x(), xy.y(), 1.0).normalized());
+    if (ProjectSphere(camera, x, radius_m).visibility == Visibility::kInImage) return x;
+  }
+}
+
 }  // namespace
 
 std::vector<NoiseBin> BinNoiseSamples(const std::vector<NoiseSample>& samples) {
@@ -83,18 +98,7 @@ NoiseCalibration CalibrateNoise(const Study& study, const CalibrateNoiseOptions&
     Rng rng(seed ^ kCalibrateTag, static_cast<std::uint64_t>(i));
     const int c = static_cast<int>(rng.Bits() % cameras.size());
     const Camera& camera = cameras[static_cast<size_t>(c)];
-    // A place wholly in view: distance log-uniform, direction uniform over the image.
-    Vec3 x;
-    for (;;) {
-      const double distance =
-          options.min_distance_m *
-          std::pow(options.max_distance_m / options.min_distance_m, rng.Uniform(0, 1));
-      const Vec2 uv(rng.Uniform(0, camera.intrinsics.width_px - 1),
-                    rng.Uniform(0, camera.intrinsics.height_px - 1));
-      const Vec2 xy = camera.intrinsics.NormalizedFromPixel(uv);
-      x = camera.pose.WorldFromCam(distance * Vec3(xy.x(), xy.y(), 1.0).normalized());
-      if (ProjectSphere(camera, x, radius_m).visibility == Visibility::kInImage) break;
-    }
+    const Vec3 x = PlaceInView(camera, radius_m, options, rng);
     Measurement truth;
     truth.visible = true;
     const auto predicted = PredictSphere(camera, x, radius_m);

@@ -223,6 +223,38 @@ ShardInfo ReadShardInfo(const fs::path& file) {
   return info;
 }
 
+// A shard's records into their places among the whole grid's.
+void ReadShardTable(const fs::path& file, std::vector<std::optional<GridRecord>>& records) {
+  const CsvTable shard = CsvTable::Read(file);
+  const size_t c_point = shard.Column("point");
+  const size_t c_feasibility = shard.Column("feasibility");
+  const size_t c_total = shard.Column("total_error_mm");
+  const size_t c_lost = shard.Column("lost_frames");
+  std::array<size_t, 4> c_sub{};
+  for (size_t s = 0; s < 4; ++s) c_sub[s] = shard.Column("sub" + std::to_string(s + 1) + "_error_mm");
+  for (size_t row = 0; row < shard.rows(); ++row) {
+    GridRecord r;
+    const long long point = shard.Integer(row, c_point);
+    const std::optional<Feasibility> f = ParseFeasibility(shard.Text(row, c_feasibility));
+    if (!f) {
+      throw InputError(shard.At(row, c_feasibility),
+                       "unknown feasibility '" + shard.Text(row, c_feasibility) + "'");
+    }
+    r.feasibility = *f;
+    if (r.feasibility == Feasibility::kOk) {
+      r.value.total_mm = shard.Number(row, c_total);
+      for (size_t s = 0; s < 4; ++s) r.value.sub_mm[s] = shard.Number(row, c_sub[s]);
+      r.value.lost_frames = shard.Number(row, c_lost);
+    }
+    if (point < 0 || static_cast<size_t>(point) >= records.size() ||
+        records[static_cast<size_t>(point)]) {
+      throw InputError(shard.At(row, c_point),
+                       "grid point " + shard.Text(row, c_point) + " out of range or repeated");
+    }
+    records[static_cast<size_t>(point)] = r;
+  }
+}
+
 }  // namespace
 
 std::string GridRun::SearchLabel() const {
@@ -316,35 +348,7 @@ GridMerge MergeGridShards(const std::vector<fs::path>& folders) {
                                                " given twice or out of range");
     }
     have_shard[static_cast<size_t>(info.shard_index)] = true;
-    const CsvTable shard = CsvTable::Read(d / "shard.csv");
-    const size_t c_point = shard.Column("point");
-    const size_t c_feasibility = shard.Column("feasibility");
-    const size_t c_total = shard.Column("total_error_mm");
-    const size_t c_lost = shard.Column("lost_frames");
-    std::array<size_t, 4> c_sub{};
-    for (size_t s = 0; s < 4; ++s)
-      c_sub[s] = shard.Column("sub" + std::to_string(s + 1) + "_error_mm");
-    for (size_t row = 0; row < shard.rows(); ++row) {
-      GridRecord r;
-      const long long point = shard.Integer(row, c_point);
-      const std::optional<Feasibility> f = ParseFeasibility(shard.Text(row, c_feasibility));
-      if (!f) {
-        throw InputError(shard.At(row, c_feasibility),
-                         "unknown feasibility '" + shard.Text(row, c_feasibility) + "'");
-      }
-      r.feasibility = *f;
-      if (r.feasibility == Feasibility::kOk) {
-        r.value.total_mm = shard.Number(row, c_total);
-        for (size_t s = 0; s < 4; ++s) r.value.sub_mm[s] = shard.Number(row, c_sub[s]);
-        r.value.lost_frames = shard.Number(row, c_lost);
-      }
-      if (point < 0 || static_cast<size_t>(point) >= records.size() ||
-          records[static_cast<size_t>(point)]) {
-        throw InputError(shard.At(row, c_point),
-                         "grid point " + shard.Text(row, c_point) + " out of range or repeated");
-      }
-      records[static_cast<size_t>(point)] = r;
-    }
+    ReadShardTable(d / "shard.csv", records);
   }
   for (size_t i = 0; i < have_shard.size(); ++i) {
     if (!have_shard[i]) {

@@ -386,6 +386,8 @@ struct SceneCamera {
   bool planned = false;
 };
 
+void SceneFigures(OutputDir& out, const Study& study);
+
 // The scene from above and from the side: the nominal flight, the paper's cameras and the
 // planned ones with their frusta to 1 m, the keep-outs.
 void ScenePlots(OutputDir& out, const Study& study, const std::vector<SceneCamera>& cams) {
@@ -427,6 +429,11 @@ void ScenePlots(OutputDir& out, const Study& study, const std::vector<SceneCamer
     boxes += "\n";
   }
   out.WriteText("scene-keep-out.dat", boxes);
+  SceneFigures(out, study);
+}
+
+// The two figures over the data files ScenePlots wrote.
+void SceneFigures(OutputDir& out, const Study& study) {
   const std::string catch_y = Fixed(study.capture.catch_plane_y_m, 2);
   const std::string layers =
       "'scene-paper-frusta.dat' using {A}:{B} with lines lc rgb '#7f7f7f' dt 2 title \"paper's "
@@ -598,6 +605,19 @@ RegimeRun RunRegime(Context& c, const std::string& regime, OutputDir& out) {
   return r;
 }
 
+std::string RegimeNote(const std::string& regime, const RegimeRun& r) {
+  const DatasetCounts& d = r.dataset.counts;
+  return "- " + regime + ": " + std::to_string(d.train) + " training + " +
+         std::to_string(d.validation) + " validation throws, " + std::to_string(d.test) +
+         " test throws observed by " + Joined(r.dataset.cameras) + " through the " +
+         std::string(ToString(r.dataset.sensor)) + " pipeline (mean error of the observed frames " +
+         Fixed(d.ObservedMeanErrorMm(), 2) + " mm; " + std::to_string(d.excluded_lost) +
+         " throws excluded for lost frames). Bi-LSTM: " +
+         std::to_string(r.training.history.size() - 1) + " epochs, best validation RMSE " +
+         Fixed(r.training.best_validation_rmse_mm, 2) + " mm at epoch " +
+         std::to_string(r.training.best_epoch) + ".\n";
+}
+
 void Fig24(OutputDir& out, const std::string& data) {
   out.WriteText("fig24.dat", data);
   std::string plot =
@@ -659,17 +679,7 @@ std::string Prediction(Context& c, OutputDir& out) {
                Fixed(e.final_rmse_p95_mm, 4)});
       }
     }
-    const DatasetCounts& d = r.dataset.counts;
-    notes += "- " + regime + ": " + std::to_string(d.train) + " training + " +
-             std::to_string(d.validation) + " validation throws, " + std::to_string(d.test) +
-             " test throws observed by " + Joined(r.dataset.cameras) + " through the " +
-             std::string(ToString(r.dataset.sensor)) +
-             " pipeline (mean error of the observed frames " + Fixed(d.ObservedMeanErrorMm(), 2) +
-             " mm; " + std::to_string(d.excluded_lost) +
-             " throws excluded for lost frames). Bi-LSTM: " +
-             std::to_string(r.training.history.size() - 1) + " epochs, best validation RMSE " +
-             Fixed(r.training.best_validation_rmse_mm, 2) + " mm at epoch " +
-             std::to_string(r.training.best_epoch) + ".\n";
+    notes += RegimeNote(regime, r);
   }
   out.WriteText("table5.csv", t.Csv());
   Fig24(out, fig24);

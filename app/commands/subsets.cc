@@ -14,6 +14,35 @@ struct SubsetsArgs {
   SensorKind sensor = SensorKind::kAnalytic;
 };
 
+void Print(const SubsetsResult& r) {
+  for (const SubsetScore& s : r.subsets) {
+    std::cout << Format("%-16s %10.2f mm", s.names.c_str(), s.value.total_mm);
+    if (s.measured) std::cout << Format(" (image pipeline %.2f mm)", s.measured->total_mm);
+    std::cout << "\n";
+  }
+  for (const SubsetSizeBest& b : r.best) {
+    std::cout << "best of size " << b.size << ": " << b.names << " ("
+              << (b.exhaustive ? "exhaustive" : "greedy + swaps") << ")\n";
+  }
+}
+
+nlohmann::json BestBySize(const SubsetsResult& r) {
+  nlohmann::json best = nlohmann::json::object();
+  for (const SubsetSizeBest& b : r.best) {
+    nlohmann::json entry = {{"cameras", b.names},
+                            {"total_error_mm", b.total_error_mm},
+                            {"method", b.exhaustive ? "exhaustive" : "greedy + swaps"},
+                            {"evaluations", b.evaluations}};
+    if (b.exhaustive) {
+      entry["greedy_cameras"] = b.greedy_names;
+      entry["greedy_total_error_mm"] = b.greedy_total_error_mm;
+      entry["greedy_evaluations"] = b.greedy_evaluations;
+    }
+    best[std::to_string(b.size)] = entry;
+  }
+  return best;
+}
+
 int Run(const SubsetsArgs& a) {
   if (a.options.max_size < a.options.min_size) {
     throw InputError({"--max-size", 0, 0}, "must be at least --min-size (" +
@@ -43,37 +72,14 @@ int Run(const SubsetsArgs& a) {
     rows.push_back(row);
   }
   run.out().WriteText("subsets.csv", table.str());
-  nlohmann::json best = nlohmann::json::object();
-  for (const SubsetSizeBest& b : r.best) {
-    nlohmann::json entry = {{"cameras", b.names},
-                            {"total_error_mm", b.total_error_mm},
-                            {"method", b.exhaustive ? "exhaustive" : "greedy + swaps"},
-                            {"evaluations", b.evaluations}};
-    if (b.exhaustive) {
-      entry["greedy_cameras"] = b.greedy_names;
-      entry["greedy_total_error_mm"] = b.greedy_total_error_mm;
-      entry["greedy_evaluations"] = b.greedy_evaluations;
-    }
-    best[std::to_string(b.size)] = entry;
-  }
   nlohmann::json summary;
   summary["command"] = "subsets";
   summary["study"] = study.name;
   summary["candidates"] = r.candidates;
   summary["objective_throws"] = r.objective_throws;
   summary["subsets"] = rows;
-  summary["best_by_size"] = best;
-  if (!run.quiet()) {
-    for (const SubsetScore& s : r.subsets) {
-      std::cout << Format("%-16s %10.2f mm", s.names.c_str(), s.value.total_mm);
-      if (s.measured) std::cout << Format(" (image pipeline %.2f mm)", s.measured->total_mm);
-      std::cout << "\n";
-    }
-    for (const SubsetSizeBest& b : r.best) {
-      std::cout << "best of size " << b.size << ": " << b.names << " ("
-                << (b.exhaustive ? "exhaustive" : "greedy + swaps") << ")\n";
-    }
-  }
+  summary["best_by_size"] = BestBySize(r);
+  if (!run.quiet()) Print(r);
   run.Finish(summary);
   return 0;
 }
