@@ -42,6 +42,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(NLopt 2.7 REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(assimp 5 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Torch REQUIRED)  # LibTorch: only the prediction_bilstm target uses it
 
@@ -50,6 +52,7 @@ find_package(GTest REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(dynamics)
+add_subdirectory(world)
 add_subdirectory(imaging)
 add_subdirectory(planner)
 add_subdirectory(prediction)
@@ -70,7 +73,7 @@ endif()
 
 # The link lists of the library targets, for tests/architecture_test.cc: no library may link
 # the command-line or JSON libraries, and each links only the layers below it.
-set(THROWCAM_LAYER_TARGETS dynamics imaging planner prediction prediction_bilstm studies workflows
+set(THROWCAM_LAYER_TARGETS dynamics world imaging planner prediction prediction_bilstm studies workflows
     workflows_prediction)
 set(THROWCAM_LINKS "core: $<TARGET_PROPERTY:throwcam_core,INTERFACE_LINK_LIBRARIES>\n")
 foreach(lib IN LISTS THROWCAM_LAYER_TARGETS)

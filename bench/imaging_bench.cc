@@ -5,32 +5,34 @@
 #include "dynamics/cvode_integrator.h"
 #include "imaging/detector.h"
 #include "imaging/error_model.h"
-#include "imaging/plant_background.h"
 #include "imaging/renderer.h"
 #include "planner/objective.h"
 #include "workflows/observe.h"
 #include "studies/study_loader.h"
+#include "tests/imaging/cluttered_plant.h"
 
 namespace throwcam {
 namespace {
 
 const std::array<int, 3> kYellow = {206, 222, 60};
 
+const Vec3 kBall(0.0, 1.6, 0.1);  // about 2.1 m from the camera: radius ~15 px
+
 struct Frame {
   Camera camera;
+  PlantView view;
   cv::Mat background;
   Frame() {
     camera.intrinsics = Intrinsics::Ideal(SensorOptions{});
     camera.pose = CameraPose::LookAt(Vec3(-0.2, -0.5, 0.1), Vec3::Zero());
-    background = GeneratePlantBackground(752, 480, 42, kYellow);
+    view = ClutteredView(camera, kBall, kYellow);
+    background = view.image;
   }
 };
 
-const Vec3 kBall(0.0, 1.6, 0.1);  // about 2.1 m from the camera: radius ~15 px
-
 void BM_Render(benchmark::State& state) {
   const Frame f;
-  const Renderer renderer(f.camera, f.background, RenderOptions{}, 2.0, 1);
+  const Renderer renderer(f.camera, f.view, RenderOptions{}, 2.0, 1);
   Rng rng(1, 1);
   for (auto _ : state) benchmark::DoNotOptimize(renderer.Render({kBall}, 0.0322, kYellow, rng));
 }
@@ -38,7 +40,7 @@ BENCHMARK(BM_Render)->Unit(benchmark::kMicrosecond);
 
 void BM_Detect(benchmark::State& state) {
   const Frame f;
-  const Renderer renderer(f.camera, f.background, RenderOptions{}, 2.0, 1);
+  const Renderer renderer(f.camera, f.view, RenderOptions{}, 2.0, 1);
   Rng rng(1, 1);
   const cv::Mat frame = renderer.Render({kBall}, 0.0322, kYellow, rng);
   DetectorOptions options;
@@ -51,7 +53,7 @@ BENCHMARK(BM_Detect)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void BM_RenderDetectRefine(benchmark::State& state) {
   const Frame f;
-  const Renderer renderer(f.camera, f.background, RenderOptions{}, 2.0, 1);
+  const Renderer renderer(f.camera, f.view, RenderOptions{}, 2.0, 1);
   const BallDetector detector(f.background, DetectorOptions{}, f.camera.intrinsics);
   Rng rng(1, 1);
   for (auto _ : state) {

@@ -22,6 +22,8 @@ const char* ToString(DetectionStatus s) {
       return "ambiguous";
     case DetectionStatus::kLowContrast:
       return "low_contrast";
+    case DetectionStatus::kOccluded:
+      return "occluded";
     case DetectionStatus::kNotFound:
       return "not_found";
   }
@@ -498,8 +500,10 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
   };
 
   // Whether the outline found accounts for the ball: just outside it, the coverage must be
-  // measurable and near zero. A fragment of a ball whose rest lies over clutter of its own
-  // hue (or that the mask cut) fails, and is reported rather than measured.
+  // measurable and near zero; just inside it, where the background differs from the ball, the
+  // ball must be there. A fragment of a ball whose rest lies over clutter of its own hue (or
+  // that the mask cut) is low in contrast; a ball missing inside its own outline is hidden by
+  // something in front of it. Either is reported rather than measured.
   auto check_outline = [&]() {
     // Distances to the outline in the frame where it is a circle (an off-axis ball's outline
     // is an ellipse: 4 % longer one way at 16 degrees, 2 px at a radius of 100 px).
@@ -508,12 +512,19 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
     int ring = 0;
     int ball_outside = 0;
     int unknown = 0;
+    int inside = 0;
+    int missing = 0;
     for (int y = 0; y < window.height; ++y) {
       const auto* c = coverage.ptr<float>(y);
       const auto* w = precision.ptr<float>(y);
       for (int x = 0; x < window.width; ++x) {
         const double distance =
             (outline.ToCircle(Vec2(window.x + x, window.y + y)) - outline.pivot).norm() - rho;
+        if (distance > -2.5 && distance < -0.75 && rho > 3.5) {
+          ++inside;
+          if (w[x] > 0.0F && c[x] < 0.5F) ++missing;
+          continue;
+        }
         if (distance < 0.75 || distance > 2.5) continue;
         ++ring;
         if (w[x] <= 0.0F) {
@@ -525,7 +536,12 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
     }
     const bool whole =
         ring > 0 && ball_outside <= 0.15 * ring && ball_outside + unknown <= 0.5 * ring;
-    if (!whole && d.status == DetectionStatus::kFound) d.status = DetectionStatus::kLowContrast;
+    if (d.status != DetectionStatus::kFound) return;
+    if (inside > 0 && missing > 0.05 * inside && missing >= 3) {
+      d.status = DetectionStatus::kOccluded;
+    } else if (!whole) {
+      d.status = DetectionStatus::kLowContrast;
+    }
   };
   if (options_.refinement == Refinement::kMoments || r0 < 3.0) {
     moments();

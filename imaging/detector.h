@@ -70,6 +70,7 @@ enum class DetectionStatus {
   kTouchesBorder,  // found, but cut by the image border: centre and size are less reliable
   kAmbiguous,      // two or more ball-like blobs; the largest is reported
   kLowContrast,    // a blob, but too little of its outline stands out from the background
+  kOccluded,       // part of the ball is missing inside its outline: something hides it
   kNotFound,
 };
 const char* ToString(DetectionStatus s);

@@ -54,6 +54,32 @@ double NoiseModel::BiasRadiusPx(double r_px) const {
   return (1 - t) * bias_radius_px[i - 1] + t * bias_radius_px[i];
 }
 
+double NoiseModel::SigmaScale(double noise_dn, double contrast_dn) const {
+  // 8-bit rounding adds 1/12 DN^2 of noise to every pixel.
+  constexpr double kRounding = 1.0 / 12.0;
+  double s = std::sqrt((noise_dn * noise_dn + kRounding) /
+                       (reference_noise_dn * reference_noise_dn + kRounding));
+  if (reference_contrast_dn > 0 && contrast_dn > 0) {
+    s *= reference_contrast_dn / std::max(contrast_dn, 0.05 * reference_contrast_dn);
+  }
+  return s;
+}
+
+double NoiseModel::DetectionProbability(double share) const {
+  if (detection_share.empty()) return share >= 0.5 ? 1.0 : 0.0;
+  if (share <= detection_share.front()) return detection_probability.front();
+  if (share >= detection_share.back()) return detection_probability.back();
+  const auto hi = std::upper_bound(detection_share.begin(), detection_share.end(), share);
+  const size_t i = static_cast<size_t>(hi - detection_share.begin());
+  const double t = (share - detection_share[i - 1]) / (detection_share[i] - detection_share[i - 1]);
+  return (1 - t) * detection_probability[i - 1] + t * detection_probability[i];
+}
+
+double SceneModel::NoiseOf(int camera_index) const {
+  const auto i = static_cast<size_t>(camera_index);
+  return i < camera_noise_dn.size() ? camera_noise_dn[i] : noise_sigma_dn;
+}
+
 void NoiseModel::Validate() const {
   THROWCAM_CHECK(!radius_px.empty() && radius_px.size() == sigma_center_px.size() &&
                      radius_px.size() == sigma_radius_px.size(),
@@ -66,6 +92,13 @@ void NoiseModel::Validate() const {
                    "noise model row", i, "must be positive");
     THROWCAM_CHECK(i == 0 || radius_px[i] > radius_px[i - 1],
                    "noise model radius_px must increase, row", i);
+  }
+  THROWCAM_CHECK(detection_share.size() == detection_probability.size(),
+                 "noise model detection rows: share", detection_share.size(), "probability",
+                 detection_probability.size());
+  for (size_t i = 1; i < detection_share.size(); ++i) {
+    THROWCAM_CHECK(detection_share[i] > detection_share[i - 1],
+                   "noise model detection_share must increase, row", i);
   }
 }
 
@@ -94,14 +127,103 @@ std::optional<Measurement> AnalyticMeasurement(const Camera& camera, int camera_
   return FromIdealPixels(camera, m);
 }
 
+namespace {
+
+// Whether the detector can tell ball and plant apart at the outline (the test of its edge
+// crossings, detector.cc): not parallel in RGB, or far apart in brightness.
+bool Distinct(const Vec3& ball, const Vec3& bg) {
+  const double ff = ball.squaredNorm();
+  const double bb = bg.squaredNorm();
+  const double fb = ball.dot(bg);
+  return ff * bb - fb * fb > 0.05 * ff * bb || (ball - bg).norm() > 0.5 * std::sqrt(ff);
+}
+
+}  // namespace
+
+ViewAssessment AssessView(const Camera& camera, int camera_index, const Vec3& x, double radius_m,
+                          const NoiseModel& noise, const SceneModel& scene) {
+  ViewAssessment a;
+  std::optional<Measurement> m = AnalyticMeasurement(camera, camera_index, x, radius_m, noise);
+  if (!m) return a;
+  a.in_view = true;
+  double scale = noise.SigmaScale(scene.NoiseOf(camera_index), 0.0);
+  if (scene.world) {
+    const World& world = *scene.world;
+    const Vec3 origin = camera.pose.Center();
+    const double d = (x - origin).norm();
+    const Vec3 u = (x - origin) / d;
+    if (world.Occluded(origin, u, d - radius_m)) {
+      a.hidden = true;
+      return a;
+    }
+    const Vec3 e1 = u.unitOrthogonal();
+    const Vec3 e2 = u.cross(e1);
+    const Vec3 light = scene.light_direction.normalized();
+    // The ball's colour as the detector measures it: its lit side facing the camera.
+    const Vec3 ball = (scene.ambient + (1.0 - scene.ambient) * std::max(0.0, -u.dot(light))) *
+                      scene.ball_rgb;
+    const double ff = ball.squaredNorm();
+    // Rays 1.5 px outside the outline: a surface before the limb hides part of the ball;
+    // beyond it, the plant the outline is seen against.
+    const double beta = std::asin(std::min(1.0, radius_m / d)) + 1.5 / camera.intrinsics.fx_px;
+    constexpr int kRim = 8;
+    double information = 0.0;
+    int distinct = 0;
+    for (int j = 0; j < kRim; ++j) {
+      const double phi = 2.0 * kPi * j / kRim;
+      const Vec3 dir = std::cos(beta) * u + std::sin(beta) * (std::cos(phi) * e1 + std::sin(phi) * e2);
+      const std::optional<WorldHit> hit = world.Intersect(origin, dir);
+      if (hit && hit->t_m < d * std::cos(beta)) {
+        a.hidden = true;
+        return a;
+      }
+      const Vec3 bg = hit ? world.Shade(*hit, light, scene.ambient) : Vec3::Zero();
+      const double bb = bg.squaredNorm();
+      const double fb = ball.dot(bg);
+      const double det = ff * bb - fb * fb;
+      // The detector's per-pixel coverage precision (det / |F|^2, detector.cc).
+      if (det > 0.05 * ff * bb) information += det / ff;
+      distinct += Distinct(ball, bg) ? 1 : 0;
+    }
+    a.contrast_dn = std::sqrt(information / kRim);
+    a.distinct_share = static_cast<double>(distinct) / kRim;
+    a.detect_probability = noise.DetectionProbability(a.distinct_share);
+    // The detector finds the ball as a blob of pixels that changed: behind its centre the
+    // plant must differ from it.
+    const std::optional<WorldHit> behind = world.Intersect(origin, u);
+    const Vec3 bg = behind ? world.Shade(*behind, light, scene.ambient) : Vec3::Zero();
+    if ((ball - bg).cwiseAbs().maxCoeff() < scene.change_threshold_dn) a.detect_probability = 0.0;
+    scale = noise.SigmaScale(scene.NoiseOf(camera_index), a.contrast_dn);
+  } else {
+    a.detect_probability = 1.0;
+  }
+  if (a.detect_probability < 0.5) return a;
+  m->sigma_center_px *= scale;
+  m->sigma_radius_px *= scale;
+  a.measurement = m;
+  return a;
+}
+
 std::optional<Mat3> PredictCovariance(const std::vector<Camera>& cameras,
                                       const Vec3& center_in_world, double radius_m,
                                       const NoiseModel& noise, int* cameras_seeing) {
+  double lost = 0.0;
+  return PredictCovariance(cameras, center_in_world, radius_m, noise, SceneModel{}, &lost,
+                           cameras_seeing);
+}
+
+std::optional<Mat3> PredictCovariance(const std::vector<Camera>& cameras,
+                                      const Vec3& center_in_world, double radius_m,
+                                      const NoiseModel& noise, const SceneModel& scene,
+                                      double* lost_probability, int* cameras_seeing) {
   Mat3 information = Mat3::Zero();
   int seeing = 0;
+  double lost = 1.0;
   for (size_t i = 0; i < cameras.size(); ++i) {
-    const auto m =
-        AnalyticMeasurement(cameras[i], static_cast<int>(i), center_in_world, radius_m, noise);
+    const ViewAssessment view =
+        AssessView(cameras[i], static_cast<int>(i), center_in_world, radius_m, noise, scene);
+    lost *= 1.0 - view.detect_probability;
+    const std::optional<Measurement>& m = view.measurement;
     if (!m) continue;
     const Measurement ideal = ToIdealPixels(cameras[i], *m);
     Mat3 j;
@@ -112,6 +234,7 @@ std::optional<Mat3> PredictCovariance(const std::vector<Camera>& cameras,
     ++seeing;
   }
   if (cameras_seeing) *cameras_seeing = seeing;
+  if (lost_probability) *lost_probability = seeing == 0 ? 1.0 : lost;
   if (seeing == 0) return std::nullopt;
   Eigen::SelfAdjointEigenSolver<Mat3> eig(information);
   if (eig.eigenvalues()[0] <= 1e-12 * eig.eigenvalues()[2]) return std::nullopt;
@@ -128,12 +251,16 @@ double ExpectedErrorNorm(const Mat3& covariance) {
 Measurement AnalyticSensor::Measure(int camera_index, const Vec3& center_in_world, double radius_m,
                                     Rng& rng) const {
   const Camera& camera = cameras_[static_cast<size_t>(camera_index)];
-  const auto m = AnalyticMeasurement(camera, camera_index, center_in_world, radius_m, noise_);
-  // Draw the noise either way, so a camera's draws do not depend on what it saw before.
+  const ViewAssessment view =
+      AssessView(camera, camera_index, center_in_world, radius_m, noise_, scene_);
+  // Draw the noise and the detection either way, so a camera's draws do not depend on what it
+  // saw before.
   const double nu = rng.Normal();
   const double nv = rng.Normal();
   const double nr = rng.Normal();
-  if (!m) {
+  const double detected = rng.Uniform(0, 1);
+  const std::optional<Measurement>& m = view.measurement;
+  if (!m || detected >= view.detect_probability) {
     Measurement none;
     none.camera = camera_index;
     return none;

@@ -8,11 +8,14 @@
 #include <optional>
 #include <vector>
 
+#include <memory>
+
 #include "core/params.h"
 #include "core/random.h"
 #include "core/types.h"
 #include "imaging/camera.h"
 #include "imaging/measurement.h"
+#include "world/world.h"
 
 namespace throwcam {
 
@@ -33,10 +36,22 @@ struct NoiseModel {
                                         -0.00008, -0.00001, -0.00003, -0.00013, -0.00032};
   double min_radius_px = 1.5;     // smaller balls are not detected
   double border_margin_px = 1.5;  // outlines closer to the border are taken as cut by it
+  // The table holds at this sensor noise and this contrast of the ball over the plant behind
+  // its outline (the calibration's median); sigma scales with the noise (8-bit rounding
+  // included) and inversely with the contrast. A contrast of 0: no contrast scaling.
+  double reference_noise_dn = 2.0;
+  double reference_contrast_dn = 0.0;
+  // The share of the outline that stands out from the plant behind it against the probability
+  // that the detector measures the ball (calibrated); empty: measured when half of it does.
+  std::vector<double> detection_share = {};
+  std::vector<double> detection_probability = {};
 
   double SigmaCenterPx(double r_px) const;
   double SigmaRadiusPx(double r_px) const;
   double BiasRadiusPx(double r_px) const;
+  // The factor on sigma for a sensor noise and a contrast (contrast_dn <= 0: none).
+  double SigmaScale(double noise_dn, double contrast_dn) const;
+  double DetectionProbability(double distinct_share) const;
   // Throws naming the problem (lengths differ, not increasing, not positive).
   void Validate() const;
 
@@ -51,8 +66,46 @@ struct NoiseModel {
             "smallest apparent radius that is detected");
     a.Field("border_margin_px", border_margin_px, Spec().NonNegative(),
             "an outline closer than this to the image border counts as cut by it");
+    a.Field("reference_noise_dn", reference_noise_dn, Spec().NonNegative().AtMost(255),
+            "sensor noise the table was calibrated at; sigma scales with a sensor's own");
+    a.Field("reference_contrast_dn", reference_contrast_dn, Spec().NonNegative().AtMost(500),
+            "contrast over the plant the table was calibrated at (0: sigma ignores contrast)");
+    a.Field("detection_share", detection_share, Spec().InRange(0, 1),
+            "share of the outline that stands out from the plant, increasing");
+    a.Field("detection_probability", detection_probability, Spec().InRange(0, 1),
+            "probability that the detector measures the ball at each share");
   }
 };
+
+// What the analytic model knows of the scene around the ball: the plant (what hides the ball,
+// what lies behind its outline), the light and the ball's colour, and each camera's sensor
+// noise. Without a world nothing hides the ball and its contrast is the calibration's.
+struct SceneModel {
+  std::shared_ptr<const World> world;
+  Vec3 light_direction = Vec3(0.3, -0.4, 1.0);
+  double ambient = 0.6;
+  Vec3 ball_rgb = Vec3(206, 222, 60);
+  double change_threshold_dn = 30.0;    // the detector's change mask (its blob)
+  double noise_sigma_dn = 2.0;          // every camera's, unless given per camera:
+  std::vector<double> camera_noise_dn;  // by camera index
+  double NoiseOf(int camera_index) const;
+};
+
+// How one camera sees the ball at X, as the model predicts the image pipeline would.
+struct ViewAssessment {
+  bool in_view = false;  // wholly in the image, clear of its border, large enough
+  bool hidden = false;   // the plant hides the ball, or part of its outline
+  double contrast_dn = 0.0;     // effective contrast over the plant behind the outline
+  double distinct_share = 1.0;  // of the outline that can be told from the plant behind it
+  double detect_probability = 0.0;
+  std::optional<Measurement> measurement;  // with sigma; when detect_probability >= 0.5
+};
+
+// Rays from the camera to 8 points just outside the outline and to the centre find what hides
+// the ball; beyond the outline, the plant's lit colour gives the contrast the detector works
+// with. sigma = table(r) x SigmaScale(noise, contrast).
+ViewAssessment AssessView(const Camera& camera, int camera_index, const Vec3& center_in_world,
+                          double radius_m, const NoiseModel& noise, const SceneModel& scene);
 
 // What one camera sees of the ball, as the analytic sensor models it: visible only when the
 // whole outline is on the sensor, border_margin_px clear of its edge, and large enough to
@@ -66,6 +119,12 @@ std::optional<Measurement> AnalyticMeasurement(const Camera& camera, int camera_
 std::optional<Mat3> PredictCovariance(const std::vector<Camera>& cameras,
                                       const Vec3& center_in_world, double radius_m,
                                       const NoiseModel& noise, int* cameras_seeing = nullptr);
+// The same in a scene: cameras whose view the model expects the detector to measure; and the
+// probability that none does (every camera's failures independent).
+std::optional<Mat3> PredictCovariance(const std::vector<Camera>& cameras,
+                                      const Vec3& center_in_world, double radius_m,
+                                      const NoiseModel& noise, const SceneModel& scene,
+                                      double* lost_probability, int* cameras_seeing = nullptr);
 
 // E|e| for e ~ N(0, covariance): e = L z with z = rho u, rho ~ chi(3) independent of the
 // direction u, so E|e| = E[rho] E_u|L u| = sqrt(8 / pi) E_u sqrt(u^T S u), the direction mean
@@ -74,10 +133,11 @@ double ExpectedErrorNorm(const Mat3& covariance);
 
 // The analytic sensor: the true outline plus Gaussian noise of the calibrated sigma, in the
 // same Measurement type the image pipeline yields.
+// In a scene it loses the ball as often as the model predicts the detector does.
 class AnalyticSensor {
  public:
-  AnalyticSensor(std::vector<Camera> cameras, NoiseModel noise)
-      : cameras_(std::move(cameras)), noise_(std::move(noise)) {}
+  AnalyticSensor(std::vector<Camera> cameras, NoiseModel noise, SceneModel scene = {})
+      : cameras_(std::move(cameras)), noise_(std::move(noise)), scene_(std::move(scene)) {}
   // A measurement with visible = false when the camera does not see the ball.
   Measurement Measure(int camera_index, const Vec3& center_in_world, double radius_m,
                       Rng& rng) const;
@@ -86,6 +146,7 @@ class AnalyticSensor {
  private:
   std::vector<Camera> cameras_;
   NoiseModel noise_;
+  SceneModel scene_;
 };
 
 }  // namespace throwcam

@@ -4,22 +4,22 @@
 
 namespace throwcam {
 
-ImagePipeline::ImagePipeline(std::vector<Camera> cameras, std::vector<cv::Mat> backgrounds,
+ImagePipeline::ImagePipeline(std::vector<Camera> cameras, std::vector<PlantView> views,
                              const std::vector<double>& noise_sigma_dn,
                              const std::vector<std::uint64_t>& noise_seeds,
                              const RenderOptions& render, const DetectorOptions& detector,
                              NoiseModel noise)
     : cameras_(std::move(cameras)), noise_(std::move(noise)) {
-  THROWCAM_CHECK(backgrounds.size() == cameras_.size() &&
+  THROWCAM_CHECK(views.size() == cameras_.size() &&
                      noise_sigma_dn.size() == cameras_.size() &&
                      noise_seeds.size() == cameras_.size(),
                  "one background and noise level per camera:", cameras_.size(), "cameras,",
-                 backgrounds.size(), "backgrounds");
+                 views.size(), "views");
   for (size_t i = 0; i < cameras_.size(); ++i) {
-    renderers_.push_back(std::make_unique<Renderer>(cameras_[i], backgrounds[i], render,
+    renderers_.push_back(std::make_unique<Renderer>(cameras_[i], views[i], render,
                                                     noise_sigma_dn[i], noise_seeds[i]));
     detectors_.push_back(
-        std::make_unique<BallDetector>(backgrounds[i], detector, cameras_[i].intrinsics));
+        std::make_unique<BallDetector>(views[i].image, detector, cameras_[i].intrinsics));
   }
 }
 

@@ -19,9 +19,9 @@ struct PipelineMeasurement {
 
 class ImagePipeline {
  public:
-  // Per camera: a background (BGR 8-bit, the camera's size), the sensor noise in DN and the
-  // seed of its noise bank.
-  ImagePipeline(std::vector<Camera> cameras, std::vector<cv::Mat> backgrounds,
+  // Per camera: the plant as it sees it (BGR 8-bit, the camera's size, and its depth where the
+  // plant is 3-D), the sensor noise in DN and the seed of its noise bank.
+  ImagePipeline(std::vector<Camera> cameras, std::vector<PlantView> views,
                 const std::vector<double>& noise_sigma_dn,
                 const std::vector<std::uint64_t>& noise_seeds, const RenderOptions& render,
                 const DetectorOptions& detector, NoiseModel noise);

@@ -26,20 +26,26 @@ bool InsideOutline(const Vec2& xy, const Vec3& c, double r) {
 
 }  // namespace
 
-Renderer::Renderer(const Camera& camera, cv::Mat background, RenderOptions options,
+Renderer::Renderer(const Camera& camera, PlantView view, RenderOptions options,
                    double noise_sigma_dn, std::uint64_t noise_seed)
     : camera_(camera),
-      background_(std::move(background)),
+      view_(std::move(view)),
       options_(std::move(options)),
       noise_sigma_dn_(noise_sigma_dn) {
   const Intrinsics& in = camera_.intrinsics;
-  THROWCAM_CHECK(background_.type() == CV_8UC3 && background_.cols == in.width_px &&
-                     background_.rows == in.height_px,
-                 "background must be", in.width_px, "x", in.height_px, "BGR, got", background_.cols,
-                 "x", background_.rows);
+  const cv::Mat& background = view_.image;
+  THROWCAM_CHECK(background.type() == CV_8UC3 && background.cols == in.width_px &&
+                     background.rows == in.height_px,
+                 "background must be", in.width_px, "x", in.height_px, "BGR, got", background.cols,
+                 "x", background.rows);
   THROWCAM_CHECK(options_.supersampling >= 1 && noise_sigma_dn >= 0,
                  "supersampling =", options_.supersampling, "noise_sigma_dn =", noise_sigma_dn);
-  background_.convertTo(background16_, CV_16SC3);
+  background.convertTo(background16_, CV_16SC3);
+  if (!view_.depth_m.empty() && view_.world) {
+    THROWCAM_CHECK(view_.depth_m.size() == background.size() && view_.depth_m.type() == CV_32F,
+                   "the depth must be CV_32F of the image's size");
+    cv::erode(view_.depth_m, near_depth_, cv::Mat(), cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
+  }
   if (in.HasDistortion()) {
     ray_lut_.create(in.height_px, in.width_px, CV_64FC2);
     for (int v = 0; v < in.height_px; ++v) {
@@ -146,7 +152,8 @@ cv::Mat Renderer::Render(const std::vector<Vec3>& positions_world, double radius
   const double missing = positions - static_cast<double>(centres_cam.size());
   for (int v = region.y; v < region.y + region.height; ++v) {
     auto* row = frame.ptr<cv::Vec3b>(v);
-    const auto* bg_row = background_.ptr<cv::Vec3b>(v);
+    const auto* bg_row = view_.image.ptr<cv::Vec3b>(v);
+    const float* near_row = near_depth_.empty() ? nullptr : near_depth_.ptr<float>(v);
     const int j = v - region.y;
     for (int u = region.x; u < region.x + region.width; ++u) {
       const int i = u - region.x;
@@ -158,9 +165,13 @@ cv::Mat Renderer::Render(const std::vector<Vec3>& positions_world, double radius
         const unsigned char* hits = &corner_hit[b * ch * cw];
         const int corners = hits[j * cw + i] + hits[j * cw + i + 1] + hits[(j + 1) * cw + i] +
                             hits[(j + 1) * cw + i + 1];
+        // A plant surface nearer than the ball's far side may hide some of it.
+        const double visible = near_row != nullptr && near_row[u] < c.norm() + radius_m
+                                   ? VisibleShare(u, v, c, radius_m)
+                                   : 1.0;
         Vec3 shade;
         if (corners == 4 && trace(Ray(u, v), c, &shade)) {
-          sum += shade;
+          sum += (1.0 - visible) * bg + visible * shade;
           any = true;
           continue;
         }
@@ -198,7 +209,8 @@ cv::Mat Renderer::Render(const std::vector<Vec3>& positions_world, double radius
             covered_shade = options_.ambient * colour;
           }
         }
-        sum += (1.0 - coverage) * bg + coverage * covered_shade;
+        const double seen = coverage * visible;
+        sum += (1.0 - seen) * bg + seen * covered_shade;
         any = true;
       }
       if (!any) continue;  // background pixel: its noise is already in the frame
@@ -238,9 +250,37 @@ double Renderer::PixelCoverage(int u, int v, const Vec3& c, double r) const {
   return ConicPixelCoverage(E.transpose() * K * E, kCoverageRows);
 }
 
+double Renderer::VisibleShare(int u, int v, const Vec3& c, double r) const {
+  const int n = std::max(4, options_.supersampling);
+  const Vec3 origin = camera_.pose.Center();
+  const Mat3 world_from_cam = camera_.pose.rotation.transpose();
+  int hits = 0;
+  int hidden = 0;
+  for (int sy = 0; sy < n; ++sy) {
+    for (int sx = 0; sx < n; ++sx) {
+      const Vec2 xy = Ray(u + (sx + 0.5) / n - 0.5, v + (sy + 0.5) / n - 0.5);
+      const Vec3 d(xy.x(), xy.y(), 1.0);
+      const double dc = d.dot(c);
+      const double dd = d.squaredNorm();
+      const double disc = dc * dc - dd * (c.squaredNorm() - r * r);
+      if (disc < 0) continue;
+      // The distance to the ball's near side along the unit ray.
+      const double t = (dc - std::sqrt(disc)) / std::sqrt(dd);
+      ++hits;
+      if (view_.world->Occluded(origin, world_from_cam * d.normalized(), t)) ++hidden;
+    }
+  }
+  if (hits == 0) {
+    // A sliver between the sub-rays: the ray toward the ball's centre decides.
+    const double t = c.norm() - r;
+    return view_.world->Occluded(origin, world_from_cam * c.normalized(), t) ? 0.0 : 1.0;
+  }
+  return 1.0 - static_cast<double>(hidden) / hits;
+}
+
 void Renderer::AddNoise(cv::Mat& frame, Rng& rng) const {
   if (noise_bank_.empty()) {
-    background_.copyTo(frame);
+    view_.image.copyTo(frame);
     return;
   }
   const Intrinsics& in = camera_.intrinsics;

@@ -1,7 +1,8 @@
 // Renders the frames a camera would take of the ball: per-pixel area coverage of the sphere's
 // exact outline (so off-axis balls are ellipses and balls at the border are cut), Lambertian
-// shading plus ambient light, the object's colour over the plant background, optional motion
-// blur over the exposure, Gaussian sensor noise and 8-bit quantisation.
+// shading plus ambient light, the object's colour over the plant as the camera sees it, hidden
+// wherever a plant surface is nearer than the ball (to the sub-pixel), optional motion blur over
+// the exposure, Gaussian sensor noise and 8-bit quantisation.
 #pragma once
 
 #include <array>
@@ -14,6 +15,7 @@
 #include "core/random.h"
 #include "core/types.h"
 #include "imaging/camera.h"
+#include "imaging/plant_view.h"
 
 namespace throwcam {
 
@@ -23,7 +25,7 @@ struct RenderOptions {
   int blur_samples = 8;     // ball positions averaged over the exposure
   double ambient = 0.6;     // share of light that does not depend on the surface normal
   Vec3 light_direction = Vec3(0.3, -0.4, 1.0);  // toward the light, world frame
-  std::string background = "generated";         // or an image file per camera (see studies)
+  std::string background = "plant";  // the study's 3-D plant, or an image file per camera
 
   template <class Archive>
   void Serialize(Archive& a) {
@@ -35,15 +37,16 @@ struct RenderOptions {
     a.Field("ambient", ambient, Spec().InRange(0, 1), "ambient share of the shading");
     a.Field("light_direction", light_direction, Spec(), "direction toward the light (world)");
     a.Field("background", background, Spec(),
-            "'generated' (a textured plant scene) or an image file; {camera} is replaced by "
-            "the camera's name");
+            "'plant' (the study's 3-D plant as each camera sees it) or an image file of the "
+            "empty scene per camera, {camera} standing for its name (recordings)");
   }
 };
 
 class Renderer {
  public:
-  // `background` is BGR 8-bit of the camera's resolution. `noise_seed` fixes the noise bank.
-  Renderer(const Camera& camera, cv::Mat background, RenderOptions options, double noise_sigma_dn,
+  // `view.image` is BGR 8-bit of the camera's resolution; with a depth and a world, the plant
+  // hides the ball where it is nearer. `noise_seed` fixes the noise bank.
+  Renderer(const Camera& camera, PlantView view, RenderOptions options, double noise_sigma_dn,
            std::uint64_t noise_seed);
 
   // One frame with the ball at `positions_world` (one position: no blur; several: averaged
@@ -51,7 +54,7 @@ class Renderer {
   cv::Mat Render(const std::vector<Vec3>& positions_world, double radius_m,
                  const std::array<int, 3>& rgb, Rng& rng) const;
 
-  const cv::Mat& background() const { return background_; }
+  const cv::Mat& background() const { return view_.image; }
   const Camera& camera() const { return camera_; }
 
  private:
@@ -62,9 +65,14 @@ class Renderer {
   double PixelCoverage(int u, int v, const Vec3& c, double r) const;
   // Background plus a window of the noise bank.
   void AddNoise(cv::Mat& frame, Rng& rng) const;
+  // The share of the ball's part of pixel (u, v) that no plant surface hides, for the ball
+  // centred at c (camera frame): n x n sub-rays that meet the ball, each tested for a surface
+  // before it.
+  double VisibleShare(int u, int v, const Vec3& c, double r) const;
 
   Camera camera_;
-  cv::Mat background_;
+  PlantView view_;
+  cv::Mat near_depth_;  // per pixel, the nearest plant over it and its 8 neighbours (or empty)
   cv::Mat background16_;
   RenderOptions options_;
   double noise_sigma_dn_;

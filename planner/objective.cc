@@ -8,10 +8,12 @@
 namespace throwcam {
 
 TrajectoryObjective::TrajectoryObjective(std::vector<Trajectory> throws, double radius_m,
-                                         NoiseModel noise, double lost_frame_penalty_mm)
+                                         NoiseModel noise, double lost_frame_penalty_mm,
+                                         SceneModel scene)
     : throws_(std::move(throws)),
       radius_m_(radius_m),
       noise_(std::move(noise)),
+      scene_(std::move(scene)),
       penalty_mm_(lost_frame_penalty_mm) {
   THROWCAM_CHECK(!throws_.empty(), "the objective needs at least one throw");
   for (const Trajectory& t : throws_) frames_ = std::max(frames_, t.frames());
@@ -43,18 +45,47 @@ ObjectiveValue PenalisedObjective(
   return out;
 }
 
-ObjectiveValue TrajectoryObjective::Evaluate(const std::vector<Camera>& cameras) const {
-  std::vector<std::vector<std::optional<double>>> errors(throws_.size());
-  for (size_t i = 0; i < throws_.size(); ++i) {
-    errors[i].reserve(static_cast<size_t>(throws_[i].frames()));
-    for (const Vec3& x : throws_[i].position_m) {
-      const auto covariance = PredictCovariance(cameras, x, radius_m_, noise_);
-      errors[i].push_back(covariance
-                              ? std::optional<double>(1000.0 * ExpectedErrorNorm(*covariance))
-                              : std::nullopt);
+ObjectiveValue ExpectedObjective(const std::vector<std::vector<FrameForecast>>& frames_per_throw,
+                                 double penalty_mm) {
+  ObjectiveValue out;
+  const double n = static_cast<double>(frames_per_throw.size());
+  for (const std::vector<FrameForecast>& frames : frames_per_throw) {
+    const int count = static_cast<int>(frames.size());
+    const auto ranges = SubTrajectoryRanges(count);
+    for (int k = 0; k < count; ++k) {
+      const FrameForecast& f = frames[static_cast<size_t>(k)];
+      const double p = f.error_mm ? f.lost_probability : 1.0;
+      const double e = f.error_mm ? (1.0 - p) * *f.error_mm + p * penalty_mm : penalty_mm;
+      out.total_mm += e / n;
+      out.lost_frames += p / n;
+      for (size_t s = 0; s < 4; ++s) {
+        if (k < ranges[s].first || k >= ranges[s].second) continue;
+        out.sub_mm[s] += e / n;
+        out.sub_lost_frames[s] += p / n;
+      }
     }
   }
-  return PenalisedObjective(errors, penalty_mm_);
+  return out;
+}
+
+std::vector<std::vector<FrameForecast>> TrajectoryObjective::Forecast(
+    const std::vector<Camera>& cameras) const {
+  std::vector<std::vector<FrameForecast>> frames(throws_.size());
+  for (size_t i = 0; i < throws_.size(); ++i) {
+    frames[i].reserve(static_cast<size_t>(throws_[i].frames()));
+    for (const Vec3& x : throws_[i].position_m) {
+      FrameForecast f;
+      const auto covariance =
+          PredictCovariance(cameras, x, radius_m_, noise_, scene_, &f.lost_probability);
+      if (covariance) f.error_mm = 1000.0 * ExpectedErrorNorm(*covariance);
+      frames[i].push_back(f);
+    }
+  }
+  return frames;
+}
+
+ObjectiveValue TrajectoryObjective::Evaluate(const std::vector<Camera>& cameras) const {
+  return ExpectedObjective(Forecast(cameras), penalty_mm_);
 }
 
 }  // namespace throwcam

@@ -28,12 +28,25 @@ struct ObjectiveValue {
 ObjectiveValue PenalisedObjective(
     const std::vector<std::vector<std::optional<double>>>& errors_per_throw, double penalty_mm);
 
+// A predicted frame: its expected error when reconstructed (empty: it cannot be) and the
+// probability that it is lost all the same (every camera's detector refusing it).
+struct FrameForecast {
+  std::optional<double> error_mm;
+  double lost_probability = 0.0;
+};
+// Eq. 3.2-3.6 of expected errors: a frame counts (1 - p) e + p penalty, lost frames p.
+ObjectiveValue ExpectedObjective(const std::vector<std::vector<FrameForecast>>& frames_per_throw,
+                                 double penalty_mm);
+
 class TrajectoryObjective {
  public:
+  // In a scene, the model sees what hides the ball and what lies behind it.
   TrajectoryObjective(std::vector<Trajectory> throws, double radius_m, NoiseModel noise,
-                      double lost_frame_penalty_mm);
+                      double lost_frame_penalty_mm, SceneModel scene = {});
 
   ObjectiveValue Evaluate(const std::vector<Camera>& cameras) const;
+  // Every frame of every throw, forecast.
+  std::vector<std::vector<FrameForecast>> Forecast(const std::vector<Camera>& cameras) const;
   int frames() const { return frames_; }
   const std::vector<Trajectory>& throws() const { return throws_; }
 
@@ -41,6 +54,7 @@ class TrajectoryObjective {
   std::vector<Trajectory> throws_;
   double radius_m_;
   NoiseModel noise_;
+  SceneModel scene_;
   double penalty_mm_;
   int frames_ = 0;
 };

@@ -27,6 +27,7 @@ struct KeepOutBox {
   std::string name;
   Vec3 min_m = Vec3::Zero();
   Vec3 max_m = Vec3::Zero();
+  bool occludes = true;  // a solid thing (a robot, a conveyor): it also blocks the view
 
   bool Contains(const Vec3& p) const {
     return (p.array() >= min_m.array()).all() && (p.array() <= max_m.array()).all();
@@ -37,6 +38,9 @@ struct KeepOutBox {
     a.Field("name", name, Spec(), "what is there (a robot, a conveyor)");
     a.Field("min_m", min_m, Spec().Required(), "lower corner");
     a.Field("max_m", max_m, Spec().Required(), "upper corner");
+    a.Field("occludes", occludes, Spec(),
+            "whether it is solid: it is part of the plant, seen by the cameras and blocking "
+            "their view (false: a zone only cameras must keep out of)");
   }
 };
 

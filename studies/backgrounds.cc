@@ -3,8 +3,6 @@
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
-#include "core/random.h"
-#include "imaging/plant_background.h"
 #include "studies/study_error.h"
 
 namespace throwcam {
@@ -27,18 +25,18 @@ cv::Mat ReadImage(const std::string& path, int width_px, int height_px) {
   return image;
 }
 
-cv::Mat BackgroundFor(const Study& study, const Camera& camera, int camera_index) {
+bool SeesThePlant(const Study& study) { return study.imaging.render.background == "plant"; }
+
+PlantView ViewFor(const Study& study, const Camera& camera) {
   const Intrinsics& in = camera.intrinsics;
-  const std::string& spec = study.imaging.render.background;
-  if (spec == "generated") {
-    return GeneratePlantBackground(
-        in.width_px, in.height_px,
-        MixSeed(static_cast<std::uint64_t>(study.seed), static_cast<std::uint64_t>(camera_index)),
-        study.object.color_rgb);
+  if (SeesThePlant(study)) {
+    THROWCAM_CHECK(study.world != nullptr, "the study's plant was not built (load it with LoadStudy)");
+    return RenderPlantView(camera, study.world, study.imaging.render.light_direction,
+                           study.imaging.render.ambient);
   }
   const std::string path = BackgroundPath(study, camera.name);
   try {
-    return ReadImage(path, in.width_px, in.height_px);
+    return ImageView(ReadImage(path, in.width_px, in.height_px));
   } catch (const InputError& e) {
     throw InputError(study.Where("imaging.render.background"),
                      "'imaging.render.background' of camera '" + camera.name + "': " + e.what());
@@ -50,14 +48,6 @@ std::string BackgroundPath(const Study& study, const std::string& camera_name) {
   const size_t at = path.find("{camera}");
   if (at != std::string::npos) path.replace(at, 8, camera_name);
   return study.PathInStudy(path);
-}
-
-std::vector<cv::Mat> BackgroundsFor(const Study& study, const std::vector<Camera>& cameras) {
-  std::vector<cv::Mat> out;
-  for (size_t i = 0; i < cameras.size(); ++i) {
-    out.push_back(BackgroundFor(study, cameras[i], static_cast<int>(i)));
-  }
-  return out;
 }
 
 }  // namespace throwcam

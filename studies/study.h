@@ -17,6 +17,8 @@
 #include "imaging/sensor.h"
 #include "planner/planner_options.h"
 #include "prediction/prediction_options.h"
+#include "world/plant.h"
+#include "world/world.h"
 #include "studies/study_error.h"
 
 namespace throwcam {
@@ -65,9 +67,12 @@ struct Study {
   ImagingOptions imaging;
   PlannerOptions planner;
   PredictionOptions prediction;
+  PlantOptions plant;
   std::string directory;  // of the study file: relative paths in it start here (not a field)
   // Where each field came from, for errors found after loading (not a field).
   std::shared_ptr<const SourceMap> source;
+  // The plant as one 3-D world, built by the loader (not a field).
+  std::shared_ptr<const World> world;
 
   template <class Archive>
   void Serialize(Archive& a) {
@@ -82,6 +87,9 @@ struct Study {
     a.Field("imaging", imaging, Spec(), "rendering, detection, reconstruction, noise model");
     a.Field("planner", planner, Spec(), "search box, keep-outs, clearances, objective");
     a.Field("prediction", prediction, Spec(), "catch-point prediction: dataset and models");
+    a.Field("plant", plant, Spec(),
+            "the 3-D plant the cameras see and that blocks their view: floor, walls, boxes, "
+            "cylinders, meshes");
   }
 
   // Cameras built from their specs (look-at or yaw/pitch pose, own or shared sensor, or the

@@ -10,6 +10,7 @@
 #include "imaging/sphere_projection.h"
 #include "studies/backgrounds.h"
 #include "studies/calibration_file.h"
+#include "studies/plant_loader.h"
 #include "studies/text_file.h"
 
 namespace throwcam {
@@ -94,6 +95,7 @@ void ValidateFlightAndViews(LoadedStudy& loaded) {
   }
   std::vector<Vec3> path = flight.position_m;
   if (flight.catch_event) path.push_back(flight.catch_event->position_m);
+  BuildPlant(loaded, path);
 
   const std::vector<Camera> cameras = s.MakeCameras();
   for (size_t i = 0; i < cameras.size(); ++i) {
@@ -184,13 +186,13 @@ void ValidateImaging(LoadedStudy& loaded) {
     }
   }
   // Background images must be there before any work (their content is read when used).
-  if (im.render.background != "generated") {
+  if (!SeesThePlant(loaded.study)) {
     for (const CameraSpec& c : loaded.study.cameras) {
       const std::string path = BackgroundPath(loaded.study, c.name);
       if (!std::filesystem::is_regular_file(path)) {
         throw InputError(loaded.study.Where("imaging.render.background"),
                          "no background image " + path + " for camera " + Quote(c.name) +
-                             " (give 'generated' or an image file per camera, {camera} standing "
+                             " (give 'plant' or an image file per camera, {camera} standing "
                              "for its name)");
       }
     }

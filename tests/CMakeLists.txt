@@ -32,3 +32,6 @@ throwcam_add_test(workflows_test
           workflows/plan_test.cc workflows/calibrate_noise_test.cc workflows/check_model_test.cc
           workflows/checkpoint_test.cc
   DEPS throwcam::workflows)
+throwcam_add_test(world_test
+  SOURCES world/world_test.cc
+  DEPS throwcam::world)

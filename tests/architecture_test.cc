@@ -19,15 +19,17 @@ namespace fs = std::filesystem;
 const std::map<std::string, std::set<std::string>> kAllowed = {
     {"core", {"core"}},
     {"dynamics", {"core", "dynamics"}},
-    {"imaging", {"core", "imaging"}},
-    {"planner", {"core", "dynamics", "imaging", "planner"}},
-    {"prediction", {"core", "dynamics", "imaging", "prediction"}},
-    {"studies", {"core", "dynamics", "imaging", "planner", "prediction", "studies"}},
-    {"workflows", {"core", "dynamics", "imaging", "planner", "prediction", "studies", "workflows"}},
+    {"world", {"core", "world"}},
+    {"imaging", {"core", "world", "imaging"}},
+    {"planner", {"core", "dynamics", "world", "imaging", "planner"}},
+    {"prediction", {"core", "dynamics", "world", "imaging", "prediction"}},
+    {"studies", {"core", "dynamics", "world", "imaging", "planner", "prediction", "studies"}},
+    {"workflows",
+     {"core", "dynamics", "world", "imaging", "planner", "prediction", "studies", "workflows"}},
 };
-const std::set<std::string> kProjectFolders = {"core",    "dynamics",  "imaging", "planner",
-                                               "prediction", "studies", "workflows", "app",
-                                               "python",  "tests",     "bench",   "fuzz"};
+const std::set<std::string> kProjectFolders = {
+    "core",    "dynamics", "world", "imaging", "planner", "prediction", "studies",
+    "workflows", "app",    "python", "tests",  "bench",   "fuzz"};
 
 struct Include {
   std::string file;
@@ -86,7 +88,7 @@ std::map<std::string, std::string> LinkLists() {
 
 TEST(Architecture, LibraryTargetsLinkNoCliJsonOrApp) {
   const std::map<std::string, std::string> links = LinkLists();
-  ASSERT_EQ(links.size(), 9u) << "library_links.txt lists every library target";
+  ASSERT_EQ(links.size(), 10u) << "library_links.txt lists every library target";
   for (const auto& [target, list] : links) {
     EXPECT_EQ(list.find("CLI11"), std::string::npos) << target << ":" << list;
     EXPECT_EQ(list.find("nlohmann"), std::string::npos) << target << ":" << list;
@@ -94,7 +96,8 @@ TEST(Architecture, LibraryTargetsLinkNoCliJsonOrApp) {
   }
   // Each links only layers below it (and LibTorch only where the Bi-LSTM is).
   const std::map<std::string, std::vector<std::string>> forbidden = {
-      {"dynamics", {"imaging", "planner", "prediction", "studies", "workflows"}},
+      {"dynamics", {"world", "imaging", "planner", "prediction", "studies", "workflows"}},
+      {"world", {"dynamics", "imaging", "planner", "prediction", "studies", "workflows", "opencv"}},
       {"imaging", {"dynamics", "planner", "prediction", "studies", "workflows"}},
       {"planner", {"prediction", "studies", "workflows"}},
       {"prediction", {"planner", "studies", "workflows", "torch"}},

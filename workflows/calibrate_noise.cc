@@ -77,18 +77,18 @@ NoiseCalibration CalibrateNoise(const Study& study, const CalibrateNoiseOptions&
     throw InputError(study.Where("cameras"), "calibrating the noise needs at least one camera");
   }
   std::vector<ObservedCamera> observed = StudyCameras(study);
-  AttachBackgrounds(study, observed);
+  AttachViews(study, observed);
   const std::vector<Camera> cameras = CamerasOf(observed);
   const auto seed = static_cast<std::uint64_t>(study.seed);
   std::vector<std::uint64_t> seeds;
   std::vector<double> noise;
-  std::vector<cv::Mat> backgrounds;
+  std::vector<PlantView> views;
   for (const ObservedCamera& c : observed) {
     seeds.push_back(MixSeed(seed ^ kCalibrateTag, static_cast<std::uint64_t>(c.study_index)));
     noise.push_back(c.noise_sigma_dn);
-    backgrounds.push_back(c.background);
+    views.push_back(c.view);
   }
-  const ImagePipeline pipeline(cameras, backgrounds, noise, seeds, study.imaging.render,
+  const ImagePipeline pipeline(cameras, views, noise, seeds, study.imaging.render,
                                study.imaging.detector, study.imaging.noise_model);
   const double radius_m = study.object.radius_m;
   NoiseCalibration out;

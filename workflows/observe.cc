@@ -84,20 +84,21 @@ ObserveSummary ObserveThrows(const Study& study, std::vector<ObservedCamera> obs
 
   std::unique_ptr<ImagePipeline> pipeline;
   if (!analytic) {
-    AttachBackgrounds(study, observed);
-    std::vector<cv::Mat> backgrounds;
+    AttachViews(study, observed);
+    std::vector<PlantView> views;
     std::vector<double> noise;
     std::vector<std::uint64_t> noise_seeds;
     for (const ObservedCamera& c : observed) {
-      backgrounds.push_back(c.background);
+      views.push_back(c.view);
       noise.push_back(c.noise_sigma_dn);
       // Seeded by the camera's place in the study, not in the subset.
       noise_seeds.push_back(MixSeed(seed ^ kObserveTag, static_cast<std::uint64_t>(c.study_index)));
     }
-    pipeline = std::make_unique<ImagePipeline>(cameras, backgrounds, noise, noise_seeds, im.render,
+    pipeline = std::make_unique<ImagePipeline>(cameras, views, noise, noise_seeds, im.render,
                                                im.detector, im.noise_model);
   }
-  const AnalyticSensor sensor(cameras, im.noise_model);
+  const SceneModel scene = SceneFor(study, observed);
+  const AnalyticSensor sensor(cameras, im.noise_model, scene);
 
   const int workers = std::clamp(options.threads, 1, std::max(1, throws));
   std::vector<std::unique_ptr<CvodeIntegrator>> integrators;
@@ -133,7 +134,8 @@ ObserveSummary ObserveThrows(const Study& study, std::vector<ObservedCamera> obs
       f.reconstruction = Reconstruct(im.reconstruction, cameras, f.measurements, radius);
       if (f.reconstruction.ok()) f.error_mm = 1000.0 * (f.reconstruction.position_m - x).norm();
       if (analytic) {
-        const auto covariance = PredictCovariance(cameras, x, radius, im.noise_model);
+        const auto covariance = PredictCovariance(cameras, x, radius, im.noise_model, scene,
+                                                  &f.predicted_lost_probability);
         if (covariance) f.predicted_error_mm = 1000.0 * ExpectedErrorNorm(*covariance);
       }
     }
@@ -159,11 +161,21 @@ std::vector<ThrowObservation> ObserveAll(const Study& study, std::vector<Observe
 
 ObjectiveValue ObservedObjective(const std::vector<ThrowObservation>& throws, double penalty_mm,
                                  bool predicted) {
+  if (predicted) {
+    std::vector<std::vector<FrameForecast>> forecasts;
+    for (const ThrowObservation& t : throws) {
+      std::vector<FrameForecast> f;
+      for (const FrameObservation& frame : t.frames)
+        f.push_back({frame.predicted_error_mm, frame.predicted_lost_probability});
+      forecasts.push_back(std::move(f));
+    }
+    return ExpectedObjective(forecasts, penalty_mm);
+  }
   std::vector<std::vector<std::optional<double>>> errors;
   for (const ThrowObservation& t : throws) {
     std::vector<std::optional<double>> e;
     for (const FrameObservation& f : t.frames)
-      e.push_back(predicted ? f.predicted_error_mm : f.error_mm);
+      e.push_back(f.error_mm);
     errors.push_back(std::move(e));
   }
   return PenalisedObjective(errors, penalty_mm);

@@ -26,6 +26,7 @@ struct FrameObservation {
   Reconstruction reconstruction;
   std::optional<double> error_mm;            // Eq. 3.1; empty when not reconstructed
   std::optional<double> predicted_error_mm;  // the analytic model's E|e| (analytic sensor)
+  double predicted_lost_probability = 0.0;   // and its chance that the frame is lost
 };
 
 struct ThrowObservation {

@@ -10,7 +10,7 @@ std::vector<ObservedCamera> StudyCameras(const Study& study) {
   std::vector<ObservedCamera> out;
   for (size_t i = 0; i < cameras.size(); ++i) {
     out.push_back({cameras[i], static_cast<int>(i),
-                   study.SensorOf(study.cameras[i]).noise_sigma_dn, cv::Mat()});
+                   study.SensorOf(study.cameras[i]).noise_sigma_dn, PlantView()});
   }
   return out;
 }
@@ -33,12 +33,12 @@ std::vector<ObservedCamera> SelectCameras(const Study& study, const std::vector<
 }
 
 ObservedCamera CandidateCamera(const Study& study, Camera camera, int study_index) {
-  return {std::move(camera), study_index, study.sensor.noise_sigma_dn, cv::Mat()};
+  return {std::move(camera), study_index, study.sensor.noise_sigma_dn, PlantView()};
 }
 
-void AttachBackgrounds(const Study& study, std::vector<ObservedCamera>& cameras) {
+void AttachViews(const Study& study, std::vector<ObservedCamera>& cameras) {
   for (ObservedCamera& c : cameras) {
-    if (c.background.empty()) c.background = BackgroundFor(study, c.camera, c.study_index);
+    if (c.view.image.empty()) c.view = ViewFor(study, c.camera);
   }
 }
 
@@ -46,6 +46,24 @@ std::vector<Camera> CamerasOf(const std::vector<ObservedCamera>& cameras) {
   std::vector<Camera> out;
   for (const ObservedCamera& c : cameras) out.push_back(c.camera);
   return out;
+}
+
+SceneModel StudyScene(const Study& study) {
+  SceneModel scene;
+  scene.world = study.world;
+  scene.light_direction = study.imaging.render.light_direction;
+  scene.ambient = study.imaging.render.ambient;
+  const auto& rgb = study.object.color_rgb;
+  scene.ball_rgb = Vec3(rgb[0], rgb[1], rgb[2]);
+  scene.change_threshold_dn = study.imaging.detector.change_threshold_dn;
+  scene.noise_sigma_dn = study.sensor.noise_sigma_dn;
+  return scene;
+}
+
+SceneModel SceneFor(const Study& study, const std::vector<ObservedCamera>& cameras) {
+  SceneModel scene = StudyScene(study);
+  for (const ObservedCamera& c : cameras) scene.camera_noise_dn.push_back(c.noise_sigma_dn);
+  return scene;
 }
 
 std::vector<std::string> NamesOf(const std::vector<ObservedCamera>& cameras) {

@@ -1,6 +1,6 @@
 // A camera as a workflow observes with it: the camera, its place in the study (which seeds
-// its sensor noise and its generated background, so that a camera gives the same frames
-// whatever other cameras take part), its sensor noise and the empty scene it sees.
+// its sensor noise, so that a camera gives the same frames whatever other cameras take part),
+// its sensor noise and the plant as it sees it.
 #pragma once
 
 #include <functional>
@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "imaging/camera.h"
+#include "imaging/error_model.h"
+#include "imaging/plant_view.h"
 #include "studies/study.h"
 
 namespace throwcam {
@@ -17,7 +19,7 @@ struct ObservedCamera {
   Camera camera;
   int study_index = 0;
   double noise_sigma_dn = 0.0;
-  cv::Mat background;  // BGR 8-bit; empty until an image sensor needs it (AttachBackgrounds)
+  PlantView view;  // empty until an image sensor needs it (AttachViews)
 };
 
 // Every camera of the study, in order.
@@ -30,11 +32,15 @@ std::vector<ObservedCamera> SelectCameras(const Study& study, const std::vector<
 // sensor, observed as if it were the study's camera number `study_index`.
 ObservedCamera CandidateCamera(const Study& study, Camera camera, int study_index);
 
-// Gives every camera without one its background (the study's generated plant scene or its
-// image file; InputError naming the file when that is unreadable).
-void AttachBackgrounds(const Study& study, std::vector<ObservedCamera>& cameras);
+// Gives every camera without one its view: the study's 3-D plant rendered for its pose, or
+// its background image file (InputError at the study's field when that is unreadable).
+void AttachViews(const Study& study, std::vector<ObservedCamera>& cameras);
 
 std::vector<Camera> CamerasOf(const std::vector<ObservedCamera>& cameras);
+// What the analytic model knows of the study's scene (its plant, light, ball, the shared
+// sensor's noise), and the same with these cameras' own noise.
+SceneModel StudyScene(const Study& study);
+SceneModel SceneFor(const Study& study, const std::vector<ObservedCamera>& cameras);
 std::vector<std::string> NamesOf(const std::vector<ObservedCamera>& cameras);
 
 }  // namespace throwcam

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "dynamics/cvode_integrator.h"
+#include "workflows/observed_camera.h"
 
 namespace throwcam {
 
@@ -25,7 +26,7 @@ TrajectoryObjective MakeObjective(const Study& study) {
   NoiseModel noise = study.imaging.noise_model;
   noise.border_margin_px = std::max(noise.border_margin_px, study.planner.view_margin_px);
   return TrajectoryObjective(ObjectiveThrows(study), study.object.radius_m, noise,
-                             study.planner.lost_frame_penalty_mm);
+                             study.planner.lost_frame_penalty_mm, StudyScene(study));
 }
 
 PlanningConstraints MakeConstraints(const Study& study) {

@@ -23,13 +23,13 @@ Trajectory RenderThrow(const Study& study, const std::vector<ObservedCamera>& ca
   const Trajectory flight = integrator.Fly(DrawThrow(study.launch, study.object, seed, throw_index),
                                            study.environment, study.capture);
   std::vector<ObservedCamera> observed = cameras;
-  AttachBackgrounds(study, observed);
+  AttachViews(study, observed);
   for (const ObservedCamera& oc : observed) {
     const Camera& camera = oc.camera;
     const auto index = static_cast<std::uint64_t>(oc.study_index);
-    const Renderer renderer(camera, oc.background, study.imaging.render, oc.noise_sigma_dn,
+    const Renderer renderer(camera, oc.view, study.imaging.render, oc.noise_sigma_dn,
                             MixSeed(seed ^ kRenderTag, index));
-    if (on_camera) on_camera(oc, oc.background);
+    if (on_camera) on_camera(oc, oc.view.image);
     for (int k = 0; k < flight.frames(); ++k) {
       const Vec3& x = flight.position_m[static_cast<size_t>(k)];
       Rng rng(seed ^ kRenderTag,

@@ -5,9 +5,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/check.h"
-#include "imaging/plant_background.h"
 #include "imaging/renderer.h"
 #include "imaging/sphere_model.h"
+#include "tests/imaging/cluttered_plant.h"
 
 namespace throwcam {
 namespace {
@@ -18,14 +18,16 @@ const std::array<int, 3> kYellow = {206, 222, 60};
 struct Scene {
   Camera camera;
   cv::Mat background;
+  PlantView view;
 };
 
 Scene MakeScene(bool plant) {
   Scene s;
   s.camera.intrinsics = Intrinsics::Ideal(SensorOptions{});
   s.camera.pose = CameraPose::LookAt(Vec3(0, -0.5, 0.1), Vec3(0, 2, 0.1));
-  s.background = plant ? GeneratePlantBackground(752, 480, 42, kYellow)
-                       : cv::Mat(480, 752, CV_8UC3, cv::Scalar(120, 120, 120));
+  s.view = plant ? ClutteredView(s.camera, Vec3(0, 3.5, 0.1), kYellow)
+                 : ImageView(cv::Mat(480, 752, CV_8UC3, cv::Scalar(120, 120, 120)));
+  s.background = s.view.image;
   return s;
 }
 
@@ -39,7 +41,7 @@ struct Errors {
 // measures the detector against the sphere model's exact outline.
 Errors Measure(const Scene& s, const DetectorOptions& options, double distance, int trials,
                double noise_dn = 2.0) {
-  Renderer renderer(s.camera, s.background, RenderOptions{}, noise_dn, 7);
+  Renderer renderer(s.camera, s.view, RenderOptions{}, noise_dn, 7);
   BallDetector detector(s.background, options);
   Rng rng(51, static_cast<std::uint64_t>(distance * 1000));
   Errors e;
@@ -72,7 +74,7 @@ TEST(Detector, RefinedRecoversTheOutlineToThousandthsOfAPixel) {
 // noise-free frames of the ball stepped across one pixel, at three sizes.
 TEST(Detector, RefinedIsUnbiasedWhereverTheOutlineFallsOnThePixelGrid) {
   const Scene s = MakeScene(false);
-  Renderer renderer(s.camera, s.background, RenderOptions{}, 0.0, 7);
+  Renderer renderer(s.camera, s.view, RenderOptions{}, 0.0, 7);
   BallDetector detector(s.background, DetectorOptions{}, s.camera.intrinsics);
   Rng rng(54, 1);
   for (double distance : {0.8, 2.0, 4.5}) {
@@ -105,7 +107,7 @@ TEST(Detector, ALargeOffAxisBallIsFoundAndPlacedToTheNoise) {
   wide.focal_length_m = 3e-3;
   s.camera.intrinsics = Intrinsics::Ideal(wide);
   s.camera.pose = CameraPose::LookAt(Vec3::Zero(), Vec3(0, 1, 0));
-  Renderer renderer(s.camera, s.background, RenderOptions{}, 2.0, 7);
+  Renderer renderer(s.camera, s.view, RenderOptions{}, 2.0, 7);
   BallDetector detector(s.background, DetectorOptions{}, s.camera.intrinsics);
   Rng rng(57, 1);
   for (const Vec3& x : {Vec3(-0.12, 0.27, -0.03), Vec3(0.115, 0.26, 0.04)}) {
@@ -126,7 +128,7 @@ TEST(Detector, ThroughADistortingLensTheOutlineIsRecovered) {
   Scene s = MakeScene(false);
   s.camera.intrinsics.distortion = {-0.25, 0.08, 0.001, -0.0015, -0.01};
   s.camera.pose = CameraPose::LookAt(Vec3::Zero(), Vec3(0, 1, 0));
-  Renderer renderer(s.camera, s.background, RenderOptions{}, 2.0, 7);
+  Renderer renderer(s.camera, s.view, RenderOptions{}, 2.0, 7);
   BallDetector detector(s.background, DetectorOptions{}, s.camera.intrinsics);
   Rng rng(59, 1);
   for (const Vec3& x : {Vec3(0.0, 0.8, 0.0), Vec3(0.2, 1.0, 0.1), Vec3(-0.35, 1.2, -0.2),
@@ -158,7 +160,7 @@ TEST(Detector, ABallOverItsOwnColourIsMeasuredOrReportedNeverGuessed) {
     // A patch of the ball's colour up to a line through the ball, a varying share of it.
     const int cut = static_cast<int>(truth->center_px.x() + rng.Symmetric(0.8) * truth->radius_px);
     cv::rectangle(background, cv::Rect(0, 0, cut, 480), own, cv::FILLED);
-    Renderer renderer(s.camera, background, RenderOptions{}, 2.0, 7);
+    Renderer renderer(s.camera, ImageView(background), RenderOptions{}, 2.0, 7);
     BallDetector detector(background, DetectorOptions{}, s.camera.intrinsics);
     const Detection d = detector.Detect(renderer.Render({x}, kRadius, kYellow, rng));
     if (d.status != DetectionStatus::kFound) {
@@ -187,7 +189,7 @@ TEST(Detector, ABallOverANearlyMatchingBoxIsStillMeasured) {
     cv::Mat background = s.background.clone();
     const int cut = static_cast<int>(truth->center_px.x() + rng.Uniform(0.3, 0.7) * truth->radius_px);
     cv::rectangle(background, cv::Rect(0, 0, cut, 480), cardboard, cv::FILLED);
-    Renderer renderer(s.camera, background, RenderOptions{}, 2.0, 7);
+    Renderer renderer(s.camera, ImageView(background), RenderOptions{}, 2.0, 7);
     BallDetector detector(background, DetectorOptions{}, s.camera.intrinsics);
     const Detection d = detector.Detect(renderer.Render({x}, kRadius, kYellow, rng));
     if (d.status != DetectionStatus::kFound) continue;
@@ -213,7 +215,7 @@ TEST(Detector, RefinedBeatsThePapersHoughOnAClutteredPlant) {
 
 TEST(Detector, ReportsNoBallTwoBallsAndABallAtTheBorder) {
   const Scene s = MakeScene(true);
-  Renderer renderer(s.camera, s.background, RenderOptions{}, 2.0, 7);
+  Renderer renderer(s.camera, s.view, RenderOptions{}, 2.0, 7);
   BallDetector detector(s.background, DetectorOptions{});
   Rng rng(52, 1);
   // Nothing but noise.
@@ -221,7 +223,7 @@ TEST(Detector, ReportsNoBallTwoBallsAndABallAtTheBorder) {
   EXPECT_EQ(detector.Detect(empty).status, DetectionStatus::kNotFound);
   // Two balls: the second rendered over the first.
   const cv::Mat one = renderer.Render({Vec3(-0.2, 1.5, 0.1)}, kRadius, kYellow, rng);
-  Renderer over(s.camera, one, RenderOptions{}, 0.0, 8);
+  Renderer over(s.camera, ImageView(one), RenderOptions{}, 0.0, 8);
   const cv::Mat two = over.Render({Vec3(0.2, 1.5, 0.1)}, kRadius, kYellow, rng);
   const Detection both = detector.Detect(two);
   EXPECT_EQ(both.status, DetectionStatus::kAmbiguous);
@@ -248,7 +250,7 @@ TEST(Renderer, CoverageIsExactlyTheOutlineArea) {
   RenderOptions flat;
   flat.ambient = 1.0;  // no shading: every covered sample has the ball's colour
   flat.supersampling = 8;
-  Renderer renderer(s.camera, s.background, flat, 0.0, 1);
+  Renderer renderer(s.camera, s.view, flat, 0.0, 1);
   Rng rng(53, 1);
   const Vec3 x(0.05, 1.0, 0.12);  // well off-axis: an ellipse
   const cv::Mat frame = renderer.Render({x}, kRadius, kYellow, rng);
@@ -265,7 +267,7 @@ TEST(Renderer, MotionBlurSpreadsTheBallAlongItsPathAndKeepsItsArea) {
   const Scene s = MakeScene(false);
   RenderOptions flat;
   flat.ambient = 1.0;
-  Renderer renderer(s.camera, s.background, flat, 0.0, 1);
+  Renderer renderer(s.camera, s.view, flat, 0.0, 1);
   Rng rng(55, 1);
   std::vector<Vec3> path;
   for (int j = 0; j < 8; ++j) path.push_back(Vec3(-0.05 + 0.1 * j / 7.0, 1.5, 0.1));
@@ -292,7 +294,7 @@ TEST(Renderer, MotionBlurSpreadsTheBallAlongItsPathAndKeepsItsArea) {
 
 TEST(Renderer, WithoutBallOrNoiseTheFrameIsTheBackground) {
   const Scene s = MakeScene(true);
-  Renderer renderer(s.camera, s.background, RenderOptions{}, 0.0, 1);
+  Renderer renderer(s.camera, s.view, RenderOptions{}, 0.0, 1);
   Rng rng(54, 1);
   const cv::Mat frame = renderer.Render({Vec3(0, -3, 0)}, kRadius, kYellow, rng);
   EXPECT_EQ(cv::norm(frame, s.background, cv::NORM_INF), 0.0);

@@ -1,0 +1,50 @@
+#include "imaging/plant_view.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace throwcam {
+
+Vec3 PixelRay(const Camera& camera, double u, double v) {
+  const Vec2 xy = camera.intrinsics.NormalizedFromPixel(Vec2(u, v));
+  return camera.pose.rotation.transpose() * Vec3(xy.x(), xy.y(), 1.0).normalized();
+}
+
+PlantView RenderPlantView(const Camera& camera, std::shared_ptr<const World> world,
+                          const Vec3& light, double ambient) {
+  THROWCAM_CHECK(world != nullptr, "no world to render");
+  const Intrinsics& in = camera.intrinsics;
+  PlantView view;
+  view.image.create(in.height_px, in.width_px, CV_8UC3);
+  view.depth_m.create(in.height_px, in.width_px, CV_32F);
+  const Vec3 l = light.normalized();
+  const Vec3 origin = camera.pose.Center();
+  for (int v = 0; v < in.height_px; ++v) {
+    auto* row = view.image.ptr<cv::Vec3b>(v);
+    auto* depth = view.depth_m.ptr<float>(v);
+    for (int u = 0; u < in.width_px; ++u) {
+      const Vec3 dir = PixelRay(camera, u, v);
+      const std::optional<WorldHit> hit = world->Intersect(origin, dir);
+      if (!hit) {
+        row[u] = cv::Vec3b(0, 0, 0);
+        depth[u] = std::numeric_limits<float>::infinity();
+        continue;
+      }
+      const Vec3 rgb = world->Shade(*hit, l, ambient);
+      for (int c = 0; c < 3; ++c) {
+        row[u][c] = static_cast<uchar>(std::clamp(std::lround(rgb[2 - c]), 0L, 255L));  // BGR
+      }
+      depth[u] = static_cast<float>(hit->t_m);
+    }
+  }
+  view.world = std::move(world);
+  return view;
+}
+
+PlantView ImageView(cv::Mat image) {
+  PlantView view;
+  view.image = std::move(image);
+  return view;
+}
+
+}  // namespace throwcam

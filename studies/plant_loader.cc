@@ -1,0 +1,116 @@
+#include "studies/plant_loader.h"
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "world/build.h"
+#include "world/generated_plant.h"
+#include "world/mesh_file.h"
+
+namespace throwcam {
+namespace {
+
+std::string Quote(const std::string& s) { return "'" + s + "'"; }
+
+void LoadTexture(const Study& study, std::optional<TextureSpec>& texture, const std::string& at) {
+  if (!texture || texture->pattern != TexturePattern::kImage) return;
+  if (texture->file.empty()) {
+    throw InputError(study.Where(at), "an image texture needs its 'file'");
+  }
+  const std::string path = study.PathInStudy(texture->file);
+  cv::Mat image;
+  try {
+    image = cv::imread(path, cv::IMREAD_COLOR);
+  } catch (const cv::Exception& e) {
+    image.release();
+  }
+  if (image.empty()) {
+    throw InputError(study.Where(at + ".file"), "cannot read the texture image " + path);
+  }
+  if (image.cols > 8192 || image.rows > 8192) {
+    throw InputError(study.Where(at + ".file"),
+                     "the texture image " + path + " is larger than 8192 x 8192 px");
+  }
+  auto pixels = std::make_shared<TextureImage>();
+  pixels->width = image.cols;
+  pixels->height = image.rows;
+  pixels->rgb.reserve(static_cast<size_t>(image.cols) * static_cast<size_t>(image.rows) * 3);
+  for (int y = 0; y < image.rows; ++y) {
+    const auto* row = image.ptr<cv::Vec3b>(y);
+    for (int x = 0; x < image.cols; ++x) {
+      for (int c = 2; c >= 0; --c) pixels->rgb.push_back(row[x][c]);
+    }
+  }
+  texture->image = std::move(pixels);
+}
+
+bool Inside(const BoxSpec& b, const Vec3& p, double margin) {
+  const Eigen::AngleAxisd yaw(-DegToRad(b.yaw_deg), Vec3::UnitZ());
+  const Vec3 q = yaw * (p - b.center_m);
+  return (q.cwiseAbs().array() < (0.5 * b.size_m.array() + margin)).all();
+}
+
+// Cameras must not sit inside a solid, and the ball must not fly through one.
+void CheckPlacements(const LoadedStudy& loaded, const std::vector<BoxSpec>& boxes,
+                     const std::vector<Vec3>& flight, bool from_study) {
+  const Study& s = loaded.study;
+  for (size_t b = 0; b < boxes.size(); ++b) {
+    const BoxSpec& box = boxes[b];
+    const std::string at = "plant.boxes[" + std::to_string(b) + "]";
+    for (size_t i = 0; i < s.cameras.size(); ++i) {
+      if (!Inside(box, s.cameras[i].position_m, 0.0)) continue;
+      throw InputError(s.Where("cameras[" + std::to_string(i) + "].position_m"),
+                       "camera " + Quote(s.cameras[i].name) + " is inside plant box " +
+                           Quote(box.name.empty() ? at : box.name));
+    }
+    if (!from_study) continue;
+    for (const Vec3& p : flight) {
+      if (!Inside(box, p, s.object.radius_m)) continue;
+      throw InputError(s.Where(at), "plant box " + Quote(box.name.empty() ? at : box.name) +
+                                        " is in the ball's path");
+    }
+  }
+}
+
+}  // namespace
+
+void BuildPlant(LoadedStudy& loaded, const std::vector<Vec3>& flight) {
+  Study& s = loaded.study;
+  PlantOptions& p = s.plant;
+  LoadTexture(s, p.floor.texture, "plant.floor.texture");
+  LoadTexture(s, p.walls.texture, "plant.walls.texture");
+  for (size_t i = 0; i < p.boxes.size(); ++i) {
+    LoadTexture(s, p.boxes[i].texture, "plant.boxes[" + std::to_string(i) + "].texture");
+  }
+  for (size_t i = 0; i < p.cylinders.size(); ++i) {
+    LoadTexture(s, p.cylinders[i].texture, "plant.cylinders[" + std::to_string(i) + "].texture");
+  }
+  WorldParts parts;
+  for (size_t i = 0; i < p.meshes.size(); ++i) {
+    const std::string at = "plant.meshes[" + std::to_string(i) + "]";
+    LoadTexture(s, p.meshes[i].texture, at + ".texture");
+    try {
+      parts.meshes.push_back(LoadMeshFile(s.PathInStudy(p.meshes[i].file)));
+    } catch (const MeshError& e) {
+      throw InputError(s.Where(at + ".file"), e.what());
+    }
+  }
+  CheckPlacements(loaded, p.boxes, flight, true);
+  if (p.generated) {
+    // Clear of the flight and of the study's cameras.
+    std::vector<Vec3> clear = flight;
+    for (const CameraSpec& c : s.cameras) clear.push_back(c.position_m);
+    parts.extra_boxes = GeneratePlant(*p.generated, p.floor, p.walls, clear, s.object.color_rgb);
+  }
+  for (const KeepOutBox& k : s.planner.keep_out) {
+    if (!k.occludes) continue;
+    BoxSpec box;
+    box.name = k.name.empty() ? "keep-out" : k.name;
+    box.center_m = 0.5 * (k.min_m + k.max_m);
+    box.size_m = (k.max_m - k.min_m).cwiseMax(1e-3);
+    box.color_rgb = {90, 90, 95};
+    parts.extra_boxes.push_back(box);
+  }
+  s.world = BuildWorld(p, parts);
+}
+
+}  // namespace throwcam
