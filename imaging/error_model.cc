@@ -66,8 +66,11 @@ double NoiseModel::SigmaScale(double noise_dn, double contrast_dn) const {
 }
 
 double NoiseModel::DetectionProbability(double share) const {
+  // Without a calibrated row there, the detector's own rule: it places the outline from half
+  // of its edge.
   if (detection_share.empty()) return share >= 0.5 ? 1.0 : 0.0;
-  if (share <= detection_share.front()) return detection_probability.front();
+  if (share < detection_share.front()) return share >= 0.5 ? detection_probability.front() : 0.0;
+  if (share == detection_share.front()) return detection_probability.front();
   if (share >= detection_share.back()) return detection_probability.back();
   const auto hi = std::upper_bound(detection_share.begin(), detection_share.end(), share);
   const size_t i = static_cast<size_t>(hi - detection_share.begin());
@@ -192,7 +195,8 @@ ViewAssessment AssessView(const Camera& camera, int camera_index, const Vec3& x,
     // plant must differ from it.
     const std::optional<WorldHit> behind = world.Intersect(origin, u);
     const Vec3 bg = behind ? world.Shade(*behind, light, scene.ambient) : Vec3::Zero();
-    if ((ball - bg).cwiseAbs().maxCoeff() < scene.change_threshold_dn) a.detect_probability = 0.0;
+    a.changes = (ball - bg).cwiseAbs().maxCoeff() >= scene.change_threshold_dn;
+    if (!a.changes) a.detect_probability = 0.0;
     scale = noise.SigmaScale(scene.NoiseOf(camera_index), a.contrast_dn);
   } else {
     a.detect_probability = 1.0;

@@ -5,10 +5,9 @@
 // is (sum_i J_i^T W_i J_i)^-1 (docs/architecture.md, physics).
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <vector>
-
-#include <memory>
 
 #include "core/params.h"
 #include "core/random.h"
@@ -21,30 +20,31 @@ namespace throwcam {
 
 // Measurement noise of the image pipeline by apparent radius: per-axis sigma of the centre
 // and sigma of the radius, interpolated log-log between the table's rows and held constant
-// beyond them. Defaults: the refined detector on the generated plant scene with 2 DN noise,
-// `throwcam calibrate-noise studies/paper/scene.yaml --samples 20000` (sigma matched to the
-// mean absolute error; see calibrate_noise_command.cc).
+// beyond them, at a reference sensor noise and contrast over the plant. Defaults: the refined
+// detector in the plant study, `throwcam calibrate-noise studies/plant/cell.yaml --samples
+// 20000` (sigma matched to the mean absolute error; see workflows/calibrate_noise.h).
 struct NoiseModel {
-  std::vector<double> radius_px = {5.766,  6.902,  9.781,  13.855, 19.604,
-                                   27.664, 39.253, 55.137, 77.510, 102.864};
-  std::vector<double> sigma_center_px = {0.00584, 0.00548, 0.00441, 0.00379, 0.00317,
-                                         0.00268, 0.00221, 0.00183, 0.00176, 0.00197};
-  std::vector<double> sigma_radius_px = {0.00482, 0.00468, 0.00366, 0.00291, 0.00240,
-                                         0.00201, 0.00164, 0.00134, 0.00128, 0.00138};
+  std::vector<double> radius_px = {5.805,  7.020,  9.907,  13.962, 19.535,
+                                   27.654, 38.931, 55.152, 77.538, 102.766};
+  std::vector<double> sigma_center_px = {0.00816, 0.00700, 0.00573, 0.00490, 0.00417,
+                                         0.00354, 0.00306, 0.00260, 0.00253, 0.00294};
+  std::vector<double> sigma_radius_px = {0.00569, 0.00555, 0.00454, 0.00381, 0.00312,
+                                         0.00267, 0.00223, 0.00192, 0.00179, 0.00200};
   // The detector's mean radius error, removed from every image-pipeline measurement.
-  std::vector<double> bias_radius_px = {0.00007,  -0.00011, -0.00004, -0.00003, -0.00000,
-                                        -0.00008, -0.00001, -0.00003, -0.00013, -0.00032};
+  std::vector<double> bias_radius_px = {0.00013,  0.00003, 0.00007, -0.00001, -0.00001,
+                                        -0.00006, 0.00001, 0.00002, 0.00017,  0.00066};
   double min_radius_px = 1.5;     // smaller balls are not detected
   double border_margin_px = 1.5;  // outlines closer to the border are taken as cut by it
   // The table holds at this sensor noise and this contrast of the ball over the plant behind
   // its outline (the calibration's median); sigma scales with the noise (8-bit rounding
   // included) and inversely with the contrast. A contrast of 0: no contrast scaling.
   double reference_noise_dn = 2.0;
-  double reference_contrast_dn = 0.0;
+  double reference_contrast_dn = 65.4;
   // The share of the outline that stands out from the plant behind it against the probability
   // that the detector measures the ball (calibrated); empty: measured when half of it does.
-  std::vector<double> detection_share = {};
-  std::vector<double> detection_probability = {};
+  std::vector<double> detection_share = {0.000, 0.125, 0.375, 0.500, 0.625, 0.750, 0.875, 1.000};
+  std::vector<double> detection_probability = {0.000, 0.000, 0.000, 0.394,
+                                               0.967, 1.000, 1.000, 1.000};
 
   double SigmaCenterPx(double r_px) const;
   double SigmaRadiusPx(double r_px) const;
@@ -93,10 +93,11 @@ struct SceneModel {
 
 // How one camera sees the ball at X, as the model predicts the image pipeline would.
 struct ViewAssessment {
-  bool in_view = false;  // wholly in the image, clear of its border, large enough
-  bool hidden = false;   // the plant hides the ball, or part of its outline
+  bool in_view = false;         // wholly in the image, clear of its border, large enough
+  bool hidden = false;          // the plant hides the ball, or part of its outline
   double contrast_dn = 0.0;     // effective contrast over the plant behind the outline
   double distinct_share = 1.0;  // of the outline that can be told from the plant behind it
+  bool changes = true;          // the plant behind its centre differs enough to make a blob
   double detect_probability = 0.0;
   std::optional<Measurement> measurement;  // with sigma; when detect_probability >= 0.5
 };

@@ -68,6 +68,7 @@ struct Study {
   PlannerOptions planner;
   PredictionOptions prediction;
   PlantOptions plant;
+  std::string plant_file;  // a YAML file of the plant section, relative to the study
   std::string directory;  // of the study file: relative paths in it start here (not a field)
   // Where each field came from, for errors found after loading (not a field).
   std::shared_ptr<const SourceMap> source;
@@ -90,6 +91,8 @@ struct Study {
     a.Field("plant", plant, Spec(),
             "the 3-D plant the cameras see and that blocks their view: floor, walls, boxes, "
             "cylinders, meshes");
+    a.Field("plant_file", plant_file, Spec(),
+            "a YAML file holding the plant section instead (shared by several studies)");
   }
 
   // Cameras built from their specs (look-at or yaw/pitch pose, own or shared sensor, or the

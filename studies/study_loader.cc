@@ -130,6 +130,29 @@ void ValidateFlightAndViews(LoadedStudy& loaded) {
   }
 }
 
+// The plant section from its own file; its fields' places (in that file) join the study's.
+void ReadPlantFile(Study& study, SourceMap& source) {
+  if (source.fields.count("plant")) {
+    throw InputError(source.At("plant_file"), "give either 'plant' or 'plant_file', not both");
+  }
+  const std::string path = study.PathInStudy(study.plant_file);
+  SourceMap plant_source;
+  plant_source.file = path;
+  YAML::Node root;
+  try {
+    root = YAML::Load(ReadTextFile(path, "plant file"));
+  } catch (const YAML::ParserException& e) {
+    throw InputError(Locate(plant_source, e.mark), "YAML syntax error: " + e.msg);
+  } catch (const InputError& e) {
+    throw InputError(source.At("plant_file"), e.what());
+  }
+  PlantOptions plant;
+  YamlReader::Load(root, plant, &plant_source);
+  for (const auto& [field, where] : plant_source.fields) source.fields["plant." + field] = where;
+  source.fields["plant"] = SourceLocation{path, 1, 1};
+  study.plant = std::move(plant);
+}
+
 LoadedStudy Parse(const std::string& text, const std::string& file_name,
                   const std::string& directory) {
   LoadedStudy loaded;
@@ -142,8 +165,9 @@ LoadedStudy Parse(const std::string& text, const std::string& file_name,
     throw InputError(Locate(*source, e.mark), "YAML syntax error: " + e.msg);
   }
   YamlReader::Load(root, loaded.study, source.get());
-  loaded.study.source = std::move(source);
   loaded.study.directory = directory;
+  if (!loaded.study.plant_file.empty()) ReadPlantFile(loaded.study, *source);
+  loaded.study.source = std::move(source);
   ValidateStudy(loaded);
   return loaded;
 }
@@ -261,6 +285,7 @@ LoadedStudy LoadStudyFromString(const std::string& text, const std::string& file
 
 std::string ResolvedStudyYaml(const Study& study) {
   Study copy = study;
+  copy.plant_file.clear();  // the plant is written out in full
   return "# Every parameter of the study after defaults, as throwcam ran it.\n" +
          YamlWriter::Write(copy);
 }

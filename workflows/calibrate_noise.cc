@@ -16,9 +16,10 @@ constexpr std::uint64_t kCalibrateTag = 0x63616c6962ULL;  // "calib"
 // Log-spaced bins of the true radius.
 const std::vector<double> kBinEdgesPx = {1.5, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 256};
 
-// A place wholly in view: distance log-uniform, direction uniform over the image.
+// A place wholly in view (clear of the border) and not hidden by the plant: distance
+// log-uniform, direction uniform over the image.
 Vec3 PlaceInView(const Camera& camera, double radius_m, const CalibrateNoiseOptions& options,
-                 Rng& rng) {
+                 const NoiseModel& noise, const SceneModel& scene, Rng& rng) {
   for (;;) {
     const double distance =
         options.min_distance_m *
@@ -27,8 +28,77 @@ Vec3 PlaceInView(const Camera& camera, double radius_m, const CalibrateNoiseOpti
                   rng.Uniform(0, camera.intrinsics.height_px - 1));
     const Vec2 xy = camera.intrinsics.NormalizedFromPixel(uv);
     const Vec3 x = camera.pose.WorldFromCam(distance * Vec3(xy.x(), xy.y(), 1.0).normalized());
-    if (ProjectSphere(camera, x, radius_m).visibility == Visibility::kInImage) return x;
+    const ViewAssessment view = AssessView(camera, 0, x, radius_m, noise, scene);
+    if (view.in_view && !view.hidden) return x;
   }
+}
+
+// The samples' errors as if taken at the reference noise and contrast.
+std::vector<NoiseSample> Normalised(std::vector<NoiseSample> samples, const NoiseModel& model) {
+  for (NoiseSample& s : samples) {
+    const double k = 1.0 / model.SigmaScale(s.noise_dn, s.contrast_dn);
+    s.center_error_px *= k;
+    s.radius_error_px *= k;
+  }
+  return samples;
+}
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+std::vector<DetectionBin> DetectionTable(const std::vector<NoiseSample>& samples) {
+  std::vector<DetectionBin> out;
+  for (int eighths = 0; eighths <= 8; ++eighths) {
+    DetectionBin b;
+    b.distinct_share = eighths / 8.0;
+    int found = 0;
+    for (const NoiseSample& s : samples) {
+      if (!s.changes || std::abs(s.distinct_share - b.distinct_share) > 1e-9) continue;
+      ++b.samples;
+      found += s.found;
+    }
+    if (b.samples < 20) continue;
+    b.detected = static_cast<double>(found) / b.samples;
+    out.push_back(b);
+  }
+  return out;
+}
+
+// Quartiles of contrast: the measured mean error against the model's (table and scaling).
+std::vector<ContrastBin> ContrastTable(const std::vector<NoiseSample>& samples,
+                                       const NoiseModel& model) {
+  std::vector<double> contrasts;
+  for (const NoiseSample& s : samples)
+    if (s.contrast_dn > 0) contrasts.push_back(s.contrast_dn);
+  std::sort(contrasts.begin(), contrasts.end());
+  std::vector<ContrastBin> out;
+  if (contrasts.size() < 40) return out;
+  for (int q = 0; q < 4; ++q) {
+    const double lo = contrasts[contrasts.size() * static_cast<size_t>(q) / 4];
+    const double hi = q == 3 ? INFINITY : contrasts[contrasts.size() * static_cast<size_t>(q + 1) / 4];
+    ContrastBin b;
+    double log_sum = 0, measured = 0, predicted = 0;
+    int found = 0;
+    for (const NoiseSample& s : samples) {
+      if (s.contrast_dn < lo || s.contrast_dn >= hi) continue;
+      ++b.samples;
+      if (!s.found) continue;
+      ++found;
+      log_sum += std::log(s.contrast_dn);
+      measured += (std::abs(s.center_error_px.x()) + std::abs(s.center_error_px.y())) / 2;
+      predicted += std::sqrt(2.0 / kPi) * model.SigmaCenterPx(s.true_radius_px) *
+                   model.SigmaScale(s.noise_dn, s.contrast_dn);
+    }
+    if (found == 0) continue;
+    b.contrast_dn = std::exp(log_sum / found);
+    b.measured_over_model = measured / predicted;
+    b.detected = static_cast<double>(found) / b.samples;
+    out.push_back(b);
+  }
+  return out;
 }
 
 }  // namespace
@@ -91,6 +161,7 @@ NoiseCalibration CalibrateNoise(const Study& study, const CalibrateNoiseOptions&
   const ImagePipeline pipeline(cameras, views, noise, seeds, study.imaging.render,
                                study.imaging.detector, study.imaging.noise_model);
   const double radius_m = study.object.radius_m;
+  const SceneModel scene = SceneFor(study, observed);
   NoiseCalibration out;
   out.samples.resize(static_cast<size_t>(options.samples));
   ProgressCounter progress(options.progress, "calibrate-noise", options.samples);
@@ -98,7 +169,9 @@ NoiseCalibration CalibrateNoise(const Study& study, const CalibrateNoiseOptions&
     Rng rng(seed ^ kCalibrateTag, static_cast<std::uint64_t>(i));
     const int c = static_cast<int>(rng.Bits() % cameras.size());
     const Camera& camera = cameras[static_cast<size_t>(c)];
-    const Vec3 x = PlaceInView(camera, radius_m, options, rng);
+    const Vec3 x = PlaceInView(camera, radius_m, options, study.imaging.noise_model, scene, rng);
+    const ViewAssessment view =
+        AssessView(camera, c, x, radius_m, study.imaging.noise_model, scene);
     Measurement truth;
     truth.visible = true;
     const auto predicted = PredictSphere(camera, x, radius_m);
@@ -108,13 +181,24 @@ NoiseCalibration CalibrateNoise(const Study& study, const CalibrateNoiseOptions&
     const PipelineMeasurement m = pipeline.Measure(c, {x}, radius_m, study.object.color_rgb, rng);
     NoiseSample& s = out.samples[static_cast<size_t>(i)];
     s.true_radius_px = truth.radius_px;
+    s.contrast_dn = view.contrast_dn;
+    s.distinct_share = view.distinct_share;
+    s.noise_dn = scene.NoiseOf(c);
+    s.changes = view.changes;
     s.found = m.measurement.visible;
     // The raw detection: the bias is measured here, not taken from the study.
     s.center_error_px = m.detection.center_px - truth.center_px;
     s.radius_error_px = m.detection.radius_px - truth.radius_px;
     progress.Tick();
   });
-  out.bins = BinNoiseSamples(out.samples);
+  // The reference: the study's sensor noise and the median contrast of what was measured.
+  out.fitted = study.imaging.noise_model;
+  out.fitted.reference_noise_dn = study.sensor.noise_sigma_dn;
+  std::vector<double> contrasts;
+  for (const NoiseSample& s : out.samples)
+    if (s.found && s.contrast_dn > 0) contrasts.push_back(s.contrast_dn);
+  out.fitted.reference_contrast_dn = Median(contrasts);
+  out.bins = BinNoiseSamples(Normalised(out.samples, out.fitted));
   if (out.bins.empty()) {
     throw Error("no radius bin had 10 detections: calibrate with more samples, or check the "
                 "detector");
@@ -123,13 +207,20 @@ NoiseCalibration CalibrateNoise(const Study& study, const CalibrateNoiseOptions&
   out.fitted.sigma_center_px.clear();
   out.fitted.sigma_radius_px.clear();
   out.fitted.bias_radius_px.clear();
-  out.fitted.min_radius_px = study.imaging.noise_model.min_radius_px;
   for (const NoiseBin& b : out.bins) {
     out.fitted.radius_px.push_back(b.radius_px);
     out.fitted.sigma_center_px.push_back(b.sigma_center_px);
     out.fitted.sigma_radius_px.push_back(b.sigma_radius_px);
     out.fitted.bias_radius_px.push_back(b.bias_radius_px);
   }
+  out.detection = DetectionTable(out.samples);
+  out.fitted.detection_share.clear();
+  out.fitted.detection_probability.clear();
+  for (const DetectionBin& b : out.detection) {
+    out.fitted.detection_share.push_back(b.distinct_share);
+    out.fitted.detection_probability.push_back(b.detected);
+  }
+  out.contrast = ContrastTable(out.samples, out.fitted);
   return out;
 }
 

@@ -1,7 +1,10 @@
 // The noise calibration workflow: the image pipeline's measurement noise by apparent radius,
-// for the analytic error model. The ball is rendered at random places in front of the study's
-// cameras (log-uniform distances, anywhere wholly in view), detected, and compared with the
-// exact outline; the errors are binned by radius into a NoiseModel table.
+// contrast and sensor noise, for the analytic error model. The ball is rendered at random
+// places in front of the study's cameras (log-uniform distances, anywhere wholly in view and
+// not hidden by the plant), detected, and compared with the exact outline. Each error is
+// brought to the reference contrast (the median) and noise by the model's own scaling, then
+// binned by radius into the NoiseModel table; the detector's refusals give the probability of
+// a measurement by the share of the outline that stands out from the plant.
 #pragma once
 
 #include <vector>
@@ -22,6 +25,10 @@ struct CalibrateNoiseOptions {
 
 struct NoiseSample {
   double true_radius_px = 0.0;
+  double contrast_dn = 0.0;     // the model's, over the plant behind the outline
+  double distinct_share = 1.0;  // of the outline, as the model sees it
+  double noise_dn = 2.0;        // the camera's sensor noise
+  bool changes = true;          // the model expects the detector's blob (the plant differs)
   bool found = false;
   Vec2 center_error_px = Vec2::Zero();  // the raw detection against the exact outline
   double radius_error_px = 0.0;
@@ -39,9 +46,25 @@ struct NoiseBin {
   int samples = 0;
 };
 
+// The scaling checked: by contrast, the measured error against the model's prediction.
+struct ContrastBin {
+  double contrast_dn = 0.0;        // geometric mean of the bin
+  double measured_over_model = 0;  // mean |e| over the mean predicted |e| (1: the law holds)
+  double detected = 0.0;           // share of the bin's samples measured
+  int samples = 0;
+};
+
+struct DetectionBin {
+  double distinct_share = 0.0;
+  double detected = 0.0;  // share of these samples the detector measured
+  int samples = 0;
+};
+
 struct NoiseCalibration {
   std::vector<NoiseSample> samples;
-  std::vector<NoiseBin> bins;
+  std::vector<NoiseBin> bins;  // of the errors brought to the reference contrast and noise
+  std::vector<ContrastBin> contrast;
+  std::vector<DetectionBin> detection;
   NoiseModel fitted;  // the bins as the analytic model's table
 };
 

@@ -94,6 +94,8 @@ ModelCheck CheckModel(const Study& study, const CheckModelOptions& options) {
       for (size_t k = 0; k < image[t].frames.size(); ++k) {
         const auto& e = image[t].frames[k].error_mm;
         const auto& q = analytic[t].frames[k].predicted_error_mm;
+        pose.measured_lost_frames += e ? 0.0 : 1.0;
+        pose.predicted_lost_frames += q ? analytic[t].frames[k].predicted_lost_probability : 1.0;
         if (!e || !q) continue;
         sum_measured += *e;
         sum_predicted += *q;
@@ -101,6 +103,8 @@ ModelCheck CheckModel(const Study& study, const CheckModelOptions& options) {
       }
     }
     progress.Tick();
+    pose.measured_lost_frames /= static_cast<double>(image.size());
+    pose.predicted_lost_frames /= static_cast<double>(image.size());
     if (pose.frames_compared == 0) continue;
     pose.predicted_mean_error_mm = sum_predicted / pose.frames_compared;
     pose.measured_mean_error_mm = sum_measured / pose.frames_compared;
@@ -113,6 +117,10 @@ ModelCheck CheckModel(const Study& study, const CheckModelOptions& options) {
   std::vector<double> ratios;
   for (const PoseCheck& p : out.poses) ratios.push_back(p.Ratio());
   for (double r : ratios) out.poses_within += (r >= 0.67 && r <= 1.5) ? 1 : 0;
+  for (const PoseCheck& p : out.poses) {
+    out.worst_lost_difference = std::max(
+        out.worst_lost_difference, std::abs(p.predicted_lost_frames - p.measured_lost_frames));
+  }
   std::sort(ratios.begin(), ratios.end());
   out.ratio_overall = std::accumulate(measured.begin(), measured.end(), 0.0) /
                       std::accumulate(predicted.begin(), predicted.end(), 0.0);

@@ -27,6 +27,8 @@ struct PoseCheck {
   int frames_compared = 0;  // frames both sensors reconstructed
   double predicted_mean_error_mm = 0.0;
   double measured_mean_error_mm = 0.0;
+  double predicted_lost_frames = 0.0;  // per throw: the model's expected count
+  double measured_lost_frames = 0.0;   // per throw: frames the image pipeline lost
   double Ratio() const { return measured_mean_error_mm / predicted_mean_error_mm; }
 };
 
@@ -46,6 +48,7 @@ struct ModelCheck {
   double ratio_min = 0.0;
   double ratio_max = 0.0;
   int poses_within = 0;  // with a ratio in 0.67-1.5
+  double worst_lost_difference = 0.0;  // |predicted - measured| lost frames per throw, worst pose
   std::vector<OnAxisBias> on_axis;
 };
 

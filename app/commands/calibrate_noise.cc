@@ -34,10 +34,11 @@ int Run(const CalibrateArgs& a) {
   CalibrateNoiseOptions options = a.options;
   options.progress = run.progress();
   const NoiseCalibration c = CalibrateNoise(study, options);
-  CsvWriter raw("sample,true_radius_px,detected,du_px,dv_px,dr_px");
+  CsvWriter raw("sample,true_radius_px,contrast_dn,distinct_share,noise_dn,detected,du_px,dv_px,dr_px");
   for (size_t i = 0; i < c.samples.size(); ++i) {
     const NoiseSample& s = c.samples[i];
-    raw.Int(static_cast<long long>(i)).Fixed(s.true_radius_px, 4).Int(s.found ? 1 : 0);
+    raw.Int(static_cast<long long>(i)).Fixed(s.true_radius_px, 4).Fixed(s.contrast_dn, 2);
+    raw.Fixed(s.distinct_share, 3).Fixed(s.noise_dn, 2).Int(s.found ? 1 : 0);
     if (s.found) {
       raw.Fixed(s.center_error_px.x(), 4).Fixed(s.center_error_px.y(), 4);
       raw.Fixed(s.radius_error_px, 4);
@@ -62,6 +63,17 @@ int Run(const CalibrateArgs& a) {
                     {"samples", b.samples}});
   }
   run.out().WriteText("noise_model.csv", table.str());
+  CsvWriter contrast("contrast_dn,measured_over_model,detected,samples");
+  for (const ContrastBin& b : c.contrast) {
+    contrast.Fixed(b.contrast_dn, 2).Fixed(b.measured_over_model, 3).Fixed(b.detected, 3);
+    contrast.Int(b.samples).EndRow();
+  }
+  run.out().WriteText("contrast.csv", contrast.str());
+  CsvWriter detection("distinct_share,detected,samples");
+  for (const DetectionBin& b : c.detection) {
+    detection.Fixed(b.distinct_share, 3).Fixed(b.detected, 3).Int(b.samples).EndRow();
+  }
+  run.out().WriteText("detection.csv", detection.str());
   run.out().WriteText("noise_model.yaml", NoiseModelYaml(c.fitted));
   nlohmann::json summary;
   summary["command"] = "calibrate-noise";
@@ -70,12 +82,21 @@ int Run(const CalibrateArgs& a) {
   summary["detector"] = std::string(ToString(study.imaging.detector.method)) + "/" +
                         std::string(ToString(study.imaging.detector.refinement));
   summary["rows"] = rows;
+  summary["reference_contrast_dn"] = c.fitted.reference_contrast_dn;
+  summary["reference_noise_dn"] = c.fitted.reference_noise_dn;
   if (!run.quiet()) {
     std::cout << "radius_px  sigma_center_px  sigma_radius_px  detected/samples\n";
     for (const NoiseBin& b : c.bins) {
       std::cout << Format("%9.2f  %15.4f  %15.4f  %d/%d\n", b.radius_px, b.sigma_center_px,
                           b.sigma_radius_px, b.detected, b.samples);
     }
+    std::cout << Format("at %.1f DN of contrast over the plant and %.1f DN of sensor noise; by "
+                        "contrast, measured / model:",
+                        c.fitted.reference_contrast_dn, c.fitted.reference_noise_dn);
+    for (const ContrastBin& b : c.contrast) {
+      std::cout << Format(" %.0f DN %.2f", b.contrast_dn, b.measured_over_model);
+    }
+    std::cout << "\n";
   }
   run.Finish(summary);
   return 0;

@@ -20,12 +20,14 @@ int Run(const CheckArgs& a) {
   options.progress = run.progress();
   const ModelCheck c = CheckModel(run.study(), options);
   CsvWriter table(
-      "pose,x_m,y_m,z_m,frames_compared,predicted_mean_error_mm,measured_mean_error_mm,ratio");
+      "pose,x_m,y_m,z_m,frames_compared,predicted_mean_error_mm,measured_mean_error_mm,ratio,"
+      "predicted_lost_frames,measured_lost_frames");
   for (const PoseCheck& p : c.poses) {
     table.Text(p.name).Fixed(p.position_m.x(), 3).Fixed(p.position_m.y(), 3);
     table.Fixed(p.position_m.z(), 3).Int(p.frames_compared);
     table.Fixed(p.predicted_mean_error_mm, 3).Fixed(p.measured_mean_error_mm, 3);
-    table.Fixed(p.Ratio(), 3).EndRow();
+    table.Fixed(p.Ratio(), 3).Fixed(p.predicted_lost_frames, 2).Fixed(p.measured_lost_frames, 2);
+    table.EndRow();
   }
   run.out().WriteText("model_check.csv", table.str());
   CsvWriter bias("off_axis_deg,distance_m,on_axis_error_mm,exact_error_mm");
@@ -45,14 +47,19 @@ int Run(const CheckArgs& a) {
                                               {"min", c.ratio_min},
                                               {"max", c.ratio_max},
                                               {"poses_within_0.67_1.5", c.poses_within}};
+  int within_tight = 0;
+  for (const PoseCheck& p : c.poses) within_tight += p.Ratio() >= 0.8 && p.Ratio() <= 1.25;
+  summary["ratio_measured_over_predicted"]["poses_within_0.8_1.25"] = within_tight;
+  summary["lost_frames_per_throw"] = {{"worst_difference", c.worst_lost_difference}};
   WriteStandardFiles(run.out(), c.checked, summary);
   run.Commit();
   if (!run.quiet()) {
     std::cout << Format(
         "%zu poses, %d throws each: Spearman rank correlation %.3f; measured / predicted mean "
-        "error: overall %.2f, median %.2f (%.2f-%.2f), %d of %zu poses within 0.67-1.5\n",
+        "error: overall %.2f, median %.2f (%.2f-%.2f), %d of %zu poses within 0.67-1.5; lost "
+        "frames per throw, predicted against measured: worst difference %.2f\n",
         c.poses.size(), c.checked.launch.throws, c.spearman, c.ratio_overall, c.ratio_median,
-        c.ratio_min, c.ratio_max, c.poses_within, c.poses.size());
+        c.ratio_min, c.ratio_max, c.poses_within, c.poses.size(), c.worst_lost_difference);
   }
   run.SayWrote();
   return 0;

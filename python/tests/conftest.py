@@ -26,7 +26,8 @@ def scene(throwcam):
 def small_scene(tmp_path):
     """The paper's scene with 6 throws, as a file."""
     path = tmp_path / "small.yaml"
-    path.write_text(SCENE.read_text().replace("throws: 50", "throws: 6"))
+    path.write_text(SCENE.read_text().replace("throws: 50", "throws: 6")
+                    .replace("plant_file: lab.yaml", f"plant_file: {SCENE.parent / 'lab.yaml'}"))
     return path
 
 

@@ -2,6 +2,7 @@
 # (0.55 against the paper's 0.35): the drag sensitivity of throwcam report.
 name: drag-0.55
 seed: 42
+plant_file: lab.yaml     # the lab as a 3-D plant, shared by the paper's studies
 
 object:                      # the thrown sphere
   radius_m: 0.0322

@@ -3,6 +3,7 @@
 # to see the ball against more than one patch of its background.
 name: model-check
 seed: 42
+plant_file: lab.yaml     # the lab as a 3-D plant, shared by the paper's studies
 
 object:                      # the thrown sphere
   radius_m: 0.0322

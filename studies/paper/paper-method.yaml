@@ -4,6 +4,7 @@
 # studies/paper/scene.yaml, which uses throwcam's refined detector and fused reconstruction.
 name: paper-method
 seed: 42
+plant_file: lab.yaml     # the lab as a 3-D plant, shared by the paper's studies
 
 object:                      # the thrown sphere
   radius_m: 0.0322

@@ -3,6 +3,7 @@
 # (C1 + C3 + C4, Table 4) through the image pipeline; predict the last 5 frames.
 name: prediction-paper
 seed: 42
+plant_file: lab.yaml     # the lab as a 3-D plant, shared by the paper's studies
 
 object:                      # the thrown sphere
   radius_m: 0.0322

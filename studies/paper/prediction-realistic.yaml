@@ -5,6 +5,7 @@
 # plane is moved to y = 3.1 m so that the fastest throws still give 17 frames.
 name: prediction-realistic
 seed: 42
+plant_file: lab.yaml     # the lab as a 3-D plant, shared by the paper's studies
 
 object:                      # the thrown sphere
   radius_m: 0.0322

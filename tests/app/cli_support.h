@@ -64,9 +64,19 @@ class Cli : public ::testing::Test {
   fs::path work_;
 };
 
+// The paper scene's text, its lab (plant_file) named by its absolute path so that the text
+// loads from anywhere.
+inline std::string PaperSceneText() {
+  std::string text = ReadSourceFile("studies/paper/scene.yaml");
+  const std::string from = "plant_file: lab.yaml";
+  text.replace(text.find(from), from.size(),
+               "plant_file: " + std::string(THROWCAM_SOURCE_DIR) + "/studies/paper/lab.yaml");
+  return text;
+}
+
 // The paper scene with fewer throws, for quick end-to-end runs.
 inline std::string SmallScene(const fs::path& dir, int throws) {
-  std::string text = ReadFile(std::string(THROWCAM_SOURCE_DIR) + "/studies/paper/scene.yaml");
+  std::string text = PaperSceneText();
   text.replace(text.find("throws: 50"), 10, "throws: " + std::to_string(throws));
   const fs::path path = dir / "small.yaml";
   std::ofstream(path) << text;

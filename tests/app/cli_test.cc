@@ -50,7 +50,7 @@ TEST_F(Cli, SameSeedGivesByteIdenticalOutput) {
 }
 
 TEST_F(Cli, BadStudyEndsInOneLineExitTwoAndNoOutput) {
-  std::string text = ReadFile(PaperScene());
+  std::string text = PaperSceneText();
   text.replace(text.find("radius_m: 0.0322"), 16, "radius_m: -1");
   const fs::path bad = work_ / "bad.yaml";
   std::ofstream(bad) << text;
@@ -67,7 +67,7 @@ TEST_F(Cli, BadStudyEndsInOneLineExitTwoAndNoOutput) {
 // Values each in range that make the flight too stiff for CVODE (a ball of a picogram in air
 // a hundred times denser): one line blaming the study, exit 2, nothing written.
 TEST_F(Cli, AFlightCvodeCannotFollowIsTheStudysFault) {
-  std::string text = ReadFile(PaperScene());
+  std::string text = PaperSceneText();
   text.replace(text.find("mass_kg: 0.056"), 14, "mass_kg: 1.0e-12");
   text.replace(text.find("drag_coefficient: 0.35"), 22, "drag_coefficient: 50");
   text.replace(text.find("air_density_kg_m3: 1.204"), 24, "air_density_kg_m3: 100");

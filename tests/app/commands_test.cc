@@ -46,7 +46,8 @@ TEST_F(Cli, CheckModelComparesTheModelWithTheImagePipeline) {
   EXPECT_NE(r.out.find("Spearman rank correlation"), std::string::npos) << r.out;
   const auto table = ReadCsv(out / "model_check.csv");
   ASSERT_GE(table.size(), 4u);
-  EXPECT_EQ(table[0].back(), "ratio");
+  EXPECT_EQ(table[0][7], "ratio");
+  EXPECT_EQ(table[0].back(), "measured_lost_frames");
   EXPECT_FALSE(ReadCsv(out / "on_axis_bias.csv").empty());
   EXPECT_NE(ReadFile(out / "summary.json").find("spearman_rank_correlation"), std::string::npos);
 }

@@ -24,6 +24,8 @@ std::string SmallPredictionStudy(const fs::path& dir, int observed_frames = 12) 
   replace("test_sets: [100, 200, 500, 1000]", "test_sets: [10, 20]");
   replace("sensor: image", "sensor: analytic");
   replace("observed_frames: 12", "observed_frames: " + std::to_string(observed_frames));
+  replace("plant_file: lab.yaml",
+          "plant_file: " + std::string(THROWCAM_SOURCE_DIR) + "/studies/paper/lab.yaml");
   text += "  bilstm: {units: 8, max_epochs: 3, batch_size: 16}\n";
   const fs::path path = dir / ("prediction-" + std::to_string(observed_frames) + ".yaml");
   std::ofstream(path) << text;

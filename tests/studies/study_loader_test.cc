@@ -13,7 +13,7 @@
 namespace throwcam {
 namespace {
 
-std::string PaperSceneText() { return throwcam_cli::ReadSourceFile("studies/paper/scene.yaml"); }
+std::string PaperSceneText() { return throwcam_cli::PaperSceneText(); }
 
 std::string Replace(std::string text, const std::string& from, const std::string& to) {
   const size_t at = text.find(from);

@@ -6,6 +6,7 @@
 
 #include "dynamics/cvode_integrator.h"
 #include "tests/workflows/test_studies.h"
+#include "workflows/observed_camera.h"
 #include "workflows/planning.h"
 #include "workflows/subsets.h"
 
@@ -30,7 +31,7 @@ TEST(Plan, ValidationPredictsWhatTheObjectiveGivesOnTheSameFreshThrows) {
                                    study.environment, study.capture));
   }
   const TrajectoryObjective objective(fresh, study.object.radius_m, study.imaging.noise_model,
-                                      study.planner.lost_frame_penalty_mm);
+                                      study.planner.lost_frame_penalty_mm, StudyScene(study));
   std::vector<Camera> cameras;
   for (const CameraSpec& spec : plan.cameras) cameras.push_back(MakeCamera(spec, study.sensor));
   EXPECT_NEAR(plan.validation->predicted_total_error_mm, objective.Evaluate(cameras).total_mm,

@@ -15,6 +15,9 @@ inline std::string PaperSceneText(int throws) {
   s << in.rdbuf();
   std::string text = s.str();
   text.replace(text.find("throws: 50"), 10, "throws: " + std::to_string(throws));
+  const std::string lab = "plant_file: lab.yaml";
+  text.replace(text.find(lab), lab.size(),
+               "plant_file: " + std::string(THROWCAM_SOURCE_DIR) + "/studies/paper/lab.yaml");
   return text;
 }
 
