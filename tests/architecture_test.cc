@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -37,9 +36,20 @@ struct Include {
   std::string target;  // what is included, as written
 };
 
+// What `#include <x>` or `#include "x"` names on this line; empty for other lines.
+std::string IncludedBy(const std::string& line) {
+  size_t at = line.find_first_not_of(" \t");
+  if (at == std::string::npos || line[at] != '#') return "";
+  at = line.find_first_not_of(" \t", at + 1);
+  if (at == std::string::npos || line.compare(at, 7, "include") != 0) return "";
+  const size_t open = line.find_first_of("<\"", at + 7);
+  if (open == std::string::npos) return "";
+  const size_t close = line.find_first_of(">\"", open + 1);
+  return close == std::string::npos ? "" : line.substr(open + 1, close - open - 1);
+}
+
 std::vector<Include> IncludesOf(const fs::path& folder) {
   std::vector<Include> out;
-  const std::regex include(R"(^\s*#\s*include\s*[<"]([^>"]+)[>"])");
   for (const auto& entry : fs::recursive_directory_iterator(folder)) {
     const std::string ext = entry.path().extension().string();
     if (ext != ".h" && ext != ".cc") continue;
@@ -47,8 +57,8 @@ std::vector<Include> IncludesOf(const fs::path& folder) {
     int number = 0;
     for (std::string line; std::getline(in, line);) {
       ++number;
-      std::smatch m;
-      if (std::regex_search(line, m, include)) out.push_back({entry.path().string(), number, m[1]});
+      const std::string target = IncludedBy(line);
+      if (!target.empty()) out.push_back({entry.path().string(), number, target});
     }
   }
   return out;
