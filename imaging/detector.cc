@@ -181,13 +181,80 @@ bool Sample(const cv::Mat& image, double x, double y, double* value) {
 
 namespace {
 
+// Where ball and background are parallel in RGB they are told apart by brightness alone when
+// they differ by this share of the brighter, and by this many DN (RGB distance): more than the
+// ball's own shading from its middle to its limb makes (clutter of its own hue stays
+// unmeasured). The analytic model uses the same figures.
+constexpr double kBrightnessShare = 0.5;
+// A brightness-only pixel's weight in the coverage fit, against its statistical precision: its
+// level (the ball's local shading) is estimated, not known, so colour contrast is preferred
+// where the outline has both.
+constexpr double kBrightnessWeight = 0.1;
+constexpr double kBrightnessContrastDn = 30.0;
+
+bool BrightnessDistinct(const Vec3& ball, const Vec3& bg) {
+  return (ball - bg).norm() >
+         std::max(kBrightnessContrastDn, kBrightnessShare * std::max(ball.norm(), bg.norm()));
+}
+
 // Whether ball and background colours differ enough for the coverage to be measured: not
 // parallel in RGB (then shading and coverage separate), or far apart in brightness.
 bool Distinct(const Vec3& ball, const Vec3& bg) {
   const double ff = ball.squaredNorm();
   const double bb = bg.squaredNorm();
   const double fb = ball.dot(bg);
-  return ff * bb - fb * fb > 0.05 * ff * bb || (ball - bg).norm() > 0.5 * std::sqrt(ff);
+  return ff * bb - fb * fb > 0.05 * ff * bb || BrightnessDistinct(ball, bg);
+}
+
+// The ball's shading, relative to its mean colour F, modelled as a sphere's: linear in its
+// surface normal (ambient plus Lambert, on the lit side), fitted to the pixels well inside the
+// outline. Where ball and background are parallel in RGB (a grey ball over a grey plant), a
+// pixel cannot tell coverage from shading; carried out to its normal, this tells them apart.
+struct BallShading {
+  Eigen::Vector4d coefficients = Eigen::Vector4d(1, 0, 0, 0);  // t(n) = a + b . n
+  Vec2 centre = Vec2::Zero();
+  double radius = 1.0;
+
+  // The sphere's normal seen at pixel p (camera frame, toward the camera). Near the outline, at
+  // the middle of the sliver an edge pixel covers (a third of a pixel inside it): the normal
+  // turns fast there, and the pixel's shade is that sliver's.
+  Vec3 Normal(const Vec2& p) const {
+    const Vec2 q = p - centre;
+    const double rho = std::min(q.norm(), std::max(0.0, radius - 0.35));
+    const Vec2 u = q.norm() > 0 ? Vec2(q * (rho / q.norm() / radius)) : Vec2(0.0, 0.0);
+    return Vec3(u.x(), u.y(), -std::sqrt(std::max(0.0, 1.0 - u.squaredNorm())));
+  }
+  double At(const Vec2& p) const {
+    const Vec3 n = Normal(p);
+    const Eigen::Vector4d& s = coefficients;
+    return std::max(0.0, s(0) + s(1) * n.x() + s(2) * n.y() + s(3) * n.z());
+  }
+};
+
+std::optional<BallShading> FitShading(const cv::Mat& frame, const cv::Rect& window,
+                                      const Vec3& ball, const Vec2& c0, double r0) {
+  if (r0 < 3.0) return std::nullopt;
+  BallShading shading;
+  shading.centre = c0;
+  shading.radius = r0;
+  Eigen::Matrix4d normal_eq = Eigen::Matrix4d::Zero();
+  Eigen::Vector4d rhs = Eigen::Vector4d::Zero();
+  const double ff = ball.squaredNorm();
+  for (int y = window.y; y < window.y + window.height; ++y) {
+    const auto* f = frame.ptr<cv::Vec3b>(y);
+    for (int x = window.x; x < window.x + window.width; ++x) {
+      const Vec2 p(x, y);
+      if ((p - c0).norm() > 0.8 * r0) continue;
+      const Vec3 n = shading.Normal(p);
+      const Eigen::Vector4d row(1.0, n.x(), n.y(), n.z());
+      normal_eq += row * row.transpose();
+      rhs += Vec3(f[x][0], f[x][1], f[x][2]).dot(ball) / ff * row;
+    }
+  }
+  if (normal_eq(0, 0) < 12) return std::nullopt;
+  shading.coefficients = normal_eq.ldlt().solve(rhs);
+  if (!shading.coefficients.allFinite()) return std::nullopt;
+  return shading;
 }
 
 // Maps image points to a frame in which the sphere's outline near `centre` is a circle:
@@ -457,6 +524,7 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
   // the coverage cannot be told from shading.
   cv::Mat precision(window.size(), CV_32F);
   const double ff = ball.squaredNorm();
+  const std::optional<BallShading> shading = FitShading(frame, window, ball, c0, r0);
   for (int y = 0; y < window.height; ++y) {
     const auto* f = frame.ptr<cv::Vec3b>(window.y + y) + window.x;
     const auto* b = background_.ptr<cv::Vec3b>(window.y + y) + window.x;
@@ -473,8 +541,18 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
         w[x] = static_cast<float>(det / ff);
       } else {
         const Vec3 e = ball - bg;
-        c[x] = static_cast<float>(diff.dot(e) / std::max(e.squaredNorm(), 100.0));
+        const double e2 = std::max(e.squaredNorm(), 100.0);
+        c[x] = static_cast<float>(diff.dot(e) / e2);
         w[x] = 0.0F;
+        if (shading && BrightnessDistinct(ball, bg)) {
+          // A covered pixel here shows t F: its projection on e is this level, not 1.
+          const double t = shading->At(Vec2(window.x + x, window.y + y));
+          const double level = (t * ball - bg).dot(e) / e2;
+          if (level > 0.25) {
+            c[x] = static_cast<float>(diff.dot(e) / e2 / level);
+            w[x] = static_cast<float>(kBrightnessWeight * e2 * level * level);
+          }
+        }
       }
     }
   }

@@ -132,13 +132,17 @@ std::optional<Measurement> AnalyticMeasurement(const Camera& camera, int camera_
 
 namespace {
 
-// Whether the detector can tell ball and plant apart at the outline (the test of its edge
-// crossings, detector.cc): not parallel in RGB, or far apart in brightness.
+// The detector's tests (detector.cc): ball and plant told apart by brightness alone where they
+// differ by half the brighter and 30 DN; by colour where they are not parallel in RGB.
+bool BrightnessDistinct(const Vec3& ball, const Vec3& bg) {
+  return (ball - bg).norm() > std::max(30.0, 0.5 * std::max(ball.norm(), bg.norm()));
+}
+
 bool Distinct(const Vec3& ball, const Vec3& bg) {
   const double ff = ball.squaredNorm();
   const double bb = bg.squaredNorm();
   const double fb = ball.dot(bg);
-  return ff * bb - fb * fb > 0.05 * ff * bb || (ball - bg).norm() > 0.5 * std::sqrt(ff);
+  return ff * bb - fb * fb > 0.05 * ff * bb || BrightnessDistinct(ball, bg);
 }
 
 }  // namespace
@@ -172,6 +176,7 @@ ViewAssessment AssessView(const Camera& camera, int camera_index, const Vec3& x,
     constexpr int kRim = 8;
     double information = 0.0;
     int distinct = 0;
+    int brightness = 0;
     for (int j = 0; j < kRim; ++j) {
       const double phi = 2.0 * kPi * j / kRim;
       const Vec3 dir = std::cos(beta) * u + std::sin(beta) * (std::cos(phi) * e1 + std::sin(phi) * e2);
@@ -185,11 +190,16 @@ ViewAssessment AssessView(const Camera& camera, int camera_index, const Vec3& x,
       const double fb = ball.dot(bg);
       const double det = ff * bb - fb * fb;
       // The detector's per-pixel coverage precision (det / |F|^2, detector.cc).
-      if (det > 0.05 * ff * bb) information += det / ff;
+      if (det > 0.05 * ff * bb) {
+        information += det / ff;
+      } else if (BrightnessDistinct(ball, bg)) {
+        ++brightness;
+      }
       distinct += Distinct(ball, bg) ? 1 : 0;
     }
     a.contrast_dn = std::sqrt(information / kRim);
     a.distinct_share = static_cast<double>(distinct) / kRim;
+    a.brightness_share = distinct > 0 ? static_cast<double>(brightness) / distinct : 0.0;
     a.detect_probability = noise.DetectionProbability(a.distinct_share);
     // The detector finds the ball as a blob of pixels that changed: behind its centre the
     // plant must differ from it.
@@ -202,8 +212,9 @@ ViewAssessment AssessView(const Camera& camera, int camera_index, const Vec3& x,
     a.detect_probability = 1.0;
   }
   if (a.detect_probability < 0.5) return a;
-  m->sigma_center_px *= scale;
-  m->sigma_radius_px *= scale;
+  const double fb = a.brightness_share;
+  m->sigma_center_px = std::hypot(scale * m->sigma_center_px, fb * noise.brightness_sigma_center_px);
+  m->sigma_radius_px = std::hypot(scale * m->sigma_radius_px, fb * noise.brightness_sigma_radius_px);
   a.measurement = m;
   return a;
 }

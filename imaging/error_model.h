@@ -42,6 +42,12 @@ struct NoiseModel {
   double reference_contrast_dn = 65.4;
   // The share of the outline that stands out from the plant behind it against the probability
   // that the detector measures the ball (calibrated); empty: measured when half of it does.
+  // Where ball and plant are parallel in RGB (a white ball over grey walls) the detector places
+  // the outline by brightness alone, the ball's shading estimated: its error is then mostly
+  // that estimate's, about the same at any size. An outline that is all brightness adds these
+  // sigmas (a share of them for a share of the outline; calibrated with a white ball).
+  double brightness_sigma_center_px = 0.037;
+  double brightness_sigma_radius_px = 0.129;
   std::vector<double> detection_share = {0.000, 0.125, 0.375, 0.500, 0.625, 0.750, 0.875, 1.000};
   std::vector<double> detection_probability = {0.000, 0.000, 0.000, 0.394,
                                                0.967, 1.000, 1.000, 1.000};
@@ -70,6 +76,10 @@ struct NoiseModel {
             "sensor noise the table was calibrated at; sigma scales with a sensor's own");
     a.Field("reference_contrast_dn", reference_contrast_dn, Spec().NonNegative().AtMost(500),
             "contrast over the plant the table was calibrated at (0: sigma ignores contrast)");
+    a.Field("brightness_sigma_center_px", brightness_sigma_center_px, Spec().NonNegative(),
+            "centre sigma added where the outline stands out by brightness alone");
+    a.Field("brightness_sigma_radius_px", brightness_sigma_radius_px, Spec().NonNegative(),
+            "radius sigma added where the outline stands out by brightness alone");
     a.Field("detection_share", detection_share, Spec().InRange(0, 1),
             "share of the outline that stands out from the plant, increasing");
     a.Field("detection_probability", detection_probability, Spec().InRange(0, 1),
@@ -97,6 +107,7 @@ struct ViewAssessment {
   bool hidden = false;          // the plant hides the ball, or part of its outline
   double contrast_dn = 0.0;     // effective contrast over the plant behind the outline
   double distinct_share = 1.0;  // of the outline that can be told from the plant behind it
+  double brightness_share = 0.0;  // of that, by brightness alone (ball and plant parallel)
   bool changes = true;          // the plant behind its centre differs enough to make a blob
   double detect_probability = 0.0;
   std::optional<Measurement> measurement;  // with sigma; when detect_probability >= 0.5

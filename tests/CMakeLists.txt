@@ -30,7 +30,7 @@ target_compile_definitions(architecture_test PRIVATE
 throwcam_add_test(workflows_test
   SOURCES workflows/observe_test.cc workflows/dataset_test.cc workflows/grid_run_test.cc
           workflows/plan_test.cc workflows/calibrate_noise_test.cc workflows/check_model_test.cc
-          workflows/checkpoint_test.cc
+          workflows/checkpoint_test.cc workflows/occlusion_test.cc
   DEPS throwcam::workflows)
 throwcam_add_test(world_test
   SOURCES world/world_test.cc

@@ -1,6 +1,7 @@
 #include "workflows/calibrate_noise.h"
 
 #include <cmath>
+#include <optional>
 
 #include "core/parallel.h"
 #include "imaging/image_pipeline.h"
@@ -49,6 +50,32 @@ double Median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+// The sigmas an outline seen by brightness alone adds: what the samples whose outline is mostly
+// that measured beyond the table's (colour) share, per unit share. Robust (from the median
+// error): a few outlines placed far off would otherwise set it. Empty with few such samples.
+std::optional<Vec2> BrightnessSigmas(const std::vector<NoiseSample>& samples,
+                                     const NoiseModel& model, int* count) {
+  std::vector<double> e_c, e_r;
+  double p_c = 0, p_r = 0, f2 = 0;
+  for (const NoiseSample& s : samples) {
+    if (!s.found || s.brightness_share < 0.5) continue;
+    const double scale = model.SigmaScale(s.noise_dn, s.contrast_dn);
+    e_c.push_back(std::abs(s.center_error_px.x()));
+    e_c.push_back(std::abs(s.center_error_px.y()));
+    e_r.push_back(std::abs(s.radius_error_px - model.BiasRadiusPx(s.true_radius_px)));
+    p_c += std::pow(scale * model.SigmaCenterPx(s.true_radius_px), 2);
+    p_r += std::pow(scale * model.SigmaRadiusPx(s.true_radius_px), 2);
+    f2 += s.brightness_share * s.brightness_share;
+  }
+  *count = static_cast<int>(e_r.size());
+  if (*count < 100) return std::nullopt;
+  const double n = *count;
+  // A Gaussian's sigma is its median absolute value / 0.6745.
+  const double sc = Median(e_c) / 0.6745, sr = Median(e_r) / 0.6745;
+  return Vec2(std::sqrt(std::max(0.0, sc * sc - p_c / n) / (f2 / n)),
+              std::sqrt(std::max(0.0, sr * sr - p_r / n) / (f2 / n)));
+}
+
 std::vector<DetectionBin> DetectionTable(const std::vector<NoiseSample>& samples) {
   std::vector<DetectionBin> out;
   for (int eighths = 0; eighths <= 8; ++eighths) {
@@ -89,8 +116,10 @@ std::vector<ContrastBin> ContrastTable(const std::vector<NoiseSample>& samples,
       ++found;
       log_sum += std::log(s.contrast_dn);
       measured += (std::abs(s.center_error_px.x()) + std::abs(s.center_error_px.y())) / 2;
-      predicted += std::sqrt(2.0 / kPi) * model.SigmaCenterPx(s.true_radius_px) *
-                   model.SigmaScale(s.noise_dn, s.contrast_dn);
+      predicted += std::sqrt(2.0 / kPi) *
+                   std::hypot(model.SigmaCenterPx(s.true_radius_px) *
+                                  model.SigmaScale(s.noise_dn, s.contrast_dn),
+                              s.brightness_share * model.brightness_sigma_center_px);
     }
     if (found == 0) continue;
     b.contrast_dn = std::exp(log_sum / found);
@@ -183,6 +212,7 @@ NoiseCalibration CalibrateNoise(const Study& study, const CalibrateNoiseOptions&
     s.true_radius_px = truth.radius_px;
     s.contrast_dn = view.contrast_dn;
     s.distinct_share = view.distinct_share;
+    s.brightness_share = view.brightness_share;
     s.noise_dn = scene.NoiseOf(c);
     s.changes = view.changes;
     s.found = m.measurement.visible;
@@ -198,7 +228,11 @@ NoiseCalibration CalibrateNoise(const Study& study, const CalibrateNoiseOptions&
   for (const NoiseSample& s : out.samples)
     if (s.found && s.contrast_dn > 0) contrasts.push_back(s.contrast_dn);
   out.fitted.reference_contrast_dn = Median(contrasts);
-  out.bins = BinNoiseSamples(Normalised(out.samples, out.fitted));
+  // The table from outlines seen by colour; those seen mostly by brightness give its floor.
+  std::vector<NoiseSample> by_colour;
+  for (const NoiseSample& s : out.samples)
+    if (s.brightness_share < 0.5) by_colour.push_back(s);
+  out.bins = BinNoiseSamples(Normalised(by_colour, out.fitted));
   if (out.bins.empty()) {
     throw Error("no radius bin had 10 detections: calibrate with more samples, or check the "
                 "detector");
@@ -219,6 +253,10 @@ NoiseCalibration CalibrateNoise(const Study& study, const CalibrateNoiseOptions&
   for (const DetectionBin& b : out.detection) {
     out.fitted.detection_share.push_back(b.distinct_share);
     out.fitted.detection_probability.push_back(b.detected);
+  }
+  if (const auto b = BrightnessSigmas(out.samples, out.fitted, &out.brightness_samples)) {
+    out.fitted.brightness_sigma_center_px = b->x();
+    out.fitted.brightness_sigma_radius_px = b->y();
   }
   out.contrast = ContrastTable(out.samples, out.fitted);
   return out;

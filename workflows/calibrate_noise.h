@@ -27,6 +27,7 @@ struct NoiseSample {
   double true_radius_px = 0.0;
   double contrast_dn = 0.0;     // the model's, over the plant behind the outline
   double distinct_share = 1.0;  // of the outline, as the model sees it
+  double brightness_share = 0.0;  // of that, told apart by brightness alone
   double noise_dn = 2.0;        // the camera's sensor noise
   bool changes = true;          // the model expects the detector's blob (the plant differs)
   bool found = false;
@@ -65,6 +66,7 @@ struct NoiseCalibration {
   std::vector<NoiseBin> bins;  // of the errors brought to the reference contrast and noise
   std::vector<ContrastBin> contrast;
   std::vector<DetectionBin> detection;
+  int brightness_samples = 0;  // measured with most of the outline by brightness alone
   NoiseModel fitted;  // the bins as the analytic model's table
 };
 

@@ -84,6 +84,9 @@ int Run(const CalibrateArgs& a) {
   summary["rows"] = rows;
   summary["reference_contrast_dn"] = c.fitted.reference_contrast_dn;
   summary["reference_noise_dn"] = c.fitted.reference_noise_dn;
+  summary["brightness_samples"] = c.brightness_samples;
+  summary["brightness_sigma_px"] = {{"center", c.fitted.brightness_sigma_center_px},
+                                    {"radius", c.fitted.brightness_sigma_radius_px}};
   if (!run.quiet()) {
     std::cout << "radius_px  sigma_center_px  sigma_radius_px  detected/samples\n";
     for (const NoiseBin& b : c.bins) {
@@ -96,7 +99,10 @@ int Run(const CalibrateArgs& a) {
     for (const ContrastBin& b : c.contrast) {
       std::cout << Format(" %.0f DN %.2f", b.contrast_dn, b.measured_over_model);
     }
-    std::cout << "\n";
+    std::cout << Format("\n%d samples seen mostly by brightness: sigma %.4f px (centre), %.4f px "
+                        "(radius) added\n",
+                        c.brightness_samples, c.fitted.brightness_sigma_center_px,
+                        c.fitted.brightness_sigma_radius_px);
   }
   run.Finish(summary);
   return 0;

@@ -302,3 +302,52 @@ TEST(Renderer, WithoutBallOrNoiseTheFrameIsTheBackground) {
 
 }  // namespace
 }  // namespace throwcam
+
+namespace throwcam {
+namespace {
+
+// Balls of other colours over the cluttered plant, and grey balls over a grey plant: measured
+// to the noise where they stand out from what lies behind them, never a wrong measurement.
+TEST(Detector, BallsOfAnyColourAreMeasuredWhereTheyStandOut) {
+  struct Case {
+    const char* what;
+    std::array<int, 3> rgb;
+    bool plant;     // the cluttered plant, or a plain grey
+    int grey;       // that grey
+    int at_least;   // of 20 trials measured
+    double tolerance_px = 0.1;  // by colour contrast; by brightness alone the shading is estimated
+  };
+  // A white ball over the hall's grey walls differs from them in brightness about as much as
+  // its own shading varies: there it is refused, over coloured clutter measured.
+  const std::vector<Case> cases = {{"red", {200, 40, 40}, true, 0, 16},
+                                   {"blue", {40, 60, 200}, true, 0, 16},
+                                   {"white", {240, 240, 240}, true, 0, 4, 0.25},
+                                   {"light grey over dark grey", {200, 200, 200}, false, 70, 18, 0.25},
+                                   {"dark grey over grey", {50, 50, 50}, false, 120, 18, 0.25}};
+  for (const Case& c : cases) {
+    Scene s = MakeScene(c.plant);
+    if (c.plant) {
+      s.view = ClutteredView(s.camera, Vec3(0, 3.5, 0.1), c.rgb);
+    } else {
+      s.view = ImageView(cv::Mat(480, 752, CV_8UC3, cv::Scalar(c.grey, c.grey, c.grey)));
+    }
+    s.background = s.view.image;
+    Renderer renderer(s.camera, s.view, RenderOptions{}, 2.0, 7);
+    BallDetector detector(s.background, DetectorOptions{}, s.camera.intrinsics);
+    Rng rng(61, 1);
+    int measured = 0;
+    for (int trial = 0; trial < 20; ++trial) {
+      const Vec3 x(rng.Symmetric(0.3), 1.0 + rng.Uniform(0, 1.5), 0.1 + rng.Symmetric(0.15));
+      const auto truth = PredictSphere(s.camera, x, kRadius);
+      const Detection d = detector.Detect(renderer.Render({x}, kRadius, c.rgb, rng));
+      if (d.status != DetectionStatus::kFound) continue;
+      ++measured;
+      EXPECT_LT((d.center_px - truth->center_px).norm(), c.tolerance_px) << c.what << " " << trial;
+      EXPECT_LT(std::abs(d.radius_px - truth->radius_px), c.tolerance_px) << c.what << " " << trial;
+    }
+    EXPECT_GE(measured, c.at_least) << c.what;
+  }
+}
+
+}  // namespace
+}  // namespace throwcam
