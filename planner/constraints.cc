@@ -25,6 +25,18 @@ const char* ToString(Feasibility f) {
   return "unknown";
 }
 
+Vec3 PositionFromParameters(const std::vector<Mount>& mounts, const Vec3& box_min_m,
+                            const Vec3& box_max_m, const Vec3& p, int* mount) {
+  if (mounts.empty()) {
+    if (mount) *mount = -1;
+    return p.cwiseMax(box_min_m).cwiseMin(box_max_m);
+  }
+  const int m = std::clamp(static_cast<int>(std::floor(p[0])), 0,
+                           static_cast<int>(mounts.size()) - 1);
+  if (mount) *mount = m;
+  return mounts[static_cast<size_t>(m)].At(std::clamp(p[1], 0.0, 1.0), std::clamp(p[2], 0.0, 1.0));
+}
+
 PlanningConstraints::PlanningConstraints(PlannerOptions options, Trajectory nominal,
                                          double radius_m)
     : options_(std::move(options)), nominal_(std::move(nominal)), radius_m_(radius_m) {}
@@ -45,8 +57,9 @@ double PlanningConstraints::FlightDistanceM(const Vec3& p) const {
 
 Feasibility PlanningConstraints::CheckPosition(const Vec3& p) const {
   const double eps = 1e-9;
-  if ((p.array() < options_.box_min_m.array() - eps).any() ||
-      (p.array() > options_.box_max_m.array() + eps).any()) {
+  // On a mount the mount is where a camera may be; the search box is not used.
+  if (options_.mounts.empty() && ((p.array() < options_.box_min_m.array() - eps).any() ||
+      (p.array() > options_.box_max_m.array() + eps).any())) {
     return Feasibility::kOutsideBox;
   }
   for (const KeepOutBox& box : options_.keep_out) {

@@ -44,6 +44,47 @@ struct KeepOutBox {
   }
 };
 
+// Where a camera may be mounted, when not anywhere in the search box: a rectangle of a wall or
+// a ceiling (a corner and two edges), or a pole (a segment, base to top).
+enum class MountKind { kRect, kPole };
+template <>
+struct EnumNames<MountKind> {
+  static constexpr std::array<std::pair<MountKind, std::string_view>, 2> kNames = {
+      {{MountKind::kRect, "rect"}, {MountKind::kPole, "pole"}}};
+};
+
+struct Mount {
+  std::string name;
+  MountKind kind = MountKind::kRect;
+  Vec3 corner_m = Vec3::Zero();  // rect
+  Vec3 edge_u_m = Vec3::Zero();
+  Vec3 edge_v_m = Vec3::Zero();
+  Vec3 base_m = Vec3::Zero();  // pole
+  Vec3 top_m = Vec3::Zero();
+
+  // The point at (s, t) in [0, 1]^2 of the mount (a pole ignores t).
+  Vec3 At(double s, double t) const {
+    if (kind == MountKind::kPole) return base_m + s * (top_m - base_m);
+    return corner_m + s * edge_u_m + t * edge_v_m;
+  }
+
+  template <class Archive>
+  void Serialize(Archive& a) {
+    a.Field("name", name, Spec(), "where it is (a wall, the ceiling, a pole)");
+    a.Field("kind", kind, Spec(), "'rect' (a wall or ceiling rectangle) or 'pole' (a segment)");
+    a.Field("corner_m", corner_m, Spec(), "rect: a corner");
+    a.Field("edge_u_m", edge_u_m, Spec(), "rect: the edge from the corner along one side");
+    a.Field("edge_v_m", edge_v_m, Spec(), "rect: the edge from the corner along the other side");
+    a.Field("base_m", base_m, Spec(), "pole: the lowest point a camera may be at");
+    a.Field("top_m", top_m, Spec(), "pole: the highest point a camera may be at");
+  }
+};
+
+// A camera's position from its three search parameters: the position itself in the box (metres),
+// or, with mounts, on mount floor(p0) (p0 in [0, mounts)) at (p1, p2) in [0, 1]^2.
+Vec3 PositionFromParameters(const std::vector<Mount>& mounts, const Vec3& box_min_m,
+                            const Vec3& box_max_m, const Vec3& p, int* mount = nullptr);
+
 struct PlannerOptions {
   // The paper's search box (Algorithm 1): X in [-1.5, 1.5], Y in [-0.5, 3.5], Z in [-0.5, 1.5].
   Vec3 box_min_m = Vec3(-1.5, -0.5, -0.5);
@@ -56,6 +97,7 @@ struct PlannerOptions {
   double lost_frame_penalty_mm = 1000.0;  // added per frame no camera set can reconstruct
   int objective_throws = 10;              // throws the objective averages over (the first ones)
   double view_margin_px = 8.0;            // a plan keeps the ball this far inside the image
+  std::vector<Mount> mounts;              // if any, cameras go on these instead of the box
 
   template <class Archive>
   void Serialize(Archive& a) {
@@ -76,6 +118,9 @@ struct PlannerOptions {
     a.Field("view_margin_px", view_margin_px, Spec().NonNegative(),
             "a frame counts as seen only with the ball this far inside the image, so that "
             "plans do not rest on a ball grazing the border");
+    a.Field("mounts", mounts, Spec(),
+            "walls, ceilings and poles cameras may be mounted on; when given, plans and "
+            "check-model place cameras on them instead of in the search box");
   }
 };
 

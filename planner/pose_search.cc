@@ -11,6 +11,12 @@
 namespace throwcam {
 namespace {
 
+// A freely aimed camera turns this far from the direction to the middle of the flight: well
+// past the half field of view of any lens the planner would choose, so nothing worth seeing
+// is out of reach, while the search does not spend itself on views of the floor.
+constexpr double kFreeYawRad = 75.0 * kPi / 180.0;
+constexpr double kFreePitchRad = 60.0 * kPi / 180.0;
+
 nlopt::algorithm GlobalAlgorithm(GlobalSearch search) {
   switch (search) {
     case GlobalSearch::kDirectL:
@@ -78,10 +84,11 @@ class Problem {
   std::vector<double> Lower() const {
     std::vector<double> lb;
     for (int c = 0; c < count_; ++c) {
-      for (int k = 0; k < 3; ++k) lb.push_back(constraints_.options().box_min_m[k]);
+      const PlannerOptions& o = constraints_.options();
+      for (int k = 0; k < 3; ++k) lb.push_back(o.mounts.empty() ? o.box_min_m[k] : 0.0);
       if (per_camera() == 5) {
-        lb.push_back(-kPi);
-        lb.push_back(-0.5 * kPi + 0.05);
+        lb.push_back(-kFreeYawRad);
+        lb.push_back(-kFreePitchRad);
       }
     }
     return lb;
@@ -89,10 +96,16 @@ class Problem {
   std::vector<double> Upper() const {
     std::vector<double> ub;
     for (int c = 0; c < count_; ++c) {
-      for (int k = 0; k < 3; ++k) ub.push_back(constraints_.options().box_max_m[k]);
+      const PlannerOptions& o = constraints_.options();
+      if (o.mounts.empty()) {
+        for (int k = 0; k < 3; ++k) ub.push_back(o.box_max_m[k]);
+      } else {
+        // The first parameter picks the mount; just short of the count keeps the last one's.
+        ub.insert(ub.end(), {static_cast<double>(o.mounts.size()) - 1e-9, 1.0, 1.0});
+      }
       if (per_camera() == 5) {
-        ub.push_back(kPi);
-        ub.push_back(0.5 * kPi - 0.05);
+        ub.push_back(kFreeYawRad);
+        ub.push_back(kFreePitchRad);
       }
     }
     return ub;
@@ -107,12 +120,23 @@ class Problem {
     for (int c = 0; c < count_; ++c) {
       const double* v = &x[static_cast<size_t>(c * per_camera())];
       PlannedCamera p;
-      p.position_m = Vec3(v[0], v[1], v[2]);
+      p.parameters.assign(v, v + per_camera());
+      const PlannerOptions& o = constraints_.options();
+      int mount = -1;
+      p.position_m =
+          PositionFromParameters(o.mounts, o.box_min_m, o.box_max_m, Vec3(v[0], v[1], v[2]), &mount);
+      if (mount >= 0) {
+        const std::string& name = o.mounts[static_cast<size_t>(mount)].name;
+        p.mount = name.empty() ? "mounts[" + std::to_string(mount) + "]" : name;
+      }
       p.camera.name = "plan";
       p.camera.intrinsics = Intrinsics::Ideal(options_.sensor);
       if (per_camera() == 5) {
-        p.yaw_rad = v[3];
-        p.pitch_rad = v[4];
+        // Yaw and pitch are searched as offsets from the direction to the middle of the flight.
+        const Vec3 d = options_.view_center_m - p.position_m;
+        p.yaw_rad = std::remainder(std::atan2(d.x(), d.y()) + v[3], 2.0 * kPi);
+        p.pitch_rad = std::clamp(std::atan2(d.z(), std::hypot(d.x(), d.y())) + v[4],
+                                 -0.5 * kPi + 0.05, 0.5 * kPi - 0.05);
         p.camera.pose = CameraPose::FromYawPitch(p.position_m, p.yaw_rad, p.pitch_rad);
       } else {
         const Vec3 d = options_.aim_point_m - p.position_m;
@@ -305,10 +329,7 @@ PoseSearchSummary SearchPoses(const TrajectoryObjective& objective,
       polish.evaluations = summary.evaluations;
       Problem problem(objective, constraints, options, fixed, options.cameras, &polish);
       std::vector<double> x;
-      for (const PlannedCamera& p : chosen) {
-        x.insert(x.end(), {p.position_m.x(), p.position_m.y(), p.position_m.z()});
-        if (options.aim == Aim::kFree) x.insert(x.end(), {p.yaw_rad, p.pitch_rad});
-      }
+      for (const PlannedCamera& p : chosen) x.insert(x.end(), p.parameters.begin(), p.parameters.end());
       problem.Value(x);
       nlopt::opt local(LocalAlgorithm(options.local), static_cast<unsigned>(x.size()));
       local.set_lower_bounds(problem.Lower());

@@ -1,8 +1,9 @@
 // Camera placement by NLopt: a global search (DIRECT-L, CRS2, MLSL or ISRES) over the poses of
 // k cameras, then a local polish (SBPLX, BOBYQA or COBYLA) from the best point and from seeded
-// random starts. Poses are positions in the search box, aimed at the launch point (the paper's
-// choice) or freely (yaw, pitch). "joint" searches all k cameras at once; "greedy" places them
-// one at a time with the earlier ones fixed, then polishes all jointly.
+// random starts. Poses are positions in the search box (or on the study's mounts), aimed at the
+// launch point (the paper's choice) or freely (yaw and pitch, as offsets from the direction to
+// the middle of the flight). "joint" searches all k cameras at once; "greedy" places them one
+// at a time with the earlier ones fixed, then polishes all jointly.
 #pragma once
 
 #include <array>
@@ -52,11 +53,14 @@ struct PoseSearchOptions {
   int starts = 3;                  // local polishes: from the global best and random starts
   std::uint64_t seed = 0;
   Vec3 aim_point_m = Vec3::Zero();  // for aim = launch
+  Vec3 view_center_m = Vec3(0, 1.5, 0.3);  // for aim = free: yaw, pitch are offsets from it
   SensorOptions sensor;
 };
 
 struct PlannedCamera {
   Vec3 position_m = Vec3::Zero();
+  std::vector<double> parameters;  // the search's: position (or mount, s, t), aim offsets
+  std::string mount;               // the planner.mounts name it is on; empty: the search box
   double yaw_rad = 0.0;
   double pitch_rad = 0.0;
   Camera camera;

@@ -188,13 +188,15 @@ py::dict PySimulate(const PyStudy& s) {
 }
 
 py::dict PyObserve(const PyStudy& s, const py::object& cameras, const std::string& sensor,
-                 int threads, int throws) {
+                 int threads, int throws, int first_throw) {
   ObserveOptions options;
   options.sensor = EnumArg<SensorKind>(sensor, "sensor");
   options.threads = threads;
   options.throws = throws;
+  if (first_throw < 0) throw InputError({"first_throw", 0, 0}, "must be >= 0");
+  options.first_throw = first_throw;
   const std::vector<ObservedCamera> observed = CamerasArg(s.study(), cameras);
-  std::vector<double> throw_i, frame, truth, estimate, error, predicted;
+  std::vector<double> throw_i, frame, truth, estimate, error, predicted, lost_p;
   ObserveSummary summary;
   {
     py::gil_scoped_release release;
@@ -207,6 +209,7 @@ py::dict PyObserve(const PyStudy& s, const py::object& cameras, const std::strin
         for (int c = 0; c < 3; ++c) estimate.push_back(f.error_mm ? f.reconstruction.position_m[c] : kNaN);
         error.push_back(f.error_mm.value_or(kNaN));
         predicted.push_back(f.predicted_error_mm.value_or(kNaN));
+        lost_p.push_back(f.predicted_lost_probability);
       }
     });
   }
@@ -216,7 +219,10 @@ py::dict PyObserve(const PyStudy& s, const py::object& cameras, const std::strin
   d["position_m"] = Matrix(truth, frame.size(), 3);
   d["estimate_m"] = Matrix(estimate, frame.size(), 3);
   d["error_mm"] = Vector(error);
-  if (options.sensor == SensorKind::kAnalytic) d["predicted_error_mm"] = Vector(predicted);
+  if (options.sensor == SensorKind::kAnalytic) {
+    d["predicted_error_mm"] = Vector(predicted);
+    d["predicted_lost_probability"] = Vector(lost_p);
+  }
   d["total_error_mm"] = summary.mean.total_mm;
   d["sub_trajectory_error_mm"] =
       py::cast(std::vector<double>(summary.mean.sub_mm.begin(), summary.mean.sub_mm.end()));
@@ -283,9 +289,11 @@ py::dict PyPlan(const PyStudy& s, int cameras, const py::object& aim, const std:
     plan = PlanCameras(s.study(), options);
   }
   py::list poses;
-  for (const CameraSpec& spec : plan.cameras) {
+  for (size_t i = 0; i < plan.cameras.size(); ++i) {
+    const CameraSpec& spec = plan.cameras[i];
     py::dict p;
     p["name"] = spec.name;
+    if (!plan.search.cameras[i].mount.empty()) p["mount"] = plan.search.cameras[i].mount;
     p["position_m"] = VecList(spec.position_m);
     p["yaw_deg"] = *spec.yaw_deg;
     p["pitch_deg"] = *spec.pitch_deg;
@@ -486,8 +494,10 @@ PYBIND11_MODULE(throwcam, m) {
         "velocity_m_s) and each throw's catch-plane crossing.");
   m.def("observe", &PyObserve, py::arg("study"), py::arg("cameras") = py::none(),
         py::arg("sensor") = "image", py::arg("threads") = 2, py::arg("throws") = -1,
+        py::arg("first_throw") = 0,
         "Watch the throws with the cameras (names; default all) through the image pipeline or "
-        "the analytic sensor: the error of every frame and the paper's sums (Eq. 3.1-3.6).");
+        "the analytic sensor: the error of every frame and the paper's sums (Eq. 3.1-3.6); the "
+        "analytic sensor also gives each frame's probability that the detector loses it.");
   m.def("grid", &PyGrid, py::arg("study"), py::arg("spacing_mm") = 0,
         py::arg("sensor") = "analytic", py::arg("threads") = 2,
         "The paper's single-camera grid search (spacing_mm 0) or a dense grid.");

@@ -239,6 +239,20 @@ void ValidatePlanner(LoadedStudy& loaded) {
                        "a keep-out box's max_m must not be below its min_m");
     }
   }
+  for (size_t i = 0; i < p.mounts.size(); ++i) {
+    const Mount& m = p.mounts[i];
+    const std::string at = "planner.mounts[" + std::to_string(i) + "]";
+    if (m.kind == MountKind::kPole) {
+      if ((m.top_m - m.base_m).norm() < 1e-6) {
+        throw InputError(loaded.study.Where(at + ".top_m"),
+                         "a pole mount needs 'base_m' and a different 'top_m'");
+      }
+    } else if (m.edge_u_m.cross(m.edge_v_m).norm() < 1e-9) {
+      throw InputError(loaded.study.Where(at + ".edge_v_m"),
+                       "a rect mount needs 'corner_m' and two edges, 'edge_u_m' and 'edge_v_m', "
+                       "that are not zero nor parallel");
+    }
+  }
 }
 
 // The prediction cameras are study cameras: a name that is not one is the field's error.

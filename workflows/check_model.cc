@@ -7,6 +7,7 @@
 #include "imaging/error_model.h"
 #include "imaging/reconstruction.h"
 #include "imaging/sphere_projection.h"
+#include "planner/planner_options.h"
 #include "workflows/observe.h"
 #include "workflows/rank_statistics.h"
 
@@ -15,7 +16,7 @@ namespace {
 
 constexpr std::uint64_t kCheckTag = 0x636865636bULL;  // "check"
 
-// Poses uniform in the search box, aimed at the launch point, kept when they see at least a
+// Poses uniform in the search box (or over the study's mounts, one mount as likely as another), aimed at the launch point, kept when they see at least a
 // quarter of the nominal flight and are clear of it.
 std::vector<CameraSpec> DrawPoses(const Study& study, int poses) {
   const Vec3 aim = study.launch.nominal.position_m;
@@ -28,10 +29,18 @@ std::vector<CameraSpec> DrawPoses(const Study& study, int poses) {
   while (static_cast<int>(out.size()) < poses && attempts++ < 100000) {
     CameraSpec spec;
     spec.name = "P" + std::to_string(out.size());
-    const double x = rng.Uniform(lo.x(), hi.x());
-    const double y = rng.Uniform(lo.y(), hi.y());
-    const double z = rng.Uniform(lo.z(), hi.z());
-    spec.position_m = Vec3(x, y, z);
+    const std::vector<Mount>& mounts = study.planner.mounts;
+    if (mounts.empty()) {
+      const double x = rng.Uniform(lo.x(), hi.x());
+      const double y = rng.Uniform(lo.y(), hi.y());
+      const double z = rng.Uniform(lo.z(), hi.z());
+      spec.position_m = Vec3(x, y, z);
+    } else {
+      const double m = rng.Uniform(0.0, static_cast<double>(mounts.size()) - 1e-9);
+      const double s = rng.Uniform(0.0, 1.0);
+      const double t = rng.Uniform(0.0, 1.0);
+      spec.position_m = PositionFromParameters(mounts, lo, hi, Vec3(m, s, t));
+    }
     spec.look_at_m = aim;
     if ((spec.position_m - aim).norm() < 0.2) continue;
     const Camera camera = MakeCamera(spec, study.sensor);

@@ -49,6 +49,8 @@ PlanResult PlanCameras(const Study& study, const PlanOptions& options) {
   search.starts = options.starts;
   search.seed = static_cast<std::uint64_t>(study.seed);
   search.aim_point_m = study.launch.nominal.position_m;
+  const Trajectory nominal = NominalFlight(study, 1);
+  search.view_center_m = nominal.position_m[nominal.position_m.size() / 2];
   search.sensor = study.sensor;
   plan.search = SearchPoses(MakeObjective(study), MakeConstraints(study), search);
   if (!plan.search.feasible) {

@@ -34,9 +34,10 @@ void PrintPlan(const PlanResult& plan) {
       s.evaluations, s.wall_s, s.termination.c_str(), s.total_error_mm);
   for (size_t i = 0; i < s.cameras.size(); ++i) {
     const PlannedCamera& p = s.cameras[i];
-    std::cout << Format("  P%zu at (%.3f, %.3f, %.3f) m, yaw %.1f deg, pitch %.1f deg\n", i + 1,
-                        p.position_m.x(), p.position_m.y(), p.position_m.z(), RadToDeg(p.yaw_rad),
-                        RadToDeg(p.pitch_rad));
+    const std::string on = p.mount.empty() ? std::string() : " on " + p.mount;
+    std::cout << Format("  P%zu at (%.3f, %.3f, %.3f) m%s, yaw %.1f deg, pitch %.1f deg\n", i + 1,
+                        p.position_m.x(), p.position_m.y(), p.position_m.z(), on.c_str(),
+                        RadToDeg(p.yaw_rad), RadToDeg(p.pitch_rad));
   }
   if (const auto& v = plan.validation) {
     std::cout << Format(
@@ -97,9 +98,11 @@ void WritePlan(OutputDir& out, const Study& study, const PlanResult& plan) {
   summary["lost_frames"] = s.value.lost_frames;
   nlohmann::json poses = nlohmann::json::array();
   for (const PlannedCamera& p : s.cameras) {
-    poses.push_back({{"position_m", JsonVec(p.position_m)},
-                     {"yaw_deg", RadToDeg(p.yaw_rad)},
-                     {"pitch_deg", RadToDeg(p.pitch_rad)}});
+    nlohmann::json pose = {{"position_m", JsonVec(p.position_m)},
+                           {"yaw_deg", RadToDeg(p.yaw_rad)},
+                           {"pitch_deg", RadToDeg(p.pitch_rad)}};
+    if (!p.mount.empty()) pose["mount"] = p.mount;
+    poses.push_back(pose);
   }
   summary["poses"] = poses;
   if (const auto& v = plan.validation) {

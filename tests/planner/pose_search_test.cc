@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "core/check.h"
 #include "core/random.h"
 #include "planner/subset_search.h"
@@ -59,6 +61,60 @@ TEST_F(PoseSearch, AnInfeasibleProblemSaysSo) {
   const PoseSearchSummary s = SearchPoses(objective, constraints, options);
   EXPECT_FALSE(s.feasible);
   EXPECT_TRUE(s.cameras.empty());
+}
+
+// With mounts, every camera is on one (a wall rectangle or a pole), even outside the search box,
+// and the plan names it.
+TEST_F(PoseSearch, CamerasOnMountsStayOnThem) {
+  PlannerOptions planner;
+  Mount wall;
+  wall.name = "wall";
+  wall.corner_m = Vec3(2.0, 0.0, -0.5);  // beyond the search box's x = 1.5
+  wall.edge_u_m = Vec3(0.0, 3.0, 0.0);
+  wall.edge_v_m = Vec3(0.0, 0.0, 2.0);
+  Mount pole;
+  pole.name = "pole";
+  pole.kind = MountKind::kPole;
+  pole.base_m = Vec3(-1.0, 3.0, -0.5);
+  pole.top_m = Vec3(-1.0, 3.0, 1.5);
+  planner.mounts = {wall, pole};
+  const PlanningConstraints constraints(planner, nominal_, 0.0322);
+  const TrajectoryObjective objective(throws_, 0.0322, NoiseModel{}, 1000.0);
+  PoseSearchOptions options;
+  options.seed = 3;
+  options.global_evaluations = 80;
+  options.local_evaluations = 40;
+  std::set<std::string> used;
+  for (const Strategy strategy : {Strategy::kJoint, Strategy::kGreedy}) {
+    options.strategy = strategy;
+    options.cameras = 3;
+    const PoseSearchSummary s = SearchPoses(objective, constraints, options);
+    ASSERT_TRUE(s.feasible);
+    for (const PlannedCamera& p : s.cameras) {
+      used.insert(p.mount);
+      if (p.mount == "wall") {
+        EXPECT_NEAR(p.position_m.x(), 2.0, 1e-12);
+        EXPECT_GE(p.position_m.y(), -1e-12);
+        EXPECT_LE(p.position_m.y(), 3.0 + 1e-12);
+        EXPECT_GE(p.position_m.z(), -0.5 - 1e-12);
+        EXPECT_LE(p.position_m.z(), 1.5 + 1e-12);
+      } else {
+        ASSERT_EQ(p.mount, "pole");
+        EXPECT_NEAR(p.position_m.x(), -1.0, 1e-12);
+        EXPECT_NEAR(p.position_m.y(), 3.0, 1e-12);
+        EXPECT_GE(p.position_m.z(), -0.5 - 1e-12);
+        EXPECT_LE(p.position_m.z(), 1.5 + 1e-12);
+      }
+      EXPECT_EQ(constraints.Check(p.camera), Feasibility::kOk);
+    }
+  }
+  EXPECT_FALSE(used.empty());
+  EXPECT_EQ(PositionFromParameters(planner.mounts, planner.box_min_m, planner.box_max_m,
+                                   Vec3(0.5, 0.25, 0.5)),
+            Vec3(2.0, 0.75, 0.5));
+  EXPECT_EQ(PositionFromParameters(planner.mounts, planner.box_min_m, planner.box_max_m,
+                                   Vec3(1.99, 0.5, 0.9)),
+            Vec3(-1.0, 3.0, 0.5));
 }
 
 TEST(NamedEnums, ParseWhatToStringGivesAndNothingElse) {

@@ -123,6 +123,17 @@ INSTANTIATE_TEST_SUITE_P(
                 "planner:\n  keep_out:\n    - {name: thrower, min_m: [-0.5, -1, -0.5], max_m: "
                 "[0, -0.3, 0.5]}\ncameras:",
                 "46:17: camera 'C1' is inside keep-out 'thrower'"},
+        BadCase{"pole mount of no length", "cameras:",
+                "planner:\n  mounts:\n    - {kind: pole, base_m: [0, 3, 0], top_m: [0, 3, 0]}\n"
+                "cameras:",
+                "43:46: a pole mount needs 'base_m' and a different 'top_m'"},
+        BadCase{"rect mount of parallel edges", "cameras:",
+                "planner:\n  mounts:\n    - {name: wall, corner_m: [2, 0, 0], edge_u_m: [0, 1, 0], "
+                "edge_v_m: [0, 2, 0]}\ncameras:",
+                "43:72: a rect mount needs 'corner_m' and two edges"},
+        BadCase{"unknown mount kind", "cameras:",
+                "planner:\n  mounts:\n    - {kind: wall}\ncameras:",
+                "43:14: 'planner.mounts[0].kind' must be 'rect' or 'pole'"},
         BadCase{"duplicate camera name", "  - name: C2", "  - name: C1",
                 "45:11: camera name 'C1' is used twice"},
         BadCase{"gravity out of range", "  gravity_m_s2: 9.81", "  gravity_m_s2: 1e16",

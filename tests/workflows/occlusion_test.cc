@@ -6,6 +6,8 @@
 #include "imaging/sphere_projection.h"
 #include "tests/workflows/test_studies.h"
 #include "workflows/observe.h"
+#include "workflows/plan.h"
+#include "workflows/planning.h"
 
 namespace throwcam {
 namespace {
@@ -78,6 +80,63 @@ TEST(Occlusion, TheModelAndThePipelineLoseExactlyTheFramesABoxHides) {
   }
   EXPECT_GE(hidden, 6) << "the box hides a stretch of every throw";
   EXPECT_GE(seen, 12);
+}
+
+// No plan, whatever its strategy or camera count, places a camera whose view of a frame the
+// model counts as seen is blocked by the plant.
+TEST(Occlusion, NoPlanCountsABlockedViewAsSeen) {
+  struct Box {
+    Vec3 lo, hi;
+  };
+  // Posts either side of the flight, so that most places see some frames behind one.
+  std::vector<Box> boxes;
+  for (const double x : {-0.4, 0.4}) {
+    for (const double y : {0.6, 1.4, 2.2}) {
+      boxes.push_back({Vec3(x - 0.06, y - 0.06, -0.6), Vec3(x + 0.06, y + 0.06, 1.7)});
+    }
+  }
+  std::ostringstream plant;
+  plant << "plant:\n  boxes:\n";
+  for (const Box& b : boxes) {
+    const Vec3 c = 0.5 * (b.lo + b.hi), size = b.hi - b.lo;
+    plant << "    - {center_m: [" << c.x() << ", " << c.y() << ", " << c.z() << "], size_m: ["
+          << size.x() << ", " << size.y() << ", " << size.z() << "], color_rgb: [60, 60, 200]}\n";
+  }
+  std::string text = PaperSceneText(3);
+  text = text.substr(0, text.find("plant_file:")) + plant.str();
+  const Study study = LoadStudyFromString(text, "screens.yaml").study;
+  const TrajectoryObjective objective = MakeObjective(study);
+  const double r = study.object.radius_m;
+  int seen = 0, hidden = 0;
+  for (const Strategy strategy : {Strategy::kJoint, Strategy::kGreedy}) {
+    for (const int cameras : {1, 2}) {
+      PlanOptions options;
+      options.cameras = cameras;
+      options.strategy = strategy;
+      options.global_evaluations = 60;
+      options.local_evaluations = 30;
+      options.starts = 2;
+      options.validate_throws = 0;
+      const PlanResult plan = PlanCameras(study, options);
+      for (const PlannedCamera& p : plan.search.cameras) {
+        const auto forecast = objective.Forecast({p.camera});
+        for (size_t t = 0; t < forecast.size(); ++t) {
+          for (size_t k = 0; k < forecast[t].size(); ++k) {
+            const Vec3& x = objective.throws()[t].position_m[k];
+            bool blocked = false;
+            for (const Box& b : boxes) blocked |= ConeBlocked(b.lo, b.hi, p.position_m, x, r, 0.0);
+            const bool counted = forecast[t][k].error_mm && forecast[t][k].lost_probability < 0.5;
+            EXPECT_FALSE(counted && blocked)
+                << ToString(strategy) << ", " << cameras << " camera(s): frame " << k
+                << " of throw " << t << " is blocked from " << p.position_m.transpose();
+            (blocked ? hidden : seen) += 1;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(seen, 100);
+  std::cout << "[ info ] plans' frames: " << seen << " clear, " << hidden << " blocked\n";
 }
 
 }  // namespace
