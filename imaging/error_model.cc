@@ -170,10 +170,34 @@ ViewAssessment AssessView(const Camera& camera, int camera_index, const Vec3& x,
     const Vec3 ball = (scene.ambient + (1.0 - scene.ambient) * std::max(0.0, -u.dot(light))) *
                       scene.ball_rgb;
     const double ff = ball.squaredNorm();
-    // Rays 1.5 px outside the outline: a surface before the limb hides part of the ball;
-    // beyond it, the plant the outline is seen against.
-    const double beta = std::asin(std::min(1.0, radius_m / d)) + 1.5 / camera.intrinsics.fx_px;
+    // Rays on the outline (a twentieth of a pixel inside): a surface nearer than the ball along
+    // one hides part of it. The detector sees the cut, and refuses the ball, where that surface
+    // is distinct from the ball; one of the ball's own colour looks to it like the ball over
+    // a background of its hue, which carries no information and no bias, so that part of the
+    // outline only counts as not distinct. Rays 1.5 px outside the outline: the plant it is
+    // seen against.
+    const double limb = std::asin(std::min(1.0, radius_m / d));
+    const double inner = std::max(0.0, limb - 0.05 / camera.intrinsics.fx_px);
+    const double beta = limb + 1.5 / camera.intrinsics.fx_px;
     constexpr int kRim = 8;
+    std::array<std::optional<Vec3>, kRim> covered;  // the colour of a nearer surface on the rim
+    for (int j = 0; j < kRim; ++j) {
+      const double phi = 2.0 * kPi * j / kRim;
+      const Vec3 dir =
+          std::cos(inner) * u + std::sin(inner) * (std::cos(phi) * e1 + std::sin(phi) * e2);
+      // Where this ray meets the ball's near side.
+      const double along = d * std::cos(inner);
+      const double across = d * std::sin(inner);
+      const double t_ball = along - std::sqrt(std::max(0.0, radius_m * radius_m - across * across));
+      if (const std::optional<WorldHit> near = world.Intersect(origin, dir, t_ball)) {
+        const Vec3 colour = world.Shade(*near, light, scene.ambient);
+        if (Distinct(ball, colour)) {
+          a.hidden = true;
+          return a;
+        }
+        covered[static_cast<size_t>(j)] = colour;
+      }
+    }
     double information = 0.0;
     int distinct = 0;
     int brightness = 0;
@@ -181,11 +205,8 @@ ViewAssessment AssessView(const Camera& camera, int camera_index, const Vec3& x,
       const double phi = 2.0 * kPi * j / kRim;
       const Vec3 dir = std::cos(beta) * u + std::sin(beta) * (std::cos(phi) * e1 + std::sin(phi) * e2);
       const std::optional<WorldHit> hit = world.Intersect(origin, dir);
-      if (hit && hit->t_m < d * std::cos(beta)) {
-        a.hidden = true;
-        return a;
-      }
-      const Vec3 bg = hit ? world.Shade(*hit, light, scene.ambient) : Vec3::Zero();
+      const Vec3 bg = covered[static_cast<size_t>(j)].value_or(
+          hit ? world.Shade(*hit, light, scene.ambient) : Vec3::Zero());
       const double bb = bg.squaredNorm();
       const double fb = ball.dot(bg);
       const double det = ff * bb - fb * fb;
