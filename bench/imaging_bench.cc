@@ -1,5 +1,7 @@
 // Imaging hot paths: one frame through render + detect + refine, the analytic model per frame,
-// and observe over 50 throws x 4 cameras with the image pipeline on two threads.
+// the plant as one camera sees it (752 x 480, ray cast), the objective of one camera with and
+// without the plant study's world, and observe over 50 throws x 4 cameras with the image
+// pipeline on two threads.
 #include <benchmark/benchmark.h>
 
 #include "dynamics/cvode_integrator.h"
@@ -7,7 +9,9 @@
 #include "imaging/error_model.h"
 #include "imaging/renderer.h"
 #include "planner/objective.h"
+#include "imaging/plant_view.h"
 #include "workflows/observe.h"
+#include "workflows/planning.h"
 #include "studies/study_loader.h"
 #include "tests/imaging/cluttered_plant.h"
 
@@ -92,6 +96,42 @@ void BM_ObjectiveOneCamera(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(objective.Evaluate({c}));
 }
 BENCHMARK(BM_ObjectiveOneCamera)->Unit(benchmark::kMicrosecond);
+
+const Study& PlantStudy() {
+  static const Study study =
+      LoadStudy(std::string(THROWCAM_SOURCE_DIR) + "/studies/plant/cell.yaml").study;
+  return study;
+}
+
+Camera PlantCamera() {
+  Camera c;
+  c.intrinsics = Intrinsics::Ideal(PlantStudy().sensor);
+  c.pose = CameraPose::LookAt(Vec3(1.2, 1.8, 0.9), Vec3(0.0, 1.8, 0.1));
+  return c;
+}
+
+// The background of one camera: every pixel's ray cast into the plant study's world and lit.
+void BM_PlantView(benchmark::State& state) {
+  const Study& study = PlantStudy();
+  const Camera c = PlantCamera();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(RenderPlantView(c, study.world, study.imaging.render.light_direction,
+                                             study.imaging.render.ambient));
+  }
+  state.SetLabel(std::to_string(c.intrinsics.width_px) + "x" +
+                 std::to_string(c.intrinsics.height_px));
+}
+BENCHMARK(BM_PlantView)->Unit(benchmark::kMillisecond);
+
+// The planner's objective of one camera in the plant study (its objective throws, occlusion
+// and contrast by ray casting), as plan and check-model evaluate it.
+void BM_ObjectivePlant(benchmark::State& state) {
+  const TrajectoryObjective objective = MakeObjective(PlantStudy());
+  const Camera c = PlantCamera();
+  for (auto _ : state) benchmark::DoNotOptimize(objective.Evaluate({c}));
+  state.SetLabel(std::to_string(objective.throws().size()) + " throws");
+}
+BENCHMARK(BM_ObjectivePlant)->Unit(benchmark::kMicrosecond);
 
 void BM_ObserveImagePipeline50x4(benchmark::State& state) {
   const LoadedStudy loaded =

@@ -159,7 +159,10 @@ ViewAssessment AssessView(const Camera& camera, int camera_index, const Vec3& x,
     const Vec3 origin = camera.pose.Center();
     const double d = (x - origin).norm();
     const Vec3 u = (x - origin) / d;
-    if (world.Occluded(origin, u, d - radius_m)) {
+    // The centre ray: a surface before the ball hides it; the first one beyond is what the
+    // ball's blob is seen against.
+    const std::optional<WorldHit> behind = world.Intersect(origin, u);
+    if (behind && behind->t_m < d - radius_m) {
       a.hidden = true;
       return a;
     }
@@ -189,6 +192,7 @@ ViewAssessment AssessView(const Camera& camera, int camera_index, const Vec3& x,
       const double along = d * std::cos(inner);
       const double across = d * std::sin(inner);
       const double t_ball = along - std::sqrt(std::max(0.0, radius_m * radius_m - across * across));
+      if (!world.Occluded(origin, dir, t_ball)) continue;
       if (const std::optional<WorldHit> near = world.Intersect(origin, dir, t_ball)) {
         const Vec3 colour = world.Shade(*near, light, scene.ambient);
         if (Distinct(ball, colour)) {
@@ -224,7 +228,6 @@ ViewAssessment AssessView(const Camera& camera, int camera_index, const Vec3& x,
     a.detect_probability = noise.DetectionProbability(a.distinct_share);
     // The detector finds the ball as a blob of pixels that changed: behind its centre the
     // plant must differ from it.
-    const std::optional<WorldHit> behind = world.Intersect(origin, u);
     const Vec3 bg = behind ? world.Shade(*behind, light, scene.ambient) : Vec3::Zero();
     a.changes = (ball - bg).cwiseAbs().maxCoeff() >= scene.change_threshold_dn;
     if (!a.changes) a.detect_probability = 0.0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace throwcam {
 
@@ -19,12 +20,14 @@ PlantView RenderPlantView(const Camera& camera, std::shared_ptr<const World> wor
   view.depth_m.create(in.height_px, in.width_px, CV_32F);
   const Vec3 l = light.normalized();
   const Vec3 origin = camera.pose.Center();
+  std::vector<Vec3> dirs(static_cast<size_t>(in.width_px));
   for (int v = 0; v < in.height_px; ++v) {
     auto* row = view.image.ptr<cv::Vec3b>(v);
     auto* depth = view.depth_m.ptr<float>(v);
+    for (int u = 0; u < in.width_px; ++u) dirs[static_cast<size_t>(u)] = PixelRay(camera, u, v);
+    const std::vector<std::optional<WorldHit>> hits = world->IntersectMany(origin, dirs);
     for (int u = 0; u < in.width_px; ++u) {
-      const Vec3 dir = PixelRay(camera, u, v);
-      const std::optional<WorldHit> hit = world->Intersect(origin, dir);
+      const std::optional<WorldHit>& hit = hits[static_cast<size_t>(u)];
       if (!hit) {
         row[u] = cv::Vec3b(0, 0, 0);
         depth[u] = std::numeric_limits<float>::infinity();

@@ -85,15 +85,18 @@ RTCRay MakeRay(const Vec3& origin, const Vec3& dir, double t_max) {
 
 }  // namespace
 
-std::optional<WorldHit> World::Intersect(const Vec3& origin, const Vec3& dir, double t_max) const {
-  THROWCAM_CHECK(committed_, "commit the world before casting rays");
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
+namespace {
+
+RTCRayHit MakeRayHit(const Vec3& origin, const Vec3& dir, double t_max) {
   RTCRayHit rh{};
   rh.ray = MakeRay(origin, dir, t_max);
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(embree_->scene, &context, &rh);
+  return rh;
+}
+
+std::optional<WorldHit> HitOf(const RTCRayHit& rh, const Vec3& origin, const Vec3& dir,
+                              const std::vector<int>& geometry_surface) {
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
   WorldHit hit;
   hit.t_m = rh.ray.tfar;
@@ -101,8 +104,36 @@ std::optional<WorldHit> World::Intersect(const Vec3& origin, const Vec3& dir, do
   Vec3 n(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
   n.normalize();
   hit.normal = n.dot(dir) > 0 ? -n : n;
-  hit.surface = geometry_surface_[rh.hit.geomID];
+  hit.surface = geometry_surface[rh.hit.geomID];
   return hit;
+}
+
+}  // namespace
+
+std::optional<WorldHit> World::Intersect(const Vec3& origin, const Vec3& dir, double t_max) const {
+  THROWCAM_CHECK(committed_, "commit the world before casting rays");
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rh = MakeRayHit(origin, dir, t_max);
+  rtcIntersect1(embree_->scene, &context, &rh);
+  return HitOf(rh, origin, dir, geometry_surface_);
+}
+
+std::vector<std::optional<WorldHit>> World::IntersectMany(const Vec3& origin,
+                                                          const std::vector<Vec3>& dirs) const {
+  THROWCAM_CHECK(committed_, "commit the world before casting rays");
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  std::vector<RTCRayHit> rays;
+  rays.reserve(dirs.size());
+  for (const Vec3& d : dirs) rays.push_back(MakeRayHit(origin, d, INFINITY));
+  rtcIntersect1M(embree_->scene, &context, rays.data(), static_cast<unsigned>(rays.size()),
+                 sizeof(RTCRayHit));
+  std::vector<std::optional<WorldHit>> out;
+  out.reserve(dirs.size());
+  for (size_t i = 0; i < dirs.size(); ++i) out.push_back(HitOf(rays[i], origin, dirs[i], geometry_surface_));
+  return out;
 }
 
 bool World::Occluded(const Vec3& origin, const Vec3& dir, double t_max) const {

@@ -56,6 +56,10 @@ class World {
   // The nearest surface along origin + t dir, 0 < t < t_max; `dir` a unit vector.
   std::optional<WorldHit> Intersect(const Vec3& origin, const Vec3& dir,
                                     double t_max = std::numeric_limits<double>::infinity()) const;
+  // Intersect for many rays from one origin at once (a row of pixels): Embree's coherent
+  // ray stream, several times faster per ray than one by one.
+  std::vector<std::optional<WorldHit>> IntersectMany(const Vec3& origin,
+                                                     const std::vector<Vec3>& dirs) const;
   // Whether any surface lies along origin + t dir, 0 < t < t_max.
   bool Occluded(const Vec3& origin, const Vec3& dir, double t_max) const;
   // The surface's colour at a hit, its texture applied (RGB 0-255, unlit).
