@@ -102,3 +102,34 @@ def test_predict_recovers_a_noise_free_flight(throwcam, scene):
     np.testing.assert_allclose(r["physics"]["catch_m"], sim["catch_m"][0], atol=1e-5)
     # The drag-free parabola misses by the drag's centimetres.
     assert np.abs(r["parabola"]["future_m"] - positions[12:17]).max() > 1e-3
+
+
+def test_plans_on_mounts_name_them_and_stay_on_them(throwcam, scene):
+    d = scene.to_dict()
+    d["planner"]["aim"] = "free"
+    d["planner"]["mounts"] = [
+        {"name": "wall", "corner_m": [2.0, 0.0, -0.5], "edge_u_m": [0, 3.0, 0], "edge_v_m": [0, 0, 2.0]},
+        {"name": "pole", "kind": "pole", "base_m": [-1.0, 3.0, -0.5], "top_m": [-1.0, 3.0, 1.5]},
+    ]
+    plan = throwcam.plan(throwcam.load_study(d), cameras=2, global_evaluations=60,
+                         local_evaluations=30, validate_throws=0)
+    for c in plan["cameras"]:
+        x, y, z = c["position_m"]
+        if c["mount"] == "wall":
+            assert x == pytest.approx(2.0) and -1e-9 <= y <= 3.0 + 1e-9 and -0.5 - 1e-9 <= z <= 1.5 + 1e-9
+        else:
+            assert c["mount"] == "pole"
+            assert (x, y) == (pytest.approx(-1.0), pytest.approx(3.0))
+
+
+def test_observe_fresh_throws_and_lost_probabilities(throwcam, small_scene):
+    study = throwcam.load_study(str(small_scene))
+    first = throwcam.observe(study, sensor="analytic", throws=2, first_throw=4)
+    all_six = throwcam.observe(study, sensor="analytic")
+    last_two = all_six["throw"] >= 4
+    np.testing.assert_array_equal(first["throw"], all_six["throw"][last_two])
+    np.testing.assert_array_equal(first["predicted_error_mm"], all_six["predicted_error_mm"][last_two])
+    p = first["predicted_lost_probability"]
+    assert p.shape == first["error_mm"].shape and ((p >= 0) & (p <= 1)).all()
+    with pytest.raises(throwcam.InputError, match="first_throw"):
+        throwcam.observe(study, sensor="analytic", first_throw=-1)
