@@ -114,7 +114,10 @@ ModelCheck CheckModel(const Study& study, const CheckModelOptions& options) {
     progress.Tick();
     pose.measured_lost_frames /= static_cast<double>(image.size());
     pose.predicted_lost_frames /= static_cast<double>(image.size());
-    if (pose.frames_compared == 0) continue;
+    if (pose.frames_compared == 0) {
+      out.unseen.push_back(pose);
+      continue;
+    }
     pose.predicted_mean_error_mm = sum_predicted / pose.frames_compared;
     pose.measured_mean_error_mm = sum_measured / pose.frames_compared;
     predicted.push_back(pose.predicted_mean_error_mm);
@@ -126,7 +129,9 @@ ModelCheck CheckModel(const Study& study, const CheckModelOptions& options) {
   std::vector<double> ratios;
   for (const PoseCheck& p : out.poses) ratios.push_back(p.Ratio());
   for (double r : ratios) out.poses_within += (r >= 0.67 && r <= 1.5) ? 1 : 0;
-  for (const PoseCheck& p : out.poses) {
+  std::vector<PoseCheck> all = out.poses;
+  all.insert(all.end(), out.unseen.begin(), out.unseen.end());
+  for (const PoseCheck& p : all) {
     out.worst_lost_difference = std::max(
         out.worst_lost_difference, std::abs(p.predicted_lost_frames - p.measured_lost_frames));
   }

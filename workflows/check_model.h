@@ -42,6 +42,9 @@ struct OnAxisBias {
 struct ModelCheck {
   Study checked;  // the study as checked: the poses as its cameras, the throws it used
   std::vector<PoseCheck> poses;
+  // Poses where no frame was reconstructed by both sensors (all hidden or out of view): only
+  // their lost frames are compared.
+  std::vector<PoseCheck> unseen;
   double spearman = 0.0;
   double ratio_overall = 0.0;  // sum measured / sum predicted
   double ratio_median = 0.0;
@@ -49,6 +52,7 @@ struct ModelCheck {
   double ratio_max = 0.0;
   int poses_within = 0;  // with a ratio in 0.67-1.5
   double worst_lost_difference = 0.0;  // |predicted - measured| lost frames per throw, worst pose
+                                       // (unseen poses included)
   std::vector<OnAxisBias> on_axis;
 };
 

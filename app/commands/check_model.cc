@@ -29,6 +29,11 @@ int Run(const CheckArgs& a) {
     table.Fixed(p.Ratio(), 3).Fixed(p.predicted_lost_frames, 2).Fixed(p.measured_lost_frames, 2);
     table.EndRow();
   }
+  for (const PoseCheck& p : c.unseen) {  // lost frames only: no error to compare
+    table.Text(p.name).Fixed(p.position_m.x(), 3).Fixed(p.position_m.y(), 3);
+    table.Fixed(p.position_m.z(), 3).Int(0).Text("").Text("").Text("");
+    table.Fixed(p.predicted_lost_frames, 2).Fixed(p.measured_lost_frames, 2).EndRow();
+  }
   run.out().WriteText("model_check.csv", table.str());
   CsvWriter bias("off_axis_deg,distance_m,on_axis_error_mm,exact_error_mm");
   for (const OnAxisBias& b : c.on_axis) {
@@ -40,6 +45,7 @@ int Run(const CheckArgs& a) {
   summary["command"] = "check-model";
   summary["study"] = c.checked.name;
   summary["poses"] = c.poses.size();
+  summary["unseen_poses"] = c.unseen.size();
   summary["throws"] = c.checked.launch.throws;
   summary["spearman_rank_correlation"] = c.spearman;
   summary["ratio_measured_over_predicted"] = {{"overall", c.ratio_overall},
@@ -57,9 +63,10 @@ int Run(const CheckArgs& a) {
     std::cout << Format(
         "%zu poses, %d throws each: Spearman rank correlation %.3f; measured / predicted mean "
         "error: overall %.2f, median %.2f (%.2f-%.2f), %d of %zu poses within 0.67-1.5; lost "
-        "frames per throw, predicted against measured: worst difference %.2f\n",
+        "frames per throw, predicted against measured (%zu poses): worst difference %.2f\n",
         c.poses.size(), c.checked.launch.throws, c.spearman, c.ratio_overall, c.ratio_median,
-        c.ratio_min, c.ratio_max, c.poses_within, c.poses.size(), c.worst_lost_difference);
+        c.ratio_min, c.ratio_max, c.poses_within, c.poses.size(),
+        c.poses.size() + c.unseen.size(), c.worst_lost_difference);
   }
   run.SayWrote();
   return 0;
