@@ -24,8 +24,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     frame.data[i] = size > 3 ? data[3 + i % (size - 3)] : background.data[i];
   }
   throwcam::DetectorOptions options;
-  options.method = paper ? DetectorMethod::kPaper : DetectorMethod::kRefined;
-  options.refinement = moments ? Refinement::kMoments : Refinement::kEdgeEllipse;
+  options.method = paper ? throwcam::DetectorMethod::kPaper : throwcam::DetectorMethod::kRefined;
+  options.refinement = moments ? throwcam::Refinement::kMoments : throwcam::Refinement::kEdgeEllipse;
   const throwcam::BallDetector detector(background, options);
   (void)detector.Detect(frame);
   (void)detector.Detect(background);
