@@ -17,6 +17,10 @@ namespace {
 constexpr double kFreeYawRad = 75.0 * kPi / 180.0;
 constexpr double kFreePitchRad = 60.0 * kPi / 180.0;
 
+// Yaw (from +Y toward +X) and pitch (above the X-Y plane) of a direction.
+double YawOf(const Vec3& d) { return std::atan2(d.x(), d.y()); }
+double PitchOf(const Vec3& d) { return std::atan2(d.z(), std::hypot(d.x(), d.y())); }
+
 nlopt::algorithm GlobalAlgorithm(GlobalSearch search) {
   switch (search) {
     case GlobalSearch::kDirectL:
@@ -134,9 +138,8 @@ class Problem {
       if (per_camera() == 5) {
         // Yaw and pitch are searched as offsets from the direction to the middle of the flight.
         const Vec3 d = options_.view_center_m - p.position_m;
-        p.yaw_rad = std::remainder(std::atan2(d.x(), d.y()) + v[3], 2.0 * kPi);
-        p.pitch_rad = std::clamp(std::atan2(d.z(), std::hypot(d.x(), d.y())) + v[4],
-                                 -0.5 * kPi + 0.05, 0.5 * kPi - 0.05);
+        p.yaw_rad = std::remainder(YawOf(d) + v[3], 2.0 * kPi);
+        p.pitch_rad = std::clamp(PitchOf(d) + v[4], -0.5 * kPi + 0.05, 0.5 * kPi - 0.05);
         p.camera.pose = CameraPose::FromYawPitch(p.position_m, p.yaw_rad, p.pitch_rad);
       } else {
         const Vec3 d = options_.aim_point_m - p.position_m;
@@ -146,8 +149,8 @@ class Problem {
           out->push_back(p);
           continue;
         }
-        p.yaw_rad = std::atan2(d.x(), d.y());
-        p.pitch_rad = std::atan2(d.z(), std::hypot(d.x(), d.y()));
+        p.yaw_rad = YawOf(d);
+        p.pitch_rad = PitchOf(d);
         p.camera.pose = CameraPose::LookAt(p.position_m, options_.aim_point_m);
       }
       const Feasibility f = constraints_.CheckPosition(p.position_m);
