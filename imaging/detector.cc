@@ -702,16 +702,34 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
   // again from the fitted outline until it settles.
   Vec2 centre = c0;
   double radius = r0;
-  bool fitted = false;
-  for (int pass = 0; pass < 3; ++pass) {
-    Vec2 c;
-    double r = 0;
-    if (!fit_outline(centre, radius, &c, &r)) break;
-    const double moved = (c - centre).norm() + std::abs(r - radius);
-    centre = c;
-    radius = r;
-    fitted = true;
-    if (moved < 0.05) break;
+  auto settle = [&]() {
+    bool any = false;
+    for (int pass = 0; pass < 3; ++pass) {
+      Vec2 c;
+      double r = 0;
+      if (!fit_outline(centre, radius, &c, &r)) break;
+      const double moved = (c - centre).norm() + std::abs(r - radius);
+      centre = c;
+      radius = r;
+      any = true;
+      if (moved < 0.05) break;
+    }
+    return any;
+  };
+  bool fitted = settle();
+  if (!fitted) {
+    // A Hough circle off by a third of the radius (an edge the mask cut, a shaded limb) casts
+    // its rays from so far off centre that half of them start outside the ball. The coverage's
+    // own moments place the ball better: cast again from them once.
+    const Vec2 hough_centre = d.center_px;
+    const double hough_radius = d.radius_px;
+    moments();
+    const double shift = (d.center_px - c0).norm() + std::abs(d.radius_px - r0);
+    centre = d.center_px;
+    radius = d.radius_px;
+    d.center_px = hough_centre;
+    d.radius_px = hough_radius;
+    if (shift > 0.5 && radius > 0.5 * r0 && radius < 2.0 * r0) fitted = settle();
   }
   if (!fitted) {
     // The blob is there, but its outline cannot be told from a background of the ball's own

@@ -200,6 +200,39 @@ TEST(Detector, ABallOverANearlyMatchingBoxIsStillMeasured) {
   EXPECT_GE(measured, trials * 3 / 4);
 }
 
+// Seen from above and against the light, the ball's lower half is shaded to the wall's grey
+// (only its blue tells them apart). The circular Hough transform on its change mask then now
+// and then answers with a circle 1-3 px high and too large, from which half the outline's rays
+// start outside the ball; the outline is still placed, from the coverage's moments. (The paper
+// scene's camera P1 of a three-camera plan lost frame 8 of one throw in three so; the ball,
+// the wall and the pose here are that camera's.)
+TEST(Detector, ABallWhoseShadedHalfMatchesTheWallIsStillPlaced) {
+  Scene s;
+  s.camera.intrinsics = Intrinsics::Ideal(SensorOptions{});
+  s.camera.pose = CameraPose::FromYawPitch(Vec3(1.5, 3.5, 1.458), -156.8 * kPi / 180,
+                                           -20.96 * kPi / 180);
+  s.view = ImageView(cv::Mat(480, 752, CV_8UC3, cv::Scalar(126, 123, 123)));
+  s.background = s.view.image;
+  Renderer renderer(s.camera, s.view, RenderOptions{}, 2.0, 7);
+  BallDetector detector(s.background, DetectorOptions{}, s.camera.intrinsics);
+  Rng rng(61, 1);
+  const int trials = 200;
+  int found = 0;
+  for (int trial = 0; trial < trials; ++trial) {
+    const Vec3 x(rng.Symmetric(0.0005), 1.4394 + rng.Symmetric(0.0005), 0.1156 + rng.Symmetric(0.0005));
+    const auto truth = PredictSphere(s.camera, x, kRadius);
+    const Detection d = detector.Detect(renderer.Render({x}, kRadius, kYellow, rng));
+    if (d.status != DetectionStatus::kFound) {
+      ADD_FAILURE() << trial << ": " << ToString(d.status) << " at r " << truth->radius_px;
+      continue;
+    }
+    ++found;
+    EXPECT_LT((d.center_px - truth->center_px).norm(), 0.05) << trial;
+    EXPECT_LT(std::abs(d.radius_px - truth->radius_px), 0.05) << trial;
+  }
+  EXPECT_EQ(found, trials);
+}
+
 TEST(Detector, RefinedBeatsThePapersHoughOnAClutteredPlant) {
   const Scene s = MakeScene(true);
   DetectorOptions paper;
