@@ -183,34 +183,44 @@ ViewAssessment AssessView(const Camera& camera, int camera_index, const Vec3& x,
     const double inner = std::max(0.0, limb - 0.05 / camera.intrinsics.fx_px);
     const double beta = limb + 1.5 / camera.intrinsics.fx_px;
     constexpr int kRim = 8;
+    // kRim directions at `angle` from the centre ray, around it.
+    auto ring = [&](double angle) {
+      std::array<Vec3, kRim> dirs;
+      for (int j = 0; j < kRim; ++j) {
+        const double phi = 2.0 * kPi * j / kRim;
+        dirs[static_cast<size_t>(j)] =
+            std::cos(angle) * u + std::sin(angle) * (std::cos(phi) * e1 + std::sin(phi) * e2);
+      }
+      return dirs;
+    };
+    const std::array<Vec3, kRim> rim_dirs = ring(inner);
+    // Where the rim rays meet the ball's near side.
+    const double along = d * std::cos(inner);
+    const double across = d * std::sin(inner);
+    std::array<double, kRim> t_ball;
+    t_ball.fill(along - std::sqrt(std::max(0.0, radius_m * radius_m - across * across)));
+    std::array<bool, kRim> cut{};
+    world.OccludedMany(origin, rim_dirs, t_ball, cut);
     std::array<std::optional<Vec3>, kRim> covered;  // the colour of a nearer surface on the rim
-    for (int j = 0; j < kRim; ++j) {
-      const double phi = 2.0 * kPi * j / kRim;
-      const Vec3 dir =
-          std::cos(inner) * u + std::sin(inner) * (std::cos(phi) * e1 + std::sin(phi) * e2);
-      // Where this ray meets the ball's near side.
-      const double along = d * std::cos(inner);
-      const double across = d * std::sin(inner);
-      const double t_ball = along - std::sqrt(std::max(0.0, radius_m * radius_m - across * across));
-      if (!world.Occluded(origin, dir, t_ball)) continue;
-      if (const std::optional<WorldHit> near = world.Intersect(origin, dir, t_ball)) {
+    for (size_t j = 0; j < kRim; ++j) {
+      if (!cut[j]) continue;
+      if (const std::optional<WorldHit> near = world.Intersect(origin, rim_dirs[j], t_ball[j])) {
         const Vec3 colour = world.Shade(*near, light, scene.ambient);
         if (Distinct(ball, colour)) {
           a.hidden = true;
           return a;
         }
-        covered[static_cast<size_t>(j)] = colour;
+        covered[j] = colour;
       }
     }
+    std::array<std::optional<WorldHit>, kRim> outside;
+    world.IntersectMany(origin, ring(beta), outside);
     double information = 0.0;
     int distinct = 0;
     int brightness = 0;
-    for (int j = 0; j < kRim; ++j) {
-      const double phi = 2.0 * kPi * j / kRim;
-      const Vec3 dir = std::cos(beta) * u + std::sin(beta) * (std::cos(phi) * e1 + std::sin(phi) * e2);
-      const std::optional<WorldHit> hit = world.Intersect(origin, dir);
-      const Vec3 bg = covered[static_cast<size_t>(j)].value_or(
-          hit ? world.Shade(*hit, light, scene.ambient) : Vec3::Zero());
+    for (size_t j = 0; j < kRim; ++j) {
+      const std::optional<WorldHit>& hit = outside[j];
+      const Vec3 bg = covered[j].value_or(hit ? world.Shade(*hit, light, scene.ambient) : Vec3::Zero());
       const double bb = bg.squaredNorm();
       const double fb = ball.dot(bg);
       const double det = ff * bb - fb * fb;

@@ -21,11 +21,12 @@ PlantView RenderPlantView(const Camera& camera, std::shared_ptr<const World> wor
   const Vec3 l = light.normalized();
   const Vec3 origin = camera.pose.Center();
   std::vector<Vec3> dirs(static_cast<size_t>(in.width_px));
+  std::vector<std::optional<WorldHit>> hits(dirs.size());
   for (int v = 0; v < in.height_px; ++v) {
     auto* row = view.image.ptr<cv::Vec3b>(v);
     auto* depth = view.depth_m.ptr<float>(v);
     for (int u = 0; u < in.width_px; ++u) dirs[static_cast<size_t>(u)] = PixelRay(camera, u, v);
-    const std::vector<std::optional<WorldHit>> hits = world->IntersectMany(origin, dirs);
+    world->IntersectMany(origin, dirs, hits);
     for (int u = 0; u < in.width_px; ++u) {
       const std::optional<WorldHit>& hit = hits[static_cast<size_t>(u)];
       if (!hit) {

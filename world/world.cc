@@ -119,21 +119,56 @@ std::optional<WorldHit> World::Intersect(const Vec3& origin, const Vec3& dir, do
   return HitOf(rh, origin, dir, geometry_surface_);
 }
 
-std::vector<std::optional<WorldHit>> World::IntersectMany(const Vec3& origin,
-                                                          const std::vector<Vec3>& dirs) const {
+namespace {
+
+// Embree's stream buffers: on the stack for a ball's rim, on the heap for a row of pixels.
+template <class Ray>
+class RayBuffer {
+ public:
+  explicit RayBuffer(size_t n) : n_(n) {
+    if (n > kInline) heap_.resize(n);
+  }
+  Ray* data() { return n_ > kInline ? heap_.data() : inline_.data(); }
+  Ray& operator[](size_t i) { return data()[i]; }
+
+ private:
+  static constexpr size_t kInline = 16;
+  size_t n_;
+  std::array<Ray, kInline> inline_;
+  std::vector<Ray> heap_;
+};
+
+}  // namespace
+
+void World::IntersectMany(const Vec3& origin, std::span<const Vec3> dirs,
+                          std::span<std::optional<WorldHit>> out) const {
   THROWCAM_CHECK(committed_, "commit the world before casting rays");
+  THROWCAM_CHECK(out.size() == dirs.size(), "IntersectMany: out has", out.size(), "rows, dirs",
+                 dirs.size());
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-  std::vector<RTCRayHit> rays;
-  rays.reserve(dirs.size());
-  for (const Vec3& d : dirs) rays.push_back(MakeRayHit(origin, d, INFINITY));
-  rtcIntersect1M(embree_->scene, &context, rays.data(), static_cast<unsigned>(rays.size()),
+  RayBuffer<RTCRayHit> rays(dirs.size());
+  for (size_t i = 0; i < dirs.size(); ++i) rays[i] = MakeRayHit(origin, dirs[i], INFINITY);
+  rtcIntersect1M(embree_->scene, &context, rays.data(), static_cast<unsigned>(dirs.size()),
                  sizeof(RTCRayHit));
-  std::vector<std::optional<WorldHit>> out;
-  out.reserve(dirs.size());
-  for (size_t i = 0; i < dirs.size(); ++i) out.push_back(HitOf(rays[i], origin, dirs[i], geometry_surface_));
-  return out;
+  for (size_t i = 0; i < dirs.size(); ++i) out[i] = HitOf(rays[i], origin, dirs[i], geometry_surface_);
+}
+
+void World::OccludedMany(const Vec3& origin, std::span<const Vec3> dirs,
+                         std::span<const double> t_max, std::span<bool> out) const {
+  THROWCAM_CHECK(committed_, "commit the world before casting rays");
+  THROWCAM_CHECK(out.size() == dirs.size() && t_max.size() == dirs.size(),
+                 "OccludedMany: out has", out.size(), "rows, t_max", t_max.size(), "dirs",
+                 dirs.size());
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  RayBuffer<RTCRay> rays(dirs.size());
+  for (size_t i = 0; i < dirs.size(); ++i) rays[i] = MakeRay(origin, dirs[i], t_max[i]);
+  rtcOccluded1M(embree_->scene, &context, rays.data(), static_cast<unsigned>(dirs.size()),
+                sizeof(RTCRay));
+  for (size_t i = 0; i < dirs.size(); ++i) out[i] = rays[i].tfar < 0.0f;
 }
 
 bool World::Occluded(const Vec3& origin, const Vec3& dir, double t_max) const {

@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -56,12 +57,16 @@ class World {
   // The nearest surface along origin + t dir, 0 < t < t_max; `dir` a unit vector.
   std::optional<WorldHit> Intersect(const Vec3& origin, const Vec3& dir,
                                     double t_max = std::numeric_limits<double>::infinity()) const;
-  // Intersect for many rays from one origin at once (a row of pixels): Embree's coherent
-  // ray stream, several times faster per ray than one by one.
-  std::vector<std::optional<WorldHit>> IntersectMany(const Vec3& origin,
-                                                     const std::vector<Vec3>& dirs) const;
+  // Intersect for many rays from one origin at once (a row of pixels, a ball's rim): Embree's
+  // coherent ray stream, several times faster per ray than one by one. out[i] for dirs[i];
+  // precondition: out.size() == dirs.size().
+  void IntersectMany(const Vec3& origin, std::span<const Vec3> dirs,
+                     std::span<std::optional<WorldHit>> out) const;
   // Whether any surface lies along origin + t dir, 0 < t < t_max.
   bool Occluded(const Vec3& origin, const Vec3& dir, double t_max) const;
+  // Occluded for many rays from one origin (a coherent stream): out[i] for dirs[i], t_max[i].
+  void OccludedMany(const Vec3& origin, std::span<const Vec3> dirs, std::span<const double> t_max,
+                    std::span<bool> out) const;
   // The surface's colour at a hit, its texture applied (RGB 0-255, unlit).
   Vec3 Albedo(const WorldHit& hit) const;
   // Lit as the ball is: ambient plus Lambert toward `light` (unit, world frame).

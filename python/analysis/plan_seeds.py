@@ -61,6 +61,15 @@ def run_plan(base, seed, k, strategy, args):
     unpredicted = lost & ~predicted_lost & ~at_risk
     both = ~lost & ~np.isnan(model["predicted_error_mm"])
     ratio = float(np.mean(image["error_mm"][both]) / np.mean(model["predicted_error_mm"][both]))
+    # How far sampling alone moves that ratio: a bootstrap over the fresh throws.
+    throws = image["throw"]
+    ids = np.unique(throws)
+    measured = np.array([np.sum(image["error_mm"][both & (throws == t)]) for t in ids])
+    predicted = np.array([np.sum(model["predicted_error_mm"][both & (throws == t)]) for t in ids])
+    rng = np.random.default_rng(seed)
+    draws = rng.integers(0, ids.size, size=(400, ids.size))
+    boot = measured[draws].sum(axis=1) / predicted[draws].sum(axis=1)
+    ratio_lo, ratio_hi = (float(q) for q in np.percentile(boot, [2.5, 97.5]))
     row = {
         "study": base["name"], "seed": seed, "cameras": k, "strategy": strategy,
         "planned_mm": plan["total_error_mm"],
@@ -70,7 +79,7 @@ def run_plan(base, seed, k, strategy, args):
         "predicted_lost": int((lost & predicted_lost).sum()),
         "at_risk": int((lost & at_risk).sum()), "unpredicted": int(unpredicted.sum()),
         "expected_lost": float(np.sum(np.where(np.isnan(model["predicted_error_mm"]), 1.0, p))),
-        "error_ratio": ratio,
+        "error_ratio": ratio, "ratio_lo95": ratio_lo, "ratio_hi95": ratio_hi,
         "poses": " ".join("(%.3f %.3f %.3f)" % tuple(c["position_m"]) for c in plan["cameras"]),
     }
     frames = [{"study": base["name"], "seed": seed, "cameras": k, "strategy": strategy,
@@ -100,10 +109,10 @@ def main():
                 rows.append(row)
                 frames += lost
                 print("%s seed %d, %d %s: planned %.2f mm, measured %.2f mm, lost %d "
-                      "(unpredicted %d), error ratio %.2f" % (
+                      "(unpredicted %d), error ratio %.2f (95%%: %.2f-%.2f)" % (
                           row["study"], seed, k, strategy, row["planned_mm"],
                           row["measured_total_mm"], row["lost"], row["unpredicted"],
-                          row["error_ratio"]), flush=True)
+                          row["error_ratio"], row["ratio_lo95"], row["ratio_hi95"]), flush=True)
     os.makedirs(args.out, exist_ok=True)
     for name, table in (("plans.csv", rows), ("frames.csv", frames)):
         with open(os.path.join(args.out, name + ".tmp"), "w", newline="") as f:

@@ -68,6 +68,46 @@ TEST(World, RaysMeetAYawedBoxWhereSlabsSay) {
   EXPECT_GT(hits, 1000);
 }
 
+// The ray streams answer as the single rays do: small (on the stack) and large (on the heap).
+TEST(World, StreamsOfRaysAnswerAsSingleRays) {
+  const Vec3 center(0.4, 2.0, 0.3), size(0.5, 1.2, 0.8);
+  World world;
+  world.AddMesh(world.AddSurface({"box", Vec3(200, 90, 40), std::nullopt}),
+                BoxMesh(center, size, DegToRad(27.0)));
+  world.Commit();
+  Rng rng(4, 0);
+  for (size_t n : {size_t{8}, size_t{300}}) {
+    const Vec3 origin(rng.Uniform(-1, 1), rng.Uniform(-1, 0), rng.Uniform(-0.5, 1));
+    std::vector<Vec3> dirs(n);
+    std::vector<double> t_max(n);
+    for (size_t i = 0; i < n; ++i) {
+      dirs[i] = (center + Vec3(rng.Symmetric(0.5), rng.Symmetric(0.8), rng.Symmetric(0.6)) -
+                 origin).normalized();
+      t_max[i] = rng.Uniform(0.5, 3.5);
+    }
+    std::vector<std::optional<WorldHit>> hits(n);
+    world.IntersectMany(origin, dirs, hits);
+    std::unique_ptr<bool[]> occluded(new bool[n]);
+    world.OccludedMany(origin, dirs, t_max, std::span<bool>(occluded.get(), n));
+    int hit_count = 0;
+    int occluded_count = 0;
+    for (size_t i = 0; i < n; ++i) {
+      const std::optional<WorldHit> single = world.Intersect(origin, dirs[i]);
+      ASSERT_EQ(hits[i].has_value(), single.has_value()) << n << " " << i;
+      if (single) {
+        ++hit_count;
+        EXPECT_NEAR(hits[i]->t_m, single->t_m, 1e-6) << n << " " << i;
+        EXPECT_EQ(hits[i]->surface, single->surface);
+      }
+      EXPECT_EQ(occluded[i], world.Occluded(origin, dirs[i], t_max[i])) << n << " " << i;
+      occluded_count += occluded[i] ? 1 : 0;
+    }
+    EXPECT_GT(hit_count, 0);
+    EXPECT_GT(occluded_count, 0);
+    EXPECT_LT(occluded_count, static_cast<int>(n)) << "some rays end before the box";
+  }
+}
+
 TEST(World, CylindersAreCloseToTheirClosedFormAndTexturesAlternate) {
   CylinderSpec c;
   c.base_m = Vec3(0, 3, -1);
