@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
+#include "studies/image_header.h"
 #include "studies/study_error.h"
 
 namespace throwcam {
@@ -10,6 +11,17 @@ namespace throwcam {
 cv::Mat ReadImage(const std::string& path, int width_px, int height_px) {
   const SourceLocation where{path, 0, 0};
   if (!std::filesystem::exists(path)) throw InputError(where, "image file not found");
+  // The size first, from the header: a decoder allocates what the header declares.
+  const std::optional<ImageHeader> header = ReadImageHeader(path);
+  if (!header) {
+    throw InputError(where, "not a PNG, JPEG, BMP or PNM image (the formats throwcam reads)");
+  }
+  if (header->width_px != width_px || header->height_px != height_px) {
+    throw InputError(where, header->format + " image of " + std::to_string(header->width_px) +
+                                "x" + std::to_string(header->height_px) +
+                                " px, the camera's sensor is " + std::to_string(width_px) + "x" +
+                                std::to_string(height_px) + " (not decoded)");
+  }
   cv::Mat image;
   try {
     image = cv::imread(path, cv::IMREAD_COLOR);

@@ -2,6 +2,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "studies/image_header.h"
 #include "world/build.h"
 #include "world/generated_plant.h"
 #include "world/mesh_file.h"
@@ -11,12 +12,27 @@ namespace {
 
 std::string Quote(const std::string& s) { return "'" + s + "'"; }
 
+constexpr long long kMaxTexturePx = 8192;
+
 void LoadTexture(const Study& study, std::optional<TextureSpec>& texture, const std::string& at) {
   if (!texture || texture->pattern != TexturePattern::kImage) return;
   if (texture->file.empty()) {
     throw InputError(study.Where(at), "an image texture needs its 'file'");
   }
   const std::string path = study.PathInStudy(texture->file);
+  // The size first, from the header: a decoder allocates what the header declares.
+  const std::optional<ImageHeader> header = ReadImageHeader(path);
+  if (!header) {
+    throw InputError(study.Where(at + ".file"),
+                     "the texture " + path + " is not a PNG, JPEG, BMP or PNM image");
+  }
+  if (header->width_px > kMaxTexturePx || header->height_px > kMaxTexturePx) {
+    throw InputError(study.Where(at + ".file"),
+                     "the texture image " + path + " declares " + std::to_string(header->width_px) +
+                         " x " + std::to_string(header->height_px) + " px, more than " +
+                         std::to_string(kMaxTexturePx) + " x " + std::to_string(kMaxTexturePx) +
+                         " (not decoded)");
+  }
   cv::Mat image;
   try {
     image = cv::imread(path, cv::IMREAD_COLOR);
@@ -25,10 +41,6 @@ void LoadTexture(const Study& study, std::optional<TextureSpec>& texture, const 
   }
   if (image.empty()) {
     throw InputError(study.Where(at + ".file"), "cannot read the texture image " + path);
-  }
-  if (image.cols > 8192 || image.rows > 8192) {
-    throw InputError(study.Where(at + ".file"),
-                     "the texture image " + path + " is larger than 8192 x 8192 px");
   }
   auto pixels = std::make_shared<TextureImage>();
   pixels->width = image.cols;

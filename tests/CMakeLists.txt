@@ -8,11 +8,11 @@ throwcam_add_test(imaging_test
           imaging/pixel_coverage_test.cc
   DEPS throwcam::imaging opencv_core opencv_calib3d)
 throwcam_add_test(studies_test
-  SOURCES studies/study_loader_test.cc studies/calibration_file_test.cc
-  DEPS throwcam::studies opencv_core)
+  SOURCES studies/study_loader_test.cc studies/calibration_file_test.cc studies/image_header_test.cc
+  DEPS throwcam::studies opencv_core opencv_imgcodecs)
 throwcam_add_test(app_test
   SOURCES app/cli_test.cc app/prediction_cli_test.cc app/commands_test.cc
-  DEPS throwcam::core)
+  DEPS throwcam::core z)
 throwcam_add_test(planner_test
   SOURCES planner/grid_search_test.cc planner/pose_search_test.cc planner/objective_test.cc
   DEPS throwcam::planner)

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -45,6 +46,31 @@ inline RunResult RunThrowcam(const std::string& arguments) {
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = ReadFile(dir / "out");
   r.err = ReadFile(dir / "err");
+  return r;
+}
+
+// RunThrowcam in a child process of its own, so that the peak resident memory of what it ran
+// (getrusage of its children, in KiB) is this run's alone.
+inline RunResult RunThrowcamMeasured(const std::string& arguments, long* peak_rss_kb) {
+  const fs::path dir = fs::temp_directory_path() / ("throwcam_rss_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const pid_t child = fork();
+  if (child == 0) {
+    const RunResult r = RunThrowcam(arguments);
+    rusage usage{};
+    getrusage(RUSAGE_CHILDREN, &usage);
+    std::ofstream(dir / "rss") << usage.ru_maxrss;
+    std::ofstream(dir / "out") << r.out;
+    std::ofstream(dir / "err") << r.err;
+    _exit(r.exit_code);
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  RunResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = ReadFile(dir / "out");
+  r.err = ReadFile(dir / "err");
+  *peak_rss_kb = std::stol("0" + ReadFile(dir / "rss"));
   return r;
 }
 

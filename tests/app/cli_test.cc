@@ -1,10 +1,13 @@
 // Runs the throwcam executable as a user would.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <zlib.h>
 
 #include "tests/app/cli_support.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -157,7 +160,7 @@ TEST_F(Cli, TrackRejectsMissingFramesAndBadImages) {
   std::ofstream(images / "C1" / "5.png") << "not an image";
   r = RunThrowcam(track);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("5.png: cannot read the image"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("5.png: not a PNG, JPEG, BMP or PNM image"), std::string::npos) << r.err;
   fs::copy_file(images / "C1" / "background.png", images / "C1" / "5.png",
                 fs::copy_options::overwrite_existing);
   r = RunThrowcam(track + " --quiet");
@@ -165,6 +168,102 @@ TEST_F(Cli, TrackRejectsMissingFramesAndBadImages) {
   fs::remove_all(work_ / "t");
   EXPECT_EQ(RunThrowcam("track " + study + " --images " + (work_ / "none").string()).exit_code, 2);
   EXPECT_FALSE(fs::exists(work_ / "t"));
+}
+
+void BigEndian32(std::string& out, std::uint32_t v) {
+  for (int shift = 24; shift >= 0; shift -= 8) out += static_cast<char>((v >> shift) & 0xFF);
+}
+
+void PngChunk(std::string& out, const char* type, const std::string& data) {
+  BigEndian32(out, static_cast<std::uint32_t>(data.size()));
+  const std::string body = std::string(type, 4) + data;
+  out += body;
+  BigEndian32(out, static_cast<std::uint32_t>(
+                       crc32(0, reinterpret_cast<const Bytef*>(body.data()),
+                             static_cast<uInt>(body.size()))));
+}
+
+// A decompression bomb: a PNG whose header declares width x height px of RGB and whose image
+// data, zeros deflated, come to about 1/1000 of that (cut after `rows`).
+std::string PngBomb(std::uint32_t width, std::uint32_t height, std::uint32_t rows) {
+  std::string png = "\x89PNG\r\n\x1a\n";
+  std::string ihdr;
+  BigEndian32(ihdr, width);
+  BigEndian32(ihdr, height);
+  ihdr += std::string("\x08\x02\x00\x00\x00", 5);  // 8-bit RGB
+  PngChunk(png, "IHDR", ihdr);
+  z_stream z{};
+  deflateInit(&z, 9);
+  const std::string row(1 + 3 * static_cast<size_t>(width), '\0');
+  std::string idat;
+  std::string buffer(1 << 16, '\0');
+  for (std::uint32_t k = 0; k <= rows; ++k) {
+    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(row.data()));
+    z.avail_in = k < rows ? static_cast<uInt>(row.size()) : 0;
+    do {
+      z.next_out = reinterpret_cast<Bytef*>(buffer.data());
+      z.avail_out = static_cast<uInt>(buffer.size());
+      deflate(&z, k < rows ? Z_NO_FLUSH : Z_FINISH);
+      idat.append(buffer.data(), buffer.size() - z.avail_out);
+    } while (z.avail_out == 0);
+  }
+  deflateEnd(&z);
+  PngChunk(png, "IDAT", idat);
+  PngChunk(png, "IEND", "");
+  return png;
+}
+
+// The start of a baseline JPEG whose frame header declares width x height px.
+std::string JpegBomb(std::uint16_t width, std::uint16_t height) {
+  std::string j = "\xFF\xD8";
+  j += std::string("\xFF\xE0\x00\x10JFIF\x00\x01\x01\x00\x00\x01\x00\x01\x00\x00", 18);
+  j += std::string("\xFF\xC0\x00\x11\x08", 5);
+  j += static_cast<char>(height >> 8);
+  j += static_cast<char>(height & 0xFF);
+  j += static_cast<char>(width >> 8);
+  j += static_cast<char>(width & 0xFF);
+  j += std::string("\x03\x01\x22\x00\x02\x11\x01\x03\x11\x01", 10);
+  j += std::string(4096, '\0');
+  return j;
+}
+
+// A frame that declares 30000 x 30000 px (a 2.7 GB decode) in a file of a few megabytes, or a
+// JPEG of 20000 x 20000, is refused from its header: one line naming it, exit 2, nothing
+// written, and no more memory than a run that refuses a text file.
+TEST_F(Cli, TrackRefusesDecompressionBombsFromTheirHeaders) {
+  const std::string study = SmallScene(work_, 1);
+  const fs::path images = work_ / "rec";
+  ASSERT_EQ(
+      RunThrowcam("render " + study + " --camera C1 --quiet --out " + images.string()).exit_code,
+      0);
+  const fs::path out = work_ / "t";
+  const std::string track =
+      "track " + study + " --images " + images.string() + " --out " + out.string();
+  std::ofstream(images / "C1" / "3.png", std::ios::binary) << "not an image";
+  long baseline_kb = 0;
+  ASSERT_EQ(RunThrowcamMeasured(track, &baseline_kb).exit_code, 2);
+  std::ofstream(images / "C1" / "3.png", std::ios::binary) << PngBomb(30000, 30000, 2000);
+  ASSERT_GT(fs::file_size(images / "C1" / "3.png"), 100000u) << "a real bomb, not a header";
+  long png_kb = 0;
+  RunResult r = RunThrowcamMeasured(track, &png_kb);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("3.png: PNG image of 30000x30000 px, the camera's sensor is 752x480 "
+                       "(not decoded)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  std::ofstream(images / "C1" / "3.png", std::ios::binary) << JpegBomb(20000, 20000);
+  long jpeg_kb = 0;
+  r = RunThrowcamMeasured(track, &jpeg_kb);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("3.png: JPEG image of 20000x20000 px"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  // The bombs cost what refusing a text file costs (the executable and its libraries), and
+  // far less than the 300 MB bound; decoding them would take 2.7 GB and 1.2 GB.
+  EXPECT_LT(png_kb, baseline_kb + 20 * 1024) << png_kb << " KiB against " << baseline_kb;
+  EXPECT_LT(jpeg_kb, baseline_kb + 20 * 1024) << jpeg_kb << " KiB against " << baseline_kb;
+  EXPECT_LT(png_kb, 300 * 1024);
 }
 
 TEST_F(Cli, GridReportsFourPositionsAndRefusesAnInfeasibleProblem) {

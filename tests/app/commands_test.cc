@@ -101,7 +101,7 @@ TEST_F(Cli, AStudyFieldErrorFoundDuringARunNamesTheFieldAndRemovesTheCheckpoint)
   const int line = static_cast<int>(std::count(text.begin(), text.end(), '\n')) - 3;
   EXPECT_EQ(r.err.rfind(study.string() + ":" + std::to_string(line) + ":17: "
                         "'imaging.render.background' of camera 'C1': ", 0), 0u) << r.err;
-  EXPECT_NE(r.err.find("cannot read the image"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("not a PNG, JPEG, BMP or PNM image"), std::string::npos) << r.err;
   EXPECT_TRUE(Empty(runs)) << "a failed run leaves no output and no checkpoint";
   // A missing one is found by the loader, before any work.
   fs::remove(work_ / "bg-C3.png");

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "tests/app/cli_support.h"
@@ -190,6 +191,40 @@ TEST(StudyLoader, CamerasTakeIntrinsicsFromOpenCvCalibrationFiles) {
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()),
               (dir / "missing.yaml").string() + ": cannot open the calibration file");
+  }
+  std::filesystem::remove_all(dir);
+}
+
+// A texture image is sized from its header before it is decoded: one that declares more than
+// 8192 x 8192 px is refused at its field, however small the file.
+TEST(StudyLoader, TextureImagesAreBoundedFromTheirHeaders) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("throwcam_texture_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  ASSERT_TRUE(cv::imwrite((dir / "wall.png").string(), cv::Mat(16, 16, CV_8UC3, cv::Scalar(90, 100, 110))));
+  std::ofstream(dir / "plant.yaml")
+      << "floor:\n  z_m: -1.0\n  color_rgb: [120, 120, 125]\n"
+         "  texture: {pattern: image, file: wall.png, scale_m: 1.0}\n";
+  std::string text = PaperSceneText();
+  const size_t at = text.find("plant_file: ");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, text.find('\n', at) - at, "plant_file: plant.yaml");
+  std::ofstream(dir / "study.yaml") << text;
+  const LoadedStudy loaded = LoadStudy((dir / "study.yaml").string());
+  EXPECT_TRUE(loaded.study.world != nullptr);
+  // 9000 x 9000 px of RGB declared in a header of 33 bytes.
+  std::string png = "\x89PNG\r\n\x1a\n";
+  png += std::string("\0\0\0\x0dIHDR\0\0\x23\x28\0\0\x23\x28\x08\x02\0\0\0\0\0\0\0", 25);
+  std::ofstream(dir / "wall.png", std::ios::binary) << png;
+  try {
+    LoadStudy((dir / "study.yaml").string());
+    ADD_FAILURE() << "loaded";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("plant.yaml:4:"), std::string::npos) << message;
+    EXPECT_NE(message.find("wall.png declares 9000 x 9000 px, more than 8192 x 8192 (not decoded)"),
+              std::string::npos)
+        << message;
   }
   std::filesystem::remove_all(dir);
 }
