@@ -11,6 +11,11 @@ void AddStudyArgs(CLI::App& cmd, StudyArgs& args) {
   cmd.add_option("study", args.study, "study file (YAML)")->required();
   AddOut(cmd, args.out);
   AddQuiet(cmd, args.quiet);
+  cmd.add_option("--max-work", args.max_work,
+                 "camera frames (throws x frames x cameras) the study may ask for; a study "
+                 "asking for more is refused before it starts")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
 }
 
 void AddOut(CLI::App& cmd, std::string& out) {
@@ -75,8 +80,10 @@ std::vector<std::string> CameraNames(const Study& study, const std::string& list
   return all;
 }
 
-LoadedStudy LoadForCommand(const StudyArgs& args) {
+LoadedStudy LoadForCommand(const StudyArgs& args, const std::string& command) {
   LoadedStudy loaded = LoadStudy(args.study);
+  // simulate flies the throws; no camera watches them.
+  CheckWork(loaded.study, args.max_work, "--max-work ", command != "simulate");
   if (!args.quiet) {
     for (const std::string& w : loaded.warnings) std::cerr << w << "\n";
   }
@@ -89,7 +96,7 @@ std::filesystem::path DefaultOutput(const Study& study, const std::string& comma
 
 CommandRun::CommandRun(const StudyArgs& args, const std::string& command)
     : quiet_(args.quiet),
-      loaded_(LoadForCommand(args)),
+      loaded_(LoadForCommand(args, command)),
       out_(args.out.empty() ? DefaultOutput(loaded_.study, command)
                             : std::filesystem::path(args.out)),
       progress_(args.quiet) {}

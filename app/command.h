@@ -14,6 +14,7 @@
 #include "app/terminal_progress.h"
 #include "core/enum_names.h"
 #include "imaging/sensor_kind.h"
+#include "studies/study_work.h"
 #include "studies/study_loader.h"
 
 namespace throwcam {
@@ -31,6 +32,7 @@ struct StudyArgs {
   std::string study;
   std::string out;  // empty: runs/<study name>/<command>
   bool quiet = false;
+  double max_work = kDefaultMaxWork;  // camera frames the study may ask for (--max-work)
 };
 
 // The common options, each registered here once.
@@ -67,7 +69,7 @@ std::vector<std::string> SplitList(const std::string& list);
 std::vector<std::string> CameraNames(const Study& study, const std::string& list);
 
 // Loads the study (its warnings to stderr unless quiet).
-LoadedStudy LoadForCommand(const StudyArgs& args);
+LoadedStudy LoadForCommand(const StudyArgs& args, const std::string& command);
 std::filesystem::path DefaultOutput(const Study& study, const std::string& command);
 
 // The skeleton of a study command's run: the study loaded, the output folder under way, the

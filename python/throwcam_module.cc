@@ -14,6 +14,7 @@
 #include "prediction/bilstm.h"
 #include "studies/study_loader.h"
 #include "workflows/grid_run.h"
+#include "studies/study_work.h"
 #include "workflows/observe.h"
 #include "workflows/plan.h"
 #include "workflows/planning.h"
@@ -113,14 +114,17 @@ py::object FromYaml(const YAML::Node& n) {
   return py::str(s);
 }
 
-PyStudy LoadStudyArg(const py::object& source) {
+PyStudy LoadStudyArg(const py::object& source, double max_work) {
+  LoadedStudy loaded;
   if (py::isinstance<py::dict>(source)) {
     YAML::Emitter out;
     out << ToYaml(source);
-    return {LoadStudyFromString(std::string(out.c_str()) + "\n", "<study dict>")};
+    loaded = LoadStudyFromString(std::string(out.c_str()) + "\n", "<study dict>");
+  } else {
+    loaded = LoadStudy(py::str(source).cast<std::string>());
   }
-  const std::string path = py::str(source).cast<std::string>();
-  return {LoadStudy(path)};
+  CheckWork(loaded.study, max_work, "max_work=");
+  return {std::move(loaded)};
 }
 
 std::vector<ObservedCamera> CamerasArg(const Study& study, const py::object& cameras) {
@@ -486,9 +490,10 @@ PYBIND11_MODULE(throwcam, m) {
            "every parameter after defaults, as a dict load_study accepts")
       .def("__repr__", [](const PyStudy& s) { return "<throwcam.Study '" + s.study().name + "'>"; });
 
-  m.def("load_study", &LoadStudyArg, py::arg("source"),
+  m.def("load_study", &LoadStudyArg, py::arg("source"), py::arg("max_work") = kDefaultMaxWork,
         "A study from a YAML file's path or from a dict of its sections; InputError with "
-        "file:line:col and the field at fault otherwise.");
+        "file:line:col and the field at fault otherwise, or when it asks for more than max_work "
+        "camera frames (throws x frames x cameras).");
   m.def("simulate", &PySimulate, py::arg("study"),
         "Fly the study's throws: one row per frame (throw, frame, t_s, position_m, "
         "velocity_m_s) and each throw's catch-plane crossing.");

@@ -65,3 +65,14 @@ def test_bad_observed_positions(throwcam, scene):
         throwcam.predict(scene, np.zeros((12, 3)), models=["oracle"])
     with pytest.raises(throwcam.InputError):
         throwcam.predict(scene, np.zeros((12, 3)), models=["bilstm"], model_file="/nonexistent.pt")
+
+
+def test_a_study_asking_for_too_much_work_is_refused_until_max_work_lifts_it(throwcam, scene):
+    d = scene.to_dict()
+    d["launch"]["throws"] = 10000000
+    with pytest.raises(throwcam.InputError) as e:
+        throwcam.load_study(d)
+    assert one_line(e).endswith(
+        "'launch.throws': 10000000 throws x 17 frames x 4 cameras = 6.8e+08 camera frames, "
+        "more than the limit of 1e+08 (max_work=680000000 lifts it)")
+    assert throwcam.load_study(d, max_work=7e8).to_dict()["launch"]["throws"] == 10000000

@@ -266,6 +266,28 @@ TEST_F(Cli, TrackRefusesDecompressionBombsFromTheirHeaders) {
   EXPECT_LT(png_kb, 300 * 1024);
 }
 
+// A study that asks for more camera frames than --max-work is refused before any work: one
+// line, exit 2, no output folder.
+TEST_F(Cli, AStudyAskingForTooMuchWorkIsRefusedUntilTheFlagLiftsIt) {
+  std::string text = ReadFile(SmallScene(work_, 1));
+  text.replace(text.find("throws: 1\n"), 10, "throws: 10000000\n");
+  const fs::path study = work_ / "huge.yaml";
+  std::ofstream(study) << text;
+  const fs::path out = work_ / "o";
+  RunResult r = RunThrowcam("observe " + study.string() + " --sensor analytic --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("'launch.throws': 10000000 throws x 17 frames x 4 cameras = 6.8e+08 camera "
+                       "frames, more than the limit of 1e+08 (--max-work 680000000 lifts it)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  // Lifted, the same study loads and is refused only by what else is wrong with the command.
+  r = RunThrowcam("observe " + study.string() + " --max-work 7e8 --cameras C9 --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no camera named 'C9'"), std::string::npos) << r.err;
+}
+
 TEST_F(Cli, GridReportsFourPositionsAndRefusesAnInfeasibleProblem) {
   const std::string study = SmallScene(work_, 2);
   const RunResult ok = RunThrowcam("grid " + study + " --quiet --out " + (work_ / "g").string());

@@ -9,6 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "studies/study_work.h"
 #include "tests/app/cli_support.h"
 
 namespace throwcam {
@@ -227,6 +228,34 @@ TEST(StudyLoader, TextureImagesAreBoundedFromTheirHeaders) {
         << message;
   }
   std::filesystem::remove_all(dir);
+}
+
+// The work a study asks for is throws x frames x cameras, for its launch and for its
+// prediction dataset; over the limit, the error names the field, the figure and the flag.
+TEST(StudyWork, CountsCameraFramesAndNamesTheFlagThatLiftsTheLimit) {
+  std::string text = Replace(PaperSceneText(), "  throws: 50", "  throws: 3000000");
+  const Study study = LoadStudyFromString(text, "big.yaml").study;
+  ASSERT_EQ(study.cameras.size(), 4u);
+  const StudyWork w = WorkOf(study);
+  EXPECT_DOUBLE_EQ(w.launch, 3000000.0 * study.capture.frames * 4);
+  const double observing = study.prediction.cameras.empty()
+                               ? 4.0
+                               : static_cast<double>(study.prediction.cameras.size());
+  EXPECT_DOUBLE_EQ(w.prediction, (study.prediction.throws + study.prediction.TestThrows()) *
+                                     static_cast<double>(study.capture.frames) * observing);
+  EXPECT_EQ(w.field, "launch.throws");
+  EXPECT_DOUBLE_EQ(WorkOf(study, false).launch, 3000000.0 * study.capture.frames);
+  EXPECT_NO_THROW(CheckWork(study, 3e8, "--max-work "));
+  try {
+    CheckWork(study, 1e8, "--max-work ");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    const std::string at = ":" + std::to_string(study.Where("launch.throws").line) + ":";
+    EXPECT_EQ(std::string(e.what()),
+              "big.yaml" + at + "11: 'launch.throws': 3000000 throws x 17 frames x 4 cameras = "
+              "2.04e+08 camera frames, more than the limit of 1e+08 (--max-work 204000000 lifts it)");
+  }
+  EXPECT_NO_THROW(CheckWork(study, 1e8, "--max-work ", false)) << "5.1e7 frames, no cameras";
 }
 
 TEST(StudyLoader, UnreadableFile) {
