@@ -288,6 +288,36 @@ TEST_F(Cli, AStudyAskingForTooMuchWorkIsRefusedUntilTheFlagLiftsIt) {
   EXPECT_NE(r.err.find("no camera named 'C9'"), std::string::npos) << r.err;
 }
 
+// simulate and observe stream their rows: their peak memory at 10^5 throws is that at 10^3
+// (each run measured alone in a child process; a ratio, not a timing). Under the sanitizers
+// memory is the sanitizers' (ASan's quarantine grows with what is freed), so Release only.
+TEST_F(Cli, PeakMemoryDoesNotGrowWithTheThrows) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "peak memory under a sanitizer is the sanitizer's";
+#endif
+  const std::string text = ReadFile(SmallScene(work_, 1));
+  auto peak = [&](int throws, const std::string& command) {
+    std::string t = text;
+    t.replace(t.find("throws: 1\n"), 10, "throws: " + std::to_string(throws) + "\n");
+    const fs::path study = work_ / ("s" + std::to_string(throws) + ".yaml");
+    std::ofstream(study) << t;
+    const fs::path out = work_ / "o";
+    long kb = 0;
+    const RunResult r =
+        RunThrowcamMeasured(command + " " + study.string() + " --quiet --out " + out.string(), &kb);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(out / "summary.json"));
+    fs::remove_all(out);
+    return static_cast<double>(kb);
+  };
+  for (const std::string command : {"simulate", "observe --sensor analytic --cameras C1"}) {
+    const double small = peak(1000, command);
+    const double large = peak(100000, command);
+    EXPECT_LT(large, 1.1 * small) << command << ": " << large << " KiB at 10^5 throws, " << small
+                                  << " KiB at 10^3";
+  }
+}
+
 TEST_F(Cli, GridReportsFourPositionsAndRefusesAnInfeasibleProblem) {
   const std::string study = SmallScene(work_, 2);
   const RunResult ok = RunThrowcam("grid " + study + " --quiet --out " + (work_ / "g").string());
