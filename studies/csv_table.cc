@@ -22,22 +22,44 @@ std::vector<std::string> SplitFields(const std::string& line) {
   return out;
 }
 
+// One line into `line`, reading at most max_bytes + 1 bytes of it: false at the end of the
+// file; InputError at the line when it is longer than max_bytes.
+bool ReadLine(std::istream& in, std::string& line, size_t max_bytes, const std::string& file,
+              int number) {
+  line.clear();
+  for (int c = in.get(); c != EOF; c = in.get()) {
+    if (c == '\n') return true;
+    if (line.size() == max_bytes) {
+      throw InputError(SourceLocation{file, number, static_cast<int>(max_bytes) + 1},
+                       "line longer than " + std::to_string(max_bytes) +
+                           " bytes: not a CSV file throwcam reads");
+    }
+    line += static_cast<char>(c);
+  }
+  return !line.empty();
+}
+
 }  // namespace
 
-CsvTable CsvTable::Read(const std::filesystem::path& path) {
+CsvTable CsvTable::Read(const std::filesystem::path& path, const CsvLimits& limits) {
   CsvTable t;
   t.file_ = path.string();
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(SourceLocation{t.file_, 0, 0}, "cannot read this file");
   std::string line;
-  if (!std::getline(in, line) || line.empty()) {
+  if (!ReadLine(in, line, limits.max_line_bytes, t.file_, 1) || line.empty()) {
     throw InputError(SourceLocation{t.file_, 1, 1}, "empty file: a CSV header row is expected");
   }
   t.header_ = SplitFields(line);
   int number = 1;
-  while (std::getline(in, line)) {
+  while (ReadLine(in, line, limits.max_line_bytes, t.file_, number + 1)) {
     ++number;
     if (line.empty() || line == "\r") continue;
+    if (t.rows_.size() == limits.max_rows) {
+      throw InputError(SourceLocation{t.file_, number, 1},
+                       "more than " + std::to_string(limits.max_rows) +
+                           " rows, the most a CSV input may hold");
+    }
     std::vector<std::string> fields = SplitFields(line);
     if (fields.size() != t.header_.size()) {
       throw InputError(SourceLocation{t.file_, number, 1},

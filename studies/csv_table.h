@@ -10,11 +10,18 @@
 
 namespace throwcam {
 
+// What a CSV input may hold: throwcam's rows are a few hundred bytes, and a table is held in
+// memory (about 0.5 KB a row), so a longer line or more rows is refused as it is met.
+struct CsvLimits {
+  size_t max_line_bytes = 64 << 10;
+  size_t max_rows = 4000000;  // 235000 throws of 17 frames
+};
+
 class CsvTable {
  public:
-  // Throws InputError when the file cannot be read, is empty, or a row has the wrong number of
-  // fields.
-  static CsvTable Read(const std::filesystem::path& path);
+  // Throws InputError when the file cannot be read, is empty, a row has the wrong number of
+  // fields, or a line or the row count goes over `limits` (before it is read whole).
+  static CsvTable Read(const std::filesystem::path& path, const CsvLimits& limits = {});
 
   size_t rows() const { return rows_.size(); }
   // Index of a column; InputError naming the file when it is missing.
