@@ -263,7 +263,9 @@ TEST_F(Cli, TrackRefusesDecompressionBombsFromTheirHeaders) {
   // far less than the 300 MB bound; decoding them would take 2.7 GB and 1.2 GB.
   EXPECT_LT(png_kb, baseline_kb + 20 * 1024) << png_kb << " KiB against " << baseline_kb;
   EXPECT_LT(jpeg_kb, baseline_kb + 20 * 1024) << jpeg_kb << " KiB against " << baseline_kb;
-  EXPECT_LT(png_kb, 300 * 1024);
+#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+  EXPECT_LT(png_kb, 300 * 1024) << "(under a sanitizer the baseline is the sanitizer's)";
+#endif
 }
 
 // A study that asks for more camera frames than --max-work is refused before any work: one
