@@ -5,6 +5,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <optional>
+#include <tuple>
 #include <vector>
 
 #include "core/check.h"
@@ -557,7 +558,9 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
     }
   }
 
-  auto moments = [&]() {
+  // The coverage's centroid and the radius of its area, near the first guess; none when the
+  // window holds too little coverage.
+  auto coverage_moments = [&]() -> std::optional<std::pair<Vec2, double>> {
     double m00 = 0;
     double m10 = 0;
     double m01 = 0;
@@ -572,9 +575,11 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
         m01 += c[x] * p.y();
       }
     }
-    if (m00 <= 0.5) return;
-    d.center_px = Vec2(m10 / m00, m01 / m00);
-    d.radius_px = std::sqrt(m00 / kPi);
+    if (m00 <= 0.5) return std::nullopt;
+    return std::pair(Vec2(m10 / m00, m01 / m00), std::sqrt(m00 / kPi));
+  };
+  auto moments = [&]() {
+    if (const auto m = coverage_moments()) std::tie(d.center_px, d.radius_px) = *m;
   };
 
   // Whether the outline found accounts for the ball: just outside it, the coverage must be
@@ -721,15 +726,11 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
     // A Hough circle off by a third of the radius (an edge the mask cut, a shaded limb) casts
     // its rays from so far off centre that half of them start outside the ball. The coverage's
     // own moments place the ball better: cast again from them once.
-    const Vec2 hough_centre = d.center_px;
-    const double hough_radius = d.radius_px;
-    moments();
-    const double shift = (d.center_px - c0).norm() + std::abs(d.radius_px - r0);
-    centre = d.center_px;
-    radius = d.radius_px;
-    d.center_px = hough_centre;
-    d.radius_px = hough_radius;
-    if (shift > 0.5 && radius > 0.5 * r0 && radius < 2.0 * r0) fitted = settle();
+    if (const auto m = coverage_moments()) {
+      std::tie(centre, radius) = *m;
+      const double shift = (centre - c0).norm() + std::abs(radius - r0);
+      if (shift > 0.5 && radius > 0.5 * r0 && radius < 2.0 * r0) fitted = settle();
+    }
   }
   if (!fitted) {
     // The blob is there, but its outline cannot be told from a background of the ball's own
