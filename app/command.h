@@ -14,8 +14,8 @@
 #include "app/terminal_progress.h"
 #include "core/enum_names.h"
 #include "imaging/sensor_kind.h"
-#include "studies/study_work.h"
 #include "studies/study_loader.h"
+#include "studies/study_work.h"
 
 namespace throwcam {
 

@@ -29,14 +29,16 @@ StudyWork WorkOf(const Study& study, bool observed) {
   const double observing = study.prediction.cameras.empty()
                                ? cameras
                                : static_cast<double>(study.prediction.cameras.size());
+  const double prediction_throws =
+      static_cast<double>(study.prediction.throws) + study.prediction.TestThrows();
   w.launch = static_cast<double>(study.launch.throws) * frames * cameras;
   // The prediction dataset is made by cameras watching its throws (dataset, evaluate).
-  w.prediction =
-      observed ? (static_cast<double>(study.prediction.throws) + study.prediction.TestThrows()) *
-                     frames * observing
-               : 0.0;
+  w.prediction = observed ? prediction_throws * frames * observing : 0.0;
   w.camera_frames = std::max(w.launch, w.prediction);
-  w.field = w.launch >= w.prediction ? "launch.throws" : "prediction.throws";
+  const bool launch = w.launch >= w.prediction;
+  w.field = launch ? "launch.throws" : "prediction.throws";
+  w.throws = launch ? study.launch.throws : prediction_throws;
+  w.cameras = launch ? cameras : observing;
   return w;
 }
 
@@ -44,19 +46,13 @@ void CheckWork(const Study& study, double max_camera_frames, const std::string& 
                bool observed) {
   const StudyWork w = WorkOf(study, observed);
   if (w.camera_frames <= max_camera_frames) return;
-  const bool launch = w.field == "launch.throws";
-  const double throws = launch ? study.launch.throws
-                               : study.prediction.throws + study.prediction.TestThrows();
-  const double cameras = launch || !observed || study.prediction.cameras.empty()
-                             ? Cameras(study, observed)
-                             : static_cast<double>(study.prediction.cameras.size());
   char text[400];
-  const std::string by_cameras = observed ? Format(" x %.0f cameras", cameras) : "";
+  const std::string by_cameras = observed ? Format(" x %.0f cameras", w.cameras) : "";
   std::snprintf(text, sizeof(text),
                 "'%s': %.0f throws x %d frames%s = %.3g %sframes, more than the limit of %.3g "
                 "(%s%.0f lifts it)",
-                w.field.c_str(), throws, study.capture.frames, by_cameras.c_str(), w.camera_frames,
-                observed ? "camera " : "", max_camera_frames, flag.c_str(),
+                w.field.c_str(), w.throws, study.capture.frames, by_cameras.c_str(),
+                w.camera_frames, observed ? "camera " : "", max_camera_frames, flag.c_str(),
                 std::ceil(w.camera_frames));
   throw InputError(study.Where(w.field), text);
 }

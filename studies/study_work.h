@@ -17,6 +17,8 @@ struct StudyWork {
   double launch = 0.0;         // launch.throws x capture.frames x cameras
   double prediction = 0.0;     // (prediction.throws + the largest test set) x frames x its cameras
   std::string field;           // the field that asks for the larger: launch.throws, prediction.throws
+  double throws = 0.0;         // and its factors: throws, cameras (frames are capture.frames)
+  double cameras = 0.0;
 };
 
 // `observed`: whether cameras watch the throws (false: one per throw, as for simulate).
