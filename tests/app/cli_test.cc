@@ -271,12 +271,9 @@ TEST_F(Cli, TrackRefusesDecompressionBombsFromTheirHeaders) {
 // A study that asks for more camera frames than --max-work is refused before any work: one
 // line, exit 2, no output folder.
 TEST_F(Cli, AStudyAskingForTooMuchWorkIsRefusedUntilTheFlagLiftsIt) {
-  std::string text = ReadFile(SmallScene(work_, 1));
-  text.replace(text.find("throws: 1\n"), 10, "throws: 10000000\n");
-  const fs::path study = work_ / "huge.yaml";
-  std::ofstream(study) << text;
+  const std::string study = SmallScene(work_, 10000000);
   const fs::path out = work_ / "o";
-  RunResult r = RunThrowcam("observe " + study.string() + " --sensor analytic --out " + out.string());
+  RunResult r = RunThrowcam("observe " + study + " --sensor analytic --out " + out.string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("'launch.throws': 10000000 throws x 17 frames x 4 cameras = 6.8e+08 camera "
                        "frames, more than the limit of 1e+08 (--max-work 680000000 lifts it)"),
@@ -285,7 +282,7 @@ TEST_F(Cli, AStudyAskingForTooMuchWorkIsRefusedUntilTheFlagLiftsIt) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_FALSE(fs::exists(out));
   // Lifted, the same study loads and is refused only by what else is wrong with the command.
-  r = RunThrowcam("observe " + study.string() + " --max-work 7e8 --cameras C9 --out " + out.string());
+  r = RunThrowcam("observe " + study + " --max-work 7e8 --cameras C9 --out " + out.string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("no camera named 'C9'"), std::string::npos) << r.err;
 }
@@ -297,16 +294,12 @@ TEST_F(Cli, PeakMemoryDoesNotGrowWithTheThrows) {
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
   GTEST_SKIP() << "peak memory under a sanitizer is the sanitizer's";
 #endif
-  const std::string text = ReadFile(SmallScene(work_, 1));
   auto peak = [&](int throws, const std::string& command) {
-    std::string t = text;
-    t.replace(t.find("throws: 1\n"), 10, "throws: " + std::to_string(throws) + "\n");
-    const fs::path study = work_ / ("s" + std::to_string(throws) + ".yaml");
-    std::ofstream(study) << t;
+    const std::string study = SmallScene(work_, throws);
     const fs::path out = work_ / "o";
     long kb = 0;
     const RunResult r =
-        RunThrowcamMeasured(command + " " + study.string() + " --quiet --out " + out.string(), &kb);
+        RunThrowcamMeasured(command + " " + study + " --quiet --out " + out.string(), &kb);
     EXPECT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(fs::exists(out / "summary.json"));
     fs::remove_all(out);
