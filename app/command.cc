@@ -46,6 +46,13 @@ CLI::Option* AddCheckpointEvery(CLI::App& cmd, int& every, const std::string& un
       ->capture_default_str();
 }
 
+void AddShard(CLI::App& cmd, std::string& shard, const std::string& unit) {
+  cmd.add_option("--shard", shard,
+                 "i/N: run only the i-th of N parts of the " + unit +
+                     " (0 <= i < N), into <command>-shard-i-of-N; join the N folders with "
+                     "'throwcam merge'");
+}
+
 void AddSensor(CLI::App& cmd, SensorKind& sensor) {
   AddEnum(cmd, "--sensor", sensor,
           "image (render + detect every frame) or analytic (the calibrated noise model)");

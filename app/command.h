@@ -42,6 +42,8 @@ void AddQuiet(CLI::App& cmd, bool& quiet);
 void AddThreads(CLI::App& cmd, int& threads);
 void AddResume(CLI::App& cmd, bool& resume);
 CLI::Option* AddCheckpointEvery(CLI::App& cmd, int& every, const std::string& unit);
+// --shard i/N: this machine's part of a job split over N (its text, for ParseShard).
+void AddShard(CLI::App& cmd, std::string& shard, const std::string& unit);
 
 // An option that takes one of an enum's names.
 template <NamedEnum E>

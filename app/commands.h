@@ -10,6 +10,7 @@
 #include "workflows/grid_run.h"
 #include "workflows/observe.h"
 #include "workflows/plan.h"
+#include "workflows/shard.h"
 #include "workflows/simulate.h"
 #include "workflows/subsets.h"
 
@@ -39,9 +40,10 @@ Command ParamsCommand();
 // committed). With `rows` false the per-throw tables are left out (the report keeps summaries).
 SimulateSummary WriteSimulate(OutputDir& out, const Study& study, const ProgressFn& progress,
                               bool rows);
+// With `shard`, also the shard's shard.csv (options.first_throw, options.throws: its block).
 ObserveSummary WriteObserve(OutputDir& out, const Study& study,
                             const std::vector<std::string>& cameras, const ObserveOptions& options,
-                            bool rows);
+                            bool rows, bool shard = false);
 void WriteGrid(OutputDir& out, const Study& study, const GridRun& run, double wall_s);
 void WritePlan(OutputDir& out, const Study& study, const PlanResult& plan);
 // plan.csv: camera,x_m,y_m,z_m,yaw_deg,pitch_deg.
@@ -54,5 +56,18 @@ void WriteTraining(OutputDir& out, const Study& study, const PredictionDataset& 
                    const Training& training, double wall_s);
 void WriteEvaluation(OutputDir& out, const Study& study, const Evaluation& evaluation,
                      double wall_s);
+
+// A shard's shard.yaml beside its command's files and its shard.csv (workflows/shard.h); and
+// "shard 0/2 of observe: throws 0-4 of 10 ..." on stdout unless quiet.
+void WriteShardInfo(OutputDir& out, const ShardInfo& info, bool quiet, const std::string& items);
+
+// The joiners of `merge` (merge.cc), one per command that can be split: each writes into `out`
+// (not committed) exactly what one run of the command writes, timings aside, and prints what
+// it prints unless quiet.
+void MergeGrid(const ShardSet& set, OutputDir& out, bool quiet);
+void MergeObserve(const ShardSet& set, OutputDir& out, bool quiet);
+void MergeDataset(const ShardSet& set, OutputDir& out, bool quiet);
+void MergeCheckModel(const ShardSet& set, OutputDir& out, bool quiet);
+void MergeCalibrateNoise(const ShardSet& set, OutputDir& out, bool quiet);
 
 }  // namespace throwcam

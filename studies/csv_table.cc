@@ -1,14 +1,13 @@
 #include "studies/csv_table.h"
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 namespace throwcam {
 namespace {
 
-std::vector<std::string> SplitFields(const std::string& line) {
-  std::vector<std::string> out;
+void SplitFields(const std::string& line, std::vector<std::string>& out) {
+  out.clear();
   std::string field;
   for (char c : line) {
     if (c == ',') {
@@ -19,7 +18,6 @@ std::vector<std::string> SplitFields(const std::string& line) {
     }
   }
   out.push_back(field);
-  return out;
 }
 
 // One line into `line`, reading at most max_bytes + 1 bytes of it: false at the end of the
@@ -39,59 +37,24 @@ bool ReadLine(std::istream& in, std::string& line, size_t max_bytes, const std::
   return !line.empty();
 }
 
-}  // namespace
-
-CsvTable CsvTable::Read(const std::filesystem::path& path, const CsvLimits& limits) {
-  CsvTable t;
-  t.file_ = path.string();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(SourceLocation{t.file_, 0, 0}, "cannot read this file");
-  std::string line;
-  if (!ReadLine(in, line, limits.max_line_bytes, t.file_, 1) || line.empty()) {
-    throw InputError(SourceLocation{t.file_, 1, 1}, "empty file: a CSV header row is expected");
-  }
-  t.header_ = SplitFields(line);
-  int number = 1;
-  while (ReadLine(in, line, limits.max_line_bytes, t.file_, number + 1)) {
-    ++number;
-    if (line.empty() || line == "\r") continue;
-    if (t.rows_.size() == limits.max_rows) {
-      throw InputError(SourceLocation{t.file_, number, 1},
-                       "more than " + std::to_string(limits.max_rows) +
-                           " rows, the most a CSV input may hold");
-    }
-    std::vector<std::string> fields = SplitFields(line);
-    if (fields.size() != t.header_.size()) {
-      throw InputError(SourceLocation{t.file_, number, 1},
-                       "row has " + std::to_string(fields.size()) + " fields, the header " +
-                           std::to_string(t.header_.size()));
-    }
-    t.rows_.push_back(std::move(fields));
-    t.lines_.push_back(number);
-  }
-  return t;
+bool HasName(const std::vector<std::string>& header, const std::string& name) {
+  return std::find(header.begin(), header.end(), name) != header.end();
 }
 
-bool CsvTable::HasColumn(const std::string& name) const {
-  for (const std::string& h : header_)
-    if (h == name) return true;
-  return false;
+size_t FindColumn(const std::vector<std::string>& header, const std::string& name,
+                  const std::string& file) {
+  const auto it = std::find(header.begin(), header.end(), name);
+  if (it != header.end()) return static_cast<size_t>(it - header.begin());
+  throw InputError(SourceLocation{file, 1, 1}, "no column '" + name + "' in the header");
 }
 
-size_t CsvTable::Column(const std::string& name) const {
-  for (size_t i = 0; i < header_.size(); ++i)
-    if (header_[i] == name) return i;
-  throw InputError(SourceLocation{file_, 1, 1}, "no column '" + name + "' in the header");
-}
-
-SourceLocation CsvTable::At(size_t row, size_t column) const {
+int ColumnOf(const std::vector<std::string>& fields, size_t column) {
   int col = 1;
-  for (size_t i = 0; i < column; ++i) col += static_cast<int>(rows_[row][i].size()) + 1;
-  return SourceLocation{file_, lines_[row], col};
+  for (size_t i = 0; i < column; ++i) col += static_cast<int>(fields[i].size()) + 1;
+  return col;
 }
 
-double CsvTable::Number(size_t row, size_t column) const {
-  const std::string& s = rows_[row][column];
+double ParseNumber(const std::string& s, const std::string& name, const SourceLocation& at) {
   size_t used = 0;
   double v = 0.0;
   try {
@@ -100,14 +63,12 @@ double CsvTable::Number(size_t row, size_t column) const {
     used = 0;
   }
   if (s.empty() || used != s.size() || !std::isfinite(v)) {
-    throw InputError(At(row, column),
-                     "'" + header_[column] + "' must be a finite number, found '" + s + "'");
+    throw InputError(at, "'" + name + "' must be a finite number, found '" + s + "'");
   }
   return v;
 }
 
-long long CsvTable::Integer(size_t row, size_t column) const {
-  const std::string& s = rows_[row][column];
+long long ParseInteger(const std::string& s, const std::string& name, const SourceLocation& at) {
   size_t used = 0;
   long long v = 0;
   try {
@@ -116,10 +77,98 @@ long long CsvTable::Integer(size_t row, size_t column) const {
     used = 0;
   }
   if (s.empty() || used != s.size()) {
-    throw InputError(At(row, column),
-                     "'" + header_[column] + "' must be an integer, found '" + s + "'");
+    throw InputError(at, "'" + name + "' must be an integer, found '" + s + "'");
   }
   return v;
+}
+
+}  // namespace
+
+CsvReader::CsvReader(const std::filesystem::path& path, const CsvLimits& limits)
+    : own_(path, std::ios::binary), in_(&own_), file_(path.string()), limits_(limits) {
+  if (!own_) throw InputError(SourceLocation{file_, 0, 0}, "cannot read this file");
+  ReadHeader();
+}
+
+CsvReader::CsvReader(std::istream& in, std::string file, const CsvLimits& limits)
+    : in_(&in), file_(std::move(file)), limits_(limits) {
+  ReadHeader();
+}
+
+void CsvReader::ReadHeader() {
+  if (!ReadLine(*in_, text_, limits_.max_line_bytes, file_, 1) || text_.empty()) {
+    throw InputError(SourceLocation{file_, 1, 1}, "empty file: a CSV header row is expected");
+  }
+  line_ = 1;
+  SplitFields(text_, header_);
+}
+
+bool CsvReader::Next() {
+  for (;;) {
+    if (!ReadLine(*in_, text_, limits_.max_line_bytes, file_, line_ + 1)) return false;
+    ++line_;
+    if (text_.empty() || text_ == "\r") continue;
+    SplitFields(text_, fields_);
+    if (fields_.size() != header_.size()) {
+      throw InputError(SourceLocation{file_, line_, 1},
+                       "row has " + std::to_string(fields_.size()) + " fields, the header " +
+                           std::to_string(header_.size()));
+    }
+    return true;
+  }
+}
+
+size_t CsvReader::Column(const std::string& name) const { return FindColumn(header_, name, file_); }
+
+bool CsvReader::HasColumn(const std::string& name) const { return HasName(header_, name); }
+
+SourceLocation CsvReader::At(size_t column) const {
+  return SourceLocation{file_, line_, ColumnOf(fields_, column)};
+}
+
+double CsvReader::Number(size_t column) const {
+  return ParseNumber(fields_[column], header_[column], At(column));
+}
+
+long long CsvReader::Integer(size_t column) const {
+  return ParseInteger(fields_[column], header_[column], At(column));
+}
+
+CsvTable CsvTable::Read(const std::filesystem::path& path, const CsvLimits& limits) {
+  CsvReader reader(path, limits);
+  return Read(reader, limits);
+}
+
+CsvTable CsvTable::Read(CsvReader& reader, const CsvLimits& limits) {
+  CsvTable t;
+  t.file_ = reader.file();
+  t.header_ = reader.header();
+  while (reader.Next()) {
+    if (t.rows_.size() == limits.max_rows) {
+      throw InputError(SourceLocation{t.file_, reader.line(), 1},
+                       "more than " + std::to_string(limits.max_rows) +
+                           " rows, the most a CSV input may hold");
+    }
+    t.rows_.push_back(reader.fields());
+    t.lines_.push_back(reader.line());
+  }
+  return t;
+}
+
+bool CsvTable::HasColumn(const std::string& name) const { return HasName(header_, name); }
+
+size_t CsvTable::Column(const std::string& name) const { return FindColumn(header_, name, file_); }
+
+SourceLocation CsvTable::At(size_t row, size_t column) const {
+  return SourceLocation{file_, lines_[row], ColumnOf(rows_[row], column)};
+}
+
+double CsvTable::Number(size_t row, size_t column) const {
+  return ParseNumber(rows_[row][column], header_[column], At(row, column));
+}
+
+long long CsvTable::Integer(size_t row, size_t column) const {
+  return ParseInteger(rows_[row][column], header_[column], At(row, column));
 }
 
 }  // namespace throwcam

@@ -31,8 +31,16 @@ target_compile_definitions(architecture_test PRIVATE
 throwcam_add_test(workflows_test
   SOURCES workflows/observe_test.cc workflows/dataset_test.cc workflows/grid_run_test.cc
           workflows/plan_test.cc workflows/calibrate_noise_test.cc workflows/check_model_test.cc
-          workflows/checkpoint_test.cc workflows/occlusion_test.cc
+          workflows/checkpoint_test.cc workflows/occlusion_test.cc workflows/shard_test.cc
   DEPS throwcam::workflows)
 throwcam_add_test(world_test
   SOURCES world/world_test.cc
   DEPS throwcam::world)
+
+# The README's sharding examples (Slurm job array, GNU parallel), run as written: in the Release
+# build only, where they are fast; the sanitizer builds cover merge through the CLI tests.
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_test(NAME Examples.ShardingWithSlurmAndGnuParallel
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/sharding_examples_test.sh
+                   $<TARGET_FILE_DIR:throwcam> ${PROJECT_SOURCE_DIR})
+endif()

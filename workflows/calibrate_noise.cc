@@ -1,10 +1,13 @@
 #include "workflows/calibrate_noise.h"
 
+#include <array>
 #include <cmath>
 #include <optional>
 
 #include "core/parallel.h"
 #include "imaging/image_pipeline.h"
+#include "studies/csv_table.h"
+#include "studies/csv_writer.h"
 #include "imaging/sphere_model.h"
 #include "imaging/sphere_projection.h"
 #include "workflows/observed_camera.h"
@@ -172,6 +175,13 @@ std::vector<NoiseBin> BinNoiseSamples(const std::vector<NoiseSample>& samples) {
 }
 
 NoiseCalibration CalibrateNoise(const Study& study, const CalibrateNoiseOptions& options) {
+  return FitNoiseCalibration(study, DrawNoiseSamples(study, options, 0, options.samples));
+}
+
+std::vector<NoiseSample> DrawNoiseSamples(const Study& study, const CalibrateNoiseOptions& options,
+                                          int first, int last) {
+  THROWCAM_CHECK(first >= 0 && first <= last && last <= options.samples, "samples", first, "to",
+                 last, "of", options.samples);
   if (study.cameras.empty()) {
     throw InputError(study.Where("cameras"), "calibrating the noise needs at least one camera");
   }
@@ -191,10 +201,10 @@ NoiseCalibration CalibrateNoise(const Study& study, const CalibrateNoiseOptions&
                                study.imaging.detector, study.imaging.noise_model);
   const double radius_m = study.object.radius_m;
   const SceneModel scene = SceneFor(study, observed);
-  NoiseCalibration out;
-  out.samples.resize(static_cast<size_t>(options.samples));
-  ProgressCounter progress(options.progress, "calibrate-noise", options.samples);
-  ParallelFor(options.samples, options.threads, [&](int i, int) {
+  std::vector<NoiseSample> samples(static_cast<size_t>(last - first));
+  ProgressCounter progress(options.progress, "calibrate-noise", last - first);
+  ParallelFor(last - first, options.threads, [&](int item, int) {
+    const int i = first + item;
     Rng rng(seed ^ kCalibrateTag, static_cast<std::uint64_t>(i));
     const int c = static_cast<int>(rng.Bits() % cameras.size());
     const Camera& camera = cameras[static_cast<size_t>(c)];
@@ -208,7 +218,7 @@ NoiseCalibration CalibrateNoise(const Study& study, const CalibrateNoiseOptions&
     truth.radius_px = predicted->radius_px;
     truth = FromIdealPixels(camera, truth);
     const PipelineMeasurement m = pipeline.Measure(c, {x}, radius_m, study.object.color_rgb, rng);
-    NoiseSample& s = out.samples[static_cast<size_t>(i)];
+    NoiseSample& s = samples[static_cast<size_t>(item)];
     s.true_radius_px = truth.radius_px;
     s.contrast_dn = view.contrast_dn;
     s.distinct_share = view.distinct_share;
@@ -221,6 +231,12 @@ NoiseCalibration CalibrateNoise(const Study& study, const CalibrateNoiseOptions&
     s.radius_error_px = m.detection.radius_px - truth.radius_px;
     progress.Tick();
   });
+  return samples;
+}
+
+NoiseCalibration FitNoiseCalibration(const Study& study, std::vector<NoiseSample> samples) {
+  NoiseCalibration out;
+  out.samples = std::move(samples);
   // The reference: the study's sensor noise and the median contrast of what was measured.
   out.fitted = study.imaging.noise_model;
   out.fitted.reference_noise_dn = study.sensor.noise_sigma_dn;
@@ -259,6 +275,72 @@ NoiseCalibration CalibrateNoise(const Study& study, const CalibrateNoiseOptions&
     out.fitted.brightness_sigma_radius_px = b->y();
   }
   out.contrast = ContrastTable(out.samples, out.fitted);
+  return out;
+}
+
+namespace {
+
+constexpr const char* kNoiseShardHeader =
+    "sample,true_radius_px,contrast_dn,distinct_share,brightness_share,noise_dn,changes,found,"
+    "du_px,dv_px,dr_px";
+
+}  // namespace
+
+std::string NoiseShardTable(int first, const std::vector<NoiseSample>& samples) {
+  CsvWriter csv(kNoiseShardHeader);
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const NoiseSample& s = samples[i];
+    csv.Int(first + static_cast<long long>(i)).Text(ExactNumber(s.true_radius_px));
+    csv.Text(ExactNumber(s.contrast_dn)).Text(ExactNumber(s.distinct_share));
+    csv.Text(ExactNumber(s.brightness_share)).Text(ExactNumber(s.noise_dn));
+    csv.Int(s.changes ? 1 : 0).Int(s.found ? 1 : 0);
+    csv.Text(ExactNumber(s.center_error_px.x())).Text(ExactNumber(s.center_error_px.y()));
+    csv.Text(ExactNumber(s.radius_error_px)).EndRow();
+  }
+  return csv.str();
+}
+
+std::vector<NoiseSample> MergeNoiseShards(const ShardSet& set, int samples) {
+  if (set.info.items != samples) {
+    throw InputError({(set.folders.front() / "shard.yaml").string(), 0, 0},
+                     "items must be the " + std::to_string(samples) + " samples of its options");
+  }
+  std::vector<NoiseSample> out;
+  for (const std::filesystem::path& d : set.folders) {
+    CsvReader csv(d / "shard.csv");
+    std::array<size_t, 11> c{};
+    const char* names[] = {"sample",   "true_radius_px", "contrast_dn", "distinct_share",
+                           "brightness_share", "noise_dn", "changes", "found",
+                           "du_px",    "dv_px",          "dr_px"};
+    for (size_t i = 0; i < c.size(); ++i) c[i] = csv.Column(names[i]);
+    const auto flag = [&](size_t column) {
+      const long long v = csv.Integer(column);
+      if (v != 0 && v != 1) throw InputError(csv.At(column), "must be 0 or 1");
+      return v == 1;
+    };
+    while (csv.Next()) {
+      const auto next = static_cast<long long>(out.size());
+      if (next >= samples || csv.Integer(c[0]) != next) {
+        throw InputError(csv.At(c[0]), "sample " + std::to_string(next) +
+                                           " expected here (samples in order, each once)");
+      }
+      NoiseSample& s = out.emplace_back();
+      s.true_radius_px = csv.Number(c[1]);
+      s.contrast_dn = csv.Number(c[2]);
+      s.distinct_share = csv.Number(c[3]);
+      s.brightness_share = csv.Number(c[4]);
+      s.noise_dn = csv.Number(c[5]);
+      s.changes = flag(c[6]);
+      s.found = flag(c[7]);
+      s.center_error_px = Vec2(csv.Number(c[8]), csv.Number(c[9]));
+      s.radius_error_px = csv.Number(c[10]);
+    }
+  }
+  if (static_cast<long long>(out.size()) != samples) {
+    throw InputError({set.folders.back().string(), 0, 0},
+                     "the shards hold " + std::to_string(out.size()) + " of " +
+                         std::to_string(samples) + " samples");
+  }
   return out;
 }
 

@@ -12,6 +12,7 @@
 #include "imaging/error_model.h"
 #include "studies/study.h"
 #include "workflows/progress.h"
+#include "workflows/shard.h"
 
 namespace throwcam {
 
@@ -72,6 +73,16 @@ struct NoiseCalibration {
 
 // InputError at the study's cameras when it has none; Error when no bin has 10 detections.
 NoiseCalibration CalibrateNoise(const Study& study, const CalibrateNoiseOptions& options);
+
+// The parts of CalibrateNoise, for a calibration split over machines.
+// Samples [first, last) of options.samples (each its own random stream).
+std::vector<NoiseSample> DrawNoiseSamples(const Study& study, const CalibrateNoiseOptions& options,
+                                          int first, int last);
+// The tables fitted to every sample, in order.
+NoiseCalibration FitNoiseCalibration(const Study& study, std::vector<NoiseSample> samples);
+// shard.csv: the samples at full precision; and every sample back from the shard folders.
+std::string NoiseShardTable(int first, const std::vector<NoiseSample>& samples);
+std::vector<NoiseSample> MergeNoiseShards(const ShardSet& set, int samples);
 // The table from samples (bins with fewer than 10 detections are left out). sigma is matched
 // to the mean absolute error (sigma = sqrt(pi / 2) E|e| for a Gaussian): the paper's objective
 // sums Euclidean errors, and rare gross errors would make an RMS sigma overstate every typical

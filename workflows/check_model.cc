@@ -1,6 +1,7 @@
 #include "workflows/check_model.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 
@@ -8,6 +9,8 @@
 #include "imaging/reconstruction.h"
 #include "imaging/sphere_projection.h"
 #include "planner/planner_options.h"
+#include "studies/csv_table.h"
+#include "studies/csv_writer.h"
 #include "workflows/observe.h"
 #include "workflows/rank_statistics.h"
 
@@ -78,17 +81,22 @@ std::vector<OnAxisBias> OnAxisBiasTable(const Study& study) {
   return out;
 }
 
-ModelCheck CheckModel(const Study& study, const CheckModelOptions& options) {
-  ModelCheck out;
-  out.checked = study;
-  Study& checked = out.checked;
+Study CheckedStudy(const Study& study, const CheckModelOptions& options) {
+  Study checked = study;
   checked.launch.throws = std::min(study.launch.throws, options.throws);
   checked.cameras = DrawPoses(study, options.poses);
+  return checked;
+}
+
+std::vector<PoseCheck> CheckPoses(const Study& checked, int first, int last,
+                                  const CheckModelOptions& options) {
   const std::vector<ObservedCamera> cameras = StudyCameras(checked);
-  std::vector<double> predicted;
-  std::vector<double> measured;
-  ProgressCounter progress(options.progress, "check-model", static_cast<long>(cameras.size()));
-  for (const ObservedCamera& camera : cameras) {
+  THROWCAM_CHECK(first >= 0 && first <= last && last <= static_cast<int>(cameras.size()),
+                 "poses", first, "to", last, "of", cameras.size());
+  std::vector<PoseCheck> out;
+  ProgressCounter progress(options.progress, "check-model", last - first);
+  for (int i = first; i < last; ++i) {
+    const ObservedCamera& camera = cameras[static_cast<size_t>(i)];
     ObserveOptions observe;
     observe.threads = options.threads;
     observe.sensor = SensorKind::kImage;
@@ -114,15 +122,28 @@ ModelCheck CheckModel(const Study& study, const CheckModelOptions& options) {
     progress.Tick();
     pose.measured_lost_frames /= static_cast<double>(image.size());
     pose.predicted_lost_frames /= static_cast<double>(image.size());
+    if (pose.frames_compared > 0) {
+      pose.predicted_mean_error_mm = sum_predicted / pose.frames_compared;
+      pose.measured_mean_error_mm = sum_measured / pose.frames_compared;
+    }
+    out.push_back(pose);
+  }
+  return out;
+}
+
+ModelCheck SummarizeModelCheck(const Study& study, Study checked, std::vector<PoseCheck> poses) {
+  ModelCheck out;
+  out.checked = std::move(checked);
+  std::vector<double> predicted;
+  std::vector<double> measured;
+  for (PoseCheck& pose : poses) {
     if (pose.frames_compared == 0) {
-      out.unseen.push_back(pose);
+      out.unseen.push_back(std::move(pose));
       continue;
     }
-    pose.predicted_mean_error_mm = sum_predicted / pose.frames_compared;
-    pose.measured_mean_error_mm = sum_measured / pose.frames_compared;
     predicted.push_back(pose.predicted_mean_error_mm);
     measured.push_back(pose.measured_mean_error_mm);
-    out.poses.push_back(pose);
+    out.poses.push_back(std::move(pose));
   }
   if (out.poses.size() < 3) throw Error("fewer than 3 usable poses; check more poses");
   out.spearman = Spearman(predicted, measured);
@@ -142,6 +163,73 @@ ModelCheck CheckModel(const Study& study, const CheckModelOptions& options) {
   out.ratio_min = ratios.front();
   out.ratio_max = ratios.back();
   out.on_axis = OnAxisBiasTable(study);
+  return out;
+}
+
+ModelCheck CheckModel(const Study& study, const CheckModelOptions& options) {
+  Study checked = CheckedStudy(study, options);
+  const int poses = static_cast<int>(checked.cameras.size());
+  std::vector<PoseCheck> compared = CheckPoses(checked, 0, poses, options);
+  return SummarizeModelCheck(study, std::move(checked), std::move(compared));
+}
+
+namespace {
+
+constexpr const char* kPoseShardHeader =
+    "pose,frames_compared,predicted_mean_error_mm,measured_mean_error_mm,predicted_lost_frames,"
+    "measured_lost_frames";
+
+}  // namespace
+
+std::string PoseShardTable(int first, const std::vector<PoseCheck>& poses) {
+  CsvWriter csv(kPoseShardHeader);
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const PoseCheck& p = poses[i];
+    csv.Int(first + static_cast<long long>(i)).Int(p.frames_compared);
+    csv.Text(ExactNumber(p.predicted_mean_error_mm)).Text(ExactNumber(p.measured_mean_error_mm));
+    csv.Text(ExactNumber(p.predicted_lost_frames)).Text(ExactNumber(p.measured_lost_frames));
+    csv.EndRow();
+  }
+  return csv.str();
+}
+
+std::vector<PoseCheck> MergePoseShards(const ShardSet& set, const Study& checked) {
+  const auto total = static_cast<std::int64_t>(checked.cameras.size());
+  if (set.info.items != total) {
+    throw InputError({(set.folders.front() / "shard.yaml").string(), 0, 0},
+                     "items must be the " + std::to_string(total) + " poses the check draws");
+  }
+  std::vector<PoseCheck> out;
+  for (const std::filesystem::path& d : set.folders) {
+    CsvReader csv(d / "shard.csv");
+    std::array<size_t, 6> c{};
+    const char* names[] = {"pose", "frames_compared", "predicted_mean_error_mm",
+                           "measured_mean_error_mm", "predicted_lost_frames",
+                           "measured_lost_frames"};
+    for (size_t i = 0; i < c.size(); ++i) c[i] = csv.Column(names[i]);
+    while (csv.Next()) {
+      const auto next = static_cast<std::int64_t>(out.size());
+      if (next >= total || csv.Integer(c[0]) != next) {
+        throw InputError(csv.At(c[0]), "pose " + std::to_string(next) +
+                                           " expected here (poses in order, each once)");
+      }
+      PoseCheck p;
+      const CameraSpec& spec = checked.cameras[out.size()];
+      p.name = spec.name;
+      p.position_m = spec.position_m;
+      p.frames_compared = static_cast<int>(csv.Integer(c[1]));
+      p.predicted_mean_error_mm = csv.Number(c[2]);
+      p.measured_mean_error_mm = csv.Number(c[3]);
+      p.predicted_lost_frames = csv.Number(c[4]);
+      p.measured_lost_frames = csv.Number(c[5]);
+      out.push_back(p);
+    }
+  }
+  if (static_cast<std::int64_t>(out.size()) != total) {
+    throw InputError({set.folders.back().string(), 0, 0},
+                     "the shards hold " + std::to_string(out.size()) + " of " +
+                         std::to_string(total) + " poses");
+  }
   return out;
 }
 

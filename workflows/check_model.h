@@ -11,6 +11,7 @@
 
 #include "studies/study.h"
 #include "workflows/progress.h"
+#include "workflows/shard.h"
 
 namespace throwcam {
 
@@ -58,6 +59,21 @@ struct ModelCheck {
 
 // Error when fewer than 3 poses could be compared.
 ModelCheck CheckModel(const Study& study, const CheckModelOptions& options);
+
+// The parts of CheckModel, for a check split over machines (shard i of N compares a block of
+// the poses; merge summarises them all).
+// The study as checked: its throws cut to options.throws, the drawn poses as its cameras.
+Study CheckedStudy(const Study& study, const CheckModelOptions& options);
+// Poses [first, last) of the checked study compared, in order (frames_compared 0: unseen).
+std::vector<PoseCheck> CheckPoses(const Study& checked, int first, int last,
+                                  const CheckModelOptions& options);
+// The statistics over every pose of `checked`, in order, and the on-axis table of `study`.
+ModelCheck SummarizeModelCheck(const Study& study, Study checked, std::vector<PoseCheck> poses);
+
+// shard.csv of a split check: the poses' figures at full precision.
+std::string PoseShardTable(int first, const std::vector<PoseCheck>& poses);
+// Every pose of a split check from the shard folders, named and placed by `checked`.
+std::vector<PoseCheck> MergePoseShards(const ShardSet& set, const Study& checked);
 // The on-axis formula's error for noise-free outlines of the study's ball off the optical axis
 // of an ideal study sensor.
 std::vector<OnAxisBias> OnAxisBiasTable(const Study& study);

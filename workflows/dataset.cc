@@ -1,6 +1,7 @@
 #include "workflows/dataset.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -9,6 +10,8 @@
 
 #include "core/random.h"
 #include "imaging/error_model.h"
+#include "studies/csv_table.h"
+#include "studies/csv_writer.h"
 #include "studies/dataset_file.h"
 #include "studies/study_loader.h"
 #include "workflows/checkpoint.h"
@@ -170,6 +173,15 @@ DatasetBuild BuildDataset(const Study& study, SensorKind sensor, int first_throw
   return out;
 }
 
+int DatasetThrows(const Study& study) {
+  return study.prediction.throws + study.prediction.TestThrows();
+}
+
+int DatasetChunks(const Study& study, int every) {
+  const int e = std::max(1, every);
+  return (DatasetThrows(study) + e - 1) / e;
+}
+
 DatasetSummary MakeDataset(const Study& study, const DatasetOptions& options,
                            const std::function<void(const std::string& rows)>& on_rows) {
   DatasetSummary summary;
@@ -179,10 +191,13 @@ DatasetSummary MakeDataset(const Study& study, const DatasetOptions& options,
       options.checkpoint,
       ResolvedStudyYaml(study) + "# sensor: " + std::string(ToString(summary.sensor)) + "\n",
       options.resume);
-  const int total = study.prediction.throws + study.prediction.TestThrows();
+  const int total = DatasetThrows(study);
   const int every = std::max(1, options.checkpoint_every);
-  ProgressCounter progress(options.progress, "dataset", total);
-  for (int first = 0; first < total; first += every) {
+  const auto [first_chunk, last_chunk] = options.shard.Block(DatasetChunks(study, every));
+  const int begin = static_cast<int>(first_chunk) * every;
+  const int end = std::min(total, static_cast<int>(last_chunk) * every);
+  ProgressCounter progress(options.progress, "dataset", std::max(0, end - begin));
+  for (int first = begin; first < end; first += every) {
     const int count = std::min(every, total - first);
     const fs::path file = checkpoint.enabled()
                               ? checkpoint.path() / ("chunk-" + std::to_string(first) + "-" +
@@ -200,7 +215,74 @@ DatasetSummary MakeDataset(const Study& study, const DatasetOptions& options,
       if (checkpoint.enabled()) WriteChunk(file, *chunk);
     }
     summary.counts.Add(chunk->counts);
+    summary.chunks.push_back({first, count, chunk->counts});
     if (on_rows) on_rows(chunk->rows);
+  }
+  return summary;
+}
+
+namespace {
+
+constexpr const char* kDatasetShardHeader =
+    "first,count,train,validation,test,excluded_lost,excluded_short,error_sum_mm,error_count";
+
+}  // namespace
+
+std::string DatasetShardTable(const DatasetSummary& summary) {
+  CsvWriter csv(kDatasetShardHeader);
+  for (const DatasetChunk& c : summary.chunks) {
+    csv.Int(c.first).Int(c.count).Int(c.counts.train).Int(c.counts.validation).Int(c.counts.test);
+    csv.Int(c.counts.excluded_lost).Int(c.counts.excluded_short);
+    csv.Text(ExactNumber(c.counts.error_sum_mm)).Int(c.counts.error_count).EndRow();
+  }
+  return csv.str();
+}
+
+DatasetSummary MergeDatasetShards(const ShardSet& set, SensorKind sensor, int every) {
+  const Study& study = set.study.study;
+  const int total = DatasetThrows(study);
+  if (set.info.items != total) {
+    throw InputError({(set.folders.front() / "shard.yaml").string(), 0, 0},
+                     "items must be the dataset's " + std::to_string(total) + " throws");
+  }
+  DatasetSummary summary;
+  summary.sensor = sensor;
+  summary.cameras = NamesOf(PredictionCameras(study));
+  int next = 0;  // the first throw of the chunk expected next
+  for (const fs::path& d : set.folders) {
+    CsvReader csv(d / "shard.csv");
+    std::array<size_t, 9> c{};
+    const char* names[] = {"first", "count", "train", "validation", "test", "excluded_lost",
+                           "excluded_short", "error_sum_mm", "error_count"};
+    for (size_t i = 0; i < c.size(); ++i) c[i] = csv.Column(names[i]);
+    while (csv.Next()) {
+      DatasetChunk chunk;
+      if (next >= total || csv.Integer(c[0]) != next) {
+        throw InputError(csv.At(c[0]), "the chunk from throw " + std::to_string(next) +
+                                           " expected here (chunks in order, each once)");
+      }
+      chunk.first = next;
+      chunk.count = static_cast<int>(csv.Integer(c[1]));
+      if (chunk.count != std::min(every, total - next)) {
+        throw InputError(csv.At(c[1]), "a chunk of " + std::to_string(std::min(every, total - next)) +
+                                           " throws expected");
+      }
+      chunk.counts.train = csv.Integer(c[2]);
+      chunk.counts.validation = csv.Integer(c[3]);
+      chunk.counts.test = csv.Integer(c[4]);
+      chunk.counts.excluded_lost = static_cast<int>(csv.Integer(c[5]));
+      chunk.counts.excluded_short = static_cast<int>(csv.Integer(c[6]));
+      chunk.counts.error_sum_mm = csv.Number(c[7]);
+      chunk.counts.error_count = csv.Integer(c[8]);
+      summary.counts.Add(chunk.counts);
+      summary.chunks.push_back(chunk);
+      next += chunk.count;
+    }
+  }
+  if (next != total) {
+    throw InputError({set.folders.back().string(), 0, 0},
+                     "the shards hold " + std::to_string(next) + " of " + std::to_string(total) +
+                         " throws");
   }
   return summary;
 }

@@ -15,6 +15,7 @@
 #include "prediction/physics_predictor.h"
 #include "studies/study.h"
 #include "workflows/progress.h"
+#include "workflows/shard.h"
 
 namespace throwcam {
 
@@ -49,20 +50,39 @@ struct DatasetOptions {
   int checkpoint_every = 250;        // throws per chunk
   std::filesystem::path checkpoint;  // folder for finished chunks; empty: none
   bool resume = false;               // reuse the chunks in the checkpoint
+  ShardSpec shard;                   // split: this shard's block of the chunks only
   ProgressFn progress;
+};
+
+// One chunk's throws and what they gave.
+struct DatasetChunk {
+  int first = 0;
+  int count = 0;
+  DatasetCounts counts;
 };
 
 struct DatasetSummary {
   SensorKind sensor = SensorKind::kImage;
   std::vector<std::string> cameras;
-  DatasetCounts counts;
+  DatasetCounts counts;  // of the chunks made, added in chunk order
+  std::vector<DatasetChunk> chunks;
   int reused_chunks = 0;
 };
+
+// The dataset's throws (prediction.throws + its test sets) and its chunks of `every` throws.
+int DatasetThrows(const Study& study);
+int DatasetChunks(const Study& study, int every);
 
 // The whole dataset: `on_rows` receives dataset.csv's rows (DatasetCsv, without the header)
 // chunk by chunk, in throw order.
 DatasetSummary MakeDataset(const Study& study, const DatasetOptions& options,
                            const std::function<void(const std::string& rows)>& on_rows);
+
+// shard.csv of a split dataset run: one row per chunk, its counts at full precision.
+std::string DatasetShardTable(const DatasetSummary& summary);
+// The whole run's summary from the shard folders (their shard.csv, in chunk order); the
+// chunks must tile the dataset's throws. InputError at the row at fault otherwise.
+DatasetSummary MergeDatasetShards(const ShardSet& set, SensorKind sensor, int every);
 
 // What the physics predictors know about the study's world.
 FlightPrior FlightPriorOf(const Study& study);

@@ -25,19 +25,13 @@ constexpr const char* kShardHeader =
     "point,feasibility,total_error_mm,sub1_error_mm,sub2_error_mm,sub3_error_mm,sub4_error_mm,"
     "lost_frames";
 
-std::string Exact(double v) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof(buffer), "%.17g", v);
-  return buffer;
-}
-
 // ",total,sub1,...,sub4,lost" at full precision for a scored point, empty fields otherwise:
 // the value columns of the checkpoint and of a shard table.
 std::string ValueFields(const GridRecord& r) {
   if (r.feasibility != Feasibility::kOk) return ",,,,,,";
-  std::string fields = "," + Exact(r.value.total_mm);
-  for (double e : r.value.sub_mm) fields += "," + Exact(e);
-  return fields + "," + Exact(r.value.lost_frames);
+  std::string fields = "," + ExactNumber(r.value.total_mm);
+  for (double e : r.value.sub_mm) fields += "," + ExactNumber(e);
+  return fields + "," + ExactNumber(r.value.lost_frames);
 }
 
 std::optional<Feasibility> ParseFeasibility(const std::string& text) {
@@ -194,35 +188,6 @@ std::vector<Vec3> DensePoints(const Study& study, int spacing_mm) {
   return GridPoints(study.planner.box_min_m, study.planner.box_max_m, spacing_mm);
 }
 
-// shard.yaml: how a dense grid was split.
-struct ShardInfo {
-  int spacing_mm = 0;
-  int shard_index = 0;
-  int shard_count = 1;
-  std::int64_t grid_points = 0;
-  template <class Archive>
-  void Serialize(Archive& a) {
-    a.Field("spacing_mm", spacing_mm, Spec().Required().InRange(10, 100000), "grid spacing");
-    a.Field("shard_index", shard_index, Spec().Required().InRange(0, 1e6), "this shard");
-    a.Field("shard_count", shard_count, Spec().Required().InRange(1, 1e6), "shards in all");
-    a.Field("grid_points", grid_points, Spec().Required().InRange(1, 1e12), "points in all");
-  }
-};
-
-ShardInfo ReadShardInfo(const fs::path& file) {
-  SourceMap source;
-  source.file = file.string();
-  YAML::Node root;
-  try {
-    root = YAML::Load(ReadTextFile(file, "grid shard description"));
-  } catch (const YAML::ParserException& e) {
-    throw InputError(Locate(source, e.mark), "YAML syntax error: " + e.msg);
-  }
-  ShardInfo info;
-  YamlReader::Load(root, info, &source);
-  return info;
-}
-
 // A shard's records into their places among the whole grid's.
 void ReadShardTable(const fs::path& file, std::vector<std::optional<GridRecord>>& records) {
   const CsvTable shard = CsvTable::Read(file);
@@ -271,7 +236,7 @@ ObjectiveValue ImagePipelineValue(const Study& study, const Camera& camera) {
 }
 
 GridRun RunGrid(const Study& study, const GridRunOptions& options) {
-  THROWCAM_CHECK(options.shard_count == 1, "RunGrid runs the whole grid; use RunGridShard");
+  THROWCAM_CHECK(!options.shard.split(), "RunGrid runs the whole grid; use RunGridShard");
   THROWCAM_CHECK(options.spacing_mm == 0 || options.spacing_mm >= 10, "spacing_mm =",
                  options.spacing_mm);
   const long expected =
@@ -288,18 +253,17 @@ GridRun RunGrid(const Study& study, const GridRunOptions& options) {
 GridShard RunGridShard(const Study& study, const GridRunOptions& options) {
   THROWCAM_CHECK(options.spacing_mm >= 10, "only a dense grid can be split, spacing_mm =",
                  options.spacing_mm);
-  THROWCAM_CHECK(options.shard_index >= 0 && options.shard_index < options.shard_count,
-                 "shard", options.shard_index, "of", options.shard_count);
+  THROWCAM_CHECK(options.shard.index >= 0 && options.shard.index < options.shard.count,
+                 "shard", options.shard.index, "of", options.shard.count);
   const std::vector<Vec3> all = DensePoints(study, options.spacing_mm);
   GridShard shard;
   shard.spacing_mm = options.spacing_mm;
-  shard.shard_index = options.shard_index;
-  shard.shard_count = options.shard_count;
+  shard.shard = options.shard;
   shard.grid_points = all.size();
   // Points i, i + N, i + 2N, ... of the grid: shards balance, and merge restores the order.
   std::vector<Vec3> mine;
-  for (size_t i = static_cast<size_t>(options.shard_index); i < all.size();
-       i += static_cast<size_t>(options.shard_count)) {
+  for (size_t i = static_cast<size_t>(options.shard.index); i < all.size();
+       i += static_cast<size_t>(options.shard.count)) {
     mine.push_back(all[i]);
     shard.points.push_back(i);
   }
@@ -318,57 +282,38 @@ std::string GridShardTable(const GridShard& shard) {
   return text;
 }
 
-std::string GridShardInfo(const GridShard& shard) {
-  ShardInfo info{shard.spacing_mm, shard.shard_index, shard.shard_count,
-                 static_cast<std::int64_t>(shard.grid_points)};
-  return "# A shard of a dense grid (throwcam grid); join the shards with throwcam merge.\n" +
-         YamlWriter::Write(info);
+ShardInfo GridShardInfo(const GridShard& shard, int threads) {
+  ShardInfo info;
+  info.command = "grid";
+  info.shard_index = shard.shard.index;
+  info.shard_count = shard.shard.count;
+  info.items = static_cast<std::int64_t>(shard.grid_points);
+  info.options = "spacing_mm=" + std::to_string(shard.spacing_mm);
+  info.threads = threads;
+  return info;
 }
 
-GridMerge MergeGridShards(const std::vector<fs::path>& folders) {
-  THROWCAM_CHECK(!folders.empty(), "no shard folders to merge");
-  std::string resolved;
-  ShardInfo first;
-  std::vector<bool> have_shard;
-  std::vector<std::optional<GridRecord>> records;
-  for (const fs::path& d : folders) {
-    const ShardInfo info = ReadShardInfo(d / "shard.yaml");
-    const std::string this_resolved = ReadTextFile(d / "study.resolved.yaml", "resolved study");
-    if (resolved.empty()) {
-      resolved = this_resolved;
-      first = info;
-      have_shard.assign(static_cast<size_t>(info.shard_count), false);
-      records.assign(static_cast<size_t>(info.grid_points), std::nullopt);
-    } else if (this_resolved != resolved || info.spacing_mm != first.spacing_mm ||
-               info.shard_count != first.shard_count || info.grid_points != first.grid_points) {
-      throw InputError({d.string(), 0, 0}, "this shard is of another study, grid or split");
-    }
-    if (info.shard_index >= info.shard_count || have_shard[static_cast<size_t>(info.shard_index)]) {
-      throw InputError({d.string(), 0, 0}, "shard " + std::to_string(info.shard_index) +
-                                               " given twice or out of range");
-    }
-    have_shard[static_cast<size_t>(info.shard_index)] = true;
-    ReadShardTable(d / "shard.csv", records);
+GridMerge MergeGridShards(const ShardSet& set) {
+  THROWCAM_CHECK(set.info.command == "grid", "not grid shards:", set.info.command);
+  const fs::path& first = set.folders.front();
+  const long long spacing = set.IntegerOption("spacing_mm");
+  if (spacing < 10 || spacing > 100000) {
+    throw InputError(set.Where(), "spacing_mm must be 10 to 100000");
   }
-  for (size_t i = 0; i < have_shard.size(); ++i) {
-    if (!have_shard[i]) {
-      throw InputError({folders.front().string(), 0, 0},
-                       "shard " + std::to_string(i) + " of " +
-                           std::to_string(have_shard.size()) + " is missing");
-    }
-  }
-  GridMerge merge{LoadStudyFromString(resolved, (folders.front() / "study.resolved.yaml").string()),
-                  {}};
+  const auto spacing_mm = static_cast<int>(spacing);
+  GridMerge merge{set.study, {}};
   const Study& study = merge.study.study;
-  const std::vector<Vec3> points = DensePoints(study, first.spacing_mm);
-  if (points.size() != records.size()) {
-    throw InputError({folders.front().string(), 0, 0},
+  const std::vector<Vec3> points = DensePoints(study, spacing_mm);
+  if (static_cast<std::int64_t>(points.size()) != set.info.items) {
+    throw InputError({first.string(), 0, 0},
                      "the shards' grid does not fit their study's search box");
   }
+  std::vector<std::optional<GridRecord>> records(points.size());
+  for (const fs::path& d : set.folders) ReadShardTable(d / "shard.csv", records);
   GridSearchResult result;
   for (size_t i = 0; i < points.size(); ++i) {
     if (!records[i]) {
-      throw InputError({folders.front().string(), 0, 0},
+      throw InputError({first.string(), 0, 0},
                        "grid point " + std::to_string(i) + " is in no shard");
     }
     GridRecord r = *records[i];
@@ -377,7 +322,7 @@ GridMerge MergeGridShards(const std::vector<fs::path>& folders) {
     result.evaluations += r.feasibility == Feasibility::kOk ? 1 : 0;
   }
   result.best = BestPerSubTrajectory(result.records);
-  merge.run = Finish(study, std::move(result), first.spacing_mm);
+  merge.run = Finish(study, std::move(result), spacing_mm);
   return merge;
 }
 

@@ -13,6 +13,7 @@
 #include "planner/grid_search.h"
 #include "studies/study_loader.h"
 #include "workflows/progress.h"
+#include "workflows/shard.h"
 
 namespace throwcam {
 
@@ -20,8 +21,7 @@ struct GridRunOptions {
   int spacing_mm = 0;  // 0: the paper's 500 -> 250 -> 100 mm stages; else one dense grid
   SensorKind sensor = SensorKind::kAnalytic;
   int threads = 2;
-  int shard_index = 0;  // of shard_count: a dense grid's points shard_index + k * shard_count
-  int shard_count = 1;
+  ShardSpec shard;  // a dense grid's points shard.index + k * shard.count
   std::filesystem::path checkpoint;  // folder for scored points; empty: none
   bool resume = false;               // reuse the points in the checkpoint
   ProgressFn progress;
@@ -42,8 +42,7 @@ GridRun RunGrid(const Study& study, const GridRunOptions& options);
 // One shard of a dense grid: its points' indices in the whole grid and their records.
 struct GridShard {
   int spacing_mm = 0;
-  int shard_index = 0;
-  int shard_count = 1;
+  ShardSpec shard;
   size_t grid_points = 0;
   std::vector<size_t> points;
   std::vector<GridRecord> records;
@@ -52,15 +51,16 @@ GridShard RunGridShard(const Study& study, const GridRunOptions& options);
 // The two files of a shard folder that MergeGridShards reads back, beside the shard's
 // study.resolved.yaml: shard.csv (every record at full precision) and shard.yaml (the split).
 std::string GridShardTable(const GridShard& shard);
-std::string GridShardInfo(const GridShard& shard);
+ShardInfo GridShardInfo(const GridShard& shard, int threads);
 
 struct GridMerge {
   LoadedStudy study;  // the study the shards ran, from their resolved copy
   GridRun run;
 };
-// Joins shard folders; InputError at the file and field at fault when they do not make one
-// grid (another study or split, a shard missing or given twice, damaged tables).
-GridMerge MergeGridShards(const std::vector<std::filesystem::path>& folders);
+// Joins the shard folders of a dense grid (ReadShardSet); InputError at the file and field at
+// fault when they do not make one grid (another study or split, a shard missing or given
+// twice, damaged tables).
+GridMerge MergeGridShards(const ShardSet& set);
 
 // The objective of one camera aimed at `aim` from `position` measured through the image
 // pipeline on the objective's throws (what --sensor image scores).

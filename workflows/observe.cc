@@ -5,60 +5,124 @@
 #include "dynamics/cvode_integrator.h"
 #include "imaging/error_model.h"
 #include "imaging/image_pipeline.h"
+#include "studies/csv_table.h"
 
 namespace throwcam {
 namespace {
 
 constexpr std::uint64_t kObserveTag = 0x6f627365727665ULL;  // "observe"
 
-// The summary's running sums, added to in throw order (the same bytes on any thread count).
-class SummaryAccumulator {
- public:
-  SummaryAccumulator(int throws, int frames, bool predicted)
-      : throws_(throws),
-        frame_sum_(static_cast<size_t>(frames), 0.0),
-        frame_count_(static_cast<size_t>(frames), 0) {
-    summary_.throws = throws;
-    if (predicted) summary_.predicted_total_error_mm = 0.0;
-  }
-  void Add(const ThrowObservation& t) {
-    std::vector<std::optional<double>> per_frame;
-    for (size_t k = 0; k < t.frames.size(); ++k) {
-      const FrameObservation& f = t.frames[k];
-      if (f.error_mm) {
-        frame_sum_[k] += *f.error_mm;
-        ++frame_count_[k];
-      }
-      if (summary_.predicted_total_error_mm && f.predicted_error_mm) {
-        *summary_.predicted_total_error_mm += *f.predicted_error_mm;
-      }
-      per_frame.push_back(f.error_mm);
-    }
-    const TrajectoryErrors e = SumTrajectoryErrors(per_frame);
-    const auto n = static_cast<double>(throws_);
-    summary_.mean.total_mm += e.total_mm / n;
-    for (size_t s = 0; s < 4; ++s) summary_.mean.sub_mm[s] += e.sub_mm[s] / n;
-    summary_.mean.lost_frames += e.lost_frames;
-  }
-  ObserveSummary Finish() {
-    for (size_t k = 0; k < frame_sum_.size(); ++k) {
-      summary_.mean_error_mm_per_frame.push_back(
-          frame_count_[k] ? std::optional<double>(frame_sum_[k] / frame_count_[k]) : std::nullopt);
-    }
-    if (summary_.predicted_total_error_mm) {
-      *summary_.predicted_total_error_mm /= static_cast<double>(throws_);
-    }
-    return summary_;
-  }
-
- private:
-  int throws_;
-  std::vector<double> frame_sum_;
-  std::vector<int> frame_count_;
-  ObserveSummary summary_;
-};
-
 }  // namespace
+
+ObserveAccumulator::ObserveAccumulator(int throws, int frames, bool predicted)
+    : throws_(throws),
+      frame_sum_(static_cast<size_t>(frames), 0.0),
+      frame_count_(static_cast<size_t>(frames), 0) {
+  summary_.throws = throws;
+  if (predicted) summary_.predicted_total_error_mm = 0.0;
+}
+
+void ObserveAccumulator::Add(const ThrowObservation& t) {
+  std::vector<std::optional<double>> per_frame;
+  for (size_t k = 0; k < t.frames.size(); ++k) {
+    const FrameObservation& f = t.frames[k];
+    if (f.error_mm) {
+      frame_sum_[k] += *f.error_mm;
+      ++frame_count_[k];
+    }
+    if (summary_.predicted_total_error_mm && f.predicted_error_mm) {
+      *summary_.predicted_total_error_mm += *f.predicted_error_mm;
+    }
+    per_frame.push_back(f.error_mm);
+  }
+  const TrajectoryErrors e = SumTrajectoryErrors(per_frame);
+  const auto n = static_cast<double>(throws_);
+  summary_.mean.total_mm += e.total_mm / n;
+  for (size_t s = 0; s < 4; ++s) summary_.mean.sub_mm[s] += e.sub_mm[s] / n;
+  summary_.mean.lost_frames += e.lost_frames;
+}
+
+ObserveSummary ObserveAccumulator::Finish() {
+  for (size_t k = 0; k < frame_sum_.size(); ++k) {
+    summary_.mean_error_mm_per_frame.push_back(
+        frame_count_[k] ? std::optional<double>(frame_sum_[k] / frame_count_[k]) : std::nullopt);
+  }
+  if (summary_.predicted_total_error_mm) {
+    *summary_.predicted_total_error_mm /= static_cast<double>(throws_);
+  }
+  return summary_;
+}
+
+std::string ObserveShardHeader() { return "throw,frame,error_mm,predicted_error_mm"; }
+
+void ObserveShardRows(const ThrowObservation& t, CsvWriter& rows) {
+  // A throw without frames still has its row (frame -1), so that merge counts it.
+  if (t.frames.empty()) rows.Int(t.throw_index).Int(-1).Text("").Text("").EndRow();
+  for (size_t k = 0; k < t.frames.size(); ++k) {
+    const FrameObservation& f = t.frames[k];
+    rows.Int(t.throw_index).Int(static_cast<long long>(k));
+    rows.Text(f.error_mm ? ExactNumber(*f.error_mm) : "");
+    rows.Text(f.predicted_error_mm ? ExactNumber(*f.predicted_error_mm) : "").EndRow();
+  }
+}
+
+ObserveSummary MergeObserveShards(const ShardSet& set, bool predicted) {
+  const Study& study = set.study.study;
+  const std::int64_t throws = set.info.items;
+  if (throws != study.launch.throws) {
+    throw InputError({(set.folders.front() / "shard.yaml").string(), 0, 0},
+                     "items must be the study's launch.throws, " +
+                         std::to_string(study.launch.throws));
+  }
+  const auto frames = static_cast<size_t>(study.capture.frames);
+  ObserveAccumulator summary(static_cast<int>(throws), study.capture.frames, predicted);
+  std::int64_t next = 0;  // the throw expected next
+  for (const std::filesystem::path& d : set.folders) {
+    CsvReader csv(d / "shard.csv");
+    const size_t c_throw = csv.Column("throw"), c_frame = csv.Column("frame");
+    const size_t c_error = csv.Column("error_mm"), c_predicted = csv.Column("predicted_error_mm");
+    ThrowObservation t;
+    bool open = false;
+    const auto close = [&] {
+      if (open) summary.Add(t);
+      open = false;
+    };
+    while (csv.Next()) {
+      const long long index = csv.Integer(c_throw);
+      const long long frame = csv.Integer(c_frame);
+      if (!open || index != t.throw_index) {
+        close();
+        if (index != next) {
+          throw InputError(csv.At(c_throw), "throw " + std::to_string(next) +
+                                                " expected here (throws in order, each once)");
+        }
+        ++next;
+        t = ThrowObservation{};
+        t.throw_index = static_cast<int>(index);
+        open = true;
+        if (frame == -1) {
+          close();
+          continue;
+        }
+      }
+      if (frame != static_cast<long long>(t.frames.size()) || t.frames.size() >= frames) {
+        throw InputError(csv.At(c_frame), "frame " + std::to_string(t.frames.size()) +
+                                              " of throw " + std::to_string(index) +
+                                              " expected here");
+      }
+      FrameObservation& f = t.frames.emplace_back();
+      if (!csv.Empty(c_error)) f.error_mm = csv.Number(c_error);
+      if (!csv.Empty(c_predicted)) f.predicted_error_mm = csv.Number(c_predicted);
+    }
+    close();
+  }
+  if (next != throws) {
+    throw InputError({set.folders.back().string(), 0, 0},
+                     "the shards hold " + std::to_string(next) + " of " + std::to_string(throws) +
+                         " throws");
+  }
+  return summary.Finish();
+}
 
 std::vector<Vec3> ExposurePositions(const Trajectory& t, int k, const RenderOptions& render) {
   const Vec3& p = t.position_m[static_cast<size_t>(k)];
@@ -142,7 +206,7 @@ ObserveSummary ObserveThrows(const Study& study, std::vector<ObservedCamera> obs
     progress.Tick();
     return obs;
   };
-  SummaryAccumulator summary(throws, study.capture.frames, analytic);
+  ObserveAccumulator summary(throws, study.capture.frames, analytic);
   ParallelOrdered(throws, workers, 4 * workers, observe_one,
                   [&](int, ThrowObservation&& obs) {
                     summary.Add(obs);

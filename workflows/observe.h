@@ -15,9 +15,11 @@
 #include "imaging/sensor_kind.h"
 #include "imaging/trajectory_errors.h"
 #include "planner/objective.h"
+#include "studies/csv_writer.h"
 #include "studies/study.h"
 #include "workflows/observed_camera.h"
 #include "workflows/progress.h"
+#include "workflows/shard.h"
 
 namespace throwcam {
 
@@ -53,6 +55,30 @@ struct ObserveSummary {
   // The analytic model's predicted Eq. 3.2, averaged over the throws (analytic sensor only).
   std::optional<double> predicted_total_error_mm;
 };
+
+// The summary's running sums, added to in throw order: the same bytes on any thread count, and
+// when merge replays the throws of a split run.
+class ObserveAccumulator {
+ public:
+  ObserveAccumulator(int throws, int frames, bool predicted);
+  // Uses each frame's error_mm and predicted_error_mm only.
+  void Add(const ThrowObservation& t);
+  ObserveSummary Finish();
+
+ private:
+  int throws_;
+  std::vector<double> frame_sum_;
+  std::vector<int> frame_count_;
+  ObserveSummary summary_;
+};
+
+// shard.csv of a split observe run: one row per frame of each throw, with what the summary
+// needs at full precision (ObserveShardHeader, then ObserveShardRows per throw).
+std::string ObserveShardHeader();
+void ObserveShardRows(const ThrowObservation& t, CsvWriter& rows);
+// The summary of the whole run from the shard folders' shard.csv, replayed in throw order;
+// InputError at the row when a table is damaged or a throw is missing.
+ObserveSummary MergeObserveShards(const ShardSet& set, bool predicted);
 
 // Ball positions over the exposure of frame k, centred on the frame time (straight motion:
 // an exposure lasts a few milliseconds); one position without motion blur.

@@ -14,6 +14,7 @@ namespace {
 struct CalibrateArgs {
   StudyArgs study;
   CalibrateNoiseOptions options;
+  std::string shard;
 };
 
 // The fitted table as a section to paste under `imaging:`.
@@ -28,12 +29,8 @@ std::string NoiseModelYaml(NoiseModel fitted) {
   return text;
 }
 
-int Run(const CalibrateArgs& a) {
-  CommandRun run(a.study, "calibrate-noise");
-  const Study& study = run.study();
-  CalibrateNoiseOptions options = a.options;
-  options.progress = run.progress();
-  const NoiseCalibration c = CalibrateNoise(study, options);
+void WriteNoiseCalibration(OutputDir& out, const Study& study, const CalibrateNoiseOptions& options,
+                           const NoiseCalibration& c, bool quiet) {
   CsvWriter raw("sample,true_radius_px,contrast_dn,distinct_share,noise_dn,detected,du_px,dv_px,dr_px");
   for (size_t i = 0; i < c.samples.size(); ++i) {
     const NoiseSample& s = c.samples[i];
@@ -47,7 +44,7 @@ int Run(const CalibrateArgs& a) {
     }
     raw.EndRow();
   }
-  run.out().WriteText("samples.csv", raw.str());
+  out.WriteText("samples.csv", raw.str());
   CsvWriter table(
       "radius_px,sigma_center_px,sigma_radius_px,rms_center_px,rms_radius_px,bias_radius_px,"
       "detected,samples");
@@ -62,19 +59,19 @@ int Run(const CalibrateArgs& a) {
                     {"detected", b.detected},
                     {"samples", b.samples}});
   }
-  run.out().WriteText("noise_model.csv", table.str());
+  out.WriteText("noise_model.csv", table.str());
   CsvWriter contrast("contrast_dn,measured_over_model,detected,samples");
   for (const ContrastBin& b : c.contrast) {
     contrast.Fixed(b.contrast_dn, 2).Fixed(b.measured_over_model, 3).Fixed(b.detected, 3);
     contrast.Int(b.samples).EndRow();
   }
-  run.out().WriteText("contrast.csv", contrast.str());
+  out.WriteText("contrast.csv", contrast.str());
   CsvWriter detection("distinct_share,detected,samples");
   for (const DetectionBin& b : c.detection) {
     detection.Fixed(b.distinct_share, 3).Fixed(b.detected, 3).Int(b.samples).EndRow();
   }
-  run.out().WriteText("detection.csv", detection.str());
-  run.out().WriteText("noise_model.yaml", NoiseModelYaml(c.fitted));
+  out.WriteText("detection.csv", detection.str());
+  out.WriteText("noise_model.yaml", NoiseModelYaml(c.fitted));
   nlohmann::json summary;
   summary["command"] = "calibrate-noise";
   summary["study"] = study.name;
@@ -87,7 +84,7 @@ int Run(const CalibrateArgs& a) {
   summary["brightness_samples"] = c.brightness_samples;
   summary["brightness_sigma_px"] = {{"center", c.fitted.brightness_sigma_center_px},
                                     {"radius", c.fitted.brightness_sigma_radius_px}};
-  if (!run.quiet()) {
+  if (!quiet) {
     std::cout << "radius_px  sigma_center_px  sigma_radius_px  detected/samples\n";
     for (const NoiseBin& b : c.bins) {
       std::cout << Format("%9.2f  %15.4f  %15.4f  %d/%d\n", b.radius_px, b.sigma_center_px,
@@ -104,11 +101,60 @@ int Run(const CalibrateArgs& a) {
                         c.brightness_samples, c.fitted.brightness_sigma_center_px,
                         c.fitted.brightness_sigma_radius_px);
   }
+  WriteStandardFiles(out, study, summary);
+}
+
+std::string NoiseShardOptions(const CalibrateNoiseOptions& o) {
+  return "samples=" + std::to_string(o.samples) + "; min_distance_m=" +
+         ExactNumber(o.min_distance_m) + "; max_distance_m=" + ExactNumber(o.max_distance_m);
+}
+
+int Run(const CalibrateArgs& a) {
+  const ShardSpec shard = ParseShard(a.shard);
+  CommandRun run(a.study, shard.split() ? shard.FolderName("calibrate-noise") : "calibrate-noise");
+  const Study& study = run.study();
+  CalibrateNoiseOptions options = a.options;
+  options.progress = run.progress();
+  if (!shard.split()) {
+    WriteNoiseCalibration(run.out(), study, options, CalibrateNoise(study, options), run.quiet());
+    run.Commit();
+    run.SayWrote();
+    return 0;
+  }
+  CheckShardItems(shard, options.samples, "samples");
+  const auto [first, last] = shard.Block(options.samples);
+  const std::vector<NoiseSample> samples =
+      DrawNoiseSamples(study, options, static_cast<int>(first), static_cast<int>(last));
+  run.out().WriteText("shard.csv", NoiseShardTable(static_cast<int>(first), samples));
+  WriteShardInfo(run.out(),
+                 {"calibrate-noise", shard.index, shard.count, options.samples,
+                  NoiseShardOptions(options), options.threads},
+                 run.quiet(),
+                 Format("samples %lld-%lld of %d", static_cast<long long>(first),
+                        static_cast<long long>(last) - 1, options.samples));
+  nlohmann::json summary;
+  summary["command"] = "calibrate-noise";
+  summary["study"] = study.name;
+  summary["shard"] = {{"index", shard.index}, {"count", shard.count}};
+  summary["samples"] = samples.size();
   run.Finish(summary);
   return 0;
 }
 
 }  // namespace
+
+void MergeCalibrateNoise(const ShardSet& set, OutputDir& out, bool quiet) {
+  const long long samples = set.IntegerOption("samples");
+  if (samples < 100 || samples > 10000000) throw InputError(set.Where(), "samples must be 100 to 10^7");
+  CalibrateNoiseOptions options;
+  options.samples = static_cast<int>(samples);
+  options.min_distance_m = set.NumberOption("min_distance_m");
+  options.max_distance_m = set.NumberOption("max_distance_m");
+  set.RequireOptions(NoiseShardOptions(options));
+  const Study& study = set.study.study;
+  WriteNoiseCalibration(out, study, options,
+                        FitNoiseCalibration(study, MergeNoiseShards(set, options.samples)), quiet);
+}
 
 Command CalibrateNoiseCommand() {
   return {"calibrate-noise",
@@ -126,6 +172,7 @@ Command CalibrateNoiseCommand() {
                 ->check(CLI::Range(0.05, 100.0))
                 ->capture_default_str();
             AddThreads(cmd, a->options.threads);
+            AddShard(cmd, a->shard, "samples");
             return [a] { return Run(*a); };
           }};
 }

@@ -12,13 +12,10 @@ namespace {
 struct CheckArgs {
   StudyArgs study;
   CheckModelOptions options;
+  std::string shard;
 };
 
-int Run(const CheckArgs& a) {
-  CommandRun run(a.study, "check-model");
-  CheckModelOptions options = a.options;
-  options.progress = run.progress();
-  const ModelCheck c = CheckModel(run.study(), options);
+void WriteModelCheck(OutputDir& out, const ModelCheck& c) {
   CsvWriter table(
       "pose,x_m,y_m,z_m,frames_compared,predicted_mean_error_mm,measured_mean_error_mm,ratio,"
       "predicted_lost_frames,measured_lost_frames");
@@ -34,13 +31,13 @@ int Run(const CheckArgs& a) {
     table.Fixed(p.position_m.z(), 3).Int(0).Text("").Text("").Text("");
     table.Fixed(p.predicted_lost_frames, 2).Fixed(p.measured_lost_frames, 2).EndRow();
   }
-  run.out().WriteText("model_check.csv", table.str());
+  out.WriteText("model_check.csv", table.str());
   CsvWriter bias("off_axis_deg,distance_m,on_axis_error_mm,exact_error_mm");
   for (const OnAxisBias& b : c.on_axis) {
     bias.Fixed(b.off_axis_deg, 1).Fixed(b.distance_m, 2).Fixed(b.on_axis_error_mm, 3);
     bias.Fixed(b.exact_error_mm, 6).EndRow();
   }
-  run.out().WriteText("on_axis_bias.csv", bias.str());
+  out.WriteText("on_axis_bias.csv", bias.str());
   nlohmann::json summary;
   summary["command"] = "check-model";
   summary["study"] = c.checked.name;
@@ -57,22 +54,77 @@ int Run(const CheckArgs& a) {
   for (const PoseCheck& p : c.poses) within_tight += p.Ratio() >= 0.8 && p.Ratio() <= 1.25;
   summary["ratio_measured_over_predicted"]["poses_within_0.8_1.25"] = within_tight;
   summary["lost_frames_per_throw"] = {{"worst_difference", c.worst_lost_difference}};
-  WriteStandardFiles(run.out(), c.checked, summary);
-  run.Commit();
-  if (!run.quiet()) {
-    std::cout << Format(
-        "%zu poses, %d throws each: Spearman rank correlation %.3f; measured / predicted mean "
-        "error: overall %.2f, median %.2f (%.2f-%.2f), %d of %zu poses within 0.67-1.5; lost "
-        "frames per throw, predicted against measured (%zu poses): worst difference %.2f\n",
-        c.poses.size(), c.checked.launch.throws, c.spearman, c.ratio_overall, c.ratio_median,
-        c.ratio_min, c.ratio_max, c.poses_within, c.poses.size(),
-        c.poses.size() + c.unseen.size(), c.worst_lost_difference);
+  WriteStandardFiles(out, c.checked, summary);
+}
+
+void PrintModelCheck(const ModelCheck& c) {
+  std::cout << Format(
+      "%zu poses, %d throws each: Spearman rank correlation %.3f; measured / predicted mean "
+      "error: overall %.2f, median %.2f (%.2f-%.2f), %d of %zu poses within 0.67-1.5; lost "
+      "frames per throw, predicted against measured (%zu poses): worst difference %.2f\n",
+      c.poses.size(), c.checked.launch.throws, c.spearman, c.ratio_overall, c.ratio_median,
+      c.ratio_min, c.ratio_max, c.poses_within, c.poses.size(), c.poses.size() + c.unseen.size(),
+      c.worst_lost_difference);
+}
+
+std::string CheckShardOptions(const CheckModelOptions& o) {
+  return "poses=" + std::to_string(o.poses) + "; throws=" + std::to_string(o.throws);
+}
+
+int Run(const CheckArgs& a) {
+  const ShardSpec shard = ParseShard(a.shard);
+  CommandRun run(a.study, shard.split() ? shard.FolderName("check-model") : "check-model");
+  CheckModelOptions options = a.options;
+  options.progress = run.progress();
+  if (!shard.split()) {
+    const ModelCheck c = CheckModel(run.study(), options);
+    WriteModelCheck(run.out(), c);
+    run.Commit();
+    if (!run.quiet()) PrintModelCheck(c);
+    run.SayWrote();
+    return 0;
   }
-  run.SayWrote();
+  // A shard: a block of the drawn poses, compared; the study as given (merge draws again).
+  const Study checked = CheckedStudy(run.study(), options);
+  const auto poses = static_cast<std::int64_t>(checked.cameras.size());
+  CheckShardItems(shard, poses, "poses");
+  const auto [first, last] = shard.Block(poses);
+  const std::vector<PoseCheck> compared =
+      CheckPoses(checked, static_cast<int>(first), static_cast<int>(last), options);
+  run.out().WriteText("shard.csv", PoseShardTable(static_cast<int>(first), compared));
+  WriteShardInfo(run.out(),
+                 {"check-model", shard.index, shard.count, poses, CheckShardOptions(options),
+                  options.threads},
+                 run.quiet(),
+                 Format("poses %lld-%lld of %lld", static_cast<long long>(first),
+                        static_cast<long long>(last) - 1, static_cast<long long>(poses)));
+  nlohmann::json summary;
+  summary["command"] = "check-model";
+  summary["study"] = run.study().name;
+  summary["shard"] = {{"index", shard.index}, {"count", shard.count}};
+  summary["poses"] = compared.size();
+  run.Finish(summary);
   return 0;
 }
 
 }  // namespace
+
+void MergeCheckModel(const ShardSet& set, OutputDir& out, bool quiet) {
+  const long long poses = set.IntegerOption("poses"), throws = set.IntegerOption("throws");
+  if (poses < 3 || poses > 10000 || throws < 1 || throws > 100000) {
+    throw InputError(set.Where(), "poses must be 3 to 10000 and throws 1 to 100000");
+  }
+  CheckModelOptions options;
+  options.poses = static_cast<int>(poses);
+  options.throws = static_cast<int>(throws);
+  set.RequireOptions(CheckShardOptions(options));
+  const Study& study = set.study.study;
+  Study checked = CheckedStudy(study, options);
+  std::vector<PoseCheck> compared = MergePoseShards(set, checked);
+  const ModelCheck c = SummarizeModelCheck(study, std::move(checked), std::move(compared));
+  WriteModelCheck(out, c);
+  if (!quiet) PrintModelCheck(c);
+}
 
 Command CheckModelCommand() {
   return {"check-model",
@@ -87,6 +139,7 @@ Command CheckModelCommand() {
                 ->check(CLI::Range(1, 100000))
                 ->capture_default_str();
             AddThreads(cmd, a->options.threads);
+            AddShard(cmd, a->shard, "poses");
             return [a] { return Run(*a); };
           }};
 }

@@ -1,5 +1,5 @@
 // throwcam grid: the paper's single-camera grid search (Algorithms 1, 2, 4) or a dense grid,
-// one machine's shard of it; throwcam merge: the shards joined into the result of one run.
+// one machine's shard of it, and the merge of the shards into the result of one run.
 #include <chrono>
 #include <iostream>
 
@@ -50,42 +50,22 @@ struct GridArgs {
   std::string shard;
 };
 
-// "i/N" -> (i, N); InputError at --shard otherwise.
-void ParseShard(const std::string& text, GridRunOptions& options) {
-  if (text.empty()) return;
-  const size_t slash = text.find('/');
-  try {
-    if (slash == std::string::npos) throw std::invalid_argument("no slash");
-    options.shard_index = std::stoi(text.substr(0, slash));
-    options.shard_count = std::stoi(text.substr(slash + 1));
-  } catch (const std::exception&) {
-    options.shard_count = 0;
-  }
-  if (options.shard_count < 1 || options.shard_index < 0 ||
-      options.shard_index >= options.shard_count) {
-    throw InputError({"--shard", 0, 0}, "give i/N with 0 <= i < N, found '" + text + "'");
-  }
-}
-
 int RunShard(CommandRun& run, const GridRunOptions& options, Clock::time_point start) {
   const Study& study = run.study();
   const GridShard shard = RunGridShard(study, options);
   run.out().WriteText("shard.csv", GridShardTable(shard));
-  run.out().WriteText("shard.yaml", GridShardInfo(shard));
   nlohmann::json summary;
   summary["command"] = "grid";
   summary["study"] = study.name;
   summary["search"] = "dense " + std::to_string(options.spacing_mm) + " mm";
   summary["spacing_mm"] = options.spacing_mm;
-  summary["shard"] = {{"index", options.shard_index}, {"count", options.shard_count}};
+  summary["shard"] = {{"index", options.shard.index}, {"count", options.shard.count}};
   summary["points"] = shard.records.size();
   summary["grid_points"] = shard.grid_points;
   summary["wall_s"] = SecondsSince(start);
-  if (!run.quiet()) {
-    std::cout << "shard " << options.shard_index << "/" << options.shard_count << ": "
-              << shard.records.size() << " of " << shard.grid_points
-              << " grid points (join the shards with 'throwcam merge')\n";
-  }
+  WriteShardInfo(run.out(), GridShardInfo(shard, options.threads), run.quiet(),
+                 Format("%zu of %zu grid points (i, i + N, ...)", shard.records.size(),
+                        shard.grid_points));
   run.Finish(summary);
   return 0;
 }
@@ -93,20 +73,18 @@ int RunShard(CommandRun& run, const GridRunOptions& options, Clock::time_point s
 int Run(const GridArgs& a) {
   const auto start = Clock::now();
   GridRunOptions options = a.options;
-  ParseShard(a.shard, options);
+  options.shard = ParseShard(a.shard);
   if (options.spacing_mm != 0 && options.spacing_mm < 10) {
     throw InputError({"--spacing-mm", 0, 0}, "must be 0 (the paper's stages) or at least 10");
   }
-  if (options.shard_count > 1 && options.spacing_mm == 0) {
+  if (options.shard.split() && options.spacing_mm == 0) {
     throw InputError({"--shard", 0, 0},
                      "only a dense grid (--spacing-mm) can be split; the paper's stages depend "
                      "on each other");
   }
   StudyArgs study_args = a.study;
-  const bool sharded = options.shard_count > 1;
-  CommandRun run(study_args, sharded ? "grid-shard-" + std::to_string(options.shard_index) +
-                                           "-of-" + std::to_string(options.shard_count)
-                                     : "grid");
+  const bool sharded = options.shard.split();
+  CommandRun run(study_args, sharded ? options.shard.FolderName("grid") : "grid");
   options.checkpoint = run.CheckpointPath();
   options.progress = run.progress();
   if (sharded) return RunShard(run, options, start);
@@ -119,29 +97,15 @@ int Run(const GridArgs& a) {
   return 0;
 }
 
-struct MergeArgs {
-  std::vector<std::string> shards;
-  std::string out;
-  bool quiet = false;
-};
+}  // namespace
 
-int RunMerge(const MergeArgs& a) {
+void MergeGrid(const ShardSet& set, OutputDir& out, bool quiet) {
   const auto start = Clock::now();
-  std::vector<std::filesystem::path> folders(a.shards.begin(), a.shards.end());
-  const GridMerge merge = MergeGridShards(folders);
-  OutputDir out(a.out.empty() ? DefaultOutput(merge.study.study, "grid")
-                              : std::filesystem::path(a.out));
+  const GridMerge merge = MergeGridShards(set);
   const double wall_s = SecondsSince(start);
   WriteGrid(out, merge.study.study, merge.run, wall_s);
-  out.Commit();
-  if (!a.quiet) {
-    PrintGrid(merge.study.study, merge.run, wall_s);
-    std::cout << out.WroteLine() << "\n";
-  }
-  return 0;
+  if (!quiet) PrintGrid(merge.study.study, merge.run, wall_s);
 }
-
-}  // namespace
 
 void WriteGrid(OutputDir& out, const Study& study, const GridRun& run, double wall_s) {
   const GridSearchResult& result = run.result;
@@ -205,22 +169,9 @@ Command GridCommand() {
                 ->check(CLI::Range(0, 100000));
             AddSensor(cmd, a->options.sensor);
             AddThreads(cmd, a->options.threads);
-            cmd.add_option("--shard", a->shard,
-                           "i/N: this machine's part of a dense grid split over N (join the parts "
-                           "with merge)");
+            AddShard(cmd, a->shard, "points of a dense grid");
             AddResume(cmd, a->options.resume);
             return [a] { return Run(*a); };
-          }};
-}
-
-Command MergeCommand() {
-  return {"merge", "join the folders of 'grid --shard i/N' into the result of one run",
-          [](CLI::App& cmd) -> RunFn {
-            auto a = std::make_shared<MergeArgs>();
-            cmd.add_option("shards", a->shards, "shard folders")->required();
-            AddOut(cmd, a->out);
-            AddQuiet(cmd, a->quiet);
-            return [a] { return RunMerge(*a); };
           }};
 }
 

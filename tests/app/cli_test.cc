@@ -374,6 +374,125 @@ TEST_F(Cli, ShardedGridMergesIntoExactlyTheResultOfOneRun) {
   EXPECT_FALSE(fs::exists(work_ / "m3"));
 }
 
+// The files of `one` and `merged` are the same, byte for byte, and no more; summary.json's
+// wall time aside.
+void ExpectSameFolder(const fs::path& one, const fs::path& merged) {
+  const auto without_wall_time = [](const std::string& text) {
+    std::string out;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);)
+      if (line.find("\"wall_s\"") == std::string::npos) out += line + "\n";
+    return out;
+  };
+  std::vector<std::string> names, merged_names;
+  for (const auto& e : fs::directory_iterator(one)) names.push_back(e.path().filename().string());
+  for (const auto& e : fs::directory_iterator(merged))
+    merged_names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  std::sort(merged_names.begin(), merged_names.end());
+  EXPECT_EQ(names, merged_names);
+  for (const std::string& name : names) {
+    const std::string a = ReadFile(one / name), b = ReadFile(merged / name);
+    if (name == "summary.json") {
+      EXPECT_EQ(without_wall_time(a), without_wall_time(b)) << name;
+    } else {
+      EXPECT_FALSE(a.empty()) << name;
+      EXPECT_EQ(a, b) << name;
+    }
+  }
+}
+
+// Every long job splits with --shard i/N and merges into exactly the files of one run, whatever
+// the order of the folders and each shard's thread count.
+TEST_F(Cli, ShardedJobsMergeIntoExactlyTheFilesOfOneRun) {
+  const std::string study = SmallScene(work_, 12);
+  {
+    std::ofstream(study, std::ios::app) << "prediction:\n  throws: 20\n  test_sets: [10]\n";
+  }
+  const std::vector<std::string> jobs = {
+      "dataset " + study + " --checkpoint-every 4 --sensor analytic",
+      "observe " + study + " --cameras C1,C3",
+      "observe " + study + " --sensor analytic",
+      "check-model " + study + " --poses 5 --throws 1",
+      "calibrate-noise " + study + " --samples 300",
+  };
+  for (size_t j = 0; j < jobs.size(); ++j) {
+    SCOPED_TRACE(jobs[j]);
+    const fs::path dir = work_ / ("job" + std::to_string(j));
+    ASSERT_EQ(RunThrowcam(jobs[j] + " --quiet --threads 2 --out " + (dir / "one").string()).exit_code,
+              0);
+    std::string shards;
+    for (int i = 0; i < 3; ++i) {
+      const fs::path shard = dir / ("s" + std::to_string(i));
+      const RunResult r = RunThrowcam(jobs[j] + " --shard " + std::to_string(i) + "/3 --threads " +
+                                      (i == 1 ? "1" : "2") + " --out " + shard.string());
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      EXPECT_NE(r.out.find("shard " + std::to_string(i) + "/3 of "), std::string::npos) << r.out;
+      shards = shard.string() + " " + shards;  // any order
+    }
+    const RunResult merged = RunThrowcam("merge " + shards + "--out " + (dir / "merged").string());
+    ASSERT_EQ(merged.exit_code, 0) << merged.err;
+    ExpectSameFolder(dir / "one", dir / "merged");
+  }
+  // Shards of other options or of another study are refused by name, and nothing is written.
+  const fs::path observe = work_ / "job1";
+  ASSERT_EQ(RunThrowcam("observe " + study + " --quiet --shard 2/3 --out " +
+                        (work_ / "other").string())
+                .exit_code,
+            0);
+  const RunResult other = RunThrowcam("merge " + (observe / "s0").string() + " " +
+                                      (observe / "s1").string() + " " + (work_ / "other").string() +
+                                      " --out " + (work_ / "m").string());
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_NE(other.err.find((work_ / "other").string() +
+                           ": this shard is of another split or other options"),
+            std::string::npos)
+      << other.err;
+  const std::string another = SmallScene(work_ / "job4", 13);
+  ASSERT_EQ(RunThrowcam("observe " + another + " --quiet --cameras C1,C3 --shard 2/3 --out " +
+                        (work_ / "another").string())
+                .exit_code,
+            0);
+  const RunResult mixed = RunThrowcam("merge " + (observe / "s0").string() + " " +
+                                      (observe / "s1").string() + " " +
+                                      (work_ / "another").string() + " --out " +
+                                      (work_ / "m").string());
+  EXPECT_EQ(mixed.exit_code, 2);
+  EXPECT_NE(mixed.err.find("this shard ran another study"), std::string::npos) << mixed.err;
+  EXPECT_FALSE(fs::exists(work_ / "m"));
+  // More shards than items, and a shard that is not one.
+  const RunResult many = RunThrowcam("check-model " + study + " --poses 5 --shard 0/6");
+  EXPECT_EQ(many.exit_code, 2);
+  EXPECT_NE(many.err.find("--shard: 6 shards of 5 poses: give at most 5"), std::string::npos)
+      << many.err;
+  const RunResult none = RunThrowcam("merge " + (observe / "one").string());
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_NE(none.err.find("no shard.yaml here"), std::string::npos) << none.err;
+}
+
+// A damaged shard table is named at its line and field.
+TEST_F(Cli, ADamagedShardOfObserveIsNamedAtItsLine) {
+  const std::string study = SmallScene(work_, 4);
+  const std::string observe = "observe " + study + " --quiet --sensor analytic";
+  for (int i = 0; i < 2; ++i) {
+    ASSERT_EQ(RunThrowcam(observe + " --shard " + std::to_string(i) + "/2 --out " +
+                          (work_ / ("s" + std::to_string(i))).string())
+                  .exit_code,
+              0);
+  }
+  std::string table = ReadFile(work_ / "s1" / "shard.csv");
+  const size_t first_row = table.find('\n') + 1;
+  table.replace(first_row, table.find(',', first_row) - first_row, "7");  // a throw out of order
+  std::ofstream(work_ / "s1" / "shard.csv", std::ios::binary) << table;
+  const RunResult damaged = RunThrowcam("merge " + (work_ / "s0").string() + " " +
+                                        (work_ / "s1").string() + " --out " + (work_ / "m").string());
+  EXPECT_EQ(damaged.exit_code, 2);
+  EXPECT_NE(damaged.err.find((work_ / "s1" / "shard.csv").string() + ":2:1: throw 2 expected here"),
+            std::string::npos)
+      << damaged.err;
+  EXPECT_FALSE(fs::exists(work_ / "m"));
+}
+
 TEST_F(Cli, PlanIsTheSameOnOneAndTwoThreadsAndValidatesOnFreshThrows) {
   const std::string study = SmallScene(work_, 14);
   const std::string plan = "plan " + study + " --quiet --validate-throws 4";

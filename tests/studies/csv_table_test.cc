@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace throwcam {
 namespace {
@@ -60,6 +61,43 @@ TEST(CsvTable, ShortRowsAndEmptyFilesAreErrors) {
   EXPECT_NE(ErrorOf(Write("e.csv", "x,y\n1\n")).find(":2:1: row has 1 fields, the header 2"),
             std::string::npos);
   EXPECT_NE(ErrorOf(Write("f.csv", "")).find(":1:1: empty file"), std::string::npos);
+}
+
+// The reader gives the table's rows one at a time, with the same places and checks, and holds
+// one line whatever the file's length: a million rows pass where a table stops at its limit.
+TEST(CsvReader, StreamsRowsWithTheirPlacesAndNoRowLimit) {
+  CsvReader r(Write("g.csv", "x,y\r\n1,2.5\r\n\r\n3,-4\n"));
+  ASSERT_EQ(r.header().size(), 2u);
+  ASSERT_TRUE(r.Next());
+  EXPECT_DOUBLE_EQ(r.Number(r.Column("y")), 2.5);
+  EXPECT_EQ(r.Integer(0), 1);
+  ASSERT_TRUE(r.Next());
+  EXPECT_EQ(r.At(1).line, 4);
+  EXPECT_EQ(r.At(1).column, 3);
+  EXPECT_FALSE(r.Next());
+
+  std::stringstream many;
+  many << "i\n";
+  for (int i = 0; i < 1000000; ++i) many << i << "\n";
+  CsvReader m(many, "many.csv");
+  long long count = 0, sum = 0;
+  while (m.Next()) {
+    ++count;
+    sum += m.Integer(0);
+  }
+  EXPECT_EQ(count, 1000000);
+  EXPECT_EQ(sum, 499999500000LL);
+
+  std::istringstream bad("x,y\n1,a\n1\n");
+  CsvReader b(bad, "bad.csv");
+  ASSERT_TRUE(b.Next());
+  try {
+    b.Number(1);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "bad.csv:2:3: 'y' must be a finite number, found 'a'");
+  }
+  EXPECT_THROW(b.Next(), InputError);
 }
 
 }  // namespace

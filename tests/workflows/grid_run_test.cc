@@ -78,18 +78,18 @@ TEST(GridRun, ShardsMergeIntoTheResultOfOneRun) {
   const GridRun whole = RunGrid(study, options);
   const fs::path root = TempDir("grid_shards");
   std::vector<fs::path> folders;
-  options.shard_count = 3;
+  options.shard.count = 3;
   for (int i = 2; i >= 0; --i) {  // any order
-    options.shard_index = i;
+    options.shard.index = i;
     const GridShard shard = RunGridShard(study, options);
     const fs::path dir = root / std::to_string(i);
     fs::create_directories(dir);
     std::ofstream(dir / "shard.csv") << GridShardTable(shard);
-    std::ofstream(dir / "shard.yaml") << GridShardInfo(shard);
+    std::ofstream(dir / "shard.yaml") << ShardInfoYaml(GridShardInfo(shard, 2));
     std::ofstream(dir / "study.resolved.yaml") << ResolvedStudyYaml(study);
     folders.push_back(dir);
   }
-  const GridMerge merged = MergeGridShards(folders);
+  const GridMerge merged = MergeGridShards(ReadShardSet(folders));
   ASSERT_EQ(merged.run.result.records.size(), whole.result.records.size());
   for (size_t i = 0; i < whole.result.records.size(); ++i) {
     EXPECT_EQ(merged.run.result.records[i].feasibility, whole.result.records[i].feasibility);
@@ -100,7 +100,7 @@ TEST(GridRun, ShardsMergeIntoTheResultOfOneRun) {
   // A missing shard is named.
   folders.pop_back();
   try {
-    MergeGridShards(folders);
+    ReadShardSet(folders);
     ADD_FAILURE() << "merged without shard 0";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("shard 0 of 3 is missing"), std::string::npos) << e.what();
