@@ -9,6 +9,16 @@
 
 namespace throwcam {
 
+double GridPointCount(const Vec3& lo_m, const Vec3& hi_m, int spacing_mm) {
+  THROWCAM_CHECK(spacing_mm > 0, "spacing_mm =", spacing_mm);
+  double count = 1.0;
+  for (int c = 0; c < 3; ++c) {
+    const long lo = std::lround(lo_m[c] * 1000.0), hi = std::lround(hi_m[c] * 1000.0);
+    count *= hi < lo ? 0.0 : static_cast<double>((hi - lo) / spacing_mm + 1);
+  }
+  return count;
+}
+
 std::vector<Vec3> GridPoints(const Vec3& lo_m, const Vec3& hi_m, int spacing_mm) {
   THROWCAM_CHECK(spacing_mm > 0, "spacing_mm =", spacing_mm);
   std::array<long, 3> lo{};

@@ -25,6 +25,8 @@ struct GridRecord {
 // Grid points from lo to hi (inclusive) in steps of spacing, all in whole millimetres so that
 // the same grid always has the same points.
 std::vector<Vec3> GridPoints(const Vec3& lo_m, const Vec3& hi_m, int spacing_mm);
+// How many points GridPoints gives, without making them.
+double GridPointCount(const Vec3& lo_m, const Vec3& hi_m, int spacing_mm);
 
 // Algorithm 4: per sub-trajectory, the index of the feasible record with the least error
 // (-1 when no record is feasible). Ties go to the first record, as in the paper.

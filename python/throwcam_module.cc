@@ -238,7 +238,8 @@ py::dict PyObserve(const PyStudy& s, const py::object& cameras, const std::strin
   return d;
 }
 
-py::dict PyGrid(const PyStudy& s, int spacing_mm, const std::string& sensor, int threads) {
+py::dict PyGrid(const PyStudy& s, int spacing_mm, const std::string& sensor, int threads,
+               double max_work) {
   GridRunOptions options;
   options.spacing_mm = spacing_mm;
   options.sensor = EnumArg<SensorKind>(sensor, "sensor");
@@ -246,6 +247,7 @@ py::dict PyGrid(const PyStudy& s, int spacing_mm, const std::string& sensor, int
   if (spacing_mm != 0 && spacing_mm < 10) {
     throw InputError({"spacing_mm", 0, 0}, "must be 0 (the paper's stages) or at least 10");
   }
+  if (spacing_mm != 0) CheckDenseGridWork(s.study(), spacing_mm, max_work, "spacing_mm", "max_work=");
   GridRun run;
   {
     py::gil_scoped_release release;
@@ -505,7 +507,9 @@ PYBIND11_MODULE(throwcam, m) {
         "analytic sensor also gives each frame's probability that the detector loses it.");
   m.def("grid", &PyGrid, py::arg("study"), py::arg("spacing_mm") = 0,
         py::arg("sensor") = "analytic", py::arg("threads") = 2,
-        "The paper's single-camera grid search (spacing_mm 0) or a dense grid.");
+        py::arg("max_work") = kDefaultMaxWork,
+        "The paper's single-camera grid search (spacing_mm 0) or a dense grid; a dense grid of "
+        "more than max_work camera frames (points x objective throws x frames) is refused.");
   m.def("plan", &PyPlan, py::arg("study"), py::arg("cameras") = 1, py::arg("aim") = py::none(),
         py::arg("global_search") = "ISRES", py::arg("local_search") = "SBPLX",
         py::arg("strategy") = "joint", py::arg("global_evaluations") = 150,

@@ -97,31 +97,38 @@ std::vector<PoseCheck> CheckPoses(const Study& checked, int first, int last,
   ProgressCounter progress(options.progress, "check-model", last - first);
   for (int i = first; i < last; ++i) {
     const ObservedCamera& camera = cameras[static_cast<size_t>(i)];
+    // The image pipeline's errors, a few bytes per frame; then the analytic sensor's throws
+    // compared with them as they come (memory: not the throws' observations).
     ObserveOptions observe;
     observe.threads = options.threads;
     observe.sensor = SensorKind::kImage;
-    const auto image = ObserveAll(checked, {camera}, observe);
-    observe.sensor = SensorKind::kAnalytic;
-    const auto analytic = ObserveAll(checked, {camera}, observe);
+    std::vector<std::vector<std::optional<double>>> measured;
+    ObserveThrows(checked, {camera}, observe, [&](const ThrowObservation& t) {
+      std::vector<std::optional<double>>& e = measured.emplace_back();
+      for (const FrameObservation& f : t.frames) e.push_back(f.error_mm);
+    });
     PoseCheck pose;
     pose.name = camera.camera.name;
     pose.position_m = checked.cameras[static_cast<size_t>(camera.study_index)].position_m;
     double sum_measured = 0, sum_predicted = 0;
-    for (size_t t = 0; t < image.size(); ++t) {
-      for (size_t k = 0; k < image[t].frames.size(); ++k) {
-        const auto& e = image[t].frames[k].error_mm;
-        const auto& q = analytic[t].frames[k].predicted_error_mm;
+    size_t t = 0;
+    observe.sensor = SensorKind::kAnalytic;
+    ObserveThrows(checked, {camera}, observe, [&](const ThrowObservation& analytic) {
+      const std::vector<std::optional<double>>& image = measured[t++];
+      for (size_t k = 0; k < image.size(); ++k) {
+        const auto& e = image[k];
+        const auto& q = analytic.frames[k].predicted_error_mm;
         pose.measured_lost_frames += e ? 0.0 : 1.0;
-        pose.predicted_lost_frames += q ? analytic[t].frames[k].predicted_lost_probability : 1.0;
+        pose.predicted_lost_frames += q ? analytic.frames[k].predicted_lost_probability : 1.0;
         if (!e || !q) continue;
         sum_measured += *e;
         sum_predicted += *q;
         ++pose.frames_compared;
       }
-    }
+    });
     progress.Tick();
-    pose.measured_lost_frames /= static_cast<double>(image.size());
-    pose.predicted_lost_frames /= static_cast<double>(image.size());
+    pose.measured_lost_frames /= static_cast<double>(measured.size());
+    pose.predicted_lost_frames /= static_cast<double>(measured.size());
     if (pose.frames_compared > 0) {
       pose.predicted_mean_error_mm = sum_predicted / pose.frames_compared;
       pose.measured_mean_error_mm = sum_measured / pose.frames_compared;

@@ -1,6 +1,7 @@
 #include "workflows/grid_run.h"
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -233,6 +234,23 @@ ObjectiveValue ImagePipelineValue(const Study& study, const Camera& camera) {
   options.throws = ObjectiveThrowCount(study);
   return ObservedObjective(ObserveAll(study, {CandidateCamera(study, camera, 0)}, options),
                            study.planner.lost_frame_penalty_mm);
+}
+
+void CheckDenseGridWork(const Study& study, int spacing_mm, double max_work,
+                        const std::string& spacing_flag, const std::string& work_flag) {
+  const double points =
+      GridPointCount(study.planner.box_min_m, study.planner.box_max_m, spacing_mm);
+  const int throws = ObjectiveThrowCount(study);
+  const double work = points * throws * study.capture.frames;
+  if (work <= max_work) return;
+  char text[400];
+  std::snprintf(text, sizeof(text),
+                "a dense grid at %d mm over the search box: %.0f points x %d throws x %d frames "
+                "= %.3g camera frames, more than the limit of %.3g (a larger %s, or %s%.0f, "
+                "lifts it)",
+                spacing_mm, points, throws, study.capture.frames, work, max_work,
+                spacing_flag.c_str(), work_flag.c_str(), std::ceil(work));
+  throw InputError({spacing_flag, 0, 0}, text);
 }
 
 GridRun RunGrid(const Study& study, const GridRunOptions& options) {

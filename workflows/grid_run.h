@@ -36,6 +36,12 @@ struct GridRun {
   std::string SearchLabel() const;
 };
 
+// A dense grid scores one camera at each point on the objective's throws and keeps each
+// point's record: InputError at `spacing_flag`, with the figure, when points x throws x frames
+// is more camera frames than `max_work` (`work_flag` and the figure lift it).
+void CheckDenseGridWork(const Study& study, int spacing_mm, double max_work,
+                        const std::string& spacing_flag, const std::string& work_flag);
+
 // The whole grid. InputError at the study's planner section when no point is feasible.
 GridRun RunGrid(const Study& study, const GridRunOptions& options);
 

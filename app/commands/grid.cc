@@ -85,6 +85,10 @@ int Run(const GridArgs& a) {
   StudyArgs study_args = a.study;
   const bool sharded = options.shard.split();
   CommandRun run(study_args, sharded ? options.shard.FolderName("grid") : "grid");
+  if (options.spacing_mm != 0) {
+    CheckDenseGridWork(run.study(), options.spacing_mm, a.study.max_work, "--spacing-mm",
+                       "--max-work ");
+  }
   options.checkpoint = run.CheckpointPath();
   options.progress = run.progress();
   if (sharded) return RunShard(run, options, start);

@@ -34,6 +34,10 @@ def test_bad_plan_grid_and_subsets_options(throwcam, scene):
         throwcam.plan(scene, aim="up")
     with pytest.raises(throwcam.InputError):
         throwcam.grid(scene, spacing_mm=5)
+    with pytest.raises(throwcam.InputError) as e:
+        throwcam.grid(scene, spacing_mm=10)
+    assert "spacing_mm: a dense grid at 10 mm over the search box" in one_line(e)
+    assert "(a larger spacing_mm, or max_work=" in one_line(e)
     with pytest.raises(throwcam.InputError):
         throwcam.subsets(scene, min_size=3, max_size=2)
 

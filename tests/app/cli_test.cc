@@ -285,6 +285,17 @@ TEST_F(Cli, AStudyAskingForTooMuchWorkIsRefusedUntilTheFlagLiftsIt) {
   r = RunThrowcam("observe " + study + " --max-work 7e8 --cameras C9 --out " + out.string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("no camera named 'C9'"), std::string::npos) << r.err;
+  // A dense grid counts its points: at 10 mm the paper's search box is millions of them.
+  r = RunThrowcam("grid " + PaperScene() + " --spacing-mm 10 --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--spacing-mm: a dense grid at 10 mm over the search box: "),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("camera frames, more than the limit of 1e+08 (a larger --spacing-mm, or "
+                       "--max-work "),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 // simulate and observe stream their rows: their peak memory at 10^5 throws is that at 10^3
