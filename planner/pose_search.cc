@@ -183,6 +183,7 @@ class Problem {
     }
     ++summary_->evaluations;
     if (ok && record_) visited_.emplace_back(value, x);
+    if (ok && run_best_) *run_best_ = std::min(*run_best_, value);
     if (ok && (!summary_->feasible || value < summary_->total_error_mm)) {
       summary_->feasible = true;
       summary_->total_error_mm = value;
@@ -200,8 +201,29 @@ class Problem {
   }
 
   const std::vector<double>& best_x() const { return best_x_; }
+
+  // Points of the start positions: camera c of seed j at position (c + j) mod their count.
+  std::vector<std::vector<double>> StartSeeds() const {
+    std::vector<std::vector<double>> out;
+    const std::vector<Vec3>& starts = options_.start_positions_m;
+    if (starts.empty() || !constraints_.options().mounts.empty()) return out;
+    const std::vector<double> lb = Lower(), ub = Upper();
+    for (size_t j = 0; j < starts.size(); ++j) {
+      std::vector<double> x;
+      for (int c = 0; c < count_; ++c) {
+        const Vec3& p = starts[(static_cast<size_t>(c) + j) % starts.size()];
+        for (int k = 0; k < 3; ++k) x.push_back(p[k]);
+        if (per_camera() == 5) x.insert(x.end(), {0.0, 0.0});
+      }
+      for (size_t i = 0; i < x.size(); ++i) x[i] = std::clamp(x[i], lb[i], ub[i]);
+      out.push_back(x);
+    }
+    return out;
+  }
   // Feasible points the global stage visited, with their values.
   void Record(bool on) { record_ = on; }
+  // The least feasible value from now on into *best (nullptr: stop).
+  void TrackRun(double* best) { run_best_ = best; }
   const std::vector<std::pair<double, std::vector<double>>>& visited() const { return visited_; }
 
  private:
@@ -214,6 +236,7 @@ class Problem {
   double worst_mm_ = 0.0;
   std::vector<double> best_x_;
   bool record_ = false;
+  double* run_best_ = nullptr;
   std::vector<std::pair<double, std::vector<double>>> visited_;
 };
 
@@ -276,18 +299,27 @@ void Optimise(Problem& problem, const PoseSearchOptions& options, std::uint64_t 
     }
     summary->termination = ResultText(Run(global, x));
   }
-  // Local polishes from distinct basins of the global stage, then from seeded random points.
-  std::vector<std::vector<double>> seeds =
-      DistinctSeeds(problem.visited(), lb, ub, options.starts, 0.4);
+  // Local polishes from the given start positions, from distinct basins of the global stage,
+  // then from seeded random points.
+  std::vector<std::vector<double>> seeds = problem.StartSeeds();
+  std::vector<std::string> from(seeds.size(), "flight line");
+  for (std::vector<double>& s :
+       DistinctSeeds(problem.visited(), lb, ub, std::max(0, options.starts), 0.4)) {
+    seeds.push_back(std::move(s));
+    from.emplace_back("global stage");
+  }
   Rng rng(options.seed, stream + 1000);
-  while (static_cast<int>(seeds.size()) < options.starts) {
+  while (static_cast<int>(seeds.size() - problem.StartSeeds().size()) < options.starts) {
     std::vector<double> r(n);
     for (unsigned i = 0; i < n; ++i) r[i] = rng.Uniform(lb[i], ub[i]);
     seeds.push_back(r);
+    from.emplace_back("random");
   }
   problem.Record(false);
-  for (std::vector<double>& seed : seeds) {
-    x = seed;
+  for (size_t j = 0; j < seeds.size(); ++j) {
+    x = seeds[j];
+    PolishRecord record{from[j], x, INFINITY, summary->evaluations};
+    problem.TrackRun(&record.total_error_mm);
     nlopt::opt local(LocalAlgorithm(options.local), n);
     local.set_lower_bounds(lb);
     local.set_upper_bounds(ub);
@@ -296,6 +328,9 @@ void Optimise(Problem& problem, const PoseSearchOptions& options, std::uint64_t 
     local.set_xtol_abs(1e-4);  // 0.1 mm
     local.set_ftol_rel(1e-6);
     summary->termination = ResultText(Run(local, x));
+    problem.TrackRun(nullptr);
+    record.evaluations = summary->evaluations - record.evaluations;
+    summary->polishes.push_back(std::move(record));
   }
 }
 
@@ -319,6 +354,10 @@ PoseSearchSummary SearchPoses(const TrajectoryObjective& objective,
       Problem problem(objective, constraints, options, placed, 1, &step);
       Optimise(problem, options, static_cast<std::uint64_t>(c + 1), &step);
       summary.evaluations += step.evaluations;
+      for (PolishRecord& r : step.polishes) {
+        r.from = "camera " + std::to_string(c + 1) + ", " + r.from;
+        summary.polishes.push_back(std::move(r));
+      }
       for (const auto& [e, v] : step.convergence) {
         if (c == options.cameras - 1)
           summary.convergence.emplace_back(summary.evaluations - step.evaluations + e, v);
@@ -330,9 +369,12 @@ PoseSearchSummary SearchPoses(const TrajectoryObjective& objective,
     if (static_cast<int>(chosen.size()) == options.cameras) {
       PoseSearchSummary polish;
       polish.evaluations = summary.evaluations;
+      polish.polishes = summary.polishes;
       Problem problem(objective, constraints, options, fixed, options.cameras, &polish);
       std::vector<double> x;
       for (const PlannedCamera& p : chosen) x.insert(x.end(), p.parameters.begin(), p.parameters.end());
+      const std::vector<double> start_x = x;
+      const int before = polish.evaluations;
       problem.Value(x);
       nlopt::opt local(LocalAlgorithm(options.local), static_cast<unsigned>(x.size()));
       local.set_lower_bounds(problem.Lower());
@@ -342,6 +384,8 @@ PoseSearchSummary SearchPoses(const TrajectoryObjective& objective,
       local.set_xtol_abs(1e-4);
       local.set_ftol_rel(1e-6);
       polish.termination = ResultText(Run(local, x));
+      polish.polishes.push_back({"joint polish", start_x, polish.total_error_mm,
+                                 polish.evaluations - before});
       polish.convergence.insert(polish.convergence.begin(), summary.convergence.begin(),
                                 summary.convergence.end());
       summary = polish;

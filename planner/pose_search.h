@@ -48,13 +48,18 @@ struct PoseSearchOptions {
   GlobalSearch global = GlobalSearch::kIsres;  // ISRES: measured best
   LocalSearch local = LocalSearch::kSbplx;
   Strategy strategy = Strategy::kJoint;
-  int global_evaluations = 150;    // per global search
-  int local_evaluations = 100;     // per local polish
-  int starts = 3;                  // local polishes: from the global best and random starts
+  int global_evaluations = 75;     // per global search
+  int local_evaluations = 80;      // per local polish
+  int starts = 1;                  // polishes from distinct basins of the global stage (and
+                                   // random points), beside those from start_positions_m
   std::uint64_t seed = 0;
   Vec3 aim_point_m = Vec3::Zero();  // for aim = launch
   Vec3 view_center_m = Vec3(0, 1.5, 0.3);  // for aim = free: yaw, pitch are offsets from it
   SensorOptions sensor;
+  // Camera positions worth a local polish whatever the global stage finds (the planner gives
+  // the line of the flight, behind the launch and beyond the catch: the views that see a whole
+  // throw lie along it). Used for cameras in the search box; ignored on mounts.
+  std::vector<Vec3> start_positions_m;
 };
 
 struct PlannedCamera {
@@ -66,6 +71,14 @@ struct PlannedCamera {
   Camera camera;
 };
 
+// One local polish of a search: where it started and what it reached.
+struct PolishRecord {
+  std::string from;  // "flight line", "global stage" or "random"
+  std::vector<double> start;  // the search's parameters
+  double total_error_mm = 0.0;  // the best feasible value it reached (infinity: none)
+  int evaluations = 0;
+};
+
 struct PoseSearchSummary {
   std::string termination;  // NLopt's result of the last stage, in words
   int evaluations = 0;
@@ -75,6 +88,8 @@ struct PoseSearchSummary {
   std::vector<PlannedCamera> cameras;
   bool feasible = false;
   std::vector<std::pair<int, double>> convergence;  // (evaluation, best total so far)
+  std::vector<PolishRecord> polishes;  // of the last search (greedy: of each camera's, then
+                                       // the joint polish)
 };
 
 PoseSearchSummary SearchPoses(const TrajectoryObjective& objective,

@@ -512,8 +512,8 @@ PYBIND11_MODULE(throwcam, m) {
         "more than max_work camera frames (points x objective throws x frames) is refused.");
   m.def("plan", &PyPlan, py::arg("study"), py::arg("cameras") = 1, py::arg("aim") = py::none(),
         py::arg("global_search") = "ISRES", py::arg("local_search") = "SBPLX",
-        py::arg("strategy") = "joint", py::arg("global_evaluations") = 150,
-        py::arg("local_evaluations") = 100, py::arg("starts") = 3,
+        py::arg("strategy") = "joint", py::arg("global_evaluations") = 75,
+        py::arg("local_evaluations") = 80, py::arg("starts") = 1,
         py::arg("validate_throws") = 20, py::arg("threads") = 2,
         "Place cameras with NLopt on the analytic model, then validate through the image "
         "pipeline on fresh throws (as throwcam plan).");

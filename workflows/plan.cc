@@ -36,6 +36,15 @@ PlanValidation ValidateCameras(const Study& study, const std::vector<CameraSpec>
   return v;
 }
 
+std::vector<Vec3> FlightLineStarts(const Trajectory& nominal) {
+  // Behind the launch and beyond the catch, on the line of the flight, one camera sees the
+  // whole throw: with a launch-aimed camera these views are a needle of the search box (a
+  // few centimetres wide) that a global stage of a few hundred points finds by luck.
+  const Vec3 launch = nominal.position_m.front(), end = nominal.position_m.back();
+  const Vec3 along = (end - launch).normalized();
+  return {launch - 0.25 * along, launch - 0.5 * along, end + 0.5 * along};
+}
+
 PlanResult PlanCameras(const Study& study, const PlanOptions& options) {
   PlanResult plan;
   PoseSearchOptions& search = plan.search_options;
@@ -51,6 +60,7 @@ PlanResult PlanCameras(const Study& study, const PlanOptions& options) {
   search.aim_point_m = study.launch.nominal.position_m;
   const Trajectory nominal = NominalFlight(study, 1);
   search.view_center_m = nominal.position_m[nominal.position_m.size() / 2];
+  search.start_positions_m = FlightLineStarts(nominal);
   search.sensor = study.sensor;
   plan.search = SearchPoses(MakeObjective(study), MakeConstraints(study), search);
   if (!plan.search.feasible) {

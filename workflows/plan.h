@@ -17,9 +17,9 @@ struct PlanOptions {
   GlobalSearch global = GlobalSearch::kIsres;
   LocalSearch local = LocalSearch::kSbplx;
   Strategy strategy = Strategy::kJoint;
-  int global_evaluations = 150;
-  int local_evaluations = 100;
-  int starts = 3;
+  int global_evaluations = 75;
+  int local_evaluations = 80;
+  int starts = 1;  // polishes from the global stage's basins, beside the flight line's
   int validate_throws = 20;  // fresh throws through the image pipeline; 0: no validation
   int threads = 2;           // for the validation
   ProgressFn progress;
@@ -41,6 +41,10 @@ struct PlanResult {
   std::vector<CameraSpec> cameras;  // the plan as a study's cameras: P1, P2, ...
   std::optional<PlanValidation> validation;
 };
+
+// Where the search polishes from whatever its global stage finds: on the line of the nominal
+// flight, behind the launch and beyond the catch.
+std::vector<Vec3> FlightLineStarts(const Trajectory& nominal);
 
 // InputError at the study's planner section when no feasible placement is found.
 PlanResult PlanCameras(const Study& study, const PlanOptions& options);

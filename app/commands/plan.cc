@@ -1,5 +1,6 @@
 // throwcam plan: place k cameras with NLopt on the analytic error model, then re-check the
 // plan with the full image pipeline on fresh throws.
+#include <cmath>
 #include <iostream>
 
 #include "app/commands.h"
@@ -96,6 +97,22 @@ void WritePlan(OutputDir& out, const Study& study, const PlanResult& plan) {
   summary["total_error_mm"] = s.total_error_mm;
   summary["sub_trajectory_error_mm"] = s.value.sub_mm;
   summary["lost_frames"] = s.value.lost_frames;
+  nlohmann::json restarts = nlohmann::json::array();
+  double lo = INFINITY, hi = -INFINITY;
+  for (const PolishRecord& r : s.polishes) {
+    restarts.push_back({{"from", r.from},
+                        {"start", r.start},
+                        {"total_error_mm", std::isfinite(r.total_error_mm)
+                                               ? nlohmann::json(r.total_error_mm)
+                                               : nlohmann::json(nullptr)},
+                        {"evaluations", r.evaluations}});
+    if (std::isfinite(r.total_error_mm)) {
+      lo = std::min(lo, r.total_error_mm);
+      hi = std::max(hi, r.total_error_mm);
+    }
+  }
+  summary["restarts"] = restarts;  // each local polish: where it started, what it reached
+  if (std::isfinite(lo)) summary["restart_spread_mm"] = {lo, hi};
   nlohmann::json poses = nlohmann::json::array();
   for (const PlannedCamera& p : s.cameras) {
     nlohmann::json pose = {{"position_m", JsonVec(p.position_m)},
@@ -141,7 +158,9 @@ Command PlanCommand() {
                            "budget of each local polish")
                 ->check(CLI::Range(0, 10000000))
                 ->capture_default_str();
-            cmd.add_option("--starts", o.starts, "local polishes (the first from the global best)")
+            cmd.add_option("--starts", o.starts,
+                           "local polishes from distinct basins of the global stage (beside "
+                           "three from the line of the flight)")
                 ->check(CLI::Range(0, 1000))
                 ->capture_default_str();
             cmd.add_option("--validate-throws", o.validate_throws,
