@@ -1,7 +1,7 @@
 # Cameras chosen by throwcam plan; paste into a study.
 cameras:
   - name: P1
-    position_m: [-0.10703677646609264, -0.2744094669173526, 0.04654613387439012]
-    yaw_deg: 21.308879775994736
-    pitch_deg: -8.979999645907737
+    position_m: [0.06650390625, -0.1780806147843066, -0.04062426783154252]
+    yaw_deg: -20.478061578388605
+    pitch_deg: 12.063048872337303
     roll_deg: 0.0
