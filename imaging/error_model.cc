@@ -119,7 +119,10 @@ std::optional<Measurement> AnalyticMeasurement(const Camera& camera, int camera_
     return std::nullopt;
   }
   const auto predicted = PredictSphere(camera, center_in_world, radius_m);
-  if (!predicted || predicted->radius_px < noise.min_radius_px) return std::nullopt;
+  if (!predicted || predicted->radius_px < noise.min_radius_px ||
+      predicted->radius_px > noise.max_radius_px) {
+    return std::nullopt;
+  }
   Measurement m;
   m.camera = camera_index;
   m.visible = true;

@@ -34,6 +34,9 @@ struct NoiseModel {
   std::vector<double> bias_radius_px = {0.00013,  0.00003, 0.00007, -0.00001, -0.00001,
                                         -0.00006, 0.00001, 0.00002, 0.00017,  0.00066};
   double min_radius_px = 1.5;     // smaller balls are not detected
+  // Larger ones are not either: the detector searches radii up to its max_radius_px, which the
+  // study loader copies here (not a field of its own).
+  double max_radius_px = 200.0;
   double border_margin_px = 1.5;  // outlines closer to the border are taken as cut by it
   // The table holds at this sensor noise and this contrast of the ball over the plant behind
   // its outline (the calibration's median); sigma scales with the noise (8-bit rounding

@@ -279,6 +279,8 @@ std::string UnknownCameraMessage(const Study& study, const std::string& name) {
 }
 
 void ValidateStudy(LoadedStudy& loaded) {
+  // The model knows the detector's largest radius: a ball nearer than that is not measured.
+  loaded.study.imaging.noise_model.max_radius_px = loaded.study.imaging.detector.max_radius_px;
   ValidateCameras(loaded);
   LoadCalibrations(loaded);
   ValidateImaging(loaded);

@@ -22,9 +22,18 @@ std::vector<Trajectory> ObjectiveThrows(const Study& study) {
   return out;
 }
 
+namespace {
+
+constexpr double kKeepUnderMaxRadius = 0.9;
+
+}  // namespace
+
 TrajectoryObjective MakeObjective(const Study& study) {
   NoiseModel noise = study.imaging.noise_model;
   noise.border_margin_px = std::max(noise.border_margin_px, study.planner.view_margin_px);
+  // And only a ball kKeepUnderMaxRadius of the detector's largest radius counts: at the limit,
+  // a radius measured a little large is dropped.
+  noise.max_radius_px *= kKeepUnderMaxRadius;
   return TrajectoryObjective(ObjectiveThrows(study), study.object.radius_m, noise,
                              study.planner.lost_frame_penalty_mm, StudyScene(study));
 }

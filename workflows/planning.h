@@ -16,7 +16,7 @@ namespace throwcam {
 std::vector<Trajectory> ObjectiveThrows(const Study& study);
 int ObjectiveThrowCount(const Study& study);
 // The analytic objective over them; a frame counts as seen only planner.view_margin_px inside
-// the image.
+// the image, and with the ball under 90 % of the detector's largest radius.
 TrajectoryObjective MakeObjective(const Study& study);
 PlanningConstraints MakeConstraints(const Study& study);
 
