@@ -1,7 +1,7 @@
 // Imaging hot paths: one frame through render + detect + refine, the analytic model per frame,
 // the plant as one camera sees it (752 x 480, ray cast), the objective of one camera with and
 // without the plant study's world, and observe over 50 throws x 4 cameras with the image
-// pipeline on two threads.
+// pipeline on two threads; and the planner's search for three freely aimed cameras.
 #include <benchmark/benchmark.h>
 
 #include "dynamics/cvode_integrator.h"
@@ -11,6 +11,7 @@
 #include "planner/objective.h"
 #include "imaging/plant_view.h"
 #include "workflows/observe.h"
+#include "workflows/plan.h"
 #include "workflows/planning.h"
 #include "studies/study_loader.h"
 #include "tests/imaging/cluttered_plant.h"
@@ -132,6 +133,29 @@ void BM_ObjectivePlant(benchmark::State& state) {
   state.SetLabel(std::to_string(objective.throws().size()) + " throws");
 }
 BENCHMARK(BM_ObjectivePlant)->Unit(benchmark::kMicrosecond);
+
+// The planner's search for three freely aimed cameras on the paper scene (the default budgets,
+// validation excluded): joint (0) and greedy (1).
+void BM_PlanThreeFreeCameras(benchmark::State& state) {
+  const LoadedStudy loaded =
+      LoadStudy(std::string(THROWCAM_SOURCE_DIR) + "/studies/paper/scene.yaml");
+  PlanOptions options;
+  options.cameras = 3;
+  options.aim = Aim::kFree;
+  options.strategy = state.range(0) == 0 ? Strategy::kJoint : Strategy::kGreedy;
+  options.validate_throws = 0;
+  double error_mm = 0;
+  int evaluations = 0;
+  for (auto _ : state) {
+    const PlanResult plan = PlanCameras(loaded.study, options);
+    error_mm = plan.search.total_error_mm;
+    evaluations = plan.search.evaluations;
+  }
+  state.SetLabel(std::string(state.range(0) == 0 ? "joint" : "greedy") + ", " +
+                 std::to_string(evaluations) + " evaluations, " + std::to_string(error_mm) +
+                 " mm");
+}
+BENCHMARK(BM_PlanThreeFreeCameras)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_ObserveImagePipeline50x4(benchmark::State& state) {
   const LoadedStudy loaded =

@@ -1,3 +1,4 @@
 throwcam_add_library(planner
   SOURCES objective.cc constraints.cc grid_search.cc pose_search.cc subset_search.cc
+          mounting_tolerance.cc
   DEPS throwcam::dynamics throwcam::imaging NLopt::nlopt)

@@ -85,6 +85,21 @@ struct Mount {
 Vec3 PositionFromParameters(const std::vector<Mount>& mounts, const Vec3& box_min_m,
                             const Vec3& box_max_m, const Vec3& p, int* mount = nullptr);
 
+// How accurately a camera can be mounted: its centre within position_m of the plan along each
+// axis, its orientation within angle_deg about each of its axes.
+struct PoseTolerance {
+  double position_m = 0.01;
+  double angle_deg = 0.5;
+
+  template <class Archive>
+  void Serialize(Archive& a) {
+    a.Field("position_m", position_m, Spec().NonNegative().Below(1.0),
+            "a camera's centre is mounted within this of the plan, along each axis");
+    a.Field("angle_deg", angle_deg, Spec().NonNegative().Below(30.0),
+            "its orientation within this, about each of its axes");
+  }
+};
+
 struct PlannerOptions {
   // The paper's search box (Algorithm 1): X in [-1.5, 1.5], Y in [-0.5, 3.5], Z in [-0.5, 1.5].
   Vec3 box_min_m = Vec3(-1.5, -0.5, -0.5);
@@ -98,6 +113,7 @@ struct PlannerOptions {
   int objective_throws = 10;              // throws the objective averages over (the first ones)
   double view_margin_px = 8.0;            // a plan keeps the ball this far inside the image
   std::vector<Mount> mounts;              // if any, cameras go on these instead of the box
+  PoseTolerance pose_tolerance;           // plans are checked, and chosen, within it
 
   template <class Archive>
   void Serialize(Archive& a) {
@@ -118,6 +134,9 @@ struct PlannerOptions {
     a.Field("view_margin_px", view_margin_px, Spec().NonNegative(),
             "a frame counts as seen only with the ball this far inside the image, so that "
             "plans do not rest on a ball grazing the border");
+    a.Field("pose_tolerance", pose_tolerance, Spec(),
+            "how accurately cameras can be mounted: every plan reports its worst case within "
+            "it, and the search prefers plans that stay good under it");
     a.Field("mounts", mounts, Spec(),
             "walls, ceilings and poles cameras may be mounted on; when given, plans and "
             "check-model place cameras on them instead of in the search box");

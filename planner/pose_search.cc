@@ -7,6 +7,7 @@
 
 #include "core/check.h"
 #include "core/random.h"
+#include "planner/mounting_tolerance.h"
 
 namespace throwcam {
 namespace {
@@ -183,7 +184,11 @@ class Problem {
     }
     ++summary_->evaluations;
     if (ok && record_) visited_.emplace_back(value, x);
-    if (ok && run_best_) *run_best_ = std::min(*run_best_, value);
+    if (ok && run_ && value < run_->total_error_mm) {
+      run_->total_error_mm = value;
+      run_->cameras = planned;
+      run_->value = v;
+    }
     if (ok && (!summary_->feasible || value < summary_->total_error_mm)) {
       summary_->feasible = true;
       summary_->total_error_mm = value;
@@ -222,8 +227,10 @@ class Problem {
   }
   // Feasible points the global stage visited, with their values.
   void Record(bool on) { record_ = on; }
-  // The least feasible value from now on into *best (nullptr: stop).
-  void TrackRun(double* best) { run_best_ = best; }
+  // The best feasible point from now on into *run (nullptr: stop).
+  void TrackRun(PolishRecord* run) { run_ = run; }
+  const std::vector<Camera>& fixed() const { return fixed_; }
+  const TrajectoryObjective& objective() const { return objective_; }
   const std::vector<std::pair<double, std::vector<double>>>& visited() const { return visited_; }
 
  private:
@@ -236,7 +243,7 @@ class Problem {
   double worst_mm_ = 0.0;
   std::vector<double> best_x_;
   bool record_ = false;
-  double* run_best_ = nullptr;
+  PolishRecord* run_ = nullptr;
   std::vector<std::pair<double, std::vector<double>>> visited_;
 };
 
@@ -273,6 +280,34 @@ nlopt::result Run(nlopt::opt& opt, std::vector<double>& x) {
   } catch (const std::invalid_argument& e) {
     throw Error(std::string("NLopt rejected the problem: ") + e.what());
   }
+}
+
+// Of the polishes that reached within kTolerantShare of the best, the one whose worst case
+// within the planner's pose tolerance is least becomes the search's answer: a plan that holds
+// when mounted a little off beats one a little better on paper.
+constexpr double kTolerantShare = 1.25;
+
+void PreferTolerant(const Problem& problem, const PoseSearchOptions& options,
+                    PoseSearchSummary* summary) {
+  if (!summary->feasible) return;
+  const PoseTolerance& tolerance = options.tolerance;
+  if (tolerance.position_m <= 0 && tolerance.angle_deg <= 0) return;
+  const PolishRecord* chosen = nullptr;
+  for (PolishRecord& r : summary->polishes) {
+    if (r.cameras.empty() || !(r.total_error_mm <= kTolerantShare * summary->total_error_mm)) {
+      continue;
+    }
+    std::vector<Camera> all = problem.fixed();
+    for (const PlannedCamera& p : r.cameras) all.push_back(p.camera);
+    r.worst_mm = CheckMountingTolerance(problem.objective(), all, tolerance, options.seed, 16,
+                                        problem.fixed().size())
+                     .worst.total_mm;
+    if (!chosen || r.worst_mm < chosen->worst_mm) chosen = &r;
+  }
+  if (!chosen) return;
+  summary->total_error_mm = chosen->total_error_mm;
+  summary->value = chosen->value;
+  summary->cameras = chosen->cameras;
 }
 
 // Global search, then local polishes; the best point is kept in the problem.
@@ -318,8 +353,12 @@ void Optimise(Problem& problem, const PoseSearchOptions& options, std::uint64_t 
   problem.Record(false);
   for (size_t j = 0; j < seeds.size(); ++j) {
     x = seeds[j];
-    PolishRecord record{from[j], x, INFINITY, summary->evaluations};
-    problem.TrackRun(&record.total_error_mm);
+    PolishRecord record;
+    record.from = from[j];
+    record.start = x;
+    record.total_error_mm = INFINITY;
+    record.evaluations = summary->evaluations;
+    problem.TrackRun(&record);
     nlopt::opt local(LocalAlgorithm(options.local), n);
     local.set_lower_bounds(lb);
     local.set_upper_bounds(ub);
@@ -332,6 +371,7 @@ void Optimise(Problem& problem, const PoseSearchOptions& options, std::uint64_t 
     record.evaluations = summary->evaluations - record.evaluations;
     summary->polishes.push_back(std::move(record));
   }
+  PreferTolerant(problem, options, summary);
 }
 
 }  // namespace
@@ -384,8 +424,14 @@ PoseSearchSummary SearchPoses(const TrajectoryObjective& objective,
       local.set_xtol_abs(1e-4);
       local.set_ftol_rel(1e-6);
       polish.termination = ResultText(Run(local, x));
-      polish.polishes.push_back({"joint polish", start_x, polish.total_error_mm,
-                                 polish.evaluations - before});
+      PolishRecord joint;
+      joint.from = "joint polish";
+      joint.start = start_x;
+      joint.total_error_mm = polish.total_error_mm;
+      joint.evaluations = polish.evaluations - before;
+      joint.cameras = polish.cameras;
+      joint.value = polish.value;
+      polish.polishes.push_back(std::move(joint));
       polish.convergence.insert(polish.convergence.begin(), summary.convergence.begin(),
                                 summary.convergence.end());
       summary = polish;

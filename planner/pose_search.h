@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -60,6 +61,8 @@ struct PoseSearchOptions {
   // the line of the flight, behind the launch and beyond the catch: the views that see a whole
   // throw lie along it). Used for cameras in the search box; ignored on mounts.
   std::vector<Vec3> start_positions_m;
+  // Of the polishes near the best, the search keeps the one that holds best within this.
+  PoseTolerance tolerance;
 };
 
 struct PlannedCamera {
@@ -77,6 +80,11 @@ struct PolishRecord {
   std::vector<double> start;  // the search's parameters
   double total_error_mm = 0.0;  // the best feasible value it reached (infinity: none)
   int evaluations = 0;
+  // Where it reached that, and its worst case within planner.pose_tolerance (NaN: not checked,
+  // for polishes far from the best).
+  std::vector<PlannedCamera> cameras;
+  ObjectiveValue value;
+  double worst_mm = NAN;
 };
 
 struct PoseSearchSummary {

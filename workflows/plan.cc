@@ -62,7 +62,9 @@ PlanResult PlanCameras(const Study& study, const PlanOptions& options) {
   search.view_center_m = nominal.position_m[nominal.position_m.size() / 2];
   search.start_positions_m = FlightLineStarts(nominal);
   search.sensor = study.sensor;
-  plan.search = SearchPoses(MakeObjective(study), MakeConstraints(study), search);
+  search.tolerance = study.planner.pose_tolerance;
+  const TrajectoryObjective objective = MakeObjective(study);
+  plan.search = SearchPoses(objective, MakeConstraints(study), search);
   if (!plan.search.feasible) {
     throw InputError(study.Where("planner"),
                      "no feasible placement found: every pose tried breaks the search box, a "
@@ -77,6 +79,10 @@ PlanResult PlanCameras(const Study& study, const PlanOptions& options) {
     spec.pitch_deg = RadToDeg(p.pitch_rad);
     plan.cameras.push_back(spec);
   }
+  std::vector<Camera> planned;
+  for (const PlannedCamera& p : plan.search.cameras) planned.push_back(p.camera);
+  plan.tolerance = CheckMountingTolerance(objective, planned, study.planner.pose_tolerance,
+                                          search.seed);
   if (options.validate_throws > 0) {
     plan.validation = ValidateCameras(study, plan.cameras, study.planner.objective_throws,
                                       options.validate_throws, options.threads, options.progress);

@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "planner/mounting_tolerance.h"
 #include "planner/pose_search.h"
 #include "studies/study.h"
 #include "workflows/progress.h"
@@ -38,6 +39,7 @@ struct PlanValidation {
 struct PlanResult {
   PoseSearchOptions search_options;  // as the search ran (aim, seed, budgets)
   PoseSearchSummary search;
+  ToleranceCheck tolerance;  // the plan within planner.pose_tolerance, on the objective's throws
   std::vector<CameraSpec> cameras;  // the plan as a study's cameras: P1, P2, ...
   std::optional<PlanValidation> validation;
 };

@@ -40,6 +40,10 @@ void PrintPlan(const PlanResult& plan) {
                         p.position_m.x(), p.position_m.y(), p.position_m.z(), on.c_str(),
                         RadToDeg(p.yaw_rad), RadToDeg(p.pitch_rad));
   }
+  const ToleranceCheck& t = plan.tolerance;
+  std::cout << Format("mounted within the tolerance (%d mountings): worst %.2f mm, %.2f lost "
+                      "frames per throw\n",
+                      t.mountings, t.worst.total_mm, t.worst.lost_frames);
   if (const auto& v = plan.validation) {
     std::cout << Format(
         "validation on %d fresh throws: predicted %.2f mm, image pipeline %.2f mm (%ld lost "
@@ -102,6 +106,9 @@ void WritePlan(OutputDir& out, const Study& study, const PlanResult& plan) {
   for (const PolishRecord& r : s.polishes) {
     restarts.push_back({{"from", r.from},
                         {"start", r.start},
+                        {"worst_within_tolerance_mm", std::isnan(r.worst_mm)
+                                                          ? nlohmann::json(nullptr)
+                                                          : nlohmann::json(r.worst_mm)},
                         {"total_error_mm", std::isfinite(r.total_error_mm)
                                                ? nlohmann::json(r.total_error_mm)
                                                : nlohmann::json(nullptr)},
@@ -112,6 +119,13 @@ void WritePlan(OutputDir& out, const Study& study, const PlanResult& plan) {
     }
   }
   summary["restarts"] = restarts;  // each local polish: where it started, what it reached
+  const PoseTolerance& tol = study.planner.pose_tolerance;
+  summary["mounting_tolerance"] = {{"position_m", tol.position_m},
+                                   {"angle_deg", tol.angle_deg},
+                                   {"mountings", plan.tolerance.mountings},
+                                   {"nominal_total_error_mm", plan.tolerance.nominal.total_mm},
+                                   {"worst_total_error_mm", plan.tolerance.worst.total_mm},
+                                   {"worst_lost_frames", plan.tolerance.worst.lost_frames}};
   if (std::isfinite(lo)) summary["restart_spread_mm"] = {lo, hi};
   nlohmann::json poses = nlohmann::json::array();
   for (const PlannedCamera& p : s.cameras) {
