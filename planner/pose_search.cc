@@ -337,14 +337,15 @@ void Optimise(Problem& problem, const PoseSearchOptions& options, std::uint64_t 
   // Local polishes from the given start positions, from distinct basins of the global stage,
   // then from seeded random points.
   std::vector<std::vector<double>> seeds = problem.StartSeeds();
-  std::vector<std::string> from(seeds.size(), "flight line");
+  const size_t flight_line = seeds.size();
+  std::vector<std::string> from(flight_line, "flight line");
   for (std::vector<double>& s :
        DistinctSeeds(problem.visited(), lb, ub, std::max(0, options.starts), 0.4)) {
     seeds.push_back(std::move(s));
     from.emplace_back("global stage");
   }
   Rng rng(options.seed, stream + 1000);
-  while (static_cast<int>(seeds.size() - problem.StartSeeds().size()) < options.starts) {
+  while (static_cast<int>(seeds.size() - flight_line) < options.starts) {
     std::vector<double> r(n);
     for (unsigned i = 0; i < n; ++i) r[i] = rng.Uniform(lb[i], ub[i]);
     seeds.push_back(r);

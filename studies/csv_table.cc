@@ -54,35 +54,43 @@ int ColumnOf(const std::vector<std::string>& fields, size_t column) {
   return col;
 }
 
-double ParseNumber(const std::string& s, const std::string& name, const SourceLocation& at) {
-  size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(s, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (s.empty() || used != s.size() || !std::isfinite(v)) {
-    throw InputError(at, "'" + name + "' must be a finite number, found '" + s + "'");
-  }
-  return v;
+double NumberAt(const std::string& s, const std::string& name, const SourceLocation& at) {
+  const std::optional<double> v = ParseFiniteNumber(s);
+  if (!v) throw InputError(at, "'" + name + "' must be a finite number, found '" + s + "'");
+  return *v;
 }
 
-long long ParseInteger(const std::string& s, const std::string& name, const SourceLocation& at) {
-  size_t used = 0;
-  long long v = 0;
-  try {
-    v = std::stoll(s, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (s.empty() || used != s.size()) {
-    throw InputError(at, "'" + name + "' must be an integer, found '" + s + "'");
-  }
-  return v;
+long long IntegerAt(const std::string& s, const std::string& name, const SourceLocation& at) {
+  const std::optional<long long> v = ParseInteger(s);
+  if (!v) throw InputError(at, "'" + name + "' must be an integer, found '" + s + "'");
+  return *v;
 }
 
 }  // namespace
+
+std::optional<double> ParseFiniteNumber(const std::string& text) {
+  size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (text.empty() || used != text.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+std::optional<long long> ParseInteger(const std::string& text) {
+  size_t used = 0;
+  long long v = 0;
+  try {
+    v = std::stoll(text, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (text.empty() || used != text.size()) return std::nullopt;
+  return v;
+}
 
 CsvReader::CsvReader(const std::filesystem::path& path, const CsvLimits& limits)
     : own_(path, std::ios::binary), in_(&own_), file_(path.string()), limits_(limits) {
@@ -127,11 +135,11 @@ SourceLocation CsvReader::At(size_t column) const {
 }
 
 double CsvReader::Number(size_t column) const {
-  return ParseNumber(fields_[column], header_[column], At(column));
+  return NumberAt(fields_[column], header_[column], At(column));
 }
 
 long long CsvReader::Integer(size_t column) const {
-  return ParseInteger(fields_[column], header_[column], At(column));
+  return IntegerAt(fields_[column], header_[column], At(column));
 }
 
 CsvTable CsvTable::Read(const std::filesystem::path& path, const CsvLimits& limits) {
@@ -164,11 +172,11 @@ SourceLocation CsvTable::At(size_t row, size_t column) const {
 }
 
 double CsvTable::Number(size_t row, size_t column) const {
-  return ParseNumber(rows_[row][column], header_[column], At(row, column));
+  return NumberAt(rows_[row][column], header_[column], At(row, column));
 }
 
 long long CsvTable::Integer(size_t row, size_t column) const {
-  return ParseInteger(rows_[row][column], header_[column], At(row, column));
+  return IntegerAt(rows_[row][column], header_[column], At(row, column));
 }
 
 }  // namespace throwcam

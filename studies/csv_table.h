@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <istream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,10 @@ struct CsvLimits {
   size_t max_line_bytes = 64 << 10;
   size_t max_rows = 4000000;  // 235000 throws of 17 frames
 };
+
+// The whole of `text` as a finite number / an integer; empty otherwise (empty text included).
+std::optional<double> ParseFiniteNumber(const std::string& text);
+std::optional<long long> ParseInteger(const std::string& text);
 
 // A CSV file read one row at a time, in memory bounded by its longest line whatever its row
 // count: for the files `merge` joins, which may hold millions of rows. The same checks as a

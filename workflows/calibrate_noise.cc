@@ -1,12 +1,10 @@
 #include "workflows/calibrate_noise.h"
 
-#include <array>
 #include <cmath>
 #include <optional>
 
 #include "core/parallel.h"
 #include "imaging/image_pipeline.h"
-#include "studies/csv_table.h"
 #include "studies/csv_writer.h"
 #include "imaging/sphere_model.h"
 #include "imaging/sphere_projection.h"
@@ -301,46 +299,34 @@ std::string NoiseShardTable(int first, const std::vector<NoiseSample>& samples) 
 }
 
 std::vector<NoiseSample> MergeNoiseShards(const ShardSet& set, int samples) {
-  if (set.info.items != samples) {
-    throw InputError({(set.folders.front() / "shard.yaml").string(), 0, 0},
-                     "items must be the " + std::to_string(samples) + " samples of its options");
-  }
+  set.RequireItems(samples, "the " + std::to_string(samples) + " samples of its options");
   std::vector<NoiseSample> out;
-  for (const std::filesystem::path& d : set.folders) {
-    CsvReader csv(d / "shard.csv");
-    std::array<size_t, 11> c{};
-    const char* names[] = {"sample",   "true_radius_px", "contrast_dn", "distinct_share",
-                           "brightness_share", "noise_dn", "changes", "found",
-                           "du_px",    "dv_px",          "dr_px"};
-    for (size_t i = 0; i < c.size(); ++i) c[i] = csv.Column(names[i]);
-    const auto flag = [&](size_t column) {
-      const long long v = csv.Integer(column);
-      if (v != 0 && v != 1) throw InputError(csv.At(column), "must be 0 or 1");
-      return v == 1;
-    };
-    while (csv.Next()) {
-      const auto next = static_cast<long long>(out.size());
-      if (next >= samples || csv.Integer(c[0]) != next) {
-        throw InputError(csv.At(c[0]), "sample " + std::to_string(next) +
-                                           " expected here (samples in order, each once)");
-      }
-      NoiseSample& s = out.emplace_back();
-      s.true_radius_px = csv.Number(c[1]);
-      s.contrast_dn = csv.Number(c[2]);
-      s.distinct_share = csv.Number(c[3]);
-      s.brightness_share = csv.Number(c[4]);
-      s.noise_dn = csv.Number(c[5]);
-      s.changes = flag(c[6]);
-      s.found = flag(c[7]);
-      s.center_error_px = Vec2(csv.Number(c[8]), csv.Number(c[9]));
-      s.radius_error_px = csv.Number(c[10]);
-    }
-  }
-  if (static_cast<long long>(out.size()) != samples) {
-    throw InputError({set.folders.back().string(), 0, 0},
-                     "the shards hold " + std::to_string(out.size()) + " of " +
-                         std::to_string(samples) + " samples");
-  }
+  set.ForEachRow({"sample", "true_radius_px", "contrast_dn", "distinct_share", "brightness_share",
+                  "noise_dn", "changes", "found", "du_px", "dv_px", "dr_px"},
+                 [&](const CsvReader& csv, const std::vector<size_t>& c) {
+                   const auto flag = [&](size_t column) {
+                     const long long v = csv.Integer(column);
+                     if (v != 0 && v != 1) throw InputError(csv.At(column), "must be 0 or 1");
+                     return v == 1;
+                   };
+                   const auto next = static_cast<long long>(out.size());
+                   if (next >= samples || csv.Integer(c[0]) != next) {
+                     throw InputError(csv.At(c[0]),
+                                      "sample " + std::to_string(next) +
+                                          " expected here (samples in order, each once)");
+                   }
+                   NoiseSample& s = out.emplace_back();
+                   s.true_radius_px = csv.Number(c[1]);
+                   s.contrast_dn = csv.Number(c[2]);
+                   s.distinct_share = csv.Number(c[3]);
+                   s.brightness_share = csv.Number(c[4]);
+                   s.noise_dn = csv.Number(c[5]);
+                   s.changes = flag(c[6]);
+                   s.found = flag(c[7]);
+                   s.center_error_px = Vec2(csv.Number(c[8]), csv.Number(c[9]));
+                   s.radius_error_px = csv.Number(c[10]);
+                 });
+  set.RequireAll(static_cast<std::int64_t>(out.size()), samples, "samples");
   return out;
 }
 

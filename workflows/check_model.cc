@@ -1,7 +1,6 @@
 #include "workflows/check_model.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <numeric>
 
@@ -9,7 +8,6 @@
 #include "imaging/reconstruction.h"
 #include "imaging/sphere_projection.h"
 #include "planner/planner_options.h"
-#include "studies/csv_table.h"
 #include "studies/csv_writer.h"
 #include "workflows/observe.h"
 #include "workflows/rank_statistics.h"
@@ -202,41 +200,28 @@ std::string PoseShardTable(int first, const std::vector<PoseCheck>& poses) {
 
 std::vector<PoseCheck> MergePoseShards(const ShardSet& set, const Study& checked) {
   const auto total = static_cast<std::int64_t>(checked.cameras.size());
-  if (set.info.items != total) {
-    throw InputError({(set.folders.front() / "shard.yaml").string(), 0, 0},
-                     "items must be the " + std::to_string(total) + " poses the check draws");
-  }
+  set.RequireItems(total, "the " + std::to_string(total) + " poses the check draws");
   std::vector<PoseCheck> out;
-  for (const std::filesystem::path& d : set.folders) {
-    CsvReader csv(d / "shard.csv");
-    std::array<size_t, 6> c{};
-    const char* names[] = {"pose", "frames_compared", "predicted_mean_error_mm",
-                           "measured_mean_error_mm", "predicted_lost_frames",
-                           "measured_lost_frames"};
-    for (size_t i = 0; i < c.size(); ++i) c[i] = csv.Column(names[i]);
-    while (csv.Next()) {
-      const auto next = static_cast<std::int64_t>(out.size());
-      if (next >= total || csv.Integer(c[0]) != next) {
-        throw InputError(csv.At(c[0]), "pose " + std::to_string(next) +
-                                           " expected here (poses in order, each once)");
-      }
-      PoseCheck p;
-      const CameraSpec& spec = checked.cameras[out.size()];
-      p.name = spec.name;
-      p.position_m = spec.position_m;
-      p.frames_compared = static_cast<int>(csv.Integer(c[1]));
-      p.predicted_mean_error_mm = csv.Number(c[2]);
-      p.measured_mean_error_mm = csv.Number(c[3]);
-      p.predicted_lost_frames = csv.Number(c[4]);
-      p.measured_lost_frames = csv.Number(c[5]);
-      out.push_back(p);
-    }
-  }
-  if (static_cast<std::int64_t>(out.size()) != total) {
-    throw InputError({set.folders.back().string(), 0, 0},
-                     "the shards hold " + std::to_string(out.size()) + " of " +
-                         std::to_string(total) + " poses");
-  }
+  set.ForEachRow({"pose", "frames_compared", "predicted_mean_error_mm", "measured_mean_error_mm",
+                  "predicted_lost_frames", "measured_lost_frames"},
+                 [&](const CsvReader& csv, const std::vector<size_t>& c) {
+                   const auto next = static_cast<std::int64_t>(out.size());
+                   if (next >= total || csv.Integer(c[0]) != next) {
+                     throw InputError(csv.At(c[0]),
+                                      "pose " + std::to_string(next) +
+                                          " expected here (poses in order, each once)");
+                   }
+                   PoseCheck& p = out.emplace_back();
+                   const CameraSpec& spec = checked.cameras[static_cast<size_t>(next)];
+                   p.name = spec.name;
+                   p.position_m = spec.position_m;
+                   p.frames_compared = static_cast<int>(csv.Integer(c[1]));
+                   p.predicted_mean_error_mm = csv.Number(c[2]);
+                   p.measured_mean_error_mm = csv.Number(c[3]);
+                   p.predicted_lost_frames = csv.Number(c[4]);
+                   p.measured_lost_frames = csv.Number(c[5]);
+                 });
+  set.RequireAll(static_cast<std::int64_t>(out.size()), total, "poses");
   return out;
 }
 

@@ -1,7 +1,6 @@
 #include "workflows/dataset.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -10,7 +9,6 @@
 
 #include "core/random.h"
 #include "imaging/error_model.h"
-#include "studies/csv_table.h"
 #include "studies/csv_writer.h"
 #include "studies/dataset_file.h"
 #include "studies/study_loader.h"
@@ -241,49 +239,39 @@ std::string DatasetShardTable(const DatasetSummary& summary) {
 DatasetSummary MergeDatasetShards(const ShardSet& set, SensorKind sensor, int every) {
   const Study& study = set.study.study;
   const int total = DatasetThrows(study);
-  if (set.info.items != total) {
-    throw InputError({(set.folders.front() / "shard.yaml").string(), 0, 0},
-                     "items must be the dataset's " + std::to_string(total) + " throws");
-  }
+  set.RequireItems(total, "the dataset's " + std::to_string(total) + " throws");
   DatasetSummary summary;
   summary.sensor = sensor;
   summary.cameras = NamesOf(PredictionCameras(study));
   int next = 0;  // the first throw of the chunk expected next
-  for (const fs::path& d : set.folders) {
-    CsvReader csv(d / "shard.csv");
-    std::array<size_t, 9> c{};
-    const char* names[] = {"first", "count", "train", "validation", "test", "excluded_lost",
-                           "excluded_short", "error_sum_mm", "error_count"};
-    for (size_t i = 0; i < c.size(); ++i) c[i] = csv.Column(names[i]);
-    while (csv.Next()) {
-      DatasetChunk chunk;
-      if (next >= total || csv.Integer(c[0]) != next) {
-        throw InputError(csv.At(c[0]), "the chunk from throw " + std::to_string(next) +
-                                           " expected here (chunks in order, each once)");
-      }
-      chunk.first = next;
-      chunk.count = static_cast<int>(csv.Integer(c[1]));
-      if (chunk.count != std::min(every, total - next)) {
-        throw InputError(csv.At(c[1]), "a chunk of " + std::to_string(std::min(every, total - next)) +
-                                           " throws expected");
-      }
-      chunk.counts.train = csv.Integer(c[2]);
-      chunk.counts.validation = csv.Integer(c[3]);
-      chunk.counts.test = csv.Integer(c[4]);
-      chunk.counts.excluded_lost = static_cast<int>(csv.Integer(c[5]));
-      chunk.counts.excluded_short = static_cast<int>(csv.Integer(c[6]));
-      chunk.counts.error_sum_mm = csv.Number(c[7]);
-      chunk.counts.error_count = csv.Integer(c[8]);
-      summary.counts.Add(chunk.counts);
-      summary.chunks.push_back(chunk);
-      next += chunk.count;
-    }
-  }
-  if (next != total) {
-    throw InputError({set.folders.back().string(), 0, 0},
-                     "the shards hold " + std::to_string(next) + " of " + std::to_string(total) +
-                         " throws");
-  }
+  set.ForEachRow({"first", "count", "train", "validation", "test", "excluded_lost",
+                  "excluded_short", "error_sum_mm", "error_count"},
+                 [&](const CsvReader& csv, const std::vector<size_t>& c) {
+                   if (next >= total || csv.Integer(c[0]) != next) {
+                     throw InputError(csv.At(c[0]),
+                                      "the chunk from throw " + std::to_string(next) +
+                                          " expected here (chunks in order, each once)");
+                   }
+                   DatasetChunk chunk;
+                   chunk.first = next;
+                   chunk.count = static_cast<int>(csv.Integer(c[1]));
+                   const int expected = std::min(every, total - next);
+                   if (chunk.count != expected) {
+                     throw InputError(csv.At(c[1]), "a chunk of " + std::to_string(expected) +
+                                                        " throws expected");
+                   }
+                   chunk.counts.train = csv.Integer(c[2]);
+                   chunk.counts.validation = csv.Integer(c[3]);
+                   chunk.counts.test = csv.Integer(c[4]);
+                   chunk.counts.excluded_lost = static_cast<int>(csv.Integer(c[5]));
+                   chunk.counts.excluded_short = static_cast<int>(csv.Integer(c[6]));
+                   chunk.counts.error_sum_mm = csv.Number(c[7]);
+                   chunk.counts.error_count = csv.Integer(c[8]);
+                   summary.counts.Add(chunk.counts);
+                   summary.chunks.push_back(chunk);
+                   next += chunk.count;
+                 });
+  set.RequireAll(next, total, "throws");
   return summary;
 }
 

@@ -5,7 +5,6 @@
 #include "dynamics/cvode_integrator.h"
 #include "imaging/error_model.h"
 #include "imaging/image_pipeline.h"
-#include "studies/csv_table.h"
 
 namespace throwcam {
 namespace {
@@ -68,59 +67,49 @@ void ObserveShardRows(const ThrowObservation& t, CsvWriter& rows) {
 
 ObserveSummary MergeObserveShards(const ShardSet& set, bool predicted) {
   const Study& study = set.study.study;
-  const std::int64_t throws = set.info.items;
-  if (throws != study.launch.throws) {
-    throw InputError({(set.folders.front() / "shard.yaml").string(), 0, 0},
-                     "items must be the study's launch.throws, " +
-                         std::to_string(study.launch.throws));
-  }
+  const std::int64_t throws = study.launch.throws;
+  set.RequireItems(throws, "the study's launch.throws, " + std::to_string(throws));
   const auto frames = static_cast<size_t>(study.capture.frames);
   ObserveAccumulator summary(static_cast<int>(throws), study.capture.frames, predicted);
   std::int64_t next = 0;  // the throw expected next
-  for (const std::filesystem::path& d : set.folders) {
-    CsvReader csv(d / "shard.csv");
-    const size_t c_throw = csv.Column("throw"), c_frame = csv.Column("frame");
-    const size_t c_error = csv.Column("error_mm"), c_predicted = csv.Column("predicted_error_mm");
-    ThrowObservation t;
-    bool open = false;
-    const auto close = [&] {
-      if (open) summary.Add(t);
-      open = false;
-    };
-    while (csv.Next()) {
-      const long long index = csv.Integer(c_throw);
-      const long long frame = csv.Integer(c_frame);
-      if (!open || index != t.throw_index) {
-        close();
-        if (index != next) {
-          throw InputError(csv.At(c_throw), "throw " + std::to_string(next) +
-                                                " expected here (throws in order, each once)");
-        }
-        ++next;
-        t = ThrowObservation{};
-        t.throw_index = static_cast<int>(index);
-        open = true;
-        if (frame == -1) {
-          close();
-          continue;
-        }
-      }
-      if (frame != static_cast<long long>(t.frames.size()) || t.frames.size() >= frames) {
-        throw InputError(csv.At(c_frame), "frame " + std::to_string(t.frames.size()) +
-                                              " of throw " + std::to_string(index) +
-                                              " expected here");
-      }
-      FrameObservation& f = t.frames.emplace_back();
-      if (!csv.Empty(c_error)) f.error_mm = csv.Number(c_error);
-      if (!csv.Empty(c_predicted)) f.predicted_error_mm = csv.Number(c_predicted);
-    }
-    close();
-  }
-  if (next != throws) {
-    throw InputError({set.folders.back().string(), 0, 0},
-                     "the shards hold " + std::to_string(next) + " of " + std::to_string(throws) +
-                         " throws");
-  }
+  ThrowObservation t;
+  bool open = false;
+  const auto close = [&] {
+    if (open) summary.Add(t);
+    open = false;
+  };
+  set.ForEachRow({"throw", "frame", "error_mm", "predicted_error_mm"},
+                 [&](const CsvReader& csv, const std::vector<size_t>& c) {
+                   const long long index = csv.Integer(c[0]);
+                   const long long frame = csv.Integer(c[1]);
+                   if (!open || index != t.throw_index) {
+                     close();
+                     if (index != next) {
+                       throw InputError(csv.At(c[0]),
+                                        "throw " + std::to_string(next) +
+                                            " expected here (throws in order, each once)");
+                     }
+                     ++next;
+                     t = ThrowObservation{};
+                     t.throw_index = static_cast<int>(index);
+                     open = frame != -1;  // a throw without frames is counted, and done
+                     if (!open) {
+                       summary.Add(t);
+                       return;
+                     }
+                   }
+                   if (frame != static_cast<long long>(t.frames.size()) ||
+                       t.frames.size() >= frames) {
+                     throw InputError(csv.At(c[1]), "frame " + std::to_string(t.frames.size()) +
+                                                        " of throw " + std::to_string(index) +
+                                                        " expected here");
+                   }
+                   FrameObservation& f = t.frames.emplace_back();
+                   if (!csv.Empty(c[2])) f.error_mm = csv.Number(c[2]);
+                   if (!csv.Empty(c[3])) f.predicted_error_mm = csv.Number(c[3]);
+                 });
+  close();
+  set.RequireAll(next, throws, "throws");
   return summary.Finish();
 }
 

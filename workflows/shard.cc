@@ -1,10 +1,8 @@
 #include "workflows/shard.h"
 
-#include <cmath>
 #include <cstdio>
 #include <fstream>
 
-#include "studies/csv_table.h"
 #include "studies/text_file.h"
 #include "studies/yaml_archive.h"
 
@@ -74,32 +72,39 @@ std::string ShardSet::Option(const std::string& key) const {
 
 long long ShardSet::IntegerOption(const std::string& key) const {
   const std::string text = Option(key);
-  size_t used = 0;
-  long long v = 0;
-  try {
-    v = std::stoll(text, &used);
-  } catch (const std::logic_error&) {
-    used = 0;
-  }
-  if (text.empty() || used != text.size()) {
-    throw InputError(Where(), "option '" + key + "' must be an integer, found '" + text + "'");
-  }
-  return v;
+  const std::optional<long long> v = ParseInteger(text);
+  if (!v) throw InputError(Where(), "option '" + key + "' must be an integer, found '" + text + "'");
+  return *v;
 }
 
 double ShardSet::NumberOption(const std::string& key) const {
   const std::string text = Option(key);
-  size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::logic_error&) {
-    used = 0;
+  const std::optional<double> v = ParseFiniteNumber(text);
+  if (!v) throw InputError(Where(), "option '" + key + "' must be a number, found '" + text + "'");
+  return *v;
+}
+
+void ShardSet::RequireItems(std::int64_t items, const std::string& what) const {
+  if (info.items != items) throw InputError(Where(), "items must be " + what);
+}
+
+void ShardSet::ForEachRow(
+    const std::vector<std::string>& names,
+    const std::function<void(const CsvReader& csv, const std::vector<size_t>& c)>& row) const {
+  for (const fs::path& d : folders) {
+    CsvReader csv(d / "shard.csv");
+    std::vector<size_t> columns;
+    for (const std::string& name : names) columns.push_back(csv.Column(name));
+    while (csv.Next()) row(csv, columns);
   }
-  if (text.empty() || used != text.size() || !std::isfinite(v)) {
-    throw InputError(Where(), "option '" + key + "' must be a number, found '" + text + "'");
+}
+
+void ShardSet::RequireAll(std::int64_t held, std::int64_t items, const std::string& unit) const {
+  if (held != items) {
+    throw InputError({folders.back().string(), 0, 0}, "the shards hold " + std::to_string(held) +
+                                                          " of " + std::to_string(items) + " " +
+                                                          unit);
   }
-  return v;
 }
 
 void ShardSet::RequireOptions(const std::string& expected) const {

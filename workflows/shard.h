@@ -8,11 +8,13 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "studies/csv_table.h"
 #include "studies/study_loader.h"
 
 namespace throwcam {
@@ -69,6 +71,15 @@ struct ShardSet {
   void RequireOptions(const std::string& expected) const;
   // Shard 0's shard.yaml, for messages.
   SourceLocation Where() const;
+  // InputError at it unless the split is of `items` (`what` says what they are).
+  void RequireItems(std::int64_t items, const std::string& what) const;
+  // Every row of the shards' shard.csv, in shard order, to `row` with the indices of the
+  // columns `names` in its header (InputError when a table lacks one).
+  void ForEachRow(const std::vector<std::string>& names,
+                  const std::function<void(const CsvReader& csv, const std::vector<size_t>& c)>&
+                      row) const;
+  // InputError at the last shard unless its rows gave all `items` `unit`.
+  void RequireAll(std::int64_t held, std::int64_t items, const std::string& unit) const;
 };
 ShardSet ReadShardSet(const std::vector<std::filesystem::path>& folders);
 
