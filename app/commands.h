@@ -10,6 +10,7 @@
 #include "workflows/grid_run.h"
 #include "workflows/observe.h"
 #include "workflows/plan.h"
+#include "workflows/scene_view.h"
 #include "workflows/shard.h"
 #include "workflows/simulate.h"
 #include "workflows/subsets.h"
@@ -35,6 +36,7 @@ Command EvaluateCommand();
 Command PredictCommand();
 Command ReportCommand();
 Command ParamsCommand();
+Command ViewCommand();
 
 // Each writes its command's tables, summary.json and study.resolved.yaml into `out` (not
 // committed). With `rows` false the per-throw tables are left out (the report keeps summaries).
@@ -56,6 +58,17 @@ void WriteTraining(OutputDir& out, const Study& study, const PredictionDataset& 
                    const Training& training, double wall_s);
 void WriteEvaluation(OutputDir& out, const Study& study, const Evaluation& evaluation,
                      double wall_s);
+
+// view.html with its images and three.js (app/commands/view.cc); `observed` is an observe
+// run's measurements (null: none).
+struct ViewSummary {
+  int cameras = 0;
+  int surfaces = 0;
+  int frames = 0;
+  long bytes = 0;  // the page, its scripts and images
+};
+ViewSummary WriteView(OutputDir& out, const Study& study, const SceneView& view,
+                      const nlohmann::json& observed);
 
 // A shard's shard.yaml beside its command's files and its shard.csv (workflows/shard.h); and
 // "shard 0/2 of observe: throws 0-4 of 10 ..." on stdout unless quiet.

@@ -18,7 +18,8 @@ std::vector<throwcam::Command> CommandTable() {
   return {SimulateCommand(),     RenderCommand(),   ObserveCommand(),  TrackCommand(),
           CalibrateNoiseCommand(), CheckModelCommand(), GridCommand(),   MergeCommand(),
           PlanCommand(),         SubsetsCommand(),  DatasetCommand(),  TrainCommand(),
-          EvaluateCommand(),     PredictCommand(),  ReportCommand(),   ParamsCommand()};
+          EvaluateCommand(),     PredictCommand(),  ReportCommand(),   ParamsCommand(),
+          ViewCommand()};
 }
 
 // Runs a command; its errors end in one line and the exit code for their kind.

@@ -12,6 +12,7 @@ packages=(
   libembree-dev libassimp-dev
   pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest
   parallel
+  libjs-three chromium python3-yaml
 )
 
 missing=()

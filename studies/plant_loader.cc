@@ -10,7 +10,6 @@
 namespace throwcam {
 namespace {
 
-std::string Quote(const std::string& s) { return "'" + s + "'"; }
 
 constexpr long long kMaxTexturePx = 8192;
 

@@ -19,6 +19,9 @@ struct SourceLocation {
   }
 };
 
+// 'name', as messages quote what the user wrote.
+inline std::string Quote(const std::string& s) { return "'" + s + "'"; }
+
 // Where each field of a loaded study came from, by dotted path ("cameras[2].look_at_m").
 struct SourceMap {
   std::string file;

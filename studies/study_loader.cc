@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <set>
 
 #include "dynamics/cvode_integrator.h"
@@ -16,7 +17,6 @@
 namespace throwcam {
 namespace {
 
-std::string Quote(const std::string& s) { return "'" + s + "'"; }
 
 std::string FixedText(double v, int decimals) {
   char buffer[64];
@@ -25,39 +25,8 @@ std::string FixedText(double v, int decimals) {
 }
 
 void ValidateCameras(LoadedStudy& loaded) {
-  const Study& s = loaded.study;
-  std::set<std::string> names;
-  for (size_t i = 0; i < s.cameras.size(); ++i) {
-    const CameraSpec& c = s.cameras[i];
-    const std::string path = "cameras[" + std::to_string(i) + "]";
-    if (!names.insert(c.name).second) {
-      throw InputError(loaded.study.Where(path + ".name"),
-                       "camera name " + Quote(c.name) + " is used twice");
-    }
-    const bool has_angles = c.yaw_deg.has_value() || c.pitch_deg.has_value();
-    if (c.look_at_m && has_angles) {
-      throw InputError(
-          loaded.study.Where(path + ".look_at_m"),
-          "camera " + Quote(c.name) + " gives both look_at_m and yaw_deg/pitch_deg; give one");
-    }
-    if (!c.look_at_m && !(c.yaw_deg && c.pitch_deg)) {
-      throw InputError(loaded.study.Where(path),
-                       "camera " + Quote(c.name) + " needs look_at_m, or yaw_deg and pitch_deg");
-    }
-    for (size_t k = 0; k < s.planner.keep_out.size(); ++k) {
-      const KeepOutBox& box = s.planner.keep_out[k];
-      if (box.Contains(c.position_m)) {
-        throw InputError(
-            loaded.study.Where(path + ".position_m"),
-            "camera " + Quote(c.name) + " is inside keep-out " +
-                Quote(box.name.empty() ? "planner.keep_out[" + std::to_string(k) + "]" : box.name));
-      }
-    }
-    if (c.look_at_m && (*c.look_at_m - c.position_m).norm() < 1e-9) {
-      throw InputError(loaded.study.Where(path + ".look_at_m"),
-                       "camera " + Quote(c.name) + " is placed at its own look-at point");
-    }
-  }
+  CheckCameraSpecs(loaded.study.cameras, loaded.study.planner.keep_out, "cameras",
+                   [&](const std::string& path) { return loaded.study.Where(path); });
 }
 
 void ValidateFlightAndViews(LoadedStudy& loaded) {
@@ -287,6 +256,42 @@ void ValidateStudy(LoadedStudy& loaded) {
   ValidatePlanner(loaded);
   ValidatePrediction(loaded);
   ValidateFlightAndViews(loaded);
+}
+
+void CheckCameraSpecs(const std::vector<CameraSpec>& cameras,
+                      const std::vector<KeepOutBox>& keep_out, const std::string& section,
+                      const std::function<SourceLocation(const std::string&)>& where) {
+  std::set<std::string> names;
+  for (size_t i = 0; i < cameras.size(); ++i) {
+    const CameraSpec& c = cameras[i];
+    const std::string path = section + "[" + std::to_string(i) + "]";
+    if (!names.insert(c.name).second) {
+      throw InputError(where(path + ".name"), "camera name " + Quote(c.name) + " is used twice");
+    }
+    const bool has_angles = c.yaw_deg.has_value() || c.pitch_deg.has_value();
+    if (c.look_at_m && has_angles) {
+      throw InputError(
+          where(path + ".look_at_m"),
+          "camera " + Quote(c.name) + " gives both look_at_m and yaw_deg/pitch_deg; give one");
+    }
+    if (!c.look_at_m && !(c.yaw_deg && c.pitch_deg)) {
+      throw InputError(where(path),
+                       "camera " + Quote(c.name) + " needs look_at_m, or yaw_deg and pitch_deg");
+    }
+    for (size_t k = 0; k < keep_out.size(); ++k) {
+      const KeepOutBox& box = keep_out[k];
+      if (box.Contains(c.position_m)) {
+        throw InputError(
+            where(path + ".position_m"),
+            "camera " + Quote(c.name) + " is inside keep-out " +
+                Quote(box.name.empty() ? "planner.keep_out[" + std::to_string(k) + "]" : box.name));
+      }
+    }
+    if (c.look_at_m && (*c.look_at_m - c.position_m).norm() < 1e-9) {
+      throw InputError(where(path + ".look_at_m"),
+                       "camera " + Quote(c.name) + " is placed at its own look-at point");
+    }
+  }
 }
 
 LoadedStudy LoadStudy(const std::string& path) {

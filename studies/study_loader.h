@@ -2,6 +2,7 @@
 // raised before any work is done; problems that do not stop a study are warnings.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,12 @@ LoadedStudy LoadStudyFromString(const std::string& text, const std::string& file
 // before the catch plane, cameras in the ball's path (errors) and cameras that see none of
 // the nominal flight (warnings).
 void ValidateStudy(LoadedStudy& loaded);
+
+// The checks of a study's cameras section (unique names, a pose, not inside a keep-out), for
+// any list of camera specs: `where(path)` gives the place of "<section>[i].<field>".
+void CheckCameraSpecs(const std::vector<CameraSpec>& cameras,
+                      const std::vector<KeepOutBox>& keep_out, const std::string& section,
+                      const std::function<SourceLocation(const std::string&)>& where);
 
 // "no camera named 'C9' in the study (cameras: C1, C2)".
 std::string UnknownCameraMessage(const Study& study, const std::string& name);

@@ -9,7 +9,6 @@
 namespace throwcam {
 namespace {
 
-std::string Quote(const std::string& s) { return "'" + s + "'"; }
 
 // The scalar's text, or an error naming what was found instead.
 std::string ScalarText(const YAML::Node& node, const std::string& path, const char* expected,

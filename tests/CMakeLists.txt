@@ -9,10 +9,10 @@ throwcam_add_test(imaging_test
   DEPS throwcam::imaging opencv_core opencv_calib3d)
 throwcam_add_test(studies_test
   SOURCES studies/study_loader_test.cc studies/calibration_file_test.cc studies/image_header_test.cc
-          studies/csv_table_test.cc
+          studies/csv_table_test.cc studies/plan_file_test.cc
   DEPS throwcam::studies opencv_core opencv_imgcodecs)
 throwcam_add_test(app_test
-  SOURCES app/cli_test.cc app/prediction_cli_test.cc app/commands_test.cc
+  SOURCES app/cli_test.cc app/prediction_cli_test.cc app/commands_test.cc app/view_cli_test.cc
   DEPS throwcam::core z)
 throwcam_add_test(planner_test
   SOURCES planner/grid_search_test.cc planner/pose_search_test.cc planner/objective_test.cc
@@ -33,7 +33,8 @@ throwcam_add_test(workflows_test
   SOURCES workflows/observe_test.cc workflows/dataset_test.cc workflows/grid_run_test.cc
           workflows/plan_test.cc workflows/calibrate_noise_test.cc workflows/check_model_test.cc
           workflows/checkpoint_test.cc workflows/occlusion_test.cc workflows/shard_test.cc
-  DEPS throwcam::workflows)
+          workflows/scene_view_test.cc
+  DEPS throwcam::workflows opencv_calib3d)
 throwcam_add_test(world_test
   SOURCES world/world_test.cc
   DEPS throwcam::world)
@@ -44,4 +45,15 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_test(NAME Examples.ShardingWithSlurmAndGnuParallel
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/sharding_examples_test.sh
                    $<TARGET_FILE_DIR:throwcam> ${PROJECT_SOURCE_DIR})
+endif()
+
+# The 3-D page of `throwcam view` in headless Chromium (tests/browser: DevTools protocol over a
+# pipe, pytest). Release only: one browser run is enough, and the sanitizer builds cover the
+# command itself through the CLI tests.
+if(CMAKE_BUILD_TYPE STREQUAL "Release" AND Python_EXECUTABLE)
+  add_test(NAME Browser.ViewPage
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/browser)
+  set_tests_properties(Browser.ViewPage PROPERTIES
+    TIMEOUT 600
+    ENVIRONMENT "THROWCAM_EXE=$<TARGET_FILE:throwcam>;THROWCAM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()

@@ -1,7 +1,7 @@
 # What a study runs, as functions on structs (docs/architecture.md): no CLI, no JSON, no stdout.
 throwcam_add_library(workflows
   SOURCES observed_camera.cc checkpoint.cc planning.cc observe.cc simulate.cc render.cc
-          calibrate_noise.cc rank_statistics.cc check_model.cc shard.cc grid_run.cc plan.cc subsets.cc
+          calibrate_noise.cc rank_statistics.cc check_model.cc shard.cc grid_run.cc plan.cc subsets.cc scene_view.cc
           track.cc dataset.cc
   DEPS throwcam::studies)
 

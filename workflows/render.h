@@ -33,4 +33,9 @@ Trajectory RenderThrow(const Study& study, const std::vector<ObservedCamera>& ca
                        const std::function<void(const ObservedCamera&, const RenderedFrame&)>&
                            on_frame);
 
+// Frame `frame` of any flight (the nominal one, say) as each camera takes it, its views attached
+// here; the sensor noise is that of the study's throw `throw_index` at that frame.
+std::vector<cv::Mat> RenderFrame(const Study& study, std::vector<ObservedCamera> cameras,
+                                 const Trajectory& flight, int frame, int throw_index = 0);
+
 }  // namespace throwcam

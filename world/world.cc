@@ -58,7 +58,21 @@ void World::AddMesh(int surface, const TriangleMesh& mesh) {
   rtcReleaseGeometry(g);
   if (geometry_surface_.size() <= id) geometry_surface_.resize(id + 1, -1);
   geometry_surface_[id] = surface;
+  geometry_sizes_.push_back({id, mesh.vertices.size(), mesh.triangles.size()});
   triangle_count_ += mesh.triangles.size();
+}
+
+std::vector<WorldMesh> World::Meshes() const {
+  std::vector<WorldMesh> meshes;
+  for (const GeometrySize& g : geometry_sizes_) {
+    RTCGeometry geometry = rtcGetGeometry(embree_->scene, g.id);
+    const auto* v = static_cast<const float*>(
+        rtcGetGeometryBufferData(geometry, RTC_BUFFER_TYPE_VERTEX, 0));
+    const auto* t = static_cast<const std::uint32_t*>(
+        rtcGetGeometryBufferData(geometry, RTC_BUFFER_TYPE_INDEX, 0));
+    meshes.push_back({geometry_surface_[g.id], {v, 3 * g.vertices}, {t, 3 * g.triangles}});
+  }
+  return meshes;
 }
 
 void World::Commit() {

@@ -35,6 +35,13 @@ struct Surface {
   std::optional<TextureSpec> texture;
 };
 
+// One mesh of a committed world as Embree holds it (single precision): for drawing the plant.
+struct WorldMesh {
+  int surface = -1;
+  std::span<const float> xyz;                 // x, y, z per vertex
+  std::span<const std::uint32_t> triangles;  // three vertex indices per triangle
+};
+
 struct WorldHit {
   double t_m = 0.0;  // along the ray (the direction is a unit vector)
   Vec3 point_m = Vec3::Zero();
@@ -74,12 +81,21 @@ class World {
 
   const std::vector<Surface>& surfaces() const { return surfaces_; }
   size_t triangles() const { return triangle_count_; }
+  // Every mesh in the order it was added (a surface may have several); views into Embree's
+  // buffers, valid while the world lives.
+  std::vector<WorldMesh> Meshes() const;
 
  private:
   struct Embree;
   std::unique_ptr<Embree> embree_;
   std::vector<Surface> surfaces_;
   std::vector<int> geometry_surface_;  // Embree geometry id -> surface
+  struct GeometrySize {
+    unsigned id = 0;
+    size_t vertices = 0;
+    size_t triangles = 0;
+  };
+  std::vector<GeometrySize> geometry_sizes_;  // in the order added
   size_t triangle_count_ = 0;
   bool committed_ = false;
 };

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "imaging/sphere_projection.h"
+#include "tests/workflows/ray_box.h"
 #include "tests/workflows/test_studies.h"
 #include "workflows/observe.h"
 #include "workflows/plan.h"
@@ -11,18 +12,6 @@
 
 namespace throwcam {
 namespace {
-
-// Whether the segment from `origin` along unit `dir` meets the axis-aligned box before `t_max`.
-bool SlabBlocks(const Vec3& lo, const Vec3& hi, const Vec3& origin, const Vec3& dir, double t_max) {
-  double enter = 0.0, leave = t_max;
-  for (int k = 0; k < 3; ++k) {
-    const double a = (lo[k] - origin[k]) / dir[k];
-    const double b = (hi[k] - origin[k]) / dir[k];
-    enter = std::max(enter, std::min(a, b));
-    leave = std::min(leave, std::max(a, b));
-  }
-  return enter < leave;
-}
 
 // How much of the ball the box hides from the camera: rays to 256 points of the tangent cone
 // widened by `margin_rad`, and to the centre.

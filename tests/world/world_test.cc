@@ -245,5 +245,36 @@ TEST_F(MeshFiles, BadMissingAndHugeFilesAreRefusedWithTheirNames) {
             std::string::npos);
 }
 
+// The page draws the plant from the world's own buffers: every mesh comes back as it was added,
+// in order, with its surface.
+TEST(World, GivesBackItsMeshesForDrawing) {
+  World world;
+  const int floor = world.AddSurface({"floor", Vec3(1, 2, 3), std::nullopt});
+  const int crate = world.AddSurface({"crate", Vec3(4, 5, 6), std::nullopt});
+  const TriangleMesh floor_mesh = FloorMesh(-1.0, 5.0);
+  const TriangleMesh box = BoxMesh(Vec3(1.0, 2.0, 0.5), Vec3(0.4, 0.6, 0.8), 0.3);
+  world.AddMesh(floor, floor_mesh);
+  world.AddMesh(crate, box);
+  world.Commit();
+  const std::vector<WorldMesh> meshes = world.Meshes();
+  ASSERT_EQ(meshes.size(), 2u);
+  const std::array<const TriangleMesh*, 2> given = {&floor_mesh, &box};
+  for (size_t m = 0; m < 2; ++m) {
+    EXPECT_EQ(meshes[m].surface, static_cast<int>(m));
+    ASSERT_EQ(meshes[m].xyz.size(), 3 * given[m]->vertices.size());
+    ASSERT_EQ(meshes[m].triangles.size(), 3 * given[m]->triangles.size());
+    for (size_t v = 0; v < given[m]->vertices.size(); ++v) {
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(meshes[m].xyz[3 * v + static_cast<size_t>(c)], given[m]->vertices[v][c], 1e-6);
+      }
+    }
+    for (size_t t = 0; t < given[m]->triangles.size(); ++t) {
+      for (size_t c = 0; c < 3; ++c) {
+        EXPECT_EQ(meshes[m].triangles[3 * t + c], given[m]->triangles[t][c]);
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace throwcam

@@ -1,0 +1,279 @@
+// throwcam view: the study's scene as one 3-D page (view.html) that opens from file:// with no
+// network: the plant, the flight and its spread, the catch plane, the study's and a plan's
+// cameras with their frusta, per frame who sees the ball, and each camera's rendered image.
+// The page's script and three.js are built into the executable (app/view/, view_assets.cc).
+#include <fstream>
+#include <iostream>
+#include <opencv2/imgcodecs.hpp>
+
+#include "app/commands.h"
+#include "app/view/view_assets.h"
+#include "studies/plan_file.h"
+#include "studies/text_file.h"
+
+namespace throwcam {
+namespace {
+
+struct ViewArgs {
+  StudyArgs study;
+  std::string plan;
+  std::string observe;
+  int frame = -1;
+  int cloud_throws = 100;
+};
+
+nlohmann::json Optional(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+nlohmann::json SurfaceJson(const SceneSurface& s) {
+  nlohmann::json xyz = nlohmann::json::array();
+  // Millimetres are all the page needs: 0.1 mm keeps the file small.
+  for (float v : s.xyz) xyz.push_back(std::round(static_cast<double>(v) * 1e4) / 1e4);
+  return {{"name", s.name},   {"kind", s.kind},       {"rgb", s.rgb},
+          {"xyz", xyz},       {"triangles", s.triangles}, {"center_m", JsonVec(s.center_m)}};
+}
+
+nlohmann::json CameraJson(const SceneCameraView& c, const std::string& image) {
+  nlohmann::json frames = nlohmann::json::array();
+  for (const CameraFrameView& f : c.frames) {
+    frames.push_back({{"visibility", f.visibility},
+                      {"seen", f.seen},
+                      {"hidden", f.hidden},
+                      {"hidden_by", f.hidden_by},
+                      {"detect_probability", f.detect_probability},
+                      {"error_mm", Optional(f.error_mm)},
+                      {"pixel", f.pixel ? nlohmann::json({f.pixel->x(), f.pixel->y()})
+                                        : nlohmann::json(nullptr)},
+                      {"radius_px", f.radius_px}});
+  }
+  nlohmann::json rotation = nlohmann::json::array();
+  for (int r = 0; r < 3; ++r) {
+    rotation.push_back({c.world_from_camera(r, 0), c.world_from_camera(r, 1), c.world_from_camera(r, 2)});
+  }
+  nlohmann::json corners = nlohmann::json::array();
+  for (const Vec3& ray : c.corner_rays) corners.push_back(JsonVec(ray));
+  return {{"name", c.name},
+          {"group", c.group},
+          {"position_m", JsonVec(c.position_m)},
+          {"world_from_camera", rotation},
+          {"yaw_deg", c.yaw_deg},
+          {"pitch_deg", c.pitch_deg},
+          {"roll_deg", c.roll_deg},
+          {"sensor",
+           {{"width_px", c.width_px}, {"height_px", c.height_px}, {"fx_px", c.fx_px},
+            {"fy_px", c.fy_px}, {"cx_px", c.cx_px}, {"cy_px", c.cy_px}}},
+          {"corner_rays", corners},
+          {"image", image.empty() ? nlohmann::json(nullptr) : nlohmann::json(image)},
+          {"frames", frames}};
+}
+
+nlohmann::json SetJson(const SceneSet& s) {
+  nlohmann::json frames = nlohmann::json::array();
+  for (const SetFrameView& f : s.frames) {
+    frames.push_back({{"seen_by", f.seen_by},
+                      {"error_mm", Optional(f.error_mm)},
+                      {"lost_probability", f.lost_probability}});
+  }
+  return {{"name", s.name},
+          {"cameras", s.cameras},
+          {"total_error_mm", s.total_error_mm},
+          {"lost_frames", s.lost_frames},
+          {"frames", frames}};
+}
+
+nlohmann::json Points(const std::vector<Vec3>& points) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Vec3& p : points) out.push_back(JsonVec(p));
+  return out;
+}
+
+// A JSON document inside <script>: "</" would end the element.
+std::string ScriptSafe(std::string text) {
+  for (size_t at = 0; (at = text.find("</", at)) != std::string::npos; at += 3) {
+    text.replace(at, 2, "<\\/");
+  }
+  return text;
+}
+
+std::string HtmlText(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '&': out += "&amp;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+void Replace(std::string& text, const std::string& key, const std::string& value) {
+  const size_t at = text.find(key);
+  THROWCAM_CHECK(at != std::string::npos, "the page template has no", key);
+  text.replace(at, key.size(), value);
+}
+
+// What an observe run measured, from its summary.json: shown beside the model's prediction.
+nlohmann::json ReadObserved(const std::string& dir, const Study& study) {
+  const std::filesystem::path path = std::filesystem::path(dir) / "summary.json";
+  const std::string text = ReadTextFile(path, "observe summary", 16u << 20);
+  nlohmann::json s;
+  try {
+    s = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError({path.string(), 0, 0}, std::string("not JSON: ") + e.what());
+  }
+  auto require = [&](const char* key) -> const nlohmann::json& {
+    if (!s.is_object() || !s.contains(key)) {
+      throw InputError({path.string(), 0, 0},
+                       std::string("no '") + key + "': not the summary.json of throwcam observe");
+    }
+    return s.at(key);
+  };
+  if (require("command") != "observe") {
+    throw InputError({path.string(), 0, 0}, "the summary of '" +
+                                                require("command").get<std::string>() +
+                                                "', not of observe");
+  }
+  if (require("study") != study.name) {
+    throw InputError({path.string(), 0, 0}, "observed the study '" +
+                                                require("study").get<std::string>() +
+                                                "', not '" + study.name + "'");
+  }
+  const nlohmann::json& per_frame = require("mean_error_mm_per_frame");
+  const nlohmann::json& cameras = require("cameras");
+  if (!per_frame.is_array() || !cameras.is_array()) {
+    throw InputError({path.string(), 0, 0}, "'mean_error_mm_per_frame' and 'cameras' must be lists");
+  }
+  return {{"folder", dir},
+          {"cameras", cameras},
+          {"sensor", require("sensor")},
+          {"throws", require("throws")},
+          {"total_error_mm", require("total_error_mm")},
+          {"lost_frames", require("lost_frames")},
+          {"mean_error_mm_per_frame", per_frame}};
+}
+
+void WriteFile(OutputDir& out, const std::string& name, std::string_view bytes) {
+  const std::filesystem::path path = out.Path(name);
+  std::ofstream file(path, std::ios::binary);
+  file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!file) throw Error("cannot write " + path.string());
+}
+
+int Run(const ViewArgs& a) {
+  CommandRun run(a.study, "view");
+  const Study& study = run.study();
+  SceneViewOptions options;
+  if (!a.plan.empty()) options.plan = LoadPlanCameras(a.plan, study);
+  options.image_frame = a.frame;
+  options.cloud_throws = a.cloud_throws;
+  options.progress = run.progress();
+  nlohmann::json observed;
+  if (!a.observe.empty()) observed = ReadObserved(a.observe, study);
+  const SceneView view = BuildSceneView(study, options);
+  const ViewSummary s = WriteView(run.out(), study, view, observed);
+  nlohmann::json summary;
+  summary["command"] = "view";
+  summary["study"] = study.name;
+  summary["plan"] = a.plan;
+  summary["cameras"] = s.cameras;
+  summary["surfaces"] = s.surfaces;
+  summary["frames"] = s.frames;
+  summary["image_frame"] = view.image_frame;
+  summary["bytes"] = s.bytes;
+  if (!run.quiet()) {
+    std::cout << Format("the scene of %s: %d cameras, %d surfaces, %d frames, %d throws in the "
+                        "spread; %.1f MB with its images. Open view.html in a browser.\n",
+                        study.name.c_str(), s.cameras, s.surfaces, s.frames,
+                        static_cast<int>(view.throws_m.size()), static_cast<double>(s.bytes) / 1e6);
+  }
+  run.Finish(summary);
+  return 0;
+}
+
+}  // namespace
+
+ViewSummary WriteView(OutputDir& out, const Study& study, const SceneView& view,
+                      const nlohmann::json& observed) {
+  ViewSummary summary;
+  out.Folder("images");
+  nlohmann::json cameras = nlohmann::json::array();
+  for (const SceneCameraView& c : view.cameras) {
+    std::string image;
+    if (!c.image.empty()) {
+      image = "images/" + c.name + ".png";
+      const std::filesystem::path path = out.Path(image);
+      if (!cv::imwrite(path.string(), c.image)) throw Error("cannot write " + path.string());
+      summary.bytes += static_cast<long>(std::filesystem::file_size(path));
+    }
+    cameras.push_back(CameraJson(c, image));
+  }
+  nlohmann::json surfaces = nlohmann::json::array();
+  for (const SceneSurface& s : view.surfaces) surfaces.push_back(SurfaceJson(s));
+  nlohmann::json sets = nlohmann::json::array();
+  for (const SceneSet& s : view.sets) sets.push_back(SetJson(s));
+  nlohmann::json throws = nlohmann::json::array();
+  for (const std::vector<Vec3>& t : view.throws_m) throws.push_back(Points(t));
+  const nlohmann::json data = {
+      {"study", view.study},
+      {"ball", {{"radius_m", view.ball_radius_m}, {"rgb", view.ball_rgb}}},
+      {"surfaces", surfaces},
+      {"flight",
+       {{"t_s", view.frame_t_s},
+        {"frames_m", Points(view.frames_m)},
+        {"curve_m", Points(view.curve_m)},
+        {"throws_m", throws},
+        {"catch_plane_y_m", view.catch_plane_y_m},
+        {"catch_point_m",
+         view.catch_point_m ? JsonVec(*view.catch_point_m) : nlohmann::json(nullptr)}}},
+      {"cameras", cameras},
+      {"sets", sets},
+      {"image_frame", view.image_frame},
+      {"observed", observed}};
+  std::string page(ViewAsset::kHtml);
+  Replace(page, "/*@CSS@*/", std::string(ViewAsset::kCss));
+  Replace(page, "/*@SCRIPT@*/", std::string(ViewAsset::kScript));
+  Replace(page, "@TITLE@", "throwcam view: " + HtmlText(study.name));
+  Replace(page, "/*@DATA@*/", ScriptSafe(data.dump()));  // last: the data is the user's text
+  out.WriteText("view.html", page);
+  out.Folder("three");
+  WriteFile(out, "three/three.min.js", ViewAsset::kThree);
+  WriteFile(out, "three/OrbitControls.js", ViewAsset::kOrbitControls);
+  WriteFile(out, "three/LICENSE", ViewAsset::kThreeLicense);
+  summary.bytes += static_cast<long>(page.size() + ViewAsset::kThree.size() +
+                                     ViewAsset::kOrbitControls.size() +
+                                     ViewAsset::kThreeLicense.size());
+  summary.cameras = static_cast<int>(view.cameras.size());
+  summary.surfaces = static_cast<int>(view.surfaces.size());
+  summary.frames = static_cast<int>(view.frames_m.size());
+  return summary;
+}
+
+Command ViewCommand() {
+  return {"view",
+          "write the scene as one 3-D page (view.html): plant, flight, cameras and their "
+          "frusta, who sees each frame; opens from file:// in any browser",
+          [](CLI::App& cmd) -> RunFn {
+            auto a = std::make_shared<ViewArgs>();
+            AddStudyArgs(cmd, a->study);
+            cmd.add_option("--plan", a->plan,
+                           "a plan folder (throwcam plan) or its plan.yaml: its cameras beside "
+                           "the study's");
+            cmd.add_option("--observe", a->observe,
+                           "an observe folder: its measured error per frame beside the "
+                           "prediction");
+            cmd.add_option("--frame", a->frame,
+                           "the frame each camera's image shows (default: the middle one)")
+                ->check(CLI::NonNegativeNumber);
+            cmd.add_option("--cloud-throws", a->cloud_throws,
+                           "of the study's throws, how many draw the spread")
+                ->check(CLI::Range(0, 1000))
+                ->capture_default_str();
+            return [a] { return Run(*a); };
+          }};
+}
+
+}  // namespace throwcam

@@ -1,0 +1,17 @@
+// The cameras of a plan folder (plan.yaml, as `throwcam plan` writes it), for the commands that
+// show or export a plan beside its study.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "studies/study.h"
+
+namespace throwcam {
+
+// The cameras section of `plan_dir`/plan.yaml (or of that file when `plan_dir` is one), checked
+// as a study's cameras are. InputError "plan.yaml:line:col: message" for a bad file or field, a
+// plan without cameras, or a camera whose name the study's cameras already use.
+std::vector<CameraSpec> LoadPlanCameras(const std::string& plan_dir, const Study& study);
+
+}  // namespace throwcam

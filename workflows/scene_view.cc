@@ -1,0 +1,216 @@
+#include "workflows/scene_view.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dynamics/cvode_integrator.h"
+#include "dynamics/launch.h"
+#include "imaging/sphere_projection.h"
+#include "workflows/observed_camera.h"
+#include "workflows/render.h"
+
+namespace throwcam {
+namespace {
+
+// The kinds of the world's surfaces, in the order the plant loader adds them
+// (world/build.cc): floor, walls, the plant's boxes, generated boxes, occluding keep-outs,
+// cylinders, meshes.
+std::vector<std::string> SurfaceKinds(const Study& study, size_t surfaces) {
+  const PlantOptions& p = study.plant;
+  size_t keep_out = 0;
+  for (const KeepOutBox& k : study.planner.keep_out) keep_out += k.occludes ? 1 : 0;
+  std::vector<std::string> kinds = {"floor", "walls"};
+  kinds.insert(kinds.end(), p.boxes.size(), "box");
+  const size_t fixed = 2 + p.boxes.size() + keep_out + p.cylinders.size() + p.meshes.size();
+  const size_t generated = surfaces > fixed ? surfaces - fixed : 0;
+  kinds.insert(kinds.end(), generated, "generated");
+  kinds.insert(kinds.end(), keep_out, "keep-out");
+  kinds.insert(kinds.end(), p.cylinders.size(), "cylinder");
+  kinds.insert(kinds.end(), p.meshes.size(), "mesh");
+  kinds.resize(surfaces, "mesh");
+  return kinds;
+}
+
+std::vector<SceneSurface> Surfaces(const Study& study) {
+  std::vector<SceneSurface> out;
+  if (!study.world) return out;
+  const World& world = *study.world;
+  const std::vector<std::string> kinds = SurfaceKinds(study, world.surfaces().size());
+  for (size_t i = 0; i < world.surfaces().size(); ++i) {
+    const Surface& s = world.surfaces()[i];
+    SceneSurface v;
+    v.name = s.name;
+    v.kind = kinds[i];
+    for (int c = 0; c < 3; ++c) v.rgb[static_cast<size_t>(c)] = static_cast<int>(std::lround(s.rgb[c]));
+    out.push_back(std::move(v));
+  }
+  for (size_t b = 0; b < study.plant.boxes.size(); ++b) out[2 + b].center_m = study.plant.boxes[b].center_m;
+  for (const WorldMesh& m : world.Meshes()) {
+    SceneSurface& v = out[static_cast<size_t>(m.surface)];
+    const auto base = static_cast<std::uint32_t>(v.xyz.size() / 3);
+    v.xyz.insert(v.xyz.end(), m.xyz.begin(), m.xyz.end());
+    for (std::uint32_t t : m.triangles) v.triangles.push_back(base + t);
+  }
+  return out;
+}
+
+SceneCameraView CameraView(const Camera& camera, const CameraSpec& spec, const std::string& group) {
+  SceneCameraView v;
+  v.name = camera.name;
+  v.group = group;
+  v.position_m = spec.position_m;  // as the file gives it (the pose's centre to 1e-16 m)
+  v.world_from_camera = camera.pose.rotation.transpose();
+  const Vec3 forward = camera.pose.Forward();
+  v.yaw_deg = RadToDeg(std::atan2(forward.x(), forward.y()));
+  v.pitch_deg = RadToDeg(std::asin(std::clamp(forward.z(), -1.0, 1.0)));
+  v.roll_deg = spec.roll_deg;
+  const Intrinsics& k = camera.intrinsics;
+  v.width_px = k.width_px;
+  v.height_px = k.height_px;
+  v.fx_px = k.fx_px;
+  v.fy_px = k.fy_px;
+  v.cx_px = k.cx_px;
+  v.cy_px = k.cy_px;
+  const std::array<Vec2, 4> corners = {Vec2(-0.5, -0.5), Vec2(k.width_px - 0.5, -0.5),
+                                       Vec2(k.width_px - 0.5, k.height_px - 0.5),
+                                       Vec2(-0.5, k.height_px - 0.5)};
+  for (size_t c = 0; c < 4; ++c) {
+    const Vec3 ray((corners[c].x() - k.cx_px) / k.fx_px, (corners[c].y() - k.cy_px) / k.fy_px, 1.0);
+    v.corner_rays[c] = (v.world_from_camera * ray).normalized();
+  }
+  return v;
+}
+
+// The surface on the line of sight from the camera to the ball's centre, if any.
+std::string HiddenBy(const Study& study, const Vec3& from, const Vec3& to) {
+  if (!study.world) return {};
+  const Vec3 d = to - from;
+  const double length = d.norm();
+  const auto hit = study.world->Intersect(from, d / length, length);
+  return hit ? study.world->surfaces()[static_cast<size_t>(hit->surface)].name : std::string();
+}
+
+SceneModel OneCameraScene(const SceneModel& scene, int index) {
+  SceneModel one = scene;
+  one.camera_noise_dn = {scene.NoiseOf(index)};
+  return one;
+}
+
+}  // namespace
+
+SceneView BuildSceneView(const Study& study, const SceneViewOptions& options) {
+  SceneView view;
+  view.study = study.name;
+  view.ball_radius_m = study.object.radius_m;
+  view.ball_rgb = study.object.color_rgb;
+  view.catch_plane_y_m = study.capture.catch_plane_y_m;
+  view.surfaces = Surfaces(study);
+
+  const Trajectory nominal = NominalFlight(study, 1);
+  view.frame_t_s = nominal.t_s;
+  view.frames_m = nominal.position_m;
+  const Trajectory curve = NominalFlight(study, std::max(1, options.curve_oversample));
+  view.curve_m = curve.position_m;
+  if (curve.catch_event) {
+    view.curve_m.push_back(curve.catch_event->position_m);
+    view.catch_point_m = curve.catch_event->position_m;
+  }
+  const int frames = nominal.frames();
+  view.image_frame = options.image_frame < 0 ? frames / 2 : options.image_frame;
+  if (view.image_frame >= frames) {
+    throw InputError({"--frame", 0, 0}, "the nominal flight has " + std::to_string(frames) +
+                                            " frames (0-" + std::to_string(frames - 1) + ")");
+  }
+
+  CvodeIntegrator integrator;
+  const int cloud = std::min(options.cloud_throws, study.launch.throws);
+  for (int i = 0; i < cloud; ++i) {
+    const Trajectory t = integrator.Fly(
+        DrawThrow(study.launch, study.object, static_cast<std::uint64_t>(study.seed), i),
+        study.environment, study.capture);
+    view.throws_m.push_back(t.position_m);
+  }
+
+  // The study's cameras, then the plan's (numbered after them, as the planner's candidates).
+  std::vector<ObservedCamera> cameras = StudyCameras(study);
+  const size_t study_count = cameras.size();
+  for (size_t i = 0; i < options.plan.size(); ++i) {
+    cameras.push_back(CandidateCamera(study, MakeCamera(options.plan[i], study.sensor),
+                                      static_cast<int>(study_count + i)));
+  }
+  const SceneModel scene = SceneFor(study, cameras);
+  ProgressCounter progress(options.progress, "view", static_cast<long>(cameras.size()));
+  const NoiseModel& noise = study.imaging.noise_model;
+  const double r = study.object.radius_m;
+  for (size_t c = 0; c < cameras.size(); ++c) {
+    const bool planned = c >= study_count;
+    const CameraSpec& spec = planned ? options.plan[c - study_count] : study.cameras[c];
+    SceneCameraView v = CameraView(cameras[c].camera, spec, planned ? "plan" : "study");
+    const SceneModel one = OneCameraScene(scene, static_cast<int>(c));
+    for (int k = 0; k < frames; ++k) {
+      const Vec3& x = nominal.position_m[static_cast<size_t>(k)];
+      CameraFrameView f;
+      const SphereImage image = ProjectSphere(cameras[c].camera, x, r);
+      f.visibility = ToString(image.visibility);
+      if (image.visibility != Visibility::kBehindCamera &&
+          image.visibility != Visibility::kCameraInsideSphere) {
+        const PointProjection p = ProjectPoint(cameras[c].camera, x);
+        if (p.visibility != Visibility::kBehindCamera) f.pixel = p.pixel;
+      }
+      const ViewAssessment a =
+          AssessView(cameras[c].camera, static_cast<int>(c), x, r, noise, scene);
+      f.seen = a.measurement.has_value();
+      f.hidden = a.hidden;
+      f.detect_probability = a.detect_probability;
+      if (a.measurement) f.radius_px = a.measurement->radius_px;
+      if (a.hidden) f.hidden_by = HiddenBy(study, v.position_m, x);
+      double lost = 1.0;
+      if (const auto cov = PredictCovariance({cameras[c].camera}, x, r, noise, one, &lost)) {
+        f.error_mm = 1000.0 * ExpectedErrorNorm(*cov);
+      }
+      v.frames.push_back(std::move(f));
+    }
+    view.cameras.push_back(std::move(v));
+    progress.Tick();
+  }
+
+  auto add_set = [&](const std::string& name, size_t first, size_t last) {
+    if (first == last) return;
+    SceneSet set;
+    set.name = name;
+    std::vector<Camera> members;
+    std::vector<ObservedCamera> observed(cameras.begin() + static_cast<long>(first),
+                                         cameras.begin() + static_cast<long>(last));
+    for (const ObservedCamera& oc : observed) {
+      members.push_back(oc.camera);
+      set.cameras.push_back(oc.camera.name);
+    }
+    const SceneModel set_scene = SceneFor(study, observed);
+    for (int k = 0; k < frames; ++k) {
+      SetFrameView f;
+      for (size_t c = first; c < last; ++c) {
+        if (view.cameras[c].frames[static_cast<size_t>(k)].seen) f.seen_by.push_back(cameras[c].camera.name);
+      }
+      const Vec3& x = nominal.position_m[static_cast<size_t>(k)];
+      if (const auto cov =
+              PredictCovariance(members, x, r, noise, set_scene, &f.lost_probability)) {
+        f.error_mm = 1000.0 * ExpectedErrorNorm(*cov);
+        set.total_error_mm += *f.error_mm;
+      } else {
+        ++set.lost_frames;
+      }
+      set.frames.push_back(std::move(f));
+    }
+    view.sets.push_back(std::move(set));
+  };
+  add_set("study", 0, study_count);
+  add_set("plan", study_count, cameras.size());
+
+  if (options.images) {
+    const std::vector<cv::Mat> images = RenderFrame(study, cameras, nominal, view.image_frame);
+    for (size_t c = 0; c < images.size(); ++c) view.cameras[c].image = images[c];
+  }
+  return view;
+}
+
+}  // namespace throwcam

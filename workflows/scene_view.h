@@ -1,0 +1,100 @@
+// The scene of a study as the 3-D page shows it (app/view.cc writes it as view.html): the
+// plant's meshes, the nominal flight and the spread of the study's throws, the catch plane,
+// each camera's pose and frustum, and per frame what each camera and each camera set sees and
+// the error the analytic model predicts for it. Plain data; no JSON, no HTML.
+#pragma once
+
+#include <array>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+#include "studies/study.h"
+#include "workflows/progress.h"
+
+namespace throwcam {
+
+struct SceneViewOptions {
+  std::vector<CameraSpec> plan;  // a plan's cameras (studies/plan_file.h), beside the study's
+  int image_frame = -1;          // the frame each camera renders (-1: the middle one)
+  int cloud_throws = 100;        // of the study's throws, drawn as the spread (at most)
+  int curve_oversample = 8;      // points of the nominal curve per frame interval
+  bool images = true;            // render each camera's image of image_frame
+  ProgressFn progress;
+};
+
+struct SceneSurface {
+  std::string name;
+  std::string kind;  // floor, walls, box, generated, keep-out, cylinder, mesh
+  std::array<int, 3> rgb = {128, 128, 128};
+  std::vector<float> xyz;                 // the world's triangles (Embree's copy)
+  std::vector<std::uint32_t> triangles;
+  Vec3 center_m = Vec3::Zero();           // of a box or cylinder as the study gives it
+};
+
+// How one camera sees the ball at one frame of the nominal flight, as the analytic model says.
+struct CameraFrameView {
+  std::string visibility;      // in image, partly in image, outside image, behind camera, ...
+  bool seen = false;           // the model expects the detector to measure it
+  bool hidden = false;         // the plant hides the ball or part of its outline
+  std::string hidden_by;       // the surface on the line of sight, when hidden
+  double detect_probability = 0.0;
+  std::optional<double> error_mm;  // this camera alone (size-based), when seen
+  std::optional<Vec2> pixel;       // the ball's centre on the sensor, when in front
+  double radius_px = 0.0;
+};
+
+struct SceneCameraView {
+  std::string name;
+  std::string group;  // "study" or "plan"
+  Vec3 position_m = Vec3::Zero();
+  Mat3 world_from_camera = Mat3::Identity();  // columns: the camera's x (right), y (down), z
+  double yaw_deg = 0.0;
+  double pitch_deg = 0.0;
+  double roll_deg = 0.0;
+  int width_px = 0;
+  int height_px = 0;
+  double fx_px = 0.0, fy_px = 0.0, cx_px = 0.0, cy_px = 0.0;
+  std::array<Vec3, 4> corner_rays;  // unit, world frame: the sensor's corners, clockwise from
+                                    // the top left
+  std::vector<CameraFrameView> frames;
+  cv::Mat image;  // BGR: image_frame of the nominal flight, rendered (empty without images)
+};
+
+// What a camera set (the study's cameras, the plan's) makes of each frame.
+struct SetFrameView {
+  std::vector<std::string> seen_by;  // the cameras that measure it
+  std::optional<double> error_mm;    // E|e| of the fused reconstruction; empty: not observable
+  double lost_probability = 1.0;
+};
+
+struct SceneSet {
+  std::string name;  // "study", "plan"
+  std::vector<std::string> cameras;
+  std::vector<SetFrameView> frames;
+  double total_error_mm = 0.0;  // over the frames it reconstructs
+  int lost_frames = 0;
+};
+
+struct SceneView {
+  std::string study;
+  double ball_radius_m = 0.0;
+  std::array<int, 3> ball_rgb = {0, 0, 0};
+  std::vector<SceneSurface> surfaces;
+  std::vector<double> frame_t_s;
+  std::vector<Vec3> frames_m;    // the nominal flight at each frame
+  std::vector<Vec3> curve_m;     // the nominal flight, oversampled
+  std::vector<std::vector<Vec3>> throws_m;  // the study's throws at each frame
+  double catch_plane_y_m = 0.0;
+  std::optional<Vec3> catch_point_m;  // where the nominal flight crosses the catch plane
+  std::vector<SceneCameraView> cameras;
+  std::vector<SceneSet> sets;
+  int image_frame = 0;
+};
+
+// InputError (at the options' source) for an image frame that the flight does not have.
+SceneView BuildSceneView(const Study& study, const SceneViewOptions& options);
+
+}  // namespace throwcam
