@@ -59,8 +59,9 @@ void WriteTraining(OutputDir& out, const Study& study, const PredictionDataset& 
 void WriteEvaluation(OutputDir& out, const Study& study, const Evaluation& evaluation,
                      double wall_s);
 
-// view.html with its images and three.js (app/commands/view.cc); `observed` is an observe
-// run's measurements (null: none).
+// view.html with its images and three.js, summary.json and study.resolved.yaml
+// (app/commands/view.cc); `observed` is an observe run's measurements (null: none), `plan` the
+// plan folder it shows (for the summary).
 struct ViewSummary {
   int cameras = 0;
   int surfaces = 0;
@@ -68,7 +69,7 @@ struct ViewSummary {
   long bytes = 0;  // the page, its scripts and images
 };
 ViewSummary WriteView(OutputDir& out, const Study& study, const SceneView& view,
-                      const nlohmann::json& observed);
+                      const nlohmann::json& observed, const std::string& plan);
 
 // A shard's shard.yaml beside its command's files and its shard.csv (workflows/shard.h); and
 // "shard 0/2 of observe: throws 0-4 of 10 ..." on stdout unless quiet.

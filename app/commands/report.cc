@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "studies/plan_file.h"
 #include "studies/text_file.h"
 #include "workflows/evaluate.h"
 #include "workflows/train.h"
@@ -42,11 +43,13 @@ const std::vector<std::pair<std::string, double>> kTable4 = {
     {"C1,C3", 65},    {"C1,C4", 79},    {"C2,C3", 72},    {"C1,C2,C3", 43},
     {"C1,C2,C4", 47}, {"C1,C3,C4", 31}, {"C2,C3,C4", 38}, {"C1,C2,C3,C4", 34}};
 
-const std::vector<std::string> kSections = {"table3", "table4", "plan", "drag", "prediction"};
-const std::set<std::string> kFastSections = {"table3", "table4", "plan", "drag"};
+const std::vector<std::string> kSections = {"table3", "table4", "plan", "view", "drag",
+                                            "prediction"};
+const std::set<std::string> kFastSections = {"table3", "table4", "plan", "view", "drag"};
 
 struct Context {
   fs::path studies;  // studies/paper
+  fs::path results;  // where the report writes
   int threads = 2;
   bool quiet = false;
   const LoadedStudy& Load(const std::string& file) {
@@ -511,6 +514,35 @@ std::string PlanSection(Context& c, OutputDir& out) {
 
 // ---------------------------------------------------------------------------------------------
 // Drag sensitivity: the paper's C_d = 0.35 against 0.5-0.55 measured for tennis balls.
+// The 3-D pages (throwcam view): the paper's scene with the plan section's three cameras beside
+// C1-C4, and the plant cell of studies/plant with its cameras.
+std::string ViewSection(Context& c, OutputDir& out) {
+  Say(c, "view: the 3-D pages of the paper's scene with its plan, and of the plant cell");
+  const Study& paper = c.Load("scene.yaml").study;
+  const fs::path plan = c.results / "plan" / "plan-3-cameras";
+  if (!fs::is_regular_file(plan / "plan.yaml")) {
+    throw InputError({"--only", 0, 0}, "the view section shows the plan section's plan, and " +
+                                           (plan / "plan.yaml").string() +
+                                           " is missing: run the plan section first");
+  }
+  SceneViewOptions options;
+  options.plan = LoadPlanCameras(plan.string(), paper);
+  RunFolder(out, "paper-scene", [&](OutputDir& run) {
+    WriteView(run, paper, BuildSceneView(paper, options), nullptr, "plan/plan-3-cameras");
+  });
+  const Study& plant = c.Load("../plant/cell.yaml").study;
+  RunFolder(out, "plant-cell", [&](OutputDir& run) {
+    WriteView(run, plant, BuildSceneView(plant, SceneViewOptions{}), nullptr, "");
+  });
+  return "## The scene in 3-D\n\n"
+         "`throwcam view` pages (open them in a browser; they load nothing from the network): "
+         "[the paper's scene](view/paper-scene/view.html) with the plan above (P1-P3, orange) "
+         "beside the paper's C1-C4 (blue), and [the plant cell](view/plant-cell/view.html) of "
+         "`studies/plant/cell.yaml`. Click a camera for its pose, its predicted error per frame "
+         "and its image; click a frame for who reconstructs it.\n\n"
+         "![the paper's scene from above](../docs/images/view-top.png)\n";
+}
+
 std::string Drag(Context& c, OutputDir& out) {
   Say(c, "drag: C_d 0.35, 0.50, 0.55");
   const std::vector<std::pair<std::string, std::string>> studies = {
@@ -752,10 +784,12 @@ int RunReport(const ReportArgs& a) {
   const std::vector<std::string> wanted = WantedSections(a);
   const fs::path results = a.out.empty() ? fs::path("results") : fs::path(a.out);
   fs::create_directories(results);
+  c.results = results;
   using Section = std::string (*)(Context&, OutputDir&);
   const std::map<std::string, Section> sections = {{"table3", Table3},
                                                    {"table4", Table4},
                                                    {"plan", PlanSection},
+                                                   {"view", ViewSection},
                                                    {"drag", Drag},
                                                    {"prediction", Prediction}};
   for (const std::string& section : kSections) {
@@ -795,7 +829,7 @@ Command ReportCommand() {
                 ->capture_default_str();
             AddOut(cmd, a->out);
             cmd.add_option("--only", a->only,
-                           "sections, comma-separated: table3, table4, plan, drag, prediction");
+                           "sections, comma-separated: table3, table4, plan, view, drag, prediction");
             cmd.add_flag("--fast", a->fast, "the sections CI checks (all but prediction)");
             AddThreads(cmd, a->threads);
             AddQuiet(cmd, a->quiet);

@@ -174,30 +174,22 @@ int Run(const ViewArgs& a) {
   nlohmann::json observed;
   if (!a.observe.empty()) observed = ReadObserved(a.observe, study);
   const SceneView view = BuildSceneView(study, options);
-  const ViewSummary s = WriteView(run.out(), study, view, observed);
-  nlohmann::json summary;
-  summary["command"] = "view";
-  summary["study"] = study.name;
-  summary["plan"] = a.plan;
-  summary["cameras"] = s.cameras;
-  summary["surfaces"] = s.surfaces;
-  summary["frames"] = s.frames;
-  summary["image_frame"] = view.image_frame;
-  summary["bytes"] = s.bytes;
+  const ViewSummary s = WriteView(run.out(), study, view, observed, a.plan);
   if (!run.quiet()) {
     std::cout << Format("the scene of %s: %d cameras, %d surfaces, %d frames, %d throws in the "
                         "spread; %.1f MB with its images. Open view.html in a browser.\n",
                         study.name.c_str(), s.cameras, s.surfaces, s.frames,
                         static_cast<int>(view.throws_m.size()), static_cast<double>(s.bytes) / 1e6);
   }
-  run.Finish(summary);
+  run.Commit();
+  run.SayWrote();
   return 0;
 }
 
 }  // namespace
 
 ViewSummary WriteView(OutputDir& out, const Study& study, const SceneView& view,
-                      const nlohmann::json& observed) {
+                      const nlohmann::json& observed, const std::string& plan) {
   ViewSummary summary;
   out.Folder("images");
   nlohmann::json cameras = nlohmann::json::array();
@@ -249,6 +241,16 @@ ViewSummary WriteView(OutputDir& out, const Study& study, const SceneView& view,
   summary.cameras = static_cast<int>(view.cameras.size());
   summary.surfaces = static_cast<int>(view.surfaces.size());
   summary.frames = static_cast<int>(view.frames_m.size());
+  nlohmann::json json;
+  json["command"] = "view";
+  json["study"] = study.name;
+  json["plan"] = plan;
+  json["cameras"] = summary.cameras;
+  json["surfaces"] = summary.surfaces;
+  json["frames"] = summary.frames;
+  json["image_frame"] = view.image_frame;
+  json["bytes"] = summary.bytes;
+  WriteStandardFiles(out, study, json);
   return summary;
 }
 

@@ -259,7 +259,7 @@
     // From above, +y (the throw) up the screen: looking down -Z with a hair of tilt toward -y,
     // since the orbit cannot stand exactly on its pole.
     top: function () { look(centre.clone().add(new THREE.Vector3(0, -0.001, 1.2 * extent)), centre); },
-    side: function () { look(centre.clone().add(new THREE.Vector3(1.1 * extent, 0, 0.15 * extent)), centre); },
+    side: function () { look(centre.clone().add(new THREE.Vector3(0.75 * extent, 0, 0.1 * extent)), centre); },
     behind: function () {
       look(vec(flight.frames_m[0]).add(new THREE.Vector3(0, -0.6 * extent, 0.25 * extent)), centre);
     },
