@@ -183,8 +183,10 @@
       if (f.hidden && f.pixel) hidden.push(vec(c.position_m), vec(flight.frames_m[k]));
     });
     if (hidden.length) {
-      sightlines[c.group].add(new THREE.LineSegments(new THREE.BufferGeometry().setFromPoints(hidden),
-        new THREE.LineBasicMaterial({ color: COLORS.hidden })));
+      const lines = new THREE.LineSegments(new THREE.BufferGeometry().setFromPoints(hidden),
+        new THREE.LineBasicMaterial({ color: COLORS.hidden }));
+      lines.userData = { kind: 'hidden', name: c.name };
+      sightlines[c.group].add(lines);
     }
     return { data: c, rig: rig, frustum: frustum, far: far, x: x, y: y, z: z, target: target };
   });
@@ -466,6 +468,18 @@
       }),
       frames: frames.map(function (f) { return world(f); }),
       surfaces: data.surfaces.length,
+      // The red lines of sight, as drawn: camera, from, to.
+      hidden: [].concat.apply([], [sightlines.study, sightlines.plan].map(function (g) {
+        return [].concat.apply([], g.children.map(function (lines) {
+          const p = lines.geometry.getAttribute('position');
+          const out = [];
+          for (let i = 0; i + 1 < p.count; i += 2) {
+            out.push({ camera: lines.userData.name, from: [p.getX(i), p.getY(i), p.getZ(i)],
+              to: [p.getX(i + 1), p.getY(i + 1), p.getZ(i + 1)] });
+          }
+          return out;
+        }));
+      })),
     };
   };
   // Where a camera's body or a frame is on the screen (CSS pixels), for a click.

@@ -181,6 +181,53 @@ def test_the_plant_study_shows_its_plant(pages, browser):
     assert panel_problems(page, "aisle") == []
 
 
+def slab_blocks(lo, hi, origin, to):
+    """Whether the segment origin -> to meets the axis-aligned box [lo, hi] (no Embree)."""
+    enter, leave = 0.0, 1.0
+    for k in range(3):
+        d = to[k] - origin[k]
+        if d == 0:
+            if not lo[k] <= origin[k] <= hi[k]:
+                return False
+            continue
+        a, b = (lo[k] - origin[k]) / d, (hi[k] - origin[k]) / d
+        enter, leave = max(enter, min(a, b)), min(leave, max(a, b))
+    return enter < leave
+
+
+def test_a_camera_hidden_by_the_plant_has_its_lines_of_sight_in_red(browser, tmp_path):
+    """A box between a camera and the middle of the flight (as in the occlusion test): the page
+    draws a red line from the camera to every frame in its image that a slab test says the box
+    hides, and to no other."""
+    study = yaml.safe_load(SCENE.read_text())
+    study.pop("plant_file")
+    study["plant"] = {"boxes": [{"name": "screen", "center_m": [0.4, 1.55, 0.1], "size_m": [0.1, 0.6, 0.8]}]}
+    study["cameras"] = [{"name": "side", "position_m": [2.5, 1.5, 0.25], "look_at_m": [0.0, 1.5, 0.1]}]
+    study["launch"]["throws"] = 3
+    path = tmp_path / "hidden.yaml"
+    path.write_text(yaml.safe_dump(study))
+    run("view", path, "--out", tmp_path / "view")
+    page = open_page(browser, tmp_path / "view")
+    assert errors_of(page) == []
+    objects = page.evaluate("throwcamView.objects()")
+    lo, hi = [0.35, 1.25, -0.3], [0.45, 1.85, 0.5]
+    camera = study["cameras"][0]["position_m"]
+    data = json.loads(re.search(r'<script id="scene-data" type="application/json">(.*?)</script>',
+                                (tmp_path / "view" / "view.html").read_text(), re.S).group(1))
+    in_image = [k for k, f in enumerate(data["cameras"][0]["frames"]) if f["visibility"] == "in_image"]
+    blocked = [k for k in in_image if slab_blocks(lo, hi, camera, objects["frames"][k])]
+    assert len(blocked) >= 4
+    drawn = objects["hidden"]
+    assert all(line["camera"] == "side" for line in drawn)
+    assert all(max(abs(a - b) for a, b in zip(line["from"], camera)) < 1 * MM for line in drawn)
+    ends = sorted(min(range(len(objects["frames"])), key=lambda k: sum(
+        (a - b) ** 2 for a, b in zip(line["to"], objects["frames"][k]))) for line in drawn)
+    assert set(blocked) <= set(ends), (blocked, ends)
+    # Only frames the box hides (the ball's outline, not just its centre, counts: a grazing
+    # frame next to the blocked stretch may be drawn too).
+    assert all(min(abs(k - b) for b in blocked) <= 1 for k in ends), (blocked, ends)
+
+
 def test_the_page_is_small_and_needs_no_network(pages):
     for name in ("paper", "plant"):
         folder = pages / name
