@@ -1,5 +1,6 @@
 #include "imaging/sensor.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/check.h"
@@ -18,6 +19,7 @@ Intrinsics Intrinsics::Ideal(const SensorOptions& sensor) {
   k.fx_px = k.fy_px = sensor.focal_length_m / sensor.pixel_pitch_m;
   k.cx_px = (k.width_px - 1) / 2.0;
   k.cy_px = (k.height_px - 1) / 2.0;
+  k.model = sensor.lens.value_or(LensModel::kRadialTangential);
   return k;
 }
 
@@ -28,6 +30,7 @@ Mat3 Intrinsics::K() const {
 }
 
 bool Intrinsics::HasDistortion() const {
+  if (model == LensModel::kEquidistant) return true;  // even an ideal fisheye is no pinhole
   for (double d : distortion) {
     if (d != 0.0) return true;
   }
@@ -36,23 +39,65 @@ bool Intrinsics::HasDistortion() const {
 
 double Intrinsics::HorizontalFovRad() const { return 2.0 * std::atan(width_px / (2.0 * fx_px)); }
 
+namespace {
+
+// The rational model's radial factor N(r2) / D(r2) and its derivative in r2.
+void RationalRadial(const std::array<double, 8>& d, double r2, double* radial, double* d_r2) {
+  const auto& [k1, k2, p1, p2, k3, k4, k5, k6] = d;
+  const double n = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3));
+  const double dn = k1 + r2 * (2.0 * k2 + 3.0 * r2 * k3);
+  const double den = 1.0 + r2 * (k4 + r2 * (k5 + r2 * k6));
+  const double dden = k4 + r2 * (2.0 * k5 + 3.0 * r2 * k6);
+  *radial = n / den;
+  *d_r2 = (dn * den - n * dden) / (den * den);
+}
+
+// theta_d(theta) = theta (1 + k1 theta^2 + k2 theta^4 + k3 theta^6 + k4 theta^8), and its
+// derivative.
+double ThetaD(const std::array<double, 8>& d, double theta, double* derivative) {
+  const double t2 = theta * theta;
+  const double poly = 1.0 + t2 * (d[0] + t2 * (d[1] + t2 * (d[2] + t2 * d[3])));
+  if (derivative) {
+    *derivative = 1.0 + t2 * (3.0 * d[0] + t2 * (5.0 * d[1] + t2 * (7.0 * d[2] + t2 * 9.0 * d[3])));
+  }
+  return theta * poly;
+}
+
+}  // namespace
+
 Vec2 Intrinsics::Distort(const Vec2& xy) const {
-  const auto& [k1, k2, p1, p2, k3] = distortion;
   const double x = xy.x();
   const double y = xy.y();
   const double r2 = x * x + y * y;
-  const double radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3));
+  if (model == LensModel::kEquidistant) {
+    const double r = std::sqrt(r2);
+    if (r < 1e-12) return xy;  // theta_d / r -> 1
+    return (ThetaD(distortion, std::atan(r), nullptr) / r) * xy;
+  }
+  const double p1 = distortion[2], p2 = distortion[3];
+  double radial = 0.0, unused = 0.0;
+  RationalRadial(distortion, r2, &radial, &unused);
   return {x * radial + 2.0 * p1 * x * y + p2 * (r2 + 2.0 * x * x),
           y * radial + p1 * (r2 + 2.0 * y * y) + 2.0 * p2 * x * y};
 }
 
 Mat2 Intrinsics::DistortJacobian(const Vec2& xy) const {
-  const auto& [k1, k2, p1, p2, k3] = distortion;
   const double x = xy.x();
   const double y = xy.y();
   const double r2 = x * x + y * y;
-  const double radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3));
-  const double d_radial_d_r2 = k1 + r2 * (2.0 * k2 + 3.0 * r2 * k3);
+  if (model == LensModel::kEquidistant) {
+    const double r = std::sqrt(r2);
+    if (r < 1e-12) return Mat2::Identity();
+    // D = s(r) xy with s = theta_d / r: dD = s I + xy (ds/dr) (xy / r)^T.
+    double dtheta_d = 0.0;
+    const double theta = std::atan(r);
+    const double s = ThetaD(distortion, theta, &dtheta_d) / r;
+    const double ds_dr = (dtheta_d / (1.0 + r2) - s) / r;
+    return s * Mat2::Identity() + (ds_dr / r) * xy * xy.transpose();
+  }
+  const double p1 = distortion[2], p2 = distortion[3];
+  double radial = 0.0, d_radial_d_r2 = 0.0;
+  RationalRadial(distortion, r2, &radial, &d_radial_d_r2);
   Mat2 j;
   j(0, 0) = radial + 2.0 * x * x * d_radial_d_r2 + 2.0 * p1 * y + 6.0 * p2 * x;
   j(0, 1) = 2.0 * x * y * d_radial_d_r2 + 2.0 * p1 * x + 2.0 * p2 * y;
@@ -63,6 +108,21 @@ Mat2 Intrinsics::DistortJacobian(const Vec2& xy) const {
 
 Vec2 Intrinsics::Undistort(const Vec2& xy_distorted) const {
   if (!HasDistortion()) return xy_distorted;
+  if (model == LensModel::kEquidistant) {
+    // Radial: theta from theta_d by Newton's method, then r = tan theta along the direction.
+    const double theta_d = xy_distorted.norm();
+    if (theta_d < 1e-12) return xy_distorted;
+    constexpr double kLast = 1.5707963267948966 - 1e-9;  // just short of 90 degrees
+    double theta = std::min(theta_d, kLast);
+    for (int iter = 0; iter < 50; ++iter) {
+      double slope = 0.0;
+      const double residual = ThetaD(distortion, theta, &slope) - theta_d;
+      if (std::abs(residual) < 1e-15) break;
+      if (!(slope > 0.0)) break;  // past the lens's monotone range
+      theta = std::clamp(theta - residual / slope, 0.0, kLast);
+    }
+    return (std::tan(theta) / theta_d) * xy_distorted;
+  }
   // Newton's method on Distort(xy) = xy_distorted: converges to machine precision within the
   // lens's valid field, unlike the plain fixed-point iteration.
   Vec2 xy = xy_distorted;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/calib3d.hpp>
+#include <opencv2/core/eigen.hpp>
 
 #include "core/check.h"
 #include "core/random.h"
@@ -136,6 +137,110 @@ TEST(Intrinsics, UndistortInvertsDistortAsOpenCvDoes) {
         cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-15));
     EXPECT_LT((xy - Vec2(out[0].x, out[0].y)).norm(), 1e-6);
   }
+}
+
+// The rational model (ROS's rational_polynomial): k1-k6 with p1, p2, as cv::projectPoints with
+// 8 coefficients, and its analytic Jacobian against finite differences.
+TEST(Intrinsics, TheRationalModelIsOpenCvsEightTermModel) {
+  Rng rng(7, 8);
+  for (int trial = 0; trial < 100; ++trial) {
+    Camera camera = PaperCamera(Vec3(rng.Symmetric(1), -1, rng.Symmetric(0.5)), Vec3(0, 1.5, 0));
+    Intrinsics& k = camera.intrinsics;
+    k.distortion = {rng.Symmetric(0.3), rng.Symmetric(0.1), rng.Symmetric(0.002),
+                    rng.Symmetric(0.002), rng.Symmetric(0.02), rng.Symmetric(0.2),
+                    rng.Symmetric(0.05), rng.Symmetric(0.01)};
+    const Vec3 point = Vec3(0, 1.5, 0) + Vec3(rng.Symmetric(0.4), rng.Symmetric(0.4), rng.Symmetric(0.3));
+    const PointProjection p = ProjectPoint(camera, point);
+    if (p.visibility == Visibility::kBehindCamera) continue;
+    cv::Mat r_mat, rvec;
+    cv::eigen2cv(camera.pose.rotation, r_mat);
+    cv::Rodrigues(r_mat, rvec);
+    const cv::Mat tvec = (cv::Mat_<double>(3, 1) << camera.pose.translation.x(),
+                          camera.pose.translation.y(), camera.pose.translation.z());
+    cv::Mat k_mat;
+    cv::eigen2cv(k.K(), k_mat);
+    const cv::Mat dist(1, 8, CV_64F, k.distortion.data());
+    std::vector<cv::Point2d> image;
+    cv::projectPoints(std::vector<cv::Point3d>{{point.x(), point.y(), point.z()}}, rvec, tvec,
+                      k_mat, dist, image);
+    EXPECT_LT((p.pixel - Vec2(image[0].x, image[0].y)).norm(), 1e-9) << trial;
+    const Vec2 xy(rng.Symmetric(0.3), rng.Symmetric(0.2));
+    Mat2 numeric;
+    for (int c = 0; c < 2; ++c) {
+      Vec2 h = Vec2::Zero();
+      h[c] = 1e-6;
+      numeric.col(c) = (k.Distort(xy + h) - k.Distort(xy - h)) / 2e-6;
+    }
+    EXPECT_LT((k.DistortJacobian(xy) - numeric).norm(), 1e-7) << trial;
+    EXPECT_LT((k.Undistort(k.Distort(xy)) - xy).norm(), 1e-12) << trial;
+  }
+}
+
+// The equidistant fisheye model against cv::fisheye: projection, undistortion and the analytic
+// Jacobian, out to 85 degrees from the axis on a 180-degree lens.
+TEST(Intrinsics, TheEquidistantModelIsCvFisheye) {
+  Rng rng(9, 10);
+  for (int trial = 0; trial < 200; ++trial) {
+    Intrinsics k;
+    k.width_px = 752;
+    k.height_px = 480;
+    k.model = LensModel::kEquidistant;
+    k.fx_px = 240.0 / (kPi / 2) * (1 + rng.Symmetric(0.05));  // the image circle's 240 px: 180 deg
+    k.fy_px = k.fx_px * (1 + rng.Symmetric(0.01));
+    k.cx_px = 375.5 + rng.Symmetric(3);
+    k.cy_px = 239.5 + rng.Symmetric(3);
+    if (trial % 2 == 1) {
+      k.distortion = {rng.Symmetric(0.05), rng.Symmetric(0.01), rng.Symmetric(0.002),
+                      rng.Symmetric(0.0005), 0, 0, 0, 0};
+    }
+    const double theta = rng.Uniform(0, DegToRad(85));
+    const double phi = rng.Uniform(0, 2 * kPi);
+    const Vec3 ray(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+    const Vec2 xy(ray.x() / ray.z(), ray.y() / ray.z());
+    const Vec2 uv = k.PixelFromNormalized(xy);
+
+    cv::Mat k_mat;
+    cv::eigen2cv(k.K(), k_mat);
+    const cv::Mat d = (cv::Mat_<double>(1, 4) << k.distortion[0], k.distortion[1], k.distortion[2],
+                       k.distortion[3]);
+    std::vector<cv::Point2d> image;
+    cv::fisheye::projectPoints(std::vector<cv::Point3d>{{ray.x(), ray.y(), ray.z()}}, image,
+                               cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), k_mat, d);
+    EXPECT_LT((uv - Vec2(image[0].x, image[0].y)).norm(), 1e-9) << trial;
+
+    std::vector<cv::Point2d> undistorted;
+    cv::fisheye::undistortPoints(std::vector<cv::Point2d>{{uv.x(), uv.y()}}, undistorted, k_mat, d,
+                                 cv::noArray(), cv::noArray(),
+                                 cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-15));
+    const Vec2 back = k.NormalizedFromPixel(uv);
+    // Both recover the ray: compare directions (far off-axis x/z is large).
+    const Vec3 mine = Vec3(back.x(), back.y(), 1).normalized();
+    const Vec3 opencv = Vec3(undistorted[0].x, undistorted[0].y, 1).normalized();
+    EXPECT_LT((mine - ray).norm(), 1e-9) << trial;
+    // OpenCV 4.6 inverts by a fixed-point iteration that, with distortion, stalls beyond
+    // about 80 degrees (1e-2 rad off at 84); Newton's method does not (the line above).
+    if (theta < DegToRad(75)) {
+      EXPECT_LT((opencv - ray).norm(), 1e-7) << trial;
+    }
+
+    Mat2 numeric;
+    const double h = 1e-7 * (1 + xy.norm());
+    for (int c = 0; c < 2; ++c) {
+      Vec2 step = Vec2::Zero();
+      step[c] = h;
+      numeric.col(c) = (k.Distort(xy + step) - k.Distort(xy - step)) / (2 * h);
+    }
+    EXPECT_LT((k.DistortJacobian(xy) - numeric).norm(), 1e-6 * (1 + numeric.norm())) << trial;
+  }
+  // 90 degrees off the axis is the image circle; the centre is the principal point.
+  Intrinsics k;
+  k.model = LensModel::kEquidistant;
+  k.fx_px = k.fy_px = 240.0 / (kPi / 2);
+  k.cx_px = 375.5;
+  k.cy_px = 239.5;
+  EXPECT_TRUE(k.HasDistortion());
+  EXPECT_NEAR((k.PixelFromNormalized(Vec2(1e8, 0)) - Vec2(375.5 + 240.0, 239.5)).norm(), 0, 1e-5);
+  EXPECT_LT((k.PixelFromNormalized(Vec2(0, 0)) - Vec2(375.5, 239.5)).norm(), 1e-12);
 }
 
 }  // namespace

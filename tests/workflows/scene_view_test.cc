@@ -15,7 +15,7 @@
 namespace throwcam {
 namespace {
 
-Vec2 OpenCvPixel(const SceneCameraView& c, const Vec3& x, const std::array<double, 5>& distortion) {
+Vec2 OpenCvPixel(const SceneCameraView& c, const Vec3& x, const std::array<double, 8>& distortion) {
   const Mat3 cam_from_world = c.world_from_camera.transpose();
   cv::Mat R, rvec;
   cv::eigen2cv(cam_from_world, R);
@@ -23,7 +23,7 @@ Vec2 OpenCvPixel(const SceneCameraView& c, const Vec3& x, const std::array<doubl
   const Vec3 t = -cam_from_world * c.position_m;
   const cv::Mat tvec = (cv::Mat_<double>(3, 1) << t.x(), t.y(), t.z());
   const cv::Mat K = (cv::Mat_<double>(3, 3) << c.fx_px, 0, c.cx_px, 0, c.fy_px, c.cy_px, 0, 0, 1);
-  const cv::Mat d(1, 5, CV_64F, const_cast<double*>(distortion.data()));
+  const cv::Mat d(1, 8, CV_64F, const_cast<double*>(distortion.data()));
   std::vector<cv::Point3d> world = {{x.x(), x.y(), x.z()}};
   std::vector<cv::Point2d> px;
   cv::projectPoints(world, rvec, tvec, K, d, px);
@@ -64,7 +64,7 @@ TEST(SceneView, PosesPixelsAndFrustaAreOpenCvsAndTheSetsCountTheirCameras) {
       EXPECT_NEAR(v.yaw_deg, *options.plan[c - cameras.size()].yaw_deg, 1e-9);
       EXPECT_NEAR(v.pitch_deg, *options.plan[c - cameras.size()].pitch_deg, 1e-9);
     }
-    const auto& distortion = planned ? std::array<double, 5>{} : cameras[c].intrinsics.distortion;
+    const auto& distortion = planned ? std::array<double, 8>{} : cameras[c].intrinsics.distortion;
     for (size_t k = 0; k < v.frames.size(); ++k) {
       if (!v.frames[k].pixel) continue;
       const Vec2 px = OpenCvPixel(v, view.frames_m[k], distortion);
