@@ -1,8 +1,10 @@
 #include "studies/calibration_file.h"
 
-#include <cmath>
-#include <vector>
 #include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <map>
+#include <vector>
 
 #include "studies/study_error.h"
 #include "studies/text_file.h"
@@ -10,14 +12,23 @@
 namespace throwcam {
 namespace {
 
-// The file is parsed with yaml-cpp, not cv::FileStorage: fuzzing found inputs on which
+// The files are parsed with yaml-cpp, not cv::FileStorage: fuzzing found inputs on which
 // OpenCV 4.6's parser allocates gigabytes, throws std::length_error or does not return. What
 // OpenCV writes is YAML 1.0 with a "%YAML:1.0" first line, which yaml-cpp reads once that line
 // is dropped; the "!!opencv-matrix" tags are kept as plain tags.
 
-[[noreturn]] void Fail(const std::string& name, const std::string& message) {
-  throw InputError(SourceLocation{name, 0, 0}, message);
+SourceLocation At(const std::string& name, const YAML::Node& node) {
+  if (!node.IsDefined()) return {name, 0, 0};
+  const YAML::Mark mark = node.Mark();
+  if (mark.line < 0) return {name, 0, 0};
+  return {name, mark.line + 1, mark.column + 1};
 }
+
+[[noreturn]] void Fail(const std::string& name, const YAML::Node& at, const std::string& message) {
+  throw InputError(At(name, at), message);
+}
+
+std::string Quoted(const std::string& field) { return "'" + field + "'"; }
 
 bool IsInt(const YAML::Node& n) {
   if (!n || !n.IsScalar()) return false;
@@ -29,49 +40,229 @@ bool IsInt(const YAML::Node& n) {
   }
 }
 
-std::vector<double> ReadMatrix(const YAML::Node& root, const std::string& name, const char* key,
-                               int* rows_out, int* cols_out) {
-  const YAML::Node node = root[key];
-  if (!node) Fail(name, std::string("missing '") + key + "'");
-  const std::string bad = std::string("'") + key + "' is not an OpenCV matrix";
+// A field that must be there.
+YAML::Node Need(const std::string& name, const YAML::Node& map, const std::string& key,
+                const std::string& path) {
+  const YAML::Node node = map[key];
+  if (!node) Fail(name, map, "missing " + Quoted(path));
+  return node;
+}
+
+// A list of finite numbers, of one of the allowed lengths.
+std::vector<double> Numbers(const std::string& name, const YAML::Node& node,
+                            const std::string& field) {
+  if (!node.IsSequence()) Fail(name, node, Quoted(field) + " must be a list of numbers");
+  if (node.size() > 64) Fail(name, node, Quoted(field) + " holds too many values");
+  std::vector<double> v;
+  for (size_t i = 0; i < node.size(); ++i) {
+    double x = 0.0;
+    try {
+      x = node[i].as<double>();
+    } catch (const YAML::Exception&) {
+      Fail(name, node[i], Quoted(field) + " must hold numbers");
+    }
+    if (!std::isfinite(x)) Fail(name, node[i], Quoted(field) + " is not finite");
+    v.push_back(x);
+  }
+  return v;
+}
+
+int PositiveInt(const std::string& name, const YAML::Node& node, const std::string& field) {
+  if (!IsInt(node)) Fail(name, node, Quoted(field) + " must be an integer");
+  const long long v = node.as<long long>();
+  if (v <= 0 || v > 100000) Fail(name, node, Quoted(field) + " must be in 1-100000");
+  return static_cast<int>(v);
+}
+
+// An OpenCV matrix (rows, cols, dt, data) or ROS's (rows, cols, data).
+std::vector<double> Matrix(const std::string& name, const YAML::Node& root, const std::string& key,
+                           bool opencv, int* rows_out, int* cols_out) {
+  const YAML::Node node = Need(name, root, key, key);
+  const std::string kind = opencv ? " is not an OpenCV matrix" : " is not a matrix";
   if (!node.IsMap() || !IsInt(node["rows"]) || !IsInt(node["cols"]) || !node["data"] ||
-      !node["data"].IsSequence() || !node["dt"] || !node["dt"].IsScalar()) {
-    Fail(name, bad + " (rows, cols, dt, data)");
+      !node["data"].IsSequence() || (opencv && (!node["dt"] || !node["dt"].IsScalar()))) {
+    Fail(name, node, Quoted(key) + kind + (opencv ? " (rows, cols, dt, data)" : " (rows, cols, data)"));
   }
   const long long rows = node["rows"].as<long long>(), cols = node["cols"].as<long long>();
   const YAML::Node data = node["data"];
   if (rows < 1 || rows > 16 || cols < 1 || cols > 16 ||
       data.size() != static_cast<size_t>(rows * cols)) {
-    Fail(name, bad + ": rows and cols must be 1-16 and match the data");
-  }
-  std::vector<double> m;
-  for (size_t i = 0; i < data.size(); ++i) {
-    double v = 0.0;
-    try {
-      v = data[i].as<double>();
-    } catch (const YAML::Exception&) {
-      Fail(name, bad + ": its data must be numbers");
-    }
-    if (!std::isfinite(v)) Fail(name, std::string("'") + key + "' is not finite");
-    m.push_back(v);
+    Fail(name, node, Quoted(key) + kind + ": rows and cols must be 1-16 and match the data");
   }
   *rows_out = static_cast<int>(rows);
   *cols_out = static_cast<int>(cols);
-  return m;
+  return Numbers(name, data, key + ".data");
 }
 
-int ReadPositiveInt(const YAML::Node& root, const std::string& name, const char* key) {
-  const YAML::Node node = root[key];
-  if (!node) Fail(name, std::string("missing '") + key + "'");
-  if (!IsInt(node)) Fail(name, std::string("'") + key + "' must be an integer");
-  const long long v = node.as<long long>();
-  if (v <= 0 || v > 100000) Fail(name, std::string("'") + key + "' must be in 1-100000");
-  return static_cast<int>(v);
+// fx, fy, cx, cy checked as every format needs them.
+void SetCameraMatrix(Intrinsics& in, double fx, double fy, double cx, double cy,
+                     const std::string& name, const YAML::Node& at, const std::string& field) {
+  if (!(fx > 0 && fy > 0)) Fail(name, at, Quoted(field) + " focal lengths must be > 0");
+  if (std::abs(cx) > 10.0 * in.width_px || std::abs(cy) > 10.0 * in.height_px) {
+    Fail(name, at, Quoted(field) + " principal point lies far outside the image");
+  }
+  in.fx_px = fx;
+  in.fy_px = fy;
+  in.cx_px = cx;
+  in.cy_px = cy;
 }
 
-}  // namespace
+void SetDistortion(Intrinsics& in, LensModel model, const std::vector<double>& d) {
+  in.model = model;
+  for (size_t i = 0; i < d.size() && i < in.distortion.size(); ++i) in.distortion[i] = d[i];
+}
 
-Intrinsics ParseOpenCvCalibration(const std::string& text, const std::string& name) {
+// OpenCV's and ROS's: image size, a 3x3 camera matrix without skew, a distortion vector.
+Intrinsics ReadMatrices(const std::string& name, const YAML::Node& root, bool opencv) {
+  Intrinsics in;
+  in.width_px = PositiveInt(name, Need(name, root, "image_width", "image_width"), "image_width");
+  in.height_px = PositiveInt(name, Need(name, root, "image_height", "image_height"), "image_height");
+  int rows = 0, cols = 0;
+  const std::vector<double> k = Matrix(name, root, "camera_matrix", opencv, &rows, &cols);
+  if (rows != 3 || cols != 3) Fail(name, root["camera_matrix"], "'camera_matrix' must be 3x3");
+  if (k[1] != 0.0 || k[3] != 0.0 || k[6] != 0.0 || k[7] != 0.0 || k[8] != 1.0) {
+    Fail(name, root["camera_matrix"], "'camera_matrix' must be [fx 0 cx; 0 fy cy; 0 0 1] (no skew)");
+  }
+  SetCameraMatrix(in, k[0], k[4], k[2], k[5], name, root["camera_matrix"], "camera_matrix");
+  return in;
+}
+
+Calibration ReadOpenCv(const std::string& name, const YAML::Node& root) {
+  Calibration c;
+  c.format = CalibrationFormat::kOpenCv;
+  c.intrinsics = ReadMatrices(name, root, true);
+  if (root["distortion_coefficients"]) {
+    int rows = 0, cols = 0;
+    const std::vector<double> d = Matrix(name, root, "distortion_coefficients", true, &rows, &cols);
+    if (d.size() != 4 && d.size() != 5 && d.size() != 8) {
+      Fail(name, root["distortion_coefficients"],
+           "'distortion_coefficients' must hold 4, 5 or 8 values (k1 k2 p1 p2 [k3 [k4 k5 k6]]), "
+           "got " + std::to_string(d.size()));
+    }
+    SetDistortion(c.intrinsics, LensModel::kRadialTangential, d);
+  }
+  return c;
+}
+
+// ROS's camera_info (camera_calibration_parsers' YAML).
+Calibration ReadRos(const std::string& name, const YAML::Node& root) {
+  Calibration c;
+  c.format = CalibrationFormat::kRosCameraInfo;
+  c.intrinsics = ReadMatrices(name, root, false);
+  const YAML::Node model_node = Need(name, root, "distortion_model", "distortion_model");
+  if (!model_node.IsScalar()) Fail(name, model_node, "'distortion_model' must be a name");
+  const std::string model = model_node.Scalar();
+  int rows = 0, cols = 0;
+  const std::vector<double> d = Matrix(name, root, "distortion_coefficients", false, &rows, &cols);
+  const YAML::Node at = root["distortion_coefficients"];
+  auto need = [&](std::initializer_list<size_t> sizes, const char* names) {
+    for (size_t n : sizes) {
+      if (d.size() == n) return;
+    }
+    Fail(name, at, "'distortion_coefficients' of " + model + " must hold " + names + ", got " +
+                       std::to_string(d.size()) + " values");
+  };
+  if (model == "plumb_bob") {
+    need({4, 5}, "5 values (k1 k2 p1 p2 k3)");
+    SetDistortion(c.intrinsics, LensModel::kRadialTangential, d);
+  } else if (model == "rational_polynomial") {
+    need({8}, "8 values (k1 k2 p1 p2 k3 k4 k5 k6)");
+    SetDistortion(c.intrinsics, LensModel::kRadialTangential, d);
+  } else if (model == "equidistant") {
+    need({4}, "4 values (k1 k2 k3 k4)");
+    SetDistortion(c.intrinsics, LensModel::kEquidistant, d);
+  } else {
+    Fail(name, model_node, "'distortion_model' " + model +
+                               " is not one throwcam models (plumb_bob, rational_polynomial, "
+                               "equidistant)");
+  }
+  for (const char* key : {"rectification_matrix", "projection_matrix"}) {
+    if (root[key]) (void)Matrix(name, root, key, false, &rows, &cols);  // well-formed if given
+  }
+  return c;
+}
+
+// One camera of a Kalibr chain.
+Calibration ReadKalibrCamera(const std::string& name, const YAML::Node& node,
+                             const std::string& camera, int index) {
+  Calibration c;
+  c.format = CalibrationFormat::kKalibr;
+  c.camera = camera;
+  c.index = index;
+  if (!node.IsMap()) Fail(name, node, Quoted(camera) + " must be a map of fields");
+  const std::string p = camera + ".";
+  const YAML::Node model = Need(name, node, "camera_model", p + "camera_model");
+  if (!model.IsScalar() || model.Scalar() != "pinhole") {
+    Fail(name, model, Quoted(p + "camera_model") + " must be pinhole (omni, eucm and ds are not modelled)");
+  }
+  const std::vector<double> res = Numbers(name, Need(name, node, "resolution", p + "resolution"), p + "resolution");
+  if (res.size() != 2) Fail(name, node["resolution"], Quoted(p + "resolution") + " must be [width, height]");
+  c.intrinsics.width_px = PositiveInt(name, node["resolution"][0], p + "resolution");
+  c.intrinsics.height_px = PositiveInt(name, node["resolution"][1], p + "resolution");
+  const YAML::Node k_node = Need(name, node, "intrinsics", p + "intrinsics");
+  const std::vector<double> k = Numbers(name, k_node, p + "intrinsics");
+  if (k.size() != 4) Fail(name, k_node, Quoted(p + "intrinsics") + " must be [fu, fv, pu, pv]");
+  SetCameraMatrix(c.intrinsics, k[0], k[1], k[2], k[3], name, k_node, p + "intrinsics");
+  const YAML::Node d_model = Need(name, node, "distortion_model", p + "distortion_model");
+  const std::string dm = d_model.IsScalar() ? d_model.Scalar() : "";
+  const YAML::Node d_node = node["distortion_coeffs"];
+  const std::vector<double> d =
+      d_node ? Numbers(name, d_node, p + "distortion_coeffs") : std::vector<double>{};
+  if (dm == "radtan" || dm == "equidistant") {
+    if (d.size() != 4) {
+      Fail(name, d_node ? d_node : node, Quoted(p + "distortion_coeffs") + " of " + dm +
+                                             " must hold 4 values, got " + std::to_string(d.size()));
+    }
+    SetDistortion(c.intrinsics, dm == "radtan" ? LensModel::kRadialTangential : LensModel::kEquidistant, d);
+  } else if (dm != "none") {
+    Fail(name, d_model, Quoted(p + "distortion_model") + " must be radtan, equidistant or none");
+  }
+  if (const YAML::Node t = node["T_cn_cnm1"]) {
+    const std::string field = p + "T_cn_cnm1";
+    if (!t.IsSequence() || t.size() != 4) Fail(name, t, Quoted(field) + " must be 4 rows of 4 numbers");
+    Eigen::Matrix4d m;
+    for (int r = 0; r < 4; ++r) {
+      const std::vector<double> row = Numbers(name, t[static_cast<size_t>(r)], field);
+      if (row.size() != 4) Fail(name, t[static_cast<size_t>(r)], Quoted(field) + " must be 4 rows of 4 numbers");
+      for (int col = 0; col < 4; ++col) m(r, col) = row[static_cast<size_t>(col)];
+    }
+    const Mat3 rot = m.topLeftCorner<3, 3>();
+    if ((m.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).norm() > 1e-9) {
+      Fail(name, t[3], Quoted(field) + "'s last row must be [0, 0, 0, 1]");
+    }
+    if ((rot * rot.transpose() - Mat3::Identity()).norm() > 1e-6 || rot.determinant() < 0) {
+      Fail(name, t, Quoted(field) + " is not a rotation and a translation");
+    }
+    c.rotation_from_previous = rot;
+    c.translation_from_previous = m.topRightCorner<3, 1>();
+  }
+  return c;
+}
+
+std::vector<Calibration> ReadKalibr(const std::string& name, const YAML::Node& root) {
+  std::map<int, std::pair<std::string, YAML::Node>> cameras;
+  for (const auto& entry : root) {
+    const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "";
+    int n = -1;
+    if (key.size() > 3 && key.rfind("cam", 0) == 0 &&
+        key.find_first_not_of("0123456789", 3) == std::string::npos && key.size() < 8) {
+      n = std::stoi(key.substr(3));
+    }
+    if (n < 0) Fail(name, entry.first, "a Kalibr camchain holds cam0, cam1, ...; found " + Quoted(key));
+    cameras[n] = {key, entry.second};
+  }
+  std::vector<Calibration> chain;
+  for (const auto& [n, entry] : cameras) {
+    if (n != static_cast<int>(chain.size())) {
+      Fail(name, entry.second, "the chain's cameras must be cam0, cam1, ... without a gap: no cam" +
+                                   std::to_string(chain.size()));
+    }
+    chain.push_back(ReadKalibrCamera(name, entry.second, entry.first, n));
+  }
+  return chain;
+}
+
+YAML::Node Parse(const std::string& text, const std::string& name) {
   std::string yaml = text;
   if (yaml.rfind("%YAML", 0) == 0) {  // OpenCV's "%YAML:1.0" is not a YAML 1.2 directive
     const size_t eol = yaml.find('\n');
@@ -80,46 +271,82 @@ Intrinsics ParseOpenCvCalibration(const std::string& text, const std::string& na
   YAML::Node root;
   try {
     root = YAML::Load(yaml);
+  } catch (const YAML::ParserException& e) {
+    throw InputError({name, e.mark.line + 1, e.mark.column + 1},
+                     "not a calibration file (" + e.msg + ")");
   } catch (const YAML::Exception& e) {
-    Fail(name, "not an OpenCV calibration file (" + e.msg + ")");
+    throw InputError({name, 0, 0}, "not a calibration file (" + e.msg + ")");
   }
-  if (!root.IsMap()) Fail(name, "not an OpenCV calibration file (no map of fields)");
+  if (!root.IsMap()) {
+    throw InputError({name, 0, 0}, "not a calibration file (no map of fields)");
+  }
+  return root;
+}
+
+bool IsKalibr(const YAML::Node& root) { return root["cam0"].IsDefined(); }
+bool IsRos(const YAML::Node& root) {
+  return root["distortion_model"].IsDefined() || root["camera_name"].IsDefined() ||
+         root["projection_matrix"].IsDefined();
+}
+
+}  // namespace
+
+const char* ToString(CalibrationFormat format) {
+  switch (format) {
+    case CalibrationFormat::kOpenCv: return "OpenCV";
+    case CalibrationFormat::kRosCameraInfo: return "ROS camera_info";
+    case CalibrationFormat::kKalibr: return "Kalibr camchain";
+  }
+  return "?";
+}
+
+Calibration ParseCalibration(const std::string& text, const std::string& name,
+                             const std::string& camera) {
+  const YAML::Node root = Parse(text, name);
   try {
-    Intrinsics in;
-    in.width_px = ReadPositiveInt(root, name, "image_width");
-    in.height_px = ReadPositiveInt(root, name, "image_height");
-    int rows = 0, cols = 0;
-    const std::vector<double> k = ReadMatrix(root, name, "camera_matrix", &rows, &cols);
-    if (rows != 3 || cols != 3) Fail(name, "'camera_matrix' must be 3x3");
-    in.fx_px = k[0];
-    in.fy_px = k[4];
-    in.cx_px = k[2];
-    in.cy_px = k[5];
-    if (!(in.fx_px > 0 && in.fy_px > 0)) Fail(name, "'camera_matrix' focal lengths must be > 0");
-    if (k[1] != 0.0 || k[3] != 0.0 || k[6] != 0.0 || k[7] != 0.0 || k[8] != 1.0) {
-      Fail(name, "'camera_matrix' must be [fx 0 cx; 0 fy cy; 0 0 1] (no skew)");
-    }
-    if (std::abs(in.cx_px) > 10.0 * in.width_px || std::abs(in.cy_px) > 10.0 * in.height_px) {
-      Fail(name, "'camera_matrix' principal point lies far outside the image");
-    }
-    if (root["distortion_coefficients"]) {
-      const std::vector<double> d =
-          ReadMatrix(root, name, "distortion_coefficients", &rows, &cols);
-      const int n = static_cast<int>(d.size());
-      if (n != 4 && n != 5) {
-        Fail(name, "'distortion_coefficients' must hold 4 or 5 values (k1 k2 p1 p2 [k3]), got " +
-                       std::to_string(n));
+    if (IsKalibr(root)) {
+      const std::vector<Calibration> chain = ReadKalibr(name, root);
+      std::string names;
+      for (const Calibration& c : chain) names += (names.empty() ? "" : ", ") + c.camera;
+      if (camera.empty()) {
+        if (chain.size() == 1) return chain.front();
+        throw InputError({name, 0, 0}, "the Kalibr camchain holds " + names +
+                                           ": give the camera (calibration_camera)");
       }
-      for (int i = 0; i < n; ++i) in.distortion[static_cast<size_t>(i)] = d[static_cast<size_t>(i)];
+      for (const Calibration& c : chain) {
+        if (c.camera == camera || std::to_string(c.index) == camera) return c;
+      }
+      throw InputError({name, 0, 0}, "no camera " + Quoted(camera) + " in the Kalibr camchain (" +
+                                         names + ")");
     }
-    return in;
+    if (!camera.empty()) {
+      throw InputError({name, 0, 0}, "only a Kalibr camchain holds several cameras; this file "
+                                     "holds one: give no calibration_camera");
+    }
+    if (IsRos(root)) return ReadRos(name, root);
+    if (!root["camera_matrix"]) {
+      throw InputError({name, 0, 0},
+                       "not a calibration file: no 'camera_matrix' (OpenCV, ROS camera_info) "
+                       "and no 'cam0' (Kalibr camchain)");
+    }
+    return ReadOpenCv(name, root);
   } catch (const YAML::Exception& e) {
-    Fail(name, "cannot read the calibration (" + e.msg + ")");
+    throw InputError({name, 0, 0}, "cannot read the calibration (" + e.msg + ")");
   }
 }
 
-Intrinsics LoadOpenCvCalibration(const std::string& path) {
-  return ParseOpenCvCalibration(ReadTextFile(path, "calibration file", 1u << 20), path);
+Calibration LoadCalibration(const std::string& path, const std::string& camera) {
+  return ParseCalibration(ReadTextFile(path, "calibration file", 1u << 20), path, camera);
+}
+
+std::vector<Calibration> LoadKalibrChain(const std::string& path) {
+  const YAML::Node root = Parse(ReadTextFile(path, "calibration file", 1u << 20), path);
+  if (!IsKalibr(root)) throw InputError({path, 0, 0}, "not a Kalibr camchain (no 'cam0')");
+  try {
+    return ReadKalibr(path, root);
+  } catch (const YAML::Exception& e) {
+    throw InputError({path, 0, 0}, "cannot read the calibration (" + e.msg + ")");
+  }
 }
 
 }  // namespace throwcam

@@ -32,9 +32,10 @@ struct CameraSpec {
   std::optional<double> pitch_deg;  // above the X-Y plane
   double roll_deg = 0.0;
   std::optional<SensorOptions> sensor;  // default: the study's sensor
-  // An OpenCV calibration file (camera_matrix, distortion_coefficients, image_width,
-  // image_height): its intrinsics and distortion replace the sensor's ideal ones.
+  // A calibration file (OpenCV, ROS camera_info or a Kalibr camchain: calibration_file.h):
+  // its intrinsics and lens replace the sensor's ideal ones.
   std::optional<std::string> calibration_file;
+  std::optional<std::string> calibration_camera;  // a Kalibr chain's camera: cam1, or 1
   // The intrinsics read from calibration_file by the loader (not a field of the study file).
   std::optional<Intrinsics> calibrated;
 
@@ -50,8 +51,10 @@ struct CameraSpec {
     a.Field("roll_deg", roll_deg, Spec().InRange(-360, 360), "roll about the optical axis");
     a.Field("sensor", sensor, Spec(), "this camera's own sensor");
     a.Field("calibration_file", calibration_file, Spec(),
-            "OpenCV calibration YAML giving this camera's intrinsics and distortion (relative "
-            "to the study file)");
+            "this camera's intrinsics and lens: an OpenCV calibration, a ROS camera_info YAML "
+            "or a Kalibr camchain (relative to the study file)");
+    a.Field("calibration_camera", calibration_camera, Spec(),
+            "the camera of a Kalibr camchain, by name (cam1) or index (1)");
   }
 };
 

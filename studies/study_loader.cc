@@ -149,13 +149,22 @@ void LoadCalibrations(LoadedStudy& loaded) {
   Study& s = loaded.study;
   for (size_t i = 0; i < s.cameras.size(); ++i) {
     CameraSpec& c = s.cameras[i];
-    if (!c.calibration_file) continue;
+    if (!c.calibration_file) {
+      if (c.calibration_camera) {
+        throw InputError(loaded.study.Where("cameras[" + std::to_string(i) + "].calibration_camera"),
+                         "camera " + Quote(c.name) + " gives a calibration_camera but no calibration_file");
+      }
+      continue;
+    }
     const std::string at = "cameras[" + std::to_string(i) + "].calibration_file";
     if (c.sensor) {
       throw InputError(loaded.study.Where(at),
                        "camera " + Quote(c.name) + " gives both a sensor and a calibration_file");
     }
-    c.calibrated = LoadOpenCvCalibration(s.PathInStudy(*c.calibration_file));
+    // Its errors name the calibration file, its line and field.
+    c.calibrated =
+        LoadCalibration(s.PathInStudy(*c.calibration_file), c.calibration_camera.value_or(""))
+            .intrinsics;
   }
 }
 
