@@ -19,7 +19,7 @@ add_executable(throwcam
   commands/simulate.cc commands/observe.cc commands/render.cc commands/track.cc
   commands/calibrate_noise.cc commands/check_model.cc commands/grid.cc commands/plan.cc
   commands/subsets.cc commands/prediction.cc commands/report.cc commands/params.cc
-  commands/merge.cc commands/view.cc ${CMAKE_CURRENT_BINARY_DIR}/view_assets.cc)
+  commands/merge.cc commands/view.cc commands/export.cc ${CMAKE_CURRENT_BINARY_DIR}/view_assets.cc)
 target_include_directories(throwcam PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(throwcam PRIVATE ${THROWCAM_WARNINGS})
 target_link_libraries(throwcam PRIVATE throwcam::workflows_prediction CLI11::CLI11

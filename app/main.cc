@@ -19,7 +19,7 @@ std::vector<throwcam::Command> CommandTable() {
           CalibrateNoiseCommand(), CheckModelCommand(), GridCommand(),   MergeCommand(),
           PlanCommand(),         SubsetsCommand(),  DatasetCommand(),  TrainCommand(),
           EvaluateCommand(),     PredictCommand(),  ReportCommand(),   ParamsCommand(),
-          ViewCommand()};
+          ViewCommand(),         ExportCommand()};
 }
 
 // Runs a command; its errors end in one line and the exit code for their kind.

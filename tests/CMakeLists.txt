@@ -57,3 +57,12 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release" AND Python_EXECUTABLE)
     TIMEOUT 600
     ENVIRONMENT "THROWCAM_EXE=$<TARGET_FILE:throwcam>;THROWCAM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
+
+# throwcam export read back as a robot would (PyYAML, ast, xml.etree; no ROS needed).
+if(CMAKE_BUILD_TYPE STREQUAL "Release" AND Python_EXECUTABLE)
+  add_test(NAME Robot.ExportRoundTrips
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/robot)
+  set_tests_properties(Robot.ExportRoundTrips PROPERTIES
+    TIMEOUT 300
+    ENVIRONMENT "THROWCAM_EXE=$<TARGET_FILE:throwcam>;THROWCAM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()
