@@ -304,21 +304,7 @@ Calibration ParseCalibration(const std::string& text, const std::string& name,
                              const std::string& camera) {
   const YAML::Node root = Parse(text, name);
   try {
-    if (IsKalibr(root)) {
-      const std::vector<Calibration> chain = ReadKalibr(name, root);
-      std::string names;
-      for (const Calibration& c : chain) names += (names.empty() ? "" : ", ") + c.camera;
-      if (camera.empty()) {
-        if (chain.size() == 1) return chain.front();
-        throw InputError({name, 0, 0}, "the Kalibr camchain holds " + names +
-                                           ": give the camera (calibration_camera)");
-      }
-      for (const Calibration& c : chain) {
-        if (c.camera == camera || std::to_string(c.index) == camera) return c;
-      }
-      throw InputError({name, 0, 0}, "no camera " + Quoted(camera) + " in the Kalibr camchain (" +
-                                         names + ")");
-    }
+    if (IsKalibr(root)) return ChainCamera(ReadKalibr(name, root), camera, name);
     if (!camera.empty()) {
       throw InputError({name, 0, 0}, "only a Kalibr camchain holds several cameras; this file "
                                      "holds one: give no calibration_camera");
@@ -333,6 +319,22 @@ Calibration ParseCalibration(const std::string& text, const std::string& name,
   } catch (const YAML::Exception& e) {
     throw InputError({name, 0, 0}, "cannot read the calibration (" + e.msg + ")");
   }
+}
+
+const Calibration& ChainCamera(const std::vector<Calibration>& chain, const std::string& camera,
+                               const std::string& name) {
+  std::string names;
+  for (const Calibration& c : chain) names += (names.empty() ? "" : ", ") + c.camera;
+  if (camera.empty()) {
+    if (chain.size() == 1) return chain.front();
+    throw InputError({name, 0, 0}, "the Kalibr camchain holds " + names +
+                                       ": give the camera (calibration_camera)");
+  }
+  for (const Calibration& c : chain) {
+    if (c.camera == camera || std::to_string(c.index) == camera) return c;
+  }
+  throw InputError({name, 0, 0},
+                   "no camera " + Quoted(camera) + " in the Kalibr camchain (" + names + ")");
 }
 
 Calibration LoadCalibration(const std::string& path, const std::string& camera) {

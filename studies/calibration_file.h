@@ -42,5 +42,8 @@ Calibration ParseCalibration(const std::string& text, const std::string& name,
 Calibration LoadCalibration(const std::string& path, const std::string& camera = "");
 // Every camera of a Kalibr chain, cam0 first (InputError for any other format).
 std::vector<Calibration> LoadKalibrChain(const std::string& path);
+// The chain's camera by name or index (empty: its only one); InputError naming the file `name`.
+const Calibration& ChainCamera(const std::vector<Calibration>& chain, const std::string& camera,
+                               const std::string& name);
 
 }  // namespace throwcam

@@ -1,12 +1,14 @@
 // The study file as plain structs. Each section's fields are declared once, in Serialize().
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/enum_names.h"
 #include "core/params.h"
 #include "core/types.h"
 #include "dynamics/launch.h"
@@ -23,6 +25,15 @@
 
 namespace throwcam {
 
+// Where a camera's pose comes from: the study's position and aim, or a Kalibr chain's
+// extrinsics relative to the chain's camera 0 (whose pose is the study's).
+enum class PoseFrom { kStudy, kChain };
+template <>
+struct EnumNames<PoseFrom> {
+  static constexpr std::array<std::pair<PoseFrom, std::string_view>, 2> kNames = {
+      {{PoseFrom::kStudy, "study"}, {PoseFrom::kChain, "chain"}}};
+};
+
 // A camera as the study file gives it: a position and either a look-at point or yaw/pitch.
 struct CameraSpec {
   std::string name;
@@ -36,13 +47,17 @@ struct CameraSpec {
   // its intrinsics and lens replace the sensor's ideal ones.
   std::optional<std::string> calibration_file;
   std::optional<std::string> calibration_camera;  // a Kalibr chain's camera: cam1, or 1
+  // chain: the pose from the Kalibr chain (T_cn_cnm1 ... T_c1_c0) after the pose of the study's
+  // camera that takes the chain's cam0. The loader turns it into position and yaw/pitch/roll.
+  std::optional<PoseFrom> pose_from;
   // The intrinsics read from calibration_file by the loader (not a field of the study file).
   std::optional<Intrinsics> calibrated;
 
   template <class Archive>
   void Serialize(Archive& a) {
     a.Field("name", name, Spec().Required(), "unique camera name");
-    a.Field("position_m", position_m, Spec().Required(), "camera centre in the world frame");
+    a.Field("position_m", position_m, Spec(),
+            "camera centre in the world frame (required, unless pose_from: chain)");
     a.Field("look_at_m", look_at_m, Spec(), "point the optical axis goes through");
     a.Field("yaw_deg", yaw_deg, Spec().InRange(-360, 360),
             "heading of the optical axis from +Y toward +X (instead of look_at_m)");
@@ -55,6 +70,9 @@ struct CameraSpec {
             "or a Kalibr camchain (relative to the study file)");
     a.Field("calibration_camera", calibration_camera, Spec(),
             "the camera of a Kalibr camchain, by name (cam1) or index (1)");
+    a.Field("pose_from", pose_from, Spec(),
+            "study (default) or chain: the pose from the Kalibr camchain's extrinsics, relative "
+            "to the study's camera that takes the chain's cam0");
   }
 };
 

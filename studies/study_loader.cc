@@ -24,6 +24,18 @@ std::string FixedText(double v, int decimals) {
   return buffer;
 }
 
+void CheckKeepOut(const CameraSpec& c, const std::vector<KeepOutBox>& keep_out,
+                  const SourceLocation& where) {
+  for (size_t k = 0; k < keep_out.size(); ++k) {
+    const KeepOutBox& box = keep_out[k];
+    if (box.Contains(c.position_m)) {
+      throw InputError(where, "camera " + Quote(c.name) + " is inside keep-out " +
+                                  Quote(box.name.empty() ? "planner.keep_out[" + std::to_string(k) + "]"
+                                                         : box.name));
+    }
+  }
+}
+
 void ValidateCameras(LoadedStudy& loaded) {
   CheckCameraSpecs(loaded.study.cameras, loaded.study.planner.keep_out, "cameras",
                    [&](const std::string& path) { return loaded.study.Where(path); });
@@ -145,6 +157,68 @@ LoadedStudy Parse(const std::string& text, const std::string& file_name,
 
 namespace {
 
+// yaw, pitch and roll (degrees) of a camera-from-world rotation, in the study file's
+// convention (CameraPose::FromYawPitch): the pose MakeCamera builds from them is this one.
+Vec3 YawPitchRoll(const Mat3& cam_from_world) {
+  const Vec3 z = cam_from_world.row(2).transpose();
+  Vec3 x0 = z.cross(Vec3::UnitZ());
+  if (x0.norm() < 1e-9) x0 = Vec3::UnitX();
+  x0.normalize();
+  const Vec3 y0 = z.cross(x0);
+  const Vec3 x = cam_from_world.row(0).transpose();
+  return {RadToDeg(std::atan2(z.x(), z.y())), RadToDeg(std::asin(std::clamp(z.z(), -1.0, 1.0))),
+          RadToDeg(std::atan2(x.dot(y0), x.dot(x0)))};
+}
+
+// Camera i's pose from its Kalibr chain: T_ci_c0 = T_ci_ci-1 ... T_c1_c0 after the pose of the
+// study's camera that takes the chain's cam0. Written back as position and yaw/pitch/roll, so
+// that the resolved study says where the camera is.
+void PoseFromChain(LoadedStudy& loaded, size_t i) {
+  Study& s = loaded.study;
+  CameraSpec& c = s.cameras[i];
+  const std::string at = "cameras[" + std::to_string(i) + "]";
+  const std::string path = s.PathInStudy(*c.calibration_file);
+  const std::vector<Calibration> chain = LoadKalibrChain(path);
+  const Calibration& mine = ChainCamera(chain, c.calibration_camera.value_or(""), path);
+  if (mine.index == 0) {
+    throw InputError(s.Where(at + ".pose_from"),
+                     "camera " + Quote(c.name) + " is the chain's cam0: its pose is the study's; "
+                     "give it position_m and its aim instead of pose_from: chain");
+  }
+  const CameraSpec* anchor = nullptr;
+  for (const CameraSpec& other : s.cameras) {
+    if (&other == &c || other.pose_from == PoseFrom::kChain || !other.calibration_file) continue;
+    if (s.PathInStudy(*other.calibration_file) != path) continue;
+    const std::string which = other.calibration_camera.value_or("");
+    if (which == "cam0" || which == "0") anchor = &other;
+  }
+  if (!anchor) {
+    throw InputError(s.Where(at + ".pose_from"),
+                     "camera " + Quote(c.name) + " takes its pose from the chain " + Quote(path) +
+                         ", and no camera of the study takes its cam0 (calibration_camera: cam0)");
+  }
+  const CameraPose base = MakeCamera(*anchor, s.sensor).pose;
+  Mat3 r = base.rotation;
+  Vec3 t = base.translation;
+  for (int k = 1; k <= mine.index; ++k) {
+    const Calibration& link = chain[static_cast<size_t>(k)];
+    if (!link.rotation_from_previous) {
+      throw InputError({path, 0, 0}, Quote(link.camera + ".T_cn_cnm1") +
+                                         " is missing: the chain cannot place " + Quote(c.name));
+    }
+    t = *link.rotation_from_previous * t + *link.translation_from_previous;
+    r = *link.rotation_from_previous * r;
+  }
+  const Vec3 angles = YawPitchRoll(r);
+  c.position_m = -r.transpose() * t;
+  c.look_at_m.reset();
+  c.yaw_deg = angles.x();
+  c.pitch_deg = angles.y();
+  c.roll_deg = angles.z();
+  c.pose_from.reset();
+  CheckKeepOut(c, s.planner.keep_out, s.Where(at + ".pose_from"));
+}
+
 void LoadCalibrations(LoadedStudy& loaded) {
   Study& s = loaded.study;
   for (size_t i = 0; i < s.cameras.size(); ++i) {
@@ -165,6 +239,9 @@ void LoadCalibrations(LoadedStudy& loaded) {
     c.calibrated =
         LoadCalibration(s.PathInStudy(*c.calibration_file), c.calibration_camera.value_or(""))
             .intrinsics;
+  }
+  for (size_t i = 0; i < s.cameras.size(); ++i) {
+    if (s.cameras[i].pose_from == PoseFrom::kChain) PoseFromChain(loaded, i);
   }
 }
 
@@ -277,6 +354,25 @@ void CheckCameraSpecs(const std::vector<CameraSpec>& cameras,
     if (!names.insert(c.name).second) {
       throw InputError(where(path + ".name"), "camera name " + Quote(c.name) + " is used twice");
     }
+    auto given = [&](const char* field) { return where(path + "." + field).line > 0; };
+    if (c.pose_from == PoseFrom::kChain) {
+      if (!c.calibration_file) {
+        throw InputError(where(path + ".pose_from"),
+                         "camera " + Quote(c.name) + " takes its pose from a chain: give the Kalibr "
+                         "camchain as its calibration_file");
+      }
+      for (const char* field : {"position_m", "look_at_m", "yaw_deg", "pitch_deg", "roll_deg"}) {
+        if (given(field)) {
+          throw InputError(where(path + "." + field),
+                           "camera " + Quote(c.name) + " takes its pose from the chain (pose_from: "
+                           "chain): give no " + field);
+        }
+      }
+      continue;
+    }
+    if (!given("position_m")) {
+      throw InputError(where(path), "camera " + Quote(c.name) + " needs position_m");
+    }
     const bool has_angles = c.yaw_deg.has_value() || c.pitch_deg.has_value();
     if (c.look_at_m && has_angles) {
       throw InputError(
@@ -287,15 +383,7 @@ void CheckCameraSpecs(const std::vector<CameraSpec>& cameras,
       throw InputError(where(path),
                        "camera " + Quote(c.name) + " needs look_at_m, or yaw_deg and pitch_deg");
     }
-    for (size_t k = 0; k < keep_out.size(); ++k) {
-      const KeepOutBox& box = keep_out[k];
-      if (box.Contains(c.position_m)) {
-        throw InputError(
-            where(path + ".position_m"),
-            "camera " + Quote(c.name) + " is inside keep-out " +
-                Quote(box.name.empty() ? "planner.keep_out[" + std::to_string(k) + "]" : box.name));
-      }
-    }
+    CheckKeepOut(c, keep_out, where(path + ".position_m"));
     if (c.look_at_m && (*c.look_at_m - c.position_m).norm() < 1e-9) {
       throw InputError(where(path + ".look_at_m"),
                        "camera " + Quote(c.name) + " is placed at its own look-at point");

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <fstream>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
@@ -269,6 +272,81 @@ TEST(CalibrationFile, ABadCamchainNamesItsLineAndField) {
   EXPECT_EQ(error(RosCameraInfo("plumb_bob", "0, 0, 0, 0, 0"), "cam1"),
             "camchain.yaml: only a Kalibr camchain holds several cameras; this file holds one: "
             "give no calibration_camera");
+}
+
+}  // namespace
+}  // namespace throwcam
+
+namespace throwcam {
+namespace {
+
+// A stereo pair from a Kalibr chain: the left camera placed by the study, the right one by the
+// chain's T_cn_cnm1 after it.
+class ChainedStudy : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("throwcam-chain-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(dir_);
+    std::ofstream(dir_ / "camchain.yaml") << kCamchain;
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  std::string Study(const std::string& right) const {
+    std::string text = throwcam_cli::PaperSceneText();
+    const std::string chain = (dir_ / "camchain.yaml").string();
+    text = text.substr(0, text.find("cameras:")) +
+           "cameras:\n  - name: left\n    position_m: [-0.2, -0.5, 0.1]\n"
+           "    look_at_m: [0.0, 1.0, 0.0]\n    calibration_file: " + chain +
+           "\n    calibration_camera: cam0\n  - name: right\n    calibration_file: " + chain +
+           "\n" + right + text.substr(text.find("plant_file:"));
+    return text;
+  }
+  std::string ErrorOf(const std::string& text) const {
+    try {
+      LoadStudyFromString(text, "chain.yaml");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "loaded";
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(ChainedStudy, TheSecondCameraSitsWhereTheChainPutsIt) {
+  const LoadedStudy loaded = LoadStudyFromString(
+      Study("    calibration_camera: cam1\n    pose_from: chain\n"), "chain.yaml");
+  const std::vector<Camera> cameras = loaded.study.MakeCameras();
+  ASSERT_EQ(cameras.size(), 2u);
+  const Mat3 r10 = ChainRotation();
+  const Vec3 t10(-0.1100738623090093, 0.0003991202505493, -0.0008537671010616);
+  for (const Vec3& x : {Vec3(0, 1, 0), Vec3(0.3, 2.5, -0.2), Vec3(-1, 0.2, 0.8)}) {
+    const Vec3 expected = r10 * cameras[0].pose.CamFromWorld(x) + t10;
+    EXPECT_LT((cameras[1].pose.CamFromWorld(x) - expected).norm(), 1e-12);
+  }
+  EXPECT_EQ(cameras[1].intrinsics.model, LensModel::kEquidistant);
+  // The resolved study gives the pose explicitly, and loads to the same camera.
+  const std::string resolved = ResolvedStudyYaml(loaded.study);
+  EXPECT_EQ(resolved.find("pose_from"), std::string::npos);
+  const std::vector<Camera> again = LoadStudyFromString(resolved, "resolved.yaml").study.MakeCameras();
+  EXPECT_LT((again[1].pose.rotation - cameras[1].pose.rotation).norm(), 1e-12);
+  EXPECT_LT((again[1].pose.translation - cameras[1].pose.translation).norm(), 1e-12);
+}
+
+TEST_F(ChainedStudy, AChainedCameraNeedsTheChainsFirstCameraAndNoPoseOfItsOwn) {
+  EXPECT_NE(ErrorOf(Study("    calibration_camera: cam1\n    pose_from: chain\n    position_m: [0, 0, 0]\n"))
+                .find("camera 'right' takes its pose from the chain (pose_from: chain): give no "
+                      "position_m"),
+            std::string::npos);
+  std::string no_anchor = Study("    calibration_camera: cam1\n    pose_from: chain\n");
+  no_anchor.replace(no_anchor.find("calibration_camera: cam0"), 24, "calibration_camera: cam1");
+  EXPECT_NE(ErrorOf(no_anchor).find("no camera of the study takes its cam0"), std::string::npos)
+      << ErrorOf(no_anchor);
+  EXPECT_NE(ErrorOf(Study("    calibration_camera: cam0\n    pose_from: chain\n")).find("is the chain's cam0"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Study("    calibration_camera: cam1\n")).find("camera 'right' needs position_m"),
+            std::string::npos);
 }
 
 }  // namespace

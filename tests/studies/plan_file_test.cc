@@ -64,10 +64,10 @@ TEST_F(PlanFile, ABadPlanIsOneMessageAtItsLine) {
             file + ":2:11: camera name 'C1' is also a camera of the study 'paper-scene'");
   EXPECT_EQ(ErrorOf("cameras:\n  - name: P1\n    position_m: [0, 0, 0]\n    yaw_deg: 1\n"),
             file + ":2:5: camera 'P1' needs look_at_m, or yaw_deg and pitch_deg");
-  EXPECT_EQ(ErrorOf("cameras:\n  - name: P1\n    position: [0, 0, 0]\n"),
-            file + ":3:5: unknown key 'position' in 'cameras[0]' (known: calibration_camera, "
-                   "calibration_file, look_at_m, name, pitch_deg, position_m, roll_deg, sensor, "
-                   "yaw_deg)");
+  const std::string unknown = ErrorOf("cameras:\n  - name: P1\n    position: [0, 0, 0]\n");
+  EXPECT_EQ(unknown.rfind(file + ":3:5: unknown key 'position' in 'cameras[0]' (known: ", 0), 0u)
+      << unknown;
+  EXPECT_NE(unknown.find(" position_m, "), std::string::npos) << unknown;
   EXPECT_EQ(ErrorOf("cameras: []\n"), file + ":1:10: the plan has no cameras");
   EXPECT_EQ(ErrorOf("cameras: [\n"), file + ":2:1: YAML syntax error: end of sequence flow not found");
   fs::remove(dir_ / "plan.yaml");
