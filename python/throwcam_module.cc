@@ -276,8 +276,10 @@ py::dict PyGrid(const PyStudy& s, int spacing_mm, const std::string& sensor, int
 
 py::dict PyPlan(const PyStudy& s, int cameras, const py::object& aim, const std::string& global,
               const std::string& local, const std::string& strategy, int global_evaluations,
-              int local_evaluations, int starts, int validate_throws, int threads) {
+              int local_evaluations, int starts, int validate_throws, int rounds, int threads) {
   PlanOptions options;
+  if (rounds < 1 || rounds > 20) throw InputError({"rounds", 0, 0}, "must be 1-20");
+  options.rounds = rounds;
   options.cameras = cameras;
   if (!aim.is_none()) options.aim = EnumArg<Aim>(aim.cast<std::string>(), "aim");
   options.global = EnumArg<GlobalSearch>(global, "global_search");
@@ -321,6 +323,21 @@ py::dict PyPlan(const PyStudy& s, int cameras, const py::object& aim, const std:
     vd["measured_lost_frames"] = v->measured_lost_frames;
     d["validation"] = vd;
   }
+  d["validated"] = plan.validated;
+  py::list rounds_list;
+  for (const PlanRound& r : plan.rounds) {
+    py::dict rd;
+    rd["round"] = r.round;
+    rd["view_margin_px"] = r.view_margin_px;
+    rd["validated"] = r.validated;
+    if (r.validation) {
+      rd["measured_total_error_mm"] = r.validation->measured_total_error_mm;
+      rd["predicted_total_error_mm"] = r.validation->predicted_total_error_mm;
+      rd["measured_lost_frames"] = r.validation->measured_lost_frames;
+    }
+    rounds_list.append(rd);
+  }
+  d["rounds"] = rounds_list;
   return d;
 }
 
@@ -514,9 +531,10 @@ PYBIND11_MODULE(throwcam, m) {
         py::arg("global_search") = "ISRES", py::arg("local_search") = "SBPLX",
         py::arg("strategy") = "joint", py::arg("global_evaluations") = 75,
         py::arg("local_evaluations") = 80, py::arg("starts") = 1,
-        py::arg("validate_throws") = 20, py::arg("threads") = 2,
+        py::arg("validate_throws") = 20, py::arg("rounds") = 3, py::arg("threads") = 2,
         "Place cameras with NLopt on the analytic model, then validate through the image "
-        "pipeline on fresh throws (as throwcam plan).");
+        "pipeline on fresh throws, searching again with a wider view margin when a frame is "
+        "lost (as throwcam plan); 'validated' says whether the plan held.");
   m.def("subsets", &PySubsets, py::arg("study"), py::arg("min_size") = 2, py::arg("max_size") = 4,
         py::arg("sensor") = "analytic", py::arg("exhaustive_limit") = 5000,
         py::arg("threads") = 2, "Score the subsets of the study's cameras (the paper's Table 4).");

@@ -1,5 +1,6 @@
 #include "workflows/plan.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "workflows/observe.h"
@@ -45,8 +46,17 @@ std::vector<Vec3> FlightLineStarts(const Trajectory& nominal) {
   return {launch - 0.25 * along, launch - 0.5 * along, end + 0.5 * along};
 }
 
-PlanResult PlanCameras(const Study& study, const PlanOptions& options) {
-  PlanResult plan;
+bool Validates(const PlanValidation& v) {
+  if (v.measured_lost_frames > 0) return false;
+  if (!(v.predicted_total_error_mm > 0)) return true;
+  const double ratio = v.measured_total_error_mm / v.predicted_total_error_mm;
+  return ratio >= kValidRatioLo && ratio <= kValidRatioHi;
+}
+
+namespace {
+
+// One search of the study's planner, its cameras as a study's, and its mounting tolerance.
+void Search(const Study& study, const PlanOptions& options, PlanResult& plan) {
   PoseSearchOptions& search = plan.search_options;
   search.cameras = options.cameras;
   search.aim = options.aim.value_or(study.planner.aim);
@@ -70,6 +80,7 @@ PlanResult PlanCameras(const Study& study, const PlanOptions& options) {
                      "no feasible placement found: every pose tried breaks the search box, a "
                      "keep-out, a clearance or the visibility rule");
   }
+  plan.cameras.clear();
   for (size_t i = 0; i < plan.search.cameras.size(); ++i) {
     const PlannedCamera& p = plan.search.cameras[i];
     CameraSpec spec;
@@ -83,10 +94,66 @@ PlanResult PlanCameras(const Study& study, const PlanOptions& options) {
   for (const PlannedCamera& p : plan.search.cameras) planned.push_back(p.camera);
   plan.tolerance = CheckMountingTolerance(objective, planned, study.planner.pose_tolerance,
                                           search.seed);
-  if (options.validate_throws > 0) {
-    plan.validation = ValidateCameras(study, plan.cameras, study.planner.objective_throws,
-                                      options.validate_throws, options.threads, options.progress);
+}
+
+// Worse first: more lost frames, then measured/predicted further from 1.
+bool BetterRound(const PlanRound& a, const PlanRound& b) {
+  if (!a.validation || !b.validation) return false;
+  if (a.validation->measured_lost_frames != b.validation->measured_lost_frames) {
+    return a.validation->measured_lost_frames < b.validation->measured_lost_frames;
   }
+  auto off = [](const PlanValidation& v) {
+    return v.predicted_total_error_mm > 0
+               ? std::abs(std::log(v.measured_total_error_mm / v.predicted_total_error_mm))
+               : 0.0;
+  };
+  return off(*a.validation) < off(*b.validation);
+}
+
+}  // namespace
+
+PlanResult PlanCameras(const Study& study, const PlanOptions& options) {
+  THROWCAM_CHECK(options.rounds >= 1, "rounds", options.rounds);
+  // Each round: a search with the margin widened, validated on throws no earlier round saw.
+  std::vector<PlanResult> results;
+  for (int r = 1; r <= options.rounds; ++r) {
+    Study round_study = study;
+    const double base = study.planner.view_margin_px;
+    round_study.planner.view_margin_px = base + (r - 1) * std::max(base, 4.0);
+    PlanResult plan;
+    try {
+      Search(round_study, options, plan);
+    } catch (const InputError&) {
+      if (r == 1) throw;
+      break;  // no placement keeps the wider margin: the rounds so far are all there is
+    }
+    PlanRound round;
+    round.round = r;
+    round.view_margin_px = round_study.planner.view_margin_px;
+    round.total_error_mm = plan.search.total_error_mm;
+    round.cameras = plan.cameras;
+    if (options.validate_throws > 0) {
+      const int first = study.planner.objective_throws + (r - 1) * options.validate_throws;
+      plan.validation = ValidateCameras(study, plan.cameras, first, options.validate_throws,
+                                        options.threads, options.progress);
+      round.validation = plan.validation;
+      round.validated = Validates(*plan.validation);
+    }
+    plan.validated = round.validated;
+    results.push_back(std::move(plan));
+    results.back().rounds.push_back(round);
+    if (round.validated) break;
+  }
+  // The plan that validated (the last round), or the best round when none did.
+  size_t pick = results.size() - 1;
+  if (!results.back().validated) {
+    for (size_t i = 0; i < results.size(); ++i) {
+      if (BetterRound(results[i].rounds.front(), results[pick].rounds.front())) pick = i;
+    }
+  }
+  PlanResult plan = results[pick];
+  plan.rounds.clear();
+  for (const PlanResult& r : results) plan.rounds.push_back(r.rounds.front());
   return plan;
 }
 

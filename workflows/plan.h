@@ -22,6 +22,11 @@ struct PlanOptions {
   int local_evaluations = 80;
   int starts = 1;  // polishes from the global stage's basins, beside the flight line's
   int validate_throws = 20;  // fresh throws through the image pipeline; 0: no validation
+  // Searches at most: when validation loses a frame or measured/predicted leaves
+  // [0.8, 1.25], the search runs again with a wider view margin (planner.view_margin_px, plus
+  // as much again, at least 4 px, per round), validated on throws no earlier round saw.
+  // 1: search once, validate once.
+  int rounds = 3;
   int threads = 2;           // for the validation
   ProgressFn progress;
 };
@@ -36,12 +41,29 @@ struct PlanValidation {
   long measured_lost_frames = 0;
 };
 
+// One search and its validation.
+struct PlanRound {
+  int round = 1;
+  double view_margin_px = 0.0;
+  double total_error_mm = 0.0;  // the search's analytic objective
+  std::vector<CameraSpec> cameras;
+  std::optional<PlanValidation> validation;
+  bool validated = true;  // no lost frame, measured/predicted in the band (or no validation)
+};
+
+// The band measured/predicted must keep for a plan to validate.
+constexpr double kValidRatioLo = 0.8;
+constexpr double kValidRatioHi = 1.25;
+bool Validates(const PlanValidation& v);
+
 struct PlanResult {
   PoseSearchOptions search_options;  // as the search ran (aim, seed, budgets)
   PoseSearchSummary search;
   ToleranceCheck tolerance;  // the plan within planner.pose_tolerance, on the objective's throws
   std::vector<CameraSpec> cameras;  // the plan as a study's cameras: P1, P2, ...
   std::optional<PlanValidation> validation;
+  std::vector<PlanRound> rounds;  // in order; the plan is the last one, or the best if none
+  bool validated = true;          // false: no round validated (the plan is the best round's)
 };
 
 // Where the search polishes from whatever its global stage finds: on the line of the nominal

@@ -19,6 +19,9 @@ struct CamerasSection {
   }
 };
 
+// A plan written but not validated: neither success (0) nor bad input (2).
+constexpr int kExitNotValidated = 3;
+
 struct PlanArgs {
   StudyArgs study;
   PlanOptions options;
@@ -44,12 +47,23 @@ void PrintPlan(const PlanResult& plan) {
   std::cout << Format("mounted within the tolerance (%d mountings): worst %.2f mm, %.2f lost "
                       "frames per throw\n",
                       t.mountings, t.worst.total_mm, t.worst.lost_frames);
+  for (const PlanRound& r : plan.rounds) {
+    if (plan.rounds.size() < 2 || !r.validation) break;  // one round: the line below says it
+    std::cout << Format("round %d (view margin %.0f px): %.2f mm predicted, %.2f mm through the "
+                        "image pipeline, %ld lost frames on %d fresh throws: %s\n",
+                        r.round, r.view_margin_px, r.validation->predicted_total_error_mm,
+                        r.validation->measured_total_error_mm, r.validation->measured_lost_frames,
+                        r.validation->throws, r.validated ? "validates" : "does not validate");
+  }
   if (const auto& v = plan.validation) {
     std::cout << Format(
         "validation on %d fresh throws: predicted %.2f mm, image pipeline %.2f mm (%ld lost "
-        "frames)\n",
+        "frames)%s\n",
         v->throws, v->predicted_total_error_mm, v->measured_total_error_mm,
-        v->measured_lost_frames);
+        v->measured_lost_frames,
+        plan.rounds.size() > 1 && plan.validated
+            ? Format(" in round %zu", plan.rounds.size()).c_str()
+            : "");
   }
 }
 
@@ -62,6 +76,16 @@ int Run(const PlanArgs& a) {
   run.Commit();
   if (!run.quiet()) PrintPlan(plan);
   run.SayWrote();
+  if (!plan.validated) {
+    // Written for inspection, but not a plan to mount: one line on stderr and its own status.
+    const PlanValidation& v = *plan.validation;
+    std::cerr << Format("plan: no plan validated in %zu rounds (measured/predicted must be "
+                        "%.2f-%.2f with no lost frame); the best, written, loses %ld frames on %d "
+                        "fresh throws with measured/predicted %.2f\n",
+                        plan.rounds.size(), kValidRatioLo, kValidRatioHi, v.measured_lost_frames,
+                        v.throws, v.measured_total_error_mm / v.predicted_total_error_mm);
+    return kExitNotValidated;
+  }
   return 0;
 }
 
@@ -101,6 +125,29 @@ void WritePlan(OutputDir& out, const Study& study, const PlanResult& plan) {
   summary["total_error_mm"] = s.total_error_mm;
   summary["sub_trajectory_error_mm"] = s.value.sub_mm;
   summary["lost_frames"] = s.value.lost_frames;
+  summary["validated"] = plan.validated;
+  nlohmann::json rounds = nlohmann::json::array();
+  for (const PlanRound& r : plan.rounds) {
+    nlohmann::json j = {{"round", r.round},
+                        {"view_margin_px", r.view_margin_px},
+                        {"total_error_mm", r.total_error_mm},
+                        {"validated", r.validated}};
+    if (r.validation) {
+      j["predicted_total_error_mm"] = r.validation->predicted_total_error_mm;
+      j["measured_total_error_mm"] = r.validation->measured_total_error_mm;
+      j["measured_lost_frames"] = r.validation->measured_lost_frames;
+      j["first_throw"] = r.validation->first_throw;
+      j["throws"] = r.validation->throws;
+    }
+    nlohmann::json cameras = nlohmann::json::array();
+    for (const CameraSpec& c : r.cameras) {
+      cameras.push_back({{"name", c.name}, {"position_m", JsonVec(c.position_m)},
+                         {"yaw_deg", *c.yaw_deg}, {"pitch_deg", *c.pitch_deg}});
+    }
+    j["cameras"] = cameras;
+    rounds.push_back(j);
+  }
+  summary["rounds"] = rounds;
   nlohmann::json restarts = nlohmann::json::array();
   double lo = INFINITY, hi = -INFINITY;
   for (const PolishRecord& r : s.polishes) {
@@ -180,6 +227,12 @@ Command PlanCommand() {
             cmd.add_option("--validate-throws", o.validate_throws,
                            "fresh throws for the image-pipeline check (0: none)")
                 ->check(CLI::Range(0, 100000))
+                ->capture_default_str();
+            cmd.add_option("--rounds", o.rounds,
+                           "searches at most: a plan that loses a frame or leaves measured/"
+                           "predicted 0.8-1.25 in validation is searched again with a wider "
+                           "view margin, on fresh throws; exit 3 if none validates")
+                ->check(CLI::Range(1, 20))
                 ->capture_default_str();
             AddThreads(cmd, o.threads);
             return [a] { return Run(*a); };

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
 #include "dynamics/cvode_integrator.h"
 #include "tests/workflows/test_studies.h"
 #include "workflows/observed_camera.h"
@@ -38,6 +41,42 @@ TEST(Plan, ValidationPredictsWhatTheObjectiveGivesOnTheSameFreshThrows) {
               1e-9);
   // The search's own score is the objective's over its throws.
   EXPECT_NEAR(plan.search.total_error_mm, MakeObjective(study).Evaluate(cameras).total_mm, 1e-9);
+}
+
+// The plant study with seed 10: its one-camera plan loses frames on 40 fresh throws (the view
+// only just works); the second round, its margin doubled, validates on 40 throws that the first
+// did not see. With one round the plan is the first, reported as not validated.
+TEST(Plan, APlanThatLosesAFrameIsSearchedAgainOnFreshThrows) {
+  std::ifstream in(std::string(THROWCAM_SOURCE_DIR) + "/studies/plant/cell.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  yaml.replace(yaml.find("seed: 7"), 7, "seed: 10");
+  yaml.replace(yaml.find("plant_file: cell-plant.yaml"), 27,
+               "plant_file: " + std::string(THROWCAM_SOURCE_DIR) + "/studies/plant/cell-plant.yaml");
+  const Study study = LoadStudyFromString(yaml, "cell.yaml").study;
+  PlanOptions options;
+  options.validate_throws = 40;
+  const PlanResult plan = PlanCameras(study, options);
+  ASSERT_EQ(plan.rounds.size(), 2u);
+  EXPECT_FALSE(plan.rounds[0].validated);
+  ASSERT_TRUE(plan.rounds[0].validation.has_value());
+  EXPECT_GT(plan.rounds[0].validation->measured_lost_frames, 0);
+  EXPECT_EQ(plan.rounds[0].view_margin_px, study.planner.view_margin_px);
+  EXPECT_EQ(plan.rounds[1].view_margin_px, 2 * study.planner.view_margin_px);
+  EXPECT_TRUE(plan.rounds[1].validated);
+  EXPECT_TRUE(plan.validated);
+  ASSERT_TRUE(plan.validation.has_value());
+  EXPECT_EQ(plan.validation->measured_lost_frames, 0);
+  EXPECT_TRUE(Validates(*plan.validation));
+  EXPECT_EQ(plan.validation->first_throw, study.planner.objective_throws + 40);
+  EXPECT_EQ(plan.cameras.front().position_m, plan.rounds[1].cameras.front().position_m);
+
+  options.rounds = 1;
+  const PlanResult once = PlanCameras(study, options);
+  EXPECT_FALSE(once.validated);
+  ASSERT_EQ(once.rounds.size(), 1u);
+  EXPECT_EQ(once.cameras.front().position_m, plan.rounds[0].cameras.front().position_m);
 }
 
 TEST(Plan, NoFeasiblePlacementIsThePlannerSectionsError) {
