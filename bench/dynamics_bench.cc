@@ -1,7 +1,11 @@
 // Flight integration: one throw of the paper scene (17 frames + catch event), and 1000 throws.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "dynamics/cvode_integrator.h"
+#include "dynamics/erk_integrator.h"
 
 namespace throwcam {
 namespace {
@@ -19,6 +23,64 @@ void BM_OneThrow(benchmark::State& state) {
   state.counters["rhs"] = static_cast<double>(integrator.last_summary().rhs_evaluations);
 }
 BENCHMARK(BM_OneThrow);
+
+// The largest distance (um) of a flight's frames and catch point from a tight reference (CVODE
+// at rtol = atol = 1e-13).
+double ErrorUm(const Trajectory& flight, const Throw& t, const Environment& air,
+               const CaptureOptions& capture) {
+  CvodeOptions tight;
+  tight.relative_tolerance = tight.absolute_tolerance = 1e-13;
+  CvodeIntegrator reference(tight);
+  const Trajectory truth = reference.Fly(t, air, capture);
+  double worst = 0.0;
+  for (size_t k = 0; k < truth.position_m.size() && k < flight.position_m.size(); ++k) {
+    worst = std::max(worst, (truth.position_m[k] - flight.position_m[k]).norm());
+  }
+  if (truth.catch_event && flight.catch_event) {
+    worst = std::max(worst, (truth.catch_event->position_m - flight.catch_event->position_m).norm());
+  }
+  return 1e6 * worst;
+}
+
+// CVODE at a given tolerance (1e-<arg>), with its error against the reference.
+void BM_OneThrowCvodeTolerance(benchmark::State& state) {
+  CvodeOptions options;
+  options.relative_tolerance = options.absolute_tolerance = std::pow(10.0, -static_cast<double>(state.range(0)));
+  CvodeIntegrator integrator(options);
+  const Throw t;
+  const Environment air;
+  const CaptureOptions capture;
+  Trajectory flight;
+  for (auto _ : state) {
+    flight = integrator.Fly(t, air, capture);
+    benchmark::DoNotOptimize(flight);
+  }
+  state.counters["steps"] = static_cast<double>(integrator.last_summary().steps);
+  state.counters["rhs"] = static_cast<double>(integrator.last_summary().rhs_evaluations);
+  state.counters["error_um"] = ErrorUm(flight, t, air, capture);
+}
+BENCHMARK(BM_OneThrowCvodeTolerance)->Arg(9)->Arg(7)->Arg(5);
+
+// ARKODE's explicit Runge-Kutta pairs (0: Dormand-Prince 5(4), 1: Verner 6(5), 2: Fehlberg
+// 8(7)) at a tolerance of 1e-<second arg>, with their error against the reference.
+void BM_OneThrowErk(benchmark::State& state) {
+  ErkOptions options;
+  options.method = static_cast<ErkMethod>(state.range(0));
+  options.relative_tolerance = options.absolute_tolerance = std::pow(10.0, -static_cast<double>(state.range(1)));
+  ErkIntegrator integrator(options);
+  const Throw t;
+  const Environment air;
+  const CaptureOptions capture;
+  Trajectory flight;
+  for (auto _ : state) {
+    flight = integrator.Fly(t, air, capture);
+    benchmark::DoNotOptimize(flight);
+  }
+  state.counters["steps"] = static_cast<double>(integrator.last_summary().steps);
+  state.counters["rhs"] = static_cast<double>(integrator.last_summary().rhs_evaluations);
+  state.counters["error_um"] = ErrorUm(flight, t, air, capture);
+}
+BENCHMARK(BM_OneThrowErk)->ArgsProduct({{0, 1, 2}, {9, 7, 5}});
 
 void BM_ThousandThrows(benchmark::State& state) {
   CvodeIntegrator integrator;

@@ -1,4 +1,5 @@
 #include "dynamics/cvode_integrator.h"
+#include "dynamics/erk_integrator.h"
 
 #include <gtest/gtest.h>
 
@@ -65,6 +66,50 @@ TEST(CvodeIntegrator, MatchesReferenceIntegrationWithin1umAcrossBallsAndLaunches
     for (int k = 0; k < 20; ++k) {
       EXPECT_LT((t.position_m[k] - ref[k]).norm(), 1e-6) << "trial " << trial << " frame " << k;
       EXPECT_DOUBLE_EQ(t.t_s[k], k / 60.0);
+    }
+  }
+}
+
+// ARKODE's explicit pairs fly the same flights: within 1 um of the reference at every frame,
+// and the catch plane where CVODE finds it.
+TEST(ErkIntegrator, MatchesReferenceIntegrationAndCvodesCatchPoint) {
+  Rng rng(20261217, 2);
+  for (ErkMethod method : {ErkMethod::kDormandPrince45, ErkMethod::kVerner56, ErkMethod::kFehlberg78}) {
+    ErkOptions options;
+    options.method = method;
+    ErkIntegrator erk(options);
+    CvodeIntegrator cvode;
+    for (int trial = 0; trial < 6; ++trial) {
+      ObjectProperties ball;
+      ball.radius_m = rng.Uniform(0.015, 0.06);
+      ball.mass_kg = rng.Uniform(0.02, 0.3);
+      ball.drag_coefficient = rng.Uniform(0.2, 0.6);
+      ball.lift_coefficient = rng.Uniform(0.0, 0.3);
+      Launch launch;
+      launch.speed_m_s = rng.Uniform(5.0, 16.0);
+      launch.azimuth_deg = rng.Uniform(-20.0, 20.0);
+      launch.inclination_deg = rng.Uniform(-5.0, 40.0);
+      launch.spin_rad_s = Vec3(rng.Symmetric(200), rng.Symmetric(200), rng.Symmetric(200));
+      const FlightModel model = FlightModel::Make(ball, Environment{}, launch.spin_rad_s);
+      const CaptureOptions far = FarPlane(60.0, 20);
+      const Trajectory t = erk.Fly(model, launch.position_m, launch.VelocityMS(), far);
+      const std::vector<Vec3> ref =
+          ReferenceFrames(model, launch.position_m, launch.VelocityMS(), far.fps, 20);
+      ASSERT_EQ(t.frames(), 20);
+      for (int k = 0; k < 20; ++k) {
+        EXPECT_LT((t.position_m[k] - ref[k]).norm(), 1e-6) << trial << " frame " << k;
+        EXPECT_DOUBLE_EQ(t.t_s[k], k / 60.0);
+      }
+      CaptureOptions capture;
+      capture.catch_plane_y_m = 2.0;
+      const Trajectory a = erk.Fly(model, launch.position_m, launch.VelocityMS(), capture);
+      const Trajectory b = cvode.Fly(model, launch.position_m, launch.VelocityMS(), capture);
+      ASSERT_EQ(a.catch_event.has_value(), b.catch_event.has_value()) << trial;
+      EXPECT_EQ(a.frames(), b.frames()) << trial;
+      if (a.catch_event) {
+        EXPECT_LT((a.catch_event->position_m - b.catch_event->position_m).norm(), 1e-6) << trial;
+        EXPECT_NEAR(a.catch_event->t_s, b.catch_event->t_s, 1e-8) << trial;
+      }
     }
   }
 }
