@@ -13,10 +13,11 @@ if [ ! -f "$dir/build.ninja" ]; then
   CC=clang CXX=clang++ cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DTHROWCAM_FUZZ=ON -DTHROWCAM_WERROR=OFF -DTHROWCAM_BENCH=OFF >/dev/null
 fi
-cmake --build "$dir" --target study_loader_fuzz calibration_fuzz detector_fuzz image_header_fuzz csv_fuzz -- -j"$(nproc)"
+cmake --build "$dir" --target study_loader_fuzz calibration_fuzz detector_fuzz image_header_fuzz csv_fuzz \
+  plan_file_fuzz -- -j"$(nproc)"
 
 mkdir -p "$dir/artifacts"
-for target in study_loader calibration detector image_header csv; do
+for target in study_loader calibration detector image_header csv plan_file; do
   corpus="$dir/corpus/$target"
   mkdir -p "$corpus"
   if [ "$target" = study_loader ]; then

@@ -23,9 +23,13 @@ std::vector<CameraSpec> LoadPlanCameras(const std::string& plan_dir, const Study
   namespace fs = std::filesystem;
   const fs::path path = fs::is_directory(plan_dir) ? fs::path(plan_dir) / "plan.yaml"
                                                    : fs::path(plan_dir);
+  return ParsePlanCameras(ReadTextFile(path, "plan file", 1u << 20), path.string(), study);
+}
+
+std::vector<CameraSpec> ParsePlanCameras(const std::string& text, const std::string& name,
+                                         const Study& study) {
   SourceMap source;
-  source.file = path.string();
-  const std::string text = ReadTextFile(path, "plan file");
+  source.file = name;
   YAML::Node root;
   try {
     root = YAML::Load(text);

@@ -13,5 +13,8 @@ namespace throwcam {
 // as a study's cameras are. InputError "plan.yaml:line:col: message" for a bad file or field, a
 // plan without cameras, or a camera whose name the study's cameras already use.
 std::vector<CameraSpec> LoadPlanCameras(const std::string& plan_dir, const Study& study);
+// The same from text (for tests and fuzzing); `name` names the file in messages.
+std::vector<CameraSpec> ParsePlanCameras(const std::string& text, const std::string& name,
+                                         const Study& study);
 
 }  // namespace throwcam
