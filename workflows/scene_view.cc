@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "dynamics/cvode_integrator.h"
 #include "dynamics/launch.h"
@@ -31,6 +32,44 @@ std::vector<std::string> SurfaceKinds(const Study& study, size_t surfaces) {
   return kinds;
 }
 
+// The axis-aligned box around a surface's vertices, as 8 vertices and 12 triangles.
+void ToBoundingBox(SceneSurface& s) {
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
+  Eigen::Vector3f hi = -lo;
+  for (size_t i = 0; i + 2 < s.xyz.size(); i += 3) {
+    const Eigen::Vector3f p(s.xyz[i], s.xyz[i + 1], s.xyz[i + 2]);
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  s.xyz.clear();
+  for (int corner = 0; corner < 8; ++corner) {
+    s.xyz.push_back((corner & 1) ? hi.x() : lo.x());
+    s.xyz.push_back((corner & 2) ? hi.y() : lo.y());
+    s.xyz.push_back((corner & 4) ? hi.z() : lo.z());
+  }
+  s.triangles = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
+                 2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
+  s.simplified = true;
+}
+
+// Keeps the page's triangles under `max`: the largest surfaces become their bounding boxes.
+void Simplify(std::vector<SceneSurface>& surfaces, size_t max) {
+  size_t total = 0;
+  for (const SceneSurface& s : surfaces) total += s.triangles.size() / 3;
+  std::vector<size_t> order(surfaces.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return surfaces[a].triangles.size() > surfaces[b].triangles.size();
+  });
+  for (size_t i : order) {
+    if (total <= max) break;
+    const size_t before = surfaces[i].triangles.size() / 3;
+    if (before <= 12) break;
+    ToBoundingBox(surfaces[i]);
+    total -= before - 12;
+  }
+}
+
 std::vector<SceneSurface> Surfaces(const Study& study) {
   std::vector<SceneSurface> out;
   if (!study.world) return out;
@@ -50,6 +89,7 @@ std::vector<SceneSurface> Surfaces(const Study& study) {
     const auto base = static_cast<std::uint32_t>(v.xyz.size() / 3);
     v.xyz.insert(v.xyz.end(), m.xyz.begin(), m.xyz.end());
     for (std::uint32_t t : m.triangles) v.triangles.push_back(base + t);
+    v.source_triangles += m.triangles.size() / 3;
   }
   return out;
 }
@@ -105,6 +145,7 @@ SceneView BuildSceneView(const Study& study, const SceneViewOptions& options) {
   view.ball_rgb = study.object.color_rgb;
   view.catch_plane_y_m = study.capture.catch_plane_y_m;
   view.surfaces = Surfaces(study);
+  Simplify(view.surfaces, options.max_triangles);
 
   const Trajectory nominal = NominalFlight(study, 1);
   view.frame_t_s = nominal.t_s;

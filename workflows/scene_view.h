@@ -21,6 +21,10 @@ struct SceneViewOptions {
   int image_frame = -1;          // the frame each camera renders (-1: the middle one)
   int cloud_throws = 100;        // of the study's throws, drawn as the spread (at most)
   int curve_oversample = 8;      // points of the nominal curve per frame interval
+  // The page draws at most this many of the plant's triangles: beyond it the largest meshes
+  // are drawn as their bounding boxes (a CAD cell of millions of triangles stays a page of a
+  // few megabytes).
+  size_t max_triangles = 200000;
   bool images = true;            // render each camera's image of image_frame
   ProgressFn progress;
 };
@@ -32,6 +36,8 @@ struct SceneSurface {
   std::vector<float> xyz;                 // the world's triangles (Embree's copy)
   std::vector<std::uint32_t> triangles;
   Vec3 center_m = Vec3::Zero();           // of a box or cylinder as the study gives it
+  size_t source_triangles = 0;            // in the world; more than drawn when simplified
+  bool simplified = false;                // drawn as its bounding box (max_triangles)
 };
 
 // How one camera sees the ball at one frame of the nominal flight, as the analytic model says.

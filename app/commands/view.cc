@@ -30,8 +30,14 @@ nlohmann::json SurfaceJson(const SceneSurface& s) {
   nlohmann::json xyz = nlohmann::json::array();
   // Millimetres are all the page needs: 0.1 mm keeps the file small.
   for (float v : s.xyz) xyz.push_back(std::round(static_cast<double>(v) * 1e4) / 1e4);
-  return {{"name", s.name},   {"kind", s.kind},       {"rgb", s.rgb},
-          {"xyz", xyz},       {"triangles", s.triangles}, {"center_m", JsonVec(s.center_m)}};
+  return {{"name", s.name},
+          {"kind", s.kind},
+          {"rgb", s.rgb},
+          {"xyz", xyz},
+          {"triangles", s.triangles},
+          {"center_m", JsonVec(s.center_m)},
+          {"source_triangles", s.source_triangles},
+          {"simplified", s.simplified}};
 }
 
 nlohmann::json CameraJson(const SceneCameraView& c, const std::string& image) {
@@ -176,6 +182,12 @@ int Run(const ViewArgs& a) {
   const SceneView view = BuildSceneView(study, options);
   const ViewSummary s = WriteView(run.out(), study, view, observed, a.plan);
   if (!run.quiet()) {
+    for (const SceneSurface& surface : view.surfaces) {
+      if (surface.simplified) {
+        std::cout << Format("%s (%zu triangles) is drawn as its bounding box\n",
+                            surface.name.c_str(), surface.source_triangles);
+      }
+    }
     std::cout << Format("the scene of %s: %d cameras, %d surfaces, %d frames, %d throws in the "
                         "spread; %.1f MB with its images. Open view.html in a browser.\n",
                         study.name.c_str(), s.cameras, s.surfaces, s.frames,

@@ -75,7 +75,7 @@
       transparent: walls, opacity: walls ? 0.25 : 1, depthWrite: !walls });
     const mesh = new THREE.Mesh(g, m);
     mesh.name = s.name;
-    mesh.userData = { kind: s.kind, name: s.name };
+    mesh.userData = { kind: s.kind, name: s.name, simplified: s.simplified };
     (walls ? hall : plant).add(mesh);
     if (s.kind === 'box') boxes.push({ name: s.name, mesh: mesh, center: s.center_m });
   });

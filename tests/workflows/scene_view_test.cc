@@ -149,6 +149,43 @@ TEST(SceneView, TheFramesABoxHidesNameTheBox) {
   EXPECT_GE(hidden, 4);
 }
 
+// A plant of more triangles than the page draws: the largest surfaces become their bounding
+// boxes until the rest fits, the others are drawn as they are.
+TEST(SceneView, APlantTooLargeForThePageIsDrawnWithBoundingBoxes) {
+  const Study study = PaperScene(2);
+  SceneViewOptions options;
+  options.images = false;
+  const SceneView full = BuildSceneView(study, options);
+  size_t total = 0;
+  for (const SceneSurface& s : full.surfaces) {
+    EXPECT_FALSE(s.simplified);
+    EXPECT_EQ(s.triangles.size() / 3, s.source_triangles);
+    total += s.source_triangles;
+  }
+  options.max_triangles = total / 2;
+  const SceneView simple = BuildSceneView(study, options);
+  size_t drawn = 0, boxes = 0;
+  for (size_t i = 0; i < simple.surfaces.size(); ++i) {
+    const SceneSurface& s = simple.surfaces[i];
+    drawn += s.triangles.size() / 3;
+    if (!s.simplified) {
+      EXPECT_EQ(s.triangles, full.surfaces[i].triangles);
+      continue;
+    }
+    ++boxes;
+    EXPECT_EQ(s.triangles.size(), 36u);
+    // The box holds every vertex of the surface.
+    for (size_t v = 0; v + 2 < full.surfaces[i].xyz.size(); v += 3) {
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_GE(full.surfaces[i].xyz[v + c], s.xyz[static_cast<size_t>(c)]);
+        EXPECT_LE(full.surfaces[i].xyz[v + c], s.xyz[21 + static_cast<size_t>(c)]);
+      }
+    }
+  }
+  EXPECT_GE(boxes, 1u);
+  EXPECT_LE(drawn, options.max_triangles);
+}
+
 TEST(SceneView, AnImageFrameTheFlightDoesNotHaveIsRefused) {
   const Study study = PaperScene(2);
   SceneViewOptions options;
