@@ -12,6 +12,7 @@
 
 #include "dynamics/cvode_integrator.h"
 #include "prediction/bilstm.h"
+#include "studies/plan_file.h"
 #include "studies/study_loader.h"
 #include "studies/study_work.h"
 #include "workflows/grid_run.h"
@@ -19,6 +20,7 @@
 #include "workflows/plan.h"
 #include "workflows/planning.h"
 #include "workflows/predict.h"
+#include "workflows/scene_view.h"
 #include "workflows/simulate.h"
 #include "workflows/subsets.h"
 
@@ -341,6 +343,73 @@ py::dict PyPlan(const PyStudy& s, int cameras, const py::object& aim, const std:
   return d;
 }
 
+py::object Optional(const std::optional<double>& v) {
+  return v ? py::object(py::float_(*v)) : py::object(py::none());
+}
+
+// The scene of the 3-D page (throwcam view) as data: each camera's pose and what it sees of
+// each frame of the nominal flight, and each set's predicted error per frame.
+py::dict PySceneView(const PyStudy& s, const py::object& plan) {
+  SceneViewOptions options;
+  options.images = false;
+  if (!plan.is_none()) options.plan = LoadPlanCameras(plan.cast<std::string>(), s.study());
+  SceneView view;
+  {
+    py::gil_scoped_release release;
+    view = BuildSceneView(s.study(), options);
+  }
+  py::list cameras;
+  for (const SceneCameraView& c : view.cameras) {
+    py::list frames;
+    for (const CameraFrameView& f : c.frames) {
+      py::dict fd;
+      fd["visibility"] = f.visibility;
+      fd["seen"] = f.seen;
+      fd["hidden"] = f.hidden;
+      fd["hidden_by"] = f.hidden_by;
+      fd["detect_probability"] = f.detect_probability;
+      fd["error_mm"] = Optional(f.error_mm);
+      frames.append(fd);
+    }
+    py::dict cd;
+    cd["name"] = c.name;
+    cd["group"] = c.group;
+    cd["position_m"] = VecList(c.position_m);
+    cd["yaw_deg"] = c.yaw_deg;
+    cd["pitch_deg"] = c.pitch_deg;
+    cd["roll_deg"] = c.roll_deg;
+    cd["frames"] = frames;
+    cameras.append(cd);
+  }
+  py::list sets;
+  for (const SceneSet& set : view.sets) {
+    py::list frames;
+    for (const SetFrameView& f : set.frames) {
+      py::dict fd;
+      fd["seen_by"] = f.seen_by;
+      fd["error_mm"] = Optional(f.error_mm);
+      fd["lost_probability"] = f.lost_probability;
+      frames.append(fd);
+    }
+    py::dict sd;
+    sd["name"] = set.name;
+    sd["cameras"] = set.cameras;
+    sd["total_error_mm"] = set.total_error_mm;
+    sd["lost_frames"] = set.lost_frames;
+    sd["frames"] = frames;
+    sets.append(sd);
+  }
+  py::list flight;
+  for (const Vec3& p : view.frames_m) flight.append(VecList(p));
+  py::dict d;
+  d["cameras"] = cameras;
+  d["sets"] = sets;
+  d["frames_m"] = flight;
+  d["t_s"] = view.frame_t_s;
+  d["catch_point_m"] = view.catch_point_m ? py::object(VecList(*view.catch_point_m)) : py::object(py::none());
+  return d;
+}
+
 py::dict PySubsets(const PyStudy& s, int min_size, int max_size, const std::string& sensor,
                  int exhaustive_limit, int threads) {
   if (min_size < 1 || max_size < min_size) {
@@ -535,6 +604,10 @@ PYBIND11_MODULE(throwcam, m) {
         "Place cameras with NLopt on the analytic model, then validate through the image "
         "pipeline on fresh throws, searching again with a wider view margin when a frame is "
         "lost (as throwcam plan); 'validated' says whether the plan held.");
+  m.def("scene_view", &PySceneView, py::arg("study"), py::arg("plan") = py::none(),
+        "The scene of throwcam view as data: each camera's pose and, per frame of the nominal "
+        "flight, whether the analytic model expects it to measure the ball (and why not), and "
+        "each set's (the study's, a plan folder's) predicted error per frame.");
   m.def("subsets", &PySubsets, py::arg("study"), py::arg("min_size") = 2, py::arg("max_size") = 4,
         py::arg("sensor") = "analytic", py::arg("exhaustive_limit") = 5000,
         py::arg("threads") = 2, "Score the subsets of the study's cameras (the paper's Table 4).");

@@ -133,3 +133,27 @@ def test_observe_fresh_throws_and_lost_probabilities(throwcam, small_scene):
     assert p.shape == first["error_mm"].shape and ((p >= 0) & (p <= 1)).all()
     with pytest.raises(throwcam.InputError, match="first_throw"):
         throwcam.observe(study, sensor="analytic", first_throw=-1)
+
+
+def test_scene_view_is_the_pages_data(throwcam, scene, tmp_path):
+    """The same scene as `throwcam view` writes into view.html, as Python data."""
+    (tmp_path / "plan").mkdir()
+    (tmp_path / "plan" / "plan.yaml").write_text(
+        "cameras:\n  - name: P1\n    position_m: [0.05, -0.17, 0.03]\n    yaw_deg: -20\n"
+        "    pitch_deg: -7\n")
+    v = throwcam.scene_view(scene, plan=str(tmp_path / "plan"))
+    assert [c["name"] for c in v["cameras"]] == ["C1", "C2", "C3", "C4", "P1"]
+    assert v["cameras"][4]["group"] == "plan" and v["cameras"][4]["position_m"] == [0.05, -0.17, 0.03]
+    assert [s["name"] for s in v["sets"]] == ["study", "plan"]
+    assert len(v["frames_m"]) == len(v["sets"][0]["frames"]) == 17
+    for s in v["sets"]:
+        lost = sum(f["error_mm"] is None for f in s["frames"])
+        assert s["lost_frames"] == lost
+    code, _, err = run_cli("view", SCENE, "--plan", tmp_path / "plan", "--quiet", "--out", tmp_path / "v")
+    assert code == 0, err
+    import json, re
+    html = (tmp_path / "v" / "view.html").read_text()
+    data = json.loads(re.search(r'<script id="scene-data" type="application/json">(.*?)</script>', html, re.S).group(1))
+    for mine, page in zip(v["cameras"], data["cameras"]):
+        assert [f["seen"] for f in mine["frames"]] == [f["seen"] for f in page["frames"]]
+        assert [f["error_mm"] for f in mine["frames"]] == [f["error_mm"] for f in page["frames"]]
