@@ -1,5 +1,6 @@
 #include "imaging/camera_pose.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/check.h"
@@ -38,6 +39,17 @@ CameraPose CameraPose::FromYawPitch(const Vec3& position_m, double yaw_rad, doub
   const Vec3 forward(std::sin(yaw_rad) * std::cos(pitch_rad),
                      std::cos(yaw_rad) * std::cos(pitch_rad), std::sin(pitch_rad));
   return FromForward(position_m, forward, roll_rad);
+}
+
+Vec3 CameraPose::YawPitchRollRad() const {
+  const Vec3 z = Forward();
+  Vec3 x0 = z.cross(Vec3::UnitZ());
+  if (x0.norm() < 1e-9) x0 = Vec3::UnitX();  // as FromForward
+  x0.normalize();
+  const Vec3 y0 = z.cross(x0);
+  const Vec3 x = rotation.row(0).transpose();
+  return {std::atan2(z.x(), z.y()), std::asin(std::clamp(z.z(), -1.0, 1.0)),
+          std::atan2(x.dot(y0), x.dot(x0))};
 }
 
 }  // namespace throwcam

@@ -28,6 +28,8 @@ struct CameraPose {
   // above the X-Y plane (the launch's convention).
   static CameraPose FromYawPitch(const Vec3& position_m, double yaw_rad, double pitch_rad,
                                  double roll_rad = 0.0);
+  // The inverse of FromYawPitch: (yaw, pitch, roll) in radians that rebuild this rotation.
+  Vec3 YawPitchRollRad() const;
 };
 
 }  // namespace throwcam

@@ -157,19 +157,6 @@ LoadedStudy Parse(const std::string& text, const std::string& file_name,
 
 namespace {
 
-// yaw, pitch and roll (degrees) of a camera-from-world rotation, in the study file's
-// convention (CameraPose::FromYawPitch): the pose MakeCamera builds from them is this one.
-Vec3 YawPitchRoll(const Mat3& cam_from_world) {
-  const Vec3 z = cam_from_world.row(2).transpose();
-  Vec3 x0 = z.cross(Vec3::UnitZ());
-  if (x0.norm() < 1e-9) x0 = Vec3::UnitX();
-  x0.normalize();
-  const Vec3 y0 = z.cross(x0);
-  const Vec3 x = cam_from_world.row(0).transpose();
-  return {RadToDeg(std::atan2(z.x(), z.y())), RadToDeg(std::asin(std::clamp(z.z(), -1.0, 1.0))),
-          RadToDeg(std::atan2(x.dot(y0), x.dot(x0)))};
-}
-
 // Camera i's pose from its Kalibr chain: T_ci_c0 = T_ci_ci-1 ... T_c1_c0 after the pose of the
 // study's camera that takes the chain's cam0. Written back as position and yaw/pitch/roll, so
 // that the resolved study says where the camera is.
@@ -209,12 +196,15 @@ void PoseFromChain(LoadedStudy& loaded, size_t i) {
     t = *link.rotation_from_previous * t + *link.translation_from_previous;
     r = *link.rotation_from_previous * r;
   }
-  const Vec3 angles = YawPitchRoll(r);
-  c.position_m = -r.transpose() * t;
+  CameraPose pose;
+  pose.rotation = r;
+  pose.translation = t;
+  const Vec3 angles = pose.YawPitchRollRad();
+  c.position_m = pose.Center();
   c.look_at_m.reset();
-  c.yaw_deg = angles.x();
-  c.pitch_deg = angles.y();
-  c.roll_deg = angles.z();
+  c.yaw_deg = RadToDeg(angles.x());
+  c.pitch_deg = RadToDeg(angles.y());
+  c.roll_deg = RadToDeg(angles.z());
   c.pose_from.reset();
   CheckKeepOut(c, s.planner.keep_out, s.Where(at + ".pose_from"));
 }

@@ -100,10 +100,10 @@ SceneCameraView CameraView(const Camera& camera, const CameraSpec& spec, const s
   v.group = group;
   v.position_m = spec.position_m;  // as the file gives it (the pose's centre to 1e-16 m)
   v.world_from_camera = camera.pose.rotation.transpose();
-  const Vec3 forward = camera.pose.Forward();
-  v.yaw_deg = RadToDeg(std::atan2(forward.x(), forward.y()));
-  v.pitch_deg = RadToDeg(std::asin(std::clamp(forward.z(), -1.0, 1.0)));
-  v.roll_deg = spec.roll_deg;
+  const Vec3 angles = camera.pose.YawPitchRollRad();
+  v.yaw_deg = RadToDeg(angles.x());
+  v.pitch_deg = RadToDeg(angles.y());
+  v.roll_deg = RadToDeg(angles.z());
   const Intrinsics& k = camera.intrinsics;
   v.width_px = k.width_px;
   v.height_px = k.height_px;

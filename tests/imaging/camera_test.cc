@@ -59,6 +59,16 @@ TEST(Camera, ProjectionEqualsOpenCvOnRandomPoses) {
   }
 }
 
+TEST(Camera, YawPitchRollInvertsFromYawPitch) {
+  Rng rng(11, 12);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vec3 angles(rng.Symmetric(kPi * 0.999), rng.Symmetric(kPi / 2 * 0.999),
+                      rng.Symmetric(kPi * 0.999));
+    const CameraPose pose = CameraPose::FromYawPitch(Vec3(1, 2, 3), angles.x(), angles.y(), angles.z());
+    EXPECT_LT((pose.YawPitchRollRad() - angles).norm(), 1e-9) << trial;
+  }
+}
+
 TEST(Camera, LookAtPosesLookAtTheirTargetWithWorldUpUpInTheImage) {
   Rng rng(3, 4);
   for (int trial = 0; trial < 100; ++trial) {
