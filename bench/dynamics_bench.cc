@@ -42,11 +42,10 @@ double ErrorUm(const Trajectory& flight, const Throw& t, const Environment& air,
   return 1e6 * worst;
 }
 
-// CVODE at a given tolerance (1e-<arg>), with its error against the reference.
-void BM_OneThrowCvodeTolerance(benchmark::State& state) {
-  CvodeOptions options;
-  options.relative_tolerance = options.absolute_tolerance = std::pow(10.0, -static_cast<double>(state.range(0)));
-  CvodeIntegrator integrator(options);
+// One throw of the paper's defaults by `integrator`, with its steps, right-hand sides and its
+// error against the reference.
+template <class Integrator>
+void FlyOneThrow(benchmark::State& state, Integrator& integrator) {
   const Throw t;
   const Environment air;
   const CaptureOptions capture;
@@ -59,26 +58,26 @@ void BM_OneThrowCvodeTolerance(benchmark::State& state) {
   state.counters["rhs"] = static_cast<double>(integrator.last_summary().rhs_evaluations);
   state.counters["error_um"] = ErrorUm(flight, t, air, capture);
 }
+
+// CVODE at a given tolerance (1e-<arg>).
+void BM_OneThrowCvodeTolerance(benchmark::State& state) {
+  CvodeOptions options;
+  options.relative_tolerance = options.absolute_tolerance =
+      std::pow(10.0, -static_cast<double>(state.range(0)));
+  CvodeIntegrator integrator(options);
+  FlyOneThrow(state, integrator);
+}
 BENCHMARK(BM_OneThrowCvodeTolerance)->Arg(9)->Arg(7)->Arg(5);
 
 // ARKODE's explicit Runge-Kutta pairs (0: Dormand-Prince 5(4), 1: Verner 6(5), 2: Fehlberg
-// 8(7)) at a tolerance of 1e-<second arg>, with their error against the reference.
+// 8(7)) at a tolerance of 1e-<second arg>.
 void BM_OneThrowErk(benchmark::State& state) {
   ErkOptions options;
   options.method = static_cast<ErkMethod>(state.range(0));
-  options.relative_tolerance = options.absolute_tolerance = std::pow(10.0, -static_cast<double>(state.range(1)));
+  options.relative_tolerance = options.absolute_tolerance =
+      std::pow(10.0, -static_cast<double>(state.range(1)));
   ErkIntegrator integrator(options);
-  const Throw t;
-  const Environment air;
-  const CaptureOptions capture;
-  Trajectory flight;
-  for (auto _ : state) {
-    flight = integrator.Fly(t, air, capture);
-    benchmark::DoNotOptimize(flight);
-  }
-  state.counters["steps"] = static_cast<double>(integrator.last_summary().steps);
-  state.counters["rhs"] = static_cast<double>(integrator.last_summary().rhs_evaluations);
-  state.counters["error_um"] = ErrorUm(flight, t, air, capture);
+  FlyOneThrow(state, integrator);
 }
 BENCHMARK(BM_OneThrowErk)->ArgsProduct({{0, 1, 2}, {9, 7, 5}});
 

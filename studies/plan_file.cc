@@ -7,18 +7,6 @@
 #include "studies/yaml_archive.h"
 
 namespace throwcam {
-namespace {
-
-struct PlanCameras {
-  std::vector<CameraSpec> cameras;
-  template <class Archive>
-  void Serialize(Archive& a) {
-    a.Field("cameras", cameras, Spec().Required(), "the planned cameras");
-  }
-};
-
-}  // namespace
-
 std::vector<CameraSpec> LoadPlanCameras(const std::string& plan_dir, const Study& study) {
   namespace fs = std::filesystem;
   const fs::path path = fs::is_directory(plan_dir) ? fs::path(plan_dir) / "plan.yaml"
@@ -36,7 +24,7 @@ std::vector<CameraSpec> ParsePlanCameras(const std::string& text, const std::str
   } catch (const YAML::ParserException& e) {
     throw InputError(Locate(source, e.mark), "YAML syntax error: " + e.msg);
   }
-  PlanCameras plan;
+  PlanCamerasSection plan;
   YamlReader::Load(root, plan, &source);
   if (plan.cameras.empty()) throw InputError(source.At("cameras"), "the plan has no cameras");
   CheckCameraSpecs(plan.cameras, study.planner.keep_out, "cameras",

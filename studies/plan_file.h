@@ -9,6 +9,15 @@
 
 namespace throwcam {
 
+// plan.yaml: a study's cameras section on its own (written by plan, read by view and export).
+struct PlanCamerasSection {
+  std::vector<CameraSpec> cameras;
+  template <class Archive>
+  void Serialize(Archive& a) {
+    a.Field("cameras", cameras, Spec().Required(), "the planned cameras");
+  }
+};
+
 // The cameras section of `plan_dir`/plan.yaml (or of that file when `plan_dir` is one), checked
 // as a study's cameras are. InputError "plan.yaml:line:col: message" for a bad file or field, a
 // plan without cameras, or a camera whose name the study's cameras already use.

@@ -96,7 +96,7 @@ void Search(const Study& study, const PlanOptions& options, PlanResult& plan) {
                                           search.seed);
 }
 
-// Worse first: more lost frames, then measured/predicted further from 1.
+// Whether round a held better than b: fewer lost frames, then measured/predicted nearer 1.
 bool BetterRound(const PlanRound& a, const PlanRound& b) {
   if (!a.validation || !b.validation) return false;
   if (a.validation->measured_lost_frames != b.validation->measured_lost_frames) {
@@ -116,6 +116,7 @@ PlanResult PlanCameras(const Study& study, const PlanOptions& options) {
   THROWCAM_CHECK(options.rounds >= 1, "rounds", options.rounds);
   // Each round: a search with the margin widened, validated on throws no earlier round saw.
   std::vector<PlanResult> results;
+  std::vector<PlanRound> rounds;
   for (int r = 1; r <= options.rounds; ++r) {
     Study round_study = study;
     const double base = study.planner.view_margin_px;
@@ -141,19 +142,18 @@ PlanResult PlanCameras(const Study& study, const PlanOptions& options) {
     }
     plan.validated = round.validated;
     results.push_back(std::move(plan));
-    results.back().rounds.push_back(round);
-    if (round.validated) break;
+    rounds.push_back(std::move(round));
+    if (rounds.back().validated) break;
   }
   // The plan that validated (the last round), or the best round when none did.
-  size_t pick = results.size() - 1;
-  if (!results.back().validated) {
-    for (size_t i = 0; i < results.size(); ++i) {
-      if (BetterRound(results[i].rounds.front(), results[pick].rounds.front())) pick = i;
+  size_t pick = rounds.size() - 1;
+  if (!rounds.back().validated) {
+    for (size_t i = 0; i < rounds.size(); ++i) {
+      if (BetterRound(rounds[i], rounds[pick])) pick = i;
     }
   }
-  PlanResult plan = results[pick];
-  plan.rounds.clear();
-  for (const PlanResult& r : results) plan.rounds.push_back(r.rounds.front());
+  PlanResult plan = std::move(results[pick]);
+  plan.rounds = std::move(rounds);
   return plan;
 }
 

@@ -5,19 +5,11 @@
 
 #include "app/commands.h"
 #include "studies/csv_writer.h"
+#include "studies/plan_file.h"
 #include "studies/yaml_archive.h"
 
 namespace throwcam {
 namespace {
-
-// A study's cameras section on its own, for plan.yaml.
-struct CamerasSection {
-  std::vector<CameraSpec> cameras;
-  template <class Archive>
-  void Serialize(Archive& a) {
-    a.Field("cameras", cameras, Spec(), "the planned cameras");
-  }
-};
 
 // A plan written but not validated: neither success (0) nor bad input (2).
 constexpr int kExitNotValidated = 3;
@@ -47,8 +39,9 @@ void PrintPlan(const PlanResult& plan) {
   std::cout << Format("mounted within the tolerance (%d mountings): worst %.2f mm, %.2f lost "
                       "frames per throw\n",
                       t.mountings, t.worst.total_mm, t.worst.lost_frames);
+  // One round: the validation line below says it all.
   for (const PlanRound& r : plan.rounds) {
-    if (plan.rounds.size() < 2 || !r.validation) break;  // one round: the line below says it
+    if (plan.rounds.size() < 2 || !r.validation) continue;
     std::cout << Format("round %d (view margin %.0f px): %.2f mm predicted, %.2f mm through the "
                         "image pipeline, %ld lost frames on %d fresh throws: %s\n",
                         r.round, r.view_margin_px, r.validation->predicted_total_error_mm,
@@ -102,7 +95,7 @@ std::string PlanCsv(const PlanResult& plan) {
 }
 
 void WritePlan(OutputDir& out, const Study& study, const PlanResult& plan) {
-  CamerasSection section{plan.cameras};
+  PlanCamerasSection section{plan.cameras};
   out.WriteText("plan.csv", PlanCsv(plan));
   out.WriteText("plan.yaml", "# Cameras chosen by throwcam plan; paste into a study.\n" +
                                  YamlWriter::Write(section));
