@@ -103,7 +103,7 @@ SceneCameraView CameraView(const Camera& camera, const CameraSpec& spec, const s
   const Vec3 angles = camera.pose.YawPitchRollRad();
   v.yaw_deg = RadToDeg(angles.x());
   v.pitch_deg = RadToDeg(angles.y());
-  v.roll_deg = RadToDeg(angles.z());
+  v.roll_deg = spec.roll_deg;  // as the file gives it (the pose's to 1e-16 degrees)
   const Intrinsics& k = camera.intrinsics;
   v.width_px = k.width_px;
   v.height_px = k.height_px;
