@@ -96,12 +96,10 @@ Reconstruction SolveFused(const std::vector<Camera>& cameras, const std::vector<
       const Vec3 residual(m.center_px.x() - predicted->center_px.x(),
                           m.center_px.y() - predicted->center_px.y(),
                           m.radius_px - predicted->radius_px);
-      const Vec3 w(1.0 / (m.sigma_center_px * m.sigma_center_px),
-                   1.0 / (m.sigma_center_px * m.sigma_center_px),
-                   m.sigma_radius_px > 0 ? 1.0 / (m.sigma_radius_px * m.sigma_radius_px) : 0.0);
-      jtj += j.transpose() * w.asDiagonal() * j;
-      jtr += j.transpose() * w.asDiagonal() * residual;
-      (*chi2)[i] = residual.dot(w.asDiagonal() * residual);
+      const Mat3 w = MeasurementWeight(cameras[static_cast<size_t>(m.camera)], m);
+      jtj += j.transpose() * w * j;
+      jtr += j.transpose() * w * residual;
+      (*chi2)[i] = residual.dot(w * residual);
     }
     information = jtj;
     Eigen::SelfAdjointEigenSolver<Mat3> eig(jtj);
@@ -137,6 +135,22 @@ Reconstruction SolveFused(const std::vector<Camera>& cameras, const std::vector<
   return out;
 }
 
+// The start of one camera's fused solution from its measurement in ideal pixels: along the
+// ray of the centre, at the distance that gives the measured size off the axis as well. A
+// sphere at distance D whose centre ray makes the angle theta with the axis images with the
+// normalised radius R / (D cos^1.5 theta) to O(R^2 / D^2) (PredictSphere), where the on-axis
+// formula assumes R / (D cos theta): a start a quarter too near at 55 degrees.
+std::optional<Vec3> SizeCueStart(const Camera& camera, const Measurement& ideal,
+                                 double radius_m) {
+  if (!(ideal.radius_px > 0)) return std::nullopt;
+  const Intrinsics& in = camera.intrinsics;
+  const Vec3 ray((ideal.center_px.x() - in.cx_px) / in.fx_px,
+                 (ideal.center_px.y() - in.cy_px) / in.fy_px, 1.0);
+  const double cos_theta = 1.0 / ray.norm();
+  const double rn = ideal.radius_px / std::sqrt(in.fx_px * in.fy_px);
+  return camera.pose.WorldFromCam(radius_m / (rn * std::pow(cos_theta, 1.5)) * ray.normalized());
+}
+
 // A camera whose measurement disagrees with the others by more than this (chi-square of its
 // three residuals, about 7 sigma) is taken for a gross detection error and left out.
 constexpr double kOutlierChi2 = 50.0;
@@ -150,14 +164,15 @@ Reconstruction ReconstructFused(const std::vector<Camera>& cameras,
   out.cameras_used = static_cast<int>(ms.size());
   if (ms.empty()) return out;
 
-  // Start: triangulated centres if the rays allow, else the size cue of the nearest camera.
+  // Start: triangulated centres if the rays allow, else the size cue of the nearest camera
+  // (ms are in ideal pixels already).
   std::optional<Vec3> start = TriangulateCentres(cameras, measurements);
   if (!start) {
     const Measurement* largest = &ms[0];
     for (const Measurement& m : ms) {
       if (m.radius_px > largest->radius_px) largest = &m;
     }
-    start = OnAxisSizeEstimate(cameras[static_cast<size_t>(largest->camera)], *largest, radius_m);
+    start = SizeCueStart(cameras[static_cast<size_t>(largest->camera)], *largest, radius_m);
   }
   if (!start) {
     out.status = ReconstructionStatus::kDegenerate;

@@ -43,6 +43,32 @@ TEST(Reconstruction, RecoversTheCentreFromNoiseFreeMeasurements) {
   }
 }
 
+// One 180-degree fisheye camera measures the ball alone out to 85 degrees off its axis: the
+// size cue and the centre give the position back, as they do on a pinhole's axis.
+TEST(Reconstruction, OneFisheyeCameraRecoversTheCentreFarOffItsAxis) {
+  SensorOptions sensor;
+  sensor.resolution_px = {1920, 1200};
+  sensor.pixel_pitch_m = 3e-6;
+  sensor.focal_length_m = 600 * 3e-6 / (kPi / 2);
+  sensor.lens = LensModel::kEquidistant;
+  Camera c;
+  c.intrinsics = Intrinsics::Ideal(sensor);
+  c.pose = CameraPose::LookAt(Vec3(1.2, 0.6, 0.5), Vec3(0, 0, 0));
+  const std::vector<Camera> cameras = {c};
+  for (double off_axis_deg = 0; off_axis_deg <= 85; off_axis_deg += 5) {
+    const double a = off_axis_deg * kPi / 180;
+    for (double distance : {0.5, 1.5, 3.0}) {
+      const Vec3 x = c.pose.WorldFromCam(distance * Vec3(std::sin(a), 0.3 * std::sin(a),
+                                                         std::cos(a)).normalized());
+      const std::vector<Measurement> ms = {Exact(cameras, 0, x)};
+      const Reconstruction r = ReconstructFused(cameras, ms, kRadius);
+      ASSERT_TRUE(r.ok()) << ToString(r.status) << " at " << off_axis_deg << " deg, " << distance
+                          << " m";
+      EXPECT_LT((r.position_m - x).norm(), 1e-9) << off_axis_deg << " deg, " << distance << " m";
+    }
+  }
+}
+
 TEST(Reconstruction, TriangulationEqualsOpenCv) {
   const std::vector<Camera> cameras = {Cam(Vec3(-0.2, -0.5, 0.1)), Cam(Vec3(0.2, 2.9, 0.2))};
   Rng rng(32, 2);
