@@ -54,6 +54,16 @@ double NoiseModel::BiasRadiusPx(double r_px) const {
   return (1 - t) * bias_radius_px[i - 1] + t * bias_radius_px[i];
 }
 
+double NoiseModel::OffAxisFactor(double deg) const {
+  if (off_axis_deg.empty()) return 1.0;
+  if (deg <= off_axis_deg.front()) return off_axis_factor.front();
+  if (deg >= off_axis_deg.back()) return off_axis_factor.back();
+  const auto hi = std::upper_bound(off_axis_deg.begin(), off_axis_deg.end(), deg);
+  const size_t i = static_cast<size_t>(hi - off_axis_deg.begin());
+  const double t = (deg - off_axis_deg[i - 1]) / (off_axis_deg[i] - off_axis_deg[i - 1]);
+  return (1 - t) * off_axis_factor[i - 1] + t * off_axis_factor[i];
+}
+
 double NoiseModel::SigmaScale(double noise_dn, double contrast_dn) const {
   // 8-bit rounding adds 1/12 DN^2 of noise to every pixel.
   constexpr double kRounding = 1.0 / 12.0;
@@ -96,6 +106,12 @@ void NoiseModel::Validate() const {
     THROWCAM_CHECK(i == 0 || radius_px[i] > radius_px[i - 1],
                    "noise model radius_px must increase, row", i);
   }
+  THROWCAM_CHECK(off_axis_deg.size() == off_axis_factor.size(), "noise model off-axis rows: angle",
+                 off_axis_deg.size(), "factor", off_axis_factor.size());
+  for (size_t i = 1; i < off_axis_deg.size(); ++i) {
+    THROWCAM_CHECK(off_axis_deg[i] > off_axis_deg[i - 1],
+                   "noise model off_axis_deg must increase, row", i);
+  }
   THROWCAM_CHECK(detection_share.size() == detection_probability.size(),
                  "noise model detection rows: share", detection_share.size(), "probability",
                  detection_probability.size());
@@ -119,18 +135,22 @@ std::optional<Measurement> AnalyticMeasurement(const Camera& camera, int camera_
     return std::nullopt;
   }
   const auto predicted = PredictSphere(camera, center_in_world, radius_m);
-  if (!predicted || predicted->radius_px < noise.min_radius_px ||
-      predicted->radius_px > noise.max_radius_px) {
-    return std::nullopt;
-  }
-  Measurement m;
-  m.camera = camera_index;
-  m.visible = true;
-  m.center_px = predicted->center_px;
-  m.radius_px = predicted->radius_px;
-  m.sigma_center_px = noise.SigmaCenterPx(m.radius_px);
-  m.sigma_radius_px = noise.SigmaRadiusPx(m.radius_px);
-  return FromIdealPixels(camera, m);
+  if (!predicted) return std::nullopt;
+  Measurement ideal;
+  ideal.camera = camera_index;
+  ideal.visible = true;
+  ideal.center_px = predicted->center_px;
+  ideal.radius_px = predicted->radius_px;
+  // The detector sees, and its noise table is indexed by, the radius in the image: through a
+  // fisheye 55 degrees off its axis that is less than half the ideal pinhole's.
+  Measurement m = FromIdealPixels(camera, ideal);
+  if (m.radius_px < noise.min_radius_px || m.radius_px > noise.max_radius_px) return std::nullopt;
+  const double off_axis = OffAxisDeg(camera, center_in_world);
+  if (off_axis > noise.max_off_axis_deg) return std::nullopt;
+  const double factor = noise.OffAxisFactor(off_axis);
+  m.sigma_center_px = factor * noise.SigmaCenterPx(m.radius_px);
+  m.sigma_radius_px = factor * noise.SigmaRadiusPx(m.radius_px);
+  return m;
 }
 
 namespace {
@@ -280,9 +300,7 @@ std::optional<Mat3> PredictCovariance(const std::vector<Camera>& cameras,
     const Measurement ideal = ToIdealPixels(cameras[i], *m);
     Mat3 j;
     PredictSphere(cameras[i], center_in_world, radius_m, &j);
-    const double wc = 1.0 / (ideal.sigma_center_px * ideal.sigma_center_px);
-    const Vec3 w(wc, wc, 1.0 / (ideal.sigma_radius_px * ideal.sigma_radius_px));
-    information += j.transpose() * w.asDiagonal() * j;
+    information += j.transpose() * MeasurementWeight(cameras[i], ideal) * j;
     ++seeing;
   }
   if (cameras_seeing) *cameras_seeing = seeing;

@@ -54,8 +54,18 @@ struct NoiseModel {
   std::vector<double> detection_share = {0.000, 0.125, 0.375, 0.500, 0.625, 0.750, 0.875, 1.000};
   std::vector<double> detection_probability = {0.000, 0.000, 0.000, 0.394,
                                                0.967, 1.000, 1.000, 1.000};
+  // Far off the optical axis (a fisheye's edge) the detector measures worse than the table,
+  // which holds on and near the axis: sigma is multiplied by the factor at the ball's angle
+  // off the axis (linear between rows, the last row's beyond it; empty: 1 everywhere), and
+  // beyond max_off_axis_deg neither the detector's measurement nor the model's is used.
+  // calibrate-noise measures both; a pinhole's field never needs them.
+  std::vector<double> off_axis_deg;
+  std::vector<double> off_axis_factor;
+  double max_off_axis_deg = 90.0;
 
   double SigmaCenterPx(double r_px) const;
+  // The factor on sigma at an angle off the optical axis (1 without a calibrated row there).
+  double OffAxisFactor(double off_axis_deg) const;
   double SigmaRadiusPx(double r_px) const;
   double BiasRadiusPx(double r_px) const;
   // The factor on sigma for a sensor noise and a contrast (contrast_dn <= 0: none).
@@ -87,6 +97,12 @@ struct NoiseModel {
             "share of the outline that stands out from the plant, increasing");
     a.Field("detection_probability", detection_probability, Spec().InRange(0, 1),
             "probability that the detector measures the ball at each share");
+    a.Field("off_axis_deg", off_axis_deg, Spec().InRange(0, 180),
+            "angles off the optical axis of the off-axis rows, increasing (calibrate-noise)");
+    a.Field("off_axis_factor", off_axis_factor, Spec().Positive(),
+            "sigma's factor at each off-axis angle (empty: 1)");
+    a.Field("max_off_axis_deg", max_off_axis_deg, Spec().Positive().AtMost(180),
+            "a ball farther off the optical axis is not measured (a fisheye's edge)");
   }
 };
 

@@ -1,6 +1,7 @@
 #include "imaging/image_pipeline.h"
 
 #include "core/check.h"
+#include "imaging/sphere_model.h"
 
 namespace throwcam {
 
@@ -24,15 +25,19 @@ ImagePipeline::ImagePipeline(std::vector<Camera> cameras, std::vector<PlantView>
 }
 
 Measurement MeasurementFromDetection(int camera_index, const Detection& d,
-                                     const NoiseModel& noise) {
+                                     const NoiseModel& noise, const Intrinsics& intrinsics) {
   Measurement m;
   m.camera = camera_index;
   m.touches_border = d.status == DetectionStatus::kTouchesBorder;
   m.visible = d.status == DetectionStatus::kFound;
   m.center_px = d.center_px;
   m.radius_px = d.radius_px - noise.BiasRadiusPx(d.radius_px);
-  m.sigma_center_px = noise.SigmaCenterPx(d.radius_px);
-  m.sigma_radius_px = noise.SigmaRadiusPx(d.radius_px);
+  // Far off a fisheye's axis: noisier than the table, and beyond the trusted angle not used.
+  const double off_axis = m.visible ? OffAxisDegOfPixel(intrinsics, d.center_px) : 0.0;
+  if (off_axis > noise.max_off_axis_deg) m.visible = false;
+  const double factor = noise.OffAxisFactor(off_axis);
+  m.sigma_center_px = factor * noise.SigmaCenterPx(d.radius_px);
+  m.sigma_radius_px = factor * noise.SigmaRadiusPx(d.radius_px);
   return m;
 }
 
@@ -44,7 +49,8 @@ PipelineMeasurement ImagePipeline::Measure(int camera_index,
   const cv::Mat frame = renderers_[i]->Render(positions_world, radius_m, rgb, rng);
   PipelineMeasurement out;
   out.detection = detectors_[i]->Detect(frame);
-  out.measurement = MeasurementFromDetection(camera_index, out.detection, noise_);
+  out.measurement =
+      MeasurementFromDetection(camera_index, out.detection, noise_, cameras_[i].intrinsics);
   return out;
 }
 

@@ -48,6 +48,7 @@ class ImagePipeline {
 
 // Measurement from a detection: the radius less the detector's calibrated bias, sigma from
 // the noise model at the detected radius.
-Measurement MeasurementFromDetection(int camera_index, const Detection& d, const NoiseModel& noise);
+Measurement MeasurementFromDetection(int camera_index, const Detection& d, const NoiseModel& noise,
+                                     const Intrinsics& intrinsics);
 
 }  // namespace throwcam

@@ -68,4 +68,34 @@ Measurement FromIdealPixels(const Camera& camera, const Measurement& ideal) {
   return out;
 }
 
+Mat3 MeasurementWeight(const Camera& camera, const Measurement& ideal) {
+  Mat3 w = Mat3::Zero();
+  w(2, 2) = ideal.sigma_radius_px > 0 ? 1.0 / (ideal.sigma_radius_px * ideal.sigma_radius_px) : 0.0;
+  const Intrinsics& in = camera.intrinsics;
+  if (!in.HasDistortion()) {
+    w(0, 0) = w(1, 1) = 1.0 / (ideal.sigma_center_px * ideal.sigma_center_px);
+    return w;
+  }
+  const Vec2 xy((ideal.center_px.x() - in.cx_px) / in.fx_px,
+                (ideal.center_px.y() - in.cy_px) / in.fy_px);
+  const Mat2 d = in.DistortJacobian(xy);  // normalised -> normalised
+  const double scale = std::sqrt(std::abs(d.determinant()));
+  // In pixels: diag(fx, fy) D diag(1 / fx, 1 / fy).
+  Mat2 j = d;
+  j(0, 1) *= in.fx_px / in.fy_px;
+  j(1, 0) *= in.fy_px / in.fx_px;
+  const double sigma = ideal.sigma_center_px * scale;  // the camera's own
+  w.topLeftCorner<2, 2>() = j.transpose() * j / (sigma * sigma);
+  return w;
+}
+
+double OffAxisDeg(const Camera& camera, const Vec3& point_in_world) {
+  const Vec3 c = camera.pose.CamFromWorld(point_in_world);
+  return RadToDeg(std::atan2(c.head<2>().norm(), c.z()));
+}
+
+double OffAxisDegOfPixel(const Intrinsics& intrinsics, const Vec2& pixel) {
+  return RadToDeg(std::atan(intrinsics.NormalizedFromPixel(pixel).norm()));
+}
+
 }  // namespace throwcam

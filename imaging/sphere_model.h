@@ -35,4 +35,16 @@ Measurement ToIdealPixels(const Camera& camera, const Measurement& m);
 // The inverse, for the analytic sensor: an ideal observation as the distorted sensor sees it.
 Measurement FromIdealPixels(const Camera& camera, const Measurement& ideal);
 
+// The weight (inverse covariance) of an ideal-pixel measurement's residual (u, v, r). The
+// detector's centre noise is the same along both axes of the camera's own pixels; the lens
+// maps it to ideal pixels unevenly: a fisheye 70 degrees off its axis magnifies the radial
+// direction 3 times more than the tangential one. So the centre's 2 x 2 block is
+// J^T J / sigma^2, J = d(pixel) / d(ideal pixel) and sigma the camera's own, and not the
+// isotropic 1 / sigma_ideal^2 (the identity for a lens without distortion).
+Mat3 MeasurementWeight(const Camera& camera, const Measurement& ideal);
+
+// The angle (degrees) of a point off the camera's optical axis; of the ray through a pixel.
+double OffAxisDeg(const Camera& camera, const Vec3& point_in_world);
+double OffAxisDegOfPixel(const Intrinsics& intrinsics, const Vec2& pixel);
+
 }  // namespace throwcam

@@ -254,6 +254,19 @@ void ValidateImaging(LoadedStudy& loaded) {
                        "'imaging.noise_model.radius_px' must increase");
     }
   }
+  if (n.off_axis_deg.size() != n.off_axis_factor.size()) {
+    throw InputError(loaded.study.Where("imaging.noise_model.off_axis_factor"),
+                     "'imaging.noise_model.off_axis_factor' must have one row per off_axis_deg (" +
+                         std::to_string(n.off_axis_deg.size()) + "), got " +
+                         std::to_string(n.off_axis_factor.size()));
+  }
+  for (size_t i = 1; i < n.off_axis_deg.size(); ++i) {
+    if (!(n.off_axis_deg[i] > n.off_axis_deg[i - 1])) {
+      throw InputError(
+          loaded.study.Where("imaging.noise_model.off_axis_deg[" + std::to_string(i) + "]"),
+          "'imaging.noise_model.off_axis_deg' must increase");
+    }
+  }
   // Background images must be there before any work (their content is read when used).
   if (!SeesThePlant(loaded.study)) {
     for (const CameraSpec& c : loaded.study.cameras) {

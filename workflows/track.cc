@@ -124,7 +124,8 @@ TrackResult TrackRecordings(const Study& study, const TrackOptions& options) {
         d = detectors[c].Detect(ReadImage(FramePath(s.dir, k).string(), in.width_px, in.height_px));
       }
       f.detections.push_back(d);
-      ms.push_back(MeasurementFromDetection(static_cast<int>(c), d, study.imaging.noise_model));
+      ms.push_back(MeasurementFromDetection(static_cast<int>(c), d, study.imaging.noise_model,
+                                            s.camera.intrinsics));
     }
     f.reconstruction = Reconstruct(study.imaging.reconstruction, cameras, ms, study.object.radius_m);
     progress.Tick();

@@ -5,7 +5,9 @@
 #include <cmath>
 
 #include "core/check.h"
+#include "imaging/image_pipeline.h"
 #include "imaging/reconstruction.h"
+#include "imaging/sphere_model.h"
 
 namespace throwcam {
 namespace {
@@ -58,6 +60,87 @@ TEST(ErrorModel, PredictedCovarianceMatchesTheReconstructionsScatter) {
                 0.06 * std::sqrt((*predicted)(k, k)));
   }
   EXPECT_NEAR(norm_sum, ExpectedErrorNorm(*predicted), 0.05 * norm_sum);
+}
+
+// A 180-degree fisheye (1920 x 1200, f = 382 px) with the ball 60 degrees off its axis: the
+// noise the analytic sensor draws is isotropic in the camera's own pixels, which the lens maps
+// to ideal pixels 2.6 times wider radially than tangentially there. The predicted covariance
+// (MeasurementWeight) matches the scatter of one camera's reconstructions all the same.
+Camera Fisheye(const Vec3& position, const Vec3& target) {
+  SensorOptions sensor;
+  sensor.resolution_px = {1920, 1200};
+  sensor.pixel_pitch_m = 3e-6;
+  sensor.focal_length_m = 600 * 3e-6 / (kPi / 2);
+  sensor.lens = LensModel::kEquidistant;
+  Camera c;
+  c.intrinsics = Intrinsics::Ideal(sensor);
+  c.pose = CameraPose::LookAt(position, target);
+  return c;
+}
+
+TEST(ErrorModel, AFisheyesPredictedCovarianceMatchesTheScatterFarOffItsAxis) {
+  const Camera c = Fisheye(Vec3(0, 0, 0), Vec3(0, 0, 1));
+  const std::vector<Camera> cameras = {c};
+  NoiseModel noise;
+  const AnalyticSensor sensor(cameras, noise);
+  const double a = DegToRad(60);
+  const Vec3 x = 0.8 * Vec3(std::sin(a), 0, std::cos(a));
+  const auto predicted = PredictCovariance(cameras, x, 0.0322, noise);
+  ASSERT_TRUE(predicted.has_value());
+  Rng rng(43, 2);
+  Mat3 scatter = Mat3::Zero();
+  const int n = 4000;
+  for (int i = 0; i < n; ++i) {
+    const Reconstruction r = ReconstructFused(cameras, {sensor.Measure(0, x, 0.0322, rng)}, 0.0322);
+    ASSERT_TRUE(r.ok());
+    const Vec3 e = r.position_m - x;
+    scatter += e * e.transpose() / n;
+  }
+  // Each axis, and the direction the model's weight changed most: across the ray in the
+  // radial plane (x-z), where the lens compresses the image.
+  const Vec3 radial = Vec3(std::cos(a), 0, -std::sin(a));
+  for (const Vec3& u : {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1), radial}) {
+    const double p = std::sqrt(u.dot(*predicted * u));
+    EXPECT_NEAR(std::sqrt(u.dot(scatter * u)), p, 0.06 * p) << u.transpose();
+  }
+}
+
+// The table is indexed by the radius the detector sees in the image, and the off-axis rows
+// multiply it; beyond max_off_axis_deg nothing is measured.
+TEST(ErrorModel, AFisheyesMeasurementTakesTheImageRadiusAndTheOffAxisFactor) {
+  const Camera c = Fisheye(Vec3(0, 0, 0), Vec3(0, 0, 1));
+  NoiseModel noise;
+  noise.off_axis_deg = {45, 55};
+  noise.off_axis_factor = {1.0, 3.0};
+  noise.max_off_axis_deg = 58;
+  for (double deg : {0.0, 30.0, 50.0, 57.0}) {
+    const double a = DegToRad(deg);
+    const Vec3 x = 0.8 * Vec3(std::sin(a), 0, std::cos(a));
+    const auto m = AnalyticMeasurement(c, 0, x, 0.0322, noise);
+    ASSERT_TRUE(m.has_value()) << deg;
+    const double factor = deg <= 45 ? 1.0 : deg >= 55 ? 3.0 : 1.0 + 2.0 * (deg - 45) / 10;
+    EXPECT_NEAR(noise.OffAxisFactor(deg), factor, 1e-12);
+    EXPECT_NEAR(m->sigma_center_px, factor * noise.SigmaCenterPx(m->radius_px), 1e-15) << deg;
+    EXPECT_NEAR(m->sigma_radius_px, factor * noise.SigmaRadiusPx(m->radius_px), 1e-15) << deg;
+    // The image radius: the ideal one times the lens's local scale, less than it off the axis.
+    const auto ideal = PredictSphere(c, x, 0.0322);
+    if (deg > 0) {
+      EXPECT_LT(m->radius_px, ideal->radius_px) << deg;
+    }
+  }
+  const double a = DegToRad(59);
+  EXPECT_FALSE(AnalyticMeasurement(c, 0, 0.8 * Vec3(std::sin(a), 0, std::cos(a)), 0.0322, noise));
+  // The detector's measurement likewise: beyond the angle it is not used.
+  Detection d;
+  d.status = DetectionStatus::kFound;
+  d.radius_px = 10;
+  const double theta_59 = a;  // equidistant: 382 px per radian from the principal point
+  d.center_px = Vec2(c.intrinsics.cx_px + c.intrinsics.fx_px * theta_59, c.intrinsics.cy_px);
+  EXPECT_FALSE(MeasurementFromDetection(0, d, noise, c.intrinsics).visible);
+  d.center_px.x() = c.intrinsics.cx_px + c.intrinsics.fx_px * DegToRad(50);
+  const Measurement m = MeasurementFromDetection(0, d, noise, c.intrinsics);
+  EXPECT_TRUE(m.visible);
+  EXPECT_NEAR(m.sigma_center_px, 2.0 * noise.SigmaCenterPx(10), 1e-12);
 }
 
 TEST(ErrorModel, NoCameraSeesNothingPredicted) {

@@ -1,6 +1,8 @@
 #include "studies/study_loader.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <unistd.h>
 
 #include <filesystem>
@@ -70,6 +72,29 @@ TEST(StudyLoader, FillsDefaultsForOptionalSections) {
                                    "");
   const LoadedStudy loaded = LoadStudyFromString(text, "scene.yaml");
   EXPECT_DOUBLE_EQ(loaded.study.environment.gravity_m_s2, 9.81);
+}
+
+// A fisheye's off-axis rows: one factor per angle, angles increasing; errors at their line.
+TEST(StudyLoader, OffAxisRowsMustPairUpAndIncrease) {
+  const std::string base = PaperSceneText() + "\nimaging:\n  noise_model:\n";
+  const auto lines = std::count(base.begin(), base.end(), '\n');
+  const std::string short_factors =
+      ErrorOf(base + "    off_axis_deg: [45, 55]\n    off_axis_factor: [1.0]\n");
+  EXPECT_EQ(short_factors.rfind("bad.yaml:" + std::to_string(lines + 2) + ":", 0), 0u)
+      << short_factors;
+  EXPECT_NE(short_factors.find("'imaging.noise_model.off_axis_factor' must have one row per "
+                               "off_axis_deg (2), got 1"),
+            std::string::npos)
+      << short_factors;
+  const std::string decreasing =
+      ErrorOf(base + "    off_axis_deg: [55, 45]\n    off_axis_factor: [1.0, 2.0]\n");
+  EXPECT_NE(decreasing.find("'imaging.noise_model.off_axis_deg' must increase"), std::string::npos)
+      << decreasing;
+  const LoadedStudy fine = LoadStudyFromString(
+      base + "    off_axis_deg: [45, 55]\n    off_axis_factor: [1.0, 2.0]\n    max_off_axis_deg: 60\n",
+      "fine.yaml");
+  EXPECT_EQ(fine.study.imaging.noise_model.OffAxisFactor(50), 1.5);
+  EXPECT_EQ(fine.study.imaging.noise_model.max_off_axis_deg, 60);
 }
 
 struct BadCase {
