@@ -1,5 +1,6 @@
 #include "workflows/calibrate_noise.h"
 
+#include <array>
 #include <cmath>
 #include <optional>
 
@@ -119,7 +120,8 @@ std::vector<ContrastBin> ContrastTable(const std::vector<NoiseSample>& samples,
       measured += (std::abs(s.center_error_px.x()) + std::abs(s.center_error_px.y())) / 2;
       predicted += std::sqrt(2.0 / kPi) *
                    std::hypot(model.SigmaCenterPx(s.true_radius_px) *
-                                  model.SigmaScale(s.noise_dn, s.contrast_dn),
+                                  model.SigmaScale(s.noise_dn, s.contrast_dn) *
+                                  model.OffAxisFactor(s.off_axis_deg),
                               s.brightness_share * model.brightness_sigma_center_px);
     }
     if (found == 0) continue;
@@ -195,8 +197,12 @@ std::vector<NoiseSample> DrawNoiseSamples(const Study& study, const CalibrateNoi
     noise.push_back(c.noise_sigma_dn);
     views.push_back(c.view);
   }
+  // Balls are placed, and measured, over the whole image: beyond the angle the study's model
+  // trusts too.
+  NoiseModel placement = study.imaging.noise_model;
+  placement.max_off_axis_deg = 180.0;
   const ImagePipeline pipeline(cameras, views, noise, seeds, study.imaging.render,
-                               study.imaging.detector, study.imaging.noise_model);
+                               study.imaging.detector, placement);
   const double radius_m = study.object.radius_m;
   const SceneModel scene = SceneFor(study, observed);
   std::vector<NoiseSample> samples(static_cast<size_t>(last - first));
@@ -206,7 +212,7 @@ std::vector<NoiseSample> DrawNoiseSamples(const Study& study, const CalibrateNoi
     Rng rng(seed ^ kCalibrateTag, static_cast<std::uint64_t>(i));
     const int c = static_cast<int>(rng.Bits() % cameras.size());
     const Camera& camera = cameras[static_cast<size_t>(c)];
-    const Vec3 x = PlaceInView(camera, radius_m, options, study.imaging.noise_model, scene, rng);
+    const Vec3 x = PlaceInView(camera, radius_m, options, placement, scene, rng);
     const ViewAssessment view =
         AssessView(camera, c, x, radius_m, study.imaging.noise_model, scene);
     Measurement truth;
@@ -218,6 +224,7 @@ std::vector<NoiseSample> DrawNoiseSamples(const Study& study, const CalibrateNoi
     const PipelineMeasurement m = pipeline.Measure(c, {x}, radius_m, study.object.color_rgb, rng);
     NoiseSample& s = samples[static_cast<size_t>(item)];
     s.true_radius_px = truth.radius_px;
+    s.off_axis_deg = OffAxisDeg(camera, x);
     s.contrast_dn = view.contrast_dn;
     s.distinct_share = view.distinct_share;
     s.brightness_share = view.brightness_share;
@@ -232,6 +239,107 @@ std::vector<NoiseSample> DrawNoiseSamples(const Study& study, const CalibrateNoi
   return samples;
 }
 
+namespace {
+
+// The radius table holds within this angle off the axis (a pinhole's whole field); beyond it,
+// bins of angle give the factor on sigma, up to the first bin where the detector is more than
+// kTrustedFactor times worse than the table (or detects less than half): max_off_axis_deg.
+constexpr double kCoreOffAxisDeg = 45.0;
+constexpr std::array<double, 10> kOffAxisEdgesDeg = {45, 50, 55, 60, 65, 70, 75, 80, 85, 90};
+constexpr double kTrustedFactor = 4.0;
+constexpr double kTrustedDetection = 0.95;
+
+// Whether the detector had every chance: the whole outline stands out and the ball is large
+// enough (a miss there is the detector's, not the plant's or the size's).
+bool FullChance(const NoiseSample& s, const NoiseModel& model) {
+  return s.changes && s.distinct_share >= 1.0 && s.true_radius_px >= model.min_radius_px;
+}
+
+// The smallest radius detected reliably: the lower edge of the first 0.25 px bin from which on
+// every bin (up to 3 px beyond it) detects at least kTrustedDetection of the balls whose
+// outline stands out, within the core angle. The study's own value without such samples.
+double FitMinRadius(const std::vector<NoiseSample>& samples, double fallback) {
+  constexpr double kStep = 0.25;
+  std::array<int, 24> drawn{}, found{};
+  for (const NoiseSample& s : samples) {
+    if (!s.changes || s.distinct_share < 1.0 || s.off_axis_deg >= kCoreOffAxisDeg) continue;
+    const auto b = static_cast<long>(std::floor((s.true_radius_px - 1.0) / kStep));
+    if (b < 0 || b >= static_cast<long>(drawn.size())) continue;
+    ++drawn[static_cast<size_t>(b)];
+    found[static_cast<size_t>(b)] += s.found;
+  }
+  for (size_t b = drawn.size(); b-- > 0;) {
+    if (drawn[b] >= 5 && found[b] < kTrustedDetection * drawn[b]) {
+      return b + 1 < drawn.size() ? 1.0 + kStep * static_cast<double>(b + 1) : fallback;
+    }
+  }
+  return fallback;
+}
+
+// Mean absolute centre and radius errors in units of the table's sigmas, over samples.
+Vec2 MeanScaledError(const std::vector<NoiseSample>& samples, const NoiseModel& model,
+                     double lo_deg, double hi_deg, int* detected, int* drawn) {
+  double c = 0, r = 0;
+  *detected = *drawn = 0;
+  for (const NoiseSample& s : samples) {
+    if (s.off_axis_deg < lo_deg || s.off_axis_deg >= hi_deg || s.brightness_share >= 0.5) continue;
+    ++*drawn;
+    if (!s.found) continue;
+    ++*detected;
+    const double scale = model.SigmaScale(s.noise_dn, s.contrast_dn);
+    c += (std::abs(s.center_error_px.x()) + std::abs(s.center_error_px.y())) / 2.0 /
+         (scale * model.SigmaCenterPx(s.true_radius_px));
+    r += std::abs(s.radius_error_px - model.BiasRadiusPx(s.true_radius_px)) /
+         (scale * model.SigmaRadiusPx(s.true_radius_px));
+  }
+  return *detected > 0 ? Vec2(c, r) / *detected : Vec2(0, 0);
+}
+
+void FitOffAxis(const std::vector<NoiseSample>& samples, NoiseCalibration* out) {
+  NoiseModel& model = out->fitted;
+  model.off_axis_deg.clear();
+  model.off_axis_factor.clear();
+  int core_detected = 0, core_drawn = 0;
+  const Vec2 core = MeanScaledError(samples, model, 0.0, kCoreOffAxisDeg, &core_detected, &core_drawn);
+  if (core_detected < 10 || !(core.minCoeff() > 0)) return;
+  for (size_t b = 0; b + 1 < kOffAxisEdgesDeg.size(); ++b) {
+    OffAxisBin bin;
+    bin.off_axis_deg = kOffAxisEdgesDeg[b];
+    bin.upper_deg = kOffAxisEdgesDeg[b + 1];
+    const Vec2 e = MeanScaledError(samples, model, bin.off_axis_deg, bin.upper_deg, &bin.detected,
+                                   &bin.samples);
+    if (bin.detected < 30) break;
+    bin.center_factor = std::max(1.0, e.x() / core.x());
+    bin.radius_factor = std::max(1.0, e.y() / core.y());
+    int chances = 0, taken = 0;
+    for (const NoiseSample& s : samples) {
+      if (s.off_axis_deg < bin.off_axis_deg || s.off_axis_deg >= bin.upper_deg) continue;
+      if (!FullChance(s, model)) continue;
+      ++chances;
+      taken += s.found;
+    }
+    bin.detection = chances > 0 ? static_cast<double>(taken) / chances : 0.0;
+    out->off_axis.push_back(bin);
+  }
+  if (out->off_axis.empty()) return;
+  model.off_axis_deg.push_back(kCoreOffAxisDeg);
+  model.off_axis_factor.push_back(1.0);
+  // Beyond the last bin measured nothing is known: the trusted field ends there.
+  model.max_off_axis_deg = out->off_axis.back().upper_deg;
+  for (const OffAxisBin& bin : out->off_axis) {
+    const double factor = std::max(bin.center_factor, bin.radius_factor);
+    if (factor > kTrustedFactor || bin.detection < kTrustedDetection) {
+      model.max_off_axis_deg = bin.off_axis_deg;
+      break;
+    }
+    // The row at the bin's far edge: sigma grows across it, and the factor holds at its worst.
+    model.off_axis_deg.push_back(bin.upper_deg);
+    model.off_axis_factor.push_back(factor);
+  }
+}
+
+}  // namespace
+
 NoiseCalibration FitNoiseCalibration(const Study& study, std::vector<NoiseSample> samples) {
   NoiseCalibration out;
   out.samples = std::move(samples);
@@ -245,7 +353,7 @@ NoiseCalibration FitNoiseCalibration(const Study& study, std::vector<NoiseSample
   // The table from outlines seen by colour; those seen mostly by brightness give its floor.
   std::vector<NoiseSample> by_colour;
   for (const NoiseSample& s : out.samples)
-    if (s.brightness_share < 0.5) by_colour.push_back(s);
+    if (s.brightness_share < 0.5 && s.off_axis_deg < kCoreOffAxisDeg) by_colour.push_back(s);
   out.bins = BinNoiseSamples(Normalised(by_colour, out.fitted));
   if (out.bins.empty()) {
     throw Error("no radius bin had 10 detections: calibrate with more samples, or check the "
@@ -261,26 +369,37 @@ NoiseCalibration FitNoiseCalibration(const Study& study, std::vector<NoiseSample
     out.fitted.sigma_radius_px.push_back(b.sigma_radius_px);
     out.fitted.bias_radius_px.push_back(b.bias_radius_px);
   }
-  out.detection = DetectionTable(out.samples);
+  out.fitted.min_radius_px = FitMinRadius(out.samples, study.imaging.noise_model.min_radius_px);
+  FitOffAxis(out.samples, &out);
+  // Balls beyond the trusted angle are dropped by the pipeline, and those below the smallest
+  // radius by the model: neither is missed by chance.
+  std::vector<NoiseSample> trusted;
+  for (const NoiseSample& s : out.samples) {
+    if (s.off_axis_deg <= out.fitted.max_off_axis_deg &&
+        s.true_radius_px >= out.fitted.min_radius_px) {
+      trusted.push_back(s);
+    }
+  }
+  out.detection = DetectionTable(trusted);
   out.fitted.detection_share.clear();
   out.fitted.detection_probability.clear();
   for (const DetectionBin& b : out.detection) {
     out.fitted.detection_share.push_back(b.distinct_share);
     out.fitted.detection_probability.push_back(b.detected);
   }
-  if (const auto b = BrightnessSigmas(out.samples, out.fitted, &out.brightness_samples)) {
+  if (const auto b = BrightnessSigmas(trusted, out.fitted, &out.brightness_samples)) {
     out.fitted.brightness_sigma_center_px = b->x();
     out.fitted.brightness_sigma_radius_px = b->y();
   }
-  out.contrast = ContrastTable(out.samples, out.fitted);
+  out.contrast = ContrastTable(trusted, out.fitted);
   return out;
 }
 
 namespace {
 
 constexpr const char* kNoiseShardHeader =
-    "sample,true_radius_px,contrast_dn,distinct_share,brightness_share,noise_dn,changes,found,"
-    "du_px,dv_px,dr_px";
+    "sample,true_radius_px,off_axis_deg,contrast_dn,distinct_share,brightness_share,noise_dn,"
+    "changes,found,du_px,dv_px,dr_px";
 
 }  // namespace
 
@@ -289,6 +408,7 @@ std::string NoiseShardTable(int first, const std::vector<NoiseSample>& samples) 
   for (size_t i = 0; i < samples.size(); ++i) {
     const NoiseSample& s = samples[i];
     csv.Int(first + static_cast<long long>(i)).Text(ExactNumber(s.true_radius_px));
+    csv.Text(ExactNumber(s.off_axis_deg));
     csv.Text(ExactNumber(s.contrast_dn)).Text(ExactNumber(s.distinct_share));
     csv.Text(ExactNumber(s.brightness_share)).Text(ExactNumber(s.noise_dn));
     csv.Int(s.changes ? 1 : 0).Int(s.found ? 1 : 0);
@@ -301,8 +421,8 @@ std::string NoiseShardTable(int first, const std::vector<NoiseSample>& samples) 
 std::vector<NoiseSample> MergeNoiseShards(const ShardSet& set, int samples) {
   set.RequireItems(samples, "the " + std::to_string(samples) + " samples of its options");
   std::vector<NoiseSample> out;
-  set.ForEachRow({"sample", "true_radius_px", "contrast_dn", "distinct_share", "brightness_share",
-                  "noise_dn", "changes", "found", "du_px", "dv_px", "dr_px"},
+  set.ForEachRow({"sample", "true_radius_px", "off_axis_deg", "contrast_dn", "distinct_share",
+                  "brightness_share", "noise_dn", "changes", "found", "du_px", "dv_px", "dr_px"},
                  [&](const CsvReader& csv, const std::vector<size_t>& c) {
                    const auto flag = [&](size_t column) {
                      const long long v = csv.Integer(column);
@@ -317,14 +437,15 @@ std::vector<NoiseSample> MergeNoiseShards(const ShardSet& set, int samples) {
                    }
                    NoiseSample& s = out.emplace_back();
                    s.true_radius_px = csv.Number(c[1]);
-                   s.contrast_dn = csv.Number(c[2]);
-                   s.distinct_share = csv.Number(c[3]);
-                   s.brightness_share = csv.Number(c[4]);
-                   s.noise_dn = csv.Number(c[5]);
-                   s.changes = flag(c[6]);
-                   s.found = flag(c[7]);
-                   s.center_error_px = Vec2(csv.Number(c[8]), csv.Number(c[9]));
-                   s.radius_error_px = csv.Number(c[10]);
+                   s.off_axis_deg = csv.Number(c[2]);
+                   s.contrast_dn = csv.Number(c[3]);
+                   s.distinct_share = csv.Number(c[4]);
+                   s.brightness_share = csv.Number(c[5]);
+                   s.noise_dn = csv.Number(c[6]);
+                   s.changes = flag(c[7]);
+                   s.found = flag(c[8]);
+                   s.center_error_px = Vec2(csv.Number(c[9]), csv.Number(c[10]));
+                   s.radius_error_px = csv.Number(c[11]);
                  });
   set.RequireAll(static_cast<std::int64_t>(out.size()), samples, "samples");
   return out;

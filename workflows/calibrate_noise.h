@@ -26,6 +26,7 @@ struct CalibrateNoiseOptions {
 
 struct NoiseSample {
   double true_radius_px = 0.0;
+  double off_axis_deg = 0.0;    // the ball's centre from the camera's optical axis
   double contrast_dn = 0.0;     // the model's, over the plant behind the outline
   double distinct_share = 1.0;  // of the outline, as the model sees it
   double brightness_share = 0.0;  // of that, told apart by brightness alone
@@ -62,9 +63,22 @@ struct DetectionBin {
   int samples = 0;
 };
 
+// One row of the off-axis table: the samples beyond the table's core angle whose angle off
+// the optical axis falls in a bin, their mean absolute error against the radius table's.
+struct OffAxisBin {
+  double off_axis_deg = 0.0;  // the bin's edges
+  double upper_deg = 0.0;
+  double center_factor = 1.0;
+  double radius_factor = 1.0;
+  double detection = 1.0;  // of the balls the detector had every chance at
+  int detected = 0;
+  int samples = 0;
+};
+
 struct NoiseCalibration {
   std::vector<NoiseSample> samples;
   std::vector<NoiseBin> bins;  // of the errors brought to the reference contrast and noise
+  std::vector<OffAxisBin> off_axis;  // empty when every sample lies within the core angle
   std::vector<ContrastBin> contrast;
   std::vector<DetectionBin> detection;
   int brightness_samples = 0;  // measured with most of the outline by brightness alone

@@ -31,10 +31,13 @@ std::string NoiseModelYaml(NoiseModel fitted) {
 
 void WriteNoiseCalibration(OutputDir& out, const Study& study, const CalibrateNoiseOptions& options,
                            const NoiseCalibration& c, bool quiet) {
-  CsvWriter raw("sample,true_radius_px,contrast_dn,distinct_share,noise_dn,detected,du_px,dv_px,dr_px");
+  CsvWriter raw(
+      "sample,true_radius_px,off_axis_deg,contrast_dn,distinct_share,noise_dn,detected,du_px,dv_px,"
+      "dr_px");
   for (size_t i = 0; i < c.samples.size(); ++i) {
     const NoiseSample& s = c.samples[i];
-    raw.Int(static_cast<long long>(i)).Fixed(s.true_radius_px, 4).Fixed(s.contrast_dn, 2);
+    raw.Int(static_cast<long long>(i)).Fixed(s.true_radius_px, 4).Fixed(s.off_axis_deg, 2);
+    raw.Fixed(s.contrast_dn, 2);
     raw.Fixed(s.distinct_share, 3).Fixed(s.noise_dn, 2).Int(s.found ? 1 : 0);
     if (s.found) {
       raw.Fixed(s.center_error_px.x(), 4).Fixed(s.center_error_px.y(), 4);
@@ -71,6 +74,22 @@ void WriteNoiseCalibration(OutputDir& out, const Study& study, const CalibrateNo
     detection.Fixed(b.distinct_share, 3).Fixed(b.detected, 3).Int(b.samples).EndRow();
   }
   out.WriteText("detection.csv", detection.str());
+  CsvWriter off_axis(
+      "off_axis_deg,upper_deg,center_factor,radius_factor,detection,detected,samples");
+  nlohmann::json off_axis_rows = nlohmann::json::array();
+  for (const OffAxisBin& b : c.off_axis) {
+    off_axis.Fixed(b.off_axis_deg, 1).Fixed(b.upper_deg, 1).Fixed(b.center_factor, 3);
+    off_axis.Fixed(b.radius_factor, 3).Fixed(b.detection, 3).Int(b.detected).Int(b.samples);
+    off_axis.EndRow();
+    off_axis_rows.push_back({{"off_axis_deg", b.off_axis_deg},
+                             {"upper_deg", b.upper_deg},
+                             {"center_factor", b.center_factor},
+                             {"radius_factor", b.radius_factor},
+                             {"detection", b.detection},
+                             {"detected", b.detected},
+                             {"samples", b.samples}});
+  }
+  out.WriteText("off_axis.csv", off_axis.str());
   out.WriteText("noise_model.yaml", NoiseModelYaml(c.fitted));
   nlohmann::json summary;
   summary["command"] = "calibrate-noise";
@@ -81,6 +100,8 @@ void WriteNoiseCalibration(OutputDir& out, const Study& study, const CalibrateNo
   summary["rows"] = rows;
   summary["reference_contrast_dn"] = c.fitted.reference_contrast_dn;
   summary["reference_noise_dn"] = c.fitted.reference_noise_dn;
+  summary["off_axis"] = off_axis_rows;
+  summary["max_off_axis_deg"] = c.fitted.max_off_axis_deg;
   summary["brightness_samples"] = c.brightness_samples;
   summary["brightness_sigma_px"] = {{"center", c.fitted.brightness_sigma_center_px},
                                     {"radius", c.fitted.brightness_sigma_radius_px}};
@@ -95,6 +116,18 @@ void WriteNoiseCalibration(OutputDir& out, const Study& study, const CalibrateNo
                         c.fitted.reference_contrast_dn, c.fitted.reference_noise_dn);
     for (const ContrastBin& b : c.contrast) {
       std::cout << Format(" %.0f DN %.2f", b.contrast_dn, b.measured_over_model);
+    }
+    if (!c.off_axis.empty()) {
+      std::cout << "\noff the axis, measured / table (centre, radius):";
+      for (const OffAxisBin& b : c.off_axis) {
+        std::cout << Format(" %.0f-%.0f deg %.2f, %.2f", b.off_axis_deg, b.upper_deg,
+                            b.center_factor, b.radius_factor);
+      }
+      std::cout << Format("; measured out to %.0f deg", c.fitted.max_off_axis_deg);
+    }
+    if (c.fitted.min_radius_px != study.imaging.noise_model.min_radius_px) {
+      std::cout << Format("\nballs smaller than %.2f px are not detected reliably",
+                          c.fitted.min_radius_px);
     }
     std::cout << Format("\n%d samples seen mostly by brightness: sigma %.4f px (centre), %.4f px "
                         "(radius) added\n",
