@@ -321,6 +321,8 @@ py::dict PyPlan(const PyStudy& s, int cameras, const py::object& aim, const std:
     vd["first_throw"] = v->first_throw;
     vd["predicted_total_error_mm"] = v->predicted_total_error_mm;
     vd["measured_total_error_mm"] = v->measured_total_error_mm;
+    vd["predicted_error_mm"] = v->predicted_error_mm;
+    vd["measured_error_mm"] = v->measured_error_mm;
     vd["predicted_lost_frames"] = v->predicted_lost_frames;
     vd["measured_lost_frames"] = v->measured_lost_frames;
     d["validation"] = vd;
@@ -335,6 +337,8 @@ py::dict PyPlan(const PyStudy& s, int cameras, const py::object& aim, const std:
     if (r.validation) {
       rd["measured_total_error_mm"] = r.validation->measured_total_error_mm;
       rd["predicted_total_error_mm"] = r.validation->predicted_total_error_mm;
+      rd["predicted_error_mm"] = r.validation->predicted_error_mm;
+      rd["measured_error_mm"] = r.validation->measured_error_mm;
       rd["measured_lost_frames"] = r.validation->measured_lost_frames;
     }
     rounds_list.append(rd);

@@ -32,6 +32,8 @@ PlanValidation ValidateCameras(const Study& study, const std::vector<CameraSpec>
   v.first_throw = first_throw;
   v.predicted_total_error_mm = p.total_mm;
   v.measured_total_error_mm = m.total_mm;
+  v.predicted_error_mm = ObservedObjective(predicted, 0.0, /*predicted=*/true).total_mm;
+  v.measured_error_mm = ObservedObjective(measured, 0.0).total_mm;
   v.measured_lost_frames = std::lround(m.lost_frames * n);
   v.predicted_lost_frames = std::lround(p.lost_frames * n);
   return v;
@@ -48,9 +50,8 @@ std::vector<Vec3> FlightLineStarts(const Trajectory& nominal) {
 
 bool Validates(const PlanValidation& v) {
   if (v.measured_lost_frames > 0) return false;
-  if (!(v.predicted_total_error_mm > 0)) return true;
-  const double ratio = v.measured_total_error_mm / v.predicted_total_error_mm;
-  return ratio >= kValidRatioLo && ratio <= kValidRatioHi;
+  if (!(v.predicted_error_mm > 0)) return true;
+  return v.Ratio() >= kValidRatioLo && v.Ratio() <= kValidRatioHi;
 }
 
 namespace {

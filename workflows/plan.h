@@ -35,10 +35,16 @@ struct PlanOptions {
 struct PlanValidation {
   int throws = 0;
   int first_throw = 0;
-  double predicted_total_error_mm = 0.0;  // the analytic model
+  double predicted_total_error_mm = 0.0;  // the analytic model, expected lost frames penalised
   double measured_total_error_mm = 0.0;   // the image pipeline, lost frames penalised
+  // The same without the penalties: the errors of the frames reconstructed, which the model's
+  // accuracy is judged by (lost frames are counted on their own). A frame the model expects to
+  // lose once in 500 throws costs 2 mm of penalty per throw: no measure of 20 throws.
+  double predicted_error_mm = 0.0;
+  double measured_error_mm = 0.0;
   long predicted_lost_frames = 0;
   long measured_lost_frames = 0;
+  double Ratio() const { return measured_error_mm / predicted_error_mm; }  // measured / predicted
 };
 
 // One search and its validation.

@@ -44,16 +44,15 @@ void PrintPlan(const PlanResult& plan) {
     if (plan.rounds.size() < 2 || !r.validation) continue;
     std::cout << Format("round %d (view margin %.0f px): %.2f mm predicted, %.2f mm through the "
                         "image pipeline, %ld lost frames on %d fresh throws: %s\n",
-                        r.round, r.view_margin_px, r.validation->predicted_total_error_mm,
-                        r.validation->measured_total_error_mm, r.validation->measured_lost_frames,
+                        r.round, r.view_margin_px, r.validation->predicted_error_mm,
+                        r.validation->measured_error_mm, r.validation->measured_lost_frames,
                         r.validation->throws, r.validated ? "validates" : "does not validate");
   }
   if (const auto& v = plan.validation) {
     std::cout << Format(
         "validation on %d fresh throws: predicted %.2f mm, image pipeline %.2f mm (%ld lost "
         "frames)%s\n",
-        v->throws, v->predicted_total_error_mm, v->measured_total_error_mm,
-        v->measured_lost_frames,
+        v->throws, v->predicted_error_mm, v->measured_error_mm, v->measured_lost_frames,
         plan.rounds.size() > 1 && plan.validated
             ? Format(" in round %zu", plan.rounds.size()).c_str()
             : "");
@@ -76,7 +75,7 @@ int Run(const PlanArgs& a) {
                         "%.2f-%.2f with no lost frame); the best, written, loses %ld frames on %d "
                         "fresh throws with measured/predicted %.2f\n",
                         plan.rounds.size(), kValidRatioLo, kValidRatioHi, v.measured_lost_frames,
-                        v.throws, v.measured_total_error_mm / v.predicted_total_error_mm);
+                        v.throws, v.Ratio());
     return kExitNotValidated;
   }
   return 0;
@@ -128,6 +127,8 @@ void WritePlan(OutputDir& out, const Study& study, const PlanResult& plan) {
     if (r.validation) {
       j["predicted_total_error_mm"] = r.validation->predicted_total_error_mm;
       j["measured_total_error_mm"] = r.validation->measured_total_error_mm;
+      j["predicted_error_mm"] = r.validation->predicted_error_mm;
+      j["measured_error_mm"] = r.validation->measured_error_mm;
       j["measured_lost_frames"] = r.validation->measured_lost_frames;
       j["first_throw"] = r.validation->first_throw;
       j["throws"] = r.validation->throws;
@@ -181,6 +182,8 @@ void WritePlan(OutputDir& out, const Study& study, const PlanResult& plan) {
                              {"first_throw", v->first_throw},
                              {"predicted_total_error_mm", v->predicted_total_error_mm},
                              {"measured_total_error_mm", v->measured_total_error_mm},
+                             {"predicted_error_mm", v->predicted_error_mm},
+                             {"measured_error_mm", v->measured_error_mm},
                              {"measured_lost_frames", v->measured_lost_frames},
                              {"predicted_lost_frames", v->predicted_lost_frames}};
   }

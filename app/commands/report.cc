@@ -503,8 +503,8 @@ std::string PlanSection(Context& c, OutputDir& out) {
         "--global-evaluations 1500 --local-evaluations 600` (the quick-start command): " +
         std::to_string(plan.search.evaluations) + " evaluations, analytic total error " +
         Fixed(plan.search.total_error_mm, 2) + " mm. Checked through the image pipeline on " +
-        std::to_string(v.throws) + " fresh throws: " + Fixed(v.measured_total_error_mm, 2) +
-        " mm measured against " + Fixed(v.predicted_total_error_mm, 2) + " mm predicted, " +
+        std::to_string(v.throws) + " fresh throws: " + Fixed(v.measured_error_mm, 2) +
+        " mm measured against " + Fixed(v.predicted_error_mm, 2) + " mm predicted, " +
         std::to_string(v.measured_lost_frames) +
         " lost frames. The paper's best set, C1 + C3 + C4, is in Table 4.\n\n";
   md += t.Markdown() + "\n![scene from above](plan/scene-top.png)\n\n"
