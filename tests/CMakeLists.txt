@@ -66,3 +66,14 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release" AND Python_EXECUTABLE)
     TIMEOUT 300
     ENVIRONMENT "THROWCAM_EXE=$<TARGET_FILE:throwcam>;THROWCAM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
+
+# A 180-degree fisheye end to end (check-model, observe, plan, export), through the CLI.
+# Release only: the image pipeline at 1920 x 1200 is slow under the sanitizers, which cover
+# the lens model through the unit tests.
+if(CMAKE_BUILD_TYPE STREQUAL "Release" AND Python_EXECUTABLE)
+  add_test(NAME Lens.FisheyeEndToEnd
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/lens)
+  set_tests_properties(Lens.FisheyeEndToEnd PROPERTIES
+    TIMEOUT 600
+    ENVIRONMENT "THROWCAM_EXE=$<TARGET_FILE:throwcam>;THROWCAM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()
