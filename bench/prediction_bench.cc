@@ -7,7 +7,9 @@
 #include "core/random.h"
 #include "dynamics/cvode_integrator.h"
 #include "dynamics/flight_model.h"
+#include "imaging/error_model.h"
 #include "prediction/bilstm.h"
+#include "prediction/catch_filter.h"
 #include "prediction/knn_predictor.h"
 #include "prediction/physics_predictor.h"
 
@@ -89,6 +91,70 @@ void BM_PredictKnn(benchmark::State& state) {
   Run(state, p, data);
 }
 BENCHMARK(BM_PredictKnn)->Unit(benchmark::kMicrosecond);
+
+// The online filter (prediction/catch_filter.h) as the real-time path calls it: one frame set
+// of three cameras (the paper's C1, C3, C4; analytic measurements) into the update, and the
+// catch point with its covariance from the updated state.
+struct FilterFixture {
+  std::vector<Camera> cameras;
+  std::vector<double> t_s;
+  std::vector<std::vector<Measurement>> frames;
+
+  FilterFixture() {
+    SensorOptions sensor;
+    sensor.resolution_px = {752, 480};
+    sensor.pixel_pitch_m = 6e-6;
+    sensor.focal_length_m = 6e-3;
+    for (const Vec3& p : {Vec3(-0.2, -0.5, 0.1), Vec3(0.2, 2.9, 0.2), Vec3(0.1, 3.0, 0.4)}) {
+      Camera c;
+      c.intrinsics = Intrinsics::Ideal(sensor);
+      c.pose = CameraPose::LookAt(p, Vec3::Zero());
+      cameras.push_back(c);
+    }
+    const FlightPrior prior = Prior();
+    const AnalyticSensor analytic(cameras, NoiseModel{});
+    CvodeIntegrator integrator;
+    const Trajectory f = integrator.Fly(FlightModel::Make(prior.object, prior.environment,
+                                                          Vec3::Zero()),
+                                        Vec3::Zero(), Vec3(0, 10.9, 1.5), prior.capture);
+    Rng rng(9, 1);
+    for (size_t k = 0; k < f.position_m.size(); ++k) {
+      std::vector<Measurement> ms;
+      for (int c = 0; c < 3; ++c) {
+        ms.push_back(analytic.Measure(c, f.position_m[k], prior.object.radius_m, rng));
+      }
+      t_s.push_back(f.t_s[k]);
+      frames.push_back(ms);
+    }
+  }
+};
+
+void BM_CatchFilterUpdate(benchmark::State& state) {
+  const FilterFixture fx;
+  CatchFilter filter(fx.cameras, Prior());
+  for (int k = 0; k < 8; ++k) filter.Update(fx.t_s[static_cast<size_t>(k)], fx.frames[static_cast<size_t>(k)]);
+  const CatchFilter warm = filter;
+  size_t k = 8;
+  for (auto _ : state) {
+    if (k >= fx.frames.size()) {
+      state.PauseTiming();
+      filter = warm;
+      k = 8;
+      state.ResumeTiming();
+    }
+    benchmark::DoNotOptimize(filter.Update(fx.t_s[k], fx.frames[k]));
+    ++k;
+  }
+}
+BENCHMARK(BM_CatchFilterUpdate)->Unit(benchmark::kMicrosecond);
+
+void BM_CatchFilterCatchPoint(benchmark::State& state) {
+  const FilterFixture fx;
+  CatchFilter filter(fx.cameras, Prior());
+  for (int k = 0; k < 9; ++k) filter.Update(fx.t_s[static_cast<size_t>(k)], fx.frames[static_cast<size_t>(k)]);
+  for (auto _ : state) benchmark::DoNotOptimize(filter.Estimate());
+}
+BENCHMARK(BM_CatchFilterCatchPoint)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace throwcam

@@ -19,7 +19,7 @@ throwcam_add_test(planner_test
           planner/mounting_tolerance_test.cc
   DEPS throwcam::planner)
 throwcam_add_test(prediction_test
-  SOURCES prediction/predictors_test.cc
+  SOURCES prediction/predictors_test.cc prediction/catch_filter_test.cc
   DEPS throwcam::prediction)
 throwcam_add_test(bilstm_test
   SOURCES prediction/bilstm_test.cc

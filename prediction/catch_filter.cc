@@ -1,0 +1,297 @@
+#include "prediction/catch_filter.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "core/check.h"
+#include "imaging/reconstruction.h"
+#include "imaging/sphere_model.h"
+
+namespace throwcam {
+
+namespace {
+
+// Longest flight followed to the catch plane.
+constexpr double kMaxFlightS = 10.0;
+
+}  // namespace
+
+CatchFilter::CatchFilter(std::vector<Camera> cameras, const FlightPrior& prior,
+                         CatchFilterOptions options)
+    : cameras_(std::move(cameras)), prior_(prior), options_(options) {
+  THROWCAM_CHECK(options_.rk4_steps_per_frame >= 1 && options_.iterations >= 1 &&
+                     options_.catch_step_s > 0 && options_.process_accel_sigma >= 0,
+                 "catch filter options");
+  const FlightModel model = FlightModel::Make(prior_.object, prior_.environment, Vec3::Zero());
+  gravity_ = model.gravity_m_s2;
+  drag_prior_ = model.drag_per_m;
+  // C_d is uniform within +/- its jitter between throws: sd = half-width / sqrt(3). A floor
+  // of 2 % of the nominal keeps the drag a state the data can still move.
+  const double per_cd = prior_.object.drag_coefficient > 0
+                            ? model.drag_per_m / prior_.object.drag_coefficient
+                            : 0.0;
+  drag_prior_sd_ = std::max(per_cd * prior_.drag_jitter / std::sqrt(3.0), 0.02 * drag_prior_);
+}
+
+Vec7 CatchFilter::Derivative(const Vec7& x) const {
+  const Vec3 v = x.segment<3>(3);
+  Vec7 d = Vec7::Zero();
+  d.head<3>() = v;
+  d.segment<3>(3) = gravity_ - x[6] * v.norm() * v;
+  return d;
+}
+
+Mat7 CatchFilter::DerivativeJacobian(const Vec7& x) const {
+  const Vec3 v = x.segment<3>(3);
+  const double speed = v.norm();
+  Mat7 a = Mat7::Zero();
+  a.block<3, 3>(0, 3) = Mat3::Identity();
+  if (speed > 0) {
+    a.block<3, 3>(3, 3) = -x[6] * (speed * Mat3::Identity() + v * v.transpose() / speed);
+  }
+  a.block<3, 1>(3, 6) = -speed * v;
+  return a;
+}
+
+Vec7 CatchFilter::Propagate(const Vec7& x0, double dt, Mat7* transition) const {
+  const int steps =
+      std::max(1, static_cast<int>(std::ceil(std::abs(dt) * prior_.capture.fps *
+                                              options_.rk4_steps_per_frame - 1e-9)));
+  const double h = dt / steps;
+  Vec7 x = x0;
+  Mat7 phi = Mat7::Identity();
+  for (int s = 0; s < steps; ++s) {
+    const Vec7 k1 = Derivative(x);
+    const Vec7 x2 = x + 0.5 * h * k1;
+    const Vec7 k2 = Derivative(x2);
+    const Vec7 x3 = x + 0.5 * h * k2;
+    const Vec7 k3 = Derivative(x3);
+    const Vec7 x4 = x + h * k3;
+    const Vec7 k4 = Derivative(x4);
+    if (transition) {
+      const Mat7 p1 = DerivativeJacobian(x) * phi;
+      const Mat7 p2 = DerivativeJacobian(x2) * (phi + 0.5 * h * p1);
+      const Mat7 p3 = DerivativeJacobian(x3) * (phi + 0.5 * h * p2);
+      const Mat7 p4 = DerivativeJacobian(x4) * (phi + h * p3);
+      phi += h / 6.0 * (p1 + 2.0 * p2 + 2.0 * p3 + p4);
+    }
+    x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  }
+  if (transition) *transition = phi;
+  return x;
+}
+
+bool CatchFilter::Initialise(const Fix& fix) {
+  if (!first_) {
+    first_ = fix;
+    return false;
+  }
+  const Fix& a = *first_;
+  const double dt = fix.t_s - a.t_s;
+  if (!(dt > 0)) {
+    first_ = fix;  // the same instant again: start over from the later one
+    return false;
+  }
+  // The chord's velocity is the mean velocity between the fixes; the velocity at the second
+  // one is half a step of acceleration on (drag at the prior's k).
+  const Vec3 chord = (fix.position_m - a.position_m) / dt;
+  const Vec3 dv_dk = -0.5 * dt * chord.norm() * chord;
+  x_.head<3>() = fix.position_m;
+  x_.segment<3>(3) = chord + 0.5 * dt * (gravity_ - drag_prior_ * chord.norm() * chord);
+  x_[6] = drag_prior_;
+  p_.setZero();
+  p_.block<3, 3>(0, 0) = fix.covariance_m2;
+  p_.block<3, 3>(0, 3) = fix.covariance_m2 / dt;
+  p_.block<3, 3>(3, 0) = fix.covariance_m2 / dt;
+  const double var_k = drag_prior_sd_ * drag_prior_sd_;
+  p_.block<3, 3>(3, 3) = (a.covariance_m2 + fix.covariance_m2) / (dt * dt) +
+                         var_k * dv_dk * dv_dk.transpose();
+  p_.block<3, 1>(3, 6) = var_k * dv_dk;
+  p_.block<1, 3>(6, 3) = var_k * dv_dk.transpose();
+  p_(6, 6) = var_k;
+  // What the half-step leaves out (the change of the acceleration over the step), as the
+  // process noise of one step.
+  const double q = options_.process_accel_sigma * options_.process_accel_sigma;
+  p_.block<3, 3>(3, 3) += q * dt * Mat3::Identity();
+  t_s_ = fix.t_s;
+  initialised_ = true;
+  frames_used_ = 2;
+  return true;
+}
+
+void CatchFilter::Predict(double t_s) {
+  const double dt = t_s - t_s_;
+  if (dt == 0) return;
+  Mat7 phi;
+  x_ = Propagate(x_, dt, &phi);
+  const double q = options_.process_accel_sigma * options_.process_accel_sigma;
+  const double a = std::abs(dt);
+  Mat7 noise = Mat7::Zero();
+  noise.block<3, 3>(0, 0) = q * a * a * a / 3.0 * Mat3::Identity();
+  noise.block<3, 3>(0, 3) = q * a * a / 2.0 * Mat3::Identity() * (dt > 0 ? 1.0 : -1.0);
+  noise.block<3, 3>(3, 0) = noise.block<3, 3>(0, 3);
+  noise.block<3, 3>(3, 3) = q * a * Mat3::Identity();
+  p_ = phi * p_ * phi.transpose() + noise;
+  t_s_ = t_s;
+}
+
+bool CatchFilter::Update(double t_s, const std::vector<Measurement>& measurements) {
+  struct Seen {
+    const Camera* camera;
+    Measurement ideal;
+    Mat3 r;  // covariance of (u, v, r) in ideal pixels
+  };
+  std::vector<Seen> seen;
+  for (const Measurement& m : measurements) {
+    if (!m.visible || m.touches_border || !(m.sigma_center_px > 0) || !(m.sigma_radius_px > 0)) {
+      continue;
+    }
+    THROWCAM_CHECK(m.camera >= 0 && m.camera < static_cast<int>(cameras_.size()),
+                   "measurement of camera", m.camera, "of", cameras_.size());
+    const Camera& c = cameras_[static_cast<size_t>(m.camera)];
+    const Measurement ideal = ToIdealPixels(c, m);
+    seen.push_back({&c, ideal, MeasurementWeight(c, ideal).inverse()});
+  }
+  if (seen.empty()) return false;
+  if (!initialised_) {
+    const Reconstruction r = ReconstructFused(cameras_, measurements, prior_.object.radius_m);
+    if (!r.ok()) return false;
+    return Initialise({t_s, r.position_m, r.covariance_m2});
+  }
+  Predict(t_s);
+  const Vec7 prior_x = x_;
+  const Mat7 prior_p = p_;
+  // Gate once, at the prediction: a camera whose innovation is a gross error is left out.
+  std::vector<const Seen*> used;
+  for (const Seen& s : seen) {
+    Mat3 j;
+    const auto h = PredictSphere(*s.camera, prior_x.head<3>(), prior_.object.radius_m, &j);
+    if (!h) continue;
+    const Vec3 innovation(s.ideal.center_px.x() - h->center_px.x(),
+                          s.ideal.center_px.y() - h->center_px.y(),
+                          s.ideal.radius_px - h->radius_px);
+    const Mat3 cov = j * prior_p.block<3, 3>(0, 0) * j.transpose() + s.r;
+    if (innovation.dot(cov.ldlt().solve(innovation)) > options_.outlier_chi2) continue;
+    used.push_back(&s);
+  }
+  if (used.empty()) return false;
+  const auto n = static_cast<Eigen::Index>(3 * used.size());
+  Eigen::MatrixXd h_mat(n, 7), r_mat = Eigen::MatrixXd::Zero(n, n), k_gain;
+  Eigen::VectorXd residual(n);
+  Vec7 x = prior_x;
+  for (int iter = 0; iter < options_.iterations; ++iter) {
+    h_mat.setZero();
+    bool ok = true;
+    for (size_t i = 0; i < used.size(); ++i) {
+      const Seen& s = *used[i];
+      Mat3 j;
+      const auto h = PredictSphere(*s.camera, x.head<3>(), prior_.object.radius_m, &j);
+      if (!h) {
+        ok = false;
+        break;
+      }
+      const auto row = static_cast<Eigen::Index>(3 * i);
+      h_mat.block<3, 3>(row, 0) = j;
+      r_mat.block<3, 3>(row, row) = s.r;
+      residual.segment<3>(row) = Vec3(s.ideal.center_px.x() - h->center_px.x(),
+                                      s.ideal.center_px.y() - h->center_px.y(),
+                                      s.ideal.radius_px - h->radius_px);
+    }
+    if (!ok) break;
+    // Iterated EKF: x = x^- + K (z - h(x_i) - H (x^- - x_i)).
+    residual -= h_mat * (prior_x - x);
+    const Eigen::MatrixXd s_mat = h_mat * prior_p * h_mat.transpose() + r_mat;
+    k_gain = prior_p * h_mat.transpose() * s_mat.ldlt().solve(Eigen::MatrixXd::Identity(n, n));
+    const Vec7 next = prior_x + k_gain * residual;
+    const double step = (next - x).head<3>().norm();
+    x = next;
+    if (step < 1e-9) break;
+  }
+  if (k_gain.size() == 0) return false;
+  // Joseph form: symmetric and positive whatever the gain's rounding.
+  const Mat7 i_kh = Mat7::Identity() - k_gain * h_mat;
+  p_ = i_kh * prior_p * i_kh.transpose() + k_gain * r_mat * k_gain.transpose();
+  x_ = x;
+  ++frames_used_;
+  return true;
+}
+
+bool CatchFilter::UpdatePosition(double t_s, const Vec3& position_m, const Mat3& covariance_m2) {
+  if (!initialised_) return Initialise({t_s, position_m, covariance_m2});
+  Predict(t_s);
+  Eigen::Matrix<double, 3, 7> h = Eigen::Matrix<double, 3, 7>::Zero();
+  h.leftCols<3>() = Mat3::Identity();
+  const Mat3 s = p_.block<3, 3>(0, 0) + covariance_m2;
+  const Eigen::Matrix<double, 7, 3> k = p_.leftCols<3>() * s.inverse();
+  x_ += k * (position_m - x_.head<3>());
+  const Mat7 i_kh = Mat7::Identity() - k * h;
+  p_ = i_kh * p_ * i_kh.transpose() + k * covariance_m2 * k.transpose();
+  ++frames_used_;
+  return true;
+}
+
+CatchEstimate CatchFilter::Estimate() const {
+  THROWCAM_CHECK(initialised_, "the catch filter has no estimate before two frames");
+  CatchEstimate e = CatchFrom(t_s_, x_, p_);
+  e.frames_used = frames_used_;
+  return e;
+}
+
+CatchEstimate CatchFilter::CatchFrom(double t_s, const Vec7& x0, const Mat7& p0) const {
+  CatchEstimate e;
+  e.t_s = t_s;
+  e.state = x0;
+  e.covariance = p0;
+  const double plane = prior_.capture.catch_plane_y_m;
+  if (!(x0[1] < plane)) return e;
+  // Fly on, the transition alongside, to the step that crosses the plane; then the crossing
+  // inside it by the secant method on the step's length.
+  Vec7 x = x0;
+  Mat7 phi = Mat7::Identity();
+  double t = 0;
+  const double h = options_.catch_step_s;
+  while (t < kMaxFlightS) {
+    Mat7 step_phi;
+    const Vec7 next = Propagate(x, h, &step_phi);
+    if (next[1] >= plane) {
+      double lo = 0, hi = h, f_lo = x[1] - plane, f_hi = next[1] - plane;
+      double tau = h;
+      for (int iter = 0; iter < 30 && hi - lo > 1e-12; ++iter) {
+        tau = lo - f_lo * (hi - lo) / (f_hi - f_lo);
+        const double f = Propagate(x, tau, nullptr)[1] - plane;
+        if (std::abs(f) < 1e-13) break;
+        if (f < 0) {
+          lo = tau;
+          f_lo = f;
+        } else {
+          hi = tau;
+          f_hi = f;
+        }
+      }
+      Mat7 last_phi;
+      const Vec7 at = Propagate(x, tau, &last_phi);
+      phi = last_phi * phi;
+      t += tau;
+      // c = p(t*) with p_y(t*) = plane: dc/dx = Phi_p - v (e_y^T Phi_p) / v_y.
+      const Vec3 v = at.segment<3>(3);
+      if (!(v.y() > 0)) return e;
+      const Eigen::Matrix<double, 1, 7> dt_dx = -phi.row(1) / v.y();
+      const Eigen::Matrix<double, 3, 7> g = phi.topRows<3>() + v * dt_dx;
+      e.catch_m = at.head<3>();
+      e.catch_m->y() = plane;
+      e.catch_covariance_m2 = g * p0 * g.transpose();
+      e.catch_covariance_m2.row(1).setZero();
+      e.catch_covariance_m2.col(1).setZero();
+      e.catch_t_s = t_s + t;
+      e.catch_t_variance_s2 = (dt_dx * p0 * dt_dx.transpose())(0, 0);
+      return e;
+    }
+    phi = step_phi * phi;
+    x = next;
+    t += h;
+    if (!(x[4] > 0)) return e;  // flying away from the plane
+  }
+  return e;
+}
+
+}  // namespace throwcam

@@ -1,0 +1,200 @@
+// The online catch-point filter: its flight model against a tight-tolerance CVODE flight and
+// its transition matrix against central differences; and its consistency (NEES within the
+// chi-square 95 % bounds) on throws of the paper's scene watched by C1, C3 and C4 through the
+// analytic sensor, with drag that varies between throws and frames that cameras miss.
+#include "prediction/catch_filter.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "core/random.h"
+#include "dynamics/cvode_integrator.h"
+#include "imaging/error_model.h"
+#include "imaging/reconstruction.h"
+
+namespace throwcam {
+namespace {
+
+constexpr double kCd = 0.45;
+constexpr double kCdJitter = 0.10;
+
+FlightPrior Prior() {
+  FlightPrior p;
+  p.object.drag_coefficient = kCd;
+  p.capture.frames = 17;
+  p.capture.catch_plane_y_m = 2.9;
+  p.drag_jitter = kCdJitter;
+  return p;
+}
+
+std::vector<Camera> PaperCameras() {
+  SensorOptions sensor;
+  sensor.resolution_px = {752, 480};
+  sensor.pixel_pitch_m = 6e-6;
+  sensor.focal_length_m = 6e-3;
+  std::vector<Camera> out;
+  for (const Vec3& p : {Vec3(-0.2, -0.5, 0.1), Vec3(0.2, 2.9, 0.2), Vec3(0.1, 3.0, 0.4)}) {
+    Camera c;
+    c.intrinsics = Intrinsics::Ideal(sensor);
+    c.pose = CameraPose::LookAt(p, Vec3::Zero());
+    out.push_back(c);
+  }
+  return out;
+}
+
+double DragPerM(double c_d) {
+  ObjectProperties o = Prior().object;
+  o.drag_coefficient = c_d;
+  return FlightModel::Make(o, Environment{}, Vec3::Zero()).drag_per_m;
+}
+
+TEST(CatchFilter, FliesAsATightCvodeFlightAndItsTransitionIsTheFiniteDifferences) {
+  const CatchFilter filter(PaperCameras(), Prior());
+  Vec7 x;
+  x << 0.01, 0.2, 0.05, 0.3, 10.8, 1.4, DragPerM(0.5);
+  CvodeOptions tight;
+  tight.relative_tolerance = tight.absolute_tolerance = 1e-12;
+  CvodeIntegrator cvode(tight);
+  ObjectProperties o = Prior().object;
+  o.drag_coefficient = 0.5;
+  CaptureOptions capture = Prior().capture;
+  capture.catch_plane_y_m = 100;
+  const Trajectory t = cvode.Fly(FlightModel::Make(o, Environment{}, Vec3::Zero()),
+                                 x.head<3>(), x.segment<3>(3), capture, false);
+  for (int k = 1; k < 17; ++k) {
+    const Vec7 y = filter.Propagate(x, k / 60.0, nullptr);
+    EXPECT_LT((y.head<3>() - t.position_m[static_cast<size_t>(k)]).norm(), 1e-8) << k;
+    EXPECT_LT((y.segment<3>(3) - t.velocity_m_s[static_cast<size_t>(k)]).norm(), 1e-8) << k;
+  }
+  // The catch point, flown on by the filter's own steps, is CVODE's crossing of the plane.
+  CaptureOptions to_plane = Prior().capture;
+  to_plane.frames = 1000;
+  const Trajectory c =
+      cvode.Fly(FlightModel::Make(o, Environment{}, Vec3::Zero()), x.head<3>(), x.segment<3>(3),
+                to_plane);
+  const CatchEstimate e = filter.CatchFrom(0.0, x, Mat7::Identity());
+  ASSERT_TRUE(c.catch_event && e.catch_m);
+  EXPECT_LT((*e.catch_m - c.catch_event->position_m).norm(), 1e-7);
+  EXPECT_NEAR(e.catch_t_s, c.catch_event->t_s, 1e-9);
+  Mat7 phi;
+  filter.Propagate(x, 0.1, &phi);
+  for (int j = 0; j < 7; ++j) {
+    const double h = j == 6 ? 1e-6 : 1e-5;
+    Vec7 dx = Vec7::Zero();
+    dx[j] = h;
+    const Vec7 d = (filter.Propagate(x + dx, 0.1, nullptr) - filter.Propagate(x - dx, 0.1, nullptr)) /
+                   (2 * h);
+    EXPECT_LT((phi.col(j) - d).norm(), 1e-6 * std::max(1.0, d.norm())) << j;
+  }
+}
+
+struct FilterRun {
+  std::vector<double> catch_nees;  // per throw at the checked frame, 2 dof (x, z)
+  std::vector<double> state_nees;  // 7 dof
+  double early_error_mm = 0, late_error_mm = 0;
+  int throws = 0;
+};
+
+// Throws with launch and drag jitter; the filter fed frame by frame. `miss` drops each
+// camera's frame with that probability; `positions` feeds fused reconstructions instead.
+FilterRun Simulate(int throws, double miss, bool positions, int checked_frame) {
+  const FlightPrior prior = Prior();
+  const std::vector<Camera> cameras = PaperCameras();
+  const AnalyticSensor sensor(cameras, NoiseModel{});
+  CvodeIntegrator cvode;
+  FilterRun run;
+  Rng rng(77, 3);
+  for (int i = 0; i < throws; ++i) {
+    const double speed = 11.0 + rng.Symmetric(0.3);
+    const double az = DegToRad(rng.Symmetric(2.0));
+    const double inc = DegToRad(8.0 + rng.Symmetric(2.0));
+    const Vec3 v0 = speed * Vec3(std::sin(az) * std::cos(inc), std::cos(az) * std::cos(inc),
+                                 std::sin(inc));
+    const double c_d = kCd + rng.Symmetric(kCdJitter);
+    ObjectProperties o = prior.object;
+    o.drag_coefficient = c_d;
+    const FlightModel model = FlightModel::Make(o, prior.environment, Vec3::Zero());
+    const Trajectory t = cvode.Fly(model, Vec3::Zero(), v0, prior.capture);
+    if (!t.catch_event || t.position_m.size() <= static_cast<size_t>(checked_frame)) continue;
+    CatchFilter filter(cameras, prior);
+    for (size_t k = 0; k < t.position_m.size(); ++k) {
+      std::vector<Measurement> ms;
+      for (int c = 0; c < 3; ++c) {
+        Measurement m = sensor.Measure(c, t.position_m[k], o.radius_m, rng);
+        if (rng.Uniform(0, 1) < miss) m.visible = false;
+        ms.push_back(m);
+      }
+      if (positions) {
+        const Reconstruction r = ReconstructFused(cameras, ms, o.radius_m);
+        if (r.ok()) filter.UpdatePosition(t.t_s[k], r.position_m, r.covariance_m2);
+      } else {
+        filter.Update(t.t_s[k], ms);
+      }
+      if (!filter.initialised()) continue;
+      const CatchEstimate e = filter.Estimate();
+      if (!e.catch_m) continue;
+      const Vec3 err = *e.catch_m - t.catch_event->position_m;
+      if (static_cast<int>(k) == 4) run.early_error_mm += 1000 * err.norm();
+      if (static_cast<int>(k) == 12) run.late_error_mm += 1000 * err.norm();
+      if (static_cast<int>(k) != checked_frame) continue;
+      Eigen::Matrix2d c2;
+      c2 << e.catch_covariance_m2(0, 0), e.catch_covariance_m2(0, 2), e.catch_covariance_m2(2, 0),
+          e.catch_covariance_m2(2, 2);
+      const Eigen::Vector2d e2(err.x(), err.z());
+      run.catch_nees.push_back(e2.dot(c2.ldlt().solve(e2)));
+      Vec7 truth;
+      truth << t.position_m[k], t.velocity_m_s[k], model.drag_per_m;
+      const Vec7 de = e.state - truth;
+      run.state_nees.push_back(de.dot(e.covariance.ldlt().solve(de)));
+    }
+    ++run.throws;
+  }
+  run.early_error_mm /= run.throws;
+  run.late_error_mm /= run.throws;
+  return run;
+}
+
+// Share of values within the chi-square two-sided 95 % interval.
+double WithinBounds(const std::vector<double>& v, double lo, double hi) {
+  int n = 0;
+  for (double x : v) n += x >= lo && x <= hi;
+  return static_cast<double>(n) / static_cast<double>(v.size());
+}
+
+// chi2 with 2 dof: [0.0506, 7.378]; with 7 dof: [1.690, 16.013].
+TEST(CatchFilter, IsConsistentOnCameraMeasurementsWithDragThatVaries) {
+  for (int frame : {6, 12}) {
+    const FilterRun r = Simulate(300, 0.0, false, frame);
+    ASSERT_GT(r.catch_nees.size(), 280u);
+    EXPECT_GE(WithinBounds(r.catch_nees, 0.0506, 7.378), 0.90) << "frame " << frame;
+    EXPECT_GE(WithinBounds(r.state_nees, 1.690, 16.013), 0.90) << "frame " << frame;
+  }
+}
+
+TEST(CatchFilter, StaysConsistentWhenCamerasMissFramesAndOnReconstructedPositions) {
+  const FilterRun missing = Simulate(200, 0.2, false, 10);
+  EXPECT_GE(WithinBounds(missing.catch_nees, 0.0506, 7.378), 0.90);
+  const FilterRun positions = Simulate(200, 0.0, true, 10);
+  EXPECT_GE(WithinBounds(positions.catch_nees, 0.0506, 7.378), 0.90);
+}
+
+TEST(CatchFilter, TheCatchPointSharpensFrameByFrame) {
+  const FilterRun r = Simulate(100, 0.0, false, 12);
+  EXPECT_LT(r.late_error_mm, 0.5 * r.early_error_mm);
+  EXPECT_LT(r.late_error_mm, 2.0);  // mm, three cameras at 60 fps
+}
+
+TEST(CatchFilter, WaitsForTwoReconstructableFrames) {
+  CatchFilter filter(PaperCameras(), Prior());
+  EXPECT_FALSE(filter.Update(0.0, {}));
+  EXPECT_FALSE(filter.initialised());
+  EXPECT_FALSE(filter.UpdatePosition(0.0, Vec3::Zero(), 1e-8 * Mat3::Identity()));
+  EXPECT_TRUE(filter.UpdatePosition(1 / 60.0, Vec3(0, 0.18, 0.02), 1e-8 * Mat3::Identity()));
+  EXPECT_TRUE(filter.initialised());
+  EXPECT_EQ(filter.Estimate().frames_used, 2);
+}
+
+}  // namespace
+}  // namespace throwcam
