@@ -294,4 +294,26 @@ CatchEstimate CatchFilter::CatchFrom(double t_s, const Vec7& x0, const Mat7& p0)
   return e;
 }
 
+CatchFilter EkfPredictor::Run(const ObservedTrack& o) const {
+  CatchFilter filter({}, prior_, options_);
+  for (int k = 0; k < o.frames(); ++k) {
+    const auto i = static_cast<size_t>(k);
+    // Without a sigma the dataset's noise is unknown: a millimetre, loosely.
+    const double sigma = i < o.sigma_m.size() && o.sigma_m[i] > 0 ? o.sigma_m[i] : 1e-3;
+    filter.UpdatePosition(o.t_s[i], o.position_m[i], sigma * sigma * Mat3::Identity());
+  }
+  return filter;
+}
+
+PredictedTrack EkfPredictor::Predict(const ObservedTrack& o,
+                                     const std::vector<double>& future_t_s) const {
+  const CatchFilter filter = Run(o);
+  THROWCAM_CHECK(filter.initialised(), "the ekf needs two observed frames, got", o.frames());
+  const CatchEstimate e = filter.Estimate();
+  PredictedTrack out;
+  for (double t : future_t_s) out.future_m.push_back(filter.Propagate(e.state, t - e.t_s, nullptr).head<3>());
+  out.catch_m = e.catch_m;
+  return out;
+}
+
 }  // namespace throwcam

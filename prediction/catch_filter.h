@@ -98,4 +98,21 @@ class CatchFilter {
   int frames_used_ = 0;
 };
 
+// The filter as a predictor of the dataset's kind (observed reconstructed positions, their
+// per-axis sigma): fed frame by frame, then flown on to the future frames and the plane.
+class EkfPredictor : public Predictor {
+ public:
+  EkfPredictor(FlightPrior prior, CatchFilterOptions options = {})
+      : prior_(std::move(prior)), options_(options) {}
+  std::string name() const override { return "ekf"; }
+  PredictedTrack Predict(const ObservedTrack& observed,
+                         const std::vector<double>& future_t_s) const override;
+  // The filter after the observed frames (initialised when two had a position).
+  CatchFilter Run(const ObservedTrack& observed) const;
+
+ private:
+  FlightPrior prior_;
+  CatchFilterOptions options_;
+};
+
 }  // namespace throwcam

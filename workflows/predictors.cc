@@ -1,5 +1,6 @@
 #include "workflows/predictors.h"
 
+#include "prediction/catch_filter.h"
 #include "prediction/knn_predictor.h"
 #include "prediction/physics_predictor.h"
 #include "workflows/dataset.h"
@@ -39,6 +40,9 @@ PredictorSet MakePredictors(const std::vector<ModelKind>& kinds, const Study& st
       }
       case ModelKind::kPhysics:
         p = std::make_unique<PhysicsPredictor>(FlightPriorOf(study), study.prediction.physics);
+        break;
+      case ModelKind::kEkf:
+        p = std::make_unique<EkfPredictor>(FlightPriorOf(study));
         break;
       case ModelKind::kParabola:
         p = std::make_unique<ParabolaPredictor>(FlightPriorOf(study));

@@ -19,15 +19,16 @@
 
 namespace throwcam {
 
-enum class ModelKind { kBilstm, kPhysics, kParabola, kKnn, kMean };
+enum class ModelKind { kBilstm, kPhysics, kParabola, kKnn, kMean, kEkf };
 template <>
 struct EnumNames<ModelKind> {
-  static constexpr std::array<std::pair<ModelKind, std::string_view>, 5> kNames = {
+  static constexpr std::array<std::pair<ModelKind, std::string_view>, 6> kNames = {
       {{ModelKind::kBilstm, "bilstm"},
        {ModelKind::kPhysics, "physics"},
        {ModelKind::kParabola, "parabola"},
        {ModelKind::kKnn, "knn"},
-       {ModelKind::kMean, "mean"}}};
+       {ModelKind::kMean, "mean"},
+       {ModelKind::kEkf, "ekf"}}};
 };
 
 // Whether a model needs a trained model file or a dataset to be built.

@@ -196,5 +196,44 @@ TEST(CatchFilter, WaitsForTwoReconstructableFrames) {
   EXPECT_EQ(filter.Estimate().frames_used, 2);
 }
 
+// As a predictor of the dataset's kind: 12 observed positions (0.3 mm noise) of throws whose
+// drag varies; the future frames and the catch point within a millimetre, as the physics
+// predictor (the batch fit of the same model) gives them.
+TEST(CatchFilter, PredictsTheDatasetsFutureFramesAsThePhysicsPredictor) {
+  const FlightPrior prior = Prior();
+  const EkfPredictor ekf(prior);
+  const PhysicsPredictor physics(prior, PhysicsOptions{});
+  CvodeIntegrator cvode;
+  Rng rng(5, 1);
+  double ekf_sq = 0, physics_sq = 0;
+  int n = 0;
+  for (int i = 0; i < 40; ++i) {
+    ObjectProperties o = prior.object;
+    o.drag_coefficient = kCd + rng.Symmetric(kCdJitter);
+    const Trajectory t = cvode.Fly(FlightModel::Make(o, prior.environment, Vec3::Zero()),
+                                   Vec3::Zero(), Vec3(rng.Symmetric(0.3), 10.9, 1.5), prior.capture);
+    ASSERT_GE(t.position_m.size(), 17u);
+    ObservedTrack observed;
+    for (size_t k = 0; k < 12; ++k) {
+      observed.t_s.push_back(t.t_s[k]);
+      observed.position_m.push_back(t.position_m[k] +
+                                    3e-4 * Vec3(rng.Normal(), rng.Normal(), rng.Normal()));
+      observed.sigma_m.push_back(3e-4);
+    }
+    const std::vector<double> future(t.t_s.begin() + 12, t.t_s.begin() + 17);
+    const PredictedTrack a = ekf.Predict(observed, future);
+    const PredictedTrack b = physics.Predict(observed, future);
+    ASSERT_EQ(a.future_m.size(), 5u);
+    ASSERT_TRUE(a.catch_m && t.catch_event);
+    EXPECT_LT((*a.catch_m - t.catch_event->position_m).norm(), 3e-3);
+    ekf_sq += (a.future_m.back() - t.position_m[16]).squaredNorm();
+    physics_sq += (b.future_m.back() - t.position_m[16]).squaredNorm();
+    ++n;
+  }
+  const double ekf_rms = std::sqrt(ekf_sq / n), physics_rms = std::sqrt(physics_sq / n);
+  EXPECT_LT(ekf_rms, 1e-3);
+  EXPECT_LT(ekf_rms, 1.25 * physics_rms) << ekf_rms << " " << physics_rms;
+}
+
 }  // namespace
 }  // namespace throwcam
