@@ -194,7 +194,7 @@ int RunTrain(const TrainArgs& a) {
 struct EvaluateArgs {
   StudyArgs study;
   std::string dataset, model;
-  std::string models = "bilstm,physics,parabola,knn,mean";
+  std::string models = "bilstm,physics,ekf,parabola,knn,mean";
 };
 
 int RunEvaluate(const EvaluateArgs& a) {
@@ -228,7 +228,7 @@ int RunEvaluate(const EvaluateArgs& a) {
 struct PredictArgs {
   StudyArgs study;
   std::string observed, model, dataset;
-  std::string models = "physics";
+  std::string models = "physics,ekf";
 };
 
 int RunPredict(const PredictArgs& a) {

@@ -628,7 +628,8 @@ RegimeRun RunRegime(Context& c, const std::string& regime, OutputDir& out) {
   r.training = training.result;
   start = Clock::now();
   const std::vector<ModelKind> kinds = {ModelKind::kBilstm, ModelKind::kPhysics,
-                                        ModelKind::kParabola, ModelKind::kKnn, ModelKind::kMean};
+                                        ModelKind::kEkf,    ModelKind::kParabola,
+                                        ModelKind::kKnn,    ModelKind::kMean};
   const PredictorSet predictors = MakePredictors(kinds, study, &build.data, std::move(training.model));
   r.evaluation = EvaluatePredictors(study, build.data, predictors);
   RunFolder(out, "evaluate-" + regime, [&](OutputDir& run) {
@@ -659,6 +660,7 @@ void Fig24(OutputDir& out, const std::string& data) {
       "set key outside right top\nplot ";
   const std::map<std::string, std::string> colour = {{"bilstm", "#7b2cbf"},
                                                       {"physics", "#2a9d8f"},
+                                                      {"ekf", "#f4a261"},
                                                       {"parabola", "#e76f51"},
                                                       {"knn", "#264653"},
                                                       {"mean", "#8d99ae"}};

@@ -61,10 +61,10 @@ TEST_F(PredictionCommands, DatasetTrainEvaluatePredict) {
                   (work_ / "eval").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto metrics = ReadCsv(work_ / "eval" / "metrics.csv");
-  EXPECT_EQ(metrics.size(), 1u + 5u * 2u);  // 5 models x 2 test sets
+  EXPECT_EQ(metrics.size(), 1u + 6u * 2u);  // 6 models x 2 test sets
   const nlohmann::json summary =
       nlohmann::json::parse(ReadFile(work_ / "eval" / "summary.json"));
-  for (const char* m : {"bilstm", "physics", "parabola", "knn", "mean"}) {
+  for (const char* m : {"bilstm", "physics", "ekf", "parabola", "knn", "mean"}) {
     for (const char* n : {"10", "20"}) {
       const auto& e = summary["models"][m]["test_sets"][n];
       for (const char* key : {"rmse_mm", "mae_mm", "final_rmse_mm", "final_mae_mm", "latency_ms"})
@@ -73,6 +73,7 @@ TEST_F(PredictionCommands, DatasetTrainEvaluatePredict) {
   }
   // The physics predictor on realistic throws, 3 cameras: millimetres (issue's goal: 3 mm).
   EXPECT_LT(summary["models"]["physics"]["test_sets"]["20"]["final_rmse_mm"].get<double>(), 3.0);
+  EXPECT_LT(summary["models"]["ekf"]["test_sets"]["20"]["final_rmse_mm"].get<double>(), 3.0);
 
   // predict from a track-like CSV: the first test throw's observed frames.
   const auto rows = ReadCsv(work_ / "data" / "dataset.csv");
@@ -91,9 +92,11 @@ TEST_F(PredictionCommands, DatasetTrainEvaluatePredict) {
   }
   observed.close();
   r = RunThrowcam("predict " + study + " --observed " + (work_ / "observed.csv").string() +
-                  " --models physics,bilstm,knn,parabola --model " + model + " --dataset " + data);
+                  " --models physics,ekf,bilstm,knn,parabola --model " + model + " --dataset " +
+                  data);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("catch point"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("ekf"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("frame 16"), std::string::npos) << r.out;
   ASSERT_FALSE(last_actual.empty());
 }
