@@ -47,33 +47,23 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
                    $<TARGET_FILE_DIR:throwcam> ${PROJECT_SOURCE_DIR})
 endif()
 
-# The 3-D page of `throwcam view` in headless Chromium (tests/browser: DevTools protocol over a
-# pipe, pytest). Release only: one browser run is enough, and the sanitizer builds cover the
-# command itself through the CLI tests.
-if(CMAKE_BUILD_TYPE STREQUAL "Release" AND Python_EXECUTABLE)
-  add_test(NAME Browser.ViewPage
-           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/browser)
-  set_tests_properties(Browser.ViewPage PROPERTIES
-    TIMEOUT 600
-    ENVIRONMENT "THROWCAM_EXE=$<TARGET_FILE:throwcam>;THROWCAM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
-endif()
+# The pytest suites that drive the throwcam executable, in the Release build only (one run is
+# enough; the sanitizer builds cover the commands through the CLI tests).
+function(throwcam_add_pytest name folder timeout)
+  if(CMAKE_BUILD_TYPE STREQUAL "Release" AND Python_EXECUTABLE)
+    add_test(NAME ${name}
+             COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     ${CMAKE_CURRENT_SOURCE_DIR}/${folder})
+    set_tests_properties(${name} PROPERTIES
+      TIMEOUT ${timeout}
+      ENVIRONMENT "THROWCAM_EXE=$<TARGET_FILE:throwcam>;THROWCAM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endif()
+endfunction()
 
+# The 3-D page of `throwcam view` in headless Chromium (DevTools protocol over a pipe).
+throwcam_add_pytest(Browser.ViewPage browser 600)
 # throwcam export read back as a robot would (PyYAML, ast, xml.etree; no ROS needed).
-if(CMAKE_BUILD_TYPE STREQUAL "Release" AND Python_EXECUTABLE)
-  add_test(NAME Robot.ExportRoundTrips
-           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/robot)
-  set_tests_properties(Robot.ExportRoundTrips PROPERTIES
-    TIMEOUT 300
-    ENVIRONMENT "THROWCAM_EXE=$<TARGET_FILE:throwcam>;THROWCAM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
-endif()
-
-# A 180-degree fisheye end to end (check-model, observe, plan, export), through the CLI.
-# Release only: the image pipeline at 1920 x 1200 is slow under the sanitizers, which cover
-# the lens model through the unit tests.
-if(CMAKE_BUILD_TYPE STREQUAL "Release" AND Python_EXECUTABLE)
-  add_test(NAME Lens.FisheyeEndToEnd
-           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/lens)
-  set_tests_properties(Lens.FisheyeEndToEnd PROPERTIES
-    TIMEOUT 600
-    ENVIRONMENT "THROWCAM_EXE=$<TARGET_FILE:throwcam>;THROWCAM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
-endif()
+throwcam_add_pytest(Robot.ExportRoundTrips robot 300)
+# A 180-degree fisheye end to end (check-model, observe, plan, export): the image pipeline at
+# 1920 x 1200 is slow under the sanitizers, which cover the lens model through the unit tests.
+throwcam_add_pytest(Lens.FisheyeEndToEnd lens 600)

@@ -8,6 +8,7 @@
 #include "imaging/image_pipeline.h"
 #include "imaging/reconstruction.h"
 #include "imaging/sphere_model.h"
+#include "tests/imaging/fisheye_camera.h"
 
 namespace throwcam {
 namespace {
@@ -66,20 +67,8 @@ TEST(ErrorModel, PredictedCovarianceMatchesTheReconstructionsScatter) {
 // noise the analytic sensor draws is isotropic in the camera's own pixels, which the lens maps
 // to ideal pixels 2.6 times wider radially than tangentially there. The predicted covariance
 // (MeasurementWeight) matches the scatter of one camera's reconstructions all the same.
-Camera Fisheye(const Vec3& position, const Vec3& target) {
-  SensorOptions sensor;
-  sensor.resolution_px = {1920, 1200};
-  sensor.pixel_pitch_m = 3e-6;
-  sensor.focal_length_m = 600 * 3e-6 / (kPi / 2);
-  sensor.lens = LensModel::kEquidistant;
-  Camera c;
-  c.intrinsics = Intrinsics::Ideal(sensor);
-  c.pose = CameraPose::LookAt(position, target);
-  return c;
-}
-
 TEST(ErrorModel, AFisheyesPredictedCovarianceMatchesTheScatterFarOffItsAxis) {
-  const Camera c = Fisheye(Vec3(0, 0, 0), Vec3(0, 0, 1));
+  const Camera c = FisheyeCamera(Vec3(0, 0, 0), Vec3(0, 0, 1));
   const std::vector<Camera> cameras = {c};
   NoiseModel noise;
   const AnalyticSensor sensor(cameras, noise);
@@ -108,7 +97,7 @@ TEST(ErrorModel, AFisheyesPredictedCovarianceMatchesTheScatterFarOffItsAxis) {
 // The table is indexed by the radius the detector sees in the image, and the off-axis rows
 // multiply it; beyond max_off_axis_deg nothing is measured.
 TEST(ErrorModel, AFisheyesMeasurementTakesTheImageRadiusAndTheOffAxisFactor) {
-  const Camera c = Fisheye(Vec3(0, 0, 0), Vec3(0, 0, 1));
+  const Camera c = FisheyeCamera(Vec3(0, 0, 0), Vec3(0, 0, 1));
   NoiseModel noise;
   noise.off_axis_deg = {45, 55};
   noise.off_axis_factor = {1.0, 3.0};

@@ -7,6 +7,7 @@
 #include "core/random.h"
 #include "imaging/error_model.h"
 #include "imaging/sphere_model.h"
+#include "tests/imaging/fisheye_camera.h"
 
 namespace throwcam {
 namespace {
@@ -46,14 +47,7 @@ TEST(Reconstruction, RecoversTheCentreFromNoiseFreeMeasurements) {
 // One 180-degree fisheye camera measures the ball alone out to 85 degrees off its axis: the
 // size cue and the centre give the position back, as they do on a pinhole's axis.
 TEST(Reconstruction, OneFisheyeCameraRecoversTheCentreFarOffItsAxis) {
-  SensorOptions sensor;
-  sensor.resolution_px = {1920, 1200};
-  sensor.pixel_pitch_m = 3e-6;
-  sensor.focal_length_m = 600 * 3e-6 / (kPi / 2);
-  sensor.lens = LensModel::kEquidistant;
-  Camera c;
-  c.intrinsics = Intrinsics::Ideal(sensor);
-  c.pose = CameraPose::LookAt(Vec3(1.2, 0.6, 0.5), Vec3(0, 0, 0));
+  const Camera c = FisheyeCamera(Vec3(1.2, 0.6, 0.5), Vec3(0, 0, 0));
   const std::vector<Camera> cameras = {c};
   for (double off_axis_deg = 0; off_axis_deg <= 85; off_axis_deg += 5) {
     const double a = off_axis_deg * kPi / 180;
