@@ -2,8 +2,58 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+
+#include "prediction/catch_filter.h"
 
 namespace throwcam {
+
+std::vector<int> DecisionFrames(int observed_frames) {
+  std::vector<int> out;
+  for (int k = 4; k < observed_frames; k += 2) out.push_back(k);
+  if (observed_frames >= 3) out.push_back(observed_frames);
+  return out;
+}
+
+namespace {
+
+ObservedTrack FirstFrames(const ObservedTrack& o, int frames) {
+  ObservedTrack out;
+  const auto n = static_cast<long>(std::min(frames, o.frames()));
+  out.t_s.assign(o.t_s.begin(), o.t_s.begin() + n);
+  out.position_m.assign(o.position_m.begin(), o.position_m.begin() + n);
+  if (static_cast<long>(o.sigma_m.size()) >= n) out.sigma_m.assign(o.sigma_m.begin(), o.sigma_m.begin() + n);
+  return out;
+}
+
+DecisionFrameErrors ScoreDecision(const Predictor& predictor, ModelKind kind, int frames,
+                                  const std::vector<const PredictionSample*>& test) {
+  DecisionFrameErrors d;
+  d.model = kind;
+  d.frames = frames;
+  const auto* ekf = dynamic_cast<const EkfPredictor*>(&predictor);
+  double sq = 0, predicted_sq = 0;
+  for (const PredictionSample* s : test) {
+    const ObservedTrack first = FirstFrames(s->observed, frames);
+    const std::vector<double> last = {s->future_t_s.back()};
+    const Vec3 e = predictor.Predict(first, last).future_m.front() - s->future_m.back();
+    sq += e.squaredNorm();
+    if (ekf) {
+      const CatchFilter filter = ekf->Run(first);
+      const CatchEstimate now = filter.Estimate();
+      Mat7 phi;
+      filter.Propagate(now.state, last.front() - now.t_s, &phi);
+      predicted_sq += (phi * now.covariance * phi.transpose()).topLeftCorner<3, 3>().trace();
+    }
+    ++d.throws;
+  }
+  // Eq. 4.3: the RMSE over the final point's coordinates.
+  d.final_rmse_mm = 1000.0 * std::sqrt(sq / (3.0 * d.throws));
+  if (ekf) d.predicted_final_rmse_mm = 1000.0 * std::sqrt(predicted_sq / (3.0 * d.throws));
+  return d;
+}
+
+}  // namespace
 
 Evaluation EvaluatePredictors(const Study& study, const PredictionDataset& data,
                               const PredictorSet& predictors) {
@@ -44,6 +94,11 @@ Evaluation EvaluatePredictors(const Study& study, const PredictionDataset& data,
     }
     m.shown.assign(predicted.begin(), predicted.begin() + static_cast<long>(out.shown.size()));
     out.models.push_back(std::move(m));
+    if (kind == ModelKind::kEkf || kind == ModelKind::kPhysics) {
+      for (int frames : DecisionFrames(study.prediction.observed_frames)) {
+        out.by_decision_frame.push_back(ScoreDecision(*predictor, kind, frames, test));
+      }
+    }
   }
   return out;
 }

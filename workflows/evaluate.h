@@ -3,6 +3,7 @@
 // pooled over each set's throws, and the latency of one prediction.
 #pragma once
 
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -18,11 +19,26 @@ struct ModelEvaluation {
   std::vector<std::vector<Vec3>> shown;                   // the first test throws' predictions
 };
 
+// The final point's error when the robot must decide after fewer frames: the models that take
+// any number of frames (physics, ekf) given only the first `frames`, over every test throw;
+// for the ekf, the RMSE per coordinate its own covariance predicts, beside the measured one.
+struct DecisionFrameErrors {
+  ModelKind model = ModelKind::kEkf;
+  int frames = 0;
+  int throws = 0;
+  double final_rmse_mm = 0.0;
+  std::optional<double> predicted_final_rmse_mm;
+};
+
 struct Evaluation {
   int test_throws = 0;
   std::vector<PredictionSample> shown;  // the first (up to 5) test throws, in full
   std::vector<ModelEvaluation> models;
+  std::vector<DecisionFrameErrors> by_decision_frame;
 };
+
+// The frames of decision the evaluation scores: 4, 6, 8, 10, ... up to the observed frames.
+std::vector<int> DecisionFrames(int observed_frames);
 
 // InputError at the dataset when it has no test throws.
 Evaluation EvaluatePredictors(const Study& study, const PredictionDataset& data,

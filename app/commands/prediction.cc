@@ -219,6 +219,16 @@ int RunEvaluate(const EvaluateArgs& a) {
       }
     }
   }
+  if (!run.quiet() && !e.by_decision_frame.empty()) {
+    std::cout << "final point after fewer frames (all test throws): model, frames, RMSE (mm), "
+                 "predicted (mm)\n";
+    for (const DecisionFrameErrors& d : e.by_decision_frame) {
+      std::cout << Format("%-9s %6d %10.3f %10s\n", std::string(ToString(d.model)).c_str(),
+                          d.frames, d.final_rmse_mm,
+                          d.predicted_final_rmse_mm ? Format("%.3f", *d.predicted_final_rmse_mm).c_str()
+                                                    : "");
+    }
+  }
   run.SayWrote();
   return 0;
 }
@@ -380,11 +390,31 @@ void WriteEvaluation(OutputDir& out, const Study& study, const Evaluation& e, do
   }
   out.WriteText("metrics.csv", metrics.str());
   out.WriteText("predictions.csv", predictions.str());
+  CsvWriter decision("model,observed_frames,test_throws,final_rmse_mm,predicted_final_rmse_mm");
+  nlohmann::json by_frame = nlohmann::json::array();
+  for (const DecisionFrameErrors& d : e.by_decision_frame) {
+    decision.Text(std::string(ToString(d.model))).Int(d.frames).Int(d.throws);
+    decision.Fixed(d.final_rmse_mm, 4);
+    if (d.predicted_final_rmse_mm) {
+      decision.Fixed(*d.predicted_final_rmse_mm, 4);
+    } else {
+      decision.Text("");
+    }
+    decision.EndRow();
+    nlohmann::json row = {{"model", ToString(d.model)},
+                          {"observed_frames", d.frames},
+                          {"test_throws", d.throws},
+                          {"final_rmse_mm", d.final_rmse_mm}};
+    if (d.predicted_final_rmse_mm) row["predicted_final_rmse_mm"] = *d.predicted_final_rmse_mm;
+    by_frame.push_back(row);
+  }
+  out.WriteText("decision_frames.csv", decision.str());
   nlohmann::json summary;
   summary["command"] = "evaluate";
   summary["study"] = study.name;
   summary["test_throws"] = e.test_throws;
   summary["models"] = models;
+  summary["by_decision_frame"] = by_frame;
   summary["wall_s"] = wall_s;
   WriteStandardFiles(out, study, summary);
 }

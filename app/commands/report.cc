@@ -687,9 +687,28 @@ std::string Prediction(Context& c, OutputDir& out) {
   std::string fig24 = "# regime model test_throws final_rmse_mm final_mae_mm rmse_mm mae_mm\n";
   std::string notes;
   std::map<std::string, std::map<std::string, double>> final_rmse;  // regime -> model -> mm
+  Table decision({"Regime", "frames observed", "physics RMSE (mm)", "ekf RMSE (mm)",
+                  "ekf predicted (mm)"},
+                 {"regime", "observed_frames", "physics_final_rmse_mm", "ekf_final_rmse_mm",
+                  "ekf_predicted_final_rmse_mm"});
   for (const std::string regime : {"paper", "realistic"}) {
     Say(c, "prediction (" + regime + "): dataset, training, evaluation");
     const RegimeRun r = RunRegime(c, regime, out);
+    for (const int frames : DecisionFrames(c.Load("prediction-" + regime + ".yaml")
+                                               .study.prediction.observed_frames)) {
+      const DecisionFrameErrors* physics = nullptr;
+      const DecisionFrameErrors* ekf = nullptr;
+      for (const DecisionFrameErrors& d : r.evaluation.by_decision_frame) {
+        if (d.frames != frames) continue;
+        if (d.model == ModelKind::kPhysics) physics = &d;
+        if (d.model == ModelKind::kEkf) ekf = &d;
+      }
+      if (!physics || !ekf || !ekf->predicted_final_rmse_mm) continue;
+      decision.Row({regime, std::to_string(frames), Fixed(physics->final_rmse_mm, 2),
+                    Fixed(ekf->final_rmse_mm, 2), Fixed(*ekf->predicted_final_rmse_mm, 2)},
+                   {regime, std::to_string(frames), Fixed(physics->final_rmse_mm, 4),
+                    Fixed(ekf->final_rmse_mm, 4), Fixed(*ekf->predicted_final_rmse_mm, 4)});
+    }
     if (regime == "paper") {
       out.WriteText("study.resolved.yaml",
                     ResolvedStudyYaml(c.Load("prediction-paper.yaml").study));
@@ -736,6 +755,11 @@ std::string Prediction(Context& c, OutputDir& out) {
                : ".\n");
   }
   md += "\n![Fig. 24](prediction/fig24.png)\n";
+  out.WriteText("decision_frames.csv", decision.Csv());
+  md += "\n### The final point after fewer frames\n\nThe robot may have to commit before 12 "
+        "frames: the physics predictor and the online filter (ekf) given only the first frames, "
+        "over every test throw, with the error the filter's own covariance predicts.\n\n" +
+        decision.Markdown();
   return md;
 }
 

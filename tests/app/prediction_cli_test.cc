@@ -2,6 +2,8 @@
 // datasets.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <nlohmann/json.hpp>
 
 #include "tests/app/cli_support.h"
@@ -74,6 +76,24 @@ TEST_F(PredictionCommands, DatasetTrainEvaluatePredict) {
   // The physics predictor on realistic throws, 3 cameras: millimetres (issue's goal: 3 mm).
   EXPECT_LT(summary["models"]["physics"]["test_sets"]["20"]["final_rmse_mm"].get<double>(), 3.0);
   EXPECT_LT(summary["models"]["ekf"]["test_sets"]["20"]["final_rmse_mm"].get<double>(), 3.0);
+  // The final point after fewer frames, for the models that take any number: the ekf's
+  // predicted error beside its measured one, and both sharpen as frames come in.
+  const auto decision = ReadCsv(work_ / "eval" / "decision_frames.csv");
+  ASSERT_EQ(decision.front(), (std::vector<std::string>{"model", "observed_frames", "test_throws",
+                                                         "final_rmse_mm",
+                                                         "predicted_final_rmse_mm"}));
+  std::map<std::string, std::vector<double>> rmse;
+  for (size_t i = 1; i < decision.size(); ++i) {
+    rmse[decision[i][0]].push_back(std::stod(decision[i][3]));
+    // (a trailing empty field ends the row early here)
+    const bool predicted = decision[i].size() == 5 && !decision[i][4].empty();
+    EXPECT_EQ(predicted, decision[i][0] == "ekf") << i;
+  }
+  ASSERT_EQ(rmse.size(), 2u);  // ekf and physics
+  for (const auto& [name, v] : rmse) {
+    ASSERT_GE(v.size(), 2u) << name;
+    EXPECT_LT(v.back(), v.front()) << name;
+  }
 
   // predict from a track-like CSV: the first test throw's observed frames.
   const auto rows = ReadCsv(work_ / "data" / "dataset.csv");
