@@ -25,6 +25,7 @@ CatchFilter::CatchFilter(std::vector<Camera> cameras, const FlightPrior& prior,
   const FlightModel model = FlightModel::Make(prior_.object, prior_.environment, Vec3::Zero());
   gravity_ = model.gravity_m_s2;
   drag_prior_ = model.drag_per_m;
+  lift_per_m_ = model.lift_per_m;
   // C_d is uniform within +/- its jitter between throws: sd = half-width / sqrt(3). A floor
   // of 2 % of the nominal keeps the drag a state the data can still move.
   const double per_cd = prior_.object.drag_coefficient > 0
@@ -33,46 +34,65 @@ CatchFilter::CatchFilter(std::vector<Camera> cameras, const FlightPrior& prior,
   drag_prior_sd_ = std::max(per_cd * prior_.drag_jitter / std::sqrt(3.0), 0.02 * drag_prior_);
 }
 
-Vec7 CatchFilter::Derivative(const Vec7& x) const {
+namespace {
+
+Mat3 Cross(const Vec3& a) {  // [a]x: Cross(a) b = a x b
+  Mat3 m;
+  m << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+  return m;
+}
+
+}  // namespace
+
+// The lift k_L |v|^2 (w x v) / |w x v| as k_L |v| (s x v), s = w / |w x v^|: linear in s,
+// so a spin that may be none (s = 0) is no singularity, and the lift turns with the velocity
+// as the spin's fixed axis makes it; only its size drifts, as |s x v^| does, by the cosine of
+// the velocity's turn (6 % over the paper's 20 degrees).
+StateVec CatchFilter::Derivative(const StateVec& x) const {
   const Vec3 v = x.segment<3>(3);
-  Vec7 d = Vec7::Zero();
+  const double speed = v.norm();
+  StateVec d = StateVec::Zero();
   d.head<3>() = v;
-  d.segment<3>(3) = gravity_ - x[6] * v.norm() * v;
+  d.segment<3>(3) =
+      gravity_ - x[6] * speed * v + lift_per_m_ * speed * x.segment<3>(7).cross(v);
   return d;
 }
 
-Mat7 CatchFilter::DerivativeJacobian(const Vec7& x) const {
+StateMat CatchFilter::DerivativeJacobian(const StateVec& x) const {
   const Vec3 v = x.segment<3>(3);
+  const Vec3 s = x.segment<3>(7);
   const double speed = v.norm();
-  Mat7 a = Mat7::Zero();
+  StateMat a = StateMat::Zero();
   a.block<3, 3>(0, 3) = Mat3::Identity();
   if (speed > 0) {
-    a.block<3, 3>(3, 3) = -x[6] * (speed * Mat3::Identity() + v * v.transpose() / speed);
+    a.block<3, 3>(3, 3) = -x[6] * (speed * Mat3::Identity() + v * v.transpose() / speed) +
+                          lift_per_m_ * (s.cross(v) * v.transpose() / speed + speed * Cross(s));
   }
   a.block<3, 1>(3, 6) = -speed * v;
+  a.block<3, 3>(3, 7) = -lift_per_m_ * speed * Cross(v);
   return a;
 }
 
-Vec7 CatchFilter::Propagate(const Vec7& x0, double dt, Mat7* transition) const {
+StateVec CatchFilter::Propagate(const StateVec& x0, double dt, StateMat* transition) const {
   const int steps =
       std::max(1, static_cast<int>(std::ceil(std::abs(dt) * prior_.capture.fps *
                                               options_.rk4_steps_per_frame - 1e-9)));
   const double h = dt / steps;
-  Vec7 x = x0;
-  Mat7 phi = Mat7::Identity();
+  StateVec x = x0;
+  StateMat phi = StateMat::Identity();
   for (int s = 0; s < steps; ++s) {
-    const Vec7 k1 = Derivative(x);
-    const Vec7 x2 = x + 0.5 * h * k1;
-    const Vec7 k2 = Derivative(x2);
-    const Vec7 x3 = x + 0.5 * h * k2;
-    const Vec7 k3 = Derivative(x3);
-    const Vec7 x4 = x + h * k3;
-    const Vec7 k4 = Derivative(x4);
+    const StateVec k1 = Derivative(x);
+    const StateVec x2 = x + 0.5 * h * k1;
+    const StateVec k2 = Derivative(x2);
+    const StateVec x3 = x + 0.5 * h * k2;
+    const StateVec k3 = Derivative(x3);
+    const StateVec x4 = x + h * k3;
+    const StateVec k4 = Derivative(x4);
     if (transition) {
-      const Mat7 p1 = DerivativeJacobian(x) * phi;
-      const Mat7 p2 = DerivativeJacobian(x2) * (phi + 0.5 * h * p1);
-      const Mat7 p3 = DerivativeJacobian(x3) * (phi + 0.5 * h * p2);
-      const Mat7 p4 = DerivativeJacobian(x4) * (phi + h * p3);
+      const StateMat p1 = DerivativeJacobian(x) * phi;
+      const StateMat p2 = DerivativeJacobian(x2) * (phi + 0.5 * h * p1);
+      const StateMat p3 = DerivativeJacobian(x3) * (phi + 0.5 * h * p2);
+      const StateMat p4 = DerivativeJacobian(x4) * (phi + h * p3);
       phi += h / 6.0 * (p1 + 2.0 * p2 + 2.0 * p3 + p4);
     }
     x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
@@ -95,10 +115,24 @@ bool CatchFilter::Initialise(const Fix& fix) {
   // The chord's velocity is the mean velocity between the fixes; the velocity at the second
   // one is half a step of acceleration on (drag at the prior's k).
   const Vec3 chord = (fix.position_m - a.position_m) / dt;
-  const Vec3 dv_dk = -0.5 * dt * chord.norm() * chord;
+  const double speed = chord.norm();
+  const Vec3 dv_dk = -0.5 * dt * speed * chord;
+  // The lift's s = w / |w x v^| (Derivative): from a spin that does not vary, else around
+  // the velocity a unit vector each way (variance 1/2 across, 1 along, where only the
+  // velocity's turn sees it).
+  const Vec3 along = chord.normalized();
+  const Mat3 across = Mat3::Identity() - along * along.transpose();
+  const double nominal_across = prior_.spin_rad_s.cross(along).norm();
+  const Vec3 lift_s = nominal_across > 1e-9 ? Vec3(prior_.spin_rad_s / nominal_across) : Vec3::Zero();
+  const bool spin_varies = prior_.spin_jitter_rad_s.norm() > 0;
+  const Mat3 var_s = spin_varies ? Mat3(0.5 * across + along * along.transpose())
+                                 : Mat3(1e-6 * Mat3::Identity());
+  const Mat3 dv_ds = -0.5 * dt * lift_per_m_ * speed * Cross(chord);
   x_.head<3>() = fix.position_m;
-  x_.segment<3>(3) = chord + 0.5 * dt * (gravity_ - drag_prior_ * chord.norm() * chord);
+  x_.segment<3>(3) = chord + 0.5 * dt * (gravity_ - drag_prior_ * speed * chord +
+                                         lift_per_m_ * speed * lift_s.cross(chord));
   x_[6] = drag_prior_;
+  x_.segment<3>(7) = lift_s;
   p_.setZero();
   p_.block<3, 3>(0, 0) = fix.covariance_m2;
   p_.block<3, 3>(0, 3) = fix.covariance_m2 / dt;
@@ -109,6 +143,10 @@ bool CatchFilter::Initialise(const Fix& fix) {
   p_.block<3, 1>(3, 6) = var_k * dv_dk;
   p_.block<1, 3>(6, 3) = var_k * dv_dk.transpose();
   p_(6, 6) = var_k;
+  p_.block<3, 3>(3, 3) += dv_ds * var_s * dv_ds.transpose();
+  p_.block<3, 3>(3, 7) = dv_ds * var_s;
+  p_.block<3, 3>(7, 3) = var_s * dv_ds.transpose();
+  p_.block<3, 3>(7, 7) = var_s;
   // What the half-step leaves out (the change of the acceleration over the step), as the
   // process noise of one step.
   const double q = options_.process_accel_sigma * options_.process_accel_sigma;
@@ -122,11 +160,16 @@ bool CatchFilter::Initialise(const Fix& fix) {
 void CatchFilter::Predict(double t_s) {
   const double dt = t_s - t_s_;
   if (dt == 0) return;
-  Mat7 phi;
+  const double speed = x_.segment<3>(3).norm();
+  StateMat phi;
   x_ = Propagate(x_, dt, &phi);
-  const double q = options_.process_accel_sigma * options_.process_accel_sigma;
+  // The lift's model is linear in the spin, the flight's is not (Derivative): a share of the
+  // lift's size as white acceleration noise covers the difference.
+  const double sigma = options_.process_accel_sigma +
+                       options_.lift_model_share * lift_per_m_ * speed * speed;
+  const double q = sigma * sigma;
   const double a = std::abs(dt);
-  Mat7 noise = Mat7::Zero();
+  StateMat noise = StateMat::Zero();
   noise.block<3, 3>(0, 0) = q * a * a * a / 3.0 * Mat3::Identity();
   noise.block<3, 3>(0, 3) = q * a * a / 2.0 * Mat3::Identity() * (dt > 0 ? 1.0 : -1.0);
   noise.block<3, 3>(3, 0) = noise.block<3, 3>(0, 3);
@@ -159,8 +202,8 @@ bool CatchFilter::Update(double t_s, const std::vector<Measurement>& measurement
     return Initialise({t_s, r.position_m, r.covariance_m2});
   }
   Predict(t_s);
-  const Vec7 prior_x = x_;
-  const Mat7 prior_p = p_;
+  const StateVec prior_x = x_;
+  const StateMat prior_p = p_;
   // Gate once, at the prediction: a camera whose innovation is a gross error is left out.
   std::vector<const Seen*> used;
   for (const Seen& s : seen) {
@@ -176,9 +219,9 @@ bool CatchFilter::Update(double t_s, const std::vector<Measurement>& measurement
   }
   if (used.empty()) return false;
   const auto n = static_cast<Eigen::Index>(3 * used.size());
-  Eigen::MatrixXd h_mat(n, 7), r_mat = Eigen::MatrixXd::Zero(n, n), k_gain;
+  Eigen::MatrixXd h_mat(n, kStateSize), r_mat = Eigen::MatrixXd::Zero(n, n), k_gain;
   Eigen::VectorXd residual(n);
-  Vec7 x = prior_x;
+  StateVec x = prior_x;
   for (int iter = 0; iter < options_.iterations; ++iter) {
     h_mat.setZero();
     bool ok = true;
@@ -202,14 +245,14 @@ bool CatchFilter::Update(double t_s, const std::vector<Measurement>& measurement
     residual -= h_mat * (prior_x - x);
     const Eigen::MatrixXd s_mat = h_mat * prior_p * h_mat.transpose() + r_mat;
     k_gain = prior_p * h_mat.transpose() * s_mat.ldlt().solve(Eigen::MatrixXd::Identity(n, n));
-    const Vec7 next = prior_x + k_gain * residual;
+    const StateVec next = prior_x + k_gain * residual;
     const double step = (next - x).head<3>().norm();
     x = next;
     if (step < 1e-9) break;
   }
   if (k_gain.size() == 0) return false;
   // Joseph form: symmetric and positive whatever the gain's rounding.
-  const Mat7 i_kh = Mat7::Identity() - k_gain * h_mat;
+  const StateMat i_kh = StateMat::Identity() - k_gain * h_mat;
   p_ = i_kh * prior_p * i_kh.transpose() + k_gain * r_mat * k_gain.transpose();
   x_ = x;
   ++frames_used_;
@@ -219,12 +262,12 @@ bool CatchFilter::Update(double t_s, const std::vector<Measurement>& measurement
 bool CatchFilter::UpdatePosition(double t_s, const Vec3& position_m, const Mat3& covariance_m2) {
   if (!initialised_) return Initialise({t_s, position_m, covariance_m2});
   Predict(t_s);
-  Eigen::Matrix<double, 3, 7> h = Eigen::Matrix<double, 3, 7>::Zero();
+  Eigen::Matrix<double, 3, kStateSize> h = Eigen::Matrix<double, 3, kStateSize>::Zero();
   h.leftCols<3>() = Mat3::Identity();
   const Mat3 s = p_.block<3, 3>(0, 0) + covariance_m2;
-  const Eigen::Matrix<double, 7, 3> k = p_.leftCols<3>() * s.inverse();
+  const Eigen::Matrix<double, kStateSize, 3> k = p_.leftCols<3>() * s.inverse();
   x_ += k * (position_m - x_.head<3>());
-  const Mat7 i_kh = Mat7::Identity() - k * h;
+  const StateMat i_kh = StateMat::Identity() - k * h;
   p_ = i_kh * p_ * i_kh.transpose() + k * covariance_m2 * k.transpose();
   ++frames_used_;
   return true;
@@ -237,7 +280,7 @@ CatchEstimate CatchFilter::Estimate() const {
   return e;
 }
 
-CatchEstimate CatchFilter::CatchFrom(double t_s, const Vec7& x0, const Mat7& p0) const {
+CatchEstimate CatchFilter::CatchFrom(double t_s, const StateVec& x0, const StateMat& p0) const {
   CatchEstimate e;
   e.t_s = t_s;
   e.state = x0;
@@ -246,13 +289,13 @@ CatchEstimate CatchFilter::CatchFrom(double t_s, const Vec7& x0, const Mat7& p0)
   if (!(x0[1] < plane)) return e;
   // Fly on, the transition alongside, to the step that crosses the plane; then the crossing
   // inside it by the secant method on the step's length.
-  Vec7 x = x0;
-  Mat7 phi = Mat7::Identity();
+  StateVec x = x0;
+  StateMat phi = StateMat::Identity();
   double t = 0;
   const double h = options_.catch_step_s;
   while (t < kMaxFlightS) {
-    Mat7 step_phi;
-    const Vec7 next = Propagate(x, h, &step_phi);
+    StateMat step_phi;
+    const StateVec next = Propagate(x, h, &step_phi);
     if (next[1] >= plane) {
       double lo = 0, hi = h, f_lo = x[1] - plane, f_hi = next[1] - plane;
       double tau = h;
@@ -268,15 +311,15 @@ CatchEstimate CatchFilter::CatchFrom(double t_s, const Vec7& x0, const Mat7& p0)
           f_hi = f;
         }
       }
-      Mat7 last_phi;
-      const Vec7 at = Propagate(x, tau, &last_phi);
+      StateMat last_phi;
+      const StateVec at = Propagate(x, tau, &last_phi);
       phi = last_phi * phi;
       t += tau;
       // c = p(t*) with p_y(t*) = plane: dc/dx = Phi_p - v (e_y^T Phi_p) / v_y.
       const Vec3 v = at.segment<3>(3);
       if (!(v.y() > 0)) return e;
-      const Eigen::Matrix<double, 1, 7> dt_dx = -phi.row(1) / v.y();
-      const Eigen::Matrix<double, 3, 7> g = phi.topRows<3>() + v * dt_dx;
+      const Eigen::Matrix<double, 1, kStateSize> dt_dx = -phi.row(1) / v.y();
+      const Eigen::Matrix<double, 3, kStateSize> g = phi.topRows<3>() + v * dt_dx;
       e.catch_m = at.head<3>();
       e.catch_m->y() = plane;
       e.catch_covariance_m2 = g * p0 * g.transpose();

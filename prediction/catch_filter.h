@@ -1,11 +1,14 @@
 // The online catch-point estimator: an iterated extended Kalman filter whose state is the
-// ball's position, velocity and drag (k = rho C_d A / 2m), updated frame by frame with each
+// ball's position, velocity, drag (k = rho C_d A / 2m) and the direction of its Magnus lift
+// (where the study's C_L is not 0; the spin's rate does not matter to the lift's size in the
+// flight model), updated frame by frame with each
 // camera's raw measurement (centre and radius, in the camera's pixels, with the error model's
 // sigma) or with a reconstructed position and its covariance. After every frame it gives the
 // catch point (where the flight crosses the catch plane), the catch time and their covariance,
 // propagated through the flight's sensitivity to the state.
 //
-// Process model: p' = v, v' = g - k |v| v, k constant, integrated by classical RK4 (the state
+// Process model: p' = v, v' = g - k |v| v + k_L |v| (s x v), k and s constant (s: the spin
+// scaled so that |s x v^| = 1 at the start), integrated by classical RK4 (the state
 // transition matrix alongside, from the variational equations), with white acceleration noise
 // for what the model leaves out (spin's lift, air). Iterated update (Gauss-Newton on the
 // measurement's nonlinearity). Initialised from the first two frames that reconstruct, with
@@ -25,14 +28,22 @@
 
 namespace throwcam {
 
-using Vec7 = Eigen::Matrix<double, 7, 1>;
-using Mat7 = Eigen::Matrix<double, 7, 7>;
+// p (3), v (3), k (drag per metre), s (3: the spin w scaled to |s x v^| = 1, which sets the
+// Magnus lift's direction; its size is the study's C_L's).
+constexpr int kStateSize = 10;
+using StateVec = Eigen::Matrix<double, kStateSize, 1>;
+using StateMat = Eigen::Matrix<double, kStateSize, kStateSize>;
 
 struct CatchFilterOptions {
   // White acceleration noise (spectral density q^2: velocity variance q^2 dt per step) for what
   // the drag model leaves out. 0 when it leaves out nothing (still air, no spin): even 2e-4
   // m/s^2 makes the filter's covariance twice the errors after 12 frames of three cameras.
   double process_accel_sigma = 0.0;
+  // With a Magnus lift, this share of its size (k_L |v|^2) is added to that noise: the
+  // filter's lift is linear in the spin, the flight model's is not. 0.01 keeps the catch
+  // point's NEES within its chi-square bounds on 93-96 % of spinning throws at frames 6 and
+  // 12 (median 1.05-1.16 against the chi-square's 1.39); 0.05 makes it twice too cautious.
+  double lift_model_share = 0.01;
   int rk4_steps_per_frame = 4;
   int iterations = 4;              // of the iterated update
   double outlier_chi2 = 50.0;      // a camera's measurement this far off is left out
@@ -41,8 +52,8 @@ struct CatchFilterOptions {
 
 struct CatchEstimate {
   double t_s = 0.0;   // the time of the last frame used
-  Vec7 state = Vec7::Zero();  // p (m), v (m/s), k (1/m)
-  Mat7 covariance = Mat7::Zero();
+  StateVec state = StateVec::Zero();  // p (m), v (m/s), k (1/m), s
+  StateMat covariance = StateMat::Zero();
   // Where the flight crosses the catch plane, when it does within 10 s; its covariance (the y
   // row and column are 0: the plane fixes it) and the crossing time with its variance.
   std::optional<Vec3> catch_m;
@@ -67,11 +78,11 @@ class CatchFilter {
   // The state at the last frame and the catch point from it. Precondition: initialised().
   CatchEstimate Estimate() const;
   // The same from any state at t_s with covariance p.
-  CatchEstimate CatchFrom(double t_s, const Vec7& x, const Mat7& p) const;
+  CatchEstimate CatchFrom(double t_s, const StateVec& x, const StateMat& p) const;
 
   // The flight model's propagation (exposed for tests): the state dt later and the state
   // transition matrix d x(t + dt) / d x(t).
-  Vec7 Propagate(const Vec7& x, double dt, Mat7* transition) const;
+  StateVec Propagate(const StateVec& x, double dt, StateMat* transition) const;
 
  private:
   struct Fix {
@@ -81,20 +92,21 @@ class CatchFilter {
   };
   bool Initialise(const Fix& fix);
   void Predict(double t_s);
-  Vec7 Derivative(const Vec7& x) const;
-  Mat7 DerivativeJacobian(const Vec7& x) const;
+  StateVec Derivative(const StateVec& x) const;
+  StateMat DerivativeJacobian(const StateVec& x) const;
 
   std::vector<Camera> cameras_;
   FlightPrior prior_;
   CatchFilterOptions options_;
   Vec3 gravity_ = Vec3::Zero();
   double drag_prior_ = 0.0;      // k
+  double lift_per_m_ = 0.0;      // k_L: the study's C_L (0: s has no effect)
   double drag_prior_sd_ = 0.0;
   std::optional<Fix> first_;
   bool initialised_ = false;
   double t_s_ = 0.0;
-  Vec7 x_ = Vec7::Zero();
-  Mat7 p_ = Mat7::Zero();
+  StateVec x_ = StateVec::Zero();
+  StateMat p_ = StateMat::Zero();
   int frames_used_ = 0;
 };
 

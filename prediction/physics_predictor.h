@@ -23,6 +23,8 @@ struct FlightPrior {
   Environment environment;
   CaptureOptions capture;
   double drag_jitter = 0.0;  // +/- half-width of the drag coefficient between throws
+  Vec3 spin_rad_s = Vec3::Zero();         // the nominal launch's spin
+  Vec3 spin_jitter_rad_s = Vec3::Zero();  // +/- per component between throws
 };
 
 struct LaunchFit {

@@ -88,6 +88,8 @@ FlightPrior FlightPriorOf(const Study& study) {
   p.environment = study.environment;
   p.capture = study.capture;
   p.drag_jitter = study.launch.jitter.drag_coefficient;
+  p.spin_rad_s = study.launch.nominal.spin_rad_s;
+  p.spin_jitter_rad_s = study.launch.jitter.spin_rad_s;
   return p;
 }
 

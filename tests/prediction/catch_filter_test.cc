@@ -8,6 +8,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <optional>
 
 #include "core/random.h"
 #include "dynamics/cvode_integrator.h"
@@ -52,8 +53,8 @@ double DragPerM(double c_d) {
 
 TEST(CatchFilter, FliesAsATightCvodeFlightAndItsTransitionIsTheFiniteDifferences) {
   const CatchFilter filter(PaperCameras(), Prior());
-  Vec7 x;
-  x << 0.01, 0.2, 0.05, 0.3, 10.8, 1.4, DragPerM(0.5);
+  StateVec x;
+  x << 0.01, 0.2, 0.05, 0.3, 10.8, 1.4, DragPerM(0.5), 0, 0, 0;
   CvodeOptions tight;
   tight.relative_tolerance = tight.absolute_tolerance = 1e-12;
   CvodeIntegrator cvode(tight);
@@ -64,7 +65,7 @@ TEST(CatchFilter, FliesAsATightCvodeFlightAndItsTransitionIsTheFiniteDifferences
   const Trajectory t = cvode.Fly(FlightModel::Make(o, Environment{}, Vec3::Zero()),
                                  x.head<3>(), x.segment<3>(3), capture, false);
   for (int k = 1; k < 17; ++k) {
-    const Vec7 y = filter.Propagate(x, k / 60.0, nullptr);
+    const StateVec y = filter.Propagate(x, k / 60.0, nullptr);
     EXPECT_LT((y.head<3>() - t.position_m[static_cast<size_t>(k)]).norm(), 1e-8) << k;
     EXPECT_LT((y.segment<3>(3) - t.velocity_m_s[static_cast<size_t>(k)]).norm(), 1e-8) << k;
   }
@@ -74,17 +75,17 @@ TEST(CatchFilter, FliesAsATightCvodeFlightAndItsTransitionIsTheFiniteDifferences
   const Trajectory c =
       cvode.Fly(FlightModel::Make(o, Environment{}, Vec3::Zero()), x.head<3>(), x.segment<3>(3),
                 to_plane);
-  const CatchEstimate e = filter.CatchFrom(0.0, x, Mat7::Identity());
+  const CatchEstimate e = filter.CatchFrom(0.0, x, StateMat::Identity());
   ASSERT_TRUE(c.catch_event && e.catch_m);
   EXPECT_LT((*e.catch_m - c.catch_event->position_m).norm(), 1e-7);
   EXPECT_NEAR(e.catch_t_s, c.catch_event->t_s, 1e-9);
-  Mat7 phi;
+  StateMat phi;
   filter.Propagate(x, 0.1, &phi);
-  for (int j = 0; j < 7; ++j) {
+  for (int j = 0; j < kStateSize; ++j) {
     const double h = j == 6 ? 1e-6 : 1e-5;
-    Vec7 dx = Vec7::Zero();
+    StateVec dx = StateVec::Zero();
     dx[j] = h;
-    const Vec7 d = (filter.Propagate(x + dx, 0.1, nullptr) - filter.Propagate(x - dx, 0.1, nullptr)) /
+    const StateVec d = (filter.Propagate(x + dx, 0.1, nullptr) - filter.Propagate(x - dx, 0.1, nullptr)) /
                    (2 * h);
     EXPECT_LT((phi.col(j) - d).norm(), 1e-6 * std::max(1.0, d.norm())) << j;
   }
@@ -99,8 +100,16 @@ struct FilterRun {
 
 // Throws with launch and drag jitter; the filter fed frame by frame. `miss` drops each
 // camera's frame with that probability; `positions` feeds fused reconstructions instead.
-FilterRun Simulate(int throws, double miss, bool positions, int checked_frame) {
-  const FlightPrior prior = Prior();
+// With `spin`, every throw spins (+/-5 rad/s per axis) with a Magnus lift of C_L 0.02, as in
+// the realistic regime; `filter_prior` is what the filter is told (default: the truth's).
+FilterRun Simulate(int throws, double miss, bool positions, int checked_frame, bool spin = false,
+                   std::optional<FlightPrior> filter_prior = std::nullopt) {
+  FlightPrior prior = Prior();
+  if (spin) {
+    prior.object.lift_coefficient = 0.02;
+    prior.spin_jitter_rad_s = Vec3(5, 5, 5);
+  }
+  const FlightPrior told = filter_prior.value_or(prior);
   const std::vector<Camera> cameras = PaperCameras();
   const AnalyticSensor sensor(cameras, NoiseModel{});
   CvodeIntegrator cvode;
@@ -115,10 +124,11 @@ FilterRun Simulate(int throws, double miss, bool positions, int checked_frame) {
     const double c_d = kCd + rng.Symmetric(kCdJitter);
     ObjectProperties o = prior.object;
     o.drag_coefficient = c_d;
-    const FlightModel model = FlightModel::Make(o, prior.environment, Vec3::Zero());
+    const Vec3 w = spin ? Vec3(rng.Symmetric(5), rng.Symmetric(5), rng.Symmetric(5)) : Vec3::Zero();
+    const FlightModel model = FlightModel::Make(o, prior.environment, w);
     const Trajectory t = cvode.Fly(model, Vec3::Zero(), v0, prior.capture);
     if (!t.catch_event || t.position_m.size() <= static_cast<size_t>(checked_frame)) continue;
-    CatchFilter filter(cameras, prior);
+    CatchFilter filter(cameras, told);
     for (size_t k = 0; k < t.position_m.size(); ++k) {
       std::vector<Measurement> ms;
       for (int c = 0; c < 3; ++c) {
@@ -144,10 +154,10 @@ FilterRun Simulate(int throws, double miss, bool positions, int checked_frame) {
           e.catch_covariance_m2(2, 2);
       const Eigen::Vector2d e2(err.x(), err.z());
       run.catch_nees.push_back(e2.dot(c2.ldlt().solve(e2)));
-      Vec7 truth;
+      Eigen::Matrix<double, 7, 1> truth;
       truth << t.position_m[k], t.velocity_m_s[k], model.drag_per_m;
-      const Vec7 de = e.state - truth;
-      run.state_nees.push_back(de.dot(e.covariance.ldlt().solve(de)));
+      const Eigen::Matrix<double, 7, 1> de = e.state.head<7>() - truth;
+      run.state_nees.push_back(de.dot(e.covariance.topLeftCorner<7, 7>().ldlt().solve(de)));
     }
     ++run.throws;
   }
@@ -161,6 +171,45 @@ double WithinBounds(const std::vector<double>& v, double lo, double hi) {
   int n = 0;
   for (double x : v) n += x >= lo && x <= hi;
   return static_cast<double>(n) / static_cast<double>(v.size());
+}
+
+// With the Magnus lift in the model (C_L 0.02, the spin a state): its transition against
+// central differences, and the lift's pull on the flight against CVODE's with the spin's own
+// model for a spin across the flight (where the state's linear lift is exact).
+TEST(CatchFilter, TheLiftsTransitionIsTheFiniteDifferencesAndItsFlightCvodes) {
+  FlightPrior prior = Prior();
+  prior.object.lift_coefficient = 0.02;
+  prior.spin_jitter_rad_s = Vec3(5, 5, 5);
+  const CatchFilter filter(PaperCameras(), prior);
+  StateVec x;
+  x << 0.01, 0.2, 0.05, 0.3, 10.8, 1.4, DragPerM(0.5), 0.6, -0.3, 0.7;
+  StateMat phi;
+  filter.Propagate(x, 0.1, &phi);
+  for (int j = 0; j < kStateSize; ++j) {
+    const double h = j == 6 ? 1e-6 : 1e-5;
+    StateVec dx = StateVec::Zero();
+    dx[j] = h;
+    const StateVec d =
+        (filter.Propagate(x + dx, 0.1, nullptr) - filter.Propagate(x - dx, 0.1, nullptr)) / (2 * h);
+    EXPECT_LT((phi.col(j) - d).norm(), 1e-6 * std::max(1.0, d.norm())) << j;
+  }
+  // Spin about x, across a flight in the y-z plane: |w x v^| = |w| all along, so s = w / |w|.
+  ObjectProperties o = prior.object;
+  o.drag_coefficient = 0.5;
+  const Vec3 w(4.0, 0, 0);
+  StateVec y;
+  y << 0, 0, 0, 0, 10.8, 1.4, DragPerM(0.5), 1.0, 0, 0;
+  CvodeOptions tight;
+  tight.relative_tolerance = tight.absolute_tolerance = 1e-12;
+  CvodeIntegrator cvode(tight);
+  CaptureOptions capture = prior.capture;
+  capture.catch_plane_y_m = 100;
+  const Trajectory t = cvode.Fly(FlightModel::Make(o, Environment{}, w), Vec3::Zero(),
+                                 y.segment<3>(3), capture, false);
+  const Trajectory no_lift = cvode.Fly(FlightModel::Make(o, Environment{}, Vec3::Zero()),
+                                       Vec3::Zero(), y.segment<3>(3), capture, false);
+  EXPECT_GT((t.position_m[16] - no_lift.position_m[16]).norm(), 1e-3);  // the lift matters
+  EXPECT_LT((filter.Propagate(y, 16 / 60.0, nullptr).head<3>() - t.position_m[16]).norm(), 1e-8);
 }
 
 // chi2 with 2 dof: [0.0506, 7.378]; with 7 dof: [1.690, 16.013].
@@ -178,6 +227,15 @@ TEST(CatchFilter, StaysConsistentWhenCamerasMissFramesAndOnReconstructedPosition
   EXPECT_GE(WithinBounds(missing.catch_nees, 0.0506, 7.378), 0.90);
   const FilterRun positions = Simulate(200, 0.0, true, 10);
   EXPECT_GE(WithinBounds(positions.catch_nees, 0.0506, 7.378), 0.90);
+}
+
+// Throws that spin as the realistic regime's do: told of the lift, the filter stays
+// consistent and predicts the catch point better than when it is not.
+TEST(CatchFilter, WithTheSpinsLiftItStaysConsistentAndBeatsTheModelWithout) {
+  const FilterRun aware = Simulate(200, 0.0, false, 12, true);
+  EXPECT_GE(WithinBounds(aware.catch_nees, 0.0506, 7.378), 0.90);
+  const FilterRun unaware = Simulate(200, 0.0, false, 12, true, Prior());
+  EXPECT_LT(aware.late_error_mm, unaware.late_error_mm);
 }
 
 TEST(CatchFilter, TheCatchPointSharpensFrameByFrame) {
