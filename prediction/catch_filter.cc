@@ -27,11 +27,13 @@ CatchFilter::CatchFilter(std::vector<Camera> cameras, const FlightPrior& prior,
   drag_prior_ = model.drag_per_m;
   lift_per_m_ = model.lift_per_m;
   // C_d is uniform within +/- its jitter between throws: sd = half-width / sqrt(3). A floor
-  // of 2 % of the nominal keeps the drag a state the data can still move.
+  // of 0.1 % of the nominal keeps the drag a state; a study whose drag does not vary knows it
+  // (2 % made the paper regime's final point 3 times the physics predictor's, which takes it
+  // as given).
   const double per_cd = prior_.object.drag_coefficient > 0
                             ? model.drag_per_m / prior_.object.drag_coefficient
                             : 0.0;
-  drag_prior_sd_ = std::max(per_cd * prior_.drag_jitter / std::sqrt(3.0), 0.02 * drag_prior_);
+  drag_prior_sd_ = std::max(per_cd * prior_.drag_jitter / std::sqrt(3.0), 1e-3 * drag_prior_);
 }
 
 namespace {
