@@ -41,7 +41,7 @@ DecisionFrameErrors ScoreDecision(const Predictor& predictor, ModelKind kind, in
     if (ekf) {
       const CatchFilter filter = ekf->Run(first);
       const CatchEstimate now = filter.Estimate();
-      Mat7 phi;
+      StateMat phi;
       filter.Propagate(now.state, last.front() - now.t_s, &phi);
       predicted_sq += (phi * now.covariance * phi.transpose()).topLeftCorner<3, 3>().trace();
     }
