@@ -127,6 +127,11 @@ imaging:
       - 1.0
       - 1.0
       - 1.0
+    off_axis_deg:
+      []
+    off_axis_factor:
+      []
+    max_off_axis_deg: 90.0
 planner:
   box_min_m: [-2.0, -1.2, -0.5]
   box_max_m: [2.0, 4.6, 1.8]

@@ -135,6 +135,11 @@ imaging:
       - 1.0
       - 1.0
       - 1.0
+    off_axis_deg:
+      []
+    off_axis_factor:
+      []
+    max_off_axis_deg: 90.0
 planner:
   box_min_m: [-1.5, -0.5, -0.5]
   box_max_m: [1.5, 3.5, 1.5]
