@@ -102,6 +102,14 @@ def test_predict_recovers_a_noise_free_flight(throwcam, scene):
     np.testing.assert_allclose(r["physics"]["catch_m"], sim["catch_m"][0], atol=1e-5)
     # The drag-free parabola misses by the drag's centimetres.
     assert np.abs(r["parabola"]["future_m"] - positions[12:17]).max() > 1e-3
+    # The online filter, fed the same frames one by one, and with every other frame lost.
+    e = throwcam.predict(scene, positions[:12], models=["ekf"])
+    np.testing.assert_allclose(e["ekf"]["future_m"], positions[12:17], atol=1e-4)
+    np.testing.assert_allclose(e["ekf"]["catch_m"], sim["catch_m"][0], atol=1e-4)
+    gappy = positions[:12].copy()
+    gappy[1::2] = np.nan
+    g = throwcam.predict(scene, gappy, models=["ekf"])
+    np.testing.assert_allclose(g["ekf"]["catch_m"], sim["catch_m"][0], atol=2e-4)
 
 
 def test_plans_on_mounts_name_them_and_stay_on_them(throwcam, scene):
