@@ -51,6 +51,20 @@ double DragPerM(double c_d) {
   return FlightModel::Make(o, Environment{}, Vec3::Zero()).drag_per_m;
 }
 
+// The transition matrix over 0.1 s against central differences of the propagation.
+void ExpectTransitionIsTheCentralDifferences(const CatchFilter& filter, const StateVec& x) {
+  StateMat phi;
+  filter.Propagate(x, 0.1, &phi);
+  for (int j = 0; j < kStateSize; ++j) {
+    const double h = j == 6 ? 1e-6 : 1e-5;
+    StateVec dx = StateVec::Zero();
+    dx[j] = h;
+    const StateVec d =
+        (filter.Propagate(x + dx, 0.1, nullptr) - filter.Propagate(x - dx, 0.1, nullptr)) / (2 * h);
+    EXPECT_LT((phi.col(j) - d).norm(), 1e-6 * std::max(1.0, d.norm())) << j;
+  }
+}
+
 TEST(CatchFilter, FliesAsATightCvodeFlightAndItsTransitionIsTheFiniteDifferences) {
   const CatchFilter filter(PaperCameras(), Prior());
   StateVec x;
@@ -79,16 +93,7 @@ TEST(CatchFilter, FliesAsATightCvodeFlightAndItsTransitionIsTheFiniteDifferences
   ASSERT_TRUE(c.catch_event && e.catch_m);
   EXPECT_LT((*e.catch_m - c.catch_event->position_m).norm(), 1e-7);
   EXPECT_NEAR(e.catch_t_s, c.catch_event->t_s, 1e-9);
-  StateMat phi;
-  filter.Propagate(x, 0.1, &phi);
-  for (int j = 0; j < kStateSize; ++j) {
-    const double h = j == 6 ? 1e-6 : 1e-5;
-    StateVec dx = StateVec::Zero();
-    dx[j] = h;
-    const StateVec d = (filter.Propagate(x + dx, 0.1, nullptr) - filter.Propagate(x - dx, 0.1, nullptr)) /
-                   (2 * h);
-    EXPECT_LT((phi.col(j) - d).norm(), 1e-6 * std::max(1.0, d.norm())) << j;
-  }
+  ExpectTransitionIsTheCentralDifferences(filter, x);
 }
 
 struct FilterRun {
@@ -183,16 +188,7 @@ TEST(CatchFilter, TheLiftsTransitionIsTheFiniteDifferencesAndItsFlightCvodes) {
   const CatchFilter filter(PaperCameras(), prior);
   StateVec x;
   x << 0.01, 0.2, 0.05, 0.3, 10.8, 1.4, DragPerM(0.5), 0.6, -0.3, 0.7;
-  StateMat phi;
-  filter.Propagate(x, 0.1, &phi);
-  for (int j = 0; j < kStateSize; ++j) {
-    const double h = j == 6 ? 1e-6 : 1e-5;
-    StateVec dx = StateVec::Zero();
-    dx[j] = h;
-    const StateVec d =
-        (filter.Propagate(x + dx, 0.1, nullptr) - filter.Propagate(x - dx, 0.1, nullptr)) / (2 * h);
-    EXPECT_LT((phi.col(j) - d).norm(), 1e-6 * std::max(1.0, d.norm())) << j;
-  }
+  ExpectTransitionIsTheCentralDifferences(filter, x);
   // Spin about x, across a flight in the y-z plane: |w x v^| = |w| all along, so s = w / |w|.
   ObjectProperties o = prior.object;
   o.drag_coefficient = 0.5;
