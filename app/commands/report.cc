@@ -756,10 +756,21 @@ std::string Prediction(Context& c, OutputDir& out) {
   }
   md += "\n![Fig. 24](prediction/fig24.png)\n";
   out.WriteText("decision_frames.csv", decision.Csv());
+  // The figure: the realistic regime's final-point error by the frame the robot decides at.
+  Plot(out, "decision_frames",
+       "set title 'Final-point RMSE by the frames observed before deciding (realistic regime)'\n"
+       "set xlabel 'frames observed'\nset ylabel 'final-point RMSE (mm, log scale)'\n"
+       "set logscale y\nset xrange [3.5:12.5]\nset xtics 2\nset datafile separator ','\n"
+       "plot 'decision_frames.csv' using (strcol(1) eq 'realistic' ? $2 : NaN):3 with "
+       "linespoints lw 2 pt 7 lc rgb '#2a9d8f' title 'physics (drag)', "
+       "'' using (strcol(1) eq 'realistic' ? $2 : NaN):4 with linespoints lw 2 pt 7 "
+       "lc rgb '#f4a261' title 'ekf (drag + lift)', "
+       "'' using (strcol(1) eq 'realistic' ? $2 : NaN):5 with linespoints lw 2 dt 2 pt 6 "
+       "lc rgb '#f4a261' title 'ekf, predicted by its covariance'\n");
   md += "\n### The final point after fewer frames\n\nThe robot may have to commit before 12 "
         "frames: the physics predictor and the online filter (ekf) given only the first frames, "
         "over every test throw, with the error the filter's own covariance predicts.\n\n" +
-        decision.Markdown();
+        decision.Markdown() + "\n![Final-point RMSE by frames observed](prediction/decision_frames.png)\n";
   return md;
 }
 
