@@ -75,6 +75,11 @@ class CatchFilter {
   bool UpdatePosition(double t_s, const Vec3& position_m, const Mat3& covariance_m2);
 
   bool initialised() const { return initialised_; }
+  // The state at the last frame used, its covariance and time (Estimate() without the flight
+  // on to the plane).
+  const StateVec& state() const { return x_; }
+  const StateMat& covariance() const { return p_; }
+  double t_s() const { return t_s_; }
   // The state at the last frame and the catch point from it. Precondition: initialised().
   CatchEstimate Estimate() const;
   // The same from any state at t_s with covariance p.

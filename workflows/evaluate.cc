@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/check.h"
 #include "prediction/catch_filter.h"
 
 namespace throwcam {
@@ -35,16 +36,19 @@ DecisionFrameErrors ScoreDecision(const Predictor& predictor, ModelKind kind, in
   double sq = 0, predicted_sq = 0;
   for (const PredictionSample* s : test) {
     const ObservedTrack first = FirstFrames(s->observed, frames);
-    const std::vector<double> last = {s->future_t_s.back()};
-    const Vec3 e = predictor.Predict(first, last).future_m.front() - s->future_m.back();
-    sq += e.squaredNorm();
+    const double last = s->future_t_s.back();
+    Vec3 predicted;
     if (ekf) {
+      // One run of the filter gives the point (as Predict does) and its covariance.
       const CatchFilter filter = ekf->Run(first);
-      const CatchEstimate now = filter.Estimate();
+      THROWCAM_CHECK(filter.initialised(), "the ekf needs two observed frames, got", frames);
       StateMat phi;
-      filter.Propagate(now.state, last.front() - now.t_s, &phi);
-      predicted_sq += (phi * now.covariance * phi.transpose()).topLeftCorner<3, 3>().trace();
+      predicted = filter.Propagate(filter.state(), last - filter.t_s(), &phi).head<3>();
+      predicted_sq += (phi * filter.covariance() * phi.transpose()).topLeftCorner<3, 3>().trace();
+    } else {
+      predicted = predictor.Predict(first, {last}).future_m.front();
     }
+    sq += (predicted - s->future_m.back()).squaredNorm();
     ++d.throws;
   }
   // Eq. 4.3: the RMSE over the final point's coordinates.
