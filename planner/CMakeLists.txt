@@ -1,4 +1,5 @@
 throwcam_add_library(planner
-  SOURCES objective.cc constraints.cc grid_search.cc pose_search.cc subset_search.cc
+  SOURCES objective.cc catch_objective.cc constraints.cc grid_search.cc pose_search.cc
+          subset_search.cc
           mounting_tolerance.cc
-  DEPS throwcam::dynamics throwcam::imaging NLopt::nlopt)
+  DEPS throwcam::dynamics throwcam::imaging throwcam::prediction NLopt::nlopt)

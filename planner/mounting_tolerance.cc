@@ -19,7 +19,7 @@ Camera Mounted(const Camera& camera, const Vec3& offset_m, const Vec3& angles_ra
   return out;
 }
 
-ToleranceCheck CheckMountingTolerance(const TrajectoryObjective& objective,
+ToleranceCheck CheckMountingTolerance(const Objective& objective,
                                       const std::vector<Camera>& cameras,
                                       const PoseTolerance& tolerance, std::uint64_t seed,
                                       int joint, size_t fixed) {

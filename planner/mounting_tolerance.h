@@ -25,7 +25,7 @@ struct ToleranceCheck {
 Camera Mounted(const Camera& camera, const Vec3& offset_m, const Vec3& angles_rad);
 
 // The worst case of `cameras` within `tolerance`; the first `fixed` cameras are not moved.
-ToleranceCheck CheckMountingTolerance(const TrajectoryObjective& objective,
+ToleranceCheck CheckMountingTolerance(const Objective& objective,
                                       const std::vector<Camera>& cameras,
                                       const PoseTolerance& tolerance, std::uint64_t seed,
                                       int joint = 32, size_t fixed = 0);

@@ -38,17 +38,28 @@ struct FrameForecast {
 ObjectiveValue ExpectedObjective(const std::vector<std::vector<FrameForecast>>& frames_per_throw,
                                  double penalty_mm);
 
-class TrajectoryObjective {
+// What the planner minimises over camera sets: the paper's trajectory error (below) or the
+// catch point's (catch_objective.h).
+class Objective {
+ public:
+  virtual ~Objective() = default;
+  virtual ObjectiveValue Evaluate(const std::vector<Camera>& cameras) const = 0;
+  // The throws it is evaluated on, and their most frames.
+  virtual const std::vector<Trajectory>& throws() const = 0;
+  virtual int frames() const = 0;
+};
+
+class TrajectoryObjective : public Objective {
  public:
   // In a scene, the model sees what hides the ball and what lies behind it.
   TrajectoryObjective(std::vector<Trajectory> throws, double radius_m, NoiseModel noise,
                       double lost_frame_penalty_mm, SceneModel scene = {});
 
-  ObjectiveValue Evaluate(const std::vector<Camera>& cameras) const;
+  ObjectiveValue Evaluate(const std::vector<Camera>& cameras) const override;
   // Every frame of every throw, forecast.
   std::vector<std::vector<FrameForecast>> Forecast(const std::vector<Camera>& cameras) const;
-  int frames() const { return frames_; }
-  const std::vector<Trajectory>& throws() const { return throws_; }
+  int frames() const override { return frames_; }
+  const std::vector<Trajectory>& throws() const override { return throws_; }
 
  private:
   std::vector<Trajectory> throws_;

@@ -23,6 +23,15 @@ struct EnumNames<Aim> {
       {{Aim::kLaunch, "launch"}, {Aim::kFree, "free"}}};
 };
 
+// What a camera set is scored by: the paper's trajectory error (the sum over the frames and
+// sub-trajectories) or the catch point's expected error at the decision frame.
+enum class PlanObjective { kTrajectory, kCatch };
+template <>
+struct EnumNames<PlanObjective> {
+  static constexpr std::array<std::pair<PlanObjective, std::string_view>, 2> kNames = {
+      {{PlanObjective::kTrajectory, "trajectory"}, {PlanObjective::kCatch, "catch"}}};
+};
+
 struct KeepOutBox {
   std::string name;
   Vec3 min_m = Vec3::Zero();
@@ -114,6 +123,8 @@ struct PlannerOptions {
   double view_margin_px = 8.0;            // a plan keeps the ball this far inside the image
   std::vector<Mount> mounts;              // if any, cameras go on these instead of the box
   PoseTolerance pose_tolerance;           // plans are checked, and chosen, within it
+  PlanObjective objective = PlanObjective::kTrajectory;
+  int decision_frame = 8;                 // frames observed when the robot commits (catch)
 
   template <class Archive>
   void Serialize(Archive& a) {
@@ -134,6 +145,12 @@ struct PlannerOptions {
     a.Field("view_margin_px", view_margin_px, Spec().NonNegative(),
             "a frame counts as seen only with the ball this far inside the image, so that "
             "plans do not rest on a ball grazing the border");
+    a.Field("objective", objective, Spec(),
+            "'trajectory' (the paper's error summed over the frames) or 'catch' (the catch "
+            "point's expected error after decision_frame frames, through the flight)");
+    a.Field("decision_frame", decision_frame, Spec().InRange(2, 100000),
+            "frames observed when the robot must commit to a catch point (objective: catch; "
+            "and the catch-point error every validation reports)");
     a.Field("pose_tolerance", pose_tolerance, Spec(),
             "how accurately cameras can be mounted: every plan reports its worst case within "
             "it, and the search prefers plans that stay good under it");

@@ -70,7 +70,7 @@ const char* ResultText(nlopt::result r) {
 // The search over the poses of `count` cameras added to `fixed`.
 class Problem {
  public:
-  Problem(const TrajectoryObjective& objective, const PlanningConstraints& constraints,
+  Problem(const Objective& objective, const PlanningConstraints& constraints,
           const PoseSearchOptions& options, std::vector<Camera> fixed, int count,
           PoseSearchSummary* summary)
       : objective_(objective),
@@ -230,11 +230,11 @@ class Problem {
   // The best feasible point from now on into *run (nullptr: stop).
   void TrackRun(PolishRecord* run) { run_ = run; }
   const std::vector<Camera>& fixed() const { return fixed_; }
-  const TrajectoryObjective& objective() const { return objective_; }
+  const Objective& objective() const { return objective_; }
   const std::vector<std::pair<double, std::vector<double>>>& visited() const { return visited_; }
 
  private:
-  const TrajectoryObjective& objective_;
+  const Objective& objective_;
   const PlanningConstraints& constraints_;
   const PoseSearchOptions& options_;
   std::vector<Camera> fixed_;
@@ -377,7 +377,7 @@ void Optimise(Problem& problem, const PoseSearchOptions& options, std::uint64_t 
 
 }  // namespace
 
-PoseSearchSummary SearchPoses(const TrajectoryObjective& objective,
+PoseSearchSummary SearchPoses(const Objective& objective,
                               const PlanningConstraints& constraints,
                               const PoseSearchOptions& options, const std::vector<Camera>& fixed) {
   THROWCAM_CHECK(options.cameras >= 1, "cameras =", options.cameras);

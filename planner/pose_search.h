@@ -100,7 +100,7 @@ struct PoseSearchSummary {
                                        // the joint polish)
 };
 
-PoseSearchSummary SearchPoses(const TrajectoryObjective& objective,
+PoseSearchSummary SearchPoses(const Objective& objective,
                               const PlanningConstraints& constraints,
                               const PoseSearchOptions& options,
                               const std::vector<Camera>& fixed = {});

@@ -33,7 +33,8 @@ CatchFilter::CatchFilter(std::vector<Camera> cameras, const FlightPrior& prior,
   const double per_cd = prior_.object.drag_coefficient > 0
                             ? model.drag_per_m / prior_.object.drag_coefficient
                             : 0.0;
-  drag_prior_sd_ = std::max(per_cd * prior_.drag_jitter / std::sqrt(3.0), 1e-3 * drag_prior_);
+  drag_spread_sd_ = per_cd * prior_.drag_jitter / std::sqrt(3.0);
+  drag_prior_sd_ = std::max(drag_spread_sd_, 1e-3 * drag_prior_);
 }
 
 namespace {
@@ -103,6 +104,64 @@ StateVec CatchFilter::Propagate(const StateVec& x0, double dt, StateMat* transit
   return x;
 }
 
+// The lift's s = w / |w x v^| (Derivative): from a spin that does not vary, else around the
+// velocity a unit vector each way (variance 1/2 across, 1 along, where only the velocity's
+// turn sees it).
+Vec3 CatchFilter::NominalSpinState(const Vec3& along) const {
+  const double nominal_across = prior_.spin_rad_s.cross(along).norm();
+  return nominal_across > 1e-9 ? Vec3(prior_.spin_rad_s / nominal_across) : Vec3::Zero();
+}
+
+Mat3 CatchFilter::SpinPriorCovariance(const Vec3& along) const {
+  if (!(prior_.spin_jitter_rad_s.norm() > 0)) return 1e-6 * Mat3::Identity();
+  const Mat3 across = Mat3::Identity() - along * along.transpose();
+  return 0.5 * across + along * along.transpose();
+}
+
+StateVec CatchFilter::NominalState(const Vec3& position_m, const Vec3& velocity_m_s) const {
+  StateVec x = StateVec::Zero();
+  x.head<3>() = position_m;
+  x.segment<3>(3) = velocity_m_s;
+  x[6] = drag_prior_;
+  x.segment<3>(7) = NominalSpinState(velocity_m_s.normalized());
+  return x;
+}
+
+StateMat CatchFilter::PriorInformation(const StateVec& x) const {
+  StateMat info = StateMat::Zero();
+  info(6, 6) = 1.0 / (drag_prior_sd_ * drag_prior_sd_);
+  info.block<3, 3>(7, 7) = SpinPriorCovariance(x.segment<3>(3).normalized()).inverse();
+  return info;
+}
+
+StateMat CatchFilter::LaunchSpread(const StateVec& x) const {
+  StateMat spread = StateMat::Zero();
+  spread(6, 6) = drag_spread_sd_ * drag_spread_sd_;
+  if (prior_.spin_jitter_rad_s.norm() > 0) {
+    spread.block<3, 3>(7, 7) = SpinPriorCovariance(x.segment<3>(3).normalized());
+  }
+  return spread;
+}
+
+CatchFilter::Sensitivity CatchFilter::FlightSensitivity(double t_s, const StateVec& x0,
+                                                        const std::vector<double>& times) const {
+  Sensitivity out;
+  StateVec x = x0;
+  StateMat phi = StateMat::Identity();
+  double t = t_s;
+  for (double time : times) {
+    THROWCAM_CHECK(time >= t, "sensitivity times must increase from the start:", time, "after", t);
+    StateMat step;
+    x = Propagate(x, time - t, &step);
+    phi = step * phi;
+    t = time;
+    out.position.push_back(phi.topRows<3>());
+  }
+  Crossing crossing;
+  if (CrossPlane(x, &crossing)) out.catch_point = crossing.dc_dx * phi;
+  return out;
+}
+
 bool CatchFilter::Initialise(const Fix& fix) {
   if (!first_) {
     first_ = fix;
@@ -119,16 +178,9 @@ bool CatchFilter::Initialise(const Fix& fix) {
   const Vec3 chord = (fix.position_m - a.position_m) / dt;
   const double speed = chord.norm();
   const Vec3 dv_dk = -0.5 * dt * speed * chord;
-  // The lift's s = w / |w x v^| (Derivative): from a spin that does not vary, else around
-  // the velocity a unit vector each way (variance 1/2 across, 1 along, where only the
-  // velocity's turn sees it).
   const Vec3 along = chord.normalized();
-  const Mat3 across = Mat3::Identity() - along * along.transpose();
-  const double nominal_across = prior_.spin_rad_s.cross(along).norm();
-  const Vec3 lift_s = nominal_across > 1e-9 ? Vec3(prior_.spin_rad_s / nominal_across) : Vec3::Zero();
-  const bool spin_varies = prior_.spin_jitter_rad_s.norm() > 0;
-  const Mat3 var_s = spin_varies ? Mat3(0.5 * across + along * along.transpose())
-                                 : Mat3(1e-6 * Mat3::Identity());
+  const Vec3 lift_s = NominalSpinState(along);
+  const Mat3 var_s = SpinPriorCovariance(along);
   const Mat3 dv_ds = -0.5 * dt * lift_per_m_ * speed * Cross(chord);
   x_.head<3>() = fix.position_m;
   x_.segment<3>(3) = chord + 0.5 * dt * (gravity_ - drag_prior_ * speed * chord +
@@ -282,13 +334,9 @@ CatchEstimate CatchFilter::Estimate() const {
   return e;
 }
 
-CatchEstimate CatchFilter::CatchFrom(double t_s, const StateVec& x0, const StateMat& p0) const {
-  CatchEstimate e;
-  e.t_s = t_s;
-  e.state = x0;
-  e.covariance = p0;
+bool CatchFilter::CrossPlane(const StateVec& x0, Crossing* crossing) const {
   const double plane = prior_.capture.catch_plane_y_m;
-  if (!(x0[1] < plane)) return e;
+  if (!(x0[1] < plane)) return false;
   // Fly on, the transition alongside, to the step that crosses the plane; then the crossing
   // inside it by the secant method on the step's length.
   StateVec x = x0;
@@ -314,28 +362,37 @@ CatchEstimate CatchFilter::CatchFrom(double t_s, const StateVec& x0, const State
         }
       }
       StateMat last_phi;
-      const StateVec at = Propagate(x, tau, &last_phi);
+      crossing->at = Propagate(x, tau, &last_phi);
       phi = last_phi * phi;
-      t += tau;
+      crossing->after_s = t + tau;
       // c = p(t*) with p_y(t*) = plane: dc/dx = Phi_p - v (e_y^T Phi_p) / v_y.
-      const Vec3 v = at.segment<3>(3);
-      if (!(v.y() > 0)) return e;
-      const Eigen::Matrix<double, 1, kStateSize> dt_dx = -phi.row(1) / v.y();
-      const Eigen::Matrix<double, 3, kStateSize> g = phi.topRows<3>() + v * dt_dx;
-      e.catch_m = at.head<3>();
-      e.catch_m->y() = plane;
-      e.catch_covariance_m2 = g * p0 * g.transpose();
-      e.catch_covariance_m2.row(1).setZero();
-      e.catch_covariance_m2.col(1).setZero();
-      e.catch_t_s = t_s + t;
-      e.catch_t_variance_s2 = (dt_dx * p0 * dt_dx.transpose())(0, 0);
-      return e;
+      const Vec3 v = crossing->at.segment<3>(3);
+      if (!(v.y() > 0)) return false;
+      crossing->dt_dx = -phi.row(1) / v.y();
+      crossing->dc_dx = phi.topRows<3>() + v * crossing->dt_dx;
+      crossing->dc_dx.row(1).setZero();
+      crossing->at[1] = plane;
+      return true;
     }
     phi = step_phi * phi;
     x = next;
     t += h;
-    if (!(x[4] > 0)) return e;  // flying away from the plane
+    if (!(x[4] > 0)) return false;  // flying away from the plane
   }
+  return false;
+}
+
+CatchEstimate CatchFilter::CatchFrom(double t_s, const StateVec& x0, const StateMat& p0) const {
+  CatchEstimate e;
+  e.t_s = t_s;
+  e.state = x0;
+  e.covariance = p0;
+  Crossing c;
+  if (!CrossPlane(x0, &c)) return e;
+  e.catch_m = c.at.head<3>();
+  e.catch_covariance_m2 = c.dc_dx * p0 * c.dc_dx.transpose();
+  e.catch_t_s = t_s + c.after_s;
+  e.catch_t_variance_s2 = (c.dt_dx * p0 * c.dt_dx.transpose())(0, 0);
   return e;
 }
 

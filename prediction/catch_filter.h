@@ -89,6 +89,24 @@ class CatchFilter {
   // transition matrix d x(t + dt) / d x(t).
   StateVec Propagate(const StateVec& x, double dt, StateMat* transition) const;
 
+  // A throw's state at the launch distribution's nominal drag and spin: position and velocity
+  // as given (a frame's truth), k the prior's, s the nominal spin's (as the filter starts).
+  StateVec NominalState(const Vec3& position_m, const Vec3& velocity_m_s) const;
+  // What the launch distribution alone knows of a throw's state: no information on its
+  // position and velocity, the drag's and the spin's prior (their inverse covariances).
+  StateMat PriorInformation(const StateVec& x) const;
+  // The launch distribution's own spread of the drag and the spin (their covariance; 0 where
+  // they do not vary, where the filter's prior keeps a floor): what the prior's error really is.
+  StateMat LaunchSpread(const StateVec& x) const;
+  // The flight from x at t_s: d p(times[i]) / d x for each of `times` (>= t_s, increasing),
+  // and d c / d x of the catch point c (empty when the flight does not reach the plane). The
+  // catch objective's sensitivities: they depend on the flight, not on the cameras.
+  struct Sensitivity {
+    std::vector<Eigen::Matrix<double, 3, kStateSize>> position;
+    std::optional<Eigen::Matrix<double, 3, kStateSize>> catch_point;  // y row 0
+  };
+  Sensitivity FlightSensitivity(double t_s, const StateVec& x, const std::vector<double>& times) const;
+
  private:
   struct Fix {
     double t_s;
@@ -98,6 +116,18 @@ class CatchFilter {
   bool Initialise(const Fix& fix);
   void Predict(double t_s);
   StateVec Derivative(const StateVec& x) const;
+  // Flies x on to the catch plane: the crossing state, its time after x, d c / d x (3 x 10,
+  // y row 0) and d t / d x; false when the flight does not reach the plane.
+  struct Crossing {
+    StateVec at;
+    double after_s = 0.0;
+    Eigen::Matrix<double, 3, kStateSize> dc_dx;
+    Eigen::Matrix<double, 1, kStateSize> dt_dx;
+  };
+  bool CrossPlane(const StateVec& x, Crossing* crossing) const;
+  // The spin's state at the start of a flight along `along`, and its prior covariance.
+  Vec3 NominalSpinState(const Vec3& along) const;
+  Mat3 SpinPriorCovariance(const Vec3& along) const;
   StateMat DerivativeJacobian(const StateVec& x) const;
 
   std::vector<Camera> cameras_;
@@ -107,6 +137,7 @@ class CatchFilter {
   double drag_prior_ = 0.0;      // k
   double lift_per_m_ = 0.0;      // k_L: the study's C_L (0: s has no effect)
   double drag_prior_sd_ = 0.0;
+  double drag_spread_sd_ = 0.0;  // the launch distribution's own, without the floor
   std::optional<Fix> first_;
   bool initialised_ = false;
   double t_s_ = 0.0;

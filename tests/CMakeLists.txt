@@ -16,7 +16,7 @@ throwcam_add_test(app_test
   DEPS throwcam::core z)
 throwcam_add_test(planner_test
   SOURCES planner/grid_search_test.cc planner/pose_search_test.cc planner/objective_test.cc
-          planner/mounting_tolerance_test.cc
+          planner/mounting_tolerance_test.cc planner/catch_objective_test.cc
   DEPS throwcam::planner)
 throwcam_add_test(prediction_test
   SOURCES prediction/predictors_test.cc prediction/catch_filter_test.cc
