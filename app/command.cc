@@ -18,6 +18,20 @@ void AddStudyArgs(CLI::App& cmd, StudyArgs& args) {
       ->capture_default_str();
 }
 
+void AddObjectiveArgs(CLI::App& cmd, StudyArgs& args) {
+  cmd.add_option_function<std::string>(
+         "--objective",
+         [&args](const std::string& s) { args.objective = *ParseEnum<PlanObjective>(s); },
+         "trajectory (the paper's error over all frames) or catch (the catch point's after the "
+         "decision frame); default: the study's planner.objective")
+      ->check(CLI::IsMember(EnumNameList<PlanObjective>()));
+  cmd.add_option_function<int>(
+         "--decision-frame", [&args](int frame) { args.decision_frame = frame; },
+         "frames observed when the robot commits (objective catch); default: the study's "
+         "planner.decision_frame")
+      ->check(CLI::Range(2, 100000));
+}
+
 void AddOut(CLI::App& cmd, std::string& out) {
   cmd.add_option("--out", out, "output folder (default: runs/<study name>/<command>)");
 }
@@ -89,6 +103,17 @@ std::vector<std::string> CameraNames(const Study& study, const std::string& list
 
 LoadedStudy LoadForCommand(const StudyArgs& args, const std::string& command) {
   LoadedStudy loaded = LoadStudy(args.study);
+  PlannerOptions& planner = loaded.study.planner;
+  if (args.objective) planner.objective = *args.objective;
+  if (args.decision_frame) {
+    if (*args.decision_frame > loaded.study.capture.frames) {
+      throw InputError(loaded.study.Where("capture.frames"),
+                       "--decision-frame " + std::to_string(*args.decision_frame) +
+                           " is beyond the throw's last frame (capture.frames is " +
+                           std::to_string(loaded.study.capture.frames) + ")");
+    }
+    planner.decision_frame = *args.decision_frame;
+  }
   // simulate flies the throws; no camera watches them.
   CheckWork(loaded.study, args.max_work, "--max-work ", command != "simulate");
   if (!args.quiet) {

@@ -33,10 +33,15 @@ struct StudyArgs {
   std::string out;  // empty: runs/<study name>/<command>
   bool quiet = false;
   double max_work = kDefaultMaxWork;  // camera frames the study may ask for (--max-work)
+  // The planning commands' overrides of the study's planner.objective and decision_frame.
+  std::optional<PlanObjective> objective;
+  std::optional<int> decision_frame;
 };
 
 // The common options, each registered here once.
 void AddStudyArgs(CLI::App& cmd, StudyArgs& args);
+// --objective and --decision-frame (plan, grid, subsets).
+void AddObjectiveArgs(CLI::App& cmd, StudyArgs& args);
 void AddOut(CLI::App& cmd, std::string& out);
 void AddQuiet(CLI::App& cmd, bool& quiet);
 void AddThreads(CLI::App& cmd, int& threads);

@@ -325,6 +325,13 @@ py::dict PyPlan(const PyStudy& s, int cameras, const py::object& aim, const std:
     vd["measured_error_mm"] = v->measured_error_mm;
     vd["predicted_lost_frames"] = v->predicted_lost_frames;
     vd["measured_lost_frames"] = v->measured_lost_frames;
+    vd["objective"] = std::string(ToString(v->objective));
+    vd["decision_frame"] = v->decision_frame;
+    vd["measured_catch_error_mm"] = v->measured_catch_error_mm;
+    vd["measured_catch_rmse_mm"] = v->measured_catch_rmse_mm;
+    vd["predicted_catch_error_mm"] = v->predicted_catch_error_mm;
+    vd["catch_estimated"] = v->catch_estimated;
+    vd["measured_lost_decision_frames"] = v->measured_lost_decision_frames;
     d["validation"] = vd;
   }
   d["validated"] = plan.validated;
@@ -473,7 +480,7 @@ py::dict PyAnalyticError(const PyStudy& s, const py::list& cameras) {
   ObjectiveValue v;
   {
     py::gil_scoped_release release;
-    v = MakeObjective(study).Evaluate(chosen);
+    v = MakeObjective(study)->Evaluate(chosen);
   }
   return ObjectiveDict(v);
 }

@@ -287,6 +287,12 @@ void ValidateImaging(LoadedStudy& loaded) {
 
 void ValidatePlanner(LoadedStudy& loaded) {
   const PlannerOptions& p = loaded.study.planner;
+  if (p.decision_frame > loaded.study.capture.frames) {
+    throw InputError(loaded.study.Where("planner.decision_frame"),
+                     "'planner.decision_frame' (" + std::to_string(p.decision_frame) +
+                         ") is beyond the throw's last frame ('capture.frames' is " +
+                         std::to_string(loaded.study.capture.frames) + ")");
+  }
   if (!((p.box_max_m - p.box_min_m).array() > 0).all()) {
     throw InputError(loaded.study.Where("planner.box_max_m"),
                      "'planner.box_max_m' must exceed 'planner.box_min_m' on every axis");

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "studies/csv_table.h"
+#include "workflows/catch_error.h"
 #include "studies/text_file.h"
 #include "studies/yaml_archive.h"
 #include "workflows/checkpoint.h"
@@ -144,14 +145,14 @@ class PointScorer {
     camera.pose = CameraPose::LookAt(p, study_.launch.nominal.position_m);
     r.feasibility = constraints_.Check(camera);
     if (r.feasibility != Feasibility::kOk) return r;
-    r.value = options_.sensor == SensorKind::kAnalytic ? objective_.Evaluate({camera})
+    r.value = options_.sensor == SensorKind::kAnalytic ? objective_->Evaluate({camera})
                                                        : ImagePipelineValue(study_, camera);
     return r;
   }
 
   const Study& study_;
   const GridRunOptions& options_;
-  TrajectoryObjective objective_;
+  std::unique_ptr<Objective> objective_;
   PlanningConstraints constraints_;
   CheckpointDir checkpoint_;
   PointCache cache_;
@@ -232,8 +233,8 @@ ObjectiveValue ImagePipelineValue(const Study& study, const Camera& camera) {
   ObserveOptions options;
   options.sensor = SensorKind::kImage;
   options.throws = ObjectiveThrowCount(study);
-  return ObservedObjective(ObserveAll(study, {CandidateCamera(study, camera, 0)}, options),
-                           study.planner.lost_frame_penalty_mm);
+  const std::vector<ObservedCamera> cameras = {CandidateCamera(study, camera, 0)};
+  return ObservedStudyObjective(study, CamerasOf(cameras), ObserveAll(study, cameras, options));
 }
 
 void CheckDenseGridWork(const Study& study, int spacing_mm, double max_work,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "workflows/catch_error.h"
 #include "workflows/observe.h"
 #include "workflows/planning.h"
 
@@ -36,6 +37,27 @@ PlanValidation ValidateCameras(const Study& study, const std::vector<CameraSpec>
   v.measured_error_mm = ObservedObjective(measured, 0.0).total_mm;
   v.measured_lost_frames = std::lround(m.lost_frames * n);
   v.predicted_lost_frames = std::lround(p.lost_frames * n);
+  // The catch point, as the robot gets it, and as the catch objective forecasts it.
+  const std::vector<Camera> cameras = CamerasOf(StudyCameras(checked));
+  v.objective = study.planner.objective;
+  v.decision_frame = study.planner.decision_frame;
+  const ObjectiveValue c = ObservedCatchObjective(study, cameras, measured);
+  v.measured_lost_decision_frames = std::lround(c.lost_frames * n);
+  double sum = 0, sum2 = 0;
+  for (const std::optional<double>& e : MeasuredCatchErrors(study, cameras, measured)) {
+    if (!e) continue;
+    ++v.catch_estimated;
+    sum += *e;
+    sum2 += *e * *e;
+  }
+  if (v.catch_estimated > 0) {
+    v.measured_catch_error_mm = sum / v.catch_estimated;
+    v.measured_catch_rmse_mm = std::sqrt(sum2 / v.catch_estimated);
+  }
+  std::vector<Trajectory> truths;
+  for (const ThrowObservation& t : measured) truths.push_back(t.truth);
+  v.predicted_catch_error_mm =
+      MakeCatchObjective(study, std::move(truths), /*planning=*/false).Evaluate(cameras).total_mm;
   return v;
 }
 
@@ -49,6 +71,11 @@ std::vector<Vec3> FlightLineStarts(const Trajectory& nominal) {
 }
 
 bool Validates(const PlanValidation& v) {
+  if (v.objective == PlanObjective::kCatch) {
+    if (v.measured_lost_decision_frames > 0 || v.catch_estimated < v.throws) return false;
+    if (!(v.predicted_catch_error_mm > 0)) return true;
+    return v.CatchRatio() >= kValidRatioLo && v.CatchRatio() <= kValidRatioHi;
+  }
   if (v.measured_lost_frames > 0) return false;
   if (!(v.predicted_error_mm > 0)) return true;
   return v.Ratio() >= kValidRatioLo && v.Ratio() <= kValidRatioHi;
@@ -74,8 +101,8 @@ void Search(const Study& study, const PlanOptions& options, PlanResult& plan) {
   search.start_positions_m = FlightLineStarts(nominal);
   search.sensor = study.sensor;
   search.tolerance = study.planner.pose_tolerance;
-  const TrajectoryObjective objective = MakeObjective(study);
-  plan.search = SearchPoses(objective, MakeConstraints(study), search);
+  const std::unique_ptr<Objective> objective = MakeObjective(study);
+  plan.search = SearchPoses(*objective, MakeConstraints(study), search);
   if (!plan.search.feasible) {
     throw InputError(study.Where("planner"),
                      "no feasible placement found: every pose tried breaks the search box, a "
@@ -93,20 +120,23 @@ void Search(const Study& study, const PlanOptions& options, PlanResult& plan) {
   }
   std::vector<Camera> planned;
   for (const PlannedCamera& p : plan.search.cameras) planned.push_back(p.camera);
-  plan.tolerance = CheckMountingTolerance(objective, planned, study.planner.pose_tolerance,
+  plan.tolerance = CheckMountingTolerance(*objective, planned, study.planner.pose_tolerance,
                                           search.seed);
 }
 
 // Whether round a held better than b: fewer lost frames, then measured/predicted nearer 1.
 bool BetterRound(const PlanRound& a, const PlanRound& b) {
   if (!a.validation || !b.validation) return false;
-  if (a.validation->measured_lost_frames != b.validation->measured_lost_frames) {
-    return a.validation->measured_lost_frames < b.validation->measured_lost_frames;
-  }
+  auto lost = [](const PlanValidation& v) {
+    return v.objective == PlanObjective::kCatch ? v.measured_lost_decision_frames
+                                                : v.measured_lost_frames;
+  };
+  if (lost(*a.validation) != lost(*b.validation)) return lost(*a.validation) < lost(*b.validation);
   auto off = [](const PlanValidation& v) {
-    return v.predicted_total_error_mm > 0
-               ? std::abs(std::log(v.measured_total_error_mm / v.predicted_total_error_mm))
-               : 0.0;
+    const double ratio = v.objective == PlanObjective::kCatch
+                             ? v.CatchRatio()
+                             : v.measured_total_error_mm / v.predicted_total_error_mm;
+    return std::isfinite(ratio) && ratio > 0 ? std::abs(std::log(ratio)) : 0.0;
   };
   return off(*a.validation) < off(*b.validation);
 }

@@ -45,6 +45,17 @@ struct PlanValidation {
   long predicted_lost_frames = 0;
   long measured_lost_frames = 0;
   double Ratio() const { return measured_error_mm / predicted_error_mm; }  // measured / predicted
+  // The catch point after planner.decision_frame frames, whatever the objective: the online
+  // estimator on the image pipeline's raw measurements (mean distance to the true crossing, and
+  // the throws it gave an estimate for), and the catch objective's forecast on the same throws.
+  PlanObjective objective = PlanObjective::kTrajectory;  // which of the two is judged
+  int decision_frame = 0;
+  double measured_catch_error_mm = 0.0;
+  double measured_catch_rmse_mm = 0.0;
+  double predicted_catch_error_mm = 0.0;
+  int catch_estimated = 0;
+  long measured_lost_decision_frames = 0;  // lost up to the decision frame
+  double CatchRatio() const { return measured_catch_error_mm / predicted_catch_error_mm; }
 };
 
 // One search and its validation.
@@ -57,7 +68,9 @@ struct PlanRound {
   bool validated = true;  // no lost frame, measured/predicted in the band (or no validation)
 };
 
-// The band measured/predicted must keep for a plan to validate.
+// The band measured/predicted must keep for a plan to validate: of the trajectory error, or
+// of the catch point's with objective catch (which then needs no frame lost up to the
+// decision, and an estimate for every throw; frames after it do not matter to the catch).
 constexpr double kValidRatioLo = 0.8;
 constexpr double kValidRatioHi = 1.25;
 bool Validates(const PlanValidation& v);

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "dynamics/cvode_integrator.h"
+#include "workflows/dataset.h"
 #include "workflows/observed_camera.h"
 
 namespace throwcam {
@@ -26,16 +27,35 @@ namespace {
 
 constexpr double kKeepUnderMaxRadius = 0.9;
 
-}  // namespace
-
-TrajectoryObjective MakeObjective(const Study& study) {
+NoiseModel PlanningNoise(const Study& study) {
   NoiseModel noise = study.imaging.noise_model;
   noise.border_margin_px = std::max(noise.border_margin_px, study.planner.view_margin_px);
   // And only a ball kKeepUnderMaxRadius of the detector's largest radius counts: at the limit,
   // a radius measured a little large is dropped.
   noise.max_radius_px *= kKeepUnderMaxRadius;
-  return TrajectoryObjective(ObjectiveThrows(study), study.object.radius_m, noise,
+  return noise;
+}
+
+}  // namespace
+
+TrajectoryObjective MakeTrajectoryObjective(const Study& study) {
+  return TrajectoryObjective(ObjectiveThrows(study), study.object.radius_m, PlanningNoise(study),
                              study.planner.lost_frame_penalty_mm, StudyScene(study));
+}
+
+CatchObjective MakeCatchObjective(const Study& study, std::vector<Trajectory> throws,
+                                  bool planning) {
+  return CatchObjective(std::move(throws), FlightPriorOf(study), study.object.radius_m,
+                        planning ? PlanningNoise(study) : study.imaging.noise_model,
+                        study.planner.decision_frame, study.planner.lost_frame_penalty_mm,
+                        StudyScene(study));
+}
+
+std::unique_ptr<Objective> MakeObjective(const Study& study) {
+  if (study.planner.objective == PlanObjective::kCatch) {
+    return std::make_unique<CatchObjective>(MakeCatchObjective(study, ObjectiveThrows(study)));
+  }
+  return std::make_unique<TrajectoryObjective>(MakeTrajectoryObjective(study));
 }
 
 PlanningConstraints MakeConstraints(const Study& study) {

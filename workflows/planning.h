@@ -3,9 +3,11 @@
 // placement constraints around the nominal flight.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "dynamics/trajectory.h"
+#include "planner/catch_objective.h"
 #include "planner/constraints.h"
 #include "planner/objective.h"
 #include "studies/study.h"
@@ -17,7 +19,14 @@ std::vector<Trajectory> ObjectiveThrows(const Study& study);
 int ObjectiveThrowCount(const Study& study);
 // The analytic objective over them; a frame counts as seen only planner.view_margin_px inside
 // the image, and with the ball under 90 % of the detector's largest radius.
-TrajectoryObjective MakeObjective(const Study& study);
+TrajectoryObjective MakeTrajectoryObjective(const Study& study);
+// The catch point's at planner.decision_frame over `throws` (the objective's, by default); with
+// `planning` the frames count as above, without it as the image pipeline sees them (what a
+// validation predicts).
+CatchObjective MakeCatchObjective(const Study& study, std::vector<Trajectory> throws,
+                                  bool planning = true);
+// The study's planner.objective: one of the two.
+std::unique_ptr<Objective> MakeObjective(const Study& study);
 PlanningConstraints MakeConstraints(const Study& study);
 
 }  // namespace throwcam

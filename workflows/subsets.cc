@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "planner/subset_search.h"
+#include "workflows/catch_error.h"
 #include "workflows/observe.h"
 #include "workflows/planning.h"
 
@@ -14,7 +15,7 @@ SubsetsResult ScoreSubsets(const Study& study, const SubsetsOptions& options) {
   THROWCAM_CHECK(options.min_size >= 1 && options.min_size <= options.max_size, "sizes",
                  options.min_size, options.max_size);
   const std::vector<ObservedCamera> cameras = StudyCameras(study);
-  const TrajectoryObjective objective = MakeObjective(study);
+  const std::unique_ptr<Objective> objective = MakeObjective(study);
   auto select = [&](const std::vector<int>& s) {
     std::vector<ObservedCamera> c;
     for (int i : s) c.push_back(cameras[static_cast<size_t>(i)]);
@@ -26,11 +27,11 @@ SubsetsResult ScoreSubsets(const Study& study, const SubsetsOptions& options) {
     return text;
   };
   const SubsetScoreFn score = [&](const std::vector<int>& s) {
-    return objective.Evaluate(CamerasOf(select(s))).total_mm;
+    return objective->Evaluate(CamerasOf(select(s))).total_mm;
   };
   SubsetsResult result;
   result.candidates = n;
-  result.objective_throws = static_cast<int>(objective.throws().size());
+  result.objective_throws = static_cast<int>(objective->throws().size());
   const int max_size = std::min(options.max_size, n);
   for (int size = options.min_size; size <= max_size; ++size) {
     const std::vector<std::vector<int>> all = AllSubsets(n, size);
@@ -52,13 +53,13 @@ SubsetsResult ScoreSubsets(const Study& study, const SubsetsOptions& options) {
       SubsetScore row;
       row.cameras = s;
       row.names = names(s);
-      row.value = objective.Evaluate(CamerasOf(select(s)));
+      row.value = objective->Evaluate(CamerasOf(select(s)));
       if (options.measure) {
         ObserveOptions observe;
         observe.threads = options.threads;
         observe.throws = study.planner.objective_throws;
         const auto measured = ObserveAll(study, select(s), observe);
-        row.measured = ObservedObjective(measured, study.planner.lost_frame_penalty_mm);
+        row.measured = ObservedStudyObjective(study, CamerasOf(select(s)), measured);
         row.measured_lost_frames =
             std::lround(row.measured->lost_frames * static_cast<double>(measured.size()));
       }

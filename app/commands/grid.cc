@@ -168,6 +168,7 @@ Command GridCommand() {
           [](CLI::App& cmd) -> RunFn {
             auto a = std::make_shared<GridArgs>();
             AddStudyArgs(cmd, a->study);
+            AddObjectiveArgs(cmd, a->study);
             cmd.add_option("--spacing-mm", a->options.spacing_mm,
                            "one dense grid at this spacing instead of the paper's stages")
                 ->check(CLI::Range(0, 100000));

@@ -19,15 +19,23 @@ struct PlanArgs {
   PlanOptions options;
 };
 
-void PrintPlan(const PlanResult& plan) {
+std::string ObjectiveName(const Study& study) {
+  return study.planner.objective == PlanObjective::kCatch
+             ? Format("catch-point error after frame %d", study.planner.decision_frame)
+             : std::string("total trajectory error");
+}
+
+void PrintPlan(const Study& study, const PlanResult& plan) {
   const PoseSearchOptions& o = plan.search_options;
   const PoseSearchSummary& s = plan.search;
   std::cout << Format(
       "%d camera(s), %s aim, %s + %s (%s): %d evaluations in %.2f s (%s)\n"
-      "predicted total trajectory error: %.2f mm\n",
+      "predicted %s: %.*f mm\n",
       o.cameras, std::string(ToString(o.aim)).c_str(), std::string(ToString(o.global)).c_str(),
       std::string(ToString(o.local)).c_str(), std::string(ToString(o.strategy)).c_str(),
-      s.evaluations, s.wall_s, s.termination.c_str(), s.total_error_mm);
+      s.evaluations, s.wall_s, s.termination.c_str(), ObjectiveName(study).c_str(),
+      study.planner.objective == PlanObjective::kCatch ? 3 : 2,
+      s.total_error_mm);
   for (size_t i = 0; i < s.cameras.size(); ++i) {
     const PlannedCamera& p = s.cameras[i];
     const std::string on = p.mount.empty() ? std::string() : " on " + p.mount;
@@ -56,6 +64,11 @@ void PrintPlan(const PlanResult& plan) {
         plan.rounds.size() > 1 && plan.validated
             ? Format(" in round %zu", plan.rounds.size()).c_str()
             : "");
+    std::cout << Format(
+        "catch point after frame %d (online estimator, image pipeline): %.3f mm mean (RMSE "
+        "%.3f mm, %d of %d throws estimated), predicted %.3f mm\n",
+        v->decision_frame, v->measured_catch_error_mm, v->measured_catch_rmse_mm,
+        v->catch_estimated, v->throws, v->predicted_catch_error_mm);
   }
 }
 
@@ -66,11 +79,20 @@ int Run(const PlanArgs& a) {
   const PlanResult plan = PlanCameras(run.study(), options);
   WritePlan(run.out(), run.study(), plan);
   run.Commit();
-  if (!run.quiet()) PrintPlan(plan);
+  if (!run.quiet()) PrintPlan(run.study(), plan);
   run.SayWrote();
   if (!plan.validated) {
     // Written for inspection, but not a plan to mount: one line on stderr and its own status.
     const PlanValidation& v = *plan.validation;
+    if (v.objective == PlanObjective::kCatch) {
+      std::cerr << Format("plan: no plan validated in %zu rounds (catch point measured/predicted "
+                          "must be %.2f-%.2f with no frame lost up to frame %d); the best, "
+                          "written, loses %ld of those frames on %d fresh throws with "
+                          "measured/predicted %.2f\n",
+                          plan.rounds.size(), kValidRatioLo, kValidRatioHi, v.decision_frame,
+                          v.measured_lost_decision_frames, v.throws, v.CatchRatio());
+      return kExitNotValidated;
+    }
     std::cerr << Format("plan: no plan validated in %zu rounds (measured/predicted must be "
                         "%.2f-%.2f with no lost frame); the best, written, loses %ld frames on %d "
                         "fresh throws with measured/predicted %.2f\n",
@@ -114,6 +136,10 @@ void WritePlan(OutputDir& out, const Study& study, const PlanResult& plan) {
   summary["termination"] = s.termination;
   summary["evaluations"] = s.evaluations;
   summary["wall_s"] = s.wall_s;
+  summary["objective"] = ToString(study.planner.objective);
+  if (study.planner.objective == PlanObjective::kCatch) {
+    summary["decision_frame"] = study.planner.decision_frame;
+  }
   summary["total_error_mm"] = s.total_error_mm;
   summary["sub_trajectory_error_mm"] = s.value.sub_mm;
   summary["lost_frames"] = s.value.lost_frames;
@@ -130,6 +156,8 @@ void WritePlan(OutputDir& out, const Study& study, const PlanResult& plan) {
       j["predicted_error_mm"] = r.validation->predicted_error_mm;
       j["measured_error_mm"] = r.validation->measured_error_mm;
       j["measured_lost_frames"] = r.validation->measured_lost_frames;
+      j["measured_catch_error_mm"] = r.validation->measured_catch_error_mm;
+      j["predicted_catch_error_mm"] = r.validation->predicted_catch_error_mm;
       j["first_throw"] = r.validation->first_throw;
       j["throws"] = r.validation->throws;
     }
@@ -185,7 +213,13 @@ void WritePlan(OutputDir& out, const Study& study, const PlanResult& plan) {
                              {"predicted_error_mm", v->predicted_error_mm},
                              {"measured_error_mm", v->measured_error_mm},
                              {"measured_lost_frames", v->measured_lost_frames},
-                             {"predicted_lost_frames", v->predicted_lost_frames}};
+                             {"predicted_lost_frames", v->predicted_lost_frames},
+                             {"decision_frame", v->decision_frame},
+                             {"measured_catch_error_mm", v->measured_catch_error_mm},
+                             {"measured_catch_rmse_mm", v->measured_catch_rmse_mm},
+                             {"predicted_catch_error_mm", v->predicted_catch_error_mm},
+                             {"catch_estimated", v->catch_estimated},
+                             {"measured_lost_decision_frames", v->measured_lost_decision_frames}};
   }
   WriteStandardFiles(out, study, summary);
 }
@@ -197,6 +231,7 @@ Command PlanCommand() {
             auto a = std::make_shared<PlanArgs>();
             PlanOptions& o = a->options;
             AddStudyArgs(cmd, a->study);
+            AddObjectiveArgs(cmd, a->study);
             cmd.add_option("--cameras", o.cameras, "how many cameras")
                 ->check(CLI::Range(1, 8))
                 ->capture_default_str();

@@ -92,6 +92,7 @@ Command SubsetsCommand() {
           [](CLI::App& cmd) -> RunFn {
             auto a = std::make_shared<SubsetsArgs>();
             AddStudyArgs(cmd, a->study);
+            AddObjectiveArgs(cmd, a->study);
             cmd.add_option("--min-size", a->options.min_size, "smallest subset")
                 ->check(CLI::Range(1, 64))
                 ->capture_default_str();

@@ -158,6 +158,11 @@ INSTANTIATE_TEST_SUITE_P(
                 "planner:\n  mounts:\n    - {name: wall, corner_m: [2, 0, 0], edge_u_m: [0, 1, 0], "
                 "edge_v_m: [0, 2, 0]}\ncameras:",
                 "43:72: a rect mount needs 'corner_m' and two edges"},
+        BadCase{"decision after the last frame", "cameras:",
+                "planner:\n  objective: catch\n  decision_frame: 18\ncameras:",
+                "43:19: 'planner.decision_frame' (18) is beyond the throw's last frame"},
+        BadCase{"unknown objective", "cameras:", "planner:\n  objective: catchpoint\ncameras:",
+                "42:14: 'planner.objective' must be 'trajectory' or 'catch'"},
         BadCase{"unknown mount kind", "cameras:",
                 "planner:\n  mounts:\n    - {kind: wall}\ncameras:",
                 "43:14: 'planner.mounts[0].kind' must be 'rect' or 'pole'"},

@@ -94,7 +94,7 @@ TEST(Occlusion, NoPlanCountsABlockedViewAsSeen) {
   std::string text = PaperSceneText(3);
   text = text.substr(0, text.find("plant_file:")) + plant.str();
   const Study study = LoadStudyFromString(text, "screens.yaml").study;
-  const TrajectoryObjective objective = MakeObjective(study);
+  const TrajectoryObjective objective = MakeTrajectoryObjective(study);
   const double r = study.object.radius_m;
   int seen = 0, hidden = 0;
   for (const Strategy strategy : {Strategy::kJoint, Strategy::kGreedy}) {

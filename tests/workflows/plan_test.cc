@@ -40,7 +40,7 @@ TEST(Plan, ValidationPredictsWhatTheObjectiveGivesOnTheSameFreshThrows) {
   EXPECT_NEAR(plan.validation->predicted_total_error_mm, objective.Evaluate(cameras).total_mm,
               1e-9);
   // The search's own score is the objective's over its throws.
-  EXPECT_NEAR(plan.search.total_error_mm, MakeObjective(study).Evaluate(cameras).total_mm, 1e-9);
+  EXPECT_NEAR(plan.search.total_error_mm, MakeObjective(study)->Evaluate(cameras).total_mm, 1e-9);
 }
 
 // The plant study with seed 10: its one-camera plan loses frames on 40 fresh throws (the view
@@ -100,7 +100,7 @@ TEST(Subsets, ScoresAreTheObjectivesAndGreedyFindsThePapersBestSet) {
   const SubsetsResult r = ScoreSubsets(study, options);
   EXPECT_EQ(r.subsets.size(), 6u + 4u + 1u);  // C(4,2) + C(4,3) + C(4,4)
   const std::vector<Camera> all = study.MakeCameras();
-  const TrajectoryObjective objective = MakeObjective(study);
+  const TrajectoryObjective objective = MakeTrajectoryObjective(study);
   for (const SubsetScore& s : r.subsets) {
     std::vector<Camera> chosen;
     for (int i : s.cameras) chosen.push_back(all[static_cast<size_t>(i)]);
