@@ -13,6 +13,10 @@
 #include "workflows/observe.h"
 #include "workflows/plan.h"
 #include "workflows/planning.h"
+#include "workflows/track.h"
+#include "workflows/dataset.h"
+#include "imaging/image_pipeline.h"
+#include "imaging/sphere_model.h"
 #include "studies/study_loader.h"
 #include "tests/imaging/cluttered_plant.h"
 
@@ -55,6 +59,85 @@ void BM_Detect(benchmark::State& state) {
   state.SetLabel(std::string(ToString(options.method)));
 }
 BENCHMARK(BM_Detect)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+// The tracker's window around the ball (its outline 1.2 x, a pixel of uncertainty, the default
+// 12 px margin), refined (0) and paper (1).
+void BM_DetectInWindow(benchmark::State& state) {
+  const Frame f;
+  const Renderer renderer(f.camera, f.view, RenderOptions{}, 2.0, 1);
+  Rng rng(1, 1);
+  const cv::Mat frame = renderer.Render({kBall}, 0.0322, kYellow, rng);
+  DetectorOptions options;
+  options.method = state.range(0) == 0 ? DetectorMethod::kRefined : DetectorMethod::kPaper;
+  const BallDetector detector(f.background, options, f.camera.intrinsics);
+  const auto truth = PredictSphere(f.camera, kBall, 0.0322);
+  const int half = static_cast<int>(1.2 * truth->radius_px + 3.0 + 12.0);
+  const cv::Rect window(static_cast<int>(truth->center_px.x()) - half,
+                        static_cast<int>(truth->center_px.y()) - half, 2 * half + 1, 2 * half + 1);
+  for (auto _ : state) benchmark::DoNotOptimize(detector.Detect(frame, window));
+  state.SetLabel(std::string(ToString(options.method)) + ", " + std::to_string(2 * half + 1) +
+                 " px window");
+}
+BENCHMARK(BM_DetectInWindow)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+// track --online's work per frame set (images in memory, as a camera driver hands them over):
+// the paper scene's C1, C3 and C4 over the lab, frame 8 of a throw; each camera's window from
+// the estimator, detection in it, the measurement, the estimator's update and the catch point
+// with its covariance.
+void BM_OnlineFrameSet(benchmark::State& state) {
+  const LoadedStudy loaded =
+      LoadStudy(std::string(THROWCAM_SOURCE_DIR) + "/studies/paper/scene.yaml");
+  const Study& study = loaded.study;
+  std::vector<ObservedCamera> cameras =
+      SelectCameras(study, {"C1", "C3", "C4"}, [](size_t) { return SourceLocation{}; });
+  AttachViews(study, cameras);
+  const std::vector<Camera> plain = CamerasOf(cameras);
+  CvodeIntegrator cvode;
+  const Trajectory t = cvode.Fly(DrawThrow(study.launch, study.object, 1, 0), study.environment,
+                                 study.capture);
+  constexpr int kFrame = 8;
+  std::vector<BallDetector> detectors;
+  std::vector<std::vector<cv::Mat>> images(plain.size());
+  Rng rng(3, 1);
+  for (const ObservedCamera& c : cameras) {
+    detectors.emplace_back(c.view.image, study.imaging.detector, c.camera.intrinsics);
+    const Renderer renderer(c.camera, c.view, study.imaging.render, c.noise_sigma_dn, 1);
+    for (int k = 0; k <= kFrame; ++k) {
+      images[detectors.size() - 1].push_back(
+          renderer.Render({t.position_m[static_cast<size_t>(k)]}, study.object.radius_m,
+                          study.object.color_rgb, rng));
+    }
+  }
+  auto measure = [&](const CatchFilter& filter, int k, int* hits) {
+    std::vector<Measurement> ms;
+    for (size_t c = 0; c < plain.size(); ++c) {
+      const cv::Mat& image = images[c][static_cast<size_t>(k)];
+      const auto window = TrackingWindow(plain[c], filter, t.t_s[static_cast<size_t>(k)],
+                                         study.object.radius_m, 12.0);
+      Detection d = window ? detectors[c].Detect(image, *window) : Detection{};
+      if (d.status == DetectionStatus::kNotFound) {
+        d = detectors[c].Detect(image);
+      } else {
+        ++*hits;
+      }
+      ms.push_back(MeasurementFromDetection(static_cast<int>(c), d, study.imaging.noise_model,
+                                            plain[c].intrinsics));
+    }
+    return ms;
+  };
+  CatchFilter before(plain, FlightPriorOf(study));
+  int hits = 0;
+  for (int k = 0; k < kFrame; ++k) before.Update(t.t_s[static_cast<size_t>(k)], measure(before, k, &hits));
+  hits = 0;
+  for (auto _ : state) {
+    CatchFilter filter = before;
+    filter.Update(t.t_s[kFrame], measure(filter, kFrame, &hits));
+    benchmark::DoNotOptimize(filter.Estimate());
+  }
+  state.SetLabel(std::to_string(hits / std::max<long>(1, state.iterations())) +
+                 " of 3 cameras in their window");
+}
+BENCHMARK(BM_OnlineFrameSet)->Unit(benchmark::kMicrosecond);
 
 void BM_RenderDetectRefine(benchmark::State& state) {
   const Frame f;
@@ -127,7 +210,7 @@ BENCHMARK(BM_PlantView)->Unit(benchmark::kMillisecond);
 // The planner's objective of one camera in the plant study (its objective throws, occlusion
 // and contrast by ray casting), as plan and check-model evaluate it.
 void BM_ObjectivePlant(benchmark::State& state) {
-  const TrajectoryObjective objective = MakeObjective(PlantStudy());
+  const TrajectoryObjective objective = MakeTrajectoryObjective(PlantStudy());
   const Camera c = PlantCamera();
   for (auto _ : state) benchmark::DoNotOptimize(objective.Evaluate({c}));
   state.SetLabel(std::to_string(objective.throws().size()) + " throws");

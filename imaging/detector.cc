@@ -43,7 +43,8 @@ BallDetector::BallDetector(cv::Mat background, DetectorOptions options,
   cv::cvtColor(background_, background_hsv_, cv::COLOR_BGR2HSV);
 }
 
-cv::Mat BallDetector::ChangeMask(const cv::Mat& frame) const {
+cv::Mat BallDetector::ChangeMask(const cv::Mat& whole, const cv::Rect& region) const {
+  const cv::Mat frame = whole(region);
   cv::Mat mask(frame.size(), CV_8U);
   const int t = static_cast<int>(std::lround(options_.change_threshold_dn));
   if (options_.method == DetectorMethod::kPaper) {
@@ -51,7 +52,7 @@ cv::Mat BallDetector::ChangeMask(const cv::Mat& frame) const {
     cv::cvtColor(frame, hsv, cv::COLOR_BGR2HSV);
     for (int y = 0; y < frame.rows; ++y) {
       const auto* a = hsv.ptr<cv::Vec3b>(y);
-      const auto* b = background_hsv_.ptr<cv::Vec3b>(y);
+      const auto* b = background_hsv_.ptr<cv::Vec3b>(y + region.y) + region.x;
       auto* m = mask.ptr<uchar>(y);
       for (int x = 0; x < frame.cols; ++x) {
         int dh = std::abs(a[x][0] - b[x][0]);
@@ -64,7 +65,7 @@ cv::Mat BallDetector::ChangeMask(const cv::Mat& frame) const {
     }
   } else {
     cv::Mat diff;
-    cv::absdiff(frame, background_, diff);
+    cv::absdiff(frame, background_(region), diff);
     cv::Mat channels[3];
     cv::split(diff, channels);
     cv::max(channels[0], channels[1], mask);
@@ -75,27 +76,34 @@ cv::Mat BallDetector::ChangeMask(const cv::Mat& frame) const {
 }
 
 Detection BallDetector::Detect(const cv::Mat& frame) const {
+  return Detect(frame, cv::Rect(0, 0, frame.cols, frame.rows));
+}
+
+Detection BallDetector::Detect(const cv::Mat& frame, const cv::Rect& wanted) const {
   THROWCAM_CHECK(frame.type() == CV_8UC3 && frame.size() == background_.size(),
                  "frame must be BGR 8-bit of", background_.cols, "x", background_.rows, "got",
                  frame.cols, "x", frame.rows);
   Detection d;
-  const cv::Mat changed = ChangeMask(frame);
+  const cv::Rect full(0, 0, frame.cols, frame.rows);
+  const cv::Rect region = wanted & full;
+  if (region.area() == 0) return d;
+  const cv::Mat changed = ChangeMask(frame, region);
   // The median filter and the blob analysis only where something changed: the same result as
   // over the whole frame, since both leave unchanged (zero) regions zero.
-  const cv::Rect full(0, 0, frame.cols, frame.rows);
   const int pad = options_.median_kernel_px + 2;
-  const cv::Rect changed_box = cv::boundingRect(changed);
-  if (changed_box.area() == 0) return d;
+  const cv::Rect changed_in_region = cv::boundingRect(changed);
+  if (changed_in_region.area() == 0) return d;
+  const cv::Rect changed_box = changed_in_region + region.tl();
   const cv::Rect area_of_interest =
       cv::Rect(changed_box.x - pad, changed_box.y - pad, changed_box.width + 2 * pad,
                changed_box.height + 2 * pad) &
-      full;
+      region;
   const cv::Point offset = area_of_interest.tl();
   cv::Mat mask;
   if (options_.median_kernel_px >= 3) {
-    cv::medianBlur(changed(area_of_interest), mask, options_.median_kernel_px);
+    cv::medianBlur(changed(area_of_interest - region.tl()), mask, options_.median_kernel_px);
   } else {
-    mask = changed(area_of_interest).clone();
+    mask = changed(area_of_interest - region.tl()).clone();
   }
   cv::Mat labels;
   cv::Mat stats;
@@ -127,6 +135,12 @@ Detection BallDetector::Detect(const cv::Mat& frame) const {
                      stats.at<int>(best, cv::CC_STAT_HEIGHT));
   const bool border = box.x == 0 || box.y == 0 || box.x + box.width == frame.cols ||
                       box.y + box.height == frame.rows;
+  // Cut by the region's edge inside the image: the ball is not wholly in the window.
+  if (region != full && !border &&
+      (box.x == region.x || box.y == region.y || box.x + box.width == region.x + region.width ||
+       box.y + box.height == region.y + region.height)) {
+    return Detection{};
+  }
   const double size = 0.5 * std::max(box.width, box.height);
 
   // Circular Hough transform on the blob's neighbourhood (the whole-frame answer is the same,

@@ -93,11 +93,16 @@ class BallDetector {
                std::optional<Intrinsics> intrinsics = std::nullopt);
   // Precondition: frame has the background's size and type.
   Detection Detect(const cv::Mat& frame) const;
+  // The same within `region` of the frame only (a tracker's window around where it expects
+  // the ball): the same answer as the whole frame's for a ball wholly inside it, at the cost of
+  // the region's pixels. A ball cut by the region's edge (not the image's) is not found: the
+  // tracker looks again in the whole frame.
+  Detection Detect(const cv::Mat& frame, const cv::Rect& region) const;
 
   const DetectorOptions& options() const { return options_; }
 
  private:
-  cv::Mat ChangeMask(const cv::Mat& frame) const;
+  cv::Mat ChangeMask(const cv::Mat& frame, const cv::Rect& region) const;
   void Refine(const cv::Mat& frame, Detection& d) const;
 
   cv::Mat background_;

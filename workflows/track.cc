@@ -1,9 +1,13 @@
 #include "workflows/track.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
+#include <chrono>
 
 #include "core/parallel.h"
 #include "imaging/image_pipeline.h"
+#include "imaging/sphere_model.h"
+#include "workflows/dataset.h"
 #include "studies/backgrounds.h"
 #include "workflows/observed_camera.h"
 
@@ -132,6 +136,95 @@ TrackResult TrackRecordings(const Study& study, const TrackOptions& options) {
   });
   for (const TrackedFrame& f : result.frames) result.tracked_frames += f.reconstruction.ok();
   return result;
+}
+
+std::optional<cv::Rect> TrackingWindow(const Camera& camera, const CatchFilter& filter,
+                                       double t_s, double radius_m, double margin_px) {
+  if (!filter.initialised()) return std::nullopt;
+  StateMat phi;
+  const StateVec x = filter.Propagate(filter.state(), t_s - filter.t_s(), &phi);
+  const Mat3 position_covariance =
+      (phi * filter.covariance() * phi.transpose()).topLeftCorner<3, 3>();
+  Mat3 j;
+  const auto ideal = PredictSphere(camera, x.head<3>(), radius_m, &j);
+  if (!ideal) return std::nullopt;
+  Measurement m;
+  m.visible = true;
+  m.center_px = ideal->center_px;
+  m.radius_px = ideal->radius_px;
+  const Measurement image = FromIdealPixels(camera, m);
+  const Eigen::Matrix2d uv = j.topRows<2>() * position_covariance * j.topRows<2>().transpose();
+  const double sigma = std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(
+                                                    uv, Eigen::EigenvaluesOnly)
+                                                    .eigenvalues()[1]));
+  // The image's radius by the ideal one's scale there, a fifth more for the outline's shape off
+  // the axis.
+  const double half = 1.2 * image.radius_px + 3.0 * sigma + margin_px;
+  const cv::Rect window(static_cast<int>(std::floor(image.center_px.x() - half)),
+                        static_cast<int>(std::floor(image.center_px.y() - half)),
+                        static_cast<int>(std::ceil(2 * half)) + 1,
+                        static_cast<int>(std::ceil(2 * half)) + 1);
+  const cv::Rect clipped =
+      window & cv::Rect(0, 0, camera.intrinsics.width_px, camera.intrinsics.height_px);
+  if (clipped.area() == 0) return std::nullopt;
+  return clipped;
+}
+
+OnlineTrackResult TrackOnline(const Study& study, const OnlineTrackOptions& options) {
+  OnlineTrackResult out;
+  TrackResult& result = out.track;
+  const std::vector<Sequence> sequences = FindSequences(study, options.images, result);
+  std::vector<Camera> cameras;
+  std::vector<BallDetector> detectors;
+  int frames = 0;
+  for (const Sequence& s : sequences) {
+    cameras.push_back(s.camera);
+    detectors.emplace_back(s.background, study.imaging.detector, s.camera.intrinsics);
+    frames = std::max(frames, s.frames);
+  }
+  CatchFilter filter(cameras, FlightPriorOf(study));
+  result.frames.resize(static_cast<size_t>(frames));
+  out.online.resize(static_cast<size_t>(frames));
+  ProgressCounter progress(options.progress, "track online", frames);
+  std::vector<cv::Mat> images(sequences.size());
+  for (int k = 0; k < frames; ++k) {
+    const double t = study.capture.FrameTimeS(k);
+    for (size_t c = 0; c < sequences.size(); ++c) {
+      const Sequence& s = sequences[c];
+      images[c] = k < s.frames ? ReadImage(FramePath(s.dir, k).string(), s.camera.intrinsics.width_px,
+                                           s.camera.intrinsics.height_px)
+                               : cv::Mat();
+    }
+    const auto start = std::chrono::steady_clock::now();
+    TrackedFrame& f = result.frames[static_cast<size_t>(k)];
+    OnlineFrame& o = out.online[static_cast<size_t>(k)];
+    std::vector<Measurement> ms;
+    for (size_t c = 0; c < sequences.size(); ++c) {
+      Detection d;
+      if (!images[c].empty()) {
+        const auto window = TrackingWindow(cameras[c], filter, t, study.object.radius_m,
+                                           options.window_margin_px);
+        if (window) d = detectors[c].Detect(images[c], *window);
+        if (window && d.status != DetectionStatus::kNotFound) {
+          ++o.window_hits;
+        } else {
+          d = detectors[c].Detect(images[c]);
+          ++o.whole_searches;
+        }
+      }
+      f.detections.push_back(d);
+      ms.push_back(MeasurementFromDetection(static_cast<int>(c), d, study.imaging.noise_model,
+                                            cameras[c].intrinsics));
+    }
+    f.reconstruction = Reconstruct(study.imaging.reconstruction, cameras, ms, study.object.radius_m);
+    o.updated = filter.Update(t, ms);
+    if (filter.initialised()) o.estimate = filter.Estimate();
+    o.latency_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    result.tracked_frames += f.reconstruction.ok();
+    progress.Tick();
+  }
+  return out;
 }
 
 }  // namespace throwcam

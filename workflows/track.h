@@ -10,6 +10,7 @@
 
 #include "imaging/detector.h"
 #include "imaging/reconstruction.h"
+#include "prediction/catch_filter.h"
 #include "studies/study.h"
 #include "workflows/progress.h"
 
@@ -42,5 +43,37 @@ struct TrackResult {
 // InputError naming the file or folder at fault: no recordings, gaps in the frame numbers,
 // unreadable images or images of the wrong size.
 TrackResult TrackRecordings(const Study& study, const TrackOptions& options);
+
+// The real-time path (track --online): the frames in order, as a robot's tracker gets them.
+// Each camera's detector looks in a window around where the online estimator expects the ball
+// (its predicted outline, grown by its uncertainty and a margin), and in the whole frame
+// while the estimator has no estimate or when the window misses the ball. Every frame set
+// updates the estimator with the raw measurements; after each, the catch point.
+struct OnlineTrackOptions {
+  std::filesystem::path images;
+  double window_margin_px = 12.0;  // beyond the predicted outline and 3 sigma of its place
+  ProgressFn progress;
+};
+
+struct OnlineFrame {
+  int window_hits = 0;      // cameras that found the ball in their window
+  int whole_searches = 0;   // cameras that searched the whole frame
+  bool updated = false;     // the estimator took the frame set
+  double latency_ms = 0.0;  // detection, reconstruction and update, without reading the files
+  std::optional<CatchEstimate> estimate;  // after the frame, once the estimator has one
+};
+
+struct OnlineTrackResult {
+  TrackResult track;  // the detections and each frame's reconstruction, as TrackRecordings
+  std::vector<OnlineFrame> online;
+};
+
+// The estimator's window for a camera: the predicted outline's bounding box in the image,
+// grown by 3 sigma of the predicted centre and `margin_px`; empty when the camera is not
+// expected to see the ball.
+std::optional<cv::Rect> TrackingWindow(const Camera& camera, const CatchFilter& filter,
+                                       double t_s, double radius_m, double margin_px);
+
+OnlineTrackResult TrackOnline(const Study& study, const OnlineTrackOptions& options);
 
 }  // namespace throwcam

@@ -1,5 +1,8 @@
 // throwcam track: the detector and the reconstruction on image sequences recorded elsewhere.
+#include <algorithm>
+#include <cmath>
 #include <iostream>
+#include <optional>
 
 #include "app/commands.h"
 #include "studies/csv_writer.h"
@@ -12,7 +15,42 @@ struct TrackArgs {
   StudyArgs study;
   TrackOptions options;
   std::string images;
+  bool online = false;
+  double window_margin_px = 12.0;
 };
+
+// online.csv: after every frame, how the windows fared and the estimator's catch point.
+std::string OnlineCsv(const Study& study, const std::vector<OnlineFrame>& frames) {
+  CsvWriter csv(
+      "frame,t_s,window_hits,whole_searches,updated,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,"
+      "catch_x_m,catch_y_m,catch_z_m,catch_t_s,catch_sigma_x_mm,catch_sigma_z_mm,"
+      "catch_t_sigma_ms");
+  for (size_t k = 0; k < frames.size(); ++k) {
+    const OnlineFrame& o = frames[k];
+    csv.Int(static_cast<long long>(k)).Fixed(study.capture.FrameTimeS(static_cast<int>(k)), 6);
+    csv.Int(o.window_hits).Int(o.whole_searches).Int(o.updated ? 1 : 0);
+    const bool state = o.estimate.has_value();
+    for (int i = 0; i < 6; ++i) {
+      if (state) {
+        csv.Fixed(o.estimate->state[i], 6);
+      } else {
+        csv.Text("");
+      }
+    }
+    if (state && o.estimate->catch_m) {
+      const CatchEstimate& e = *o.estimate;
+      for (int i = 0; i < 3; ++i) csv.Fixed((*e.catch_m)[i], 6);
+      csv.Fixed(e.catch_t_s, 6)
+          .Fixed(1000 * std::sqrt(e.catch_covariance_m2(0, 0)), 4)
+          .Fixed(1000 * std::sqrt(e.catch_covariance_m2(2, 2)), 4)
+          .Fixed(1000 * std::sqrt(e.catch_t_variance_s2), 4);
+    } else {
+      for (int i = 0; i < 7; ++i) csv.Text("");
+    }
+    csv.EndRow();
+  }
+  return csv.str();
+}
 
 int Run(const TrackArgs& a) {
   CommandRun run(a.study, "track");
@@ -20,7 +58,15 @@ int Run(const TrackArgs& a) {
   TrackOptions options = a.options;
   options.images = a.images;
   options.progress = run.progress();
-  const TrackResult r = TrackRecordings(study, options);
+  std::optional<OnlineTrackResult> online;
+  if (a.online) {
+    OnlineTrackOptions o;
+    o.images = a.images;
+    o.window_margin_px = a.window_margin_px;
+    o.progress = run.progress();
+    online = TrackOnline(study, o);
+  }
+  const TrackResult r = online ? online->track : TrackRecordings(study, options);
   if (!run.quiet()) {
     for (const std::string& w : r.warnings) std::cerr << w << "\n";
   }
@@ -49,6 +95,7 @@ int Run(const TrackArgs& a) {
   }
   run.out().WriteText("track.csv", track.str());
   run.out().WriteText("detections.csv", detections.str());
+  if (online) run.out().WriteText("online.csv", OnlineCsv(study, online->online));
   nlohmann::json summary;
   summary["command"] = "track";
   summary["study"] = study.name;
@@ -67,6 +114,40 @@ int Run(const TrackArgs& a) {
     std::cout << "tracked " << r.tracked_frames << " of " << r.frames.size() << " frames with "
               << r.cameras.size() << " camera(s)\n";
   }
+  if (online) {
+    long hits = 0, whole = 0;
+    std::vector<double> latency;
+    std::optional<CatchEstimate> last;
+    for (const OnlineFrame& o : online->online) {
+      hits += o.window_hits;
+      whole += o.whole_searches;
+      latency.push_back(o.latency_ms);
+      if (o.estimate && o.estimate->catch_m) last = o.estimate;
+    }
+    std::sort(latency.begin(), latency.end());
+    const double median = latency.empty() ? 0.0 : latency[latency.size() / 2];
+    nlohmann::json j = {{"window_margin_px", a.window_margin_px},
+                        {"window_detections", hits},
+                        {"whole_frame_searches", whole},
+                        {"median_frame_set_ms", median}};
+    if (last) {
+      j["final_catch_m"] = JsonVec(*last->catch_m);
+      j["final_catch_t_s"] = last->catch_t_s;
+    }
+    summary["online"] = j;
+    if (!run.quiet()) {
+      std::cout << Format("online: %ld detections in the estimator's window, %ld whole-frame "
+                          "searches; median %.2f ms per frame set (files not counted)\n",
+                          hits, whole, median);
+      if (last) {
+        std::cout << Format("catch point after the last frame: (%.4f, %.4f, %.4f) m at t = "
+                            "%.4f s, sigma %.2f x %.2f mm\n",
+                            last->catch_m->x(), last->catch_m->y(), last->catch_m->z(),
+                            last->catch_t_s, 1000 * std::sqrt(last->catch_covariance_m2(0, 0)),
+                            1000 * std::sqrt(last->catch_covariance_m2(2, 2)));
+      }
+    }
+  }
   run.Finish(summary);
   return 0;
 }
@@ -82,6 +163,16 @@ Command TrackCommand() {
             AddStudyArgs(cmd, a->study);
             cmd.add_option("--images", a->images, "folder of the recordings")->required();
             AddThreads(cmd, a->options.threads);
+            cmd.add_flag("--online", a->online,
+                         "the real-time path: frames in order, each camera's detector in a "
+                         "window around the online estimator's prediction (the whole frame "
+                         "when it misses), the estimator updated with every frame set; writes "
+                         "online.csv, the catch point after every frame");
+            cmd.add_option("--window-margin", a->window_margin_px,
+                           "pixels the window reaches beyond the predicted outline and 3 sigma "
+                           "of its place (--online)")
+                ->check(CLI::Range(0.0, 1000.0))
+                ->capture_default_str();
             return [a] { return Run(*a); };
           }};
 }

@@ -145,6 +145,54 @@ TEST_F(Cli, RenderThenTrackRecoversTheFlight) {
   EXPECT_GE(close, 15);  // of 17 frames within 5 mm
 }
 
+// The real-time path: frames in order, each detector in the estimator's window. Its detections
+// are the whole-frame ones (track.csv the same bytes), the window finds the ball in every frame
+// once the estimator has two, and the estimate follows the truth.
+TEST_F(Cli, TrackOnlineDetectsInTheEstimatorsWindowAndGivesTheCatchPointEveryFrame) {
+  const std::string study = SmallScene(work_, 1);
+  const fs::path images = work_ / "rec";
+  ASSERT_EQ(RunThrowcam("render " + study + " --camera C1,C3,C4 --quiet --out " + images.string())
+                .exit_code,
+            0);
+  const std::string track = "track " + study + " --images " + images.string() + " --quiet";
+  ASSERT_EQ(RunThrowcam(track + " --out " + (work_ / "offline").string()).exit_code, 0);
+  const RunResult r = RunThrowcam(track + " --online --out " + (work_ / "online").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(ReadFile(work_ / "online" / "track.csv"), ReadFile(work_ / "offline" / "track.csv"));
+  EXPECT_EQ(ReadFile(work_ / "online" / "detections.csv"),
+            ReadFile(work_ / "offline" / "detections.csv"));
+  const auto online = ReadCsv(work_ / "online" / "online.csv");
+  const auto truth = ReadCsv(images / "positions.csv");
+  ASSERT_EQ(online.size(), truth.size());
+  ASSERT_EQ(online[0][2], "window_hits");
+  // Cameras that find the ball in each frame (late frames leave C1's view).
+  std::vector<int> found(online.size(), 0);
+  for (const auto& row : ReadCsv(work_ / "offline" / "detections.csv")) {
+    if (row[0] != "frame" && row[2] != "not_found") ++found[std::stoul(row[0]) + 1];
+  }
+  for (size_t k = 1; k < online.size(); ++k) {
+    if (k <= 2) {
+      EXPECT_EQ(online[k][3], "3") << "frame " << k - 1 << ": no estimate yet, whole frames";
+      continue;
+    }
+    ASSERT_GE(found[k], 1);
+    EXPECT_EQ(online[k][2], std::to_string(found[k])) << "frame " << k - 1;
+    EXPECT_EQ(online[k][3], std::to_string(3 - found[k])) << "frame " << k - 1;
+    EXPECT_EQ(online[k][4], "1") << "frame " << k - 1;
+    ASSERT_FALSE(online[k][11].empty()) << "frame " << k - 1 << ": no catch point";
+    double e2 = 0;
+    for (int c = 0; c < 3; ++c) {
+      e2 += std::pow(std::stod(online[k][5 + c]) - std::stod(truth[k][2 + c]), 2);
+    }
+    EXPECT_LT(std::sqrt(e2), 0.003) << "frame " << k - 1;
+    EXPECT_GT(std::stod(online[k][15]), 0.0);
+  }
+  // The catch point settles: the last frames' estimates agree to a millimetre.
+  const size_t last = online.size() - 1;
+  EXPECT_NEAR(std::stod(online[last][11]), std::stod(online[last - 1][11]), 1e-3);
+  EXPECT_NEAR(std::stod(online[last][13]), std::stod(online[last - 1][13]), 1e-3);
+}
+
 TEST_F(Cli, TrackRejectsMissingFramesAndBadImages) {
   const std::string study = SmallScene(work_, 1);
   const fs::path images = work_ / "rec";

@@ -101,6 +101,44 @@ TEST(Detector, RefinedIsUnbiasedWhereverTheOutlineFallsOnThePixelGrid) {
 // radius that is 10 % longer one way than the other. Found, and placed to the noise (the
 // fragment check works in the ellipse's own frame; on a circle of radius sqrt(a b) the ball
 // would reach 3 px beyond it and be taken for a fragment).
+// A tracker's window: the ball wholly inside it is the whole frame's answer to the last bit,
+// on a cluttered plant and with both detector methods; a window that cuts the ball, or misses
+// it, finds nothing (the tracker then searches the whole frame).
+TEST(Detector, InAWindowAroundTheBallTheAnswerIsTheWholeFramesAndACutBallIsNotFound) {
+  for (const DetectorMethod method : {DetectorMethod::kRefined, DetectorMethod::kPaper}) {
+    const Scene s = MakeScene(true);
+    Renderer renderer(s.camera, s.view, RenderOptions{}, 2.0, 7);
+    DetectorOptions options;
+    options.method = method;
+    BallDetector detector(s.background, options, s.camera.intrinsics);
+    Rng rng(61, static_cast<std::uint64_t>(method));
+    int compared = 0;
+    for (int i = 0; i < 12; ++i) {
+      const Vec3 x(rng.Symmetric(0.4), 1.0 + rng.Uniform(0, 1.5), 0.1 + rng.Symmetric(0.2));
+      const cv::Mat frame = renderer.Render({x}, kRadius, kYellow, rng);
+      const Detection whole = detector.Detect(frame);
+      if (whole.status != DetectionStatus::kFound) continue;
+      ++compared;
+      const auto truth = PredictSphere(s.camera, x, kRadius);
+      const int half = static_cast<int>(1.2 * truth->radius_px) + 12;
+      const cv::Rect window(static_cast<int>(truth->center_px.x()) - half,
+                            static_cast<int>(truth->center_px.y()) - half, 2 * half + 1,
+                            2 * half + 1);
+      const Detection in = detector.Detect(frame, window);
+      ASSERT_EQ(in.status, DetectionStatus::kFound) << i;
+      EXPECT_EQ(in.center_px, whole.center_px) << i;
+      EXPECT_EQ(in.radius_px, whole.radius_px) << i;
+      // Cut through the ball's centre, or well away from it.
+      const cv::Rect cut(static_cast<int>(truth->center_px.x()), window.y, window.width,
+                         window.height);
+      EXPECT_EQ(detector.Detect(frame, cut).status, DetectionStatus::kNotFound) << i;
+      const cv::Rect away = window + cv::Point(4 * half, 0);
+      EXPECT_EQ(detector.Detect(frame, away).status, DetectionStatus::kNotFound) << i;
+    }
+    EXPECT_GE(compared, 8);
+  }
+}
+
 TEST(Detector, ALargeOffAxisBallIsFoundAndPlacedToTheNoise) {
   Scene s = MakeScene(false);
   SensorOptions wide;
