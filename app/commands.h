@@ -14,6 +14,7 @@
 #include "workflows/shard.h"
 #include "workflows/simulate.h"
 #include "workflows/subsets.h"
+#include "workflows/track.h"
 
 namespace throwcam {
 
@@ -51,6 +52,13 @@ void WriteGrid(OutputDir& out, const Study& study, const GridRun& run, double wa
 void WritePlan(OutputDir& out, const Study& study, const PlanResult& plan);
 // plan.csv: camera,x_m,y_m,z_m,yaw_deg,pitch_deg.
 std::string PlanCsv(const PlanResult& plan);
+// online.csv of the online estimator (track --online, predict --detections): per frame the
+// windows' work, the state and the catch point with its sigma.
+std::string OnlineCsv(const std::vector<long long>& frames, const std::vector<OnlineFrame>& online,
+                      double fps);
+// The estimator's last catch point of `online`, for a summary and a line on the terminal.
+nlohmann::json FinalCatchJson(const std::vector<OnlineFrame>& online);
+std::string FinalCatchLine(const std::vector<OnlineFrame>& online);
 DatasetSummary WriteDataset(OutputDir& out, const Study& study, const DatasetOptions& options,
                             bool rows);
 void WriteDatasetSummary(OutputDir& out, const Study& study, const DatasetSummary& summary,

@@ -15,6 +15,8 @@
 #include "studies/plan_file.h"
 #include "studies/study_loader.h"
 #include "studies/study_work.h"
+#include "studies/detections_file.h"
+#include "workflows/track.h"
 #include "workflows/grid_run.h"
 #include "workflows/observe.h"
 #include "workflows/plan.h"
@@ -485,6 +487,40 @@ py::dict PyAnalyticError(const PyStudy& s, const py::list& cameras) {
   return ObjectiveDict(v);
 }
 
+py::dict PyEstimate(const PyStudy& s, const std::string& detections) {
+  const Study& study = s.study();
+  DetectionsEstimate e;
+  std::vector<std::string> cameras;
+  {
+    py::gil_scoped_release release;
+    const DetectionsFile file = ReadDetections(detections, study);
+    cameras = file.cameras;
+    e = EstimateFromDetections(study, file);
+  }
+  const size_t n = e.frames.size();
+  std::vector<double> frames, state, catch_m, sigma, catch_t, updated;
+  for (size_t k = 0; k < n; ++k) {
+    const OnlineFrame& o = e.online[k];
+    frames.push_back(static_cast<double>(e.frames[k]));
+    updated.push_back(o.updated ? 1.0 : 0.0);
+    const bool has = o.estimate && o.estimate->catch_m;
+    for (int i = 0; i < 6; ++i) state.push_back(o.estimate ? o.estimate->state[i] : NAN);
+    for (int i = 0; i < 3; ++i) catch_m.push_back(has ? (*o.estimate->catch_m)[i] : NAN);
+    sigma.push_back(has ? std::sqrt(o.estimate->catch_covariance_m2(0, 0)) : NAN);
+    sigma.push_back(has ? std::sqrt(o.estimate->catch_covariance_m2(2, 2)) : NAN);
+    catch_t.push_back(has ? o.estimate->catch_t_s : NAN);
+  }
+  py::dict d;
+  d["cameras"] = cameras;
+  d["frame"] = Vector(frames);
+  d["updated"] = Vector(updated);
+  d["state"] = Matrix(state, n, 6);
+  d["catch_m"] = Matrix(catch_m, n, 3);
+  d["catch_sigma_m"] = Matrix(sigma, n, 2);
+  d["catch_t_s"] = Vector(catch_t);
+  return d;
+}
+
 py::dict PyPredict(const PyStudy& s, const py::array_t<double>& observed, const py::object& t_s,
                  const std::vector<std::string>& models, const py::object& model_file) {
   const Study& study = s.study();
@@ -625,6 +661,10 @@ PYBIND11_MODULE(throwcam, m) {
   m.def("analytic_error", &PyAnalyticError, py::arg("study"), py::arg("cameras"),
         "The analytic objective of a camera set: study camera names, or dicts with position_m "
         "and look_at_m (or yaw_deg, pitch_deg).");
+  m.def("estimate", &PyEstimate, py::arg("study"), py::arg("detections"),
+        "The online estimator (the ekf) on a detections.csv of track, frame by frame: after "
+        "every frame its state (position, velocity), the catch point, its sigma in x and z "
+        "(metres) and the catch time (NaN before it has an estimate).");
   m.def("predict", &PyPredict, py::arg("study"), py::arg("observed"), py::arg("t_s") = py::none(),
         py::arg("models") = std::vector<std::string>{"physics"},
         py::arg("model_file") = py::none(),

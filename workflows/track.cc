@@ -227,4 +227,32 @@ OnlineTrackResult TrackOnline(const Study& study, const OnlineTrackOptions& opti
   return out;
 }
 
+DetectionsEstimate EstimateFromDetections(const Study& study, const DetectionsFile& file) {
+  std::vector<Camera> cameras;
+  const std::vector<ObservedCamera> all = StudyCameras(study);
+  for (const std::string& name : file.cameras) {
+    for (const ObservedCamera& c : all) {
+      if (c.camera.name == name) cameras.push_back(c.camera);
+    }
+  }
+  CatchFilter filter(cameras, FlightPriorOf(study));
+  DetectionsEstimate out;
+  out.frames = file.frames;
+  for (size_t k = 0; k < file.frames.size(); ++k) {
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<Measurement> ms;
+    for (size_t c = 0; c < cameras.size(); ++c) {
+      ms.push_back(MeasurementFromDetection(static_cast<int>(c), file.detections[k][c],
+                                            study.imaging.noise_model, cameras[c].intrinsics));
+    }
+    OnlineFrame o;
+    o.updated = filter.Update(static_cast<double>(file.frames[k]) / study.capture.fps, ms);
+    if (filter.initialised()) o.estimate = filter.Estimate();
+    o.latency_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    out.online.push_back(o);
+  }
+  return out;
+}
+
 }  // namespace throwcam

@@ -11,6 +11,7 @@
 #include "imaging/detector.h"
 #include "imaging/reconstruction.h"
 #include "prediction/catch_filter.h"
+#include "studies/detections_file.h"
 #include "studies/study.h"
 #include "workflows/progress.h"
 
@@ -75,5 +76,14 @@ std::optional<cv::Rect> TrackingWindow(const Camera& camera, const CatchFilter& 
                                        double t_s, double radius_m, double margin_px);
 
 OnlineTrackResult TrackOnline(const Study& study, const OnlineTrackOptions& options);
+
+// The online estimator on a recording's raw detections (a detections.csv of track): each
+// frame's detections as measurements (the study's noise model), frame by frame; after each,
+// the estimate (frames from the file's first, at t = frame / fps).
+struct DetectionsEstimate {
+  std::vector<long long> frames;
+  std::vector<OnlineFrame> online;  // per frame (no windows: window_hits, whole_searches 0)
+};
+DetectionsEstimate EstimateFromDetections(const Study& study, const DetectionsFile& detections);
 
 }  // namespace throwcam

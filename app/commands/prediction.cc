@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "studies/detections_file.h"
 #include "studies/csv_writer.h"
 #include "studies/dataset_file.h"
 #include "workflows/evaluate.h"
@@ -237,11 +238,40 @@ int RunEvaluate(const EvaluateArgs& a) {
 
 struct PredictArgs {
   StudyArgs study;
-  std::string observed, model, dataset;
+  std::string observed, detections, model, dataset;
   std::string models = "physics,ekf";
 };
 
+// predict --detections: the online estimator on raw detections, frame by frame.
+int RunPredictFromDetections(const PredictArgs& a) {
+  CommandRun run(a.study, "predict");
+  const Study& study = run.study();
+  const DetectionsFile file = ReadDetections(a.detections, study);
+  const DetectionsEstimate e = EstimateFromDetections(study, file);
+  run.out().WriteText("online.csv", OnlineCsv(e.frames, e.online, study.capture.fps));
+  nlohmann::json summary;
+  summary["command"] = "predict";
+  summary["study"] = study.name;
+  summary["detections"] = a.detections;
+  summary["frames"] = e.frames.size();
+  summary["cameras"] = file.cameras;
+  int updated = 0;
+  for (const OnlineFrame& o : e.online) updated += o.updated;
+  summary["updated_frames"] = updated;
+  summary["catch_plane_y_m"] = study.capture.catch_plane_y_m;
+  summary["online"] = FinalCatchJson(e.online);
+  if (!run.quiet()) {
+    std::cout << Format("the online estimator on %zu frames of raw detections (%zu cameras), "
+                        "%d taken:\n",
+                        e.frames.size(), file.cameras.size(), updated)
+              << FinalCatchLine(e.online);
+  }
+  run.Finish(summary);
+  return 0;
+}
+
 int RunPredict(const PredictArgs& a) {
+  if (!a.detections.empty()) return RunPredictFromDetections(a);
   const std::vector<ModelKind> kinds = ModelList(a.models);
   CommandRun run(a.study, "predict");
   const Study& study = run.study();
@@ -464,14 +494,27 @@ Command EvaluateCommand() {
 }
 
 Command PredictCommand() {
-  return {"predict", "predict the last frames and the catch point from observed positions",
+  return {"predict",
+          "predict the last frames and the catch point from observed positions (or the online "
+          "estimator's from raw detections)",
           [](CLI::App& cmd) -> RunFn {
             auto a = std::make_shared<PredictArgs>();
             AddStudyArgs(cmd, a->study);
-            cmd.add_option("--observed", a->observed,
-                           "CSV of observed positions: frame[,t_s],x_m,y_m,z_m (a track.csv will "
-                           "do)")
-                ->required();
+            auto* observed =
+                cmd.add_option("--observed", a->observed,
+                               "CSV of observed positions: frame[,t_s],x_m,y_m,z_m (a track.csv "
+                               "will do)");
+            auto* detections = cmd.add_option(
+                "--detections", a->detections,
+                "instead: a detections.csv of track (frame,camera,status,u_px,v_px,radius_px); "
+                "the online estimator takes every camera's raw measurement frame by frame and "
+                "writes online.csv, the catch point after every frame");
+            observed->excludes(detections);
+            cmd.callback([observed, detections] {
+              if (observed->count() == 0 && detections->count() == 0) {
+                throw CLI::RequiredError("--observed or --detections");
+              }
+            });
             cmd.add_option("--model", a->model,
                            "model.pt or its folder, for bilstm (default: runs/<study name>/train)");
             cmd.add_option("--dataset", a->dataset,

@@ -19,39 +19,6 @@ struct TrackArgs {
   double window_margin_px = 12.0;
 };
 
-// online.csv: after every frame, how the windows fared and the estimator's catch point.
-std::string OnlineCsv(const Study& study, const std::vector<OnlineFrame>& frames) {
-  CsvWriter csv(
-      "frame,t_s,window_hits,whole_searches,updated,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,"
-      "catch_x_m,catch_y_m,catch_z_m,catch_t_s,catch_sigma_x_mm,catch_sigma_z_mm,"
-      "catch_t_sigma_ms");
-  for (size_t k = 0; k < frames.size(); ++k) {
-    const OnlineFrame& o = frames[k];
-    csv.Int(static_cast<long long>(k)).Fixed(study.capture.FrameTimeS(static_cast<int>(k)), 6);
-    csv.Int(o.window_hits).Int(o.whole_searches).Int(o.updated ? 1 : 0);
-    const bool state = o.estimate.has_value();
-    for (int i = 0; i < 6; ++i) {
-      if (state) {
-        csv.Fixed(o.estimate->state[i], 6);
-      } else {
-        csv.Text("");
-      }
-    }
-    if (state && o.estimate->catch_m) {
-      const CatchEstimate& e = *o.estimate;
-      for (int i = 0; i < 3; ++i) csv.Fixed((*e.catch_m)[i], 6);
-      csv.Fixed(e.catch_t_s, 6)
-          .Fixed(1000 * std::sqrt(e.catch_covariance_m2(0, 0)), 4)
-          .Fixed(1000 * std::sqrt(e.catch_covariance_m2(2, 2)), 4)
-          .Fixed(1000 * std::sqrt(e.catch_t_variance_s2), 4);
-    } else {
-      for (int i = 0; i < 7; ++i) csv.Text("");
-    }
-    csv.EndRow();
-  }
-  return csv.str();
-}
-
 int Run(const TrackArgs& a) {
   CommandRun run(a.study, "track");
   const Study& study = run.study();
@@ -95,7 +62,11 @@ int Run(const TrackArgs& a) {
   }
   run.out().WriteText("track.csv", track.str());
   run.out().WriteText("detections.csv", detections.str());
-  if (online) run.out().WriteText("online.csv", OnlineCsv(study, online->online));
+  if (online) {
+    std::vector<long long> numbers(online->online.size());
+    for (size_t k = 0; k < numbers.size(); ++k) numbers[k] = static_cast<long long>(k);
+    run.out().WriteText("online.csv", OnlineCsv(numbers, online->online, study.capture.fps));
+  }
   nlohmann::json summary;
   summary["command"] = "track";
   summary["study"] = study.name;
@@ -117,35 +88,24 @@ int Run(const TrackArgs& a) {
   if (online) {
     long hits = 0, whole = 0;
     std::vector<double> latency;
-    std::optional<CatchEstimate> last;
     for (const OnlineFrame& o : online->online) {
       hits += o.window_hits;
       whole += o.whole_searches;
       latency.push_back(o.latency_ms);
-      if (o.estimate && o.estimate->catch_m) last = o.estimate;
     }
     std::sort(latency.begin(), latency.end());
     const double median = latency.empty() ? 0.0 : latency[latency.size() / 2];
-    nlohmann::json j = {{"window_margin_px", a.window_margin_px},
-                        {"window_detections", hits},
-                        {"whole_frame_searches", whole},
-                        {"median_frame_set_ms", median}};
-    if (last) {
-      j["final_catch_m"] = JsonVec(*last->catch_m);
-      j["final_catch_t_s"] = last->catch_t_s;
-    }
+    nlohmann::json j = FinalCatchJson(online->online);
+    j["window_margin_px"] = a.window_margin_px;
+    j["window_detections"] = hits;
+    j["whole_frame_searches"] = whole;
+    j["median_frame_set_ms"] = median;
     summary["online"] = j;
     if (!run.quiet()) {
       std::cout << Format("online: %ld detections in the estimator's window, %ld whole-frame "
                           "searches; median %.2f ms per frame set (files not counted)\n",
-                          hits, whole, median);
-      if (last) {
-        std::cout << Format("catch point after the last frame: (%.4f, %.4f, %.4f) m at t = "
-                            "%.4f s, sigma %.2f x %.2f mm\n",
-                            last->catch_m->x(), last->catch_m->y(), last->catch_m->z(),
-                            last->catch_t_s, 1000 * std::sqrt(last->catch_covariance_m2(0, 0)),
-                            1000 * std::sqrt(last->catch_covariance_m2(2, 2)));
-      }
+                          hits, whole, median)
+                << FinalCatchLine(online->online);
     }
   }
   run.Finish(summary);
@@ -153,6 +113,72 @@ int Run(const TrackArgs& a) {
 }
 
 }  // namespace
+
+std::string OnlineCsv(const std::vector<long long>& numbers, const std::vector<OnlineFrame>& frames,
+                      double fps) {
+  CsvWriter csv(
+      "frame,t_s,window_hits,whole_searches,updated,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,"
+      "catch_x_m,catch_y_m,catch_z_m,catch_t_s,catch_sigma_x_mm,catch_sigma_z_mm,"
+      "catch_t_sigma_ms");
+  for (size_t k = 0; k < frames.size(); ++k) {
+    const OnlineFrame& o = frames[k];
+    csv.Int(numbers[k]).Fixed(static_cast<double>(numbers[k]) / fps, 6);
+    csv.Int(o.window_hits).Int(o.whole_searches).Int(o.updated ? 1 : 0);
+    const bool state = o.estimate.has_value();
+    for (int i = 0; i < 6; ++i) {
+      if (state) {
+        csv.Fixed(o.estimate->state[i], 6);
+      } else {
+        csv.Text("");
+      }
+    }
+    if (state && o.estimate->catch_m) {
+      const CatchEstimate& e = *o.estimate;
+      for (int i = 0; i < 3; ++i) csv.Fixed((*e.catch_m)[i], 6);
+      csv.Fixed(e.catch_t_s, 6)
+          .Fixed(1000 * std::sqrt(e.catch_covariance_m2(0, 0)), 4)
+          .Fixed(1000 * std::sqrt(e.catch_covariance_m2(2, 2)), 4)
+          .Fixed(1000 * std::sqrt(e.catch_t_variance_s2), 4);
+    } else {
+      for (int i = 0; i < 7; ++i) csv.Text("");
+    }
+    csv.EndRow();
+  }
+  return csv.str();
+}
+
+namespace {
+
+const CatchEstimate* LastCatch(const std::vector<OnlineFrame>& online) {
+  const CatchEstimate* last = nullptr;
+  for (const OnlineFrame& o : online) {
+    if (o.estimate && o.estimate->catch_m) last = &*o.estimate;
+  }
+  return last;
+}
+
+}  // namespace
+
+nlohmann::json FinalCatchJson(const std::vector<OnlineFrame>& online) {
+  nlohmann::json j = nlohmann::json::object();
+  if (const CatchEstimate* e = LastCatch(online)) {
+    j["final_catch_m"] = JsonVec(*e->catch_m);
+    j["final_catch_t_s"] = e->catch_t_s;
+    j["final_catch_sigma_mm"] = {1000 * std::sqrt(e->catch_covariance_m2(0, 0)),
+                                 1000 * std::sqrt(e->catch_covariance_m2(2, 2))};
+  }
+  return j;
+}
+
+std::string FinalCatchLine(const std::vector<OnlineFrame>& online) {
+  const CatchEstimate* e = LastCatch(online);
+  if (!e) return "the estimator has no catch point (fewer than two frames reconstructed)\n";
+  return Format("catch point after the last frame: (%.4f, %.4f, %.4f) m at t = %.4f s, sigma "
+                "%.2f x %.2f mm\n",
+                e->catch_m->x(), e->catch_m->y(), e->catch_m->z(), e->catch_t_s,
+                1000 * std::sqrt(e->catch_covariance_m2(0, 0)),
+                1000 * std::sqrt(e->catch_covariance_m2(2, 2)));
+}
 
 Command TrackCommand() {
   return {"track",

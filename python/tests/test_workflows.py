@@ -112,6 +112,34 @@ def test_predict_recovers_a_noise_free_flight(throwcam, scene):
     np.testing.assert_allclose(g["ekf"]["catch_m"], sim["catch_m"][0], atol=2e-4)
 
 
+def test_estimate_on_raw_detections_is_the_clis_and_finds_the_catch(throwcam, small_scene, tmp_path):
+    code, _, err = run_cli("render", small_scene, "--cameras", "C1,C3,C4", "--quiet", "--out",
+                           tmp_path / "rec")
+    assert code == 0, err
+    code, _, err = run_cli("track", small_scene, "--images", tmp_path / "rec", "--quiet",
+                           "--out", tmp_path / "track")
+    assert code == 0, err
+    detections = tmp_path / "track/detections.csv"
+    code, _, err = run_cli("predict", small_scene, "--detections", detections, "--quiet",
+                           "--out", tmp_path / "predict")
+    assert code == 0, err
+    study = throwcam.load_study(str(small_scene))
+    e = throwcam.estimate(study, str(detections))
+    assert e["cameras"] == ["C1", "C3", "C4"]
+    rows = read_csv(tmp_path / "predict/online.csv")
+    assert len(rows) == len(e["frame"]) == 17
+    assert math.isnan(e["catch_m"][0, 0])  # one frame: no estimate yet
+    for k in range(1, 17):
+        cli = [float(rows[k][c]) for c in ("catch_x_m", "catch_y_m", "catch_z_m")]
+        np.testing.assert_allclose(e["catch_m"][k], cli, atol=2e-6)
+    # Against the truth: the flight's own crossing of the plane, to a tenth of a millimetre.
+    sim = throwcam.simulate(study)
+    np.testing.assert_allclose(e["catch_m"][-1], sim["catch_m"][0], atol=1e-4)
+    assert (e["catch_sigma_m"][-1] > 0).all() and (e["catch_sigma_m"][-1] < 1e-4).all()
+    with pytest.raises(throwcam.InputError, match="detections.csv"):
+        throwcam.estimate(study, str(tmp_path / "detections.csv"))
+
+
 def test_plans_on_mounts_name_them_and_stay_on_them(throwcam, scene):
     d = scene.to_dict()
     d["planner"]["aim"] = "free"

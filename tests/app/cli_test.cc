@@ -191,6 +191,37 @@ TEST_F(Cli, TrackOnlineDetectsInTheEstimatorsWindowAndGivesTheCatchPointEveryFra
   const size_t last = online.size() - 1;
   EXPECT_NEAR(std::stod(online[last][11]), std::stod(online[last - 1][11]), 1e-3);
   EXPECT_NEAR(std::stod(online[last][13]), std::stod(online[last - 1][13]), 1e-3);
+  // The same estimator on the recording's raw detections afterwards (predict --detections):
+  // the same state and catch point after every frame (detections.csv rounds the pixels to
+  // 1e-4: a few micrometres).
+  const fs::path detections = work_ / "offline" / "detections.csv";
+  const RunResult p = RunThrowcam("predict " + study + " --detections " + detections.string() +
+                                  " --out " + (work_ / "predict").string());
+  ASSERT_EQ(p.exit_code, 0) << p.err;
+  EXPECT_NE(p.out.find("catch point after the last frame"), std::string::npos) << p.out;
+  const auto replay = ReadCsv(work_ / "predict" / "online.csv");
+  ASSERT_EQ(replay.size(), online.size());
+  for (size_t k = 1; k < online.size(); ++k) {
+    for (size_t c : {0, 1, 4}) EXPECT_EQ(replay[k][c], online[k][c]) << "frame " << k - 1;
+    for (size_t c : {5, 6, 7, 11, 13, 14, 15, 16}) {
+      ASSERT_EQ(replay[k][c].empty(), online[k][c].empty()) << "frame " << k - 1;
+      if (online[k][c].empty()) continue;
+      const double a = std::stod(online[k][c]), b = std::stod(replay[k][c]);
+      EXPECT_NEAR(b, a, 2e-5 + 1e-2 * std::abs(a)) << "frame " << k - 1 << " " << online[0][c];
+    }
+  }
+  // Bad input: one line naming the file, line and field.
+  std::string text = ReadFile(detections);
+  text.replace(text.find(",C3,"), 4, ",C9,");
+  std::ofstream(work_ / "bad.csv") << text;
+  const RunResult bad = RunThrowcam("predict " + study + " --detections " +
+                                    (work_ / "bad.csv").string() + " --out " +
+                                    (work_ / "bad").string());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("bad.csv:3:"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("no camera named 'C9'"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(work_ / "bad"));
+  EXPECT_EQ(RunThrowcam("predict " + study + " --out " + (work_ / "none").string()).exit_code, 2);
 }
 
 TEST_F(Cli, TrackRejectsMissingFramesAndBadImages) {

@@ -1,0 +1,78 @@
+#include "studies/detections_file.h"
+
+#include <algorithm>
+
+#include "studies/csv_table.h"
+
+namespace throwcam {
+
+namespace {
+
+constexpr DetectionStatus kStatuses[] = {
+    DetectionStatus::kFound,      DetectionStatus::kTouchesBorder, DetectionStatus::kAmbiguous,
+    DetectionStatus::kLowContrast, DetectionStatus::kOccluded,     DetectionStatus::kNotFound};
+
+}  // namespace
+
+DetectionsFile ReadDetections(const std::filesystem::path& path, const Study& study) {
+  CsvReader csv(path);
+  const size_t c_frame = csv.Column("frame"), c_camera = csv.Column("camera"),
+               c_status = csv.Column("status"), c_u = csv.Column("u_px"),
+               c_v = csv.Column("v_px"), c_r = csv.Column("radius_px");
+  DetectionsFile out;
+  while (csv.Next()) {
+    const long long frame = csv.Integer(c_frame);
+    if (frame < 0) throw InputError(csv.At(c_frame), "a frame number is 0 or more");
+    if (!out.frames.empty() && frame < out.frames.back()) {
+      throw InputError(csv.At(c_frame), "frames must come in order (frame " +
+                                            std::to_string(frame) + " after " +
+                                            std::to_string(out.frames.back()) + ")");
+    }
+    const std::string& name = csv.Text(c_camera);
+    if (std::none_of(study.cameras.begin(), study.cameras.end(),
+                     [&](const CameraSpec& c) { return c.name == name; })) {
+      throw InputError(csv.At(c_camera), "the study has no camera named '" + name + "'");
+    }
+    auto camera = std::find(out.cameras.begin(), out.cameras.end(), name);
+    if (camera == out.cameras.end()) {
+      out.cameras.push_back(name);
+      for (auto& f : out.detections) f.emplace_back();
+      camera = out.cameras.end() - 1;
+    }
+    if (out.frames.empty() || frame != out.frames.back()) {
+      out.frames.push_back(frame);
+      out.detections.emplace_back(out.cameras.size());
+    }
+    const auto c = static_cast<size_t>(camera - out.cameras.begin());
+    Detection& d = out.detections.back()[c];
+    const std::string& status = csv.Text(c_status);
+    const auto* known = std::find_if(std::begin(kStatuses), std::end(kStatuses),
+                                     [&](DetectionStatus s) { return status == ToString(s); });
+    if (known == std::end(kStatuses)) {
+      throw InputError(csv.At(c_status), "unknown detection status '" + status + "'");
+    }
+    if (d.status != DetectionStatus::kNotFound || d.radius_px != 0.0) {
+      throw InputError(csv.At(c_camera), "camera '" + name + "' twice in frame " +
+                                             std::to_string(frame));
+    }
+    d.status = *known;
+    if (d.status == DetectionStatus::kNotFound) {
+      d.radius_px = -1.0;  // seen in this frame (for the duplicate check)
+      continue;
+    }
+    d.center_px = Vec2(csv.Number(c_u), csv.Number(c_v));
+    d.radius_px = csv.Number(c_r);
+    if (!(d.radius_px > 0)) throw InputError(csv.At(c_r), "a detection's radius is > 0");
+  }
+  for (auto& f : out.detections) {
+    for (Detection& d : f) {
+      if (d.status == DetectionStatus::kNotFound) d.radius_px = 0.0;
+    }
+  }
+  if (out.frames.empty()) {
+    throw InputError(SourceLocation{path.string(), 0, 0}, "no detections (an empty table)");
+  }
+  return out;
+}
+
+}  // namespace throwcam
