@@ -139,6 +139,20 @@ void BM_OnlineFrameSet(benchmark::State& state) {
 }
 BENCHMARK(BM_OnlineFrameSet)->Unit(benchmark::kMicrosecond);
 
+// The planner's objectives of the paper's C1, C3, C4 (10 throws, the lab): trajectory (0) and
+// catch after frame 8 (1).
+void BM_ObjectiveThreeCameras(benchmark::State& state) {
+  LoadedStudy loaded = LoadStudy(std::string(THROWCAM_SOURCE_DIR) + "/studies/paper/scene.yaml");
+  loaded.study.planner.objective =
+      state.range(0) == 0 ? PlanObjective::kTrajectory : PlanObjective::kCatch;
+  const std::unique_ptr<Objective> objective = MakeObjective(loaded.study);
+  const std::vector<Camera> cameras = CamerasOf(
+      SelectCameras(loaded.study, {"C1", "C3", "C4"}, [](size_t) { return SourceLocation{}; }));
+  for (auto _ : state) benchmark::DoNotOptimize(objective->Evaluate(cameras));
+  state.SetLabel(state.range(0) == 0 ? "trajectory" : "catch");
+}
+BENCHMARK(BM_ObjectiveThreeCameras)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
 void BM_RenderDetectRefine(benchmark::State& state) {
   const Frame f;
   const Renderer renderer(f.camera, f.view, RenderOptions{}, 2.0, 1);

@@ -279,7 +279,7 @@ py::dict PyGrid(const PyStudy& s, int spacing_mm, const std::string& sensor, int
 }
 
 py::dict PyPlan(const PyStudy& s, int cameras, const py::object& aim, const std::string& global,
-              const std::string& local, const std::string& strategy, int global_evaluations,
+              const std::string& local, const py::object& strategy, int global_evaluations,
               int local_evaluations, int starts, int validate_throws, int rounds, int threads) {
   PlanOptions options;
   if (rounds < 1 || rounds > 20) throw InputError({"rounds", 0, 0}, "must be 1-20");
@@ -288,7 +288,7 @@ py::dict PyPlan(const PyStudy& s, int cameras, const py::object& aim, const std:
   if (!aim.is_none()) options.aim = EnumArg<Aim>(aim.cast<std::string>(), "aim");
   options.global = EnumArg<GlobalSearch>(global, "global_search");
   options.local = EnumArg<LocalSearch>(local, "local_search");
-  options.strategy = EnumArg<Strategy>(strategy, "strategy");
+  if (!strategy.is_none()) options.strategy = EnumArg<Strategy>(strategy.cast<std::string>(), "strategy");
   options.global_evaluations = global_evaluations;
   options.local_evaluations = local_evaluations;
   options.starts = starts;
@@ -645,7 +645,7 @@ PYBIND11_MODULE(throwcam, m) {
         "more than max_work camera frames (points x objective throws x frames) is refused.");
   m.def("plan", &PyPlan, py::arg("study"), py::arg("cameras") = 1, py::arg("aim") = py::none(),
         py::arg("global_search") = "ISRES", py::arg("local_search") = "SBPLX",
-        py::arg("strategy") = "joint", py::arg("global_evaluations") = 75,
+        py::arg("strategy") = py::none(), py::arg("global_evaluations") = 75,
         py::arg("local_evaluations") = 80, py::arg("starts") = 1,
         py::arg("validate_throws") = 20, py::arg("rounds") = 3, py::arg("threads") = 2,
         "Place cameras with NLopt on the analytic model, then validate through the image "

@@ -90,7 +90,8 @@ void Search(const Study& study, const PlanOptions& options, PlanResult& plan) {
   search.aim = options.aim.value_or(study.planner.aim);
   search.global = options.global;
   search.local = options.local;
-  search.strategy = options.strategy;
+  search.strategy =
+      options.strategy.value_or(options.cameras > 1 ? Strategy::kGreedy : Strategy::kJoint);
   search.global_evaluations = options.global_evaluations;
   search.local_evaluations = options.local_evaluations;
   search.starts = options.starts;

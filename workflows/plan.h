@@ -17,7 +17,10 @@ struct PlanOptions {
   std::optional<Aim> aim;  // empty: the study's planner.aim
   GlobalSearch global = GlobalSearch::kIsres;
   LocalSearch local = LocalSearch::kSbplx;
-  Strategy strategy = Strategy::kJoint;
+  // Empty: greedy for two cameras or more, joint for one. Greedy measured better for three
+  // cameras on both objectives and every seed (paper scene, trajectory: median 0.26 mm against
+  // joint's 0.42; catch: 0.0034 against 0.0052 mm), at twice the evaluations.
+  std::optional<Strategy> strategy;
   int global_evaluations = 75;
   int local_evaluations = 80;
   int starts = 1;  // polishes from the global stage's basins, beside the flight line's

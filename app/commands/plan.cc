@@ -34,7 +34,7 @@ void PrintPlan(const Study& study, const PlanResult& plan) {
       o.cameras, std::string(ToString(o.aim)).c_str(), std::string(ToString(o.global)).c_str(),
       std::string(ToString(o.local)).c_str(), std::string(ToString(o.strategy)).c_str(),
       s.evaluations, s.wall_s, s.termination.c_str(), ObjectiveName(study).c_str(),
-      study.planner.objective == PlanObjective::kCatch ? 3 : 2,
+      study.planner.objective == PlanObjective::kCatch ? 4 : 2,
       s.total_error_mm);
   for (size_t i = 0; i < s.cameras.size(); ++i) {
     const PlannedCamera& p = s.cameras[i];
@@ -44,9 +44,10 @@ void PrintPlan(const Study& study, const PlanResult& plan) {
                         RadToDeg(p.yaw_rad), RadToDeg(p.pitch_rad));
   }
   const ToleranceCheck& t = plan.tolerance;
-  std::cout << Format("mounted within the tolerance (%d mountings): worst %.2f mm, %.2f lost "
+  std::cout << Format("mounted within the tolerance (%d mountings): worst %.*f mm, %.2f lost "
                       "frames per throw\n",
-                      t.mountings, t.worst.total_mm, t.worst.lost_frames);
+                      t.mountings, study.planner.objective == PlanObjective::kCatch ? 4 : 2,
+                      t.worst.total_mm, t.worst.lost_frames);
   // One round: the validation line below says it all.
   for (const PlanRound& r : plan.rounds) {
     if (plan.rounds.size() < 2 || !r.validation) continue;
@@ -65,8 +66,8 @@ void PrintPlan(const Study& study, const PlanResult& plan) {
             ? Format(" in round %zu", plan.rounds.size()).c_str()
             : "");
     std::cout << Format(
-        "catch point after frame %d (online estimator, image pipeline): %.3f mm mean (RMSE "
-        "%.3f mm, %d of %d throws estimated), predicted %.3f mm\n",
+        "catch point after frame %d (online estimator, image pipeline): %.4f mm mean (RMSE "
+        "%.4f mm, %d of %d throws estimated), predicted %.4f mm\n",
         v->decision_frame, v->measured_catch_error_mm, v->measured_catch_rmse_mm,
         v->catch_estimated, v->throws, v->predicted_catch_error_mm);
   }
@@ -240,8 +241,12 @@ Command PlanCommand() {
                     "study's planner.aim");
             AddEnum(cmd, "--global", o.global, "the global search");
             AddEnum(cmd, "--local", o.local, "the local polish");
-            AddEnum(cmd, "--strategy", o.strategy,
-                    "joint (all cameras at once) or greedy (one by one, then a joint polish)");
+            cmd.add_option_function<std::string>(
+                   "--strategy",
+                   [&o](const std::string& s) { o.strategy = *ParseEnum<Strategy>(s); },
+                   "joint (all cameras at once) or greedy (one by one, then a joint polish); "
+                   "default: greedy for two cameras or more, joint for one")
+                ->check(CLI::IsMember(EnumNameList<Strategy>()));
             cmd.add_option("--global-evaluations", o.global_evaluations,
                            "budget of the global search")
                 ->check(CLI::Range(10, 10000000))

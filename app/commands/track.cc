@@ -174,7 +174,7 @@ std::string FinalCatchLine(const std::vector<OnlineFrame>& online) {
   const CatchEstimate* e = LastCatch(online);
   if (!e) return "the estimator has no catch point (fewer than two frames reconstructed)\n";
   return Format("catch point after the last frame: (%.4f, %.4f, %.4f) m at t = %.4f s, sigma "
-                "%.2f x %.2f mm\n",
+                "%.4f x %.4f mm (x, z)\n",
                 e->catch_m->x(), e->catch_m->y(), e->catch_m->z(), e->catch_t_s,
                 1000 * std::sqrt(e->catch_covariance_m2(0, 0)),
                 1000 * std::sqrt(e->catch_covariance_m2(2, 2)));
