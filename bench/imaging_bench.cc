@@ -7,18 +7,18 @@
 #include "dynamics/cvode_integrator.h"
 #include "imaging/detector.h"
 #include "imaging/error_model.h"
-#include "imaging/renderer.h"
-#include "planner/objective.h"
+#include "imaging/image_pipeline.h"
 #include "imaging/plant_view.h"
+#include "imaging/renderer.h"
+#include "imaging/sphere_model.h"
+#include "planner/objective.h"
+#include "studies/study_loader.h"
+#include "tests/imaging/cluttered_plant.h"
+#include "workflows/dataset.h"
 #include "workflows/observe.h"
 #include "workflows/plan.h"
 #include "workflows/planning.h"
 #include "workflows/track.h"
-#include "workflows/dataset.h"
-#include "imaging/image_pipeline.h"
-#include "imaging/sphere_model.h"
-#include "studies/study_loader.h"
-#include "tests/imaging/cluttered_plant.h"
 
 namespace throwcam {
 namespace {
@@ -47,35 +47,39 @@ void BM_Render(benchmark::State& state) {
 }
 BENCHMARK(BM_Render)->Unit(benchmark::kMicrosecond);
 
-void BM_Detect(benchmark::State& state) {
-  const Frame f;
-  const Renderer renderer(f.camera, f.view, RenderOptions{}, 2.0, 1);
-  Rng rng(1, 1);
-  const cv::Mat frame = renderer.Render({kBall}, 0.0322, kYellow, rng);
+// One rendered frame of the ball and a detector on its empty scene, refined (0) or paper (1).
+struct DetectCase {
+  Frame f;
+  cv::Mat frame;
   DetectorOptions options;
-  options.method = state.range(0) == 0 ? DetectorMethod::kRefined : DetectorMethod::kPaper;
-  const BallDetector detector(f.background, options, f.camera.intrinsics);
-  for (auto _ : state) benchmark::DoNotOptimize(detector.Detect(frame));
-  state.SetLabel(std::string(ToString(options.method)));
+  explicit DetectCase(int method) {
+    const Renderer renderer(f.camera, f.view, RenderOptions{}, 2.0, 1);
+    Rng rng(1, 1);
+    frame = renderer.Render({kBall}, 0.0322, kYellow, rng);
+    options.method = method == 0 ? DetectorMethod::kRefined : DetectorMethod::kPaper;
+  }
+  BallDetector Detector() const { return BallDetector(f.background, options, f.camera.intrinsics); }
+};
+
+void BM_Detect(benchmark::State& state) {
+  const DetectCase c(static_cast<int>(state.range(0)));
+  const BallDetector detector = c.Detector();
+  for (auto _ : state) benchmark::DoNotOptimize(detector.Detect(c.frame));
+  state.SetLabel(std::string(ToString(c.options.method)));
 }
 BENCHMARK(BM_Detect)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 // The tracker's window around the ball (its outline 1.2 x, a pixel of uncertainty, the default
 // 12 px margin), refined (0) and paper (1).
 void BM_DetectInWindow(benchmark::State& state) {
-  const Frame f;
-  const Renderer renderer(f.camera, f.view, RenderOptions{}, 2.0, 1);
-  Rng rng(1, 1);
-  const cv::Mat frame = renderer.Render({kBall}, 0.0322, kYellow, rng);
-  DetectorOptions options;
-  options.method = state.range(0) == 0 ? DetectorMethod::kRefined : DetectorMethod::kPaper;
-  const BallDetector detector(f.background, options, f.camera.intrinsics);
-  const auto truth = PredictSphere(f.camera, kBall, 0.0322);
+  const DetectCase c(static_cast<int>(state.range(0)));
+  const BallDetector detector = c.Detector();
+  const auto truth = PredictSphere(c.f.camera, kBall, 0.0322);
   const int half = static_cast<int>(1.2 * truth->radius_px + 3.0 + 12.0);
   const cv::Rect window(static_cast<int>(truth->center_px.x()) - half,
                         static_cast<int>(truth->center_px.y()) - half, 2 * half + 1, 2 * half + 1);
-  for (auto _ : state) benchmark::DoNotOptimize(detector.Detect(frame, window));
-  state.SetLabel(std::string(ToString(options.method)) + ", " + std::to_string(2 * half + 1) +
+  for (auto _ : state) benchmark::DoNotOptimize(detector.Detect(c.frame, window));
+  state.SetLabel(std::string(ToString(c.options.method)) + ", " + std::to_string(2 * half + 1) +
                  " px window");
 }
 BENCHMARK(BM_DetectInWindow)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
@@ -93,8 +97,8 @@ void BM_OnlineFrameSet(benchmark::State& state) {
   AttachViews(study, cameras);
   const std::vector<Camera> plain = CamerasOf(cameras);
   CvodeIntegrator cvode;
-  const Trajectory t = cvode.Fly(DrawThrow(study.launch, study.object, 1, 0), study.environment,
-                                 study.capture);
+  const Trajectory t =
+      cvode.Fly(DrawThrow(study.launch, study.object, 1, 0), study.environment, study.capture);
   constexpr int kFrame = 8;
   std::vector<BallDetector> detectors;
   std::vector<std::vector<cv::Mat>> images(plain.size());
@@ -103,9 +107,9 @@ void BM_OnlineFrameSet(benchmark::State& state) {
     detectors.emplace_back(c.view.image, study.imaging.detector, c.camera.intrinsics);
     const Renderer renderer(c.camera, c.view, study.imaging.render, c.noise_sigma_dn, 1);
     for (int k = 0; k <= kFrame; ++k) {
-      images[detectors.size() - 1].push_back(
-          renderer.Render({t.position_m[static_cast<size_t>(k)]}, study.object.radius_m,
-                          study.object.color_rgb, rng));
+      images[detectors.size() - 1].push_back(renderer.Render({t.position_m[static_cast<size_t>(k)]},
+                                                             study.object.radius_m,
+                                                             study.object.color_rgb, rng));
     }
   }
   auto measure = [&](const CatchFilter& filter, int k, int* hits) {
@@ -127,7 +131,8 @@ void BM_OnlineFrameSet(benchmark::State& state) {
   };
   CatchFilter before(plain, FlightPriorOf(study));
   int hits = 0;
-  for (int k = 0; k < kFrame; ++k) before.Update(t.t_s[static_cast<size_t>(k)], measure(before, k, &hits));
+  for (int k = 0; k < kFrame; ++k)
+    before.Update(t.t_s[static_cast<size_t>(k)], measure(before, k, &hits));
   hits = 0;
   for (auto _ : state) {
     CatchFilter filter = before;
@@ -249,8 +254,7 @@ void BM_PlanThreeFreeCameras(benchmark::State& state) {
     evaluations = plan.search.evaluations;
   }
   state.SetLabel(std::string(state.range(0) == 0 ? "joint" : "greedy") + ", " +
-                 std::to_string(evaluations) + " evaluations, " + std::to_string(error_mm) +
-                 " mm");
+                 std::to_string(evaluations) + " evaluations, " + std::to_string(error_mm) + " mm");
 }
 BENCHMARK(BM_PlanThreeFreeCameras)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 

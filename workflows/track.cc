@@ -7,8 +7,8 @@
 #include "core/parallel.h"
 #include "imaging/image_pipeline.h"
 #include "imaging/sphere_model.h"
-#include "workflows/dataset.h"
 #include "studies/backgrounds.h"
+#include "workflows/dataset.h"
 #include "workflows/observed_camera.h"
 
 namespace throwcam {
@@ -102,19 +102,29 @@ std::vector<Sequence> FindSequences(const Study& study, const fs::path& root, Tr
   return sequences;
 }
 
+// The recordings' cameras, a detector for each on its empty scene, and the longest's frames.
+struct Trackers {
+  std::vector<Camera> cameras;
+  std::vector<BallDetector> detectors;
+  int frames = 0;
+  Trackers(const Study& study, const std::vector<Sequence>& sequences) {
+    for (const Sequence& s : sequences) {
+      cameras.push_back(s.camera);
+      detectors.emplace_back(s.background, study.imaging.detector, s.camera.intrinsics);
+      frames = std::max(frames, s.frames);
+    }
+  }
+};
+
 }  // namespace
 
 TrackResult TrackRecordings(const Study& study, const TrackOptions& options) {
   TrackResult result;
   const std::vector<Sequence> sequences = FindSequences(study, options.images, result);
-  std::vector<Camera> cameras;
-  std::vector<BallDetector> detectors;
-  int frames = 0;
-  for (const Sequence& s : sequences) {
-    cameras.push_back(s.camera);
-    detectors.emplace_back(s.background, study.imaging.detector, s.camera.intrinsics);
-    frames = std::max(frames, s.frames);
-  }
+  const Trackers trackers(study, sequences);
+  const std::vector<Camera>& cameras = trackers.cameras;
+  const std::vector<BallDetector>& detectors = trackers.detectors;
+  const int frames = trackers.frames;
   result.frames.resize(static_cast<size_t>(frames));
   ProgressCounter progress(options.progress, "track", frames);
   ParallelFor(frames, options.threads, [&](int k, int) {
@@ -131,15 +141,16 @@ TrackResult TrackRecordings(const Study& study, const TrackOptions& options) {
       ms.push_back(MeasurementFromDetection(static_cast<int>(c), d, study.imaging.noise_model,
                                             s.camera.intrinsics));
     }
-    f.reconstruction = Reconstruct(study.imaging.reconstruction, cameras, ms, study.object.radius_m);
+    f.reconstruction =
+        Reconstruct(study.imaging.reconstruction, cameras, ms, study.object.radius_m);
     progress.Tick();
   });
   for (const TrackedFrame& f : result.frames) result.tracked_frames += f.reconstruction.ok();
   return result;
 }
 
-std::optional<cv::Rect> TrackingWindow(const Camera& camera, const CatchFilter& filter,
-                                       double t_s, double radius_m, double margin_px) {
+std::optional<cv::Rect> TrackingWindow(const Camera& camera, const CatchFilter& filter, double t_s,
+                                       double radius_m, double margin_px) {
   if (!filter.initialised()) return std::nullopt;
   StateMat phi;
   const StateVec x = filter.Propagate(filter.state(), t_s - filter.t_s(), &phi);
@@ -154,9 +165,9 @@ std::optional<cv::Rect> TrackingWindow(const Camera& camera, const CatchFilter& 
   m.radius_px = ideal->radius_px;
   const Measurement image = FromIdealPixels(camera, m);
   const Eigen::Matrix2d uv = j.topRows<2>() * position_covariance * j.topRows<2>().transpose();
-  const double sigma = std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(
-                                                    uv, Eigen::EigenvaluesOnly)
-                                                    .eigenvalues()[1]));
+  const double sigma = std::sqrt(std::max(
+      0.0,
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(uv, Eigen::EigenvaluesOnly).eigenvalues()[1]));
   // The image's radius by the ideal one's scale there, a fifth more for the outline's shape off
   // the axis.
   const double half = 1.2 * image.radius_px + 3.0 * sigma + margin_px;
@@ -174,14 +185,10 @@ OnlineTrackResult TrackOnline(const Study& study, const OnlineTrackOptions& opti
   OnlineTrackResult out;
   TrackResult& result = out.track;
   const std::vector<Sequence> sequences = FindSequences(study, options.images, result);
-  std::vector<Camera> cameras;
-  std::vector<BallDetector> detectors;
-  int frames = 0;
-  for (const Sequence& s : sequences) {
-    cameras.push_back(s.camera);
-    detectors.emplace_back(s.background, study.imaging.detector, s.camera.intrinsics);
-    frames = std::max(frames, s.frames);
-  }
+  const Trackers trackers(study, sequences);
+  const std::vector<Camera>& cameras = trackers.cameras;
+  const std::vector<BallDetector>& detectors = trackers.detectors;
+  const int frames = trackers.frames;
   CatchFilter filter(cameras, FlightPriorOf(study));
   result.frames.resize(static_cast<size_t>(frames));
   out.online.resize(static_cast<size_t>(frames));
@@ -191,9 +198,10 @@ OnlineTrackResult TrackOnline(const Study& study, const OnlineTrackOptions& opti
     const double t = study.capture.FrameTimeS(k);
     for (size_t c = 0; c < sequences.size(); ++c) {
       const Sequence& s = sequences[c];
-      images[c] = k < s.frames ? ReadImage(FramePath(s.dir, k).string(), s.camera.intrinsics.width_px,
-                                           s.camera.intrinsics.height_px)
-                               : cv::Mat();
+      images[c] = k < s.frames
+                      ? ReadImage(FramePath(s.dir, k).string(), s.camera.intrinsics.width_px,
+                                  s.camera.intrinsics.height_px)
+                      : cv::Mat();
     }
     const auto start = std::chrono::steady_clock::now();
     TrackedFrame& f = result.frames[static_cast<size_t>(k)];
@@ -202,8 +210,8 @@ OnlineTrackResult TrackOnline(const Study& study, const OnlineTrackOptions& opti
     for (size_t c = 0; c < sequences.size(); ++c) {
       Detection d;
       if (!images[c].empty()) {
-        const auto window = TrackingWindow(cameras[c], filter, t, study.object.radius_m,
-                                           options.window_margin_px);
+        const auto window =
+            TrackingWindow(cameras[c], filter, t, study.object.radius_m, options.window_margin_px);
         if (window) d = detectors[c].Detect(images[c], *window);
         if (window && d.status != DetectionStatus::kNotFound) {
           ++o.window_hits;
@@ -216,7 +224,8 @@ OnlineTrackResult TrackOnline(const Study& study, const OnlineTrackOptions& opti
       ms.push_back(MeasurementFromDetection(static_cast<int>(c), d, study.imaging.noise_model,
                                             cameras[c].intrinsics));
     }
-    f.reconstruction = Reconstruct(study.imaging.reconstruction, cameras, ms, study.object.radius_m);
+    f.reconstruction =
+        Reconstruct(study.imaging.reconstruction, cameras, ms, study.object.radius_m);
     o.updated = filter.Update(t, ms);
     if (filter.initialised()) o.estimate = filter.Estimate();
     o.latency_ms =

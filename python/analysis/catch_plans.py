@@ -17,14 +17,7 @@ import os
 import statistics
 
 import throwcam
-
-
-def seed_list(text):
-    out = []
-    for part in text.split(","):
-        a, _, b = part.partition("-")
-        out += list(range(int(a), int(b or a) + 1))
-    return out
+from plan_seeds import seed_list
 
 
 def main():
