@@ -152,6 +152,8 @@ planner:
   lost_frame_penalty_mm: 1000.0
   objective_throws: 10
   view_margin_px: 8.0
+  objective: trajectory
+  decision_frame: 8
   pose_tolerance:
     position_m: 0.01
     angle_deg: 0.5
