@@ -30,6 +30,16 @@ void PrintGrid(const Study& study, const GridRun& run, double wall_s) {
   const GridSearchResult& result = run.result;
   std::cout << run.SearchLabel() << " grid: " << result.evaluations << " evaluations in " << wall_s
             << " s\n";
+  if (study.planner.objective == PlanObjective::kCatch) {
+    // The catch has no sub-trajectories: one best placement.
+    const GridRecord& top = result.records[static_cast<size_t>(run.best_total)];
+    const std::array<long, 3> p = Mm(top.position_m);
+    std::cout << Format(
+        "best for the catch after frame %d: (%ld, %ld, %ld) mm, catch-point error "
+        "%.4f mm\n",
+        study.planner.decision_frame, p[0], p[1], p[2], top.value.total_mm);
+    return;
+  }
   for (size_t s = 0; s < 4; ++s) {
     const GridRecord& r = result.records[static_cast<size_t>(result.best[s])];
     const std::array<long, 3> p = Mm(r.position_m);
@@ -63,9 +73,9 @@ int RunShard(CommandRun& run, const GridRunOptions& options, Clock::time_point s
   summary["points"] = shard.records.size();
   summary["grid_points"] = shard.grid_points;
   summary["wall_s"] = SecondsSince(start);
-  WriteShardInfo(run.out(), GridShardInfo(shard, options.threads), run.quiet(),
-                 Format("%zu of %zu grid points (i, i + N, ...)", shard.records.size(),
-                        shard.grid_points));
+  WriteShardInfo(
+      run.out(), GridShardInfo(shard, options.threads), run.quiet(),
+      Format("%zu of %zu grid points (i, i + N, ...)", shard.records.size(), shard.grid_points));
   run.Finish(summary);
   return 0;
 }
@@ -116,13 +126,15 @@ void WriteGrid(OutputDir& out, const Study& study, const GridRun& run, double wa
   CsvWriter records(
       "stage,x_mm,y_mm,z_mm,feasibility,total_error_mm,sub1_error_mm,sub2_error_mm,"
       "sub3_error_mm,sub4_error_mm,lost_frames");
+  // The catch's micrometres keep their digits.
+  const int digits = study.planner.objective == PlanObjective::kCatch ? 6 : 3;
   for (const GridRecord& r : result.records) {
     records.Int(r.stage);
     for (long v : Mm(r.position_m)) records.Int(v);
     records.Text(ToString(r.feasibility));
     if (r.feasibility == Feasibility::kOk) {
-      records.Fixed(r.value.total_mm, 3);
-      for (double e : r.value.sub_mm) records.Fixed(e, 3);
+      records.Fixed(r.value.total_mm, digits);
+      for (double e : r.value.sub_mm) records.Fixed(e, digits);
       records.Fixed(r.value.lost_frames, 2);
     } else {
       for (int k = 0; k < 6; ++k) records.Text("");
@@ -136,7 +148,7 @@ void WriteGrid(OutputDir& out, const Study& study, const GridRun& run, double wa
     const std::string frames = SubFrames(study, s);
     best.Int(static_cast<long long>(s + 1)).Text(frames);
     for (long v : Mm(r.position_m)) best.Int(v);
-    best.Fixed(r.value.sub_mm[s], 3).Fixed(r.value.total_mm, 3).EndRow();
+    best.Fixed(r.value.sub_mm[s], digits).Fixed(r.value.total_mm, digits).EndRow();
     const std::array<long, 3> p = Mm(r.position_m);
     best_json.push_back({{"sub_trajectory", s + 1},
                          {"frames", frames},
@@ -155,6 +167,11 @@ void WriteGrid(OutputDir& out, const Study& study, const GridRun& run, double wa
   summary["points"] = result.records.size();
   summary["wall_s"] = wall_s;
   summary["objective_throws"] = run.objective_throws;
+  // With objective catch, every sub-trajectory's row is the catch's one best placement.
+  if (study.planner.objective == PlanObjective::kCatch) {
+    summary["objective"] = ToString(study.planner.objective);
+    summary["decision_frame"] = study.planner.decision_frame;
+  }
   summary["total_error_mm"] = top.value.total_mm;
   summary["poses"] = {{{"position_m", JsonVec(top.position_m)}, {"look_at_m", JsonVec(run.aim_m)}}};
   summary["best_per_sub_trajectory"] = best_json;

@@ -14,10 +14,12 @@ struct SubsetsArgs {
   SensorKind sensor = SensorKind::kAnalytic;
 };
 
-void Print(const SubsetsResult& r) {
+void Print(const Study& study, const SubsetsResult& r) {
+  // The catch point's error is micrometres where the trajectory's is tenths of a millimetre.
+  const int digits = study.planner.objective == PlanObjective::kCatch ? 4 : 2;
   for (const SubsetScore& s : r.subsets) {
-    std::cout << Format("%-16s %10.2f mm", s.names.c_str(), s.value.total_mm);
-    if (s.measured) std::cout << Format(" (image pipeline %.2f mm)", s.measured->total_mm);
+    std::cout << Format("%-16s %10.*f mm", s.names.c_str(), digits, s.value.total_mm);
+    if (s.measured) std::cout << Format(" (image pipeline %.*f mm)", digits, s.measured->total_mm);
     std::cout << "\n";
   }
   for (const SubsetSizeBest& b : r.best) {
@@ -45,8 +47,8 @@ nlohmann::json BestBySize(const SubsetsResult& r) {
 
 int Run(const SubsetsArgs& a) {
   if (a.options.max_size < a.options.min_size) {
-    throw InputError({"--max-size", 0, 0}, "must be at least --min-size (" +
-                                               std::to_string(a.options.min_size) + ")");
+    throw InputError({"--max-size", 0, 0},
+                     "must be at least --min-size (" + std::to_string(a.options.min_size) + ")");
   }
   CommandRun run(a.study, "subsets");
   const Study& study = run.study();
@@ -59,11 +61,14 @@ int Run(const SubsetsArgs& a) {
                   (options.measure ? ",measured_total_error_mm,measured_lost_frames" : ""));
   nlohmann::json rows = nlohmann::json::array();
   for (const SubsetScore& s : r.subsets) {
-    table.Text(s.names).Int(static_cast<long long>(s.cameras.size())).Fixed(s.value.total_mm, 3);
-    for (double e : s.value.sub_mm) table.Fixed(e, 3);
+    // The catch's micrometres keep their digits.
+    const int digits = study.planner.objective == PlanObjective::kCatch ? 6 : 3;
+    table.Text(s.names).Int(static_cast<long long>(s.cameras.size())).Fixed(s.value.total_mm, digits);
+    for (double e : s.value.sub_mm) table.Fixed(e, digits);
     table.Fixed(s.value.lost_frames, 2);
-    nlohmann::json row = {
-        {"cameras", s.names}, {"total_error_mm", s.value.total_mm}, {"lost_frames", s.value.lost_frames}};
+    nlohmann::json row = {{"cameras", s.names},
+                          {"total_error_mm", s.value.total_mm},
+                          {"lost_frames", s.value.lost_frames}};
     if (s.measured) {
       table.Fixed(s.measured->total_mm, 3).Int(s.measured_lost_frames);
       row["measured_total_error_mm"] = s.measured->total_mm;
@@ -79,7 +84,7 @@ int Run(const SubsetsArgs& a) {
   summary["objective_throws"] = r.objective_throws;
   summary["subsets"] = rows;
   summary["best_by_size"] = BestBySize(r);
-  if (!run.quiet()) Print(r);
+  if (!run.quiet()) Print(run.study(), r);
   run.Finish(summary);
   return 0;
 }
@@ -87,8 +92,7 @@ int Run(const SubsetsArgs& a) {
 }  // namespace
 
 Command SubsetsCommand() {
-  return {"subsets",
-          "score the camera subsets of the study's cameras (the paper's Table 4)",
+  return {"subsets", "score the camera subsets of the study's cameras (the paper's Table 4)",
           [](CLI::App& cmd) -> RunFn {
             auto a = std::make_shared<SubsetsArgs>();
             AddStudyArgs(cmd, a->study);

@@ -409,6 +409,26 @@ TEST_F(Cli, GridReportsFourPositionsAndRefusesAnInfeasibleProblem) {
   ASSERT_EQ(ok.exit_code, 0) << ok.err;
   EXPECT_EQ(ReadCsv(work_ / "g" / "best.csv").size(), 5u);  // header + 4 sub-trajectories
   EXPECT_NE(ReadFile(work_ / "g" / "summary.json").find("\"evaluations\""), std::string::npos);
+  // For the catch: one best placement (every row), in micrometres; a decision frame the throw
+  // does not have is refused.
+  const RunResult c = RunThrowcam("grid " + study + " --objective catch --decision-frame 6 --out " +
+                                  (work_ / "c").string());
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  EXPECT_NE(c.out.find("best for the catch after frame 6"), std::string::npos) << c.out;
+  const auto best = ReadCsv(work_ / "c" / "best.csv");
+  ASSERT_EQ(best.size(), 5u);
+  for (size_t i = 2; i < 5; ++i) EXPECT_EQ(best[i][2], best[1][2]);
+  EXPECT_LT(std::stod(best[1][6]), 0.1);  // mm: the catch point is known to micrometres
+  EXPECT_NE(ReadFile(work_ / "c" / "summary.json").find("\"objective\": \"catch\""),
+            std::string::npos);
+  const RunResult late =
+      RunThrowcam("grid " + study + " --objective catch --decision-frame 40 --out " +
+                  (work_ / "late").string());
+  EXPECT_EQ(late.exit_code, 2);
+  EXPECT_NE(late.err.find("--decision-frame 40 is beyond the throw's last frame"),
+            std::string::npos)
+      << late.err;
+  EXPECT_FALSE(fs::exists(work_ / "late"));
   // A keep-out over the whole search box (the study's own cameras, which would be inside it,
   // left out).
   std::string text = ReadFile(study);
