@@ -32,10 +32,15 @@ std::vector<std::optional<double>> MeasuredCatchErrors(
 
 ObjectiveValue ObservedCatchObjective(const Study& study, const std::vector<Camera>& cameras,
                                       const std::vector<ThrowObservation>& throws) {
+  return ObservedCatchObjective(study, throws, MeasuredCatchErrors(study, cameras, throws));
+}
+
+ObjectiveValue ObservedCatchObjective(const Study& study,
+                                      const std::vector<ThrowObservation>& throws,
+                                      const std::vector<std::optional<double>>& errors) {
   ObjectiveValue v;
   if (throws.empty()) return v;
   const double n = static_cast<double>(throws.size());
-  const std::vector<std::optional<double>> errors = MeasuredCatchErrors(study, cameras, throws);
   for (size_t i = 0; i < throws.size(); ++i) {
     v.total_mm += errors[i].value_or(study.planner.lost_frame_penalty_mm) / n;
     const auto& frames = throws[i].frames;

@@ -26,6 +26,10 @@ std::vector<std::optional<double>> MeasuredCatchErrors(const Study& study,
 // decision frame, per throw.
 ObjectiveValue ObservedCatchObjective(const Study& study, const std::vector<Camera>& cameras,
                                       const std::vector<ThrowObservation>& throws);
+// The same from the throws' MeasuredCatchErrors, already run.
+ObjectiveValue ObservedCatchObjective(const Study& study,
+                                      const std::vector<ThrowObservation>& throws,
+                                      const std::vector<std::optional<double>>& errors);
 
 // The study's planner.objective of observed throws: ObservedObjective or the catch's.
 ObjectiveValue ObservedStudyObjective(const Study& study, const std::vector<Camera>& cameras,

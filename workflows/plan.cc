@@ -41,10 +41,11 @@ PlanValidation ValidateCameras(const Study& study, const std::vector<CameraSpec>
   const std::vector<Camera> cameras = CamerasOf(StudyCameras(checked));
   v.objective = study.planner.objective;
   v.decision_frame = study.planner.decision_frame;
-  const ObjectiveValue c = ObservedCatchObjective(study, cameras, measured);
-  v.measured_lost_decision_frames = std::lround(c.lost_frames * n);
+  const std::vector<std::optional<double>> errors = MeasuredCatchErrors(study, cameras, measured);
+  v.measured_lost_decision_frames =
+      std::lround(ObservedCatchObjective(study, measured, errors).lost_frames * n);
   double sum = 0, sum2 = 0;
-  for (const std::optional<double>& e : MeasuredCatchErrors(study, cameras, measured)) {
+  for (const std::optional<double>& e : errors) {
     if (!e) continue;
     ++v.catch_estimated;
     sum += *e;
