@@ -114,10 +114,11 @@ void BM_OnlineFrameSet(benchmark::State& state) {
   }
   auto measure = [&](const CatchFilter& filter, int k, int* hits) {
     std::vector<Measurement> ms;
+    const std::optional<ExpectedBall> ball = ExpectBall(filter, t.t_s[static_cast<size_t>(k)]);
     for (size_t c = 0; c < plain.size(); ++c) {
       const cv::Mat& image = images[c][static_cast<size_t>(k)];
-      const auto window = TrackingWindow(plain[c], filter, t.t_s[static_cast<size_t>(k)],
-                                         study.object.radius_m, 12.0);
+      const auto window =
+          ball ? TrackingWindow(plain[c], *ball, study.object.radius_m, 12.0) : std::nullopt;
       Detection d = window ? detectors[c].Detect(image, *window) : Detection{};
       if (d.status == DetectionStatus::kNotFound) {
         d = detectors[c].Detect(image);

@@ -149,22 +149,25 @@ TrackResult TrackRecordings(const Study& study, const TrackOptions& options) {
   return result;
 }
 
-std::optional<cv::Rect> TrackingWindow(const Camera& camera, const CatchFilter& filter, double t_s,
-                                       double radius_m, double margin_px) {
+std::optional<ExpectedBall> ExpectBall(const CatchFilter& filter, double t_s) {
   if (!filter.initialised()) return std::nullopt;
   StateMat phi;
   const StateVec x = filter.Propagate(filter.state(), t_s - filter.t_s(), &phi);
-  const Mat3 position_covariance =
-      (phi * filter.covariance() * phi.transpose()).topLeftCorner<3, 3>();
+  return ExpectedBall{x.head<3>(),
+                      (phi * filter.covariance() * phi.transpose()).topLeftCorner<3, 3>()};
+}
+
+std::optional<cv::Rect> TrackingWindow(const Camera& camera, const ExpectedBall& ball,
+                                       double radius_m, double margin_px) {
   Mat3 j;
-  const auto ideal = PredictSphere(camera, x.head<3>(), radius_m, &j);
+  const auto ideal = PredictSphere(camera, ball.position_m, radius_m, &j);
   if (!ideal) return std::nullopt;
   Measurement m;
   m.visible = true;
   m.center_px = ideal->center_px;
   m.radius_px = ideal->radius_px;
   const Measurement image = FromIdealPixels(camera, m);
-  const Eigen::Matrix2d uv = j.topRows<2>() * position_covariance * j.topRows<2>().transpose();
+  const Eigen::Matrix2d uv = j.topRows<2>() * ball.covariance_m2 * j.topRows<2>().transpose();
   const double sigma = std::sqrt(std::max(
       0.0,
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(uv, Eigen::EigenvaluesOnly).eigenvalues()[1]));
@@ -207,11 +210,13 @@ OnlineTrackResult TrackOnline(const Study& study, const OnlineTrackOptions& opti
     TrackedFrame& f = result.frames[static_cast<size_t>(k)];
     OnlineFrame& o = out.online[static_cast<size_t>(k)];
     std::vector<Measurement> ms;
+    const std::optional<ExpectedBall> ball = ExpectBall(filter, t);
     for (size_t c = 0; c < sequences.size(); ++c) {
       Detection d;
       if (!images[c].empty()) {
-        const auto window =
-            TrackingWindow(cameras[c], filter, t, study.object.radius_m, options.window_margin_px);
+        const auto window = ball ? TrackingWindow(cameras[c], *ball, study.object.radius_m,
+                                                  options.window_margin_px)
+                                 : std::nullopt;
         if (window) d = detectors[c].Detect(images[c], *window);
         if (window && d.status != DetectionStatus::kNotFound) {
           ++o.window_hits;
@@ -237,13 +242,9 @@ OnlineTrackResult TrackOnline(const Study& study, const OnlineTrackOptions& opti
 }
 
 DetectionsEstimate EstimateFromDetections(const Study& study, const DetectionsFile& file) {
-  std::vector<Camera> cameras;
-  const std::vector<ObservedCamera> all = StudyCameras(study);
-  for (const std::string& name : file.cameras) {
-    for (const ObservedCamera& c : all) {
-      if (c.camera.name == name) cameras.push_back(c.camera);
-    }
-  }
+  // ReadDetections has checked the names against the study.
+  const std::vector<Camera> cameras = CamerasOf(
+      SelectCameras(study, file.cameras, [](size_t) { return SourceLocation{}; }));
   CatchFilter filter(cameras, FlightPriorOf(study));
   DetectionsEstimate out;
   out.frames = file.frames;

@@ -69,11 +69,18 @@ struct OnlineTrackResult {
   std::vector<OnlineFrame> online;
 };
 
-// The estimator's window for a camera: the predicted outline's bounding box in the image,
-// grown by 3 sigma of the predicted centre and `margin_px`; empty when the camera is not
-// expected to see the ball.
-std::optional<cv::Rect> TrackingWindow(const Camera& camera, const CatchFilter& filter,
-                                       double t_s, double radius_m, double margin_px);
+// Where the online estimator expects the ball at t_s, with that position's covariance: once
+// per frame set, for every camera's window; empty before it has an estimate.
+struct ExpectedBall {
+  Vec3 position_m = Vec3::Zero();
+  Mat3 covariance_m2 = Mat3::Zero();
+};
+std::optional<ExpectedBall> ExpectBall(const CatchFilter& filter, double t_s);
+
+// A camera's window: the expected outline's bounding box in the image, grown by 3 sigma of its
+// centre and `margin_px`; empty when the camera is not expected to see the ball.
+std::optional<cv::Rect> TrackingWindow(const Camera& camera, const ExpectedBall& ball,
+                                       double radius_m, double margin_px);
 
 OnlineTrackResult TrackOnline(const Study& study, const OnlineTrackOptions& options);
 
