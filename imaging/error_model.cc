@@ -284,10 +284,10 @@ std::optional<Mat3> PredictCovariance(const std::vector<Camera>& cameras,
                            cameras_seeing);
 }
 
-std::optional<Mat3> PredictCovariance(const std::vector<Camera>& cameras,
-                                      const Vec3& center_in_world, double radius_m,
-                                      const NoiseModel& noise, const SceneModel& scene,
-                                      double* lost_probability, int* cameras_seeing) {
+std::optional<Mat3> PredictInformation(const std::vector<Camera>& cameras,
+                                       const Vec3& center_in_world, double radius_m,
+                                       const NoiseModel& noise, const SceneModel& scene,
+                                       double* lost_probability, int* cameras_seeing) {
   Mat3 information = Mat3::Zero();
   int seeing = 0;
   double lost = 1.0;
@@ -308,7 +308,17 @@ std::optional<Mat3> PredictCovariance(const std::vector<Camera>& cameras,
   if (seeing == 0) return std::nullopt;
   Eigen::SelfAdjointEigenSolver<Mat3> eig(information);
   if (eig.eigenvalues()[0] <= 1e-12 * eig.eigenvalues()[2]) return std::nullopt;
-  return information.inverse();
+  return information;
+}
+
+std::optional<Mat3> PredictCovariance(const std::vector<Camera>& cameras,
+                                      const Vec3& center_in_world, double radius_m,
+                                      const NoiseModel& noise, const SceneModel& scene,
+                                      double* lost_probability, int* cameras_seeing) {
+  const std::optional<Mat3> information = PredictInformation(
+      cameras, center_in_world, radius_m, noise, scene, lost_probability, cameras_seeing);
+  if (!information) return std::nullopt;
+  return information->inverse();
 }
 
 double ExpectedErrorNorm(const Mat3& covariance) {

@@ -156,6 +156,12 @@ std::optional<Mat3> PredictCovariance(const std::vector<Camera>& cameras,
                                       const Vec3& center_in_world, double radius_m,
                                       const NoiseModel& noise, const SceneModel& scene,
                                       double* lost_probability, int* cameras_seeing = nullptr);
+// Its inverse, the fused Fisher information (1/m^2) of those cameras: empty where the
+// covariance is.
+std::optional<Mat3> PredictInformation(const std::vector<Camera>& cameras,
+                                       const Vec3& center_in_world, double radius_m,
+                                       const NoiseModel& noise, const SceneModel& scene,
+                                       double* lost_probability, int* cameras_seeing = nullptr);
 
 // E|e| for e ~ N(0, covariance): e = L z with z = rho u, rho ~ chi(3) independent of the
 // direction u, so E|e| = E[rho] E_u|L u| = sqrt(8 / pi) E_u sqrt(u^T S u), the direction mean

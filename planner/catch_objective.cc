@@ -54,16 +54,16 @@ std::vector<CatchForecast> CatchObjective::Forecast(const std::vector<Camera>& c
     StateMat frames_information = StateMat::Zero();
     for (size_t k = 0; k < m.position.size(); ++k) {
       double lost = 1.0;
-      const auto covariance =
-          PredictCovariance(cameras, throws_[i].position_m[k], radius_m_, noise_, scene_, &lost);
-      if (!covariance) {
+      const auto information =
+          PredictInformation(cameras, throws_[i].position_m[k], radius_m_, noise_, scene_, &lost);
+      if (!information) {
         f.lost_frames += 1.0;
         continue;
       }
       f.lost_frames += lost;
       // The information a frame adds, if it is measured (1 - lost of the time).
       frames_information +=
-          (1.0 - lost) * m.position[k].transpose() * covariance->inverse() * m.position[k];
+          (1.0 - lost) * m.position[k].transpose() * *information * m.position[k];
     }
     f.error_mm = penalty_mm_;
     if (!m.catch_point) continue;
