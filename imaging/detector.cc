@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/check.h"
+#include "imaging/binary_median.h"
 #include "imaging/pixel_coverage.h"
 
 namespace throwcam {
@@ -101,7 +102,7 @@ Detection BallDetector::Detect(const cv::Mat& frame, const cv::Rect& wanted) con
   const cv::Point offset = area_of_interest.tl();
   cv::Mat mask;
   if (options_.median_kernel_px >= 3) {
-    cv::medianBlur(changed(area_of_interest - region.tl()), mask, options_.median_kernel_px);
+    mask = BinaryMedian(changed(area_of_interest - region.tl()), options_.median_kernel_px);
   } else {
     mask = changed(area_of_interest - region.tl()).clone();
   }
@@ -196,6 +197,14 @@ bool Sample(const cv::Mat& image, double x, double y, double* value) {
 
 namespace {
 
+// The pixels within `half` of `centre` along both axes (and a pixel more).
+cv::Rect SquareAbout(const Vec2& centre, double half) {
+  const int x0 = static_cast<int>(std::floor(centre.x() - half)) - 1;
+  const int y0 = static_cast<int>(std::floor(centre.y() - half)) - 1;
+  const int side = static_cast<int>(std::ceil(2.0 * half)) + 3;
+  return cv::Rect(x0, y0, side, side);
+}
+
 // Where ball and background are parallel in RGB they are told apart by brightness alone when
 // they differ by this share of the brighter, and by this many DN (RGB distance): more than the
 // ball's own shading from its middle to its limb makes (clutter of its own hue stays
@@ -255,9 +264,10 @@ std::optional<BallShading> FitShading(const cv::Mat& frame, const cv::Rect& wind
   Eigen::Matrix4d normal_eq = Eigen::Matrix4d::Zero();
   Eigen::Vector4d rhs = Eigen::Vector4d::Zero();
   const double ff = ball.squaredNorm();
-  for (int y = window.y; y < window.y + window.height; ++y) {
+  const cv::Rect inner = SquareAbout(c0, 0.8 * r0) & window;
+  for (int y = inner.y; y < inner.y + inner.height; ++y) {
     const auto* f = frame.ptr<cv::Vec3b>(y);
-    for (int x = window.x; x < window.x + window.width; ++x) {
+    for (int x = inner.x; x < inner.x + inner.width; ++x) {
       const Vec2 p(x, y);
       if ((p - c0).norm() > 0.8 * r0) continue;
       const Vec3 n = shading.Normal(p);
@@ -278,20 +288,21 @@ std::optional<BallShading> FitShading(const cv::Mat& frame, const cv::Rect& wind
 // sqrt(a b) in ideal pixels (times radius_scale for the camera's pixels).
 struct OutlineFrame {
   const std::optional<Intrinsics>* intrinsics = nullptr;
+  bool distorted = false;  // the camera's lens distorts: ideal and camera pixels differ
   Vec2 pivot = Vec2::Zero();
   Mat2 to_circle = Mat2::Identity();
   Mat2 from_circle = Mat2::Identity();
   double radius_scale = 1.0;
 
   Vec2 Ideal(const Vec2& p) const {
-    if (!*intrinsics || !(*intrinsics)->HasDistortion()) return p;
+    if (!distorted) return p;
     const Intrinsics& in = **intrinsics;
     const Vec2 xy = in.NormalizedFromPixel(p);
     return Vec2(in.fx_px * xy.x() + in.cx_px, in.fy_px * xy.y() + in.cy_px);
   }
   Vec2 ToCircle(const Vec2& p) const { return pivot + to_circle * (Ideal(p) - pivot); }
   Vec2 FromIdeal(const Vec2& ideal) const {
-    if (!*intrinsics || !(*intrinsics)->HasDistortion()) return ideal;
+    if (!distorted) return ideal;
     const Intrinsics& in = **intrinsics;
     return in.PixelFromNormalized(
         Vec2((ideal.x() - in.cx_px) / in.fx_px, (ideal.y() - in.cy_px) / in.fy_px));
@@ -299,7 +310,7 @@ struct OutlineFrame {
   Vec2 FromCircle(const Vec2& p) const { return FromIdeal(pivot + from_circle * (p - pivot)); }
   // d Ideal / d pixel at p (the identity for a lens without distortion).
   Mat2 IdealJacobian(const Vec2& p) const {
-    if (!*intrinsics || !(*intrinsics)->HasDistortion()) return Mat2::Identity();
+    if (!distorted) return Mat2::Identity();
     Mat2 j;
     j.col(0) = Ideal(p + Vec2(0.5, 0)) - Ideal(p - Vec2(0.5, 0));
     j.col(1) = Ideal(p + Vec2(0, 0.5)) - Ideal(p - Vec2(0, 0.5));
@@ -307,28 +318,37 @@ struct OutlineFrame {
   }
 };
 
-// Sub-rows of the coverage quadrature: half the renderer's 32, within 5e-4 of the exact
-// coverage per pixel and half the cost.
-constexpr int kCoverageRows = 16;
+// The window's pixels whose ideal points may lie within `reach` (in the circle frame) of the
+// ideal point `ideal_centre`: a box about it, in the window's own coordinates. A bound only,
+// so that loops over the pixels near an outline need not visit the whole window.
+cv::Rect PixelsWithin(const OutlineFrame& f, const Vec2& ideal_centre, double reach,
+                      const cv::Rect& window) {
+  const Vec2 c = f.FromIdeal(ideal_centre);
+  // |x - c| <= |from_circle| reach in ideal pixels; a distorting lens scales that locally.
+  const double scale = f.distorted ? 1.2 * f.IdealJacobian(c).inverse().norm() : 1.0;
+  const double half = reach * f.from_circle.norm() * scale + 2.0;
+  if (!(half < 1e6)) return cv::Rect(0, 0, window.width, window.height);
+  const cv::Rect box(
+      static_cast<int>(std::floor(c.x() - half)), static_cast<int>(std::floor(c.y() - half)),
+      static_cast<int>(std::ceil(2.0 * half)) + 2, static_cast<int>(std::ceil(2.0 * half)) + 2);
+  return (box & window) - window.tl();
+}
 
 // Fits the outline model to the measured coverage of the pixels near the edge: the ellipse
 // {x : |T (x - m)| <= rho} in ideal pixels, T the stretch the camera fixes (OutlineFrame),
-// centre m and size rho free, each pixel predicted as the area share of it inside
+// centre m and size rho free, each pixel predicted as the exact area share of it inside
 // (pixel_coverage.h). Weighted Gauss-Newton, the weights the pixels' coverage precision, cut
 // down for residuals far above the noise (what the background model misses). Free of the
 // edge-crossing method's dependence on where the outline falls on the pixel grid.
 bool FitCoverage(const cv::Mat& coverage, const cv::Mat& precision, const cv::Rect& window,
                  const OutlineFrame& frame, Vec2* m, double* rho) {
   const Mat2 T = frame.to_circle;
-  const Mat2 M = T.transpose() * T;
-  // Only pixels the outline crosses carry information on it; |T v| <= |T| |v| bounds how far
-  // (circle frame) a pixel's corners lie from its centre. The outline may move half a pixel.
-  const double crossing = 0.75 * T.norm() + 0.05;
-  constexpr double kMoves = 0.5;
+  constexpr double kMoves = 0.5;  // the outline may move this far before the pixels are gathered
   constexpr double kHuber = 0.1;  // residuals in coverage beyond this are down-weighted
   struct Pixel {
     Vec2 ideal;
-    Mat2 jacobian;
+    Mat2 shape;    // the pixel's offsets to the circle frame: T J
+    double reach;  // how far its corners lie from its centre there
     double coverage;
     double precision;
   };
@@ -340,15 +360,20 @@ bool FitCoverage(const cv::Mat& coverage, const cv::Mat& precision, const cv::Re
     pixels.clear();
     gathered_m = *m;
     gathered_rho = *rho;
-    for (int y = 0; y < window.height; ++y) {
+    // Pixel reaches are below 2 in the circle frame for any stretch a camera gives.
+    const cv::Rect near = PixelsWithin(frame, *m, *rho + 2.0 + kMoves, window);
+    for (int y = near.y; y < near.y + near.height; ++y) {
       const auto* c = coverage.ptr<float>(y);
       const auto* w = precision.ptr<float>(y);
-      for (int x = 0; x < window.width; ++x) {
+      for (int x = near.x; x < near.x + near.width; ++x) {
         if (w[x] <= 0.0F) continue;
         const Vec2 pixel(window.x + x, window.y + y);
         const Vec2 ideal = frame.Ideal(pixel);
-        if (std::abs((T * (ideal - *m)).norm() - *rho) > crossing + kMoves) continue;
-        pixels.push_back({ideal, frame.IdealJacobian(pixel), c[x], w[x]});
+        const Mat2 shape = T * frame.IdealJacobian(pixel);
+        const double reach =
+            std::max((shape * Vec2(0.5, 0.5)).norm(), (shape * Vec2(0.5, -0.5)).norm());
+        if (std::abs((T * (ideal - *m)).norm() - *rho) > reach + kMoves) continue;
+        pixels.push_back({ideal, shape, reach, c[x], w[x]});
       }
     }
   };
@@ -358,29 +383,16 @@ bool FitCoverage(const cv::Mat& coverage, const cv::Mat& precision, const cv::Re
     Mat3 normal = Mat3::Zero();
     Vec3 rhs = Vec3::Zero();
     for (const Pixel& p : pixels) {
-      const Vec2 q = p.ideal - *m;
-      const double distance = (T * q).norm() - *rho;
+      const Vec2 q = T * (p.ideal - *m);
+      const double distance = q.norm() - *rho;
       double model = distance < 0 ? 1.0 : 0.0;
       Vec3 gradient = Vec3::Zero();
-      if (std::abs(distance) < crossing) {
-        const Mat2& J = p.jacobian;
-        Mat3 S;
-        S.topLeftCorner<2, 2>() = -J.transpose() * M * J;
-        S.topRightCorner<2, 1>() = -J.transpose() * M * q;
-        S.bottomLeftCorner<1, 2>() = S.topRightCorner<2, 1>().transpose();
-        S(2, 2) = *rho * *rho - q.dot(M * q);
-        std::array<Mat3, 3> dS;
-        for (int k = 0; k < 2; ++k) {
-          const Vec2 mk = M.col(k);
-          Mat3& d = dS[static_cast<size_t>(k)];
-          d.setZero();
-          d.topRightCorner<2, 1>() = J.transpose() * mk;
-          d.bottomLeftCorner<1, 2>() = d.topRightCorner<2, 1>().transpose();
-          d(2, 2) = 2.0 * q.dot(mk);
-        }
-        dS[2].setZero();
-        dS[2](2, 2) = 2.0 * *rho;
-        model = ConicPixelCoverage(S, kCoverageRows, dS, &gradient);
+      if (std::abs(distance) < p.reach) {
+        Vec3 g;  // d model / d (the disc's centre in the circle frame, rho)
+        model = AffinePixelDiscCoverage(q, p.shape, *rho, &g);
+        // m moves the disc's centre by T dm against the pixel.
+        gradient.head<2>() = T.transpose() * g.head<2>();
+        gradient.z() = g.z();
       }
       const double residual = p.coverage - model;
       double weight = p.precision;
@@ -406,6 +418,7 @@ bool FitCoverage(const cv::Mat& coverage, const cv::Mat& precision, const cv::Re
 OutlineFrame MakeOutlineFrame(const std::optional<Intrinsics>& intrinsics, const Vec2& centre) {
   OutlineFrame f;
   f.intrinsics = &intrinsics;
+  f.distorted = intrinsics && intrinsics->HasDistortion();
   f.pivot = f.Ideal(centre);
   if (!intrinsics) return f;  // no camera model: the outline is taken as a circle
   const Intrinsics& in = *intrinsics;
@@ -421,7 +434,7 @@ OutlineFrame MakeOutlineFrame(const std::optional<Intrinsics>& intrinsics, const
   f.to_circle = rot.transpose() * scale.asDiagonal() * rot;
   f.from_circle = rot.transpose() * scale.cwiseInverse().asDiagonal() * rot;
   // A distorted lens magnifies locally: the camera's pixels see sqrt(det J) times the ideal.
-  if (in.HasDistortion()) {
+  if (f.distorted) {
     f.radius_scale = std::sqrt(std::abs(in.DistortJacobian(xy).determinant()));
   }
   return f;
@@ -518,9 +531,10 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
   Vec3 ball = Vec3::Zero();
   int inner = 0;
   const double inner_r = std::max(0.75, 0.5 * r0);
-  for (int y = window.y; y < window.y + window.height; ++y) {
+  const cv::Rect inner_box = SquareAbout(c0, inner_r) & window;
+  for (int y = inner_box.y; y < inner_box.y + inner_box.height; ++y) {
     const auto* row = frame.ptr<cv::Vec3b>(y);
-    for (int x = window.x; x < window.x + window.width; ++x) {
+    for (int x = inner_box.x; x < inner_box.x + inner_box.width; ++x) {
       if ((Vec2(x, y) - c0).norm() <= inner_r) {
         ball += Vec3(row[x][0], row[x][1], row[x][2]);
         ++inner;
@@ -611,10 +625,11 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
     int unknown = 0;
     int inside = 0;
     int missing = 0;
-    for (int y = 0; y < window.height; ++y) {
+    const cv::Rect near = PixelsWithin(outline, outline.pivot, rho + 2.5, window);
+    for (int y = near.y; y < near.y + near.height; ++y) {
       const auto* c = coverage.ptr<float>(y);
       const auto* w = precision.ptr<float>(y);
-      for (int x = 0; x < window.width; ++x) {
+      for (int x = near.x; x < near.x + near.width; ++x) {
         const double distance =
             (outline.ToCircle(Vec2(window.x + x, window.y + y)) - outline.pivot).norm() - rho;
         if (distance > -2.5 && distance < -0.75 && rho > 3.5) {
@@ -659,8 +674,8 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
       const Vec2 origin = cs - Vec2(window.x, window.y);
       double level = 0;
       int level_samples = 0;
-      for (double rho = std::max(0.35 * rs, 0.75 * rs - 1.0); rho <= std::max(0.35 * rs, rs - 1.5);
-           rho += step) {
+      const double level_from = std::max(0.35 * rs, 0.75 * rs - 1.0);
+      for (double rho = level_from; rho <= std::max(0.35 * rs, rs - 1.5); rho += step) {
         double v = 0;
         if (Sample(coverage, origin.x() + rho * dir.x(), origin.y() + rho * dir.y(), &v)) {
           level += v;
@@ -676,7 +691,8 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
       double previous = level;
       double found = -1;
       bool inside = true;
-      for (double rho = 0.5 * rs; rho <= 1.6 * rs + 3.0; rho += step) {
+      // From where the level was taken (the ball is there), outward.
+      for (double rho = level_from; rho <= 1.6 * rs + 3.0; rho += step) {
         double v = 0;
         if (!Sample(coverage, origin.x() + rho * dir.x(), origin.y() + rho * dir.y(), &v)) {
           inside = false;

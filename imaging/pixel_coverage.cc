@@ -59,15 +59,121 @@ double RowCoverage(const Mat3& S, int rows, const std::array<Mat3, 3>* dS, Vec3*
   return covered / rows;
 }
 
+double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// A stretch of the mapped pixel's boundary, wholly inside or wholly outside the disc.
+struct Piece {
+  Vec2 from;
+  Vec2 to;
+  bool inside;
+};
+
+// Splits the edge p -> r where it crosses the circle |w| = rho.
+void SplitEdge(const Vec2& p, const Vec2& r, double rho, std::array<Piece, 12>& pieces, size_t& n) {
+  const Vec2 d = r - p;
+  const double a = d.squaredNorm();
+  const double b = p.dot(d);
+  const double c = p.squaredNorm() - rho * rho;
+  // The edge p + t d meets the circle where a t^2 + 2 b t + c = 0.
+  std::array<double, 4> t = {0.0, 0.0, 0.0, 1.0};
+  size_t k = 1;
+  const double disc = b * b - a * c;
+  if (disc > 0.0 && a > 0.0) {
+    const double root = std::sqrt(disc);
+    for (const double ti : {(-b - root) / a, (-b + root) / a}) {
+      if (ti > 0.0 && ti < 1.0) t[k++] = ti;
+    }
+  }
+  t[k++] = 1.0;
+  for (size_t i = 0; i + 1 < k; ++i) {
+    const bool inside = (p + 0.5 * (t[i] + t[i + 1]) * d).squaredNorm() <= rho * rho;
+    pieces[n++] = {p + t[i] * d, p + t[i + 1] * d, inside};
+  }
+}
+
+// The sector of the disc between the directions of x and y (signed, less than half a turn):
+// its area, and into `arc` the integral of the circle's normals over it and its length.
+double Sector(const Vec2& x, const Vec2& y, double rho, Vec3* arc) {
+  const double angle = std::atan2(Cross(x, y), x.dot(y));
+  if (arc != nullptr) {
+    const Vec2 u = x / x.norm();
+    const Vec2 v = y / y.norm();
+    // Integral of (cos phi, sin phi) rho dphi from u to v.
+    arc->x() += rho * (v.y() - u.y());
+    arc->y() += rho * (u.x() - v.x());
+    arc->z() += rho * angle;
+  }
+  return 0.5 * rho * rho * angle;
+}
+
 }  // namespace
+
+double AffinePixelDiscCoverage(const Vec2& q, const Mat2& A, double rho, Vec3* gradient) {
+  const double det = A.determinant();
+  const std::array<Vec2, 4> corner = {q + A * Vec2(-0.5, -0.5), q + A * Vec2(0.5, -0.5),
+                                      q + A * Vec2(0.5, 0.5), q + A * Vec2(-0.5, 0.5)};
+  std::array<Piece, 12> pieces;
+  size_t n = 0;
+  // The disc's centre inside the mapped pixel: every edge turns the same way about it.
+  int turns = 0;
+  for (size_t i = 0; i < 4; ++i) {
+    const Vec2& p = corner[i];
+    const Vec2& r = corner[(i + 1) % 4];
+    SplitEdge(p, r, rho, pieces, n);
+    turns += Cross(p, r) > 0.0 ? 1 : -1;
+  }
+  const bool centre_inside = std::abs(turns) == 4;
+  Vec3 arc = Vec3::Zero();
+  Vec3* arc_out = gradient != nullptr ? &arc : nullptr;
+  // The area inside the disc is the signed sum, over the boundary's pieces, of the triangle
+  // (disc centre, piece) inside the disc: the triangle itself for a piece inside, the sector
+  // it spans for a piece outside.
+  double area = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    if (pieces[i].inside) area += 0.5 * Cross(pieces[i].from, pieces[i].to);
+  }
+  if (centre_inside) {
+    // A small disc: the pixel surrounds its centre and a run of pieces outside may span more
+    // than half a turn, so each piece's sector is taken alone.
+    for (size_t i = 0; i < n; ++i) {
+      if (!pieces[i].inside) area += Sector(pieces[i].from, pieces[i].to, rho, arc_out);
+    }
+  } else {
+    // The pixel subtends less than half a turn: the sectors of consecutive pieces outside add
+    // up to the sector between the run's ends. A run through the first corner is one run.
+    size_t first = 0;
+    while (first < n && !pieces[first].inside) ++first;
+    if (first == n) {
+      area += Sector(pieces[0].from, pieces[n - 1].to, rho, arc_out);  // all outside: 0
+    } else {
+      // Walk from the first inside piece around to it again.
+      for (size_t k = 0; k < n;) {
+        const size_t i = (first + k) % n;
+        if (pieces[i].inside) {
+          ++k;
+          continue;
+        }
+        const Vec2 from = pieces[i].from;
+        size_t j = i;
+        while (k < n && !pieces[(first + k) % n].inside) {
+          j = (first + k) % n;
+          ++k;
+        }
+        area += Sector(from, pieces[j].to, rho, arc_out);
+      }
+    }
+  }
+  // Corners in the other turning sense (det < 0) give the area and arc with the other sign.
+  if (gradient != nullptr) *gradient = arc / det;
+  return area / det;
+}
 
 double ConicPixelCoverage(const Mat3& S, int rows) {
   return RowsAlongTheEdge(S) ? RowCoverage<false>(Swapped(S), rows, nullptr, nullptr)
                              : RowCoverage<false>(S, rows, nullptr, nullptr);
 }
 
-double ConicPixelCoverage(const Mat3& S, int rows, const std::array<Mat3, 3>& dS,
-                          Vec3* gradient) {
+double ConicPixelCoverage(const Mat3& S, int rows, const std::array<Mat3, 3>& dS, Vec3* gradient) {
   if (!RowsAlongTheEdge(S)) return RowCoverage<true>(S, rows, &dS, gradient);
   std::array<Mat3, 3> swapped;
   for (size_t i = 0; i < 3; ++i) swapped[i] = Swapped(dS[i]);

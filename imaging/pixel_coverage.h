@@ -20,4 +20,13 @@ double ConicPixelCoverage(const Mat3& S, int rows);
 // depends through dS[i] = dS / dtheta_i (by implicit differentiation at the chord ends).
 double ConicPixelCoverage(const Mat3& S, int rows, const std::array<Mat3, 3>& dS, Vec3* gradient);
 
+// The exact share of a pixel inside the disc |w| <= rho, the pixel mapped affinely onto the
+// disc's plane: its point at offsets o in [-1/2, 1/2]^2 lands at w = q + A o (A invertible).
+// The mapped pixel is a parallelogram; its area inside the disc is the signed sum, over its
+// four edges, of the triangle (disc centre, edge) inside the disc: triangles where the edge is
+// inside, circular sectors where it is outside. No quadrature. `gradient`, when given, is
+// d share / d (the disc's centre, 2 components in w) and d share / d rho: the arc of the
+// circle inside the parallelogram (its normals' integral and its length) over its area.
+double AffinePixelDiscCoverage(const Vec2& q, const Mat2& A, double rho, Vec3* gradient = nullptr);
+
 }  // namespace throwcam

@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/check.h"
+#include "imaging/binary_median.h"
 #include "imaging/renderer.h"
 #include "imaging/sphere_model.h"
 #include "tests/imaging/cluttered_plant.h"
@@ -304,6 +305,36 @@ TEST(Detector, ReportsNoBallTwoBallsAndABallAtTheBorder) {
   const Detection cut =
       detector.Detect(renderer.Render({Vec3(x_edge, 1.5, 0.1)}, kRadius, kYellow, rng));
   EXPECT_EQ(cut.status, DetectionStatus::kTouchesBorder);
+}
+
+TEST(BinaryMedian, EqualsOpenCvsMedianBlurOnMasksAndTheirRegions) {
+  Rng rng(91, 1);
+  for (int trial = 0; trial < 40; ++trial) {
+    const int rows = 8 + static_cast<int>(rng.Uniform(0, 60));
+    const int cols = 8 + static_cast<int>(rng.Uniform(0, 60));
+    cv::Mat mask(rows, cols, CV_8U);
+    // Blobs and speckle: a disc, plus a share of pixels flipped.
+    const double cx = rng.Uniform(0, cols);
+    const double cy = rng.Uniform(0, rows);
+    const double r = rng.Uniform(2, 20);
+    const double flip = rng.Uniform(0, 0.4);
+    for (int y = 0; y < rows; ++y) {
+      for (int x = 0; x < cols; ++x) {
+        const bool in = std::hypot(x - cx, y - cy) < r;
+        mask.at<uchar>(y, x) = (in != (rng.Uniform(0, 1) < flip)) ? 255 : 0;
+      }
+    }
+    const cv::Rect region(static_cast<int>(rng.Uniform(0, 4)), static_cast<int>(rng.Uniform(0, 4)),
+                          cols - 4, rows - 4);
+    for (int k : {1, 3, 5, 7}) {
+      for (const cv::Mat& m : {mask, mask(region)}) {
+        cv::Mat expected;
+        cv::medianBlur(m, expected, k);
+        EXPECT_EQ(cv::countNonZero(BinaryMedian(m, k) != expected), 0) << trial << " k " << k;
+      }
+    }
+  }
+  EXPECT_THROW(BinaryMedian(cv::Mat(5, 5, CV_8U), 4), Error);
 }
 
 TEST(Detector, RejectsFramesOfTheWrongSize) {

@@ -110,5 +110,81 @@ TEST(PixelCoverage, GradientEqualsCentralDifferences) {
   }
 }
 
+// The exact parallelogram-disc share. Its frame: the pixel's offsets o land at q + A o, the
+// disc at the origin. ConicPixelCoverage's frame: offsets, the ellipse |A (o - m)| <= rho with
+// m = -A^-1 q.
+Mat3 ConicOfAffine(const Vec2& q, const Mat2& A, double rho) {
+  return EllipseConic(A, Vec2(-A.inverse() * q), rho);
+}
+
+Mat2 RandomStretch(Rng& rng) {
+  const double angle = rng.Uniform(0, kPi);
+  Mat2 R;
+  R << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
+  return R * Vec2(rng.Uniform(0.7, 1.4), rng.Uniform(0.7, 1.4)).asDiagonal() * R.transpose();
+}
+
+TEST(PixelCoverage, TheExactShareHasTheClosedFormsOfWholeEmptyAndInnerDiscs) {
+  const Mat2 A = (Mat2() << 1.1, 0.2, -0.1, 0.9).finished();
+  EXPECT_NEAR(AffinePixelDiscCoverage(Vec2(0.1, -0.2), A, 5.0), 1.0, 1e-14);
+  EXPECT_NEAR(AffinePixelDiscCoverage(Vec2(7.0, 1.0), A, 5.0), 0.0, 1e-14);
+  // A disc wholly inside the pixel covers its area over the pixel's.
+  EXPECT_NEAR(AffinePixelDiscCoverage(Vec2(0.02, 0.03), A, 0.2), kPi * 0.04 / A.determinant(),
+              1e-14);
+  // A nearly straight edge through (0, h): 1/2 + h below it, less the circle's sag below the
+  // line, the integral of a^2 / 2R over the pixel: 1 / 24R (and O(R^-3)).
+  const double big = 1e5;
+  for (double h : {-0.3, 0.0, 0.25}) {
+    EXPECT_NEAR(AffinePixelDiscCoverage(Vec2(0.0, big - h), Mat2::Identity(), big),
+                0.5 + h - 1.0 / (24.0 * big), 1e-9)
+        << h;
+  }
+  // A mirrored pixel (det < 0) is the same set.
+  const Mat2 mirror = A * Vec2(-1.0, 1.0).asDiagonal();
+  EXPECT_NEAR(AffinePixelDiscCoverage(Vec2(2.9, 0.4), mirror, 3.0),
+              AffinePixelDiscCoverage(Vec2(2.9, 0.4), A, 3.0), 1e-14);
+}
+
+TEST(PixelCoverage, TheExactShareMatchesTheQuadratureInTheLimitOfManyRows) {
+  Rng rng(73, 1);
+  double worst = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Mat2 A = RandomStretch(rng);
+    const double rho = rng.Uniform(0.3, 40.0);
+    const double phi = rng.Uniform(0, 2 * kPi);
+    const Vec2 q = (rho + rng.Symmetric(0.9)) * Vec2(std::cos(phi), std::sin(phi));
+    const double exact = AffinePixelDiscCoverage(q, A, rho);
+    worst = std::max(worst, std::abs(exact - ConicPixelCoverage(ConicOfAffine(q, A, rho), 4096)));
+    EXPECT_GE(exact, -1e-12);
+    EXPECT_LE(exact, 1.0 + 1e-12);
+  }
+  // 4096 rows' quadrature error (kinks where the outline leaves the pixel).
+  EXPECT_LT(worst, 2e-6);
+  EXPECT_NEAR(AffinePixelDiscCoverage(Vec2(0.3, 0.1), Mat2::Identity(), 0.35),
+              Sampled(Mat2::Identity(), Vec2(-0.3, -0.1), 0.35, 2000), 2e-6);
+}
+
+TEST(PixelCoverage, TheExactSharesGradientEqualsCentralDifferences) {
+  Rng rng(74, 1);
+  for (int trial = 0; trial < 100; ++trial) {
+    const Mat2 A = RandomStretch(rng);
+    const double rho = rng.Uniform(0.3, 30.0);
+    const double phi = rng.Uniform(0, 2 * kPi);
+    const Vec2 q = (rho + rng.Symmetric(0.8)) * Vec2(std::cos(phi), std::sin(phi));
+    Vec3 gradient;
+    const double c = AffinePixelDiscCoverage(q, A, rho, &gradient);
+    EXPECT_EQ(c, AffinePixelDiscCoverage(q, A, rho));
+    // Moving the disc by d is moving the pixel by -d.
+    auto share = [&](const Vec3& e) {
+      return AffinePixelDiscCoverage(q - e.head<2>(), A, rho + e.z());
+    };
+    for (int i = 0; i < 3; ++i) {
+      const Vec3 e = Vec3::Unit(i) * 1e-6;
+      const double numeric = (share(e) - share(-e)) / 2e-6;
+      EXPECT_NEAR(gradient[i], numeric, 1e-7 + 1e-6 * std::abs(numeric)) << trial << " " << i;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace throwcam
