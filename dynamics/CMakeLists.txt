@@ -1,3 +1,4 @@
 throwcam_add_library(dynamics
-  SOURCES object.cc launch.cc flight_model.cc cvode_integrator.cc erk_integrator.cc
-  DEPS throwcam::core SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared)
+  SOURCES object.cc launch.cc flight_model.cc cvode_integrator.cc flight_sensitivity.cc
+          erk_integrator.cc
+  DEPS throwcam::core SUNDIALS::cvodes_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared)

@@ -104,18 +104,12 @@ StateVec CatchFilter::Propagate(const StateVec& x0, double dt, StateMat* transit
   return x;
 }
 
-// The lift's s = w / |w x v^| (Derivative): from a spin that does not vary, else around the
-// velocity a unit vector each way (variance 1/2 across, 1 along, where only the velocity's
-// turn sees it).
 Vec3 CatchFilter::NominalSpinState(const Vec3& along) const {
-  const double nominal_across = prior_.spin_rad_s.cross(along).norm();
-  return nominal_across > 1e-9 ? Vec3(prior_.spin_rad_s / nominal_across) : Vec3::Zero();
+  return throwcam::NominalSpinState(prior_, along);
 }
 
 Mat3 CatchFilter::SpinPriorCovariance(const Vec3& along) const {
-  if (!(prior_.spin_jitter_rad_s.norm() > 0)) return 1e-6 * Mat3::Identity();
-  const Mat3 across = Mat3::Identity() - along * along.transpose();
-  return 0.5 * across + along * along.transpose();
+  return throwcam::SpinPriorCovariance(prior_, along);
 }
 
 StateVec CatchFilter::NominalState(const Vec3& position_m, const Vec3& velocity_m_s) const {

@@ -23,10 +23,10 @@ struct Ballistic {
   Vec3 velocity_m_s = Vec3::Zero();
 };
 
-// Weighted least squares of x(t) = p + v t + g t^2 / 2 per axis, t from the first frame.
-Ballistic FitBallistic(const ObservedTrack& o, double gravity_m_s2) {
+// Weighted least squares of x(t) = p + v t + g t^2 / 2 per axis, t from the first frame, for
+// a constant acceleration g.
+Ballistic FitConstantAcceleration(const ObservedTrack& o, const Vec3& g) {
   THROWCAM_CHECK(o.frames() >= 2, "a ballistic fit needs 2 frames, got", o.frames());
-  const Vec3 g(0, 0, -gravity_m_s2);
   Eigen::Matrix2d normal = Eigen::Matrix2d::Zero();
   Eigen::Matrix<double, 2, 3> rhs = Eigen::Matrix<double, 2, 3>::Zero();
   for (size_t i = 0; i < o.t_s.size(); ++i) {
@@ -39,6 +39,10 @@ Ballistic FitBallistic(const ObservedTrack& o, double gravity_m_s2) {
   }
   const Eigen::Matrix<double, 2, 3> x = normal.ldlt().solve(rhs);
   return {x.row(0).transpose(), x.row(1).transpose()};
+}
+
+Ballistic FitBallistic(const ObservedTrack& o, double gravity_m_s2) {
+  return FitConstantAcceleration(o, Vec3(0, 0, -gravity_m_s2));
 }
 
 }  // namespace
@@ -55,92 +59,148 @@ std::vector<int> FrameOffsets(const std::vector<double>& t_s, double t0, double 
   return out;
 }
 
+Vec3 NominalSpinState(const FlightPrior& prior, const Vec3& along) {
+  const double nominal_across = prior.spin_rad_s.cross(along).norm();
+  return nominal_across > 1e-9 ? Vec3(prior.spin_rad_s / nominal_across) : Vec3::Zero();
+}
+
+Mat3 SpinPriorCovariance(const FlightPrior& prior, const Vec3& along) {
+  if (!(prior.spin_jitter_rad_s.norm() > 0)) return 1e-6 * Mat3::Identity();
+  const Mat3 across = Mat3::Identity() - along * along.transpose();
+  return 0.5 * across + along * along.transpose();
+}
+
 PhysicsPredictor::PhysicsPredictor(FlightPrior prior, PhysicsOptions options)
     : prior_(std::move(prior)),
       options_(std::move(options)),
-      integrator_(std::make_unique<CvodeIntegrator>()) {}
+      integrator_(std::make_unique<SensitivityIntegrator>()) {
+  ObjectProperties unit = prior_.object;
+  unit.drag_coefficient = 1.0;
+  const FlightModel model = FlightModel::Make(unit, prior_.environment, Vec3::Zero());
+  drag_per_cd_ = model.drag_per_m;
+  lift_per_m_ = model.lift_per_m;
+}
 
 bool PhysicsPredictor::FitsDrag() const {
   return options_.drag == DragMode::kFit && prior_.drag_jitter > 0;
 }
 
-std::vector<Vec3> PhysicsPredictor::Positions(const Vec3& p, const Vec3& v, double c_d,
-                                              const std::vector<int>& offsets) const {
-  ObjectProperties object = prior_.object;
-  object.drag_coefficient = std::max(c_d, 0.0);
-  const FlightModel model = FlightModel::Make(object, prior_.environment, Vec3::Zero());
-  CaptureOptions capture = prior_.capture;
-  capture.frames = *std::max_element(offsets.begin(), offsets.end()) + 1;
-  capture.catch_plane_y_m = p.y() + 1e6;  // the frames, wherever the plane is
-  const Trajectory t = integrator_->Fly(model, p, v, capture, /*follow_to_plane=*/false);
-  THROWCAM_CHECK(t.frames() == capture.frames, "flight ended after", t.frames(), "frames");
-  std::vector<Vec3> out;
-  for (int k : offsets) out.push_back(t.position_m[static_cast<size_t>(k)]);
-  return out;
+bool PhysicsPredictor::FitsSpin() const {
+  return lift_per_m_ != 0.0 && prior_.spin_jitter_rad_s.norm() > 0;
+}
+
+LiftingFlight PhysicsPredictor::Model(double c_d, const Vec3& spin_state) const {
+  LiftingFlight m;
+  m.gravity_m_s2 = Vec3(0, 0, -prior_.environment.gravity_m_s2);
+  m.drag_per_m = drag_per_cd_ * std::max(c_d, 0.0);
+  m.lift_per_m = lift_per_m_;
+  m.spin_state = spin_state;
+  return m;
 }
 
 LaunchFit PhysicsPredictor::Fit(const ObservedTrack& o) const {
   THROWCAM_CHECK(o.frames() >= 3 && o.position_m.size() == o.t_s.size(), "observed frames",
                  o.frames());
   const std::vector<int> offsets = FrameOffsets(o.t_s, o.t_s[0], prior_.capture.fps);
+  std::vector<double> times;
+  for (int k : offsets) times.push_back(prior_.capture.FrameTimeS(k));
   const bool fit_drag = FitsDrag();
-  const int n_params = fit_drag ? 7 : 6;
-  const int n_res = 3 * o.frames() + (fit_drag ? 1 : 0);
+  const bool fit_spin = FitsSpin();
+  // Parameters: p0 (3), v0 (3), then C_d and s (3) where fitted.
+  const int drag_at = 6;
+  const int spin_at = fit_drag ? 7 : 6;
+  const int n_params = spin_at + (fit_spin ? 3 : 0);
+  const int n_frames = static_cast<int>(offsets.size());
+  const int n_res = 3 * n_frames + (fit_drag ? 1 : 0) + (fit_spin ? 3 : 0);
   const double c_d0 = prior_.object.drag_coefficient;
   const double sigma_cd = prior_.drag_jitter / std::sqrt(3.0);  // of the uniform jitter
 
-  const Ballistic start = FitBallistic(o, prior_.environment.gravity_m_s2);
+  // The start: the flight with its nominal drag taken as constant over the frames, the drag's
+  // acceleration at the middle frame's velocity (twice: from the parabola, then from that).
+  const Vec3 gravity(0, 0, -prior_.environment.gravity_m_s2);
+  Ballistic start = FitBallistic(o, prior_.environment.gravity_m_s2);
+  const double t_mid = 0.5 * (o.t_s.back() - o.t_s.front());
+  const double k0 = drag_per_cd_ * c_d0;
+  for (int pass = 0; pass < 2; ++pass) {
+    const Vec3 v_mid = start.velocity_m_s + gravity * t_mid;
+    start = FitConstantAcceleration(o, gravity - k0 * v_mid.norm() * v_mid);
+  }
+  // The spin's prior about the launch's direction (as the online filter starts).
+  const Vec3 along = start.velocity_m_s.normalized();
+  const Vec3 s0 = lift_per_m_ != 0.0 ? NominalSpinState(prior_, along) : Vec3::Zero();
+  // Residuals of the spin's prior: L^T (s - s0), L L^T its information.
+  const Mat3 spin_root =
+      Eigen::LLT<Mat3>(SpinPriorCovariance(prior_, along).inverse()).matrixL().transpose();
   Eigen::VectorXd theta(n_params);
-  theta << start.position_m, start.velocity_m_s, Eigen::VectorXd::Constant(n_params - 6, c_d0);
+  theta.head<3>() = start.position_m;
+  theta.segment<3>(3) = start.velocity_m_s;
+  if (fit_drag) theta[drag_at] = c_d0;
+  if (fit_spin) theta.segment<3>(spin_at) = s0;
 
-  auto residuals = [&](const Eigen::VectorXd& x, std::vector<Vec3>* positions) {
-    const double c_d = fit_drag ? x[6] : c_d0;
-    *positions = Positions(x.segment<3>(0), x.segment<3>(3), c_d, offsets);
+  // Residuals and their Jacobian from one flight with its sensitivities.
+  auto evaluate = [&](const Eigen::VectorXd& x, Eigen::MatrixXd* jac) {
+    const double c_d = fit_drag ? x[drag_at] : c_d0;
+    const Vec3 s = fit_spin ? Vec3(x.segment<3>(spin_at)) : s0;
+    const SensitiveTrajectory flight =
+        integrator_->Fly(Model(c_d, s), x.head<3>(), x.segment<3>(3), times, true);
     Eigen::VectorXd r(n_res);
-    for (size_t i = 0; i < offsets.size(); ++i) {
-      r.segment<3>(static_cast<Eigen::Index>(3 * i)) =
-          WeightOf(o, i) * ((*positions)[i] - o.position_m[i]);
+    jac->setZero(n_res, n_params);
+    for (int i = 0; i < n_frames; ++i) {
+      const auto u = static_cast<size_t>(i);
+      const double w = WeightOf(o, u);
+      const Eigen::Index row = 3 * i;
+      r.segment<3>(row) = w * (flight.position_m[u] - o.position_m[u]);
+      const PositionSensitivity& d = flight.d_position[u];
+      // The flight is translation invariant: d p(t) / d p0 = I.
+      jac->block<3, 3>(row, 0) = w * Mat3::Identity();
+      jac->block<3, 3>(row, 3) = w * d.leftCols<3>();
+      if (fit_drag) jac->block<3, 1>(row, drag_at) = w * drag_per_cd_ * d.col(3);
+      if (fit_spin) jac->block<3, 3>(row, spin_at) = w * d.rightCols<3>();
     }
-    if (fit_drag) r[n_res - 1] = (c_d - c_d0) / sigma_cd;
+    Eigen::Index row = 3 * n_frames;
+    if (fit_drag) {
+      r[row] = (c_d - c_d0) / sigma_cd;
+      (*jac)(row, drag_at) = 1.0 / sigma_cd;
+      ++row;
+    }
+    if (fit_spin) {
+      r.segment<3>(row) = spin_root * (s - s0);
+      jac->block<3, 3>(row, spin_at) = spin_root;
+    }
     return r;
   };
 
-  std::vector<Vec3> positions;
-  Eigen::VectorXd r = residuals(theta, &positions);
+  Eigen::MatrixXd jac;
+  Eigen::VectorXd r = evaluate(theta, &jac);
   double cost = r.squaredNorm();
   double lambda = 1e-3;
   LaunchFit fit;
   for (int it = 0; it < options_.max_iterations; ++it) {
     fit.iterations = it + 1;
-    // Jacobian: the flight is translation invariant, so d x_i / d p0 = I exactly; velocity
-    // and drag by forward differences.
-    Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(n_res, n_params);
-    for (size_t i = 0; i < offsets.size(); ++i) {
-      jac.block<3, 3>(static_cast<Eigen::Index>(3 * i), 0) =
-          WeightOf(o, i) * Eigen::Matrix3d::Identity();
-    }
-    for (int j = 3; j < n_params; ++j) {
-      const double h = j < 6 ? 1e-6 : 1e-5;
-      Eigen::VectorXd x = theta;
-      x[j] += h;
-      std::vector<Vec3> shifted;
-      jac.col(j) = (residuals(x, &shifted) - r) / h;
-    }
     const Eigen::MatrixXd normal = jac.transpose() * jac;
     const Eigen::VectorXd gradient = jac.transpose() * r;
     bool accepted = false;
     Eigen::VectorXd step;
+    bool converged = false;
     while (lambda < 1e12) {
       Eigen::MatrixXd damped = normal;
       damped.diagonal() += lambda * normal.diagonal();
       step = damped.ldlt().solve(-gradient);
+      // Converged: the step would lower the cost (a chi-square) by less than 1e-6 of it, so
+      // no flight is needed to see it.
+      const double predicted_decrease = -2.0 * gradient.dot(step) - step.dot(normal * step);
+      if (predicted_decrease < 1e-6 * std::max(1.0, cost)) {
+        converged = true;
+        break;
+      }
       const Eigen::VectorXd trial = theta + step;
-      std::vector<Vec3> trial_positions;
-      const Eigen::VectorXd trial_r = residuals(trial, &trial_positions);
+      Eigen::MatrixXd trial_jac;
+      const Eigen::VectorXd trial_r = evaluate(trial, &trial_jac);
       const double trial_cost = trial_r.squaredNorm();
       if (trial_cost <= cost) {
         theta = trial;
         r = trial_r;
+        jac = trial_jac;
         cost = trial_cost;
         lambda = std::max(lambda * 0.1, 1e-12);
         accepted = true;
@@ -148,11 +208,12 @@ LaunchFit PhysicsPredictor::Fit(const ObservedTrack& o) const {
       }
       lambda *= 10.0;
     }
-    if (!accepted || step.cwiseAbs().maxCoeff() < 1e-11) break;
+    if (converged || !accepted) break;
   }
-  fit.position_m = theta.segment<3>(0);
+  fit.position_m = theta.head<3>();
   fit.velocity_m_s = theta.segment<3>(3);
-  fit.drag_coefficient = fit_drag ? theta[6] : c_d0;
+  fit.drag_coefficient = fit_drag ? theta[drag_at] : c_d0;
+  fit.spin_state = fit_spin ? Vec3(theta.segment<3>(spin_at)) : s0;
   fit.cost = cost;
   return fit;
 }
@@ -161,17 +222,18 @@ PredictedTrack PhysicsPredictor::Predict(const ObservedTrack& o,
                                          const std::vector<double>& future_t_s) const {
   const LaunchFit fit = Fit(o);
   const std::vector<int> offsets = FrameOffsets(future_t_s, o.t_s[0], prior_.capture.fps);
+  std::vector<double> times;
+  for (int k : offsets) times.push_back(prior_.capture.FrameTimeS(k));
+  // The future frames and the catch plane in one flight.
+  const std::optional<double> plane = fit.position_m.y() < prior_.capture.catch_plane_y_m
+                                          ? std::optional<double>(prior_.capture.catch_plane_y_m)
+                                          : std::nullopt;
+  const SensitiveTrajectory t =
+      integrator_->Fly(Model(fit.drag_coefficient, fit.spin_state), fit.position_m,
+                       fit.velocity_m_s, times, false, plane);
   PredictedTrack out;
-  out.future_m = Positions(fit.position_m, fit.velocity_m_s, fit.drag_coefficient, offsets);
-  if (fit.position_m.y() < prior_.capture.catch_plane_y_m) {
-    ObjectProperties object = prior_.object;
-    object.drag_coefficient = std::max(fit.drag_coefficient, 0.0);
-    const FlightModel model = FlightModel::Make(object, prior_.environment, Vec3::Zero());
-    CaptureOptions capture = prior_.capture;
-    capture.frames = 1;
-    const Trajectory t = integrator_->Fly(model, fit.position_m, fit.velocity_m_s, capture);
-    if (t.catch_event) out.catch_m = t.catch_event->position_m;
-  }
+  out.future_m = t.position_m;
+  if (t.catch_event) out.catch_m = t.catch_event->position_m;
   return out;
 }
 

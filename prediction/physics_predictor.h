@@ -1,7 +1,9 @@
 // The physics predictor: fit the launch state (position and velocity at the first observed
-// frame) and, optionally, the drag coefficient to the observed positions by weighted least
-// squares through the CVODE flight model (Levenberg-Marquardt, forward-difference Jacobian),
-// then fly the fitted state on to the future frames and the catch plane.
+// frame), the drag coefficient where the study varies it and the spin's lift where the study
+// has one (the spin state s of dynamics/flight_sensitivity.h, with the launch distribution's
+// prior), to the observed positions by weighted least squares through the flight model
+// (Levenberg-Marquardt; the Jacobian from CVODES forward sensitivities), then fly the fitted
+// state on to the future frames and the catch plane in the same flight.
 // And the drag-free baseline the literature uses: the ballistic parabola with known gravity,
 // fitted in closed form.
 #pragma once
@@ -9,6 +11,7 @@
 #include <memory>
 
 #include "dynamics/cvode_integrator.h"
+#include "dynamics/flight_sensitivity.h"
 #include "dynamics/object.h"
 #include "dynamics/trajectory.h"
 #include "prediction/prediction_options.h"
@@ -22,15 +25,23 @@ struct FlightPrior {
   ObjectProperties object;
   Environment environment;
   CaptureOptions capture;
-  double drag_jitter = 0.0;  // +/- half-width of the drag coefficient between throws
+  double drag_jitter = 0.0;               // +/- half-width of the drag coefficient between throws
   Vec3 spin_rad_s = Vec3::Zero();         // the nominal launch's spin
   Vec3 spin_jitter_rad_s = Vec3::Zero();  // +/- per component between throws
 };
+
+// The lift's spin state s = w / |w x v^| for the launch distribution's nominal spin w along
+// `along` (0 when it has none across it), and s's prior covariance: where the spin varies, a
+// unit vector each way around the velocity (variance 1/2 across, 1 along, where only the
+// velocity's turn sees it); where it does not, nearly none.
+Vec3 NominalSpinState(const FlightPrior& prior, const Vec3& along);
+Mat3 SpinPriorCovariance(const FlightPrior& prior, const Vec3& along);
 
 struct LaunchFit {
   Vec3 position_m = Vec3::Zero();  // at the first observed frame
   Vec3 velocity_m_s = Vec3::Zero();
   double drag_coefficient = 0.0;
+  Vec3 spin_state = Vec3::Zero();  // s (0 without lift)
   int iterations = 0;
   double cost = 0.0;  // weighted sum of squared residuals (+ the drag prior's)
 };
@@ -45,13 +56,14 @@ class PhysicsPredictor : public Predictor {
 
  private:
   bool FitsDrag() const;
-  // Positions at t0 + offsets[i] / fps of the flight from (p, v) at t0 with drag c_d.
-  std::vector<Vec3> Positions(const Vec3& p, const Vec3& v, double c_d,
-                              const std::vector<int>& offsets) const;
+  bool FitsSpin() const;
+  LiftingFlight Model(double c_d, const Vec3& spin_state) const;
 
   FlightPrior prior_;
   PhysicsOptions options_;
-  std::unique_ptr<CvodeIntegrator> integrator_;
+  double drag_per_cd_ = 0.0;  // k per unit of C_d
+  double lift_per_m_ = 0.0;   // k_L of the study's C_L
+  std::unique_ptr<SensitivityIntegrator> integrator_;
 };
 
 class ParabolaPredictor : public Predictor {

@@ -20,6 +20,7 @@ throwcam_add_test(planner_test
   DEPS throwcam::planner)
 throwcam_add_test(prediction_test
   SOURCES prediction/predictors_test.cc prediction/catch_filter_test.cc
+          prediction/flight_sensitivity_test.cc
   DEPS throwcam::prediction)
 throwcam_add_test(bilstm_test
   SOURCES prediction/bilstm_test.cc
