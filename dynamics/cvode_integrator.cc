@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/check.h"
+#include "dynamics/sundials_errors.h"
 
 namespace throwcam {
 
@@ -21,7 +22,7 @@ struct CvodeIntegrator::Impl {
   // Per-throw data the callbacks read.
   const FlightModel* model = nullptr;
   double catch_plane_y_m = 0.0;
-  std::string last_error;
+  SundialsErrors<&CVodeGetReturnFlagName> errors;
 
   static int Rhs(realtype /*t*/, N_Vector y, N_Vector ydot, void* user_data) {
     const auto* self = static_cast<const Impl*>(user_data);
@@ -45,27 +46,8 @@ struct CvodeIntegrator::Impl {
     return 0;
   }
 
-  static void OnError(int /*code*/, const char* module, const char* function, char* message,
-                      void* user_data) {
-    auto* self = static_cast<Impl*>(user_data);
-    self->last_error = std::string(module) + "/" + function + ": " + message;
-  }
-
-  std::string Failure(int flag, const char* call) const {
-    char* name = CVodeGetReturnFlagName(flag);
-    std::string text = std::string(call) + " failed with " + name;
-    std::free(name);
-    if (!last_error.empty()) text += " (" + last_error + ")";
-    return text;
-  }
-  // Setting the solver up: a failure is the program's.
-  void Check(int flag, const char* call) const {
-    if (flag < 0) throw Error(Failure(flag, call));
-  }
-  // A step of the flight: a failure is the flight's (the study's values).
-  void CheckStep(int flag) const {
-    if (flag < 0) throw FlightError(Failure(flag, "CVode"));
-  }
+  void Check(int flag, const char* call) const { errors.Check(flag, call); }
+  void CheckStep(int flag) const { errors.CheckStep(flag, "CVode"); }
 };
 
 CvodeIntegrator::CvodeIntegrator(CvodeOptions options)
@@ -79,7 +61,8 @@ CvodeIntegrator::CvodeIntegrator(CvodeOptions options)
   N_VConst(0.0, m.state);
   m.cvode = CVodeCreate(CV_ADAMS, m.context);
   THROWCAM_CHECK(m.cvode != nullptr, "CVodeCreate failed");
-  m.Check(CVodeSetErrHandlerFn(m.cvode, &Impl::OnError, &m), "CVodeSetErrHandlerFn");
+  m.Check(CVodeSetErrHandlerFn(m.cvode, &decltype(m.errors)::Handler, &m.errors),
+          "CVodeSetErrHandlerFn");
   m.Check(CVodeInit(m.cvode, &Impl::Rhs, 0.0, m.state), "CVodeInit");
   m.Check(CVodeSStolerances(m.cvode, options.relative_tolerance, options.absolute_tolerance),
           "CVodeSStolerances");
@@ -119,7 +102,7 @@ Trajectory CvodeIntegrator::Fly(const FlightModel& model, const Vec3& position_m
   Impl& m = *impl_;
   m.model = &model;
   m.catch_plane_y_m = capture.catch_plane_y_m;
-  m.last_error.clear();
+  m.errors.last.clear();
 
   realtype* s = N_VGetArrayPointer(m.state);
   for (int i = 0; i < 3; ++i) {

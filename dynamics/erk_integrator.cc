@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <string>
 
+#include "dynamics/sundials_errors.h"
+
 namespace throwcam {
 
 struct ErkIntegrator::Impl {
@@ -15,7 +17,7 @@ struct ErkIntegrator::Impl {
   void* arkode = nullptr;
   const FlightModel* model = nullptr;
   double catch_plane_y_m = 0.0;
-  std::string last_error;
+  SundialsErrors<&ERKStepGetReturnFlagName> errors;
 
   static int Rhs(realtype /*t*/, N_Vector y, N_Vector ydot, void* user_data) {
     const auto* self = static_cast<const Impl*>(user_data);
@@ -32,29 +34,19 @@ struct ErkIntegrator::Impl {
     g[0] = N_VGetArrayPointer(y)[1] - static_cast<const Impl*>(user_data)->catch_plane_y_m;
     return 0;
   }
-  static void OnError(int /*code*/, const char* module, const char* function, char* message,
-                      void* user_data) {
-    static_cast<Impl*>(user_data)->last_error = std::string(module) + "/" + function + ": " + message;
-  }
-  std::string Failure(int flag, const char* call) const {
-    char* name = ERKStepGetReturnFlagName(flag);
-    std::string text = std::string(call) + " failed with " + name;
-    std::free(name);
-    if (!last_error.empty()) text += " (" + last_error + ")";
-    return text;
-  }
-  void Check(int flag, const char* call) const {
-    if (flag < 0) throw Error(Failure(flag, call));
-  }
+  void Check(int flag, const char* call) const { errors.Check(flag, call); }
 };
 
 namespace {
 
 ARKODE_ERKTableID Table(ErkMethod method) {
   switch (method) {
-    case ErkMethod::kDormandPrince45: return ARKODE_DORMAND_PRINCE_7_4_5;
-    case ErkMethod::kVerner56: return ARKODE_VERNER_8_5_6;
-    case ErkMethod::kFehlberg78: return ARKODE_FEHLBERG_13_7_8;
+    case ErkMethod::kDormandPrince45:
+      return ARKODE_DORMAND_PRINCE_7_4_5;
+    case ErkMethod::kVerner56:
+      return ARKODE_VERNER_8_5_6;
+    case ErkMethod::kFehlberg78:
+      return ARKODE_FEHLBERG_13_7_8;
   }
   return ARKODE_VERNER_8_5_6;
 }
@@ -72,7 +64,8 @@ ErkIntegrator::ErkIntegrator(ErkOptions options)
   N_VConst(0.0, m.state);
   m.arkode = ERKStepCreate(&Impl::Rhs, 0.0, m.state, m.context);
   THROWCAM_CHECK(m.arkode != nullptr, "ERKStepCreate failed");
-  m.Check(ERKStepSetErrHandlerFn(m.arkode, &Impl::OnError, &m), "ERKStepSetErrHandlerFn");
+  m.Check(ERKStepSetErrHandlerFn(m.arkode, &decltype(m.errors)::Handler, &m.errors),
+          "ERKStepSetErrHandlerFn");
   m.Check(ERKStepSStolerances(m.arkode, options.relative_tolerance, options.absolute_tolerance),
           "ERKStepSStolerances");
   m.Check(ERKStepSetTableNum(m.arkode, Table(options.method)), "ERKStepSetTableNum");
@@ -106,7 +99,7 @@ Trajectory ErkIntegrator::Fly(const FlightModel& model, const Vec3& position_m,
   Impl& m = *impl_;
   m.model = &model;
   m.catch_plane_y_m = capture.catch_plane_y_m;
-  m.last_error.clear();
+  m.errors.last.clear();
   realtype* s = N_VGetArrayPointer(m.state);
   for (int i = 0; i < 3; ++i) {
     s[i] = position_m[i];
@@ -129,7 +122,7 @@ Trajectory ErkIntegrator::Fly(const FlightModel& model, const Vec3& position_m,
   for (int k = 1; k < capture.frames; ++k) {
     double t = 0.0;
     const int flag = step(capture.FrameTimeS(k), &t);
-    if (flag < 0) throw FlightError(m.Failure(flag, "ERKStepEvolve"));
+    if (flag < 0) m.errors.CheckStep(flag, "ERKStepEvolve");
     if (flag == ARK_ROOT_RETURN) {
       out.catch_event = CatchEvent{t, Vec3(s[0], s[1], s[2]), Vec3(s[3], s[4], s[5])};
       break;
@@ -142,7 +135,7 @@ Trajectory ErkIntegrator::Fly(const FlightModel& model, const Vec3& position_m,
     if (flag == ARK_ROOT_RETURN) {
       out.catch_event = CatchEvent{t, Vec3(s[0], s[1], s[2]), Vec3(s[3], s[4], s[5])};
     } else if (flag < 0 && flag != ARK_TOO_MUCH_WORK) {
-      throw FlightError(m.Failure(flag, "ERKStepEvolve"));
+      m.errors.CheckStep(flag, "ERKStepEvolve");
     }
   }
   long value = 0;

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "core/check.h"
+#include "dynamics/sundials_errors.h"
 
 namespace throwcam {
 namespace {
@@ -44,7 +45,7 @@ struct SensitivityIntegrator::Impl {
   // Per-flight data the callbacks read.
   const LiftingFlight* model = nullptr;
   double catch_plane_y_m = 0.0;
-  std::string last_error;
+  SundialsErrors<&CVodeGetReturnFlagName> errors;
 
   static Vec3 Acceleration(const LiftingFlight& m, const Vec3& v) {
     const double speed = v.norm();
@@ -97,25 +98,8 @@ struct SensitivityIntegrator::Impl {
     return 0;
   }
 
-  static void OnError(int /*code*/, const char* module, const char* function, char* message,
-                      void* user_data) {
-    auto* self = static_cast<Impl*>(user_data);
-    self->last_error = std::string(module) + "/" + function + ": " + message;
-  }
-
-  std::string Failure(int flag, const char* call) const {
-    char* name = CVodeGetReturnFlagName(flag);
-    std::string text = std::string(call) + " failed with " + name;
-    std::free(name);
-    if (!last_error.empty()) text += " (" + last_error + ")";
-    return text;
-  }
-  void Check(int flag, const char* call) const {
-    if (flag < 0) throw Error(Failure(flag, call));
-  }
-  void CheckStep(int flag) const {
-    if (flag < 0) throw FlightError(Failure(flag, "CVode"));
-  }
+  void Check(int flag, const char* call) const { errors.Check(flag, call); }
+  void CheckStep(int flag) const { errors.CheckStep(flag, "CVode"); }
 
   Solver& SolverFor(int ns, const CvodeOptions& options) {
     Solver& solver = solvers[ns == kWithoutLift ? 0 : 1];
@@ -133,7 +117,7 @@ struct SensitivityIntegrator::Impl {
     solver.cvode = CVodeCreate(CV_ADAMS, context);
     THROWCAM_CHECK(solver.cvode != nullptr, "CVodeCreate failed");
     void* c = solver.cvode;
-    Check(CVodeSetErrHandlerFn(c, &Impl::OnError, this), "CVodeSetErrHandlerFn");
+    Check(CVodeSetErrHandlerFn(c, &decltype(errors)::Handler, &errors), "CVodeSetErrHandlerFn");
     Check(CVodeInit(c, &Impl::Rhs, 0.0, solver.y), "CVodeInit");
     Check(CVodeSStolerances(c, options.relative_tolerance, options.absolute_tolerance),
           "CVodeSStolerances");
@@ -190,7 +174,7 @@ SensitiveTrajectory SensitivityIntegrator::Fly(const LiftingFlight& model, const
   Impl::Solver& solver = m.SolverFor(ns, options_);
   m.model = &model;
   m.catch_plane_y_m = catch_plane_y_m.value_or(std::numeric_limits<double>::infinity());
-  m.last_error.clear();
+  m.errors.last.clear();
   realtype* y = N_VGetArrayPointer(solver.y);
   for (int i = 0; i < 3; ++i) {
     y[i] = p0[i];

@@ -265,5 +265,36 @@ TEST(CvodeIntegrator, RejectsALaunchBeyondThePlane) {
   EXPECT_THROW(integrator.Fly(model, Vec3(0, 3.0, 0), Vec3(0, 1, 0), capture), Error);
 }
 
+// A flight the solver cannot follow within its step budget (a feather in treacle) ends in a
+// FlightError that names the call and carries the solver's own message.
+TEST(CvodeIntegrator, AFlightItCannotFollowIsAFlightErrorWithTheSolversMessage) {
+  FlightModel model = FlightModel::Make(ObjectProperties{}, Environment{}, Vec3::Zero());
+  model.drag_per_m = 1e7;
+  CaptureOptions capture;
+  CvodeOptions cvode_options;
+  cvode_options.max_steps = 50;
+  CvodeIntegrator cvode(cvode_options);
+  ErkOptions erk_options;
+  erk_options.max_steps = 50;
+  ErkIntegrator erk(erk_options);
+  auto message = [&](auto& integrator) -> std::string {
+    try {
+      integrator.Fly(model, Vec3::Zero(), Vec3(0, 10.0, 1.0), capture);
+    } catch (const FlightError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string from_cvode = message(cvode);
+  EXPECT_NE(from_cvode.find("CVode failed with CV_TOO_MUCH_WORK"), std::string::npos) << from_cvode;
+  EXPECT_NE(from_cvode.find("mxstep"), std::string::npos) << from_cvode;
+  const std::string from_erk = message(erk);
+  EXPECT_NE(from_erk.find("ERKStepEvolve failed with ARK_TOO_MUCH_WORK"), std::string::npos)
+      << from_erk;
+  // The next flight starts clean: no message of the last one.
+  model.drag_per_m = 0.01;
+  EXPECT_NO_THROW(cvode.Fly(model, Vec3::Zero(), Vec3(0, 10.0, 1.0), capture));
+}
+
 }  // namespace
 }  // namespace throwcam
