@@ -130,7 +130,9 @@ struct SensitivityIntegrator::Impl {
     Check(CVodeRootInit(c, 1, &Impl::Root), "CVodeRootInit");
     int upward = 1;
     Check(CVodeSetRootDirection(c, &upward), "CVodeSetRootDirection");
-    // The sensitivities corrected with the state, their errors controlled with its tolerances.
+    // The sensitivities corrected with the state, on the state's steps: their own error
+    // estimates stay out of the step control (it would take 10-20 % more steps; the tests
+    // find them within 1e-7 of a fine RK4's variational equations without).
     Check(CVodeSensInit(c, ns, CV_SIMULTANEOUS, &Impl::SensRhs, solver.yS), "CVodeSensInit");
     Check(CVodeSensEEtolerances(c), "CVodeSensEEtolerances");
     Check(CVodeSetSensErrCon(c, SUNFALSE), "CVodeSetSensErrCon");
