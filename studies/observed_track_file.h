@@ -1,6 +1,8 @@
-// Observed positions from a CSV with frame[,t_s],x_m,y_m,z_m (a track.csv from your own
-// recordings will do): the study's observed_frames frames from the first row's frame on; rows
-// without a position are lost frames.
+// Observed positions from a CSV with frame[,t_s],x_m,y_m,z_m[,sigma_m] (a track.csv from your
+// own recordings will do): the study's observed_frames frames from the first row's frame on;
+// rows without a position are lost frames. sigma_m, each position's error per axis, weights
+// the frames against the launch distribution's priors; without it they are taken as good to
+// 1 mm, which lets the priors on drag and spin hold a fit the positions would correct.
 #pragma once
 
 #include <filesystem>

@@ -37,7 +37,9 @@ int Run(const TrackArgs& a) {
   if (!run.quiet()) {
     for (const std::string& w : r.warnings) std::cerr << w << "\n";
   }
-  CsvWriter track("frame,t_s,x_m,y_m,z_m,cameras");
+  // sigma_m: the fused reconstruction's error per axis, sqrt(trace(covariance) / 3), as the
+  // prediction datasets weight their frames; empty where it has none.
+  CsvWriter track("frame,t_s,x_m,y_m,z_m,cameras,sigma_m");
   CsvWriter detections("frame,camera,status,u_px,v_px,radius_px");
   for (size_t k = 0; k < r.frames.size(); ++k) {
     const TrackedFrame& f = r.frames[k];
@@ -48,7 +50,14 @@ int Run(const TrackArgs& a) {
     } else {
       track.Text("").Text("").Text("");
     }
-    track.Int(rec.cameras_used).EndRow();
+    track.Int(rec.cameras_used);
+    const double trace = rec.covariance_m2.trace();
+    if (rec.ok() && trace > 0.0) {
+      track.Fixed(std::sqrt(trace / 3.0), 9);
+    } else {
+      track.Text("");
+    }
+    track.EndRow();
     for (size_t c = 0; c < r.cameras.size(); ++c) {
       const Detection& d = f.detections[c];
       detections.Int(static_cast<long long>(k)).Text(r.cameras[c].name).Text(ToString(d.status));

@@ -141,6 +141,11 @@ TEST_F(Cli, RenderThenTrackRecoversTheFlight) {
     for (int c = 0; c < 3; ++c)
       e2 += std::pow(std::stod(track[k][2 + c]) - std::stod(truth[k][2 + c]), 2);
     close += std::sqrt(e2) < 0.005 ? 1 : 0;
+    // Each position's sigma from the fused covariance: what predict --observed weights it by.
+    ASSERT_EQ(track[0][6], "sigma_m");
+    ASSERT_FALSE(track[k][6].empty()) << "frame " << k - 1;
+    EXPECT_GT(std::stod(track[k][6]), 1e-7);
+    EXPECT_LT(std::stod(track[k][6]), 1e-3);
   }
   EXPECT_GE(close, 15);  // of 17 frames within 5 mm
 }
