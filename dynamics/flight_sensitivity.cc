@@ -131,8 +131,8 @@ struct SensitivityIntegrator::Impl {
     int upward = 1;
     Check(CVodeSetRootDirection(c, &upward), "CVodeSetRootDirection");
     // The sensitivities corrected with the state, on the state's steps: their own error
-    // estimates stay out of the step control (it would take 10-20 % more steps; the tests
-    // find them within 1e-7 of a fine RK4's variational equations without).
+    // estimates stay out of the step control (in it, the physics predictor took 20 % longer;
+    // the tests find them within 1e-7 of a fine RK4's variational equations without).
     Check(CVodeSensInit(c, ns, CV_SIMULTANEOUS, &Impl::SensRhs, solver.yS), "CVodeSensInit");
     Check(CVodeSensEEtolerances(c), "CVodeSensEEtolerances");
     Check(CVodeSetSensErrCon(c, SUNFALSE), "CVodeSetSensErrCon");
