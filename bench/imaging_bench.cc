@@ -4,6 +4,9 @@
 // pipeline on two threads; and the planner's search for three freely aimed cameras.
 #include <benchmark/benchmark.h>
 
+#include <array>
+#include <cmath>
+
 #include "dynamics/cvode_integrator.h"
 #include "imaging/detector.h"
 #include "imaging/error_model.h"
@@ -145,19 +148,29 @@ void BM_OnlineFrameSet(benchmark::State& state) {
 }
 BENCHMARK(BM_OnlineFrameSet)->Unit(benchmark::kMicrosecond);
 
-// The planner's objectives of the paper's C1, C3, C4 (10 throws, the lab): trajectory (0) and
-// catch after frame 8 (1).
+// The planner's objectives of the paper's C1, C3, C4 (10 throws, the lab): trajectory with
+// every camera moved between evaluations (0), trajectory with C1 and C3 held and C4 moved, as
+// greedy's last camera sees it (2), and catch after frame 8 (1). A camera is moved by the
+// least step there is, so the trajectory objective's kept contributions do not apply.
 void BM_ObjectiveThreeCameras(benchmark::State& state) {
   LoadedStudy loaded = LoadStudy(std::string(THROWCAM_SOURCE_DIR) + "/studies/paper/scene.yaml");
   loaded.study.planner.objective =
-      state.range(0) == 0 ? PlanObjective::kTrajectory : PlanObjective::kCatch;
+      state.range(0) == 1 ? PlanObjective::kCatch : PlanObjective::kTrajectory;
   const std::unique_ptr<Objective> objective = MakeObjective(loaded.study);
   const std::vector<Camera> cameras = CamerasOf(
       SelectCameras(loaded.study, {"C1", "C3", "C4"}, [](size_t) { return SourceLocation{}; }));
-  for (auto _ : state) benchmark::DoNotOptimize(objective->Evaluate(cameras));
-  state.SetLabel(state.range(0) == 0 ? "trajectory" : "catch");
+  std::array<std::vector<Camera>, 2> sets = {cameras, cameras};
+  for (size_t c = state.range(0) == 2 ? 2 : 0; c < cameras.size(); ++c) {
+    double& x = sets[1][c].pose.translation.x();
+    x = std::nextafter(x, 1e9);
+  }
+  size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(objective->Evaluate(sets[i++ % 2]));
+  state.SetLabel(state.range(0) == 0   ? "trajectory, every camera moved"
+                 : state.range(0) == 2 ? "trajectory, one camera of three moved"
+                                       : "catch");
 }
-BENCHMARK(BM_ObjectiveThreeCameras)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ObjectiveThreeCameras)->Arg(0)->Arg(2)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void BM_RenderDetectRefine(benchmark::State& state) {
   const Frame f;

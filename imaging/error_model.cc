@@ -193,8 +193,8 @@ ViewAssessment AssessView(const Camera& camera, int camera_index, const Vec3& x,
     const Vec3 e2 = u.cross(e1);
     const Vec3 light = scene.light_direction.normalized();
     // The ball's colour as the detector measures it: its lit side facing the camera.
-    const Vec3 ball = (scene.ambient + (1.0 - scene.ambient) * std::max(0.0, -u.dot(light))) *
-                      scene.ball_rgb;
+    const Vec3 ball =
+        (scene.ambient + (1.0 - scene.ambient) * std::max(0.0, -u.dot(light))) * scene.ball_rgb;
     const double ff = ball.squaredNorm();
     // Rays on the outline (a twentieth of a pixel inside): a surface nearer than the ball along
     // one hides part of it. The detector sees the cut, and refuses the ball, where that surface
@@ -243,7 +243,8 @@ ViewAssessment AssessView(const Camera& camera, int camera_index, const Vec3& x,
     int brightness = 0;
     for (size_t j = 0; j < kRim; ++j) {
       const std::optional<WorldHit>& hit = outside[j];
-      const Vec3 bg = covered[j].value_or(hit ? world.Shade(*hit, light, scene.ambient) : Vec3::Zero());
+      const Vec3 bg =
+          covered[j].value_or(hit ? world.Shade(*hit, light, scene.ambient) : Vec3::Zero());
       const double bb = bg.squaredNorm();
       const double fb = ball.dot(bg);
       const double det = ff * bb - fb * fb;
@@ -270,8 +271,10 @@ ViewAssessment AssessView(const Camera& camera, int camera_index, const Vec3& x,
   }
   if (a.detect_probability < 0.5) return a;
   const double fb = a.brightness_share;
-  m->sigma_center_px = std::hypot(scale * m->sigma_center_px, fb * noise.brightness_sigma_center_px);
-  m->sigma_radius_px = std::hypot(scale * m->sigma_radius_px, fb * noise.brightness_sigma_radius_px);
+  m->sigma_center_px =
+      std::hypot(scale * m->sigma_center_px, fb * noise.brightness_sigma_center_px);
+  m->sigma_radius_px =
+      std::hypot(scale * m->sigma_radius_px, fb * noise.brightness_sigma_radius_px);
   a.measurement = m;
   return a;
 }
@@ -284,23 +287,32 @@ std::optional<Mat3> PredictCovariance(const std::vector<Camera>& cameras,
                            cameras_seeing);
 }
 
-std::optional<Mat3> PredictInformation(const std::vector<Camera>& cameras,
-                                       const Vec3& center_in_world, double radius_m,
-                                       const NoiseModel& noise, const SceneModel& scene,
-                                       double* lost_probability, int* cameras_seeing) {
+CameraContribution ContributionOf(const Camera& camera, int camera_index,
+                                  const Vec3& center_in_world, double radius_m,
+                                  const NoiseModel& noise, const SceneModel& scene) {
+  CameraContribution out;
+  const ViewAssessment view =
+      AssessView(camera, camera_index, center_in_world, radius_m, noise, scene);
+  out.detect_probability = view.detect_probability;
+  const std::optional<Measurement>& m = view.measurement;
+  if (!m) return out;
+  const Measurement ideal = ToIdealPixels(camera, *m);
+  Mat3 j;
+  PredictSphere(camera, center_in_world, radius_m, &j);
+  out.information = j.transpose() * MeasurementWeight(camera, ideal) * j;
+  out.measured = true;
+  return out;
+}
+
+std::optional<Mat3> FuseInformation(const std::vector<const CameraContribution*>& contributions,
+                                    double* lost_probability, int* cameras_seeing) {
   Mat3 information = Mat3::Zero();
   int seeing = 0;
   double lost = 1.0;
-  for (size_t i = 0; i < cameras.size(); ++i) {
-    const ViewAssessment view =
-        AssessView(cameras[i], static_cast<int>(i), center_in_world, radius_m, noise, scene);
-    lost *= 1.0 - view.detect_probability;
-    const std::optional<Measurement>& m = view.measurement;
-    if (!m) continue;
-    const Measurement ideal = ToIdealPixels(cameras[i], *m);
-    Mat3 j;
-    PredictSphere(cameras[i], center_in_world, radius_m, &j);
-    information += j.transpose() * MeasurementWeight(cameras[i], ideal) * j;
+  for (const CameraContribution* c : contributions) {
+    lost *= 1.0 - c->detect_probability;
+    if (!c->measured) continue;
+    information += c->information;
     ++seeing;
   }
   if (cameras_seeing) *cameras_seeing = seeing;
@@ -309,6 +321,22 @@ std::optional<Mat3> PredictInformation(const std::vector<Camera>& cameras,
   Eigen::SelfAdjointEigenSolver<Mat3> eig(information);
   if (eig.eigenvalues()[0] <= 1e-12 * eig.eigenvalues()[2]) return std::nullopt;
   return information;
+}
+
+std::optional<Mat3> PredictInformation(const std::vector<Camera>& cameras,
+                                       const Vec3& center_in_world, double radius_m,
+                                       const NoiseModel& noise, const SceneModel& scene,
+                                       double* lost_probability, int* cameras_seeing) {
+  std::vector<CameraContribution> each;
+  each.reserve(cameras.size());
+  std::vector<const CameraContribution*> pointers;
+  pointers.reserve(cameras.size());
+  for (size_t i = 0; i < cameras.size(); ++i) {
+    each.push_back(
+        ContributionOf(cameras[i], static_cast<int>(i), center_in_world, radius_m, noise, scene));
+  }
+  for (const CameraContribution& c : each) pointers.push_back(&c);
+  return FuseInformation(pointers, lost_probability, cameras_seeing);
 }
 
 std::optional<Mat3> PredictCovariance(const std::vector<Camera>& cameras,

@@ -156,6 +156,22 @@ std::optional<Mat3> PredictCovariance(const std::vector<Camera>& cameras,
                                       const Vec3& center_in_world, double radius_m,
                                       const NoiseModel& noise, const SceneModel& scene,
                                       double* lost_probability, int* cameras_seeing = nullptr);
+// What one camera adds to the fused information at a point: its Fisher information (zero
+// where the model expects no measurement) and the chance it detects the ball. The cameras'
+// contributions are independent of each other, so a search that keeps some cameras fixed can
+// keep theirs.
+struct CameraContribution {
+  Mat3 information = Mat3::Zero();
+  double detect_probability = 0.0;
+  bool measured = false;  // the model expects a measurement (information is set)
+};
+CameraContribution ContributionOf(const Camera& camera, int camera_index,
+                                  const Vec3& center_in_world, double radius_m,
+                                  const NoiseModel& noise, const SceneModel& scene);
+// The fused information of contributions (in the cameras' order), the chance that none
+// detects, and how many measure: PredictInformation's answer.
+std::optional<Mat3> FuseInformation(const std::vector<const CameraContribution*>& contributions,
+                                    double* lost_probability, int* cameras_seeing = nullptr);
 // Its inverse, the fused Fisher information (1/m^2) of those cameras: empty where the
 // covariance is.
 std::optional<Mat3> PredictInformation(const std::vector<Camera>& cameras,

@@ -1,11 +1,36 @@
 #include "planner/objective.h"
 
 #include <algorithm>
+#include <atomic>
 
 #include "core/check.h"
 #include "imaging/trajectory_errors.h"
 
 namespace throwcam {
+namespace {
+
+std::atomic<std::uint64_t> next_objective_id{1};
+
+bool SameCamera(const Camera& a, const Camera& b) {
+  const Intrinsics& x = a.intrinsics;
+  const Intrinsics& y = b.intrinsics;
+  return x.width_px == y.width_px && x.height_px == y.height_px && x.fx_px == y.fx_px &&
+         x.fy_px == y.fy_px && x.cx_px == y.cx_px && x.cy_px == y.cy_px && x.model == y.model &&
+         x.distortion == y.distortion && a.pose.rotation == b.pose.rotation &&
+         a.pose.translation == b.pose.translation;
+}
+
+// The contributions of the cameras an objective last saw, by their place in its camera list,
+// for every frame of its throws in order. One per thread: objectives are evaluated from
+// several at once (grid search).
+struct KeptContributions {
+  std::uint64_t objective = 0;
+  std::vector<Camera> cameras;
+  std::vector<std::vector<CameraContribution>> frames;
+};
+thread_local KeptContributions kept;
+
+}  // namespace
 
 TrajectoryObjective::TrajectoryObjective(std::vector<Trajectory> throws, double radius_m,
                                          NoiseModel noise, double lost_frame_penalty_mm,
@@ -16,6 +41,7 @@ TrajectoryObjective::TrajectoryObjective(std::vector<Trajectory> throws, double 
       scene_(std::move(scene)),
       penalty_mm_(lost_frame_penalty_mm) {
   THROWCAM_CHECK(!throws_.empty(), "the objective needs at least one throw");
+  id_ = next_objective_id.fetch_add(1);
   for (const Trajectory& t : throws_) frames_ = std::max(frames_, t.frames());
 }
 
@@ -70,18 +96,39 @@ ObjectiveValue ExpectedObjective(const std::vector<std::vector<FrameForecast>>& 
 
 std::vector<std::vector<FrameForecast>> TrajectoryObjective::Forecast(
     const std::vector<Camera>& cameras) const {
-  std::vector<std::vector<FrameForecast>> frames(throws_.size());
-  for (size_t i = 0; i < throws_.size(); ++i) {
-    frames[i].reserve(static_cast<size_t>(throws_[i].frames()));
-    for (const Vec3& x : throws_[i].position_m) {
-      FrameForecast f;
-      const auto covariance =
-          PredictCovariance(cameras, x, radius_m_, noise_, scene_, &f.lost_probability);
-      if (covariance) f.error_mm = 1000.0 * ExpectedErrorNorm(*covariance);
-      frames[i].push_back(f);
+  if (kept.objective != id_) {
+    kept.objective = id_;
+    kept.cameras.clear();
+    kept.frames.clear();
+  }
+  kept.cameras.resize(cameras.size());
+  kept.frames.resize(cameras.size());
+  for (size_t c = 0; c < cameras.size(); ++c) {
+    std::vector<CameraContribution>& frames = kept.frames[c];
+    if (!frames.empty() && SameCamera(kept.cameras[c], cameras[c])) continue;
+    kept.cameras[c] = cameras[c];
+    frames.clear();
+    for (const Trajectory& t : throws_) {
+      for (const Vec3& x : t.position_m) {
+        frames.push_back(
+            ContributionOf(cameras[c], static_cast<int>(c), x, radius_m_, noise_, scene_));
+      }
     }
   }
-  return frames;
+  std::vector<std::vector<FrameForecast>> out(throws_.size());
+  std::vector<const CameraContribution*> at(cameras.size());
+  size_t frame = 0;
+  for (size_t i = 0; i < throws_.size(); ++i) {
+    out[i].reserve(static_cast<size_t>(throws_[i].frames()));
+    for (size_t k = 0; k < throws_[i].position_m.size(); ++k, ++frame) {
+      for (size_t c = 0; c < cameras.size(); ++c) at[c] = &kept.frames[c][frame];
+      FrameForecast f;
+      const std::optional<Mat3> information = FuseInformation(at, &f.lost_probability);
+      if (information) f.error_mm = 1000.0 * ExpectedErrorNorm(information->inverse());
+      out[i].push_back(f);
+    }
+  }
+  return out;
 }
 
 ObjectiveValue TrajectoryObjective::Evaluate(const std::vector<Camera>& cameras) const {

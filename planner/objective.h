@@ -5,6 +5,8 @@
 // (PlannerOptions::lost_frame_penalty_mm), so that seeing the ball always beats not seeing it.
 #pragma once
 
+#include <cstdint>
+
 #include <array>
 #include <optional>
 #include <vector>
@@ -56,7 +58,10 @@ class TrajectoryObjective : public Objective {
                       double lost_frame_penalty_mm, SceneModel scene = {});
 
   ObjectiveValue Evaluate(const std::vector<Camera>& cameras) const override;
-  // Every frame of every throw, forecast.
+  // Every frame of every throw, forecast. Each camera's contributions to every frame are kept
+  // (per thread) for the camera last seen in its place in `cameras`: a search that holds some
+  // cameras fixed (greedy's earlier ones) pays for the moving ones only. The same answer to
+  // the last bit as computing them afresh.
   std::vector<std::vector<FrameForecast>> Forecast(const std::vector<Camera>& cameras) const;
   int frames() const override { return frames_; }
   const std::vector<Trajectory>& throws() const override { return throws_; }
@@ -68,6 +73,7 @@ class TrajectoryObjective : public Objective {
   SceneModel scene_;
   double penalty_mm_;
   int frames_ = 0;
+  std::uint64_t id_ = 0;  // tells this objective's kept contributions from another's
 };
 
 }  // namespace throwcam
