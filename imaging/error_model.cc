@@ -304,39 +304,25 @@ CameraContribution ContributionOf(const Camera& camera, int camera_index,
   return out;
 }
 
-std::optional<Mat3> FuseInformation(const std::vector<const CameraContribution*>& contributions,
-                                    double* lost_probability, int* cameras_seeing) {
-  Mat3 information = Mat3::Zero();
-  int seeing = 0;
-  double lost = 1.0;
-  for (const CameraContribution* c : contributions) {
-    lost *= 1.0 - c->detect_probability;
-    if (!c->measured) continue;
-    information += c->information;
-    ++seeing;
-  }
-  if (cameras_seeing) *cameras_seeing = seeing;
-  if (lost_probability) *lost_probability = seeing == 0 ? 1.0 : lost;
-  if (seeing == 0) return std::nullopt;
-  Eigen::SelfAdjointEigenSolver<Mat3> eig(information);
+std::optional<Mat3> FusedInformation::Result(double* lost_probability, int* cameras_seeing) const {
+  if (cameras_seeing) *cameras_seeing = seeing_;
+  if (lost_probability) *lost_probability = seeing_ == 0 ? 1.0 : lost_;
+  if (seeing_ == 0) return std::nullopt;
+  Eigen::SelfAdjointEigenSolver<Mat3> eig(information_);
   if (eig.eigenvalues()[0] <= 1e-12 * eig.eigenvalues()[2]) return std::nullopt;
-  return information;
+  return information_;
 }
 
 std::optional<Mat3> PredictInformation(const std::vector<Camera>& cameras,
                                        const Vec3& center_in_world, double radius_m,
                                        const NoiseModel& noise, const SceneModel& scene,
                                        double* lost_probability, int* cameras_seeing) {
-  std::vector<CameraContribution> each;
-  each.reserve(cameras.size());
-  std::vector<const CameraContribution*> pointers;
-  pointers.reserve(cameras.size());
+  FusedInformation fused;
   for (size_t i = 0; i < cameras.size(); ++i) {
-    each.push_back(
+    fused.Add(
         ContributionOf(cameras[i], static_cast<int>(i), center_in_world, radius_m, noise, scene));
   }
-  for (const CameraContribution& c : each) pointers.push_back(&c);
-  return FuseInformation(pointers, lost_probability, cameras_seeing);
+  return fused.Result(lost_probability, cameras_seeing);
 }
 
 std::optional<Mat3> PredictCovariance(const std::vector<Camera>& cameras,

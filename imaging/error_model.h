@@ -33,7 +33,7 @@ struct NoiseModel {
   // The detector's mean radius error, removed from every image-pipeline measurement.
   std::vector<double> bias_radius_px = {0.00013,  0.00003, 0.00007, -0.00001, -0.00001,
                                         -0.00006, 0.00001, 0.00002, 0.00017,  0.00066};
-  double min_radius_px = 1.5;     // smaller balls are not detected
+  double min_radius_px = 1.5;  // smaller balls are not detected
   // Larger ones are not either: the detector searches radii up to its max_radius_px, which the
   // study loader copies here (not a field of its own).
   double max_radius_px = 200.0;
@@ -122,12 +122,12 @@ struct SceneModel {
 
 // How one camera sees the ball at X, as the model predicts the image pipeline would.
 struct ViewAssessment {
-  bool in_view = false;         // wholly in the image, clear of its border, large enough
-  bool hidden = false;          // the plant hides the ball, or part of its outline
-  double contrast_dn = 0.0;     // effective contrast over the plant behind the outline
-  double distinct_share = 1.0;  // of the outline that can be told from the plant behind it
+  bool in_view = false;           // wholly in the image, clear of its border, large enough
+  bool hidden = false;            // the plant hides the ball, or part of its outline
+  double contrast_dn = 0.0;       // effective contrast over the plant behind the outline
+  double distinct_share = 1.0;    // of the outline that can be told from the plant behind it
   double brightness_share = 0.0;  // of that, by brightness alone (ball and plant parallel)
-  bool changes = true;          // the plant behind its centre differs enough to make a blob
+  bool changes = true;            // the plant behind its centre differs enough to make a blob
   double detect_probability = 0.0;
   std::optional<Measurement> measurement;  // with sigma; when detect_probability >= 0.5
 };
@@ -168,10 +168,23 @@ struct CameraContribution {
 CameraContribution ContributionOf(const Camera& camera, int camera_index,
                                   const Vec3& center_in_world, double radius_m,
                                   const NoiseModel& noise, const SceneModel& scene);
-// The fused information of contributions (in the cameras' order), the chance that none
+// The fused information of contributions added in the cameras' order, the chance that none
 // detects, and how many measure: PredictInformation's answer.
-std::optional<Mat3> FuseInformation(const std::vector<const CameraContribution*>& contributions,
-                                    double* lost_probability, int* cameras_seeing = nullptr);
+class FusedInformation {
+ public:
+  void Add(const CameraContribution& c) {
+    lost_ *= 1.0 - c.detect_probability;
+    if (!c.measured) return;
+    information_ += c.information;
+    ++seeing_;
+  }
+  std::optional<Mat3> Result(double* lost_probability, int* cameras_seeing = nullptr) const;
+
+ private:
+  Mat3 information_ = Mat3::Zero();
+  int seeing_ = 0;
+  double lost_ = 1.0;
+};
 // Its inverse, the fused Fisher information (1/m^2) of those cameras: empty where the
 // covariance is.
 std::optional<Mat3> PredictInformation(const std::vector<Camera>& cameras,

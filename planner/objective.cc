@@ -116,14 +116,14 @@ std::vector<std::vector<FrameForecast>> TrajectoryObjective::Forecast(
     }
   }
   std::vector<std::vector<FrameForecast>> out(throws_.size());
-  std::vector<const CameraContribution*> at(cameras.size());
   size_t frame = 0;
   for (size_t i = 0; i < throws_.size(); ++i) {
     out[i].reserve(static_cast<size_t>(throws_[i].frames()));
     for (size_t k = 0; k < throws_[i].position_m.size(); ++k, ++frame) {
-      for (size_t c = 0; c < cameras.size(); ++c) at[c] = &kept.frames[c][frame];
+      FusedInformation fused;
+      for (size_t c = 0; c < cameras.size(); ++c) fused.Add(kept.frames[c][frame]);
       FrameForecast f;
-      const std::optional<Mat3> information = FuseInformation(at, &f.lost_probability);
+      const std::optional<Mat3> information = fused.Result(&f.lost_probability);
       if (information) f.error_mm = 1000.0 * ExpectedErrorNorm(information->inverse());
       out[i].push_back(f);
     }
