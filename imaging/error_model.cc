@@ -128,14 +128,20 @@ std::optional<Measurement> AnalyticMeasurement(const Camera& camera, int camera_
   if (image.visibility != Visibility::kInImage) return std::nullopt;
   // The detector sees a ball whose outline comes within a pixel of the border as touching it
   // (its anti-aliased edge reaches the last pixel) and drops it: so does the model.
-  const Vec4& b = image.bounds_px;
-  const double margin = noise.border_margin_px;
-  if (b[0] < margin || b[1] < margin || b[2] > camera.intrinsics.width_px - 1 - margin ||
-      b[3] > camera.intrinsics.height_px - 1 - margin) {
-    return std::nullopt;
-  }
   const auto predicted = PredictSphere(camera, center_in_world, radius_m);
   if (!predicted) return std::nullopt;
+  MountShift shift;
+  if (noise.mount_position_m > 0 || noise.mount_angle_rad > 0) {
+    shift = MountingShift(camera, center_in_world, radius_m, noise.mount_position_m,
+                          noise.mount_angle_rad);
+  }
+  const Vec4& b = image.bounds_px;
+  const double margin_u = noise.border_margin_px + shift.u_px + shift.radius_px;
+  const double margin_v = noise.border_margin_px + shift.v_px + shift.radius_px;
+  if (b[0] < margin_u || b[1] < margin_v || b[2] > camera.intrinsics.width_px - 1 - margin_u ||
+      b[3] > camera.intrinsics.height_px - 1 - margin_v) {
+    return std::nullopt;
+  }
   Measurement ideal;
   ideal.camera = camera_index;
   ideal.visible = true;
@@ -144,13 +150,45 @@ std::optional<Measurement> AnalyticMeasurement(const Camera& camera, int camera_
   // The detector sees, and its noise table is indexed by, the radius in the image: through a
   // fisheye 55 degrees off its axis that is less than half the ideal pinhole's.
   Measurement m = FromIdealPixels(camera, ideal);
-  if (m.radius_px < noise.min_radius_px || m.radius_px > noise.max_radius_px) return std::nullopt;
+  // The radius limits with the mounting's growth, in the same proportion through the lens.
+  const double grow = 1.0 + shift.radius_px / predicted->radius_px;
+  const double shrink = std::max(0.0, 1.0 - shift.radius_px / predicted->radius_px);
+  if (m.radius_px * shrink < noise.min_radius_px || m.radius_px * grow > noise.max_radius_px) {
+    return std::nullopt;
+  }
   const double off_axis = OffAxisDeg(camera, center_in_world);
   if (off_axis > noise.max_off_axis_deg) return std::nullopt;
   const double factor = noise.OffAxisFactor(off_axis);
   m.sigma_center_px = factor * noise.SigmaCenterPx(m.radius_px);
   m.sigma_radius_px = factor * noise.SigmaRadiusPx(m.radius_px);
   return m;
+}
+
+MountShift MountingShift(const Camera& camera, const Vec3& center_in_world, double radius_m,
+                         double position_m, double angle_rad) {
+  MountShift out;
+  Mat3 jacobian;  // d(u, v, r) / d(X in world) = d(u, v, r) / dC R
+  if (!PredictSphere(camera, center_in_world, radius_m, &jacobian)) return out;
+  const Vec3 c = camera.pose.CamFromWorld(center_in_world);
+  const auto add = [&](const Vec3& dh) {
+    out.u_px += std::abs(dh.x());
+    out.v_px += std::abs(dh.y());
+    out.radius_px += std::abs(dh.z());
+  };
+  const Mat3 d_dc = jacobian * camera.pose.rotation.transpose();
+  for (int k = 0; k < 3; ++k) {
+    // The centre moved by p along world axis k: C moves by -p R e_k, as the ball by +p e_k.
+    if (position_m > 0) add(position_m * jacobian.col(k));
+    // Turned by a about its own axis k (cam' = turn^T cam, turn ~ I + [w]x): dC = -w x C.
+    if (angle_rad > 0) add(d_dc * (-angle_rad * Vec3::Unit(k).cross(c)));
+  }
+  // Second order, and the outline's extent growing a little faster than its equivalent radius
+  // off the axis: measured within 7 % at 0.2 m (error_model_test), held at 10 %.
+  constexpr double kSlack = 1.1;
+  out.u_px *= kSlack;
+  out.v_px *= kSlack;
+  out.radius_px *= kSlack;
+  return out;
 }
 
 namespace {

@@ -62,6 +62,12 @@ struct NoiseModel {
   std::vector<double> off_axis_deg;
   std::vector<double> off_axis_factor;
   double max_off_axis_deg = 90.0;
+  // Planning only (not a field: the planner copies planner.pose_tolerance here): a view counts
+  // only if it keeps the margins and the radius limits with the camera mounted anywhere within
+  // this tolerance (its centre within mount_position_m along each world axis, its orientation
+  // within mount_angle_rad about each of its axes), to first order in the pinhole's projection.
+  double mount_position_m = 0.0;
+  double mount_angle_rad = 0.0;
 
   double SigmaCenterPx(double r_px) const;
   // The factor on sigma at an angle off the optical axis (1 without a calibrated row there).
@@ -140,10 +146,24 @@ ViewAssessment AssessView(const Camera& camera, int camera_index, const Vec3& ce
 
 // What one camera sees of the ball, as the analytic sensor models it: visible only when the
 // whole outline is on the sensor, border_margin_px clear of its edge, and large enough to
-// detect (the image pipeline drops detections cut by the border too).
+// detect (the image pipeline drops detections cut by the border too). With a mounting
+// tolerance in `noise`, the margins and radius limits hold for every mounting within it.
 std::optional<Measurement> AnalyticMeasurement(const Camera& camera, int camera_index,
                                                const Vec3& center_in_world, double radius_m,
                                                const NoiseModel& noise);
+
+// How far the ball's image can move (centre, per image axis) and grow or shrink (radius), in
+// ideal pixels, with the camera mounted anywhere within a tolerance (its centre within
+// position_m along each world axis, turned within angle_rad about each of its axes): the
+// linear worst case over that box, from the sphere model's Jacobian at the nominal pose, with
+// an allowance for second order.
+struct MountShift {
+  double u_px = 0.0;
+  double v_px = 0.0;
+  double radius_px = 0.0;
+};
+MountShift MountingShift(const Camera& camera, const Vec3& center_in_world, double radius_m,
+                         double position_m, double angle_rad);
 
 // Covariance (m^2) of the fused reconstruction at X; empty when fewer cameras see the ball
 // than make it observable. `cameras_seeing` receives how many saw it.

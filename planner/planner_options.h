@@ -122,7 +122,7 @@ struct PlannerOptions {
   int objective_throws = 10;              // throws the objective averages over (the first ones)
   double view_margin_px = 8.0;            // a plan keeps the ball this far inside the image
   std::vector<Mount> mounts;              // if any, cameras go on these instead of the box
-  PoseTolerance pose_tolerance;           // plans are checked, and chosen, within it
+  PoseTolerance pose_tolerance;           // views count only where they hold within it
   PlanObjective objective = PlanObjective::kTrajectory;
   int decision_frame = 8;                 // frames observed when the robot commits (catch)
 
@@ -152,8 +152,9 @@ struct PlannerOptions {
             "frames observed when the robot must commit to a catch point (objective: catch; "
             "and the catch-point error every validation reports)");
     a.Field("pose_tolerance", pose_tolerance, Spec(),
-            "how accurately cameras can be mounted: every plan reports its worst case within "
-            "it, and the search prefers plans that stay good under it");
+            "how accurately cameras can be mounted: a frame counts as seen by a camera only "
+            "if it stays seen, with the view margin, mounted anywhere within it; every plan "
+            "reports its worst case within it");
     a.Field("mounts", mounts, Spec(),
             "walls, ceilings and poles cameras may be mounted on; when given, plans and "
             "check-model place cameras on them instead of in the search box");

@@ -299,7 +299,9 @@ void PreferTolerant(const Problem& problem, const PoseSearchOptions& options,
     }
     std::vector<Camera> all = problem.fixed();
     for (const PlannedCamera& p : r.cameras) all.push_back(p.camera);
-    r.worst_mm = CheckMountingTolerance(problem.objective(), all, tolerance, options.seed, 16,
+    const Objective& judge =
+        options.tolerance_objective ? *options.tolerance_objective : problem.objective();
+    r.worst_mm = CheckMountingTolerance(judge, all, tolerance, options.seed, 16,
                                         problem.fixed().size())
                      .worst.total_mm;
     if (!chosen || r.worst_mm < chosen->worst_mm) chosen = &r;

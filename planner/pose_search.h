@@ -61,8 +61,11 @@ struct PoseSearchOptions {
   // the line of the flight, behind the launch and beyond the catch: the views that see a whole
   // throw lie along it). Used for cameras in the search box; ignored on mounts.
   std::vector<Vec3> start_positions_m;
-  // Of the polishes near the best, the search keeps the one that holds best within this.
+  // Of the polishes near the best, the search keeps the one that holds best within this,
+  // judged by tolerance_objective (empty: the search's own). An objective that already holds
+  // its views within the tolerance needs the nominal one here, or it counts the tolerance twice.
   PoseTolerance tolerance;
+  const Objective* tolerance_objective = nullptr;
 };
 
 struct PlannedCamera {

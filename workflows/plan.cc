@@ -103,8 +103,13 @@ void Search(const Study& study, const PlanOptions& options, PlanResult& plan) {
   search.start_positions_m = FlightLineStarts(nominal);
   search.sensor = study.sensor;
   search.tolerance = study.planner.pose_tolerance;
+  // The search's objective holds every view within the pose tolerance; the plan is judged
+  // mounted off by it on the nominal objective (the views as placed).
   const std::unique_ptr<Objective> objective = MakeObjective(study);
+  const std::unique_ptr<Objective> nominal_objective = MakeObjective(AtNominalMounting(study));
+  search.tolerance_objective = nominal_objective.get();
   plan.search = SearchPoses(*objective, MakeConstraints(study), search);
+  search.tolerance_objective = nullptr;  // kept in the result; the objective goes
   if (!plan.search.feasible) {
     throw InputError(study.Where("planner"),
                      "no feasible placement found: every pose tried breaks the search box, a "
@@ -122,8 +127,8 @@ void Search(const Study& study, const PlanOptions& options, PlanResult& plan) {
   }
   std::vector<Camera> planned;
   for (const PlannedCamera& p : plan.search.cameras) planned.push_back(p.camera);
-  plan.tolerance = CheckMountingTolerance(*objective, planned, study.planner.pose_tolerance,
-                                          search.seed);
+  plan.tolerance = CheckMountingTolerance(*nominal_objective, planned,
+                                          study.planner.pose_tolerance, search.seed);
 }
 
 // Whether round a held better than b: fewer lost frames, then measured/predicted nearer 1.

@@ -33,6 +33,8 @@ NoiseModel PlanningNoise(const Study& study) {
   // And only a ball kKeepUnderMaxRadius of the detector's largest radius counts: at the limit,
   // a radius measured a little large is dropped.
   noise.max_radius_px *= kKeepUnderMaxRadius;
+  noise.mount_position_m = study.planner.pose_tolerance.position_m;
+  noise.mount_angle_rad = DegToRad(study.planner.pose_tolerance.angle_deg);
   return noise;
 }
 
@@ -56,6 +58,13 @@ std::unique_ptr<Objective> MakeObjective(const Study& study) {
     return std::make_unique<CatchObjective>(MakeCatchObjective(study, ObjectiveThrows(study)));
   }
   return std::make_unique<TrajectoryObjective>(MakeTrajectoryObjective(study));
+}
+
+Study AtNominalMounting(const Study& study) {
+  Study out = study;
+  out.planner.pose_tolerance.position_m = 0.0;
+  out.planner.pose_tolerance.angle_deg = 0.0;
+  return out;
 }
 
 PlanningConstraints MakeConstraints(const Study& study) {

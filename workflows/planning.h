@@ -18,7 +18,9 @@ namespace throwcam {
 std::vector<Trajectory> ObjectiveThrows(const Study& study);
 int ObjectiveThrowCount(const Study& study);
 // The analytic objective over them; a frame counts as seen only planner.view_margin_px inside
-// the image, and with the ball under 90 % of the detector's largest radius.
+// the image, and with the ball under 90 % of the detector's largest radius, with the camera
+// mounted anywhere within planner.pose_tolerance (first order in the pose: see
+// MountingShift). A plan that keeps them does not lose a frame when mounted a little off.
 TrajectoryObjective MakeTrajectoryObjective(const Study& study);
 // The catch point's at planner.decision_frame over `throws` (the objective's, by default); with
 // `planning` the frames count as above, without it as the image pipeline sees them (what a
@@ -28,5 +30,8 @@ CatchObjective MakeCatchObjective(const Study& study, std::vector<Trajectory> th
 // The study's planner.objective: one of the two.
 std::unique_ptr<Objective> MakeObjective(const Study& study);
 PlanningConstraints MakeConstraints(const Study& study);
+// The study with no pose tolerance: objectives of the cameras as placed, which the mounting
+// check moves them from (holding the tolerance there too would count it twice).
+Study AtNominalMounting(const Study& study);
 
 }  // namespace throwcam

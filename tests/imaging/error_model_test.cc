@@ -2,12 +2,17 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include "core/check.h"
+#include "core/random.h"
 #include "imaging/image_pipeline.h"
 #include "imaging/reconstruction.h"
 #include "imaging/sphere_model.h"
+#include "imaging/sphere_projection.h"
 #include "tests/imaging/fisheye_camera.h"
 
 namespace throwcam {
@@ -158,6 +163,58 @@ TEST(NoiseModel, InterpolatesLogLogAndHoldsBeyondTheTable) {
   m.radius_px = {2, 8};
   m.bias_radius_px = {0.0};
   EXPECT_THROW(m.Validate(), Error);
+}
+
+// The ball's image with the camera mounted at every corner of a tolerance box (its centre off
+// by +-p along each world axis, turned by +-a about each of its axes) stays within the linear
+// worst case MountingShift gives: its bounds (centre and radius), and its radius.
+TEST(ErrorModel, MountingShiftBoundsTheImageAtEveryCornerOfTheTolerance) {
+  Rng rng(7, 3);
+  const double p = 0.01, a = DegToRad(0.5);
+  double worst_ratio = 0.0;
+  int checked = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    Camera camera;
+    camera.intrinsics = Intrinsics::Ideal(SensorOptions{});
+    const Vec3 position(rng.Uniform(-1.5, 1.5), rng.Uniform(-0.5, 3.5), rng.Uniform(-0.5, 1.5));
+    const Vec3 target(rng.Uniform(-0.5, 0.5), rng.Uniform(0, 3), rng.Uniform(0, 0.5));
+    if ((target - position).norm() < 0.3) continue;
+    camera.pose = CameraPose::LookAt(position, target, rng.Symmetric(0.5));
+    // A ball somewhere in the image, 0.15-3 m away.
+    const Vec3 ray = camera.pose.WorldFromCam(
+                         Vec3(rng.Symmetric(0.3), rng.Symmetric(0.2), 1.0).normalized()) -
+                     camera.pose.Center();
+    const Vec3 ball = camera.pose.Center() + rng.Uniform(0.15, 3.0) * ray.normalized();
+    const double radius_m = 0.0322;
+    const SphereImage nominal = ProjectSphere(camera, ball, radius_m);
+    const auto sphere = PredictSphere(camera, ball, radius_m);
+    if (nominal.visibility != Visibility::kInImage || !sphere) continue;
+    const MountShift shift = MountingShift(camera, ball, radius_m, p, a);
+    for (int corner = 0; corner < 64; ++corner) {
+      const auto sign = [&](int bit) { return (corner >> bit) & 1 ? 1.0 : -1.0; };
+      const Vec3 center = camera.pose.Center() + p * Vec3(sign(0), sign(1), sign(2));
+      const Mat3 turn = (Eigen::AngleAxisd(sign(3) * a, Vec3::UnitX()) *
+                         Eigen::AngleAxisd(sign(4) * a, Vec3::UnitY()) *
+                         Eigen::AngleAxisd(sign(5) * a, Vec3::UnitZ()))
+                            .toRotationMatrix();
+      Camera mounted = camera;
+      mounted.pose.rotation = turn.transpose() * camera.pose.rotation;
+      mounted.pose.translation = -mounted.pose.rotation * center;
+      const SphereImage moved = ProjectSphere(mounted, ball, radius_m);
+      const auto moved_sphere = PredictSphere(mounted, ball, radius_m);
+      ASSERT_TRUE(moved_sphere);
+      const double du = shift.u_px + shift.radius_px, dv = shift.v_px + shift.radius_px;
+      const Vec4 d = (moved.bounds_px - nominal.bounds_px).cwiseAbs();
+      const double rb = std::max({d[0] / du, d[2] / du, d[1] / dv, d[3] / dv});
+      const double rr = std::abs(moved_sphere->radius_px - sphere->radius_px) / shift.radius_px;
+      worst_ratio = std::max({worst_ratio, rb, rr});
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 5000);
+  // It holds at every corner, and it is not a loose bound.
+  EXPECT_LE(worst_ratio, 1.0) << worst_ratio;
+  EXPECT_GT(worst_ratio, 0.85) << worst_ratio;
 }
 
 }  // namespace

@@ -43,15 +43,44 @@ TEST(Plan, ValidationPredictsWhatTheObjectiveGivesOnTheSameFreshThrows) {
   EXPECT_NEAR(plan.search.total_error_mm, MakeObjective(study)->Evaluate(cameras).total_mm, 1e-9);
 }
 
-// The plant study with seed 10: its one-camera plan loses frames on 40 fresh throws (the view
-// only just works); the second round, its margin doubled, validates on 40 throws that the first
-// did not see. With one round the plan is the first, reported as not validated.
+// The search holds every view within planner.pose_tolerance: the paper scene's one-camera
+// plan (its views a needle of the search box) mounted anywhere within it loses no frame and
+// stays within 1.5 times its nominal error. Searched on the nominal objective, the same plan
+// rests on views a mounting 10 mm or 0.5 degrees off loses.
+TEST(Plan, APlanHoldsWithinTheMountingTolerance) {
+  const Study study = PaperScene(12);
+  PlanOptions options;
+  options.validate_throws = 0;
+  const PlanResult plan = PlanCameras(study, options);
+  EXPECT_GT(plan.tolerance.mountings, 12);
+  EXPECT_EQ(plan.tolerance.nominal.lost_frames, 0.0);
+  EXPECT_EQ(plan.tolerance.worst.lost_frames, 0.0);
+  EXPECT_LE(plan.tolerance.worst.total_mm, 1.5 * plan.tolerance.nominal.total_mm);
+  // The nominal view is what the search's objective gives where no view is at risk.
+  EXPECT_NEAR(plan.tolerance.nominal.total_mm, plan.search.total_error_mm, 1e-9);
+
+  const PlanResult fragile = PlanCameras(AtNominalMounting(study), options);
+  std::vector<Camera> cameras;
+  for (const PlannedCamera& p : fragile.search.cameras) cameras.push_back(p.camera);
+  const ToleranceCheck mounted =
+      CheckMountingTolerance(*MakeObjective(AtNominalMounting(study)), cameras,
+                             study.planner.pose_tolerance, 1);
+  EXPECT_LT(mounted.nominal.total_mm, plan.tolerance.nominal.total_mm);
+  EXPECT_GE(mounted.worst.lost_frames, 1.0);
+}
+
+// The plant study with seed 10 and no mounting tolerance held by the search: its one-camera
+// plan loses frames on 40 fresh throws (the view only just works); the second round, its
+// margin doubled, validates on 40 throws that the first did not see. With one round the plan
+// is the first, reported as not validated.
 TEST(Plan, APlanThatLosesAFrameIsSearchedAgainOnFreshThrows) {
   std::ifstream in(std::string(THROWCAM_SOURCE_DIR) + "/studies/plant/cell.yaml");
   std::stringstream text;
   text << in.rdbuf();
   std::string yaml = text.str();
   yaml.replace(yaml.find("seed: 7"), 7, "seed: 10");
+  yaml.replace(yaml.find("  objective_throws: 12"), 22,
+               "  objective_throws: 12\n  pose_tolerance: {position_m: 0, angle_deg: 0}");
   yaml.replace(yaml.find("plant_file: cell-plant.yaml"), 27,
                "plant_file: " + std::string(THROWCAM_SOURCE_DIR) + "/studies/plant/cell-plant.yaml");
   const Study study = LoadStudyFromString(yaml, "cell.yaml").study;
