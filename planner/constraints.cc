@@ -21,6 +21,8 @@ const char* ToString(Feasibility f) {
       return "too_close_to_catch";
     case Feasibility::kSeesTooLittle:
       return "sees_too_little";
+    case Feasibility::kTooCloseToPlant:
+      return "too_close_to_plant";
   }
   return "unknown";
 }
@@ -38,8 +40,11 @@ Vec3 PositionFromParameters(const std::vector<Mount>& mounts, const Vec3& box_mi
 }
 
 PlanningConstraints::PlanningConstraints(PlannerOptions options, Trajectory nominal,
-                                         double radius_m)
-    : options_(std::move(options)), nominal_(std::move(nominal)), radius_m_(radius_m) {}
+                                         double radius_m, std::shared_ptr<const World> world)
+    : options_(std::move(options)),
+      nominal_(std::move(nominal)),
+      radius_m_(radius_m),
+      world_(std::move(world)) {}
 
 double PlanningConstraints::FlightDistanceM(const Vec3& p) const {
   std::vector<Vec3> path = nominal_.position_m;
@@ -62,8 +67,24 @@ Feasibility PlanningConstraints::CheckPosition(const Vec3& p) const {
       (p.array() > options_.box_max_m.array() + eps).any())) {
     return Feasibility::kOutsideBox;
   }
+  // The whole box of the mounting tolerance outside every keep-out.
+  const double tol = options_.pose_tolerance.position_m;
   for (const KeepOutBox& box : options_.keep_out) {
-    if (box.Contains(p)) return Feasibility::kInKeepOut;
+    if ((p.array() >= box.min_m.array() - tol).all() &&
+        (p.array() <= box.max_m.array() + tol).all()) {
+      return Feasibility::kInKeepOut;
+    }
+  }
+  // And clear of the plant's solids (a camera in the search box; a mount is on a surface by
+  // design): no surface along the 6 axes and 8 diagonals of that box, from its centre to its
+  // faces and corners.
+  if (world_ && tol > 0 && options_.mounts.empty()) {
+    for (int dir = 0; dir < 26; ++dir) {
+      const Vec3 d(dir % 3 - 1.0, (dir / 3) % 3 - 1.0, dir / 9 - 1.0);
+      const int axes = static_cast<int>(d.cwiseAbs().sum());
+      if (axes == 0 || axes == 2) continue;  // the centre; the edges' midpoints
+      if (world_->Occluded(p, d.normalized(), tol * d.norm())) return Feasibility::kTooCloseToPlant;
+    }
   }
   if (FlightDistanceM(p) < options_.flight_clearance_m) return Feasibility::kTooCloseToFlight;
   if (nominal_.catch_event &&

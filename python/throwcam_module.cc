@@ -337,6 +337,14 @@ py::dict PyPlan(const PyStudy& s, int cameras, const py::object& aim, const std:
     d["validation"] = vd;
   }
   d["validated"] = plan.validated;
+  py::dict tolerance;
+  tolerance["position_m"] = s.study().planner.pose_tolerance.position_m;
+  tolerance["angle_deg"] = s.study().planner.pose_tolerance.angle_deg;
+  tolerance["mountings"] = plan.tolerance.mountings;
+  tolerance["nominal_total_error_mm"] = plan.tolerance.nominal.total_mm;
+  tolerance["worst_total_error_mm"] = plan.tolerance.worst.total_mm;
+  tolerance["worst_lost_frames"] = plan.tolerance.worst.lost_frames;
+  d["mounting_tolerance"] = tolerance;
   py::list rounds_list;
   for (const PlanRound& r : plan.rounds) {
     py::dict rd;

@@ -39,7 +39,7 @@ std::string ValueFields(const GridRecord& r) {
 std::optional<Feasibility> ParseFeasibility(const std::string& text) {
   for (Feasibility f : {Feasibility::kOk, Feasibility::kOutsideBox, Feasibility::kInKeepOut,
                         Feasibility::kTooCloseToFlight, Feasibility::kTooCloseToCatch,
-                        Feasibility::kSeesTooLittle}) {
+                        Feasibility::kSeesTooLittle, Feasibility::kTooCloseToPlant}) {
     if (text == ToString(f)) return f;
   }
   return std::nullopt;

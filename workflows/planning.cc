@@ -68,7 +68,8 @@ Study AtNominalMounting(const Study& study) {
 }
 
 PlanningConstraints MakeConstraints(const Study& study) {
-  return PlanningConstraints(study.planner, NominalFlight(study, 10), study.object.radius_m);
+  return PlanningConstraints(study.planner, NominalFlight(study, 10), study.object.radius_m,
+                             study.world);
 }
 
 }  // namespace throwcam

@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Do plans hold whatever the seed? For each study and seed, plan (1 camera; 3 cameras, joint
-and greedy) on the analytic model, then watch fresh throws through the image pipeline and ask:
-was every frame the pipeline lost predicted lost or at risk by the model, and where no frame
-was lost, is the measured error what the model predicted?
+and greedy) as `throwcam plan` does, with its validation rounds (20 fresh throws each, up to 3
+searches), then watch fresh throws no round saw through the image pipeline and ask: was every
+frame the pipeline lost predicted lost or at risk by the model, and where no frame was lost, is
+the measured error what the model predicted? Each plan's worst case mounted within the study's
+planner.pose_tolerance is recorded beside it.
 
     PYTHONPATH=build/release/python /usr/bin/python3 python/analysis/plan_seeds.py \
         studies/plant/cell.yaml studies/paper/scene.yaml --seeds 1-10 --out results/plan-seeds
@@ -47,8 +49,10 @@ def run_plan(base, seed, k, strategy, args):
     d = copy.deepcopy(base)
     d["seed"] = seed
     plan = throwcam.plan(throwcam.load_study(d), cameras=k, strategy=strategy,
-                         validate_throws=0, threads=args.threads)
-    first = d["planner"]["objective_throws"]
+                         validate_throws=args.round_throws, rounds=args.rounds,
+                         threads=args.threads)
+    # After the objective's throws and every round's validation throws.
+    first = d["planner"]["objective_throws"] + args.rounds * args.round_throws
     study = fresh_views(base, seed, plan["cameras"], first, args.throws)
     image = throwcam.observe(study, sensor="image", first_throw=first, throws=args.throws,
                              threads=args.threads)
@@ -80,6 +84,10 @@ def run_plan(base, seed, k, strategy, args):
         "at_risk": int((lost & at_risk).sum()), "unpredicted": int(unpredicted.sum()),
         "expected_lost": float(np.sum(np.where(np.isnan(model["predicted_error_mm"]), 1.0, p))),
         "error_ratio": ratio, "ratio_lo95": ratio_lo, "ratio_hi95": ratio_hi,
+        "rounds": len(plan["rounds"]), "validated": int(plan["validated"]),
+        "mounted_nominal_mm": plan["mounting_tolerance"]["nominal_total_error_mm"],
+        "mounted_worst_mm": plan["mounting_tolerance"]["worst_total_error_mm"],
+        "mounted_worst_lost": plan["mounting_tolerance"]["worst_lost_frames"],
         "poses": " ".join("(%.3f %.3f %.3f)" % tuple(c["position_m"]) for c in plan["cameras"]),
     }
     frames = [{"study": base["name"], "seed": seed, "cameras": k, "strategy": strategy,
@@ -97,6 +105,9 @@ def main():
     ap.add_argument("--throws", type=int, default=20, help="fresh throws per plan")
     ap.add_argument("--risk", type=float, default=0.02,
                     help="lost probability from which a frame counts as at risk")
+    ap.add_argument("--rounds", type=int, default=3, help="searches at most (throwcam plan's)")
+    ap.add_argument("--round-throws", type=int, default=20,
+                    help="fresh throws each round validates on")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--out", required=True)
     args = ap.parse_args()
@@ -108,11 +119,14 @@ def main():
                 row, lost = run_plan(base, seed, k, strategy, args)
                 rows.append(row)
                 frames += lost
-                print("%s seed %d, %d %s: planned %.2f mm, measured %.2f mm, lost %d "
-                      "(unpredicted %d), error ratio %.2f (95%%: %.2f-%.2f)" % (
-                          row["study"], seed, k, strategy, row["planned_mm"],
+                print("%s seed %d, %d %s: planned %.2f mm in %d round(s)%s, measured %.2f mm, "
+                      "lost %d (unpredicted %d), error ratio %.2f (95%%: %.2f-%.2f), mounted "
+                      "worst %.2f mm" % (
+                          row["study"], seed, k, strategy, row["planned_mm"], row["rounds"],
+                          "" if row["validated"] else " (not validated)",
                           row["measured_total_mm"], row["lost"], row["unpredicted"],
-                          row["error_ratio"], row["ratio_lo95"], row["ratio_hi95"]), flush=True)
+                          row["error_ratio"], row["ratio_lo95"], row["ratio_hi95"],
+                          row["mounted_worst_mm"]), flush=True)
     os.makedirs(args.out, exist_ok=True)
     for name, table in (("plans.csv", rows), ("frames.csv", frames)):
         with open(os.path.join(args.out, name + ".tmp"), "w", newline="") as f:
@@ -133,8 +147,13 @@ def main():
             bad += unpred + sum(1 for x in ratios if not 0.8 <= x <= 1.25)
             text = ("%.2f (%.2f-%.2f)" % (statistics.median(ratios), min(ratios), max(ratios))
                     if ratios else "-")
-            print("%s, %d %s: %d (%d), %s over %d seeds" % (
-                name, k, strategy, sum(r["lost"] for r in sel), unpred, text, len(sel)))
+            worst = [r["mounted_worst_mm"] / r["mounted_nominal_mm"] for r in sel]
+            rounds = [r["rounds"] for r in sel]
+            print("%s, %d %s: %d (%d), %s over %d seeds; rounds %d-%d, %d not validated; "
+                  "mounted worst / nominal %.2f (%.2f-%.2f)" % (
+                      name, k, strategy, sum(r["lost"] for r in sel), unpred, text, len(sel),
+                      min(rounds), max(rounds), sum(1 for r in sel if not r["validated"]),
+                      statistics.median(worst), min(worst), max(worst)))
     return 1 if bad else 0
 
 

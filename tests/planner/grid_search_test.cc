@@ -6,6 +6,7 @@
 
 #include "core/random.h"
 #include "tests/planner/paper_flight.h"
+#include "world/build.h"
 
 namespace throwcam {
 namespace {
@@ -87,6 +88,44 @@ class PlannerScene : public ::testing::Test {
   Trajectory nominal_;
   std::vector<Trajectory> throws_;
 };
+
+// A camera mounted within the pose tolerance of where it is planned must not end up in a
+// keep-out or in a solid of the plant: both are kept clear of by the tolerance (in the search
+// box; a camera on a mount is on a surface by design).
+TEST_F(PlannerScene, KeepOutsAndThePlantAreKeptClearOfByTheMountingTolerance) {
+  PlannerOptions options;
+  options.box_min_m = Vec3(-3, -3, -3);
+  options.box_max_m = Vec3(3, 3, 3);
+  options.keep_out.push_back({"thrower", Vec3(-0.5, -0.5, -0.5), Vec3(0.5, 0.0, 0.5)});
+  options.flight_clearance_m = 0.0;
+  options.catch_clearance_m = 0.0;
+  options.pose_tolerance.position_m = 0.01;
+  PlantOptions plant;
+  BoxSpec rack;
+  rack.center_m = Vec3(2.0, 1.0, 0.0);
+  rack.size_m = Vec3(0.5, 0.5, 0.5);  // x in [1.75, 2.25]
+  plant.boxes.push_back(rack);
+  const PlanningConstraints constraints(options, nominal_, 0.0322, BuildWorld(plant, {}));
+  EXPECT_EQ(constraints.CheckPosition(Vec3(0.2, 0.005, 0.0)), Feasibility::kInKeepOut);
+  EXPECT_EQ(constraints.CheckPosition(Vec3(0.2, 0.011, 0.0)), Feasibility::kOk);
+  EXPECT_EQ(constraints.CheckPosition(Vec3(1.745, 1.0, 0.0)), Feasibility::kTooCloseToPlant);
+  EXPECT_EQ(constraints.CheckPosition(Vec3(1.735, 1.0, 0.0)), Feasibility::kOk);
+  // Along a diagonal of the tolerance box: the rack's corner 12 mm from the camera.
+  const Vec3 corner(1.75, 0.75, 0.25);
+  EXPECT_EQ(constraints.CheckPosition(corner - Vec3(0.007, 0.007, -0.007)),
+            Feasibility::kTooCloseToPlant);
+  EXPECT_EQ(constraints.CheckPosition(corner - Vec3(0.012, 0.012, -0.012)), Feasibility::kOk);
+  // Without a tolerance the keep-out and the plant's surfaces are the limits.
+  options.pose_tolerance.position_m = 0.0;
+  const PlanningConstraints exact(options, nominal_, 0.0322, BuildWorld(plant, {}));
+  EXPECT_EQ(exact.CheckPosition(Vec3(0.2, 0.005, 0.0)), Feasibility::kOk);
+  EXPECT_EQ(exact.CheckPosition(Vec3(1.745, 1.0, 0.0)), Feasibility::kOk);
+  // On mounts the plant is not checked (the mount is on its surface).
+  options.pose_tolerance.position_m = 0.01;
+  options.mounts.push_back(Mount{});
+  const PlanningConstraints mounted(options, nominal_, 0.0322, BuildWorld(plant, {}));
+  EXPECT_EQ(mounted.CheckPosition(Vec3(1.745, 1.0, 0.0)), Feasibility::kOk);
+}
 
 TEST_F(PlannerScene, KeepOutsAndClearancesAreHonoured) {
   PlannerOptions options;
