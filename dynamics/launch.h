@@ -73,4 +73,10 @@ Throw DrawThrow(const LaunchOptions& options, const ObjectProperties& object, st
 std::vector<Throw> DrawThrows(const LaunchOptions& options, const ObjectProperties& object,
                               std::uint64_t seed);
 
+// The launches at the edges of the jitter box, where the ball's path is furthest from the
+// nominal one: every corner over the jittered components when there are at most four (2^d
+// throws), else each component alone at either end and all of them at once at either end
+// (2d + 2). Components without jitter stay nominal; no jitter at all gives none.
+std::vector<Throw> SpreadThrows(const LaunchOptions& options, const ObjectProperties& object);
+
 }  // namespace throwcam

@@ -45,6 +45,11 @@ TrajectoryObjective::TrajectoryObjective(std::vector<Trajectory> throws, double 
   for (const Trajectory& t : throws_) frames_ = std::max(frames_, t.frames());
 }
 
+void TrajectoryObjective::SetSpread(std::vector<Trajectory> spread) {
+  spread_ = std::move(spread);
+  id_ = next_objective_id.fetch_add(1);  // the kept contributions cover other frames now
+}
+
 ObjectiveValue PenalisedObjective(
     const std::vector<std::vector<std::optional<double>>>& errors_per_throw, double penalty_mm) {
   ObjectiveValue out;
@@ -108,15 +113,29 @@ std::vector<std::vector<FrameForecast>> TrajectoryObjective::Forecast(
     if (!frames.empty() && SameCamera(kept.cameras[c], cameras[c])) continue;
     kept.cameras[c] = cameras[c];
     frames.clear();
-    for (const Trajectory& t : throws_) {
-      for (const Vec3& x : t.position_m) {
-        frames.push_back(
-            ContributionOf(cameras[c], static_cast<int>(c), x, radius_m_, noise_, scene_));
+    for (const std::vector<Trajectory>* set : {&throws_, &spread_}) {
+      for (const Trajectory& t : *set) {
+        for (const Vec3& x : t.position_m) {
+          frames.push_back(
+              ContributionOf(cameras[c], static_cast<int>(c), x, radius_m_, noise_, scene_));
+        }
       }
     }
   }
-  std::vector<std::vector<FrameForecast>> out(throws_.size());
+  // Which frames the spread loses somewhere (after the throws' frames in the kept lists).
+  std::vector<char> spread_lost(static_cast<size_t>(frames_), 0);
   size_t frame = 0;
+  for (const Trajectory& t : throws_) frame += t.position_m.size();
+  for (const Trajectory& t : spread_) {
+    for (size_t k = 0; k < t.position_m.size(); ++k, ++frame) {
+      FusedInformation fused;
+      for (size_t c = 0; c < cameras.size(); ++c) fused.Add(kept.frames[c][frame]);
+      double lost = 1.0;
+      if (k < spread_lost.size() && (!fused.Result(&lost) || lost >= 0.5)) spread_lost[k] = 1;
+    }
+  }
+  std::vector<std::vector<FrameForecast>> out(throws_.size());
+  frame = 0;
   for (size_t i = 0; i < throws_.size(); ++i) {
     out[i].reserve(static_cast<size_t>(throws_[i].frames()));
     for (size_t k = 0; k < throws_[i].position_m.size(); ++k, ++frame) {
@@ -124,7 +143,9 @@ std::vector<std::vector<FrameForecast>> TrajectoryObjective::Forecast(
       for (size_t c = 0; c < cameras.size(); ++c) fused.Add(kept.frames[c][frame]);
       FrameForecast f;
       const std::optional<Mat3> information = fused.Result(&f.lost_probability);
-      if (information) f.error_mm = 1000.0 * ExpectedErrorNorm(information->inverse());
+      if (information && !spread_lost[k]) {
+        f.error_mm = 1000.0 * ExpectedErrorNorm(information->inverse());
+      }
       out[i].push_back(f);
     }
   }

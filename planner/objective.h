@@ -66,8 +66,16 @@ class TrajectoryObjective : public Objective {
   int frames() const override { return frames_; }
   const std::vector<Trajectory>& throws() const override { return throws_; }
 
+  // Throws at the edges of the launch's spread (LaunchSpreadThrows): frame k of every throw
+  // counts as lost unless each of them, where it has a frame k, has it measured (a camera
+  // expects to, and the chance that none does is under one half). A plan then sees each
+  // frame wherever in the spread the throw goes, not only in the throws it averages over.
+  void SetSpread(std::vector<Trajectory> spread);
+  const std::vector<Trajectory>& spread() const { return spread_; }
+
  private:
   std::vector<Trajectory> throws_;
+  std::vector<Trajectory> spread_;
   double radius_m_;
   NoiseModel noise_;
   SceneModel scene_;

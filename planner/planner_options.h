@@ -120,6 +120,7 @@ struct PlannerOptions {
   Aim aim = Aim::kLaunch;
   double lost_frame_penalty_mm = 1000.0;  // added per frame no camera set can reconstruct
   int objective_throws = 10;              // throws the objective averages over (the first ones)
+  bool plan_for_spread = true;            // frames count as seen only if seen at the jitter's edges
   double view_margin_px = 8.0;            // a plan keeps the ball this far inside the image
   std::vector<Mount> mounts;              // if any, cameras go on these instead of the box
   PoseTolerance pose_tolerance;           // views count only where they hold within it
@@ -142,6 +143,9 @@ struct PlannerOptions {
             "error counted for a frame the cameras cannot reconstruct");
     a.Field("objective_throws", objective_throws, Spec().InRange(1, 100000),
             "throws the objective averages over");
+    a.Field("plan_for_spread", plan_for_spread, Spec(),
+            "a frame counts as seen only if it is seen in the throws at the edges of the "
+            "launch jitter too (every corner of the jitter box), not only in the objective's");
     a.Field("view_margin_px", view_margin_px, Spec().NonNegative(),
             "a frame counts as seen only with the ball this far inside the image, so that "
             "plans do not rest on a ball grazing the border");

@@ -23,6 +23,27 @@ std::vector<Trajectory> ObjectiveThrows(const Study& study) {
   return out;
 }
 
+std::vector<Trajectory> LaunchSpread(const Study& study) {
+  // Below this the spread moves the ball by a fraction of a pixel wherever a camera may be.
+  constexpr double kNegligibleSpreadM = 0.001;
+  CvodeIntegrator integrator;
+  Throw nominal;
+  nominal.launch = study.launch.nominal;
+  nominal.object = study.object;
+  const Trajectory path = integrator.Fly(nominal, study.environment, study.capture);
+  std::vector<Trajectory> out;
+  double widest = 0.0;
+  for (const Throw& t : SpreadThrows(study.launch, study.object)) {
+    out.push_back(integrator.Fly(t, study.environment, study.capture));
+    const Trajectory& edge = out.back();
+    for (size_t k = 0; k < std::min(edge.position_m.size(), path.position_m.size()); ++k) {
+      widest = std::max(widest, (edge.position_m[k] - path.position_m[k]).norm());
+    }
+  }
+  if (widest < kNegligibleSpreadM) out.clear();
+  return out;
+}
+
 namespace {
 
 constexpr double kKeepUnderMaxRadius = 0.9;
@@ -41,8 +62,11 @@ NoiseModel PlanningNoise(const Study& study) {
 }  // namespace
 
 TrajectoryObjective MakeTrajectoryObjective(const Study& study) {
-  return TrajectoryObjective(ObjectiveThrows(study), study.object.radius_m, PlanningNoise(study),
-                             study.planner.lost_frame_penalty_mm, StudyScene(study));
+  TrajectoryObjective objective(ObjectiveThrows(study), study.object.radius_m,
+                                PlanningNoise(study), study.planner.lost_frame_penalty_mm,
+                                StudyScene(study));
+  if (study.planner.plan_for_spread) objective.SetSpread(LaunchSpread(study));
+  return objective;
 }
 
 CatchObjective MakeCatchObjective(const Study& study, std::vector<Trajectory> throws,

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "dynamics/cvode_integrator.h"
 #include "dynamics/flight_model.h"
 #include "imaging/error_model.h"
@@ -95,6 +97,44 @@ TEST(TrajectoryObjective, KeptContributionsGiveTheFreshForecastToTheLastBit) {
   ExpectSame(a.Forecast({c1, nudged}), Fresh(throws, {c1, nudged}), 200);
   EXPECT_EQ(a.Evaluate({c1, c3}).total_mm,
             ExpectedObjective(Fresh(throws, {c1, c3}), 100.0).total_mm);
+}
+
+// With the spread's throws set, frame k of every throw counts as lost where a throw of the
+// spread has its frame k out of every camera's view, and as before where the spread sees it.
+TEST(TrajectoryObjective, AFrameTheSpreadLosesSomewhereCountsAsLost) {
+  const std::vector<Trajectory> throws = Throws(0.0);
+  TrajectoryObjective objective(throws, 0.0322, NoiseModel{}, 100.0);
+  // A camera behind the launch that sees the throws' frames to the end, aimed along the
+  // flight; the spread: the same throws turned 29 degrees to the side.
+  const Camera behind = At(Vec3(0.0, -0.6, 0.1));
+  const std::vector<std::vector<FrameForecast>> alone = objective.Forecast({behind});
+  std::vector<Trajectory> wide = Throws(6.0);
+  std::vector<int> lost_wide;
+  for (size_t k = 0; k < wide.front().position_m.size(); ++k) {
+    FrameForecast f;
+    const bool seen = PredictCovariance({behind}, wide.front().position_m[k], 0.0322,
+                                        NoiseModel{}, SceneModel{}, &f.lost_probability)
+                          .has_value();
+    if (!seen) lost_wide.push_back(static_cast<int>(k));
+  }
+  ASSERT_FALSE(lost_wide.empty());  // the spread leaves the view
+  objective.SetSpread({wide.front()});
+  const std::vector<std::vector<FrameForecast>> spread = objective.Forecast({behind});
+  for (size_t i = 0; i < throws.size(); ++i) {
+    for (size_t k = 0; k < alone[i].size(); ++k) {
+      const bool lost_in_spread =
+          std::find(lost_wide.begin(), lost_wide.end(), static_cast<int>(k)) != lost_wide.end();
+      if (lost_in_spread) {
+        EXPECT_FALSE(spread[i][k].error_mm.has_value()) << i << " " << k;
+      } else {
+        EXPECT_EQ(spread[i][k].error_mm, alone[i][k].error_mm) << i << " " << k;
+      }
+    }
+  }
+  EXPECT_GT(objective.Evaluate({behind}).lost_frames, ExpectedObjective(alone, 100.0).lost_frames);
+  // And the kept contributions of the objective before the spread are not reused.
+  objective.SetSpread({});
+  ExpectSame(objective.Forecast({behind}), alone, 300);
 }
 
 }  // namespace

@@ -69,10 +69,10 @@ TEST(Plan, APlanHoldsWithinTheMountingTolerance) {
   EXPECT_GE(mounted.worst.lost_frames, 1.0);
 }
 
-// The plant study with seed 10 and no mounting tolerance held by the search: its one-camera
-// plan loses frames on 40 fresh throws (the view only just works); the second round, its
-// margin doubled, validates on 40 throws that the first did not see. With one round the plan
-// is the first, reported as not validated.
+// The plant study with seed 10, no mounting tolerance held by the search and no planning for
+// the launch's spread: its one-camera plan loses frames on 40 fresh throws (the view only just
+// works); the second round, its margin doubled, validates on 40 throws that the first did not
+// see. With one round the plan is the first, reported as not validated.
 TEST(Plan, APlanThatLosesAFrameIsSearchedAgainOnFreshThrows) {
   std::ifstream in(std::string(THROWCAM_SOURCE_DIR) + "/studies/plant/cell.yaml");
   std::stringstream text;
@@ -80,7 +80,8 @@ TEST(Plan, APlanThatLosesAFrameIsSearchedAgainOnFreshThrows) {
   std::string yaml = text.str();
   yaml.replace(yaml.find("seed: 7"), 7, "seed: 10");
   yaml.replace(yaml.find("  objective_throws: 12"), 22,
-               "  objective_throws: 12\n  pose_tolerance: {position_m: 0, angle_deg: 0}");
+               "  objective_throws: 12\n  pose_tolerance: {position_m: 0, angle_deg: 0}\n"
+               "  plan_for_spread: false");
   yaml.replace(yaml.find("plant_file: cell-plant.yaml"), 27,
                "plant_file: " + std::string(THROWCAM_SOURCE_DIR) + "/studies/plant/cell-plant.yaml");
   const Study study = LoadStudyFromString(yaml, "cell.yaml").study;
