@@ -148,6 +148,19 @@ void BM_OnlineFrameSet(benchmark::State& state) {
 }
 BENCHMARK(BM_OnlineFrameSet)->Unit(benchmark::kMicrosecond);
 
+// Two sets of `cameras` whose cameras from `first` on differ by the least step there is:
+// alternated, they make the trajectory objective compute those cameras afresh every time (its
+// kept contributions do not apply), as a search moving them does.
+std::array<std::vector<Camera>, 2> Alternating(const std::vector<Camera>& cameras,
+                                               size_t first = 0) {
+  std::array<std::vector<Camera>, 2> sets = {cameras, cameras};
+  for (size_t c = first; c < cameras.size(); ++c) {
+    double& x = sets[1][c].pose.translation.x();
+    x = std::nextafter(x, 1e9);
+  }
+  return sets;
+}
+
 // The planner's objectives of the paper's C1, C3, C4 (10 throws, the lab): trajectory with
 // every camera moved between evaluations (0), trajectory with C1 and C3 held and C4 moved, as
 // greedy's last camera sees it (2), and catch after frame 8 (1). A camera is moved by the
@@ -159,11 +172,8 @@ void BM_ObjectiveThreeCameras(benchmark::State& state) {
   const std::unique_ptr<Objective> objective = MakeObjective(loaded.study);
   const std::vector<Camera> cameras = CamerasOf(
       SelectCameras(loaded.study, {"C1", "C3", "C4"}, [](size_t) { return SourceLocation{}; }));
-  std::array<std::vector<Camera>, 2> sets = {cameras, cameras};
-  for (size_t c = state.range(0) == 2 ? 2 : 0; c < cameras.size(); ++c) {
-    double& x = sets[1][c].pose.translation.x();
-    x = std::nextafter(x, 1e9);
-  }
+  const std::array<std::vector<Camera>, 2> sets =
+      Alternating(cameras, state.range(0) == 2 ? 2 : 0);
   size_t i = 0;
   for (auto _ : state) benchmark::DoNotOptimize(objective->Evaluate(sets[i++ % 2]));
   state.SetLabel(state.range(0) == 0   ? "trajectory, every camera moved"
@@ -210,7 +220,9 @@ void BM_ObjectiveOneCamera(benchmark::State& state) {
   Camera c;
   c.intrinsics = Intrinsics::Ideal(SensorOptions{});
   c.pose = CameraPose::LookAt(Vec3(-0.2, -0.5, 0.1), Vec3::Zero());
-  for (auto _ : state) benchmark::DoNotOptimize(objective.Evaluate({c}));
+  const std::array<std::vector<Camera>, 2> sets = Alternating({c});
+  size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(objective.Evaluate(sets[i++ % 2]));
 }
 BENCHMARK(BM_ObjectiveOneCamera)->Unit(benchmark::kMicrosecond);
 
@@ -241,14 +253,20 @@ void BM_PlantView(benchmark::State& state) {
 BENCHMARK(BM_PlantView)->Unit(benchmark::kMillisecond);
 
 // The planner's objective of one camera in the plant study (its objective throws, occlusion
-// and contrast by ray casting), as plan and check-model evaluate it.
+// and contrast by ray casting), moved between evaluations as a search moves it: over the
+// objective's throws alone (0), and with the throws at the edges of the launch's spread (1),
+// as plan evaluates it.
 void BM_ObjectivePlant(benchmark::State& state) {
-  const TrajectoryObjective objective = MakeTrajectoryObjective(PlantStudy());
-  const Camera c = PlantCamera();
-  for (auto _ : state) benchmark::DoNotOptimize(objective.Evaluate({c}));
-  state.SetLabel(std::to_string(objective.throws().size()) + " throws");
+  Study study = PlantStudy();
+  study.planner.plan_for_spread = state.range(0) == 1;
+  const TrajectoryObjective objective = MakeTrajectoryObjective(study);
+  const std::array<std::vector<Camera>, 2> sets = Alternating({PlantCamera()});
+  size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(objective.Evaluate(sets[i++ % 2]));
+  state.SetLabel(std::to_string(objective.throws().size()) + " throws + " +
+                 std::to_string(objective.spread().size()) + " at the spread's edges");
 }
-BENCHMARK(BM_ObjectivePlant)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ObjectivePlant)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 // The planner's search for three freely aimed cameras on the paper scene (the default budgets,
 // validation excluded): joint (0) and greedy (1).

@@ -151,6 +151,7 @@ planner:
   aim: launch
   lost_frame_penalty_mm: 1000.0
   objective_throws: 10
+  plan_for_spread: true
   view_margin_px: 8.0
   objective: trajectory
   decision_frame: 8
