@@ -128,9 +128,7 @@ std::optional<Measurement> AnalyticMeasurement(const Camera& camera, int camera_
   if (image.visibility != Visibility::kInImage) return std::nullopt;
   // The detector sees a ball whose outline comes within a pixel of the border as touching it
   // (its anti-aliased edge reaches the last pixel) and drops it: so does the model.
-  const auto predicted = PredictSphere(camera, center_in_world, radius_m);
-  if (!predicted) return std::nullopt;
-  MountShift shift;
+  MountShift shift;  // none unless the planner holds the views within a mounting tolerance
   if (noise.mount_position_m > 0 || noise.mount_angle_rad > 0) {
     shift = MountingShift(camera, center_in_world, radius_m, noise.mount_position_m,
                           noise.mount_angle_rad);
@@ -142,6 +140,8 @@ std::optional<Measurement> AnalyticMeasurement(const Camera& camera, int camera_
       b[3] > camera.intrinsics.height_px - 1 - margin_v) {
     return std::nullopt;
   }
+  const auto predicted = PredictSphere(camera, center_in_world, radius_m);
+  if (!predicted) return std::nullopt;
   Measurement ideal;
   ideal.camera = camera_index;
   ideal.visible = true;
