@@ -1,6 +1,6 @@
 throwcam_add_library(imaging
   SOURCES sensor.cc camera_pose.cc camera.cc sphere_projection.cc sphere_model.cc
-          plant_view.cc pixel_coverage.cc binary_median.cc renderer.cc detector.cc reconstruction.cc
+          plant_view.cc pixel_coverage.cc binary_median.cc blobs.cc renderer.cc detector.cc reconstruction.cc
           error_model.cc
           image_pipeline.cc trajectory_errors.cc
   DEPS throwcam::core throwcam::world opencv_core opencv_imgproc)

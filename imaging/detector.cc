@@ -2,7 +2,9 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <opencv2/imgproc.hpp>
 #include <optional>
 #include <tuple>
@@ -10,6 +12,7 @@
 
 #include "core/check.h"
 #include "imaging/binary_median.h"
+#include "imaging/blobs.h"
 #include "imaging/pixel_coverage.h"
 
 namespace throwcam {
@@ -44,7 +47,8 @@ BallDetector::BallDetector(cv::Mat background, DetectorOptions options,
   cv::cvtColor(background_, background_hsv_, cv::COLOR_BGR2HSV);
 }
 
-cv::Mat BallDetector::ChangeMask(const cv::Mat& whole, const cv::Rect& region) const {
+cv::Mat BallDetector::ChangeMask(const cv::Mat& whole, const cv::Rect& region,
+                                 cv::Rect* changed) const {
   const cv::Mat frame = whole(region);
   cv::Mat mask(frame.size(), CV_8U);
   const int t = static_cast<int>(std::lround(options_.change_threshold_dn));
@@ -59,19 +63,41 @@ cv::Mat BallDetector::ChangeMask(const cv::Mat& whole, const cv::Rect& region) c
         int dh = std::abs(a[x][0] - b[x][0]);
         dh = std::min(dh, 180 - dh);  // hue is an angle (0-179 in OpenCV)
         const bool saturated = std::max(a[x][1], b[x][1]) > 40;
-        const bool changed = (saturated && dh > t / 2) || std::abs(a[x][1] - b[x][1]) > t ||
+        const bool differs = (saturated && dh > t / 2) || std::abs(a[x][1] - b[x][1]) > t ||
                              std::abs(a[x][2] - b[x][2]) > t;
-        m[x] = changed ? 255 : 0;
+        m[x] = differs ? 255 : 0;
       }
     }
+    *changed = cv::boundingRect(mask);
   } else {
-    cv::Mat diff;
-    cv::absdiff(frame, background_(region), diff);
-    cv::Mat channels[3];
-    cv::split(diff, channels);
-    cv::max(channels[0], channels[1], mask);
-    cv::max(mask, channels[2], mask);
-    cv::threshold(mask, mask, t, 255, cv::THRESH_BINARY);
+    // Changed where any channel differs from the background by more than the threshold.
+    int x0 = frame.cols;
+    int x1 = -1;
+    int y0 = frame.rows;
+    int y1 = -1;
+    for (int y = 0; y < frame.rows; ++y) {
+      const auto* a = frame.ptr<uchar>(y);
+      const auto* b = background_.ptr<uchar>(y + region.y) + 3 * region.x;
+      auto* m = mask.ptr<uchar>(y);
+      int any = 0;
+      for (int x = 0; x < frame.cols; ++x) {
+        const int d0 = std::abs(a[3 * x] - b[3 * x]);
+        const int d1 = std::abs(a[3 * x + 1] - b[3 * x + 1]);
+        const int d2 = std::abs(a[3 * x + 2] - b[3 * x + 2]);
+        m[x] = std::max(d0, std::max(d1, d2)) > t ? 255 : 0;
+        any |= m[x];
+      }
+      if (any == 0) continue;
+      y0 = std::min(y0, y);
+      y1 = y;
+      int first = 0;
+      while (m[first] == 0) ++first;
+      int last = frame.cols - 1;
+      while (m[last] == 0) --last;
+      x0 = std::min(x0, first);
+      x1 = std::max(x1, last);
+    }
+    *changed = y1 < 0 ? cv::Rect() : cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
   }
   return mask;
 }
@@ -88,52 +114,56 @@ Detection BallDetector::Detect(const cv::Mat& frame, const cv::Rect& wanted) con
   const cv::Rect full(0, 0, frame.cols, frame.rows);
   const cv::Rect region = wanted & full;
   if (region.area() == 0) return d;
-  const cv::Mat changed = ChangeMask(frame, region);
+  cv::Rect changed_in_region;
+  const cv::Mat changed = ChangeMask(frame, region, &changed_in_region);
   // The median filter and the blob analysis only where something changed: the same result as
   // over the whole frame, since both leave unchanged (zero) regions zero.
   const int pad = options_.median_kernel_px + 2;
-  const cv::Rect changed_in_region = cv::boundingRect(changed);
   if (changed_in_region.area() == 0) return d;
   const cv::Rect changed_box = changed_in_region + region.tl();
   const cv::Rect area_of_interest =
       cv::Rect(changed_box.x - pad, changed_box.y - pad, changed_box.width + 2 * pad,
                changed_box.height + 2 * pad) &
       region;
-  const cv::Point offset = area_of_interest.tl();
   cv::Mat mask;
   if (options_.median_kernel_px >= 3) {
     mask = BinaryMedian(changed(area_of_interest - region.tl()), options_.median_kernel_px);
   } else {
     mask = changed(area_of_interest - region.tl()).clone();
   }
+  // The blobs where the median left anything (noise it removed may have spread the changed
+  // pixels over the whole region). The paper's Hough reads the labels about its blob.
+  const cv::Rect kept = cv::boundingRect(mask);
+  if (kept.area() == 0) return d;
+  const cv::Point offset = area_of_interest.tl() + kept.tl();
   cv::Mat labels;
-  cv::Mat stats;
-  cv::Mat centroids;
-  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
-  std::vector<int> blobs;
-  for (int i = 1; i < n; ++i) {
-    const int w = stats.at<int>(i, cv::CC_STAT_WIDTH);
-    const int h = stats.at<int>(i, cv::CC_STAT_HEIGHT);
-    const double radius = 0.5 * std::max(w, h);
-    if (stats.at<int>(i, cv::CC_STAT_AREA) >= options_.min_area_px &&
-        radius <= options_.max_radius_px * 1.2) {
-      blobs.push_back(i);
+  std::vector<Blob> all;
+  if (options_.method == DetectorMethod::kPaper) {
+    cv::Mat kept_labels;
+    all = ConnectedBlobs(mask(kept), &kept_labels);
+    labels = cv::Mat::zeros(mask.size(), CV_32S);
+    kept_labels.copyTo(labels(kept));
+  } else {
+    all = ConnectedBlobs(mask(kept));
+  }
+  std::vector<const Blob*> blobs;
+  for (const Blob& b : all) {
+    const double radius = 0.5 * std::max(b.box.width, b.box.height);
+    if (b.area >= options_.min_area_px && radius <= options_.max_radius_px * 1.2) {
+      blobs.push_back(&b);
     }
   }
   d.blobs = static_cast<int>(blobs.size());
   if (blobs.empty()) return d;
-  std::sort(blobs.begin(), blobs.end(), [&](int a, int b) {
-    return stats.at<int>(a, cv::CC_STAT_AREA) > stats.at<int>(b, cv::CC_STAT_AREA);
+  std::sort(blobs.begin(), blobs.end(), [](const Blob* a, const Blob* b) {
+    return a->area > b->area || (a->area == b->area && a->label < b->label);
   });
-  const int best = blobs[0];
-  const int area = stats.at<int>(best, cv::CC_STAT_AREA);
+  const Blob& best = *blobs[0];
+  const int area = best.area;
   int comparable = 0;
-  for (int i : blobs) comparable += stats.at<int>(i, cv::CC_STAT_AREA) * 2 >= area ? 1 : 0;
+  for (const Blob* b : blobs) comparable += b->area * 2 >= area ? 1 : 0;
 
-  const cv::Rect box(stats.at<int>(best, cv::CC_STAT_LEFT) + offset.x,
-                     stats.at<int>(best, cv::CC_STAT_TOP) + offset.y,
-                     stats.at<int>(best, cv::CC_STAT_WIDTH),
-                     stats.at<int>(best, cv::CC_STAT_HEIGHT));
+  const cv::Rect box = best.box + offset;
   const bool border = box.x == 0 || box.y == 0 || box.x + box.width == frame.cols ||
                       box.y + box.height == frame.rows;
   // Cut by the region's edge inside the image: the ball is not wholly in the window.
@@ -144,17 +174,16 @@ Detection BallDetector::Detect(const cv::Mat& frame, const cv::Rect& wanted) con
   }
   const double size = 0.5 * std::max(box.width, box.height);
 
-  // Circular Hough transform on the blob's neighbourhood (the whole-frame answer is the same,
-  // the ROI only saves time).
+  // The paper's circular Hough transform on the blob's neighbourhood (the whole-frame answer
+  // is the same, the ROI only saves time). The refined detector starts from the blob itself.
   const int margin = std::max(4, static_cast<int>(size));
   const cv::Rect roi =
       cv::Rect(box.x - margin, box.y - margin, box.width + 2 * margin, box.height + 2 * margin) &
       area_of_interest;
-  d.hough_center_px =
-      Vec2(centroids.at<double>(best, 0) + offset.x, centroids.at<double>(best, 1) + offset.y);
+  d.hough_center_px = best.centroid + Vec2(offset.x, offset.y);
   d.hough_radius_px = std::sqrt(area / kPi);
-  if (size >= 3.0) {
-    cv::Mat blob = (labels(roi - offset) == best);
+  if (size >= 3.0 && options_.method == DetectorMethod::kPaper) {
+    cv::Mat blob = (labels(roi - area_of_interest.tl()) == best.label);
     cv::GaussianBlur(blob, blob, cv::Size(5, 5), 1.0);
     std::vector<cv::Vec3f> circles;
     cv::HoughCircles(blob, circles, cv::HOUGH_GRADIENT, 1.0, 4.0 * size, 100.0,
@@ -318,6 +347,44 @@ struct OutlineFrame {
   }
 };
 
+// The columns of row `y` of `box` (window coordinates; pixel (x, y) of the window is the image's
+// (x, y) + origin) whose pixels may lie in the band r_in <= |T (p - c)| <= r_out: up to two
+// spans [from, to), a superset by a pixel either side, so that loops over a band about an
+// outline need not visit its inside. Without distortion only (T maps pixels linearly).
+struct BandRow {
+  std::array<std::pair<int, int>, 2> spans;
+  int count = 0;
+};
+BandRow BandColumns(const Mat2& T, const Vec2& c, double r_in, double r_out, const cv::Rect& box,
+                    const cv::Point& origin, int y) {
+  const Mat2 M = T.transpose() * T;
+  const double dy = origin.y + y - c.y();
+  // Roots in dx of M00 dx^2 + 2 M01 dy dx + M11 dy^2 = r^2, about dx = -M01 dy / M00.
+  const double mid = -M(0, 1) * dy / M(0, 0);
+  auto half_width = [&](double r) {
+    const double disc = (M(0, 1) * dy) * (M(0, 1) * dy) - M(0, 0) * (M(1, 1) * dy * dy - r * r);
+    return disc > 0 ? std::sqrt(disc) / M(0, 0) : -1.0;
+  };
+  BandRow row;
+  const double outer = half_width(r_out);
+  if (outer < 0) return row;
+  const double x0 = c.x() + mid - origin.x;
+  const int lo = std::max(box.x, static_cast<int>(std::floor(x0 - outer)) - 1);
+  const int hi = std::min(box.x + box.width, static_cast<int>(std::ceil(x0 + outer)) + 2);
+  const double inner = r_in > 0 ? half_width(r_in) : -1.0;
+  const int in_lo = inner > 0 ? static_cast<int>(std::ceil(x0 - inner)) + 1 : hi;
+  const int in_hi = inner > 0 ? static_cast<int>(std::floor(x0 + inner)) - 1 : hi;
+  if (in_hi <= in_lo) {
+    if (lo < hi) row.spans[static_cast<size_t>(row.count++)] = {lo, hi};
+    return row;
+  }
+  if (lo < std::min(in_lo, hi))
+    row.spans[static_cast<size_t>(row.count++)] = {lo, std::min(in_lo, hi)};
+  if (std::max(in_hi + 1, lo) < hi)
+    row.spans[static_cast<size_t>(row.count++)] = {std::max(in_hi + 1, lo), hi};
+  return row;
+}
+
 // The window's pixels whose ideal points may lie within `reach` (in the circle frame) of the
 // ideal point `ideal_centre`: a box about it, in the window's own coordinates. A bound only,
 // so that loops over the pixels near an outline need not visit the whole window.
@@ -345,6 +412,7 @@ bool FitCoverage(const cv::Mat& coverage, const cv::Mat& precision, const cv::Re
   const Mat2 T = frame.to_circle;
   constexpr double kMoves = 0.5;  // the outline may move this far before the pixels are gathered
   constexpr double kHuber = 0.1;  // residuals in coverage beyond this are down-weighted
+  constexpr double kConverged = 0.02;  // px: a step below this ends the fit (below)
   struct Pixel {
     Vec2 ideal;
     Mat2 shape;    // the pixel's offsets to the circle frame: T J
@@ -362,19 +430,43 @@ bool FitCoverage(const cv::Mat& coverage, const cv::Mat& precision, const cv::Re
     gathered_rho = *rho;
     // Pixel reaches are below 2 in the circle frame for any stretch a camera gives.
     const cv::Rect near = PixelsWithin(frame, *m, *rho + 2.0 + kMoves, window);
+    // Without distortion every pixel has the same shape and reach: a pixel is kept when its
+    // distance to the outline's centre lies in a band, told by squared distances alone.
+    auto reach_of = [](const Mat2& shape) {
+      return std::max((shape * Vec2(0.5, 0.5)).norm(), (shape * Vec2(0.5, -0.5)).norm());
+    };
+    const double plain_reach = reach_of(T);
+    const double band_in = std::max(0.0, *rho - plain_reach - kMoves);
+    const double band_out = *rho + plain_reach + kMoves;
+    const double band_in2 = band_in * band_in;
+    const double band_out2 = band_out * band_out;
     for (int y = near.y; y < near.y + near.height; ++y) {
       const auto* c = coverage.ptr<float>(y);
       const auto* w = precision.ptr<float>(y);
-      for (int x = near.x; x < near.x + near.width; ++x) {
-        if (w[x] <= 0.0F) continue;
-        const Vec2 pixel(window.x + x, window.y + y);
-        const Vec2 ideal = frame.Ideal(pixel);
-        const Mat2 shape = T * frame.IdealJacobian(pixel);
-        const double reach =
-            std::max((shape * Vec2(0.5, 0.5)).norm(), (shape * Vec2(0.5, -0.5)).norm());
-        if (std::abs((T * (ideal - *m)).norm() - *rho) > reach + kMoves) continue;
-        pixels.push_back({ideal, shape, reach, c[x], w[x]});
+      BandRow columns;
+      if (frame.distorted) {
+        columns.spans[0] = {near.x, near.x + near.width};
+        columns.count = 1;
+      } else {
+        columns = BandColumns(T, *m, band_in, band_out, near, window.tl(), y);
       }
+      for (int span = 0; span < columns.count; ++span)
+        for (int x = columns.spans[static_cast<size_t>(span)].first;
+             x < columns.spans[static_cast<size_t>(span)].second; ++x) {
+          if (w[x] <= 0.0F) continue;
+          const Vec2 pixel(window.x + x, window.y + y);
+          if (!frame.distorted) {
+            const double d2 = (T * (pixel - *m)).squaredNorm();
+            if (d2 < band_in2 || d2 > band_out2) continue;
+            pixels.push_back({pixel, T, plain_reach, c[x], w[x]});
+            continue;
+          }
+          const Vec2 ideal = frame.Ideal(pixel);
+          const Mat2 shape = T * frame.IdealJacobian(pixel);
+          const double reach = reach_of(shape);
+          if (std::abs((T * (ideal - *m)).norm() - *rho) > reach + kMoves) continue;
+          pixels.push_back({ideal, shape, reach, c[x], w[x]});
+        }
     }
   };
   gather();
@@ -410,7 +502,10 @@ bool FitCoverage(const cv::Mat& coverage, const cv::Mat& precision, const cv::Re
     if (!step.allFinite()) return false;
     *m += step.head<2>();
     *rho += step.z();
-    if (step.norm() < 1e-4) return *rho > 0;
+    // Gauss-Newton converges quadratically here: after a step of s px the next is about
+    // 2 s^2 (measured: 0.0005 px after 0.015 px), so after a step below kConverged the answer
+    // is within a thousandth of a pixel, a twentieth of the noise's share at the least.
+    if (step.norm() < kConverged) return *rho > 0;
   }
   return *rho > 0;
 }
@@ -484,7 +579,10 @@ bool RobustCircle(const std::vector<Vec2>& points, Vec2* centre, double* radius)
   size_t best_inliers = 0;
   Vec2 best_c = Vec2::Zero();
   double best_r = 0;
-  for (size_t i = 0; i < n; ++i) {
+  // The triple from i + n / 3 is (nearly, exactly where n is a multiple of 3) the one from i
+  // again: the first third of the starts give every hypothesis.
+  const size_t hypotheses = (n + 2) / 3;
+  for (size_t i = 0; i < hypotheses; ++i) {
     Vec2 c;
     double r = 0;
     if (!CircleThrough(points[i], points[(i + n / 3) % n], points[(i + 2 * n / 3) % n], &c, &r)) {
@@ -553,26 +651,42 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
   // the coverage cannot be told from shading.
   cv::Mat precision(window.size(), CV_32F);
   const double ff = ball.squaredNorm();
-  const std::optional<BallShading> shading = FitShading(frame, window, ball, c0, r0);
+  const double inverse_ff = 1.0 / ff;
+  // The ball's shading, fitted the first time a pixel needs it (where the background's colour
+  // is nearly the ball's, only brightness tells them apart).
+  std::optional<BallShading> shading;
+  bool shading_fitted = false;
   for (int y = 0; y < window.height; ++y) {
     const auto* f = frame.ptr<cv::Vec3b>(window.y + y) + window.x;
     const auto* b = background_.ptr<cv::Vec3b>(window.y + y) + window.x;
     auto* c = coverage.ptr<float>(y);
     auto* w = precision.ptr<float>(y);
     for (int x = 0; x < window.width; ++x) {
-      const Vec3 bg(b[x][0], b[x][1], b[x][2]);
-      const Vec3 diff = Vec3(f[x][0], f[x][1], f[x][2]) - bg;
-      const double fb = ball.dot(bg);
-      const double bb = bg.squaredNorm();
+      const double b0 = b[x][0];
+      const double b1 = b[x][1];
+      const double b2 = b[x][2];
+      const double d0 = f[x][0] - b0;
+      const double d1 = f[x][1] - b1;
+      const double d2 = f[x][2] - b2;
+      const double fb = ball.x() * b0 + ball.y() * b1 + ball.z() * b2;
+      const double bb = b0 * b0 + b1 * b1 + b2 * b2;
       const double det = ff * bb - fb * fb;
       if (det > 0.05 * ff * bb) {
-        c[x] = static_cast<float>((ff * -bg.dot(diff) + fb * ball.dot(diff)) / det);
-        w[x] = static_cast<float>(det / ff);
+        const double bd = b0 * d0 + b1 * d1 + b2 * d2;
+        const double fd = ball.x() * d0 + ball.y() * d1 + ball.z() * d2;
+        c[x] = static_cast<float>((fb * fd - ff * bd) / det);
+        w[x] = static_cast<float>(det * inverse_ff);
       } else {
+        const Vec3 bg(b0, b1, b2);
+        const Vec3 diff(d0, d1, d2);
         const Vec3 e = ball - bg;
         const double e2 = std::max(e.squaredNorm(), 100.0);
         c[x] = static_cast<float>(diff.dot(e) / e2);
         w[x] = 0.0F;
+        if (!shading_fitted && BrightnessDistinct(ball, bg)) {
+          shading = FitShading(frame, window, ball, c0, r0);
+          shading_fitted = true;
+        }
         if (shading && BrightnessDistinct(ball, bg)) {
           // A covered pixel here shows t F: its projection on e is this level, not 1.
           const double t = shading->At(Vec2(window.x + x, window.y + y));
@@ -626,25 +740,43 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
     int inside = 0;
     int missing = 0;
     const cv::Rect near = PixelsWithin(outline, outline.pivot, rho + 2.5, window);
+    // The bands by squared distance from the outline's centre (in the circle frame).
+    auto squared = [](double r) { return r > 0 ? r * r : -1.0; };
+    const double inside_from2 = squared(rho - 2.5);
+    const double inside_to2 = squared(rho - 0.75);
+    const double ring_from2 = squared(rho + 0.75);
+    const double ring_to2 = squared(rho + 2.5);
     for (int y = near.y; y < near.y + near.height; ++y) {
       const auto* c = coverage.ptr<float>(y);
       const auto* w = precision.ptr<float>(y);
-      for (int x = near.x; x < near.x + near.width; ++x) {
-        const double distance =
-            (outline.ToCircle(Vec2(window.x + x, window.y + y)) - outline.pivot).norm() - rho;
-        if (distance > -2.5 && distance < -0.75 && rho > 3.5) {
-          ++inside;
-          if (w[x] > 0.0F && c[x] < 0.5F) ++missing;
-          continue;
-        }
-        if (distance < 0.75 || distance > 2.5) continue;
-        ++ring;
-        if (w[x] <= 0.0F) {
-          ++unknown;
-        } else if (c[x] > 0.5F) {
-          ++ball_outside;
-        }
+      BandRow columns;
+      if (outline.distorted) {
+        columns.spans[0] = {near.x, near.x + near.width};
+        columns.count = 1;
+      } else {
+        columns = BandColumns(outline.to_circle, outline.pivot, rho - 2.5, rho + 2.5, near,
+                              window.tl(), y);
       }
+      for (int span = 0; span < columns.count; ++span)
+        for (int x = columns.spans[static_cast<size_t>(span)].first;
+             x < columns.spans[static_cast<size_t>(span)].second; ++x) {
+          const Vec2 pixel(window.x + x, window.y + y);
+          const double d2 = outline.distorted
+                                ? (outline.ToCircle(pixel) - outline.pivot).squaredNorm()
+                                : (outline.to_circle * (pixel - outline.pivot)).squaredNorm();
+          if (d2 > inside_from2 && d2 < inside_to2 && rho > 3.5) {
+            ++inside;
+            if (w[x] > 0.0F && c[x] < 0.5F) ++missing;
+            continue;
+          }
+          if (d2 < ring_from2 || d2 > ring_to2) continue;
+          ++ring;
+          if (w[x] <= 0.0F) {
+            ++unknown;
+          } else if (c[x] > 0.5F) {
+            ++ball_outside;
+          }
+        }
     }
     const bool whole =
         ring > 0 && ball_outside <= 0.15 * ring && ball_outside + unknown <= 0.5 * ring;
@@ -667,6 +799,7 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
     const int rays = std::clamp(static_cast<int>(2.0 * kPi * rs / 1.5), 16, 180);
     std::vector<cv::Point2f> edge;
     edge.reserve(static_cast<size_t>(rays));
+    std::vector<double> samples;
     const double step = 0.25;
     for (int i = 0; i < rays; ++i) {
       const double phi = 2.0 * kPi * i / rays;
@@ -675,12 +808,18 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
       double level = 0;
       int level_samples = 0;
       const double level_from = std::max(0.35 * rs, 0.75 * rs - 1.0);
+      // The samples along the ray from level_from, kept for the search outward (which starts
+      // there too); NaN where the ray leaves the window.
+      samples.clear();
       for (double rho = level_from; rho <= std::max(0.35 * rs, rs - 1.5); rho += step) {
         double v = 0;
         if (Sample(coverage, origin.x() + rho * dir.x(), origin.y() + rho * dir.y(), &v)) {
           level += v;
           ++level_samples;
+        } else {
+          v = std::numeric_limits<double>::quiet_NaN();
         }
+        samples.push_back(v);
       }
       if (level_samples == 0) continue;
       level /= level_samples;
@@ -692,9 +831,16 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
       double found = -1;
       bool inside = true;
       // From where the level was taken (the ball is there), outward.
-      for (double rho = level_from; rho <= 1.6 * rs + 3.0; rho += step) {
+      size_t index = 0;
+      for (double rho = level_from; rho <= 1.6 * rs + 3.0; rho += step, ++index) {
         double v = 0;
-        if (!Sample(coverage, origin.x() + rho * dir.x(), origin.y() + rho * dir.y(), &v)) {
+        if (index < samples.size()) {
+          v = samples[index];
+          if (std::isnan(v)) {
+            inside = false;
+            break;
+          }
+        } else if (!Sample(coverage, origin.x() + rho * dir.x(), origin.y() + rho * dir.y(), &v)) {
           inside = false;
           break;
         }
@@ -733,11 +879,18 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
     *radius_out = radius * frame_map.radius_scale;
     return true;
   };
-  // A first guess far off (a Hough circle on a mask that clutter cut) casts poor rays: cast
+  // A first guess far off (a blob or a Hough circle that clutter cut) casts poor rays: cast
   // again from the fitted outline until it settles.
   Vec2 centre = c0;
   double radius = r0;
-  auto settle = [&]() {
+  // Casts until the fit moves less than `settled` between passes (3 passes at most). The
+  // polish below needs a start within a pixel or so, not a settled one (rays cast from a pixel
+  // off the centre of a ball cross its edge a few degrees off the normal, and the fit they give
+  // is within hundredths of a pixel of the settled one); it is cast again to 0.05 px when the
+  // polish fails.
+  constexpr double kSettledForPolish = 1.0;
+  constexpr double kSettled = 0.05;
+  auto settle = [&](double settled) {
     bool any = false;
     for (int pass = 0; pass < 3; ++pass) {
       Vec2 c;
@@ -747,19 +900,19 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
       centre = c;
       radius = r;
       any = true;
-      if (moved < 0.05) break;
+      if (moved < settled) break;
     }
     return any;
   };
-  bool fitted = settle();
+  bool fitted = settle(kSettledForPolish);
   if (!fitted) {
-    // A Hough circle off by a third of the radius (an edge the mask cut, a shaded limb) casts
+    // A first guess off by a third of the radius (an edge the mask cut, a shaded limb) casts
     // its rays from so far off centre that half of them start outside the ball. The coverage's
     // own moments place the ball better: cast again from them once.
     if (const auto m = coverage_moments()) {
       std::tie(centre, radius) = *m;
       const double shift = (centre - c0).norm() + std::abs(radius - r0);
-      if (shift > 0.5 && radius > 0.5 * r0 && radius < 2.0 * r0) fitted = settle();
+      if (shift > 0.5 && radius > 0.5 * r0 && radius < 2.0 * r0) fitted = settle(kSettledForPolish);
     }
   }
   if (!fitted) {
@@ -774,6 +927,7 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
     return;
   }
   // Polish: the outline model fitted to every pixel's coverage near the edge.
+  bool polished_ok = false;
   {
     const OutlineFrame frame_map = MakeOutlineFrame(intrinsics_, centre);
     Vec2 m = frame_map.Ideal(centre);
@@ -784,12 +938,16 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
       // The edge points placed the outline to a fraction of a pixel; a fit that runs far off
       // has found something else.
       const double reach = 0.5 + 0.25 * radius;
-      if ((polished - centre).norm() < reach && std::abs(polished_radius - radius) < reach) {
+      polished_ok =
+          (polished - centre).norm() < reach && std::abs(polished_radius - radius) < reach;
+      if (polished_ok) {
         centre = polished;
         radius = polished_radius;
       }
     }
   }
+  // No polish: the edge points' own fit, settled.
+  if (!polished_ok) settle(kSettled);
   d.center_px = centre;
   d.radius_px = radius;
   check_outline();

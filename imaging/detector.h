@@ -3,7 +3,8 @@
 //            per-channel HSV difference with a tolerance, since a literal XOR marks every pixel
 //            that sensor noise touched), median filter, circular Hough transform. The Hough
 //            circle is the answer, quantised to its accumulator grid.
-//   refined: the same search on an RGB difference mask, then a sub-pixel refinement on the
+//   refined: the same search on an RGB difference mask (no Hough: the blob's centroid and
+//            the radius of its area are the first guess), then a sub-pixel refinement on the
 //            soft coverage c = ((I - B) . (F - B)) / |F - B|^2 of each pixel (B: background,
 //            F: the ball's colour): an ellipse fitted to the c = 1/2 crossings along rays from
 //            the centre ("edge_ellipse": the ellipse whose shape the camera fixes, so three
@@ -45,7 +46,7 @@ struct EnumNames<Refinement> {
 struct DetectorOptions {
   DetectorMethod method = DetectorMethod::kRefined;
   Refinement refinement = Refinement::kEdgeEllipse;
-  double change_threshold_dn = 30.0;        // a pixel differs from the background by more
+  double change_threshold_dn = 30.0;  // a pixel differs from the background by more
   int median_kernel_px = 5;
   double min_radius_px = 1.5;
   double max_radius_px = 200.0;
@@ -79,7 +80,9 @@ struct Detection {
   DetectionStatus status = DetectionStatus::kNotFound;
   Vec2 center_px = Vec2::Zero();
   double radius_px = 0.0;
-  Vec2 hough_center_px = Vec2::Zero();  // the raw circular Hough answer
+  // The first guess: the paper's circular Hough answer; for the refined detector the blob's
+  // centroid and the radius of its area (the refinement needs no more to start from).
+  Vec2 hough_center_px = Vec2::Zero();
   double hough_radius_px = 0.0;
   int blobs = 0;
 };
@@ -102,7 +105,9 @@ class BallDetector {
   const DetectorOptions& options() const { return options_; }
 
  private:
-  cv::Mat ChangeMask(const cv::Mat& frame, const cv::Rect& region) const;
+  // The pixels of `region` that differ from the background (255), and the smallest
+  // rectangle holding them, in the region's coordinates (empty when none do).
+  cv::Mat ChangeMask(const cv::Mat& frame, const cv::Rect& region, cv::Rect* changed) const;
   void Refine(const cv::Mat& frame, Detection& d) const;
 
   cv::Mat background_;

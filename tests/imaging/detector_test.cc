@@ -6,6 +6,7 @@
 
 #include "core/check.h"
 #include "imaging/binary_median.h"
+#include "imaging/blobs.h"
 #include "imaging/renderer.h"
 #include "imaging/sphere_model.h"
 #include "tests/imaging/cluttered_plant.h"
@@ -226,7 +227,8 @@ TEST(Detector, ABallOverANearlyMatchingBoxIsStillMeasured) {
     const Vec3 x(rng.Symmetric(0.05), 1.0 + rng.Uniform(0, 1.5), 0.1 + rng.Symmetric(0.05));
     const auto truth = PredictSphere(s.camera, x, kRadius);
     cv::Mat background = s.background.clone();
-    const int cut = static_cast<int>(truth->center_px.x() + rng.Uniform(0.3, 0.7) * truth->radius_px);
+    const int cut =
+        static_cast<int>(truth->center_px.x() + rng.Uniform(0.3, 0.7) * truth->radius_px);
     cv::rectangle(background, cv::Rect(0, 0, cut, 480), cardboard, cv::FILLED);
     Renderer renderer(s.camera, ImageView(background), RenderOptions{}, 2.0, 7);
     BallDetector detector(background, DetectorOptions{}, s.camera.intrinsics);
@@ -248,8 +250,8 @@ TEST(Detector, ABallOverANearlyMatchingBoxIsStillMeasured) {
 TEST(Detector, ABallWhoseShadedHalfMatchesTheWallIsStillPlaced) {
   Scene s;
   s.camera.intrinsics = Intrinsics::Ideal(SensorOptions{});
-  s.camera.pose = CameraPose::FromYawPitch(Vec3(1.5, 3.5, 1.458), -156.8 * kPi / 180,
-                                           -20.96 * kPi / 180);
+  s.camera.pose =
+      CameraPose::FromYawPitch(Vec3(1.5, 3.5, 1.458), -156.8 * kPi / 180, -20.96 * kPi / 180);
   s.view = ImageView(cv::Mat(480, 752, CV_8UC3, cv::Scalar(126, 123, 123)));
   s.background = s.view.image;
   Renderer renderer(s.camera, s.view, RenderOptions{}, 2.0, 7);
@@ -258,7 +260,8 @@ TEST(Detector, ABallWhoseShadedHalfMatchesTheWallIsStillPlaced) {
   const int trials = 200;
   int found = 0;
   for (int trial = 0; trial < trials; ++trial) {
-    const Vec3 x(rng.Symmetric(0.0005), 1.4394 + rng.Symmetric(0.0005), 0.1156 + rng.Symmetric(0.0005));
+    const Vec3 x(rng.Symmetric(0.0005), 1.4394 + rng.Symmetric(0.0005),
+                 0.1156 + rng.Symmetric(0.0005));
     const auto truth = PredictSphere(s.camera, x, kRadius);
     const Detection d = detector.Detect(renderer.Render({x}, kRadius, kYellow, rng));
     if (d.status != DetectionStatus::kFound) {
@@ -414,18 +417,19 @@ TEST(Detector, BallsOfAnyColourAreMeasuredWhereTheyStandOut) {
   struct Case {
     const char* what;
     std::array<int, 3> rgb;
-    bool plant;     // the cluttered plant, or a plain grey
-    int grey;       // that grey
-    int at_least;   // of 20 trials measured
+    bool plant;                 // the cluttered plant, or a plain grey
+    int grey;                   // that grey
+    int at_least;               // of 20 trials measured
     double tolerance_px = 0.1;  // by colour contrast; by brightness alone the shading is estimated
   };
   // A white ball over the hall's grey walls differs from them in brightness about as much as
   // its own shading varies: there it is refused, over coloured clutter measured.
-  const std::vector<Case> cases = {{"red", {200, 40, 40}, true, 0, 16},
-                                   {"blue", {40, 60, 200}, true, 0, 16},
-                                   {"white", {240, 240, 240}, true, 0, 4, 0.25},
-                                   {"light grey over dark grey", {200, 200, 200}, false, 70, 18, 0.25},
-                                   {"dark grey over grey", {50, 50, 50}, false, 120, 18, 0.25}};
+  const std::vector<Case> cases = {
+      {"red", {200, 40, 40}, true, 0, 16},
+      {"blue", {40, 60, 200}, true, 0, 16},
+      {"white", {240, 240, 240}, true, 0, 4, 0.25},
+      {"light grey over dark grey", {200, 200, 200}, false, 70, 18, 0.25},
+      {"dark grey over grey", {50, 50, 50}, false, 120, 18, 0.25}};
   for (const Case& c : cases) {
     Scene s = MakeScene(c.plant);
     if (c.plant) {
@@ -449,6 +453,57 @@ TEST(Detector, BallsOfAnyColourAreMeasuredWhereTheyStandOut) {
     }
     EXPECT_GE(measured, c.at_least) << c.what;
   }
+}
+
+TEST(ConnectedBlobs, EqualsOpenCvsConnectedComponentsWithStats) {
+  Rng rng(92, 1);
+  for (int trial = 0; trial < 60; ++trial) {
+    const int rows = 1 + static_cast<int>(rng.Uniform(0, 70));
+    const int cols = 1 + static_cast<int>(rng.Uniform(0, 70));
+    cv::Mat mask(rows, cols, CV_8U);
+    // Discs, rings (a blob around a hole that holds another) and speckle.
+    const double cx = rng.Uniform(0, cols);
+    const double cy = rng.Uniform(0, rows);
+    const double r = rng.Uniform(1, 25);
+    const double flip = rng.Uniform(0, 0.5);
+    for (int y = 0; y < rows; ++y) {
+      for (int x = 0; x < cols; ++x) {
+        const double d = std::hypot(x - cx, y - cy);
+        const bool in = d < r && (d > 0.6 * r || d < 0.3 * r);
+        mask.at<uchar>(y, x) = (in != (rng.Uniform(0, 1) < flip)) ? 255 : 0;
+      }
+    }
+    const cv::Rect region(0, 0, std::max(1, cols - 3), std::max(1, rows - 2));
+    for (const cv::Mat& m : {mask, mask(region)}) {
+      cv::Mat labels;
+      const std::vector<Blob> blobs = ConnectedBlobs(m, &labels);
+      cv::Mat cv_labels;
+      cv::Mat stats;
+      cv::Mat centroids;
+      const int n = cv::connectedComponentsWithStats(m, cv_labels, stats, centroids, 8, CV_32S);
+      ASSERT_EQ(static_cast<int>(blobs.size()), n - 1) << trial;
+      // The same partition of the pixels: each of OpenCV's components is one of ours.
+      for (int i = 1; i < n; ++i) {
+        const cv::Mat component = cv_labels == i;
+        double lo = 0;
+        double hi = 0;
+        cv::minMaxLoc(labels, &lo, &hi, nullptr, nullptr, component);
+        ASSERT_EQ(lo, hi) << trial << " component " << i;
+        const Blob& b = blobs[static_cast<size_t>(lo) - 1];
+        EXPECT_EQ(b.label, static_cast<int>(lo));
+        EXPECT_EQ(b.area, stats.at<int>(i, cv::CC_STAT_AREA));
+        EXPECT_EQ(
+            b.box,
+            cv::Rect(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
+                     stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT)));
+        EXPECT_NEAR(b.centroid.x(), centroids.at<double>(i, 0), 1e-9);
+        EXPECT_NEAR(b.centroid.y(), centroids.at<double>(i, 1), 1e-9);
+      }
+      EXPECT_EQ(cv::countNonZero(labels == 0), cv::countNonZero(m == 0));
+    }
+  }
+  EXPECT_TRUE(ConnectedBlobs(cv::Mat(4, 4, CV_8U, cv::Scalar(0))).empty());
+  EXPECT_THROW(ConnectedBlobs(cv::Mat(4, 4, CV_32F)), Error);
 }
 
 }  // namespace
