@@ -30,9 +30,8 @@ CatchFilter::CatchFilter(std::vector<Camera> cameras, const FlightPrior& prior,
   // of 0.1 % of the nominal keeps the drag a state; a study whose drag does not vary knows it
   // (2 % made the paper regime's final point 3 times the physics predictor's, which takes it
   // as given).
-  const double per_cd = prior_.object.drag_coefficient > 0
-                            ? model.drag_per_m / prior_.object.drag_coefficient
-                            : 0.0;
+  const double per_cd =
+      prior_.object.drag_coefficient > 0 ? model.drag_per_m / prior_.object.drag_coefficient : 0.0;
   drag_spread_sd_ = per_cd * prior_.drag_jitter / std::sqrt(3.0);
   drag_prior_sd_ = std::max(drag_spread_sd_, 1e-3 * drag_prior_);
 }
@@ -56,33 +55,51 @@ StateVec CatchFilter::Derivative(const StateVec& x) const {
   const double speed = v.norm();
   StateVec d = StateVec::Zero();
   d.head<3>() = v;
-  d.segment<3>(3) =
-      gravity_ - x[6] * speed * v + lift_per_m_ * speed * x.segment<3>(7).cross(v);
+  d.segment<3>(3) = gravity_ - x[6] * speed * v + lift_per_m_ * speed * x.segment<3>(7).cross(v);
   return d;
 }
 
-StateMat CatchFilter::DerivativeJacobian(const StateVec& x) const {
+Eigen::Matrix<double, 3, kStateSize> CatchFilter::VelocityJacobian(const StateVec& x) const {
   const Vec3 v = x.segment<3>(3);
   const Vec3 s = x.segment<3>(7);
   const double speed = v.norm();
-  StateMat a = StateMat::Zero();
-  a.block<3, 3>(0, 3) = Mat3::Identity();
+  Eigen::Matrix<double, 3, kStateSize> a = Eigen::Matrix<double, 3, kStateSize>::Zero();
   if (speed > 0) {
-    a.block<3, 3>(3, 3) = -x[6] * (speed * Mat3::Identity() + v * v.transpose() / speed) +
+    a.block<3, 3>(0, 3) = -x[6] * (speed * Mat3::Identity() + v * v.transpose() / speed) +
                           lift_per_m_ * (s.cross(v) * v.transpose() / speed + speed * Cross(s));
   }
-  a.block<3, 1>(3, 6) = -speed * v;
-  a.block<3, 3>(3, 7) = -lift_per_m_ * speed * Cross(v);
+  a.block<3, 1>(0, 6) = -speed * v;
+  a.block<3, 3>(0, 7) = -lift_per_m_ * speed * Cross(v);
   return a;
 }
 
 StateVec CatchFilter::Propagate(const StateVec& x0, double dt, StateMat* transition) const {
-  const int steps =
-      std::max(1, static_cast<int>(std::ceil(std::abs(dt) * prior_.capture.fps *
-                                              options_.rk4_steps_per_frame - 1e-9)));
+  if (transition == nullptr) return Fly(x0, dt, nullptr);
+  TransitionRows phi = StateMat::Identity().topRows<6>();
+  const StateVec x = Fly(x0, dt, &phi);
+  *transition = StateMat::Identity();
+  transition->topRows<6>() = phi;
+  return x;
+}
+
+// The transition's rows of position and velocity; those of the drag and the spin stay the
+// identity's (their derivatives are zero), so A Phi is [Phi_v; A_v Phi] (A_v the velocity's
+// rows of the Jacobian A) and only these six rows are integrated. They are integrated from
+// `phi` as given: the transition of the flight before this one comes out multiplied in.
+StateVec CatchFilter::Fly(const StateVec& x0, double dt, TransitionRows* phi) const {
+  const int steps = std::max(
+      1, static_cast<int>(
+             std::ceil(std::abs(dt) * prior_.capture.fps * options_.rk4_steps_per_frame - 1e-9)));
   const double h = dt / steps;
   StateVec x = x0;
-  StateMat phi = StateMat::Identity();
+  auto times = [&](const StateVec& at, const TransitionRows& top) {
+    const Eigen::Matrix<double, 3, kStateSize> a = VelocityJacobian(at);
+    TransitionRows r;
+    r.topRows<3>() = top.bottomRows<3>();
+    r.bottomRows<3>() = a.middleCols<3>(3) * top.bottomRows<3>();
+    r.bottomRows<3>().rightCols<4>() += a.rightCols<4>();
+    return r;
+  };
   for (int s = 0; s < steps; ++s) {
     const StateVec k1 = Derivative(x);
     const StateVec x2 = x + 0.5 * h * k1;
@@ -91,16 +108,15 @@ StateVec CatchFilter::Propagate(const StateVec& x0, double dt, StateMat* transit
     const StateVec k3 = Derivative(x3);
     const StateVec x4 = x + h * k3;
     const StateVec k4 = Derivative(x4);
-    if (transition) {
-      const StateMat p1 = DerivativeJacobian(x) * phi;
-      const StateMat p2 = DerivativeJacobian(x2) * (phi + 0.5 * h * p1);
-      const StateMat p3 = DerivativeJacobian(x3) * (phi + 0.5 * h * p2);
-      const StateMat p4 = DerivativeJacobian(x4) * (phi + h * p3);
-      phi += h / 6.0 * (p1 + 2.0 * p2 + 2.0 * p3 + p4);
+    if (phi != nullptr) {
+      const TransitionRows p1 = times(x, *phi);
+      const TransitionRows p2 = times(x2, *phi + 0.5 * h * p1);
+      const TransitionRows p3 = times(x3, *phi + 0.5 * h * p2);
+      const TransitionRows p4 = times(x4, *phi + h * p3);
+      *phi += h / 6.0 * (p1 + 2.0 * p2 + 2.0 * p3 + p4);
     }
     x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
   }
-  if (transition) *transition = phi;
   return x;
 }
 
@@ -177,8 +193,9 @@ bool CatchFilter::Initialise(const Fix& fix) {
   const Mat3 var_s = SpinPriorCovariance(along);
   const Mat3 dv_ds = -0.5 * dt * lift_per_m_ * speed * Cross(chord);
   x_.head<3>() = fix.position_m;
-  x_.segment<3>(3) = chord + 0.5 * dt * (gravity_ - drag_prior_ * speed * chord +
-                                         lift_per_m_ * speed * lift_s.cross(chord));
+  x_.segment<3>(3) = chord + 0.5 * dt *
+                                 (gravity_ - drag_prior_ * speed * chord +
+                                  lift_per_m_ * speed * lift_s.cross(chord));
   x_[6] = drag_prior_;
   x_.segment<3>(7) = lift_s;
   p_.setZero();
@@ -186,8 +203,8 @@ bool CatchFilter::Initialise(const Fix& fix) {
   p_.block<3, 3>(0, 3) = fix.covariance_m2 / dt;
   p_.block<3, 3>(3, 0) = fix.covariance_m2 / dt;
   const double var_k = drag_prior_sd_ * drag_prior_sd_;
-  p_.block<3, 3>(3, 3) = (a.covariance_m2 + fix.covariance_m2) / (dt * dt) +
-                         var_k * dv_dk * dv_dk.transpose();
+  p_.block<3, 3>(3, 3) =
+      (a.covariance_m2 + fix.covariance_m2) / (dt * dt) + var_k * dv_dk * dv_dk.transpose();
   p_.block<3, 1>(3, 6) = var_k * dv_dk;
   p_.block<1, 3>(6, 3) = var_k * dv_dk.transpose();
   p_(6, 6) = var_k;
@@ -213,8 +230,8 @@ void CatchFilter::Predict(double t_s) {
   x_ = Propagate(x_, dt, &phi);
   // The lift's model is linear in the spin, the flight's is not (Derivative): a share of the
   // lift's size as white acceleration noise covers the difference.
-  const double sigma = options_.process_accel_sigma +
-                       options_.lift_model_share * lift_per_m_ * speed * speed;
+  const double sigma =
+      options_.process_accel_sigma + options_.lift_model_share * lift_per_m_ * speed * speed;
   const double q = sigma * sigma;
   const double a = std::abs(dt);
   StateMat noise = StateMat::Zero();
@@ -284,9 +301,9 @@ bool CatchFilter::Update(double t_s, const std::vector<Measurement>& measurement
       const auto row = static_cast<Eigen::Index>(3 * i);
       h_mat.block<3, 3>(row, 0) = j;
       r_mat.block<3, 3>(row, row) = s.r;
-      residual.segment<3>(row) = Vec3(s.ideal.center_px.x() - h->center_px.x(),
-                                      s.ideal.center_px.y() - h->center_px.y(),
-                                      s.ideal.radius_px - h->radius_px);
+      residual.segment<3>(row) =
+          Vec3(s.ideal.center_px.x() - h->center_px.x(), s.ideal.center_px.y() - h->center_px.y(),
+               s.ideal.radius_px - h->radius_px);
     }
     if (!ok) break;
     // Iterated EKF: x = x^- + K (z - h(x_i) - H (x^- - x_i)).
@@ -334,12 +351,12 @@ bool CatchFilter::CrossPlane(const StateVec& x0, Crossing* crossing) const {
   // Fly on, the transition alongside, to the step that crosses the plane; then the crossing
   // inside it by the secant method on the step's length.
   StateVec x = x0;
-  StateMat phi = StateMat::Identity();
+  TransitionRows phi = StateMat::Identity().topRows<6>();
   double t = 0;
   const double h = options_.catch_step_s;
   while (t < kMaxFlightS) {
-    StateMat step_phi;
-    const StateVec next = Propagate(x, h, &step_phi);
+    TransitionRows next_phi = phi;
+    const StateVec next = Fly(x, h, &next_phi);
     if (next[1] >= plane) {
       double lo = 0, hi = h, f_lo = x[1] - plane, f_hi = next[1] - plane;
       double tau = h;
@@ -355,9 +372,7 @@ bool CatchFilter::CrossPlane(const StateVec& x0, Crossing* crossing) const {
           f_hi = f;
         }
       }
-      StateMat last_phi;
-      crossing->at = Propagate(x, tau, &last_phi);
-      phi = last_phi * phi;
+      crossing->at = Fly(x, tau, &phi);
       crossing->after_s = t + tau;
       // c = p(t*) with p_y(t*) = plane: dc/dx = Phi_p - v (e_y^T Phi_p) / v_y.
       const Vec3 v = crossing->at.segment<3>(3);
@@ -368,7 +383,7 @@ bool CatchFilter::CrossPlane(const StateVec& x0, Crossing* crossing) const {
       crossing->at[1] = plane;
       return true;
     }
-    phi = step_phi * phi;
+    phi = next_phi;
     x = next;
     t += h;
     if (!(x[4] > 0)) return false;  // flying away from the plane
@@ -407,7 +422,8 @@ PredictedTrack EkfPredictor::Predict(const ObservedTrack& o,
   THROWCAM_CHECK(filter.initialised(), "the ekf needs two observed frames, got", o.frames());
   const CatchEstimate e = filter.Estimate();
   PredictedTrack out;
-  for (double t : future_t_s) out.future_m.push_back(filter.Propagate(e.state, t - e.t_s, nullptr).head<3>());
+  for (double t : future_t_s)
+    out.future_m.push_back(filter.Propagate(e.state, t - e.t_s, nullptr).head<3>());
   out.catch_m = e.catch_m;
   return out;
 }

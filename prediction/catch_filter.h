@@ -15,10 +15,9 @@
 // the drag's prior from the study's launch distribution (nominal C_d, +/- its jitter).
 #pragma once
 
+#include <Eigen/Core>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/types.h"
 #include "dynamics/flight_model.h"
@@ -45,13 +44,13 @@ struct CatchFilterOptions {
   // 12 (median 1.05-1.16 against the chi-square's 1.39); 0.05 makes it twice too cautious.
   double lift_model_share = 0.01;
   int rk4_steps_per_frame = 4;
-  int iterations = 4;              // of the iterated update
-  double outlier_chi2 = 50.0;      // a camera's measurement this far off is left out
+  int iterations = 4;               // of the iterated update
+  double outlier_chi2 = 50.0;       // a camera's measurement this far off is left out
   double catch_step_s = 1.0 / 120;  // RK4 step when flying on to the catch plane
 };
 
 struct CatchEstimate {
-  double t_s = 0.0;   // the time of the last frame used
+  double t_s = 0.0;                   // the time of the last frame used
   StateVec state = StateVec::Zero();  // p (m), v (m/s), k (1/m), s
   StateMat covariance = StateMat::Zero();
   // Where the flight crosses the catch plane, when it does within 10 s; its covariance (the y
@@ -65,7 +64,8 @@ struct CatchEstimate {
 
 class CatchFilter {
  public:
-  CatchFilter(std::vector<Camera> cameras, const FlightPrior& prior, CatchFilterOptions options = {});
+  CatchFilter(std::vector<Camera> cameras, const FlightPrior& prior,
+              CatchFilterOptions options = {});
 
   // One frame set: a measurement per camera (any may be missing or invisible). False while the
   // filter waits for its second reconstructable frame, and for a frame nothing measured.
@@ -105,7 +105,8 @@ class CatchFilter {
     std::vector<Eigen::Matrix<double, 3, kStateSize>> position;
     std::optional<Eigen::Matrix<double, 3, kStateSize>> catch_point;  // y row 0
   };
-  Sensitivity FlightSensitivity(double t_s, const StateVec& x, const std::vector<double>& times) const;
+  Sensitivity FlightSensitivity(double t_s, const StateVec& x,
+                                const std::vector<double>& times) const;
 
  private:
   struct Fix {
@@ -128,14 +129,20 @@ class CatchFilter {
   // The spin's state at the start of a flight along `along`, and its prior covariance.
   Vec3 NominalSpinState(const Vec3& along) const;
   Mat3 SpinPriorCovariance(const Vec3& along) const;
-  StateMat DerivativeJacobian(const StateVec& x) const;
+  // The rows of the derivative's Jacobian that are not zero: the velocity's (rows 3-5; the
+  // position's are [0 I 0 0], the drag's and the spin's none, as they are constant in flight).
+  Eigen::Matrix<double, 3, kStateSize> VelocityJacobian(const StateVec& x) const;
+  // Rows 0-5 (position, velocity) of a flight's transition; the others are the identity's.
+  using TransitionRows = Eigen::Matrix<double, 6, kStateSize>;
+  // Propagate with the transition's rows integrated on from *phi (none when null).
+  StateVec Fly(const StateVec& x0, double dt, TransitionRows* phi) const;
 
   std::vector<Camera> cameras_;
   FlightPrior prior_;
   CatchFilterOptions options_;
   Vec3 gravity_ = Vec3::Zero();
-  double drag_prior_ = 0.0;      // k
-  double lift_per_m_ = 0.0;      // k_L: the study's C_L (0: s has no effect)
+  double drag_prior_ = 0.0;  // k
+  double lift_per_m_ = 0.0;  // k_L: the study's C_L (0: s has no effect)
   double drag_prior_sd_ = 0.0;
   double drag_spread_sd_ = 0.0;  // the launch distribution's own, without the floor
   std::optional<Fix> first_;
