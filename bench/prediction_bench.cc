@@ -16,21 +16,27 @@
 namespace throwcam {
 namespace {
 
-FlightPrior Prior() {
+// With `lift`, the realistic study's spin (+/-5 rad/s per axis) and Magnus lift (C_L 0.02).
+FlightPrior Prior(bool lift = false) {
   FlightPrior p;
   p.object.drag_coefficient = 0.45;
   p.capture.catch_plane_y_m = 3.1;
   p.drag_jitter = 0.1;
+  if (lift) {
+    p.object.lift_coefficient = 0.02;
+    p.spin_jitter_rad_s = Vec3(5, 5, 5);
+  }
   return p;
 }
 
-PredictionDataset MakeDataset(int throws) {
-  const FlightPrior prior = Prior();
+PredictionDataset MakeDataset(int throws, bool lift = false) {
+  const FlightPrior prior = Prior(lift);
   LaunchOptions launch;
   launch.jitter.speed_m_s = 0.3;
   launch.jitter.azimuth_deg = 2;
   launch.jitter.inclination_deg = 2;
   launch.jitter.drag_coefficient = 0.1;
+  launch.jitter.spin_rad_s = prior.spin_jitter_rad_s;
   CvodeIntegrator integrator;
   PredictionDataset data;
   for (int i = 0; i < throws; ++i) {
@@ -73,11 +79,14 @@ void BM_PredictBiLstm(benchmark::State& state) {
 }
 BENCHMARK(BM_PredictBiLstm)->Unit(benchmark::kMicrosecond);
 
+// 0: drag fitted (4 sensitivities); 1: the spin's lift too (7).
 void BM_PredictPhysics(benchmark::State& state) {
-  const PhysicsPredictor p(Prior(), PhysicsOptions{});
-  Run(state, p, MakeDataset(50));
+  const bool lift = state.range(0) == 1;
+  const PhysicsPredictor p(Prior(lift), PhysicsOptions{});
+  Run(state, p, MakeDataset(50, lift));
+  state.SetLabel(lift ? "drag and lift fitted" : "drag fitted");
 }
-BENCHMARK(BM_PredictPhysics)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PredictPhysics)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void BM_PredictParabola(benchmark::State& state) {
   const ParabolaPredictor p(Prior());

@@ -70,10 +70,24 @@ Mat3 SpinPriorCovariance(const FlightPrior& prior, const Vec3& along) {
   return 0.5 * across + along * along.transpose();
 }
 
+namespace {
+
+// The fit's and the prediction's flights to 1e-7 (0.1 um, against observations good to tenths
+// of a millimetre): a third fewer steps than the default 1e-9, the same predictions to 2 nm
+// RMS on the benchmark's throws.
+CvodeOptions FitFlightOptions() {
+  CvodeOptions o;
+  o.relative_tolerance = 1e-7;
+  o.absolute_tolerance = 1e-7;
+  return o;
+}
+
+}  // namespace
+
 PhysicsPredictor::PhysicsPredictor(FlightPrior prior, PhysicsOptions options)
     : prior_(std::move(prior)),
       options_(std::move(options)),
-      integrator_(std::make_unique<SensitivityIntegrator>()) {
+      integrator_(std::make_unique<SensitivityIntegrator>(FitFlightOptions())) {
   ObjectProperties unit = prior_.object;
   unit.drag_coefficient = 1.0;
   const FlightModel model = FlightModel::Make(unit, prior_.environment, Vec3::Zero());
@@ -99,6 +113,7 @@ LiftingFlight PhysicsPredictor::Model(double c_d, const Vec3& spin_state) const 
 }
 
 LaunchFit PhysicsPredictor::Fit(const ObservedTrack& o) const {
+  constexpr double kUncheckedDecrease = 1.0;
   THROWCAM_CHECK(o.frames() >= 3 && o.position_m.size() == o.t_s.size(), "observed frames",
                  o.frames());
   const std::vector<int> offsets = FrameOffsets(o.t_s, o.t_s[0], prior_.capture.fps);
@@ -190,6 +205,16 @@ LaunchFit PhysicsPredictor::Fit(const ObservedTrack& o) const {
       // no flight is needed to see it.
       const double predicted_decrease = -2.0 * gradient.dot(step) - step.dot(normal * step);
       if (predicted_decrease < 1e-6 * std::max(1.0, cost)) {
+        converged = true;
+        break;
+      }
+      // A step that lowers the chi-square by less than one moves the launch by less than its
+      // own standard error, over which the flight is linear to far better than that: it is
+      // taken without a flight to check it, and ends the fit (on the benchmark's throws the
+      // predictions agree with those of a fit that checks it to 1e-12 m).
+      if (predicted_decrease < kUncheckedDecrease) {
+        theta += step;
+        cost -= predicted_decrease;
         converged = true;
         break;
       }

@@ -43,7 +43,9 @@ struct LaunchFit {
   double drag_coefficient = 0.0;
   Vec3 spin_state = Vec3::Zero();  // s (0 without lift)
   int iterations = 0;
-  double cost = 0.0;  // weighted sum of squared residuals (+ the drag prior's)
+  // Weighted sum of squared residuals (+ the priors'); after a last step taken unchecked (too
+  // small to need a flight), as the linearisation predicts it.
+  double cost = 0.0;
 };
 
 class PhysicsPredictor : public Predictor {
