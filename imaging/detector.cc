@@ -209,10 +209,16 @@ Detection BallDetector::Detect(const cv::Mat& frame, const cv::Rect& wanted) con
 namespace {
 
 // Bilinear sample of a single-channel float image; false outside it.
-bool Sample(const cv::Mat& image, double x, double y, double* value) {
+// `ensure(x, y)` is called for each of the four pixels read before they are read.
+template <class Ensure>
+bool Sample(const cv::Mat& image, double x, double y, Ensure ensure, double* value) {
   if (x < 0 || y < 0 || x > image.cols - 1 || y > image.rows - 1) return false;
   const int x0 = std::min(static_cast<int>(x), image.cols - 2);
   const int y0 = std::min(static_cast<int>(y), image.rows - 2);
+  ensure(x0, y0);
+  ensure(x0 + 1, y0);
+  ensure(x0, y0 + 1);
+  ensure(x0 + 1, y0 + 1);
   const double fx = x - x0;
   const double fy = y - y0;
   const float* r0 = image.ptr<float>(y0);
@@ -407,8 +413,10 @@ cv::Rect PixelsWithin(const OutlineFrame& f, const Vec2& ideal_centre, double re
 // (pixel_coverage.h). Weighted Gauss-Newton, the weights the pixels' coverage precision, cut
 // down for residuals far above the noise (what the background model misses). Free of the
 // edge-crossing method's dependence on where the outline falls on the pixel grid.
+// `ensure(x, y)` makes window pixel (x, y) of `coverage` and `precision` ready to read.
+template <class Ensure>
 bool FitCoverage(const cv::Mat& coverage, const cv::Mat& precision, const cv::Rect& window,
-                 const OutlineFrame& frame, Vec2* m, double* rho) {
+                 const OutlineFrame& frame, Ensure ensure, Vec2* m, double* rho) {
   const Mat2 T = frame.to_circle;
   constexpr double kMoves = 0.5;  // the outline may move this far before the pixels are gathered
   constexpr double kHuber = 0.1;  // residuals in coverage beyond this are down-weighted
@@ -453,14 +461,17 @@ bool FitCoverage(const cv::Mat& coverage, const cv::Mat& precision, const cv::Re
       for (int span = 0; span < columns.count; ++span)
         for (int x = columns.spans[static_cast<size_t>(span)].first;
              x < columns.spans[static_cast<size_t>(span)].second; ++x) {
-          if (w[x] <= 0.0F) continue;
           const Vec2 pixel(window.x + x, window.y + y);
           if (!frame.distorted) {
             const double d2 = (T * (pixel - *m)).squaredNorm();
             if (d2 < band_in2 || d2 > band_out2) continue;
+            ensure(x, y);
+            if (w[x] <= 0.0F) continue;
             pixels.push_back({pixel, T, plain_reach, c[x], w[x]});
             continue;
           }
+          ensure(x, y);
+          if (w[x] <= 0.0F) continue;
           const Vec2 ideal = frame.Ideal(pixel);
           const Mat2 shape = T * frame.IdealJacobian(pixel);
           const double reach = reach_of(shape);
@@ -646,7 +657,8 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
   // shows I = B + c (s F - B) for coverage c and shading s of the ball: with F and B not
   // parallel, (c s, c) is the least-squares solution of [F, -B] (a, b) = I - B, free of the
   // shading. Where they are nearly parallel, c is the projection on F - B (s taken as 1).
-  cv::Mat coverage(window.size(), CV_32F);
+  // NaN until a consumer asks for the pixel (ensure, below).
+  cv::Mat coverage(window.size(), CV_32F, cv::Scalar(std::numeric_limits<float>::quiet_NaN()));
   // Each pixel's coverage precision, 1 / var(c) up to the sensor's noise variance; zero where
   // the coverage cannot be told from shading.
   cv::Mat precision(window.size(), CV_32F);
@@ -656,49 +668,50 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
   // is nearly the ball's, only brightness tells them apart).
   std::optional<BallShading> shading;
   bool shading_fitted = false;
-  for (int y = 0; y < window.height; ++y) {
-    const auto* f = frame.ptr<cv::Vec3b>(window.y + y) + window.x;
-    const auto* b = background_.ptr<cv::Vec3b>(window.y + y) + window.x;
-    auto* c = coverage.ptr<float>(y);
-    auto* w = precision.ptr<float>(y);
-    for (int x = 0; x < window.width; ++x) {
-      const double b0 = b[x][0];
-      const double b1 = b[x][1];
-      const double b2 = b[x][2];
-      const double d0 = f[x][0] - b0;
-      const double d1 = f[x][1] - b1;
-      const double d2 = f[x][2] - b2;
-      const double fb = ball.x() * b0 + ball.y() * b1 + ball.z() * b2;
-      const double bb = b0 * b0 + b1 * b1 + b2 * b2;
-      const double det = ff * bb - fb * fb;
-      if (det > 0.05 * ff * bb) {
-        const double bd = b0 * d0 + b1 * d1 + b2 * d2;
-        const double fd = ball.x() * d0 + ball.y() * d1 + ball.z() * d2;
-        c[x] = static_cast<float>((fb * fd - ff * bd) / det);
-        w[x] = static_cast<float>(det * inverse_ff);
-      } else {
-        const Vec3 bg(b0, b1, b2);
-        const Vec3 diff(d0, d1, d2);
-        const Vec3 e = ball - bg;
-        const double e2 = std::max(e.squaredNorm(), 100.0);
-        c[x] = static_cast<float>(diff.dot(e) / e2);
-        w[x] = 0.0F;
-        if (!shading_fitted && BrightnessDistinct(ball, bg)) {
-          shading = FitShading(frame, window, ball, c0, r0);
-          shading_fitted = true;
-        }
-        if (shading && BrightnessDistinct(ball, bg)) {
-          // A covered pixel here shows t F: its projection on e is this level, not 1.
-          const double t = shading->At(Vec2(window.x + x, window.y + y));
-          const double level = (t * ball - bg).dot(e) / e2;
-          if (level > 0.25) {
-            c[x] = static_cast<float>(diff.dot(e) / e2 / level);
-            w[x] = static_cast<float>(kBrightnessWeight * e2 * level * level);
-          }
-        }
+  // The coverage and precision of window pixel (x, y), worked out the first time it is read:
+  // the rays, the fit and the checks read a band about the outline, under half the window.
+  auto ensure = [&](int x, int y) {
+    float& cx = coverage.ptr<float>(y)[x];
+    if (!std::isnan(cx)) return;
+    float& wx = precision.ptr<float>(y)[x];
+    const cv::Vec3b& fp = frame.ptr<cv::Vec3b>(window.y + y)[window.x + x];
+    const cv::Vec3b& bp = background_.ptr<cv::Vec3b>(window.y + y)[window.x + x];
+    const double b0 = bp[0];
+    const double b1 = bp[1];
+    const double b2 = bp[2];
+    const double d0 = fp[0] - b0;
+    const double d1 = fp[1] - b1;
+    const double d2 = fp[2] - b2;
+    const double fb = ball.x() * b0 + ball.y() * b1 + ball.z() * b2;
+    const double bb = b0 * b0 + b1 * b1 + b2 * b2;
+    const double det = ff * bb - fb * fb;
+    if (det > 0.05 * ff * bb) {
+      const double bd = b0 * d0 + b1 * d1 + b2 * d2;
+      const double fd = ball.x() * d0 + ball.y() * d1 + ball.z() * d2;
+      cx = static_cast<float>((fb * fd - ff * bd) / det);
+      wx = static_cast<float>(det * inverse_ff);
+      return;
+    }
+    const Vec3 bg(b0, b1, b2);
+    const Vec3 diff(d0, d1, d2);
+    const Vec3 e = ball - bg;
+    const double e2 = std::max(e.squaredNorm(), 100.0);
+    cx = static_cast<float>(diff.dot(e) / e2);
+    wx = 0.0F;
+    if (!shading_fitted && BrightnessDistinct(ball, bg)) {
+      shading = FitShading(frame, window, ball, c0, r0);
+      shading_fitted = true;
+    }
+    if (shading && BrightnessDistinct(ball, bg)) {
+      // A covered pixel here shows t F: its projection on e is this level, not 1.
+      const double t = shading->At(Vec2(window.x + x, window.y + y));
+      const double level = (t * ball - bg).dot(e) / e2;
+      if (level > 0.25) {
+        cx = static_cast<float>(diff.dot(e) / e2 / level);
+        wx = static_cast<float>(kBrightnessWeight * e2 * level * level);
       }
     }
-  }
+  };
 
   // The coverage's centroid and the radius of its area, near the first guess; none when the
   // window holds too little coverage.
@@ -712,6 +725,7 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
       for (int x = 0; x < window.width; ++x) {
         const Vec2 p(window.x + x, window.y + y);
         if ((p - c0).norm() > reach) continue;
+        ensure(x, y);
         m00 += c[x];
         m10 += c[x] * p.x();
         m01 += c[x] * p.y();
@@ -766,10 +780,12 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
                                 : (outline.to_circle * (pixel - outline.pivot)).squaredNorm();
           if (d2 > inside_from2 && d2 < inside_to2 && rho > 3.5) {
             ++inside;
+            ensure(x, y);
             if (w[x] > 0.0F && c[x] < 0.5F) ++missing;
             continue;
           }
           if (d2 < ring_from2 || d2 > ring_to2) continue;
+          ensure(x, y);
           ++ring;
           if (w[x] <= 0.0F) {
             ++unknown;
@@ -793,14 +809,15 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
     return;
   }
   // Fits the outline from rays cast from (cs, rs).
-  auto fit_outline = [&](const Vec2& cs, double rs, Vec2* centre_out, double* radius_out) {
+  // `step`: the spacing of the samples along each ray (px).
+  auto fit_outline = [&](const Vec2& cs, double rs, double step, Vec2* centre_out,
+                         double* radius_out) {
     // Edge points: along rays from the centre, where the coverage falls to half its level just
     // inside the edge (a local level, so shading across the ball does not bias the edge).
     const int rays = std::clamp(static_cast<int>(2.0 * kPi * rs / 1.5), 16, 180);
     std::vector<cv::Point2f> edge;
     edge.reserve(static_cast<size_t>(rays));
     std::vector<double> samples;
-    const double step = 0.25;
     for (int i = 0; i < rays; ++i) {
       const double phi = 2.0 * kPi * i / rays;
       const Vec2 dir(std::cos(phi), std::sin(phi));
@@ -813,7 +830,7 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
       samples.clear();
       for (double rho = level_from; rho <= std::max(0.35 * rs, rs - 1.5); rho += step) {
         double v = 0;
-        if (Sample(coverage, origin.x() + rho * dir.x(), origin.y() + rho * dir.y(), &v)) {
+        if (Sample(coverage, origin.x() + rho * dir.x(), origin.y() + rho * dir.y(), ensure, &v)) {
           level += v;
           ++level_samples;
         } else {
@@ -840,7 +857,8 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
             inside = false;
             break;
           }
-        } else if (!Sample(coverage, origin.x() + rho * dir.x(), origin.y() + rho * dir.y(), &v)) {
+        } else if (!Sample(coverage, origin.x() + rho * dir.x(), origin.y() + rho * dir.y(), ensure,
+                           &v)) {
           inside = false;
           break;
         }
@@ -890,12 +908,16 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
   // polish fails.
   constexpr double kSettledForPolish = 1.0;
   constexpr double kSettled = 0.05;
+  // For the polish the rays sample every half pixel (the edge's half-level crossing, between
+  // samples of a profile a pixel wide, to a few hundredths of a pixel); without it, every
+  // quarter pixel.
   auto settle = [&](double settled) {
+    const double step = settled < kSettledForPolish ? 0.25 : 0.5;
     bool any = false;
     for (int pass = 0; pass < 3; ++pass) {
       Vec2 c;
       double r = 0;
-      if (!fit_outline(centre, radius, &c, &r)) break;
+      if (!fit_outline(centre, radius, step, &c, &r)) break;
       const double moved = (c - centre).norm() + std::abs(r - radius);
       centre = c;
       radius = r;
@@ -932,7 +954,7 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
     const OutlineFrame frame_map = MakeOutlineFrame(intrinsics_, centre);
     Vec2 m = frame_map.Ideal(centre);
     double rho = radius / frame_map.radius_scale;
-    if (FitCoverage(coverage, precision, window, frame_map, &m, &rho)) {
+    if (FitCoverage(coverage, precision, window, frame_map, ensure, &m, &rho)) {
       const Vec2 polished = frame_map.FromIdeal(m);
       const double polished_radius = rho * frame_map.radius_scale;
       // The edge points placed the outline to a fraction of a pixel; a fit that runs far off
