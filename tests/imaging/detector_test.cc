@@ -310,23 +310,42 @@ TEST(Detector, ReportsNoBallTwoBallsAndABallAtTheBorder) {
   EXPECT_EQ(cut.status, DetectionStatus::kTouchesBorder);
 }
 
+// A random mask of `min_side` + [0, extra) pixels a side: a disc of radius r_lo..r_hi (with
+// `rings`, a ring around a hole that holds a smaller disc), and a share up to max_flip of the
+// pixels flipped.
+struct MaskDraw {
+  int min_side;
+  double extra;
+  double r_lo;
+  double r_hi;
+  double max_flip;
+  bool rings;
+};
+cv::Mat SpeckledMask(Rng& rng, const MaskDraw& m) {
+  const int rows = m.min_side + static_cast<int>(rng.Uniform(0, m.extra));
+  const int cols = m.min_side + static_cast<int>(rng.Uniform(0, m.extra));
+  cv::Mat mask(rows, cols, CV_8U);
+  const double cx = rng.Uniform(0, cols);
+  const double cy = rng.Uniform(0, rows);
+  const double r = rng.Uniform(m.r_lo, m.r_hi);
+  const double flip = rng.Uniform(0, m.max_flip);
+  for (int y = 0; y < rows; ++y) {
+    for (int x = 0; x < cols; ++x) {
+      const double d = std::hypot(x - cx, y - cy);
+      const bool in = d < r && (!m.rings || d > 0.6 * r || d < 0.3 * r);
+      mask.at<uchar>(y, x) = (in != (rng.Uniform(0, 1) < flip)) ? 255 : 0;
+    }
+  }
+  return mask;
+}
+
 TEST(BinaryMedian, EqualsOpenCvsMedianBlurOnMasksAndTheirRegions) {
   Rng rng(91, 1);
   for (int trial = 0; trial < 40; ++trial) {
-    const int rows = 8 + static_cast<int>(rng.Uniform(0, 60));
-    const int cols = 8 + static_cast<int>(rng.Uniform(0, 60));
-    cv::Mat mask(rows, cols, CV_8U);
     // Blobs and speckle: a disc, plus a share of pixels flipped.
-    const double cx = rng.Uniform(0, cols);
-    const double cy = rng.Uniform(0, rows);
-    const double r = rng.Uniform(2, 20);
-    const double flip = rng.Uniform(0, 0.4);
-    for (int y = 0; y < rows; ++y) {
-      for (int x = 0; x < cols; ++x) {
-        const bool in = std::hypot(x - cx, y - cy) < r;
-        mask.at<uchar>(y, x) = (in != (rng.Uniform(0, 1) < flip)) ? 255 : 0;
-      }
-    }
+    const cv::Mat mask = SpeckledMask(rng, {8, 60, 2, 20, 0.4, false});
+    const int rows = mask.rows;
+    const int cols = mask.cols;
     const cv::Rect region(static_cast<int>(rng.Uniform(0, 4)), static_cast<int>(rng.Uniform(0, 4)),
                           cols - 4, rows - 4);
     for (int k : {1, 3, 5, 7}) {
@@ -458,21 +477,10 @@ TEST(Detector, BallsOfAnyColourAreMeasuredWhereTheyStandOut) {
 TEST(ConnectedBlobs, EqualsOpenCvsConnectedComponentsWithStats) {
   Rng rng(92, 1);
   for (int trial = 0; trial < 60; ++trial) {
-    const int rows = 1 + static_cast<int>(rng.Uniform(0, 70));
-    const int cols = 1 + static_cast<int>(rng.Uniform(0, 70));
-    cv::Mat mask(rows, cols, CV_8U);
     // Discs, rings (a blob around a hole that holds another) and speckle.
-    const double cx = rng.Uniform(0, cols);
-    const double cy = rng.Uniform(0, rows);
-    const double r = rng.Uniform(1, 25);
-    const double flip = rng.Uniform(0, 0.5);
-    for (int y = 0; y < rows; ++y) {
-      for (int x = 0; x < cols; ++x) {
-        const double d = std::hypot(x - cx, y - cy);
-        const bool in = d < r && (d > 0.6 * r || d < 0.3 * r);
-        mask.at<uchar>(y, x) = (in != (rng.Uniform(0, 1) < flip)) ? 255 : 0;
-      }
-    }
+    const cv::Mat mask = SpeckledMask(rng, {1, 70, 1, 25, 0.5, true});
+    const int rows = mask.rows;
+    const int cols = mask.cols;
     const cv::Rect region(0, 0, std::max(1, cols - 3), std::max(1, rows - 2));
     for (const cv::Mat& m : {mask, mask(region)}) {
       cv::Mat labels;
