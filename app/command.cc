@@ -1,5 +1,6 @@
 #include "app/command.h"
 
+#include <cmath>
 #include <cstdarg>
 #include <cstdio>
 #include <iostream>
@@ -153,6 +154,14 @@ void WriteStandardFiles(OutputDir& out, const Study& study, const nlohmann::json
 }
 
 nlohmann::json JsonVec(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::array<long, 3> Millimetres(const Vec3& p) {
+  return {std::lround(p.x() * 1000), std::lround(p.y() * 1000), std::lround(p.z() * 1000)};
+}
 
 std::string Format(const char* format, ...) {
   va_list args;

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <array>
+#include <chrono>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -108,6 +110,10 @@ class CommandRun {
 void WriteStandardFiles(OutputDir& out, const Study& study, const nlohmann::json& summary);
 // [x, y, z] as a JSON array.
 nlohmann::json JsonVec(const Vec3& v);
+// Seconds of the steady clock since `start` (a run's wall time).
+double SecondsSince(std::chrono::steady_clock::time_point start);
+// A position in whole millimetres (the paper's tables give positions so).
+std::array<long, 3> Millimetres(const Vec3& p);
 // printf into a std::string.
 std::string Format(const char* format, ...) __attribute__((format(printf, 1, 2)));
 

@@ -13,6 +13,7 @@
 #include "core/check.h"
 #include "imaging/binary_median.h"
 #include "imaging/blobs.h"
+#include "imaging/colour_contrast.h"
 #include "imaging/pixel_coverage.h"
 
 namespace throwcam {
@@ -240,30 +241,10 @@ cv::Rect SquareAbout(const Vec2& centre, double half) {
   return cv::Rect(x0, y0, side, side);
 }
 
-// Where ball and background are parallel in RGB they are told apart by brightness alone when
-// they differ by this share of the brighter, and by this many DN (RGB distance): more than the
-// ball's own shading from its middle to its limb makes (clutter of its own hue stays
-// unmeasured). The analytic model uses the same figures.
-constexpr double kBrightnessShare = 0.5;
 // A brightness-only pixel's weight in the coverage fit, against its statistical precision: its
 // level (the ball's local shading) is estimated, not known, so colour contrast is preferred
 // where the outline has both.
 constexpr double kBrightnessWeight = 0.1;
-constexpr double kBrightnessContrastDn = 30.0;
-
-bool BrightnessDistinct(const Vec3& ball, const Vec3& bg) {
-  return (ball - bg).norm() >
-         std::max(kBrightnessContrastDn, kBrightnessShare * std::max(ball.norm(), bg.norm()));
-}
-
-// Whether ball and background colours differ enough for the coverage to be measured: not
-// parallel in RGB (then shading and coverage separate), or far apart in brightness.
-bool Distinct(const Vec3& ball, const Vec3& bg) {
-  const double ff = ball.squaredNorm();
-  const double bb = bg.squaredNorm();
-  const double fb = ball.dot(bg);
-  return ff * bb - fb * fb > 0.05 * ff * bb || BrightnessDistinct(ball, bg);
-}
 
 // The ball's shading, relative to its mean colour F, modelled as a sphere's: linear in its
 // surface normal (ambient plus Lambert, on the lit side), fitted to the pixels well inside the
@@ -876,7 +857,7 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
       }
       // Where the background just outside looks like the ball (clutter of the ball's hue), the
       // coverage cannot be told from shading: such an edge point is not trusted.
-      if (!Distinct(ball, BackgroundAt(p + 2.0 * dir))) continue;
+      if (!ColoursDistinct(ball, BackgroundAt(p + 2.0 * dir))) continue;
       edge.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
     }
     // Too little of the outline stands out from the background to place it.

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/check.h"
+#include "imaging/colour_contrast.h"
 #include "imaging/sphere_model.h"
 #include "imaging/sphere_projection.h"
 
@@ -191,22 +192,6 @@ MountShift MountingShift(const Camera& camera, const Vec3& center_in_world, doub
   return out;
 }
 
-namespace {
-
-// The detector's tests (detector.cc): ball and plant told apart by brightness alone where they
-// differ by half the brighter and 30 DN; by colour where they are not parallel in RGB.
-bool BrightnessDistinct(const Vec3& ball, const Vec3& bg) {
-  return (ball - bg).norm() > std::max(30.0, 0.5 * std::max(ball.norm(), bg.norm()));
-}
-
-bool Distinct(const Vec3& ball, const Vec3& bg) {
-  const double ff = ball.squaredNorm();
-  const double bb = bg.squaredNorm();
-  const double fb = ball.dot(bg);
-  return ff * bb - fb * fb > 0.05 * ff * bb || BrightnessDistinct(ball, bg);
-}
-
-}  // namespace
 
 ViewAssessment AssessView(const Camera& camera, int camera_index, const Vec3& x, double radius_m,
                           const NoiseModel& noise, const SceneModel& scene) {
@@ -267,7 +252,7 @@ ViewAssessment AssessView(const Camera& camera, int camera_index, const Vec3& x,
       if (!cut[j]) continue;
       if (const std::optional<WorldHit> near = world.Intersect(origin, rim_dirs[j], t_ball[j])) {
         const Vec3 colour = world.Shade(*near, light, scene.ambient);
-        if (Distinct(ball, colour)) {
+        if (ColoursDistinct(ball, colour)) {
           a.hidden = true;
           return a;
         }
@@ -292,7 +277,7 @@ ViewAssessment AssessView(const Camera& camera, int camera_index, const Vec3& x,
       } else if (BrightnessDistinct(ball, bg)) {
         ++brightness;
       }
-      distinct += Distinct(ball, bg) ? 1 : 0;
+      distinct += ColoursDistinct(ball, bg) ? 1 : 0;
     }
     a.contrast_dn = std::sqrt(information / kRim);
     a.distinct_share = static_cast<double>(distinct) / kRim;

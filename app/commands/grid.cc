@@ -12,14 +12,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-std::array<long, 3> Mm(const Vec3& p) {
-  return {std::lround(p.x() * 1000), std::lround(p.y() * 1000), std::lround(p.z() * 1000)};
-}
-
 // "1-5": the frames of sub-trajectory s, 1-based (Algorithm 2).
 std::string SubFrames(const Study& study, size_t s) {
   const auto ranges = SubTrajectoryRanges(study.capture.frames);
@@ -33,7 +25,7 @@ void PrintGrid(const Study& study, const GridRun& run, double wall_s) {
   if (study.planner.objective == PlanObjective::kCatch) {
     // The catch has no sub-trajectories: one best placement.
     const GridRecord& top = result.records[static_cast<size_t>(run.best_total)];
-    const std::array<long, 3> p = Mm(top.position_m);
+    const std::array<long, 3> p = Millimetres(top.position_m);
     std::cout << Format(
         "best for the catch after frame %d: (%ld, %ld, %ld) mm, catch-point error "
         "%.4f mm\n",
@@ -42,14 +34,14 @@ void PrintGrid(const Study& study, const GridRun& run, double wall_s) {
   }
   for (size_t s = 0; s < 4; ++s) {
     const GridRecord& r = result.records[static_cast<size_t>(result.best[s])];
-    const std::array<long, 3> p = Mm(r.position_m);
+    const std::array<long, 3> p = Millimetres(r.position_m);
     std::cout << Format(
         "best for frames %-5s: (%5ld, %5ld, %5ld) mm, sub-trajectory error %.2f mm, total %.2f "
         "mm\n",
         SubFrames(study, s).c_str(), p[0], p[1], p[2], r.value.sub_mm[s], r.value.total_mm);
   }
   const GridRecord& top = result.records[static_cast<size_t>(run.best_total)];
-  const std::array<long, 3> p = Mm(top.position_m);
+  const std::array<long, 3> p = Millimetres(top.position_m);
   std::cout << Format("best total: (%ld, %ld, %ld) mm, %.2f mm\n", p[0], p[1], p[2],
                       top.value.total_mm);
 }
@@ -130,7 +122,7 @@ void WriteGrid(OutputDir& out, const Study& study, const GridRun& run, double wa
   const int digits = study.planner.objective == PlanObjective::kCatch ? 6 : 3;
   for (const GridRecord& r : result.records) {
     records.Int(r.stage);
-    for (long v : Mm(r.position_m)) records.Int(v);
+    for (long v : Millimetres(r.position_m)) records.Int(v);
     records.Text(ToString(r.feasibility));
     if (r.feasibility == Feasibility::kOk) {
       records.Fixed(r.value.total_mm, digits);
@@ -147,9 +139,9 @@ void WriteGrid(OutputDir& out, const Study& study, const GridRun& run, double wa
     const GridRecord& r = result.records[static_cast<size_t>(result.best[s])];
     const std::string frames = SubFrames(study, s);
     best.Int(static_cast<long long>(s + 1)).Text(frames);
-    for (long v : Mm(r.position_m)) best.Int(v);
+    for (long v : Millimetres(r.position_m)) best.Int(v);
     best.Fixed(r.value.sub_mm[s], digits).Fixed(r.value.total_mm, digits).EndRow();
-    const std::array<long, 3> p = Mm(r.position_m);
+    const std::array<long, 3> p = Millimetres(r.position_m);
     best_json.push_back({{"sub_trajectory", s + 1},
                          {"frames", frames},
                          {"position_mm", {p[0], p[1], p[2]}},

@@ -17,10 +17,6 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
 // A file given as itself or as the run folder that holds it; the default run folder when empty.
 fs::path FileIn(const std::string& given, const Study& study, const std::string& command,
                 const std::string& file) {

@@ -26,10 +26,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
 // The paper's published figures (Qadeer et al.; docs/architecture.md cites the paper).
 struct PaperCamera {
   const char* name;
@@ -61,10 +57,6 @@ struct Context {
 };
 
 std::string Fixed(double v, int decimals) { return Format("%.*f", decimals, v); }
-
-std::array<long, 3> Mm(const Vec3& p) {
-  return {std::lround(p.x() * 1000), std::lround(p.y() * 1000), std::lround(p.z() * 1000)};
-}
 
 std::string MmText(const std::array<long, 3>& p) {
   return "(" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " + std::to_string(p[2]) +
@@ -173,7 +165,7 @@ GridRun Grid(const Context& c, const Study& study, int spacing_mm, OutputDir& ou
 // or why it has none.
 std::string PaperPositionError(const GridRun& dense, const std::array<long, 3>& p, size_t s) {
   for (const GridRecord& r : dense.result.records) {
-    if (Mm(r.position_m) != p) continue;
+    if (Millimetres(r.position_m) != p) continue;
     if (r.feasibility != Feasibility::kOk) {
       std::string why = ToString(r.feasibility);
       std::replace(why.begin(), why.end(), '_', ' ');
@@ -190,7 +182,7 @@ void HeatMaps(OutputDir& out, const Study& study, const GridRun& dense) {
   const long z = 100;
   std::string data = "# x_mm y_mm sub1_error_mm sub2_error_mm sub3_error_mm sub4_error_mm\n";
   for (const GridRecord& r : dense.result.records) {
-    const std::array<long, 3> p = Mm(r.position_m);
+    const std::array<long, 3> p = Millimetres(r.position_m);
     if (p[2] != z || r.feasibility != Feasibility::kOk) continue;
     data += std::to_string(p[0]) + " " + std::to_string(p[1]);
     for (double e : r.value.sub_mm) data += " " + Fixed(e, 3);
@@ -259,7 +251,7 @@ std::string Table3(Context& c, OutputDir& out) {
     const PaperCamera& p = kTable3[s];
     const GridRecord& gr = paper.result.records[static_cast<size_t>(paper.result.best[s])];
     const GridRecord& dr = dense.result.records[static_cast<size_t>(dense.result.best[s])];
-    const auto g = Mm(gr.position_m), d = Mm(dr.position_m);
+    const auto g = Millimetres(gr.position_m), d = Millimetres(dr.position_m);
     const std::string frames =
         std::to_string(ranges[s].first + 1) + "-" + std::to_string(ranges[s].second);
     const std::string ge = Fixed(gr.value.sub_mm[s], 2), de = Fixed(dr.value.sub_mm[s], 2);
@@ -490,7 +482,7 @@ std::string PlanSection(Context& c, OutputDir& out) {
           {"camera", "x_mm", "y_mm", "z_mm", "yaw_deg", "pitch_deg"});
   for (const CameraSpec& spec : plan.cameras) {
     cams.push_back({MakeCamera(spec, study.sensor), true});
-    const std::array<long, 3> mm = Mm(spec.position_m);
+    const std::array<long, 3> mm = Millimetres(spec.position_m);
     t.Row({spec.name, MmText(mm), Fixed(*spec.yaw_deg, 1), Fixed(*spec.pitch_deg, 1)},
           {spec.name, std::to_string(mm[0]), std::to_string(mm[1]), std::to_string(mm[2]),
            Fixed(*spec.yaw_deg, 3), Fixed(*spec.pitch_deg, 3)});
@@ -576,7 +568,7 @@ std::string Drag(Context& c, OutputDir& out) {
     std::string joined;
     for (size_t s = 0; s < 4; ++s) {
       const GridRecord& r = grid.result.records[static_cast<size_t>(grid.result.best[s])];
-      const std::array<long, 3> q = Mm(r.position_m);
+      const std::array<long, 3> q = Millimetres(r.position_m);
       joined += (s ? " " : "") + MmText(q);
       subs_csv.push_back(std::to_string(q[0]) + " " + std::to_string(q[1]) + " " +
                          std::to_string(q[2]));
