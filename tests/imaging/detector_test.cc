@@ -14,7 +14,7 @@
 namespace throwcam {
 namespace {
 
-constexpr double kRadius = 0.0322;
+constexpr double kBallRadiusM = 0.0322;
 const std::array<int, 3> kYellow = {206, 222, 60};
 
 struct Scene {
@@ -50,8 +50,8 @@ Errors Measure(const Scene& s, const DetectorOptions& options, double distance, 
   for (int i = 0; i < trials; ++i) {
     const Vec3 x(rng.Symmetric(0.2) * distance, distance - 0.5,
                  0.1 + rng.Symmetric(0.12) * distance);
-    const auto truth = PredictSphere(s.camera, x, kRadius);
-    const Detection d = detector.Detect(renderer.Render({x}, kRadius, kYellow, rng));
+    const auto truth = PredictSphere(s.camera, x, kBallRadiusM);
+    const Detection d = detector.Detect(renderer.Render({x}, kBallRadiusM, kYellow, rng));
     if (d.status != DetectionStatus::kFound) continue;
     ++e.found;
     e.center_rms += (d.center_px - truth->center_px).squaredNorm() / 2;  // per axis
@@ -86,8 +86,8 @@ TEST(Detector, RefinedIsUnbiasedWhereverTheOutlineFallsOnThePixelGrid) {
     for (int step = 0; step < 16; ++step) {
       const Vec3 x(0.03 + pixel_m * (step % 4) / 4.0, distance - 0.5,
                    0.1 + 0.02 + pixel_m * (step / 4) / 4.0);
-      const auto truth = PredictSphere(s.camera, x, kRadius);
-      const Detection d = detector.Detect(renderer.Render({x}, kRadius, kYellow, rng));
+      const auto truth = PredictSphere(s.camera, x, kBallRadiusM);
+      const Detection d = detector.Detect(renderer.Render({x}, kBallRadiusM, kYellow, rng));
       ASSERT_EQ(d.status, DetectionStatus::kFound) << distance << " " << step;
       worst_center = std::max(worst_center, (d.center_px - truth->center_px).norm());
       worst_radius = std::max(worst_radius, std::abs(d.radius_px - truth->radius_px));
@@ -117,11 +117,11 @@ TEST(Detector, InAWindowAroundTheBallTheAnswerIsTheWholeFramesAndACutBallIsNotFo
     int compared = 0;
     for (int i = 0; i < 12; ++i) {
       const Vec3 x(rng.Symmetric(0.4), 1.0 + rng.Uniform(0, 1.5), 0.1 + rng.Symmetric(0.2));
-      const cv::Mat frame = renderer.Render({x}, kRadius, kYellow, rng);
+      const cv::Mat frame = renderer.Render({x}, kBallRadiusM, kYellow, rng);
       const Detection whole = detector.Detect(frame);
       if (whole.status != DetectionStatus::kFound) continue;
       ++compared;
-      const auto truth = PredictSphere(s.camera, x, kRadius);
+      const auto truth = PredictSphere(s.camera, x, kBallRadiusM);
       const int half = static_cast<int>(1.2 * truth->radius_px) + 12;
       const cv::Rect window(static_cast<int>(truth->center_px.x()) - half,
                             static_cast<int>(truth->center_px.y()) - half, 2 * half + 1,
@@ -151,9 +151,9 @@ TEST(Detector, ALargeOffAxisBallIsFoundAndPlacedToTheNoise) {
   BallDetector detector(s.background, DetectorOptions{}, s.camera.intrinsics);
   Rng rng(57, 1);
   for (const Vec3& x : {Vec3(-0.12, 0.27, -0.03), Vec3(0.115, 0.26, 0.04)}) {
-    const auto truth = PredictSphere(s.camera, x, kRadius);
+    const auto truth = PredictSphere(s.camera, x, kBallRadiusM);
     ASSERT_GT(truth->radius_px, 55.0);
-    const Detection d = detector.Detect(renderer.Render({x}, kRadius, kYellow, rng));
+    const Detection d = detector.Detect(renderer.Render({x}, kBallRadiusM, kYellow, rng));
     ASSERT_EQ(d.status, DetectionStatus::kFound);
     EXPECT_LT((d.center_px - truth->center_px).norm(), 0.01);
     EXPECT_LT(std::abs(d.radius_px - truth->radius_px), 0.01);
@@ -173,13 +173,13 @@ TEST(Detector, ThroughADistortingLensTheOutlineIsRecovered) {
   Rng rng(59, 1);
   for (const Vec3& x : {Vec3(0.0, 0.8, 0.0), Vec3(0.2, 1.0, 0.1), Vec3(-0.35, 1.2, -0.2),
                         Vec3(0.5, 2.0, 0.3), Vec3(-0.1, 0.5, 0.05)}) {
-    const auto ideal = PredictSphere(s.camera, x, kRadius);
+    const auto ideal = PredictSphere(s.camera, x, kBallRadiusM);
     Measurement m;
     m.visible = true;
     m.center_px = ideal->center_px;
     m.radius_px = ideal->radius_px;
     const Measurement truth = FromIdealPixels(s.camera, m);
-    const Detection d = detector.Detect(renderer.Render({x}, kRadius, kYellow, rng));
+    const Detection d = detector.Detect(renderer.Render({x}, kBallRadiusM, kYellow, rng));
     ASSERT_EQ(d.status, DetectionStatus::kFound) << x.transpose();
     EXPECT_LT((d.center_px - truth.center_px).norm(), 0.01) << x.transpose();
     EXPECT_LT(std::abs(d.radius_px - truth.radius_px), 0.01) << x.transpose();
@@ -195,14 +195,14 @@ TEST(Detector, ABallOverItsOwnColourIsMeasuredOrReportedNeverGuessed) {
   int measured = 0;
   for (int trial = 0; trial < 24; ++trial) {
     const Vec3 x(rng.Symmetric(0.05), 1.0 + rng.Uniform(0, 1.5), 0.1 + rng.Symmetric(0.05));
-    const auto truth = PredictSphere(s.camera, x, kRadius);
+    const auto truth = PredictSphere(s.camera, x, kBallRadiusM);
     cv::Mat background = s.background.clone();
     // A patch of the ball's colour up to a line through the ball, a varying share of it.
     const int cut = static_cast<int>(truth->center_px.x() + rng.Symmetric(0.8) * truth->radius_px);
     cv::rectangle(background, cv::Rect(0, 0, cut, 480), own, cv::FILLED);
     Renderer renderer(s.camera, ImageView(background), RenderOptions{}, 2.0, 7);
     BallDetector detector(background, DetectorOptions{}, s.camera.intrinsics);
-    const Detection d = detector.Detect(renderer.Render({x}, kRadius, kYellow, rng));
+    const Detection d = detector.Detect(renderer.Render({x}, kBallRadiusM, kYellow, rng));
     if (d.status != DetectionStatus::kFound) {
       EXPECT_EQ(d.status, DetectionStatus::kLowContrast) << trial;
       continue;
@@ -225,14 +225,14 @@ TEST(Detector, ABallOverANearlyMatchingBoxIsStillMeasured) {
   const int trials = 16;
   for (int trial = 0; trial < trials; ++trial) {
     const Vec3 x(rng.Symmetric(0.05), 1.0 + rng.Uniform(0, 1.5), 0.1 + rng.Symmetric(0.05));
-    const auto truth = PredictSphere(s.camera, x, kRadius);
+    const auto truth = PredictSphere(s.camera, x, kBallRadiusM);
     cv::Mat background = s.background.clone();
     const int cut =
         static_cast<int>(truth->center_px.x() + rng.Uniform(0.3, 0.7) * truth->radius_px);
     cv::rectangle(background, cv::Rect(0, 0, cut, 480), cardboard, cv::FILLED);
     Renderer renderer(s.camera, ImageView(background), RenderOptions{}, 2.0, 7);
     BallDetector detector(background, DetectorOptions{}, s.camera.intrinsics);
-    const Detection d = detector.Detect(renderer.Render({x}, kRadius, kYellow, rng));
+    const Detection d = detector.Detect(renderer.Render({x}, kBallRadiusM, kYellow, rng));
     if (d.status != DetectionStatus::kFound) continue;
     ++measured;
     EXPECT_LT((d.center_px - truth->center_px).norm(), 0.05) << trial;
@@ -262,8 +262,8 @@ TEST(Detector, ABallWhoseShadedHalfMatchesTheWallIsStillPlaced) {
   for (int trial = 0; trial < trials; ++trial) {
     const Vec3 x(rng.Symmetric(0.0005), 1.4394 + rng.Symmetric(0.0005),
                  0.1156 + rng.Symmetric(0.0005));
-    const auto truth = PredictSphere(s.camera, x, kRadius);
-    const Detection d = detector.Detect(renderer.Render({x}, kRadius, kYellow, rng));
+    const auto truth = PredictSphere(s.camera, x, kBallRadiusM);
+    const Detection d = detector.Detect(renderer.Render({x}, kBallRadiusM, kYellow, rng));
     if (d.status != DetectionStatus::kFound) {
       ADD_FAILURE() << trial << ": " << ToString(d.status) << " at r " << truth->radius_px;
       continue;
@@ -294,19 +294,19 @@ TEST(Detector, ReportsNoBallTwoBallsAndABallAtTheBorder) {
   BallDetector detector(s.background, DetectorOptions{});
   Rng rng(52, 1);
   // Nothing but noise.
-  const cv::Mat empty = renderer.Render({Vec3(0, -3, 0)}, kRadius, kYellow, rng);
+  const cv::Mat empty = renderer.Render({Vec3(0, -3, 0)}, kBallRadiusM, kYellow, rng);
   EXPECT_EQ(detector.Detect(empty).status, DetectionStatus::kNotFound);
   // Two balls: the second rendered over the first.
-  const cv::Mat one = renderer.Render({Vec3(-0.2, 1.5, 0.1)}, kRadius, kYellow, rng);
+  const cv::Mat one = renderer.Render({Vec3(-0.2, 1.5, 0.1)}, kBallRadiusM, kYellow, rng);
   Renderer over(s.camera, ImageView(one), RenderOptions{}, 0.0, 8);
-  const cv::Mat two = over.Render({Vec3(0.2, 1.5, 0.1)}, kRadius, kYellow, rng);
+  const cv::Mat two = over.Render({Vec3(0.2, 1.5, 0.1)}, kBallRadiusM, kYellow, rng);
   const Detection both = detector.Detect(two);
   EXPECT_EQ(both.status, DetectionStatus::kAmbiguous);
   EXPECT_EQ(both.blobs, 2);
   // Half out of the frame on the right.
   const double x_edge = 2.0 * (376.0 / 1000.0);
   const Detection cut =
-      detector.Detect(renderer.Render({Vec3(x_edge, 1.5, 0.1)}, kRadius, kYellow, rng));
+      detector.Detect(renderer.Render({Vec3(x_edge, 1.5, 0.1)}, kBallRadiusM, kYellow, rng));
   EXPECT_EQ(cut.status, DetectionStatus::kTouchesBorder);
 }
 
@@ -377,12 +377,12 @@ TEST(Renderer, CoverageIsExactlyTheOutlineArea) {
   Renderer renderer(s.camera, s.view, flat, 0.0, 1);
   Rng rng(53, 1);
   const Vec3 x(0.05, 1.0, 0.12);  // well off-axis: an ellipse
-  const cv::Mat frame = renderer.Render({x}, kRadius, kYellow, rng);
+  const cv::Mat frame = renderer.Render({x}, kBallRadiusM, kYellow, rng);
   cv::Mat diff;
   cv::absdiff(frame, s.background, diff);
   const double green_contrast = kYellow[1] - 120.0;
   const double area = cv::sum(diff)[1] / green_contrast;
-  const auto truth = PredictSphere(s.camera, x, kRadius);
+  const auto truth = PredictSphere(s.camera, x, kBallRadiusM);
   // Coverage is exact; what is left is 8-bit rounding of the edge pixels.
   EXPECT_NEAR(area, kPi * truth->radius_px * truth->radius_px, 1e-4 * area);
 }
@@ -395,7 +395,7 @@ TEST(Renderer, MotionBlurSpreadsTheBallAlongItsPathAndKeepsItsArea) {
   Rng rng(55, 1);
   std::vector<Vec3> path;
   for (int j = 0; j < 8; ++j) path.push_back(Vec3(-0.05 + 0.1 * j / 7.0, 1.5, 0.1));
-  const cv::Mat frame = renderer.Render(path, kRadius, kYellow, rng);
+  const cv::Mat frame = renderer.Render(path, kBallRadiusM, kYellow, rng);
   cv::Mat diff;
   cv::absdiff(frame, s.background, diff);
   cv::Mat green;
@@ -405,7 +405,7 @@ TEST(Renderer, MotionBlurSpreadsTheBallAlongItsPathAndKeepsItsArea) {
   double expected_area = 0;
   Vec2 expected_centre = Vec2::Zero();
   for (const Vec3& p : path) {
-    const auto o = PredictSphere(s.camera, p, kRadius);
+    const auto o = PredictSphere(s.camera, p, kBallRadiusM);
     expected_area += kPi * o->radius_px * o->radius_px / static_cast<double>(path.size());
     expected_centre += o->center_px / static_cast<double>(path.size());
   }
@@ -420,7 +420,7 @@ TEST(Renderer, WithoutBallOrNoiseTheFrameIsTheBackground) {
   const Scene s = MakeScene(true);
   Renderer renderer(s.camera, s.view, RenderOptions{}, 0.0, 1);
   Rng rng(54, 1);
-  const cv::Mat frame = renderer.Render({Vec3(0, -3, 0)}, kRadius, kYellow, rng);
+  const cv::Mat frame = renderer.Render({Vec3(0, -3, 0)}, kBallRadiusM, kYellow, rng);
   EXPECT_EQ(cv::norm(frame, s.background, cv::NORM_INF), 0.0);
 }
 
@@ -463,8 +463,8 @@ TEST(Detector, BallsOfAnyColourAreMeasuredWhereTheyStandOut) {
     int measured = 0;
     for (int trial = 0; trial < 20; ++trial) {
       const Vec3 x(rng.Symmetric(0.3), 1.0 + rng.Uniform(0, 1.5), 0.1 + rng.Symmetric(0.15));
-      const auto truth = PredictSphere(s.camera, x, kRadius);
-      const Detection d = detector.Detect(renderer.Render({x}, kRadius, c.rgb, rng));
+      const auto truth = PredictSphere(s.camera, x, kBallRadiusM);
+      const Detection d = detector.Detect(renderer.Render({x}, kBallRadiusM, c.rgb, rng));
       if (d.status != DetectionStatus::kFound) continue;
       ++measured;
       EXPECT_LT((d.center_px - truth->center_px).norm(), c.tolerance_px) << c.what << " " << trial;

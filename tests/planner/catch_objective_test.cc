@@ -45,15 +45,15 @@ std::vector<Camera> C1C3C4() {
 }
 
 // Throws with launch and drag jitter (uniform), as CVODE flies them, with their drag.
-struct Throws {
+struct JitteredThrows {
   std::vector<Trajectory> flights;
   std::vector<double> drag;
 };
-Throws Draw(int n, std::uint64_t seed, double cd_jitter = kCdJitter) {
+JitteredThrows Draw(int n, std::uint64_t seed, double cd_jitter = kCdJitter) {
   const FlightPrior prior = Prior(cd_jitter);
   CvodeIntegrator cvode;
   Rng rng(seed, 1);
-  Throws out;
+  JitteredThrows out;
   while (static_cast<int>(out.flights.size()) < n) {
     const double speed = 11.0 + rng.Symmetric(0.3);
     const double az = DegToRad(rng.Symmetric(2.0));
@@ -146,7 +146,7 @@ TEST(CatchObjective, ForecastsTheOnlineEstimatorsCatchErrorOnThrowsItNeverSaw) {
   const AnalyticSensor sensor(cameras, NoiseModel{});
   for (const auto& [decision, cd_jitter] :
        std::vector<std::pair<int, double>>{{6, kCdJitter}, {8, kCdJitter}, {8, 0.0}}) {
-    const Throws throws = Draw(300, 11, cd_jitter);
+    const JitteredThrows throws = Draw(300, 11, cd_jitter);
     const FlightPrior prior = Prior(cd_jitter);
     const CatchObjective objective(throws.flights, prior, prior.object.radius_m, NoiseModel{},
                                    decision, 1000.0);
@@ -177,7 +177,7 @@ TEST(CatchObjective, ForecastsTheOnlineEstimatorsCatchErrorOnThrowsItNeverSaw) {
 // Information only adds: another camera never raises the catch error, a later decision never
 // does; a camera set that sees nothing before the decision costs the penalty.
 TEST(CatchObjective, MoreCamerasAndLaterDecisionsNeverHurtAndBlindSetsPayThePenalty) {
-  const Throws throws = Draw(10, 3);
+  const JitteredThrows throws = Draw(10, 3);
   const FlightPrior prior = Prior();
   const std::vector<Camera> all = C1C3C4();
   auto value = [&](const std::vector<Camera>& cameras, int decision) {

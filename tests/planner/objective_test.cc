@@ -26,7 +26,7 @@ TEST(PenalisedObjective, AddsThePenaltyWhereAFrameIsLostAndAveragesOverThrows) {
   EXPECT_EQ(v.sub_lost_frames, (std::array<double, 4>{0.5, 0.0, 0.0, 0.5}));
 }
 
-std::vector<Trajectory> Throws(double vx) {
+std::vector<Trajectory> ThrowsAlongX(double vx) {
   CvodeIntegrator cvode;
   const FlightModel model = FlightModel::Make(ObjectProperties{}, Environment{}, Vec3::Zero());
   std::vector<Trajectory> out;
@@ -79,7 +79,7 @@ void ExpectSame(const std::vector<std::vector<FrameForecast>>& a,
 // whatever the order of the calls, cameras moved, added or dropped, another objective's calls
 // between, the forecast is the fresh one to the last bit.
 TEST(TrajectoryObjective, KeptContributionsGiveTheFreshForecastToTheLastBit) {
-  const std::vector<Trajectory> throws = Throws(0.0), others = Throws(0.2);
+  const std::vector<Trajectory> throws = ThrowsAlongX(0.0), others = ThrowsAlongX(0.2);
   const TrajectoryObjective a(throws, 0.0322, NoiseModel{}, 100.0);
   const TrajectoryObjective b(others, 0.0322, NoiseModel{}, 100.0);
   const Camera c1 = At(Vec3(-0.2, -0.5, 0.1)), c2 = At(Vec3(0.2, 2.9, 0.2)),
@@ -102,13 +102,13 @@ TEST(TrajectoryObjective, KeptContributionsGiveTheFreshForecastToTheLastBit) {
 // With the spread's throws set, frame k of every throw counts as lost where a throw of the
 // spread has its frame k out of every camera's view, and as before where the spread sees it.
 TEST(TrajectoryObjective, AFrameTheSpreadLosesSomewhereCountsAsLost) {
-  const std::vector<Trajectory> throws = Throws(0.0);
+  const std::vector<Trajectory> throws = ThrowsAlongX(0.0);
   TrajectoryObjective objective(throws, 0.0322, NoiseModel{}, 100.0);
   // A camera behind the launch that sees the throws' frames to the end, aimed along the
   // flight; the spread: the same throws turned 29 degrees to the side.
   const Camera behind = At(Vec3(0.0, -0.6, 0.1));
   const std::vector<std::vector<FrameForecast>> alone = objective.Forecast({behind});
-  std::vector<Trajectory> wide = Throws(6.0);
+  std::vector<Trajectory> wide = ThrowsAlongX(6.0);
   std::vector<int> lost_wide;
   for (size_t k = 0; k < wide.front().position_m.size(); ++k) {
     FrameForecast f;

@@ -28,7 +28,7 @@ std::string WrittenByOpenCv(int width, int height, const cv::Mat& k, const cv::M
   return fs.releaseAndGetString();
 }
 
-std::string ErrorOf(const std::string& text) {
+std::string CalibrationErrorOf(const std::string& text) {
   try {
     ParseCalibration(text, "calib.yaml");
   } catch (const InputError& e) {
@@ -55,18 +55,18 @@ TEST(CalibrationFile, ReadsWhatOpenCvWrites) {
 TEST(CalibrationFile, NamesTheFileAndFieldAtFault) {
   const cv::Mat k = (cv::Mat_<double>(3, 3) << 1000, 0, 376, 0, 1000, 240, 0, 0, 1);
   const cv::Mat d5 = cv::Mat::zeros(1, 5, CV_64F);
-  EXPECT_EQ(ErrorOf("not: [yaml"), "calib.yaml:1:1: not a calibration file (end of sequence flow not found)");
+  EXPECT_EQ(CalibrationErrorOf("not: [yaml"), "calib.yaml:1:1: not a calibration file (end of sequence flow not found)");
   std::string text = WrittenByOpenCv(752, 480, k, d5);
-  EXPECT_EQ(ErrorOf(text.substr(0, text.find("camera_matrix"))),
+  EXPECT_EQ(CalibrationErrorOf(text.substr(0, text.find("camera_matrix"))),
             "calib.yaml: not a calibration file: no 'camera_matrix' (OpenCV, ROS camera_info) and "
             "no 'cam0' (Kalibr camchain)");
-  EXPECT_EQ(ErrorOf(WrittenByOpenCv(752, 480, k, cv::Mat::zeros(1, 12, CV_64F))),
+  EXPECT_EQ(CalibrationErrorOf(WrittenByOpenCv(752, 480, k, cv::Mat::zeros(1, 12, CV_64F))),
             "calib.yaml:9:26: 'distortion_coefficients' must hold 4, 5 or 8 values (k1 k2 p1 p2 "
             "[k3 [k4 k5 k6]]), got 12");
   const cv::Mat negative = (cv::Mat_<double>(3, 3) << -1000, 0, 376, 0, 1000, 240, 0, 0, 1);
-  EXPECT_EQ(ErrorOf(WrittenByOpenCv(752, 480, negative, d5)),
+  EXPECT_EQ(CalibrationErrorOf(WrittenByOpenCv(752, 480, negative, d5)),
             "calib.yaml:4:16: 'camera_matrix' focal lengths must be > 0");
-  EXPECT_EQ(ErrorOf(WrittenByOpenCv(0, 480, k, d5)),
+  EXPECT_EQ(CalibrationErrorOf(WrittenByOpenCv(0, 480, k, d5)),
             "calib.yaml:2:14: 'image_width' must be in 1-100000");
 }
 
@@ -79,11 +79,11 @@ TEST(CalibrationFile, FuzzRegressionMatrixWithoutShape) {
   const std::string text =
       throwcam_cli::ReadSourceFile("tests/data/fuzz-regressions/calibration-cols-null.yaml");
   ASSERT_FALSE(text.empty());
-  EXPECT_EQ(ErrorOf(text).substr(ErrorOf(text).find(": ")),
+  EXPECT_EQ(CalibrationErrorOf(text).substr(CalibrationErrorOf(text).find(": ")),
             ": 'distortion_coefficients' is not an OpenCV matrix (rows, cols, dt, data)");
   std::string wrong = text;
   wrong.replace(wrong.find("cols: ~"), 7, "cols: 4");
-  EXPECT_EQ(ErrorOf(wrong).substr(ErrorOf(wrong).find(": ")),
+  EXPECT_EQ(CalibrationErrorOf(wrong).substr(CalibrationErrorOf(wrong).find(": ")),
             ": 'distortion_coefficients' is not an OpenCV matrix: rows and cols must be 1-16 and "
             "match the data");
 }
@@ -94,7 +94,7 @@ TEST(CalibrationFile, FuzzRegressionMalformedKey) {
   const std::string text =
       throwcam_cli::ReadSourceFile("tests/data/fuzz-regressions/calibration-bad-key.yaml");
   ASSERT_FALSE(text.empty());
-  EXPECT_EQ(ErrorOf(text).rfind("calib.yaml", 0), 0u);
+  EXPECT_EQ(CalibrationErrorOf(text).rfind("calib.yaml", 0), 0u);
 }
 
 // Found by fuzz/calibration_fuzz: OpenCV's own parser did not return on this input.
@@ -102,7 +102,7 @@ TEST(CalibrationFile, FuzzRegressionParserHang) {
   const std::string text =
       throwcam_cli::ReadSourceFile("tests/data/fuzz-regressions/calibration-parser-hang.yaml");
   ASSERT_FALSE(text.empty());
-  EXPECT_EQ(ErrorOf(text).rfind("calib.yaml", 0), 0u);
+  EXPECT_EQ(CalibrationErrorOf(text).rfind("calib.yaml", 0), 0u);
 }
 
 // A camera with these intrinsics looking down +z from the origin.
@@ -178,10 +178,10 @@ TEST(CalibrationFile, ReadsRosCameraInfoAndProjectsAsOpenCv) {
   EXPECT_EQ(fisheye.intrinsics.model, LensModel::kEquidistant);
   ExpectOpenCvPixels(fisheye.intrinsics, 80);
 
-  EXPECT_EQ(ErrorOf(RosCameraInfo("fov", "0.9")),
+  EXPECT_EQ(CalibrationErrorOf(RosCameraInfo("fov", "0.9")),
             "calib.yaml:8:19: 'distortion_model' fov is not one throwcam models (plumb_bob, "
             "rational_polynomial, equidistant)");
-  EXPECT_EQ(ErrorOf(RosCameraInfo("rational_polynomial", "-0.34, 0.12, 0.001, -0.0007, -0.02")),
+  EXPECT_EQ(CalibrationErrorOf(RosCameraInfo("rational_polynomial", "-0.34, 0.12, 0.001, -0.0007, -0.02")),
             "calib.yaml:10:3: 'distortion_coefficients' of rational_polynomial must hold 8 values "
             "(k1 k2 p1 p2 k3 k4 k5 k6), got 5 values");
 }
@@ -303,7 +303,7 @@ class ChainedStudy : public ::testing::Test {
            "\n" + right + text.substr(text.find("plant_file:"));
     return text;
   }
-  std::string ErrorOf(const std::string& text) const {
+  std::string CalibrationErrorOf(const std::string& text) const {
     try {
       LoadStudyFromString(text, "chain.yaml");
     } catch (const InputError& e) {
@@ -335,17 +335,17 @@ TEST_F(ChainedStudy, TheSecondCameraSitsWhereTheChainPutsIt) {
 }
 
 TEST_F(ChainedStudy, AChainedCameraNeedsTheChainsFirstCameraAndNoPoseOfItsOwn) {
-  EXPECT_NE(ErrorOf(Study("    calibration_camera: cam1\n    pose_from: chain\n    position_m: [0, 0, 0]\n"))
+  EXPECT_NE(CalibrationErrorOf(Study("    calibration_camera: cam1\n    pose_from: chain\n    position_m: [0, 0, 0]\n"))
                 .find("camera 'right' takes its pose from the chain (pose_from: chain): give no "
                       "position_m"),
             std::string::npos);
   std::string no_anchor = Study("    calibration_camera: cam1\n    pose_from: chain\n");
   no_anchor.replace(no_anchor.find("calibration_camera: cam0"), 24, "calibration_camera: cam1");
-  EXPECT_NE(ErrorOf(no_anchor).find("no camera of the study takes its cam0"), std::string::npos)
-      << ErrorOf(no_anchor);
-  EXPECT_NE(ErrorOf(Study("    calibration_camera: cam0\n    pose_from: chain\n")).find("is the chain's cam0"),
+  EXPECT_NE(CalibrationErrorOf(no_anchor).find("no camera of the study takes its cam0"), std::string::npos)
+      << CalibrationErrorOf(no_anchor);
+  EXPECT_NE(CalibrationErrorOf(Study("    calibration_camera: cam0\n    pose_from: chain\n")).find("is the chain's cam0"),
             std::string::npos);
-  EXPECT_NE(ErrorOf(Study("    calibration_camera: cam1\n")).find("camera 'right' needs position_m"),
+  EXPECT_NE(CalibrationErrorOf(Study("    calibration_camera: cam1\n")).find("camera 'right' needs position_m"),
             std::string::npos);
 }
 

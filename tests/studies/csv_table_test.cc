@@ -7,16 +7,15 @@
 #include <fstream>
 #include <sstream>
 
+#include "tests/studies/scratch_file.h"
+
 namespace throwcam {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path Write(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / ("throwcam_csv_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  std::ofstream(dir / name, std::ios::binary) << text;
-  return dir / name;
+fs::path WriteCsv(const std::string& name, const std::string& text) {
+  return WriteScratchFile("csv", name, text);
 }
 
 std::string ErrorOf(const fs::path& path, const CsvLimits& limits = {}) {
@@ -30,7 +29,7 @@ std::string ErrorOf(const fs::path& path, const CsvLimits& limits = {}) {
 }
 
 TEST(CsvTable, ReadsRowsAndNamesTheirPlaces) {
-  const CsvTable t = CsvTable::Read(Write("a.csv", "x,y\r\n1,2.5\r\n\r\n3,-4\n"));
+  const CsvTable t = CsvTable::Read(WriteCsv("a.csv", "x,y\r\n1,2.5\r\n\r\n3,-4\n"));
   ASSERT_EQ(t.rows(), 2u);
   EXPECT_DOUBLE_EQ(t.Number(1, t.Column("y")), -4.0);
   EXPECT_EQ(t.At(1, 1).line, 4);
@@ -40,33 +39,33 @@ TEST(CsvTable, ReadsRowsAndNamesTheirPlaces) {
 // A line over the limit is refused where it passes the limit, without reading it whole (a
 // file of one 50 MB line costs no 50 MB); so is a table of more rows than the limit.
 TEST(CsvTable, LinesAndRowsOverTheLimitsAreRefusedAsTheyAreMet) {
-  const fs::path long_line = Write("b.csv", "x,y\n1,2\n" + std::string(50 << 20, '7') + "\n");
+  const fs::path long_line = WriteCsv("b.csv", "x,y\n1,2\n" + std::string(50 << 20, '7') + "\n");
   EXPECT_EQ(ErrorOf(long_line),
             long_line.string() + ":3:65537: line longer than 65536 bytes: not a CSV file throwcam reads");
-  const fs::path long_header = Write("c.csv", std::string(70000, 'h'));
+  const fs::path long_header = WriteCsv("c.csv", std::string(70000, 'h'));
   EXPECT_NE(ErrorOf(long_header).find(":1:65537: line longer than 65536 bytes"), std::string::npos);
   std::string rows = "x\n";
   for (int i = 0; i < 11; ++i) rows += std::to_string(i) + "\n";
   CsvLimits ten;
   ten.max_rows = 10;
-  EXPECT_EQ(ErrorOf(Write("d.csv", rows), ten),
+  EXPECT_EQ(ErrorOf(WriteCsv("d.csv", rows), ten),
             (fs::temp_directory_path() / ("throwcam_csv_" + std::to_string(getpid())) / "d.csv")
                     .string() +
                 ":12:1: more than 10 rows, the most a CSV input may hold");
   ten.max_rows = 11;
-  EXPECT_EQ(CsvTable::Read(Write("d.csv", rows), ten).rows(), 11u);
+  EXPECT_EQ(CsvTable::Read(WriteCsv("d.csv", rows), ten).rows(), 11u);
 }
 
 TEST(CsvTable, ShortRowsAndEmptyFilesAreErrors) {
-  EXPECT_NE(ErrorOf(Write("e.csv", "x,y\n1\n")).find(":2:1: row has 1 fields, the header 2"),
+  EXPECT_NE(ErrorOf(WriteCsv("e.csv", "x,y\n1\n")).find(":2:1: row has 1 fields, the header 2"),
             std::string::npos);
-  EXPECT_NE(ErrorOf(Write("f.csv", "")).find(":1:1: empty file"), std::string::npos);
+  EXPECT_NE(ErrorOf(WriteCsv("f.csv", "")).find(":1:1: empty file"), std::string::npos);
 }
 
 // The reader gives the table's rows one at a time, with the same places and checks, and holds
 // one line whatever the file's length: a million rows pass where a table stops at its limit.
 TEST(CsvReader, StreamsRowsWithTheirPlacesAndNoRowLimit) {
-  CsvReader r(Write("g.csv", "x,y\r\n1,2.5\r\n\r\n3,-4\n"));
+  CsvReader r(WriteCsv("g.csv", "x,y\r\n1,2.5\r\n\r\n3,-4\n"));
   ASSERT_EQ(r.header().size(), 2u);
   ASSERT_TRUE(r.Next());
   EXPECT_DOUBLE_EQ(r.Number(r.Column("y")), 2.5);

@@ -7,18 +7,15 @@
 #include <fstream>
 
 #include "core/check.h"
+#include "tests/studies/scratch_file.h"
 
 namespace throwcam {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path Write(const std::string& name, const std::string& text) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("throwcam_observed_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  std::ofstream(dir / name, std::ios::binary) << text;
-  return dir / name;
+fs::path WriteTrack(const std::string& name, const std::string& text) {
+  return WriteScratchFile("observed", name, text);
 }
 
 Study FourFrames() {
@@ -29,7 +26,7 @@ Study FourFrames() {
 }
 
 TEST(ObservedTrackFile, ReadsTrackCsvsSigmaAndTakesAnEmptyOneAsUnknown) {
-  const fs::path p = Write("track.csv",
+  const fs::path p = WriteTrack("track.csv",
                            "frame,t_s,x_m,y_m,z_m,cameras,sigma_m\n"
                            "0,0.000000,0.0,0.0,0.0,3,0.000012000\n"
                            "1,0.016667,0.0,0.18,0.02,3,\n"
@@ -45,14 +42,14 @@ TEST(ObservedTrackFile, ReadsTrackCsvsSigmaAndTakesAnEmptyOneAsUnknown) {
   EXPECT_DOUBLE_EQ(f.track.sigma_m[2], 20e-6);
   // Without the column every sigma is unknown.
   const ObservedTrackFile plain = ReadObservedTrack(
-      Write("plain.csv", "frame,x_m,y_m,z_m\n0,0,0,0\n1,0,0.18,0.02\n2,0,0.36,0.04\n"),
+      WriteTrack("plain.csv", "frame,x_m,y_m,z_m\n0,0,0,0\n1,0,0.18,0.02\n2,0,0.36,0.04\n"),
       FourFrames());
   EXPECT_EQ(plain.track.sigma_m, std::vector<double>(3, 0.0));
 }
 
 TEST(ObservedTrackFile, ANegativeOrZeroSigmaIsRefusedAtItsField) {
   for (const char* bad : {"-0.00001", "0"}) {
-    const fs::path p = Write("bad.csv", std::string("frame,x_m,y_m,z_m,sigma_m\n"
+    const fs::path p = WriteTrack("bad.csv", std::string("frame,x_m,y_m,z_m,sigma_m\n"
                                                     "0,0,0,0,0.00001\n"
                                                     "1,0,0.18,0.02,") +
                                             bad + "\n2,0,0.36,0.04,0.00001\n");

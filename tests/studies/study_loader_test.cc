@@ -27,7 +27,7 @@ std::string Replace(std::string text, const std::string& from, const std::string
 }
 
 // The error of loading `text`; fails the test if it loads.
-std::string ErrorOf(const std::string& text) {
+std::string StudyErrorOf(const std::string& text) {
   try {
     LoadStudyFromString(text, "bad.yaml");
   } catch (const InputError& e) {
@@ -79,7 +79,7 @@ TEST(StudyLoader, OffAxisRowsMustPairUpAndIncrease) {
   const std::string base = PaperSceneText() + "\nimaging:\n  noise_model:\n";
   const auto lines = std::count(base.begin(), base.end(), '\n');
   const std::string short_factors =
-      ErrorOf(base + "    off_axis_deg: [45, 55]\n    off_axis_factor: [1.0]\n");
+      StudyErrorOf(base + "    off_axis_deg: [45, 55]\n    off_axis_factor: [1.0]\n");
   EXPECT_EQ(short_factors.rfind("bad.yaml:" + std::to_string(lines + 2) + ":", 0), 0u)
       << short_factors;
   EXPECT_NE(short_factors.find("'imaging.noise_model.off_axis_factor' must have one row per "
@@ -87,7 +87,7 @@ TEST(StudyLoader, OffAxisRowsMustPairUpAndIncrease) {
             std::string::npos)
       << short_factors;
   const std::string decreasing =
-      ErrorOf(base + "    off_axis_deg: [55, 45]\n    off_axis_factor: [1.0, 2.0]\n");
+      StudyErrorOf(base + "    off_axis_deg: [55, 45]\n    off_axis_factor: [1.0, 2.0]\n");
   EXPECT_NE(decreasing.find("'imaging.noise_model.off_axis_deg' must increase"), std::string::npos)
       << decreasing;
   const LoadedStudy fine = LoadStudyFromString(
@@ -108,7 +108,7 @@ class BadStudy : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(BadStudy, FailsWithFileLineColumnAndMessage) {
   const BadCase& c = GetParam();
-  const std::string error = ErrorOf(Replace(PaperSceneText(), c.from, c.to));
+  const std::string error = StudyErrorOf(Replace(PaperSceneText(), c.from, c.to));
   EXPECT_EQ(error.rfind(std::string("bad.yaml:") + c.expected, 0), 0u) << error;
   EXPECT_EQ(error.find('\n'), std::string::npos) << "one line: " << error;
 }
@@ -182,7 +182,7 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 TEST(StudyLoader, AnEmptyFileIsNotAStudy) {
-  EXPECT_EQ(ErrorOf("").rfind("bad.yaml:1:1: a study file must be a YAML map", 0), 0u);
+  EXPECT_EQ(StudyErrorOf("").rfind("bad.yaml:1:1: a study file must be a YAML map", 0), 0u);
 }
 
 TEST(StudyLoader, ACameraThatSeesNothingIsAWarning) {
