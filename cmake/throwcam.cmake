@@ -41,16 +41,21 @@ function(throwcam_add_library name)
   target_link_libraries(throwcam_${name} PUBLIC ${ARG_DEPS})
 endfunction()
 
-# throwcam_add_test(NAME SOURCES ... DEPS ...) -> one GoogleTest binary registered with ctest
+# throwcam_add_test(NAME SOURCES ... DEPS ... [COST c]) -> one GoogleTest binary registered
+# with ctest. ctest -j starts the tests of higher cost first (until it has timed them once): the
+# slow binaries' cost keeps their long tests off the end of a run.
 function(throwcam_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "COST" "SOURCES;DEPS" ${ARGN})
+  if(NOT ARG_COST)
+    set(ARG_COST 0)
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_compile_options(${name} PRIVATE ${THROWCAM_WARNINGS})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     THROWCAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     THROWCAM_EXE="$<TARGET_FILE:throwcam>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 COST ${ARG_COST})
 endfunction()
 
 include(GoogleTest)

@@ -13,7 +13,8 @@ throwcam_add_test(studies_test
   DEPS throwcam::studies opencv_core opencv_imgcodecs opencv_calib3d)
 throwcam_add_test(app_test
   SOURCES app/cli_test.cc app/prediction_cli_test.cc app/commands_test.cc app/view_cli_test.cc
-  DEPS throwcam::core z)
+  DEPS throwcam::core z
+  COST 10)
 throwcam_add_test(planner_test
   SOURCES planner/grid_search_test.cc planner/pose_search_test.cc planner/objective_test.cc
           planner/mounting_tolerance_test.cc planner/catch_objective_test.cc
@@ -35,7 +36,8 @@ throwcam_add_test(workflows_test
           workflows/plan_test.cc workflows/calibrate_noise_test.cc workflows/check_model_test.cc
           workflows/checkpoint_test.cc workflows/occlusion_test.cc workflows/shard_test.cc
           workflows/scene_view_test.cc
-  DEPS throwcam::workflows opencv_calib3d)
+  DEPS throwcam::workflows opencv_calib3d
+  COST 5)
 throwcam_add_test(world_test
   SOURCES world/world_test.cc
   DEPS throwcam::world)

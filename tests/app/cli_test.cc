@@ -518,39 +518,65 @@ void ExpectSameFolder(const fs::path& one, const fs::path& merged) {
 }
 
 // Every long job splits with --shard i/N and merges into exactly the files of one run, whatever
-// the order of the folders and each shard's thread count.
-TEST_F(Cli, ShardedJobsMergeIntoExactlyTheFilesOfOneRun) {
+// the order of the folders and each shard's thread count (one test per job, so that they run
+// side by side).
+// SmallScene with a small prediction dataset.
+std::string ShardedJobStudy(const fs::path& work) {
+  const std::string study = SmallScene(work, 12);
+  std::ofstream(study, std::ios::app) << "prediction:\n  throws: 20\n  test_sets: [10]\n";
+  return study;
+}
+
+// `job` (a command and its flags) in one run, and in 3 shards merged: the same folder.
+void ExpectShardsMergeIntoOneRun(const fs::path& work, const std::string& job) {
+  const fs::path dir = work / "job";
+  ASSERT_EQ(RunThrowcam(job + " --quiet --threads 2 --out " + (dir / "one").string()).exit_code, 0);
+  std::string shards;
+  for (int i = 0; i < 3; ++i) {
+    const fs::path shard = dir / ("s" + std::to_string(i));
+    const RunResult r = RunThrowcam(job + " --shard " + std::to_string(i) + "/3 --threads " +
+                                    (i == 1 ? "1" : "2") + " --out " + shard.string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("shard " + std::to_string(i) + "/3 of "), std::string::npos) << r.out;
+    shards = shard.string() + " " + shards;  // any order
+  }
+  const RunResult merged = RunThrowcam("merge " + shards + "--out " + (dir / "merged").string());
+  ASSERT_EQ(merged.exit_code, 0) << merged.err;
+  ExpectSameFolder(dir / "one", dir / "merged");
+}
+
+TEST_F(Cli, AShardedDatasetMergesIntoExactlyTheFilesOfOneRun) {
+  ExpectShardsMergeIntoOneRun(work_, "dataset " + ShardedJobStudy(work_) +
+                                         " --checkpoint-every 4 --sensor analytic");
+}
+TEST_F(Cli, AShardedImageObserveMergesIntoExactlyTheFilesOfOneRun) {
+  ExpectShardsMergeIntoOneRun(work_, "observe " + ShardedJobStudy(work_) + " --cameras C1,C3");
+}
+TEST_F(Cli, AShardedAnalyticObserveMergesIntoExactlyTheFilesOfOneRun) {
+  ExpectShardsMergeIntoOneRun(work_, "observe " + ShardedJobStudy(work_) + " --sensor analytic");
+}
+TEST_F(Cli, AShardedModelCheckMergesIntoExactlyTheFilesOfOneRun) {
+  ExpectShardsMergeIntoOneRun(work_, "check-model " + ShardedJobStudy(work_) +
+                                         " --poses 5 --throws 1");
+}
+TEST_F(Cli, AShardedNoiseCalibrationMergesIntoExactlyTheFilesOfOneRun) {
+  ExpectShardsMergeIntoOneRun(work_, "calibrate-noise " + ShardedJobStudy(work_) +
+                                         " --samples 300");
+}
+
+// Shards that are not one whole split of one job are refused by name, and nothing is written.
+TEST_F(Cli, ShardsOfAnotherSplitOrStudyAreRefused) {
   const std::string study = SmallScene(work_, 12);
-  {
-    std::ofstream(study, std::ios::app) << "prediction:\n  throws: 20\n  test_sets: [10]\n";
-  }
-  const std::vector<std::string> jobs = {
-      "dataset " + study + " --checkpoint-every 4 --sensor analytic",
-      "observe " + study + " --cameras C1,C3",
-      "observe " + study + " --sensor analytic",
-      "check-model " + study + " --poses 5 --throws 1",
-      "calibrate-noise " + study + " --samples 300",
-  };
-  for (size_t j = 0; j < jobs.size(); ++j) {
-    SCOPED_TRACE(jobs[j]);
-    const fs::path dir = work_ / ("job" + std::to_string(j));
-    ASSERT_EQ(RunThrowcam(jobs[j] + " --quiet --threads 2 --out " + (dir / "one").string()).exit_code,
-              0);
-    std::string shards;
-    for (int i = 0; i < 3; ++i) {
-      const fs::path shard = dir / ("s" + std::to_string(i));
-      const RunResult r = RunThrowcam(jobs[j] + " --shard " + std::to_string(i) + "/3 --threads " +
-                                      (i == 1 ? "1" : "2") + " --out " + shard.string());
-      ASSERT_EQ(r.exit_code, 0) << r.err;
-      EXPECT_NE(r.out.find("shard " + std::to_string(i) + "/3 of "), std::string::npos) << r.out;
-      shards = shard.string() + " " + shards;  // any order
-    }
-    const RunResult merged = RunThrowcam("merge " + shards + "--out " + (dir / "merged").string());
-    ASSERT_EQ(merged.exit_code, 0) << merged.err;
-    ExpectSameFolder(dir / "one", dir / "merged");
-  }
-  // Shards of other options or of another study are refused by name, and nothing is written.
   const fs::path observe = work_ / "job1";
+  for (int i = 0; i < 2; ++i) {
+    ASSERT_EQ(RunThrowcam("observe " + study + " --quiet --cameras C1,C3 --shard " +
+                          std::to_string(i) + "/3 --out " + (observe / ("s" + std::to_string(i))).string())
+                  .exit_code,
+              0);
+  }
+  ASSERT_EQ(RunThrowcam("observe " + study + " --quiet --cameras C1,C3 --out " + (observe / "one").string())
+                .exit_code,
+            0);
   ASSERT_EQ(RunThrowcam("observe " + study + " --quiet --shard 2/3 --out " +
                         (work_ / "other").string())
                 .exit_code,
@@ -563,7 +589,8 @@ TEST_F(Cli, ShardedJobsMergeIntoExactlyTheFilesOfOneRun) {
                            ": this shard is of another split or other options"),
             std::string::npos)
       << other.err;
-  const std::string another = SmallScene(work_ / "job4", 13);
+  fs::create_directories(work_ / "another-study");
+  const std::string another = SmallScene(work_ / "another-study", 13);
   ASSERT_EQ(RunThrowcam("observe " + another + " --quiet --cameras C1,C3 --shard 2/3 --out " +
                         (work_ / "another").string())
                 .exit_code,
