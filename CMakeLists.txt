@@ -15,6 +15,12 @@ option(THROWCAM_TSAN "Build with ThreadSanitizer" OFF)
 option(THROWCAM_BENCH "Build the Google Benchmark programs" ON)
 option(THROWCAM_FUZZ "Build the libFuzzer targets (clang; ASan + UBSan)" OFF)
 option(THROWCAM_PYTHON "Build the Python module (pybind11) and its pytest suite" ON)
+# A unity build compiles each target's sources in batches of 8 as one translation unit: the
+# headers (CLI11, JSON, Eigen, OpenCV, GoogleTest) are parsed, and their inline code compiled,
+# once per batch instead of once per file. It halves a full build (the sanitizer and CI
+# builds); an incremental build recompiles the edited file's batch. (throwcam_unity_sources in
+# cmake/throwcam.cmake, not CMake's UNITY_BUILD, whose batches include absolute paths.)
+option(THROWCAM_UNITY "Unity build (batches of 8 sources per translation unit)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

@@ -14,12 +14,13 @@ configure_file(view/view_assets.cc.in ${CMAKE_CURRENT_BINARY_DIR}/view_assets.cc
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/view_assets.cc PROPERTIES OBJECT_DEPENDS
   "${VIEW_DIR}/view.html;${VIEW_DIR}/view.css;${VIEW_DIR}/view.js;${THREE_JS};${THREE_ORBIT_CONTROLS};${THREE_LICENSE}")
 
-add_executable(throwcam
+throwcam_unity_sources(throwcam sources
   main.cc command.cc output_dir.cc
   commands/simulate.cc commands/observe.cc commands/render.cc commands/track.cc
   commands/calibrate_noise.cc commands/check_model.cc commands/grid.cc commands/plan.cc
   commands/subsets.cc commands/prediction.cc commands/report.cc commands/params.cc
   commands/merge.cc commands/view.cc commands/export.cc ${CMAKE_CURRENT_BINARY_DIR}/view_assets.cc)
+add_executable(throwcam ${sources})
 target_include_directories(throwcam PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(throwcam PRIVATE ${THROWCAM_WARNINGS})
 target_link_libraries(throwcam PRIVATE throwcam::workflows_prediction CLI11::CLI11

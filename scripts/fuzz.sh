@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (clang, ASan + UBSan) and fuzzes each for a while.
+# Builds the libFuzzer targets (clang, ASan + UBSan; only the fuzz targets and the libraries
+# they link) and fuzzes each for a while.
 #   scripts/fuzz.sh [seconds per target]     (default 60; CI runs 30; the documented long run
 #                                              is 600 per target)
 # Seeds: the committed study files (study loader), fuzz/corpus/<target>/ (the others). The
@@ -11,7 +12,9 @@ seconds="${1:-60}"
 dir=build/fuzz
 if [ ! -f "$dir/build.ninja" ]; then
   CC=clang CXX=clang++ cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DTHROWCAM_FUZZ=ON -DTHROWCAM_WERROR=OFF -DTHROWCAM_BENCH=OFF >/dev/null
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DNDEBUG" \
+    -DTHROWCAM_FUZZ=ON -DTHROWCAM_WERROR=OFF -DTHROWCAM_BENCH=OFF -DTHROWCAM_PYTHON=OFF \
+    -DTHROWCAM_UNITY=ON >/dev/null
 fi
 cmake --build "$dir" --target study_loader_fuzz calibration_fuzz detector_fuzz image_header_fuzz csv_fuzz \
   plan_file_fuzz -- -j"$(nproc)"

@@ -3,31 +3,87 @@
 # the fast sections of results/ regenerate byte for byte, then the same suite under
 # AddressSanitizer + UndefinedBehaviorSanitizer, then the multi-threaded paths (observe,
 # dataset, grid and its shards, plan, track; the command-line tests) under ThreadSanitizer,
-# then a short fuzz run of each libFuzzer target.
+# then a short fuzz run of each libFuzzer target. Each stage builds only the binaries it runs
+# (scripts/build.sh); the wall time of each stage and ccache's hits are printed at the end.
 #   scripts/test.sh            everything (what CI runs)
 #   scripts/test.sh --fast     the Release build only
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh
 jobs="$(nproc)"
 
-echo "== release build and tests"
+stages=()
+stage_start=0
+stage_stats=""
+# ccache's hits and misses so far (cacheable compilations only).
+ccache_counts() {
+  command -v ccache >/dev/null || { echo "0 0"; return; }
+  ccache --print-stats 2>/dev/null | awk -F'\t' '
+    $1 == "direct_cache_hit" || $1 == "preprocessed_cache_hit" { hit += $2 }
+    $1 == "cache_miss" { miss += $2 }
+    END { print hit + 0, miss + 0 }'
+}
+begin() {
+  echo "== $1"
+  stage_name="$1"
+  stage_start=$(date +%s)
+  stage_stats=$(ccache_counts)
+}
+end() {
+  local now hits misses h0 m0
+  now=$(date +%s)
+  read -r h0 m0 <<<"$stage_stats"
+  read -r hits misses <<<"$(ccache_counts)"
+  stages+=("$(printf '%-46s %6d s   ccache %5d hits %5d misses' "$stage_name" \
+    $((now - stage_start)) $((hits - h0)) $((misses - m0)))")
+  stage_name=""
+}
+report() {
+  local status=$?
+  [ -n "${stage_name:-}" ] && end && stages[-1]="${stages[-1]}   (failed)"
+  echo "== stages (wall time, ccache)"
+  printf '%s\n' "${stages[@]}"
+  echo "total $(( $(date +%s) - run_start )) s"
+  exit "$status"
+}
+run_start=$(date +%s)
+stage_name=""
+trap report EXIT
+
+begin "setup (Debian packages)"
+scripts/setup.sh
+end
+
+begin "release: build"
 scripts/build.sh release
+end
+begin "release: tests"
 ctest --test-dir build/release --output-on-failure -j"$jobs"
-echo "== results/ regenerated (fast sections) and compared"
+end
+begin "release: results/ regenerated and compared"
 scripts/check-results.sh build/release
+end
 
 if [ "${1:-}" = "--fast" ]; then exit 0; fi
 
-echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
+begin "asan+ubsan: build (tests and throwcam)"
 scripts/build.sh asan
+end
+begin "asan+ubsan: tests"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/asan --output-on-failure -j"$jobs"
+end
 
-echo "== ThreadSanitizer build and the multi-threaded tests"
-scripts/build.sh tsan
+# The threaded paths: the command-line tests (throwcam's workflows on 1 and 2 threads), the
+# grid search's and the pose search's parallel evaluations. Only their binaries are built.
+tsan_tests='Cli\.|GridSearch\.SameResult|PoseSearch'
+begin "tsan: build (throwcam, app_test, planner_test)"
+scripts/build.sh tsan throwcam app_test planner_test
+end
+begin "tsan: tests"
 TSAN_OPTIONS="halt_on_error=1 suppressions=$PWD/scripts/tsan.supp" \
-  ctest --test-dir build/tsan -R 'Cli\.|GridSearch\.SameResult|PoseSearch' --output-on-failure -j"$jobs"
+  ctest --test-dir build/tsan -R "$tsan_tests" --output-on-failure -j"$jobs"
+end
 
-echo "== fuzzing: 30 s per target (the documented long run: scripts/fuzz.sh 600)"
+begin "fuzz: build and 30 s per target"
 scripts/fuzz.sh 30
+end
