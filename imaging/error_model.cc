@@ -327,6 +327,79 @@ CameraContribution ContributionOf(const Camera& camera, int camera_index,
   return out;
 }
 
+BudgetedContribution BudgetedContributionOf(const Camera& camera, int camera_index,
+                                            const Vec3& center_in_world, const Vec3& velocity_m_s,
+                                            double radius_m, const NoiseModel& noise,
+                                            const SceneModel& scene,
+                                            const CameraTolerance& tolerance,
+                                            const RigVector& variances, double out_of_roundness_m) {
+  BudgetedContribution out;
+  const ViewAssessment view =
+      AssessView(camera, camera_index, center_in_world, radius_m, noise, scene);
+  out.detect_probability = view.detect_probability;
+  const std::optional<Measurement>& m = view.measurement;
+  if (!m) return out;
+  const std::optional<MeasurementSensitivity> sens =
+      SensitivityOf(camera, center_in_world, radius_m, velocity_m_s, variances);
+  if (!sens) return out;
+  const Measurement ideal = ToIdealPixels(camera, *m);
+  const MeasurementCovariance c =
+      BudgetCovariance(*sens, MeasurementWeight(camera, ideal).inverse(), tolerance, variances,
+                       out_of_roundness_m, velocity_m_s);
+  out.view = MakeBudgetedView(*sens, velocity_m_s, c, variances);
+  out.measured = true;
+  return out;
+}
+
+std::vector<FrameBudgetForecast> FuseFlightBudget(
+    const std::vector<std::vector<const BudgetedContribution*>>& frames,
+    const std::vector<double>& clock_sigma_s, double radius_sigma_m) {
+  ErrorFusion fusion(static_cast<int>(frames.size()), radius_sigma_m, clock_sigma_s);
+  std::vector<FrameBudgetForecast> out(frames.size());
+  for (size_t k = 0; k < frames.size(); ++k) {
+    double lost = 1.0;
+    int seeing = 0;
+    for (size_t c = 0; c < frames[k].size(); ++c) {
+      const BudgetedContribution* b = frames[k][c];
+      lost *= 1.0 - b->detect_probability;
+      if (!b->measured) continue;
+      fusion.Add(static_cast<int>(k), static_cast<int>(c), &b->view);
+      ++seeing;
+    }
+    out[k].lost_probability = seeing == 0 ? 1.0 : lost;
+  }
+  const std::vector<std::optional<FrameErrorBudget>> solved = fusion.Solve();
+  for (size_t k = 0; k < frames.size(); ++k) out[k].budget = solved[k];
+  return out;
+}
+
+std::vector<FrameBudgetForecast> PredictFlightBudget(const std::vector<Camera>& cameras,
+                                                     const std::vector<Vec3>& positions_m,
+                                                     const std::vector<Vec3>& velocities_m_s,
+                                                     double radius_m, const NoiseModel& noise,
+                                                     const SceneModel& scene,
+                                                     const RigBudget& budget) {
+  THROWCAM_CHECK(positions_m.size() == velocities_m_s.size(), "positions", positions_m.size(),
+                 "velocities", velocities_m_s.size());
+  std::vector<RigVector> variances;
+  std::vector<double> clocks;
+  for (size_t c = 0; c < cameras.size(); ++c) {
+    variances.push_back(DeviationVariances(budget.Of(static_cast<int>(c))));
+    clocks.push_back(budget.Of(static_cast<int>(c)).clock_sigma_s);
+  }
+  std::vector<std::vector<BudgetedContribution>> views(positions_m.size());
+  std::vector<std::vector<const BudgetedContribution*>> frames(positions_m.size());
+  for (size_t k = 0; k < positions_m.size(); ++k) {
+    for (size_t c = 0; c < cameras.size(); ++c) {
+      views[k].push_back(BudgetedContributionOf(
+          cameras[c], static_cast<int>(c), positions_m[k], velocities_m_s[k], radius_m, noise,
+          scene, budget.Of(static_cast<int>(c)), variances[c], budget.out_of_roundness_m));
+    }
+    for (const BudgetedContribution& b : views[k]) frames[k].push_back(&b);
+  }
+  return FuseFlightBudget(frames, clocks, budget.radius_sigma_m);
+}
+
 std::optional<Mat3> FusedInformation::Result(double* lost_probability, int* cameras_seeing) const {
   if (cameras_seeing) *cameras_seeing = seeing_;
   if (lost_probability) *lost_probability = seeing_ == 0 ? 1.0 : lost_;

@@ -13,7 +13,9 @@
 #include "core/random.h"
 #include "core/types.h"
 #include "imaging/camera.h"
+#include "imaging/error_budget.h"
 #include "imaging/measurement.h"
+#include "imaging/rig.h"
 #include "world/world.h"
 
 namespace throwcam {
@@ -205,6 +207,39 @@ class FusedInformation {
   int seeing_ = 0;
   double lost_ = 1.0;
 };
+// What one camera contributes to a throw under a real rig's budget (error_budget.h): the view
+// ContributionOf assesses (the same detection chance and sigma), as a BudgetedView of the ball
+// moving at `velocity_m_s`. `variances`: DeviationVariances(tolerance).
+struct BudgetedContribution {
+  double detect_probability = 0.0;
+  bool measured = false;
+  BudgetedView view;
+};
+BudgetedContribution BudgetedContributionOf(const Camera& camera, int camera_index,
+                                            const Vec3& center_in_world, const Vec3& velocity_m_s,
+                                            double radius_m, const NoiseModel& noise,
+                                            const SceneModel& scene,
+                                            const CameraTolerance& tolerance,
+                                            const RigVector& variances, double out_of_roundness_m);
+// Each frame of one flight as the model predicts it under the budget: its error's covariance
+// by source (empty where it cannot be reconstructed) and the chance it is lost.
+struct FrameBudgetForecast {
+  std::optional<FrameErrorBudget> budget;
+  double lost_probability = 1.0;
+};
+std::vector<FrameBudgetForecast> PredictFlightBudget(const std::vector<Camera>& cameras,
+                                                     const std::vector<Vec3>& positions_m,
+                                                     const std::vector<Vec3>& velocities_m_s,
+                                                     double radius_m, const NoiseModel& noise,
+                                                     const SceneModel& scene,
+                                                     const RigBudget& budget);
+// The frames' views fused (the objective keeps the views; this is the fusion alone): per frame
+// the views of the cameras in order; each camera's clock sigma (its offset estimated where it
+// is not 0) and the radius's.
+std::vector<FrameBudgetForecast> FuseFlightBudget(
+    const std::vector<std::vector<const BudgetedContribution*>>& frames,
+    const std::vector<double>& clock_sigma_s, double radius_sigma_m);
+
 // Its inverse, the fused Fisher information (1/m^2) of those cameras: empty where the
 // covariance is.
 std::optional<Mat3> PredictInformation(const std::vector<Camera>& cameras,

@@ -9,8 +9,14 @@ ImagePipeline::ImagePipeline(std::vector<Camera> cameras, std::vector<PlantView>
                              const std::vector<double>& noise_sigma_dn,
                              const std::vector<std::uint64_t>& noise_seeds,
                              const RenderOptions& render, const DetectorOptions& detector,
-                             NoiseModel noise)
+                             NoiseModel noise, const std::vector<Camera>& believed)
     : cameras_(std::move(cameras)), noise_(std::move(noise)) {
+  THROWCAM_CHECK(believed.empty() || believed.size() == cameras_.size(), "believed cameras",
+                 believed.size(), "of", cameras_.size());
+  for (size_t i = 0; i < cameras_.size(); ++i) {
+    believed_intrinsics_.push_back(believed.empty() ? cameras_[i].intrinsics
+                                                    : believed[i].intrinsics);
+  }
   THROWCAM_CHECK(views.size() == cameras_.size() &&
                      noise_sigma_dn.size() == cameras_.size() &&
                      noise_seeds.size() == cameras_.size(),
@@ -20,7 +26,7 @@ ImagePipeline::ImagePipeline(std::vector<Camera> cameras, std::vector<PlantView>
     renderers_.push_back(std::make_unique<Renderer>(cameras_[i], views[i], render,
                                                     noise_sigma_dn[i], noise_seeds[i]));
     detectors_.push_back(
-        std::make_unique<BallDetector>(views[i].image, detector, cameras_[i].intrinsics));
+        std::make_unique<BallDetector>(views[i].image, detector, believed_intrinsics_[i]));
   }
 }
 
@@ -44,13 +50,13 @@ Measurement MeasurementFromDetection(int camera_index, const Detection& d,
 PipelineMeasurement ImagePipeline::Measure(int camera_index,
                                            const std::vector<Vec3>& positions_world,
                                            double radius_m, const std::array<int, 3>& rgb,
-                                           Rng& rng) const {
+                                           Rng& rng, const RowMotion& rows) const {
   const auto i = static_cast<size_t>(camera_index);
-  const cv::Mat frame = renderers_[i]->Render(positions_world, radius_m, rgb, rng);
+  const cv::Mat frame = renderers_[i]->Render(positions_world, radius_m, rgb, rng, rows);
   PipelineMeasurement out;
   out.detection = detectors_[i]->Detect(frame);
   out.measurement =
-      MeasurementFromDetection(camera_index, out.detection, noise_, cameras_[i].intrinsics);
+      MeasurementFromDetection(camera_index, out.detection, noise_, believed_intrinsics_[i]);
   return out;
 }
 

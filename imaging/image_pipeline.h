@@ -20,16 +20,20 @@ struct PipelineMeasurement {
 class ImagePipeline {
  public:
   // Per camera: the plant as it sees it (BGR 8-bit, the camera's size, and its depth where the
-  // plant is 3-D), the sensor noise in DN and the seed of its noise bank.
+  // plant is 3-D), the sensor noise in DN and the seed of its noise bank. `cameras` render:
+  // under a real rig, the true ones; the detector and the measurement's sigma know only the
+  // believed intrinsics (`believed`, empty: the cameras' own).
   ImagePipeline(std::vector<Camera> cameras, std::vector<PlantView> views,
                 const std::vector<double>& noise_sigma_dn,
                 const std::vector<std::uint64_t>& noise_seeds, const RenderOptions& render,
-                const DetectorOptions& detector, NoiseModel noise);
+                const DetectorOptions& detector, NoiseModel noise,
+                const std::vector<Camera>& believed = {});
 
   // Renders camera `camera_index`'s frame of the ball over its exposure and detects it. Only
   // detections wholly inside the image are used (visible); the rest are reported, not used.
   PipelineMeasurement Measure(int camera_index, const std::vector<Vec3>& positions_world,
-                              double radius_m, const std::array<int, 3>& rgb, Rng& rng) const;
+                              double radius_m, const std::array<int, 3>& rgb, Rng& rng,
+                              const RowMotion& rows = {}) const;
 
   const std::vector<Camera>& cameras() const { return cameras_; }
   const Renderer& renderer(int camera_index) const {
@@ -41,6 +45,7 @@ class ImagePipeline {
 
  private:
   std::vector<Camera> cameras_;
+  std::vector<Intrinsics> believed_intrinsics_;
   std::vector<std::unique_ptr<Renderer>> renderers_;
   std::vector<std::unique_ptr<BallDetector>> detectors_;
   NoiseModel noise_;

@@ -19,6 +19,7 @@
 #include "core/types.h"
 #include "imaging/camera.h"
 #include "imaging/measurement.h"
+#include "imaging/rig.h"
 
 namespace throwcam {
 
@@ -54,6 +55,25 @@ Reconstruction ReconstructPaper(const std::vector<Camera>& cameras,
                                 const std::vector<Measurement>& measurements, double radius_m);
 Reconstruction Reconstruct(ReconstructionMethod method, const std::vector<Camera>& cameras,
                            const std::vector<Measurement>& measurements, double radius_m);
+
+// A throw's frames reconstructed together under a real rig's budget (error_budget.h): each
+// measurement weighted by its covariance under the budget (pixel noise, the cameras'
+// calibration tolerances, the frames' time-stamp jitter and the ball's roundness, at the
+// velocity a quadratic through the frames gives) and predicted where the ball was when its
+// camera exposed its row (a rolling shutter's row time); the ball's radius and each camera's
+// clock offset estimated from all the frames, with the study's radius_m and the trigger's sync
+// as priors (one camera's size-only depth then carries the radius tolerance in its
+// covariance). Each frame's covariance is its block of the joint problem's inverse. An ideal
+// budget reconstructs each frame alone, exactly as ReconstructFused. `t_s`: the frames' times.
+struct ThrowReconstruction {
+  std::vector<Reconstruction> frames;
+  double radius_m = 0.0;        // as estimated (the study's where nothing determines it)
+  double radius_sigma_m = 0.0;  // its sigma (0 for an ideal budget)
+  std::vector<double> clock_offset_s;  // each camera's, as estimated (0: none estimated)
+};
+ThrowReconstruction ReconstructThrow(const std::vector<Camera>& cameras, const RigBudget& budget,
+                                     const std::vector<std::vector<Measurement>>& frames,
+                                     const std::vector<double>& t_s, double radius_m);
 
 // The paper's on-axis size formula for one camera (Algorithm 3, steps 6-9).
 std::optional<Vec3> OnAxisSizeEstimate(const Camera& camera, const Measurement& m, double radius_m);

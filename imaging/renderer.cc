@@ -6,6 +6,7 @@
 
 #include "core/check.h"
 #include "imaging/pixel_coverage.h"
+#include "imaging/rig.h"
 #include "imaging/sphere_projection.h"
 
 namespace throwcam {
@@ -91,23 +92,47 @@ Vec2 Renderer::Ray(double u, double v) const {
 }
 
 cv::Mat Renderer::Render(const std::vector<Vec3>& positions_world, double radius_m,
-                         const std::array<int, 3>& rgb, Rng& rng) const {
+                         const std::array<int, 3>& rgb, Rng& rng, const RowMotion& rows) const {
   THROWCAM_CHECK(!positions_world.empty() && radius_m > 0, "positions =", positions_world.size(),
                  "radius_m =", radius_m);
   const Intrinsics& in = camera_.intrinsics;
   const cv::Rect image_rect(0, 0, in.width_px, in.height_px);
-  // The region the ball can touch, over all positions of the exposure.
+  const bool rolling = rows.readout_s > 0;
+  // How far the ball has moved on when row v is exposed (a rolling shutter's rows).
+  const auto moved_at_row = [&](double v) {
+    const double tau = RowTimeS(in, rows.readout_s, v);
+    return Vec3(rows.velocity_m_s * tau + 0.5 * tau * tau * rows.acceleration_m_s2);
+  };
+  const auto positions_at_row = [&](double v) {
+    std::vector<Vec3> out = positions_world;
+    for (Vec3& p : out) p += moved_at_row(v);
+    return out;
+  };
+  // The region the ball can touch, over all positions of the exposure (and, with a rolling
+  // shutter, over the rows it spans: where it is at the rows of its bounds at the frame time).
   cv::Rect region;
   std::vector<Vec3> centres_cam;
-  for (const Vec3& p : positions_world) {
-    const SphereImage image = ProjectSphere(camera_, p, radius_m);
-    if (!image.Visible()) continue;
-    const Vec4& b = image.bounds_px;
-    const cv::Rect r(static_cast<int>(std::floor(b[0])) - 2, static_cast<int>(std::floor(b[1])) - 2,
-                     static_cast<int>(std::ceil(b[2] - b[0])) + 5,
-                     static_cast<int>(std::ceil(b[3] - b[1])) + 5);
-    region = region.area() == 0 ? r : (region | r);
-    centres_cam.push_back(camera_.pose.CamFromWorld(p));
+  std::vector<Vec3> seen_world;  // the positions in view at the frame's time
+  const auto add_bounds = [&](const std::vector<Vec3>& positions, bool at_frame) {
+    for (const Vec3& p : positions) {
+      const SphereImage image = ProjectSphere(camera_, p, radius_m);
+      if (!image.Visible()) continue;
+      const Vec4& b = image.bounds_px;
+      const cv::Rect r(static_cast<int>(std::floor(b[0])) - 2,
+                       static_cast<int>(std::floor(b[1])) - 2,
+                       static_cast<int>(std::ceil(b[2] - b[0])) + 5,
+                       static_cast<int>(std::ceil(b[3] - b[1])) + 5);
+      region = region.area() == 0 ? r : (region | r);
+      if (!at_frame) continue;
+      centres_cam.push_back(camera_.pose.CamFromWorld(p));
+      seen_world.push_back(p);
+    }
+  };
+  add_bounds(positions_world, true);
+  if (rolling && region.area() > 0) {
+    const cv::Rect at_frame = region;
+    add_bounds(positions_at_row(at_frame.y), false);
+    add_bounds(positions_at_row(at_frame.y + at_frame.height), false);
   }
   region &= image_rect;
 
@@ -133,20 +158,28 @@ cv::Mat Renderer::Render(const std::vector<Vec3>& positions_world, double radius
     return true;
   };
   // Which pixel corners see the ball (per position): a pixel whose four corners do is wholly
-  // covered (the outline is convex), and one sample at its centre gives its shade.
+  // covered (the outline is convex), and one sample at its centre gives its shade. Corner rows
+  // j0 .. j1 of the region for the ball centred at `centres`.
   const int cw = region.width + 1;
   const int ch = region.height + 1;
   std::vector<unsigned char> corner_hit(static_cast<size_t>(cw * ch) * centres_cam.size());
-  for (size_t b = 0; b < centres_cam.size(); ++b) {
-    for (int j = 0; j < ch; ++j) {
-      for (int i = 0; i < cw; ++i) {
-        corner_hit[(b * ch + j) * cw + i] =
-            InsideOutline(Ray(region.x + i - 0.5, region.y + j - 0.5), centres_cam[b], radius_m)
-                ? 1
-                : 0;
+  const auto hit_corners = [&](const std::vector<Vec3>& centres, int j0, int j1) {
+    for (size_t b = 0; b < centres.size(); ++b) {
+      for (int j = j0; j <= j1; ++j) {
+        for (int i = 0; i < cw; ++i) {
+          corner_hit[(b * ch + j) * cw + i] =
+              InsideOutline(Ray(region.x + i - 0.5, region.y + j - 0.5), centres[b], radius_m)
+                  ? 1
+                  : 0;
+        }
       }
     }
-  }
+  };
+  // A global shutter's rows all see the ball where it was at the frame's time; a rolling
+  // shutter's each where it was when that row was exposed.
+  const std::vector<Vec3>* row_centres = &centres_cam;
+  std::vector<Vec3> moved_centres;
+  if (!rolling) hit_corners(centres_cam, 0, ch - 1);
   const double positions = static_cast<double>(positions_world.size());
   // Positions not in view count as background for their share of the exposure.
   const double missing = positions - static_cast<double>(centres_cam.size());
@@ -155,13 +188,19 @@ cv::Mat Renderer::Render(const std::vector<Vec3>& positions_world, double radius
     const auto* bg_row = view_.image.ptr<cv::Vec3b>(v);
     const float* near_row = near_depth_.empty() ? nullptr : near_depth_.ptr<float>(v);
     const int j = v - region.y;
+    if (rolling) {
+      moved_centres.clear();
+      for (const Vec3& p : seen_world) moved_centres.push_back(camera_.pose.CamFromWorld(p + moved_at_row(v)));
+      hit_corners(moved_centres, j, j + 1);
+      row_centres = &moved_centres;
+    }
     for (int u = region.x; u < region.x + region.width; ++u) {
       const int i = u - region.x;
       const Vec3 bg(bg_row[u][0], bg_row[u][1], bg_row[u][2]);
       Vec3 sum = missing * bg;
       bool any = false;
-      for (size_t b = 0; b < centres_cam.size(); ++b) {
-        const Vec3& c = centres_cam[b];
+      for (size_t b = 0; b < row_centres->size(); ++b) {
+        const Vec3& c = (*row_centres)[b];
         const unsigned char* hits = &corner_hit[b * ch * cw];
         const int corners = hits[j * cw + i] + hits[j * cw + i + 1] + hits[(j + 1) * cw + i] +
                             hits[(j + 1) * cw + i + 1];

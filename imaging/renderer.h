@@ -42,6 +42,14 @@ struct RenderOptions {
   }
 };
 
+// A rolling shutter's rows, each exposed at its own time: row v at RowTimeS(v) (rig.h) after
+// the frame's time, when the ball has moved on by velocity tau + acceleration tau^2 / 2.
+struct RowMotion {
+  double readout_s = 0.0;  // 0: a global shutter (every row at once)
+  Vec3 velocity_m_s = Vec3::Zero();
+  Vec3 acceleration_m_s2 = Vec3::Zero();
+};
+
 class Renderer {
  public:
   // `view.image` is BGR 8-bit of the camera's resolution; with a depth and a world, the plant
@@ -50,9 +58,10 @@ class Renderer {
            std::uint64_t noise_seed);
 
   // One frame with the ball at `positions_world` (one position: no blur; several: averaged
-  // over the exposure). `rng` draws this frame's noise.
+  // over the exposure), at the frame's time; with a rolling shutter, each row where the ball
+  // was when that row was exposed. `rng` draws this frame's noise.
   cv::Mat Render(const std::vector<Vec3>& positions_world, double radius_m,
-                 const std::array<int, 3>& rgb, Rng& rng) const;
+                 const std::array<int, 3>& rgb, Rng& rng, const RowMotion& rows = {}) const;
 
   const cv::Mat& background() const { return view_.image; }
   const Camera& camera() const { return camera_; }

@@ -5,7 +5,7 @@
 namespace throwcam {
 
 std::optional<SphereObservation> PredictSphere(const Camera& camera, const Vec3& center_in_world,
-                                               double radius_m, Mat3* jacobian) {
+                                               double radius_m, Mat3* jacobian, Vec3* d_radius) {
   const Vec3 c = camera.pose.CamFromWorld(center_in_world);
   const double r2 = radius_m * radius_m;
   const double s = c.z() * c.z() - r2;
@@ -28,6 +28,12 @@ std::optional<SphereObservation> PredictSphere(const Camera& camera, const Vec3&
     dr.z() -= 1.5 * c.z() / s;
     d_dc.row(2) = (scale * rn * dr).transpose();
     *jacobian = d_dc * camera.pose.rotation;
+  }
+  if (d_radius) {
+    // ds/dR = dk/dR = -2R: the centre's C_z / s grows, and sqrt(a b) = R k^1/4 s^-3/4 with it.
+    const double dzs = 2.0 * radius_m * c.z() / (s * s);
+    *d_radius = Vec3(in.fx_px * c.x() * dzs, in.fy_px * c.y() * dzs,
+                     scale * rn * (1.0 / radius_m - radius_m / (2.0 * k) + 1.5 * radius_m / s));
   }
   return out;
 }

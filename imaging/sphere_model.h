@@ -24,9 +24,10 @@ struct SphereObservation {
 };
 
 // Empty when the sphere is not wholly in front of the camera (C_z <= R). `jacobian`, when
-// given, receives d(u, v, r) / d(X in world).
+// given, receives d(u, v, r) / d(X in world); `d_radius`, d(u, v, r) / dR.
 std::optional<SphereObservation> PredictSphere(const Camera& camera, const Vec3& center_in_world,
-                                               double radius_m, Mat3* jacobian = nullptr);
+                                               double radius_m, Mat3* jacobian = nullptr,
+                                               Vec3* d_radius = nullptr);
 
 // A measurement in the camera's distorted pixels, moved to ideal pixels: the centre is
 // undistorted and the radius divided by the local linear scale of the distortion,

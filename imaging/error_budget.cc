@@ -1,0 +1,215 @@
+#include "imaging/error_budget.h"
+
+#include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+
+#include "core/check.h"
+#include "imaging/error_model.h"
+
+namespace throwcam {
+
+ErrorSource SourceOf(RigParam param) {
+  if (param < kRigFocal) return ErrorSource::kExtrinsics;
+  if (param < kRigClock) return ErrorSource::kIntrinsics;
+  return ErrorSource::kTime;
+}
+
+RigVector SystematicVariances(const RigVector& variances) {
+  RigVector v = variances;
+  v[kRigClock] = 0.0;
+  return v;
+}
+
+MeasurementCovariance BudgetCovariance(const MeasurementSensitivity& s, const Mat3& pixel,
+                                       const CameraTolerance& tolerance,
+                                       const RigVector& variances, double out_of_roundness_m,
+                                       const Vec3& velocity_m_s) {
+  MeasurementCovariance c;
+  c.pixel = pixel;
+  const Vec3 moving = s.position * velocity_m_s;  // dz / dt
+  c.jitter = tolerance.jitter_sigma_s * tolerance.jitter_sigma_s * moving * moving.transpose();
+  c.roundness = out_of_roundness_m * out_of_roundness_m * s.radius * s.radius.transpose();
+  c.systematic = s.rig * SystematicVariances(variances).asDiagonal() * s.rig.transpose();
+  return c;
+}
+
+BudgetedView MakeBudgetedView(const MeasurementSensitivity& s, const Vec3& velocity_m_s,
+                              const MeasurementCovariance& c, const RigVector& variances) {
+  BudgetedView v;
+  v.jacobian.leftCols<3>() = s.position;
+  v.jacobian.col(3) = s.radius;
+  v.jacobian.col(4) = s.position * velocity_m_s;
+  v.weight = c.Total().inverse();
+  v.random = {c.pixel, c.jitter, c.roundness};
+  v.systematic = s.rig;
+  v.variances = SystematicVariances(variances);
+  return v;
+}
+
+void AddToBreakdown(const std::vector<std::optional<FrameErrorBudget>>& frames, double weight,
+                    ErrorBreakdown& breakdown, std::array<double, kErrorSources>& variance) {
+  for (const std::optional<FrameErrorBudget>& b : frames) {
+    if (!b) continue;
+    for (size_t s = 0; s < static_cast<size_t>(kErrorSources); ++s) {
+      breakdown.mm[s] += weight * 1000.0 * ExpectedErrorNorm(b->by_source[s]);
+      variance[s] += b->by_source[s].trace();
+    }
+  }
+}
+
+void FinishBreakdown(const std::array<double, kErrorSources>& variance, ErrorBreakdown& breakdown) {
+  double total = 0.0;
+  for (double v : variance) total += v;
+  for (size_t s = 0; s < static_cast<size_t>(kErrorSources); ++s) {
+    breakdown.share[s] = total > 0 ? variance[s] / total : 0.0;
+  }
+}
+
+ErrorFusion::ErrorFusion(int frames, double radius_sigma_m, std::vector<double> clock_sigma_s)
+    : frames_(static_cast<size_t>(frames)),
+      radius_sigma_m_(radius_sigma_m),
+      clock_sigma_s_(std::move(clock_sigma_s)) {
+  THROWCAM_CHECK(frames >= 0 && radius_sigma_m >= 0, "frames =", frames, "radius_sigma_m =",
+                 radius_sigma_m);
+}
+
+void ErrorFusion::Add(int frame, int camera, const BudgetedView* view) {
+  THROWCAM_CHECK(frame >= 0 && static_cast<size_t>(frame) < frames_.size() && camera >= 0 &&
+                     static_cast<size_t>(camera) < clock_sigma_s_.size(),
+                 "view of frame", frame, "camera", camera);
+  frames_[static_cast<size_t>(frame)].push_back({camera, view});
+}
+
+std::vector<std::optional<FrameErrorBudget>> ErrorFusion::Solve() const {
+  using Eigen::MatrixXd;
+  const size_t n = frames_.size();
+  const auto cameras = static_cast<int>(clock_sigma_s_.size());
+  // The nuisances: the radius, then each clock of a camera that sees the throw; their priors.
+  std::vector<int> clock_of(static_cast<size_t>(cameras), -1);
+  std::vector<double> prior;            // variances
+  std::vector<ErrorSource> prior_source;
+  int radius = -1;
+  if (radius_sigma_m_ > 0) {
+    radius = 0;
+    prior.push_back(radius_sigma_m_ * radius_sigma_m_);
+    prior_source.push_back(ErrorSource::kObject);
+  }
+  std::vector<const RigVector*> variances(static_cast<size_t>(cameras), nullptr);
+  for (const std::vector<Entry>& frame : frames_) {
+    for (const Entry& e : frame) {
+      variances[static_cast<size_t>(e.camera)] = &e.view->variances;
+      const double sc = clock_sigma_s_[static_cast<size_t>(e.camera)];
+      if (sc > 0 && clock_of[static_cast<size_t>(e.camera)] < 0) {
+        clock_of[static_cast<size_t>(e.camera)] = static_cast<int>(prior.size());
+        prior.push_back(sc * sc);
+        prior_source.push_back(ErrorSource::kTime);
+      }
+    }
+  }
+  const auto p = static_cast<Eigen::Index>(prior.size());
+  const Eigen::Index q = 3 + p;  // a frame's unknowns: X and the nuisances
+  // A view's d z / d (X, nuisances).
+  const auto jacobian_of = [&](const Entry& e) {
+    MatrixXd j = MatrixXd::Zero(3, q);
+    j.leftCols<3>() = e.view->jacobian.leftCols<3>();
+    if (radius >= 0) j.col(3 + radius) = e.view->jacobian.col(3);
+    const int c = clock_of[static_cast<size_t>(e.camera)];
+    if (c >= 0) j.col(3 + c) = e.view->jacobian.col(4);
+    return j;
+  };
+  struct Frame {
+    bool ok = false;
+    Mat3 a_inv = Mat3::Zero();
+    MatrixXd m;  // A^-1 B, 3 x p
+    MatrixXd u;  // [-m; I], q x p
+    std::array<MatrixXd, 3> noise;             // sum J^T W C W J by random source, q x q
+    std::vector<std::pair<int, MatrixXd>> systematic;  // per camera: J^T W H, q x 18
+  };
+  std::vector<Frame> f(n);
+  MatrixXd schur = MatrixXd::Zero(p, p);
+  std::vector<MatrixXd> q_of(static_cast<size_t>(cameras), MatrixXd::Zero(p, kRigParams));
+  std::array<MatrixXd, 3> random_n{MatrixXd::Zero(p, p), MatrixXd::Zero(p, p), MatrixXd::Zero(p, p)};
+  for (size_t k = 0; k < n; ++k) {
+    if (frames_[k].empty()) continue;
+    Frame& fr = f[k];
+    MatrixXd info = MatrixXd::Zero(q, q);
+    for (size_t s = 0; s < 3; ++s) fr.noise[s] = MatrixXd::Zero(q, q);
+    for (const Entry& e : frames_[k]) {
+      const MatrixXd j = jacobian_of(e);
+      const MatrixXd jtw = j.transpose() * e.view->weight;
+      info += jtw * j;
+      for (size_t s = 0; s < 3; ++s) fr.noise[s] += jtw * e.view->random[s] * jtw.transpose();
+      fr.systematic.push_back({e.camera, jtw * e.view->systematic});
+    }
+    const Mat3 a = info.topLeftCorner<3, 3>();
+    Eigen::SelfAdjointEigenSolver<Mat3> eig(a);
+    if (eig.eigenvalues()[0] <= 1e-12 * std::max(1.0, eig.eigenvalues()[2])) continue;
+    fr.ok = true;
+    fr.a_inv = a.inverse();
+    fr.m = fr.a_inv * info.topRightCorner(3, p);
+    fr.u = MatrixXd::Zero(q, p);
+    fr.u.topRows<3>() = -fr.m;
+    fr.u.bottomRows(p).setIdentity();
+    if (p == 0) continue;
+    schur += info.bottomRightCorner(p, p) - info.topRightCorner(3, p).transpose() * fr.m;
+    for (const auto& [camera, sys] : fr.systematic) q_of[static_cast<size_t>(camera)] += fr.u.transpose() * sys;
+    for (size_t s = 0; s < 3; ++s) random_n[s] += fr.u.transpose() * fr.noise[s] * fr.u;
+  }
+  MatrixXd g = MatrixXd::Zero(p, p);
+  if (p > 0) {
+    MatrixXd lambda = MatrixXd::Zero(p, p);
+    for (Eigen::Index i = 0; i < p; ++i) lambda(i, i) = 1.0 / prior[static_cast<size_t>(i)];
+    g = (schur + lambda).inverse();
+  }
+  constexpr std::array<ErrorSource, 3> kRandomSource = {ErrorSource::kPixelNoise, ErrorSource::kTime,
+                                                        ErrorSource::kObject};
+  std::vector<std::optional<FrameErrorBudget>> out(n);
+  for (size_t k = 0; k < n; ++k) {
+    const Frame& fr = f[k];
+    if (!fr.ok) continue;
+    FrameErrorBudget b;
+    MatrixXd t = MatrixXd::Zero(3, q);  // A^-1 [I 0]
+    t.leftCols<3>() = fr.a_inv;
+    const MatrixXd mg = p > 0 ? MatrixXd(fr.m * g) : MatrixXd::Zero(3, 0);
+    // Random sources: this frame's own, and every frame's through the nuisances.
+    for (size_t s = 0; s < 3; ++s) {
+      MatrixXd c = t * fr.noise[s] * t.transpose();
+      if (p > 0) {
+        const MatrixXd through = t * fr.noise[s] * fr.u * mg.transpose();
+        c -= through + through.transpose();
+        c += mg * random_n[s] * mg.transpose();
+      }
+      b.by_source[static_cast<size_t>(kRandomSource[s])] += c;
+    }
+    // Systematic: each camera's deviation, through this frame's views and through the
+    // nuisances (a camera that does not see this frame still moves the clock's and R's).
+    std::vector<MatrixXd> d(static_cast<size_t>(cameras));
+    for (int c = 0; c < cameras; ++c) {
+      d[static_cast<size_t>(c)] = p > 0 ? MatrixXd(-mg * q_of[static_cast<size_t>(c)])
+                                        : MatrixXd::Zero(3, kRigParams);
+    }
+    for (const auto& [camera, sys] : fr.systematic) d[static_cast<size_t>(camera)] += t * sys;
+    for (int c = 0; c < cameras; ++c) {
+      const RigVector* var = variances[static_cast<size_t>(c)];
+      if (var == nullptr) continue;
+      for (int par = 0; par < kRigParams; ++par) {
+        if ((*var)[par] <= 0) continue;
+        const Vec3 col = d[static_cast<size_t>(c)].col(par);
+        b.by_source[static_cast<size_t>(SourceOf(static_cast<RigParam>(par)))] +=
+            (*var)[par] * col * col.transpose();
+      }
+    }
+    // The nuisances' own deviations from their priors: e_k gains m g Lambda dn.
+    for (Eigen::Index i = 0; i < p; ++i) {
+      const Vec3 col = mg.col(i) / prior[static_cast<size_t>(i)];
+      b.by_source[static_cast<size_t>(prior_source[static_cast<size_t>(i)])] +=
+          prior[static_cast<size_t>(i)] * col * col.transpose();
+    }
+    for (const Mat3& c : b.by_source) b.total += c;
+    out[k] = b;
+  }
+  return out;
+}
+
+}  // namespace throwcam
