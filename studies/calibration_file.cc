@@ -3,7 +3,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <map>
+#include <sstream>
 #include <vector>
 
 #include "studies/study_error.h"
@@ -127,6 +129,31 @@ Intrinsics ReadMatrices(const std::string& name, const YAML::Node& root, bool op
   return in;
 }
 
+// OpenCV's stdDeviationsIntrinsics as the interactive calibration writes them:
+// cameraMatrix_std_dev (fx, fy, cx, cy) and dist_coeffs_std_dev (k1, k2, p1, p2, k3).
+std::optional<ReportedIntrinsicSigma> ReadOpenCvSigma(const std::string& name,
+                                                      const YAML::Node& root) {
+  if (!root["cameraMatrix_std_dev"]) return std::nullopt;
+  int rows = 0, cols = 0;
+  const std::vector<double> k = Matrix(name, root, "cameraMatrix_std_dev", true, &rows, &cols);
+  if (k.size() != 4) Fail(name, root["cameraMatrix_std_dev"], "'cameraMatrix_std_dev' must hold 4 values (fx fy cx cy)");
+  for (double v : k) {
+    if (v < 0) Fail(name, root["cameraMatrix_std_dev"], "'cameraMatrix_std_dev' must not be negative");
+  }
+  ReportedIntrinsicSigma s;
+  s.focal_px = Vec2(k[0], k[1]);
+  s.principal_point_px = Vec2(k[2], k[3]);
+  if (root["dist_coeffs_std_dev"]) {
+    const std::vector<double> d = Matrix(name, root, "dist_coeffs_std_dev", true, &rows, &cols);
+    if (d.size() > 8) Fail(name, root["dist_coeffs_std_dev"], "'dist_coeffs_std_dev' holds more than 8 values");
+    for (double v : d) {
+      if (v < 0) Fail(name, root["dist_coeffs_std_dev"], "'dist_coeffs_std_dev' must not be negative");
+    }
+    s.distortion = d;
+  }
+  return s;
+}
+
 Calibration ReadOpenCv(const std::string& name, const YAML::Node& root) {
   Calibration c;
   c.format = CalibrationFormat::kOpenCv;
@@ -141,6 +168,35 @@ Calibration ReadOpenCv(const std::string& name, const YAML::Node& root) {
     }
     SetDistortion(c.intrinsics, LensModel::kRadialTangential, d);
   }
+  c.sigma = ReadOpenCvSigma(name, root);
+  return c;
+}
+
+// opencv_interactive-calibration's file: cameraResolution, cameraMatrix, dist_coeffs.
+Calibration ReadOpenCvInteractive(const std::string& name, const YAML::Node& root) {
+  Calibration c;
+  c.format = CalibrationFormat::kOpenCv;
+  const YAML::Node res = Need(name, root, "cameraResolution", "cameraResolution");
+  const std::vector<double> wh = Numbers(name, res, "cameraResolution");
+  if (wh.size() != 2) Fail(name, res, "'cameraResolution' must be [width, height]");
+  c.intrinsics.width_px = PositiveInt(name, res[0], "cameraResolution");
+  c.intrinsics.height_px = PositiveInt(name, res[1], "cameraResolution");
+  int rows = 0, cols = 0;
+  const std::vector<double> k = Matrix(name, root, "cameraMatrix", true, &rows, &cols);
+  if (rows != 3 || cols != 3) Fail(name, root["cameraMatrix"], "'cameraMatrix' must be 3x3");
+  if (k[1] != 0.0 || k[3] != 0.0 || k[6] != 0.0 || k[7] != 0.0 || k[8] != 1.0) {
+    Fail(name, root["cameraMatrix"], "'cameraMatrix' must be [fx 0 cx; 0 fy cy; 0 0 1] (no skew)");
+  }
+  SetCameraMatrix(c.intrinsics, k[0], k[4], k[2], k[5], name, root["cameraMatrix"], "cameraMatrix");
+  if (root["dist_coeffs"]) {
+    const std::vector<double> d = Matrix(name, root, "dist_coeffs", true, &rows, &cols);
+    if (d.size() != 4 && d.size() != 5 && d.size() != 8) {
+      Fail(name, root["dist_coeffs"], "'dist_coeffs' must hold 4, 5 or 8 values, got " +
+                                          std::to_string(d.size()));
+    }
+    SetDistortion(c.intrinsics, LensModel::kRadialTangential, d);
+  }
+  c.sigma = ReadOpenCvSigma(name, root);
   return c;
 }
 
@@ -310,10 +366,12 @@ Calibration ParseCalibration(const std::string& text, const std::string& name,
                                      "holds one: give no calibration_camera");
     }
     if (IsRos(root)) return ReadRos(name, root);
+    if (root["cameraMatrix"]) return ReadOpenCvInteractive(name, root);
     if (!root["camera_matrix"]) {
       throw InputError({name, 0, 0},
-                       "not a calibration file: no 'camera_matrix' (OpenCV, ROS camera_info) "
-                       "and no 'cam0' (Kalibr camchain)");
+                       "not a calibration file: no 'camera_matrix' (OpenCV, ROS camera_info), "
+                       "no 'cameraMatrix' (OpenCV's interactive calibration) and no 'cam0' "
+                       "(Kalibr camchain)");
     }
     return ReadOpenCv(name, root);
   } catch (const YAML::Exception& e) {
@@ -337,18 +395,89 @@ const Calibration& ChainCamera(const std::vector<Calibration>& chain, const std:
                    "no camera " + Quoted(camera) + " in the Kalibr camchain (" + names + ")");
 }
 
+namespace {
+
+// "[ a b c ] +- [ d e f ]" after `key:` on a line: the values after "+-".
+std::optional<std::vector<double>> PlusMinus(const std::string& line, const std::string& key) {
+  const size_t at = line.find(key + ":");
+  if (at == std::string::npos) return std::nullopt;
+  const size_t pm = line.find("+-", at);
+  if (pm == std::string::npos) return std::nullopt;
+  const size_t open = line.find('[', pm), close = line.find(']', pm);
+  if (open == std::string::npos || close == std::string::npos || close < open) return std::nullopt;
+  std::istringstream in(line.substr(open + 1, close - open - 1));
+  std::vector<double> out;
+  double v = 0;
+  while (in >> v) {
+    if (!std::isfinite(v) || v < 0 || out.size() >= 8) return std::nullopt;
+    out.push_back(v);
+  }
+  return out;
+}
+
+// Kalibr's results-cam-<stamp>.txt beside camchain-<stamp>.yaml: each camera's "projection
+// [fu fv pu pv] +- [...]" and "distortion [...] +- [...]" in its "camN (topic):" block.
+void ReadKalibrResults(const std::string& camchain, std::vector<Calibration>& chain) {
+  const std::filesystem::path path(camchain);
+  const std::string file = path.filename().string();
+  if (file.rfind("camchain", 0) != 0) return;
+  const std::filesystem::path results =
+      path.parent_path() / ("results-cam" + path.stem().string().substr(8) + ".txt");
+  if (!std::filesystem::is_regular_file(results)) return;
+  std::istringstream text(ReadTextFile(results.string(), "Kalibr results", 1u << 20));
+  std::string line;
+  int camera = -1;
+  int number = 0;
+  while (std::getline(text, line)) {
+    ++number;
+    const size_t first = line.find_first_not_of(" \t");
+    if (first != std::string::npos && line.compare(first, 3, "cam") == 0) {
+      const size_t digits = line.find_first_not_of("0123456789", first + 3);
+      if (digits != first + 3 && digits != std::string::npos &&
+          (line[digits] == ' ' || line[digits] == ':')) {
+        camera = std::stoi(line.substr(first + 3, digits - first - 3));
+        continue;
+      }
+    }
+    if (camera < 0 || camera >= static_cast<int>(chain.size())) continue;
+    Calibration& c = chain[static_cast<size_t>(camera)];
+    if (const auto p = PlusMinus(line, "projection")) {
+      if (p->size() != 4) {
+        throw InputError({results.string(), number, 1},
+                         "'projection' +- must give 4 sigmas (fu fv pu pv)");
+      }
+      if (!c.sigma) c.sigma = ReportedIntrinsicSigma{};
+      c.sigma->focal_px = Vec2((*p)[0], (*p)[1]);
+      c.sigma->principal_point_px = Vec2((*p)[2], (*p)[3]);
+    } else if (const auto d = PlusMinus(line, "distortion")) {
+      if (!c.sigma) c.sigma = ReportedIntrinsicSigma{};
+      c.sigma->distortion = *d;
+    }
+  }
+}
+
+}  // namespace
+
 Calibration LoadCalibration(const std::string& path, const std::string& camera) {
-  return ParseCalibration(ReadTextFile(path, "calibration file", 1u << 20), path, camera);
+  const std::string text = ReadTextFile(path, "calibration file", 1u << 20);
+  if (IsKalibr(Parse(text, path))) {
+    std::vector<Calibration> chain = LoadKalibrChain(path);
+    return ChainCamera(chain, camera, path);
+  }
+  return ParseCalibration(text, path, camera);
 }
 
 std::vector<Calibration> LoadKalibrChain(const std::string& path) {
   const YAML::Node root = Parse(ReadTextFile(path, "calibration file", 1u << 20), path);
   if (!IsKalibr(root)) throw InputError({path, 0, 0}, "not a Kalibr camchain (no 'cam0')");
+  std::vector<Calibration> chain;
   try {
-    return ReadKalibr(path, root);
+    chain = ReadKalibr(path, root);
   } catch (const YAML::Exception& e) {
     throw InputError({path, 0, 0}, "cannot read the calibration (" + e.msg + ")");
   }
+  ReadKalibrResults(path, chain);
+  return chain;
 }
 
 }  // namespace throwcam

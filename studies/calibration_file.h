@@ -7,9 +7,15 @@
 //     as {rows, cols, data} without dt, distortion_model plumb_bob, rational_polynomial or
 //     equidistant, rectification_matrix and projection_matrix (kept for rectified images; the
 //     raw image's intrinsics are camera_matrix and the distortion);
+//   - OpenCV's interactive calibration (opencv_interactive-calibration): cameraResolution,
+//     cameraMatrix, dist_coeffs;
 //   - a Kalibr camchain (camchain.yaml): cam0, cam1, ... each with camera_model pinhole,
 //     intrinsics [fu, fv, pu, pv], distortion_model radtan, equidistant or none,
 //     distortion_coeffs, resolution, and from cam1 on T_cn_cnm1 (camera n from camera n-1).
+// What a calibration reports of its own uncertainty is kept (the rig's budget takes it):
+// OpenCV's cameraMatrix_std_dev (fx, fy, cx, cy) and dist_coeffs_std_dev; for a camchain
+// camchain-<stamp>.yaml, the "projection ... +- ..." and "distortion ... +- ..." lines of the
+// results-cam-<stamp>.txt Kalibr writes beside it.
 // Every problem is one InputError naming the file, its line and the field.
 #pragma once
 
@@ -18,6 +24,7 @@
 #include <vector>
 
 #include "core/types.h"
+#include "imaging/rig.h"
 #include "imaging/sensor.h"
 
 namespace throwcam {
@@ -33,6 +40,7 @@ struct Calibration {
   // Kalibr: this camera's frame from the previous camera's (T_cn_cnm1), from cam1 on.
   std::optional<Mat3> rotation_from_previous;
   std::optional<Vec3> translation_from_previous;
+  std::optional<ReportedIntrinsicSigma> sigma;  // its own uncertainty, where it reports one
 };
 
 // `camera` picks a Kalibr chain's camera by name ("cam1") or index ("1"); empty: the chain's

@@ -16,6 +16,7 @@
 #include "dynamics/trajectory.h"
 #include "imaging/camera.h"
 #include "imaging/imaging_options.h"
+#include "imaging/rig.h"
 #include "imaging/sensor.h"
 #include "planner/planner_options.h"
 #include "prediction/prediction_options.h"
@@ -52,6 +53,8 @@ struct CameraSpec {
   std::optional<PoseFrom> pose_from;
   // The intrinsics read from calibration_file by the loader (not a field of the study file).
   std::optional<Intrinsics> calibrated;
+  // What that file reports of its intrinsics' own uncertainty, where it does (not a field).
+  std::optional<ReportedIntrinsicSigma> calibrated_sigma;
 
   template <class Archive>
   void Serialize(Archive& a) {
@@ -86,6 +89,7 @@ struct Study {
   SensorOptions sensor;
   std::vector<CameraSpec> cameras;
   ImagingOptions imaging;
+  RigOptions rig;
   PlannerOptions planner;
   PredictionOptions prediction;
   PlantOptions plant;
@@ -107,6 +111,9 @@ struct Study {
     a.Field("sensor", sensor, Spec().Required(), "sensor shared by all cameras");
     a.Field("cameras", cameras, Spec(), "the cameras");
     a.Field("imaging", imaging, Spec(), "rendering, detection, reconstruction, noise model");
+    a.Field("rig", rig, Spec(),
+            "the real rig's tolerances: calibration, clocks, the object (or 'ideal': none, the "
+            "true rig the believed one)");
     a.Field("planner", planner, Spec(), "search box, keep-outs, clearances, objective");
     a.Field("prediction", prediction, Spec(), "catch-point prediction: dataset and models");
     a.Field("plant", plant, Spec(),

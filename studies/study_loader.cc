@@ -226,9 +226,10 @@ void LoadCalibrations(LoadedStudy& loaded) {
                        "camera " + Quote(c.name) + " gives both a sensor and a calibration_file");
     }
     // Its errors name the calibration file, its line and field.
-    c.calibrated =
-        LoadCalibration(s.PathInStudy(*c.calibration_file), c.calibration_camera.value_or(""))
-            .intrinsics;
+    const Calibration calibration =
+        LoadCalibration(s.PathInStudy(*c.calibration_file), c.calibration_camera.value_or(""));
+    c.calibrated = calibration.intrinsics;
+    c.calibrated_sigma = calibration.sigma;
   }
   for (size_t i = 0; i < s.cameras.size(); ++i) {
     if (s.cameras[i].pose_from == PoseFrom::kChain) PoseFromChain(loaded, i);
@@ -342,10 +343,46 @@ std::string UnknownCameraMessage(const Study& study, const std::string& name) {
          (known.empty() ? "none" : known) + ")";
 }
 
+// The rig's per-camera tolerances name study cameras, each once; the ball's radius tolerance
+// leaves it a radius.
+void ValidateRig(const LoadedStudy& loaded) {
+  const Study& s = loaded.study;
+  std::set<std::string> named;
+  for (size_t i = 0; i < s.rig.cameras.size(); ++i) {
+    const std::string& name = s.rig.cameras[i].name;
+    const std::string at = "rig.cameras[" + std::to_string(i) + "].name";
+    if (!named.insert(name).second) {
+      throw InputError(s.Where(at), "camera " + Quote(name) + " has two entries in rig.cameras");
+    }
+    if (std::none_of(s.cameras.begin(), s.cameras.end(),
+                     [&](const CameraSpec& c) { return c.name == name; })) {
+      throw InputError(s.Where(at), UnknownCameraMessage(s, name));
+    }
+    const std::optional<std::vector<double>>& d = s.rig.cameras[i].distortion_sigma;
+    if (d && d->size() > 8) {
+      throw InputError(s.Where("rig.cameras[" + std::to_string(i) + "].distortion_sigma"),
+                       "at most 8 distortion coefficients (OpenCV's), found " +
+                           std::to_string(d->size()));
+    }
+  }
+  if (s.rig.intrinsics.distortion_sigma.size() > 8) {
+    throw InputError(s.Where("rig.intrinsics.distortion_sigma"),
+                     "at most 8 distortion coefficients (OpenCV's), found " +
+                         std::to_string(s.rig.intrinsics.distortion_sigma.size()));
+  }
+  if (!(4.0 * s.rig.object.radius_sigma_m < s.object.radius_m)) {
+    throw InputError(s.Where("rig.object.radius_sigma_m"),
+                     "a radius sigma of " + FormatDouble(s.rig.object.radius_sigma_m) +
+                         " m leaves the ball of " + FormatDouble(s.object.radius_m) +
+                         " m no radius in drawn rigs: give less than a quarter of it");
+  }
+}
+
 void ValidateStudy(LoadedStudy& loaded) {
   // The model knows the detector's largest radius: a ball nearer than that is not measured.
   loaded.study.imaging.noise_model.max_radius_px = loaded.study.imaging.detector.max_radius_px;
   ValidateCameras(loaded);
+  ValidateRig(loaded);
   LoadCalibrations(loaded);
   ValidateImaging(loaded);
   ValidatePlanner(loaded);

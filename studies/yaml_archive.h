@@ -13,6 +13,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -26,6 +27,15 @@ namespace throwcam {
 template <class T, class Archive>
 concept Serializable = requires(T& t, Archive& a) {
   t.Serialize(a);
+};
+
+// A section that may also be given as one word (`rig: ideal`): T::FromPreset(name) makes it,
+// PresetName() names it back (empty when it is no preset), PresetNames() lists them.
+template <class T>
+concept HasPresets = requires(const T& t, std::string_view name) {
+  { T::FromPreset(name) } -> std::same_as<std::optional<T>>;
+  { t.PresetName() } -> std::same_as<std::optional<std::string>>;
+  { T::PresetNames() } -> std::same_as<std::vector<std::string>>;
 };
 
 // Shortest text that reads back as the same double ("0.0322", not "0.032199999999999999").
@@ -132,6 +142,19 @@ class YamlReader {
   template <class T>
   requires Serializable<T, YamlReader>
   void Read(const YAML::Node& node, T& value, const Spec& /*spec*/, const std::string& path) {
+    if constexpr (HasPresets<T>) {
+      if (node.IsScalar()) {
+        const std::optional<T> preset = T::FromPreset(node.Scalar());
+        if (!preset) {
+          std::string names;
+          for (const std::string& n : T::PresetNames()) names += (names.empty() ? "'" : ", '") + n + "'";
+          Fail(node.Mark(), "'" + path + "' must be a map of fields or " + names + ", found '" +
+                                node.Scalar() + "'");
+        }
+        value = *preset;
+        return;
+      }
+    }
     if (!node.IsMap()) Fail(node.Mark(), "'" + path + "' must be a map of fields");
     YamlReader reader(node, source_, path);
     value.Serialize(reader);
@@ -201,6 +224,9 @@ class YamlWriter {
   template <class T>
   requires Serializable<T, YamlWriter>
   static YAML::Node ToNode(const T& v) {
+    if constexpr (HasPresets<T>) {
+      if (const std::optional<std::string> preset = v.PresetName()) return YAML::Node(*preset);
+    }
     YamlWriter writer;
     const_cast<T&>(v).Serialize(writer);  // Serialize is shared with the reader: not const
     return writer.node_;

@@ -38,3 +38,12 @@ sensor:                      # shared by all cameras unless a camera names its o
   pixel_pitch_m: 6.0e-6
   focal_length_m: 6.0e-3
   noise_sigma_dn: 2.0        # Gaussian sensor noise, in 8-bit grey levels
+
+# The real rig: how far the true rig may lie from this file's (throwcam params, rig.*). The
+# paper's cameras are IDS UI-1220RE-M-GL (IDS's datasheet: global shutter, USB 2.0, an
+# opto-isolated trigger input), triggered together; calibration and ball as throwcam's defaults
+# (a good board calibration; the ITF's tennis ball). `rig: ideal` is the exact rig.
+rig:
+  time:
+    trigger: hardware          # one trigger for all cameras: 1 us
+    readout_s: 0               # global shutter

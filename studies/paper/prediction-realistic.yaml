@@ -57,6 +57,15 @@ cameras:                     # Table 3 of the paper, each aimed at the launch po
     position_m: [0.1, 3.0, 0.4]
     look_at_m: [0.0, 0.0, 0.0]
 
+# The real rig: how far the true rig may lie from this file's (throwcam params, rig.*). The
+# paper's cameras are IDS UI-1220RE-M-GL (IDS's datasheet: global shutter, USB 2.0, an
+# opto-isolated trigger input), triggered together; calibration and ball as throwcam's defaults
+# (a good board calibration; the ITF's tennis ball). `rig: ideal` is the exact rig.
+rig:
+  time:
+    trigger: hardware          # one trigger for all cameras: 1 us
+    readout_s: 0               # global shutter
+
 prediction:
   observed_frames: 12        # 200 ms at 60 fps
   predicted_frames: 5        # the last 83 ms

@@ -58,8 +58,8 @@ TEST(CalibrationFile, NamesTheFileAndFieldAtFault) {
   EXPECT_EQ(CalibrationErrorOf("not: [yaml"), "calib.yaml:1:1: not a calibration file (end of sequence flow not found)");
   std::string text = WrittenByOpenCv(752, 480, k, d5);
   EXPECT_EQ(CalibrationErrorOf(text.substr(0, text.find("camera_matrix"))),
-            "calib.yaml: not a calibration file: no 'camera_matrix' (OpenCV, ROS camera_info) and "
-            "no 'cam0' (Kalibr camchain)");
+            "calib.yaml: not a calibration file: no 'camera_matrix' (OpenCV, ROS camera_info), no "
+            "'cameraMatrix' (OpenCV's interactive calibration) and no 'cam0' (Kalibr camchain)");
   EXPECT_EQ(CalibrationErrorOf(WrittenByOpenCv(752, 480, k, cv::Mat::zeros(1, 12, CV_64F))),
             "calib.yaml:9:26: 'distortion_coefficients' must hold 4, 5 or 8 values (k1 k2 p1 p2 "
             "[k3 [k4 k5 k6]]), got 12");
