@@ -47,6 +47,13 @@ void AddThreads(CLI::App& cmd, int& threads) {
       ->capture_default_str();
 }
 
+void AddRigs(CLI::App& cmd, int& rigs) {
+  cmd.add_option("--rigs", rigs,
+                 "true rigs drawn within the study's rig tolerances, the throws split among them "
+                 "(default: the study's rig.draws; an ideal rig has one, the believed)")
+      ->check(CLI::Range(1, 100000));
+}
+
 void AddResume(CLI::App& cmd, bool& resume) {
   cmd.add_flag("--resume", resume,
                "continue an interrupted run from its checkpoint (<out>.checkpoint): the same "
@@ -154,6 +161,31 @@ void WriteStandardFiles(OutputDir& out, const Study& study, const nlohmann::json
 }
 
 nlohmann::json JsonVec(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+nlohmann::json BudgetJson(const ErrorBreakdown& budget, bool catch_point) {
+  nlohmann::json j = nlohmann::json::object();
+  for (int s = 0; s < kErrorSources; ++s) {
+    j[std::string(ToString(static_cast<ErrorSource>(s)))] = {
+        {"mm", budget.mm[static_cast<size_t>(s)]}, {"share", budget.share[static_cast<size_t>(s)]}};
+  }
+  if (catch_point) j["flight"] = {{"mm", budget.flight_mm}, {"share", budget.flight_share}};
+  return j;
+}
+
+std::string BudgetText(const ErrorBreakdown& budget, bool catch_point, int decimals) {
+  static const char* const kNames[kErrorSources] = {"pixel noise", "extrinsics", "intrinsics",
+                                                    "time", "object"};
+  std::string out;
+  for (int s = 0; s < kErrorSources; ++s) {
+    out += Format("%s%s %.*f mm (%.0f %%)", s ? ", " : "", kNames[s], decimals,
+                  budget.mm[static_cast<size_t>(s)], 100.0 * budget.share[static_cast<size_t>(s)]);
+  }
+  if (catch_point) {
+    out += Format(", the launch's own spread %.*f mm (%.0f %%)", decimals, budget.flight_mm,
+                  100.0 * budget.flight_share);
+  }
+  return out;
+}
 
 double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -16,6 +16,7 @@
 #include "app/terminal_progress.h"
 #include "core/enum_names.h"
 #include "imaging/sensor_kind.h"
+#include "planner/objective.h"
 #include "studies/study_loader.h"
 #include "studies/study_work.h"
 
@@ -48,6 +49,8 @@ void AddOut(CLI::App& cmd, std::string& out);
 void AddQuiet(CLI::App& cmd, bool& quiet);
 void AddThreads(CLI::App& cmd, int& threads);
 void AddResume(CLI::App& cmd, bool& resume);
+// --rigs N: how many true rigs a simulating command draws (-1 unless given: the study's).
+void AddRigs(CLI::App& cmd, int& rigs);
 CLI::Option* AddCheckpointEvery(CLI::App& cmd, int& every, const std::string& unit);
 // --shard i/N: this machine's part of a job split over N (its text, for ParseShard).
 void AddShard(CLI::App& cmd, std::string& shard, const std::string& unit);
@@ -110,6 +113,10 @@ class CommandRun {
 void WriteStandardFiles(OutputDir& out, const Study& study, const nlohmann::json& summary);
 // [x, y, z] as a JSON array.
 nlohmann::json JsonVec(const Vec3& v);
+// An error budget as JSON ({source: {mm, share}}, the flight's for the catch), and as one line
+// of text ("pixel noise 0.16 mm (1 %), extrinsics ...").
+nlohmann::json BudgetJson(const ErrorBreakdown& budget, bool catch_point);
+std::string BudgetText(const ErrorBreakdown& budget, bool catch_point, int decimals);
 // Seconds of the steady clock since `start` (a run's wall time).
 double SecondsSince(std::chrono::steady_clock::time_point start);
 // A position in whole millimetres (the paper's tables give positions so).

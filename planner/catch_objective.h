@@ -30,6 +30,10 @@ struct CatchForecast {
   double lost_frames = 0.0;
   // E|e| of the catch point's error (the plane's two axes), capped at the penalty.
   double error_mm = 0.0;
+  // Its covariance by source (ErrorSource order), and the launch distribution's own part.
+  std::array<Mat3, kErrorSources> by_source{Mat3::Zero(), Mat3::Zero(), Mat3::Zero(), Mat3::Zero(),
+                                            Mat3::Zero()};
+  Mat3 flight = Mat3::Zero();
 };
 
 class CatchObjective : public Objective {
@@ -43,6 +47,12 @@ class CatchObjective : public Objective {
   // E|e|; lost_frames: those up to the decision.
   ObjectiveValue Evaluate(const std::vector<Camera>& cameras) const override;
   std::vector<CatchForecast> Forecast(const std::vector<Camera>& cameras) const;
+  ErrorBreakdown Breakdown(const std::vector<Camera>& cameras) const override;
+  // A real rig's budget (rig.h): the frames' measurements weighted under it, the ball's radius
+  // a state beside the flight's (prior: its tolerance), and the catch point's covariance with
+  // each camera's systematic deviation correlated over the frames it sees (error_budget.h's
+  // terms, pulled back through the flight). An ideal budget is the objective without one.
+  void SetBudget(RigBudget budget);
   const std::vector<Trajectory>& throws() const override { return throws_; }
   int frames() const override { return frames_; }
   int decision_frame() const { return decision_frame_; }
@@ -55,8 +65,12 @@ class CatchObjective : public Objective {
     StateMat prior_information;
     StateMat prior_error_information;  // L S L
   };
+  std::vector<CatchForecast> BudgetForecast(const std::vector<Camera>& cameras) const;
+
   std::vector<Trajectory> throws_;
   std::vector<ThrowModel> models_;
+  RigBudget budget_;
+  bool real_ = false;
   double radius_m_;
   NoiseModel noise_;
   SceneModel scene_;

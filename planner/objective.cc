@@ -1,6 +1,7 @@
 #include "planner/objective.h"
 
 #include <algorithm>
+#include <Eigen/Eigenvalues>
 #include <atomic>
 
 #include "core/check.h"
@@ -27,6 +28,7 @@ struct KeptContributions {
   std::uint64_t objective = 0;
   std::vector<Camera> cameras;
   std::vector<std::vector<CameraContribution>> frames;
+  std::vector<std::vector<BudgetedContribution>> budgeted;  // under a real rig's budget
 };
 thread_local KeptContributions kept;
 
@@ -48,6 +50,12 @@ TrajectoryObjective::TrajectoryObjective(std::vector<Trajectory> throws, double 
 void TrajectoryObjective::SetSpread(std::vector<Trajectory> spread) {
   spread_ = std::move(spread);
   id_ = next_objective_id.fetch_add(1);  // the kept contributions cover other frames now
+}
+
+void TrajectoryObjective::SetBudget(RigBudget budget) {
+  budget_ = std::move(budget);
+  real_ = !budget_.IsIdeal();
+  id_ = next_objective_id.fetch_add(1);  // the kept contributions are of another kind now
 }
 
 ObjectiveValue PenalisedObjective(
@@ -99,8 +107,129 @@ ObjectiveValue ExpectedObjective(const std::vector<std::vector<FrameForecast>>& 
   return out;
 }
 
+std::vector<std::vector<FrameForecast>> TrajectoryObjective::BudgetForecast(
+    const std::vector<Camera>& cameras,
+    std::vector<std::vector<std::optional<FrameErrorBudget>>>* budgets) const {
+  if (kept.objective != id_) {
+    kept.objective = id_;
+    kept.cameras.clear();
+    kept.budgeted.clear();
+  }
+  kept.cameras.resize(cameras.size());
+  kept.budgeted.resize(cameras.size());
+  for (size_t c = 0; c < cameras.size(); ++c) {
+    std::vector<BudgetedContribution>& frames = kept.budgeted[c];
+    if (!frames.empty() && SameCamera(kept.cameras[c], cameras[c]) &&
+        kept.cameras[c].name == cameras[c].name) {
+      continue;
+    }
+    kept.cameras[c] = cameras[c];
+    frames.clear();
+    const CameraTolerance& tolerance = budget_.Named(cameras[c].name);
+    const RigVector variances = DeviationVariances(tolerance);
+    for (const std::vector<Trajectory>* set : {&throws_, &spread_}) {
+      for (const Trajectory& t : *set) {
+        for (size_t k = 0; k < t.position_m.size(); ++k) {
+          frames.push_back(BudgetedContributionOf(cameras[c], static_cast<int>(c), t.position_m[k],
+                                                  t.velocity_m_s[k], radius_m_, noise_, scene_,
+                                                  tolerance, variances,
+                                                  budget_.out_of_roundness_m));
+        }
+      }
+    }
+  }
+  // Which frames the spread loses somewhere: none of the cameras measures it, or their
+  // measurements do not make it observable, or the chance that none does is a half or more.
+  std::vector<char> spread_lost(static_cast<size_t>(frames_), 0);
+  size_t frame = 0;
+  for (const Trajectory& t : throws_) frame += t.position_m.size();
+  for (const Trajectory& t : spread_) {
+    for (size_t k = 0; k < t.position_m.size(); ++k, ++frame) {
+      Mat3 information = Mat3::Zero();
+      double lost = 1.0;
+      int seeing = 0;
+      for (size_t c = 0; c < cameras.size(); ++c) {
+        const BudgetedContribution& b = kept.budgeted[c][frame];
+        lost *= 1.0 - b.detect_probability;
+        if (!b.measured) continue;
+        information += b.view.jacobian.leftCols<3>().transpose() * b.view.weight *
+                       b.view.jacobian.leftCols<3>();
+        ++seeing;
+      }
+      bool seen = seeing > 0 && lost < 0.5;
+      if (seen) {
+        Eigen::SelfAdjointEigenSolver<Mat3> eig(information);
+        seen = eig.eigenvalues()[0] > 1e-12 * eig.eigenvalues()[2];
+      }
+      if (k < spread_lost.size() && !seen) spread_lost[k] = 1;
+    }
+  }
+  std::vector<double> clocks;
+  for (const Camera& c : cameras) clocks.push_back(budget_.Named(c.name).clock_sigma_s);
+  std::vector<std::vector<FrameForecast>> out(throws_.size());
+  if (budgets) budgets->assign(throws_.size(), {});
+  frame = 0;
+  for (size_t i = 0; i < throws_.size(); ++i) {
+    const size_t n = throws_[i].position_m.size();
+    std::vector<std::vector<const BudgetedContribution*>> views(n);
+    for (size_t k = 0; k < n; ++k) {
+      for (size_t c = 0; c < cameras.size(); ++c) views[k].push_back(&kept.budgeted[c][frame + k]);
+    }
+    frame += n;
+    const std::vector<FrameBudgetForecast> fused =
+        FuseFlightBudget(views, clocks, budget_.radius_sigma_m);
+    out[i].reserve(n);
+    for (size_t k = 0; k < n; ++k) {
+      FrameForecast f;
+      f.lost_probability = fused[k].lost_probability;
+      if (fused[k].budget && !spread_lost[k]) {
+        f.error_mm = 1000.0 * ExpectedErrorNorm(fused[k].budget->total);
+        if (budgets) (*budgets)[i].push_back(fused[k].budget);
+      } else if (budgets) {
+        (*budgets)[i].push_back(std::nullopt);
+      }
+      out[i].push_back(f);
+    }
+  }
+  return out;
+}
+
+ErrorBreakdown TrajectoryObjective::Breakdown(const std::vector<Camera>& cameras) const {
+  ErrorBreakdown out;
+  std::vector<std::vector<std::optional<FrameErrorBudget>>> budgets;
+  if (real_) {
+    BudgetForecast(cameras, &budgets);
+  } else {
+    // Without a budget every frame's error is its pixel noise.
+    const std::vector<std::vector<FrameForecast>> f = Forecast(cameras);
+    budgets.resize(f.size());
+    for (size_t i = 0; i < throws_.size(); ++i) {
+      for (size_t k = 0; k < throws_[i].position_m.size(); ++k) {
+        std::optional<FrameErrorBudget> b;
+        if (f[i][k].error_mm) {
+          double lost = 0.0;
+          const auto cov = PredictCovariance(cameras, throws_[i].position_m[k], radius_m_, noise_,
+                                             scene_, &lost);
+          if (cov) {
+            b = FrameErrorBudget{};
+            b->total = *cov;
+            b->by_source[static_cast<size_t>(ErrorSource::kPixelNoise)] = *cov;
+          }
+        }
+        budgets[i].push_back(b);
+      }
+    }
+  }
+  std::array<double, kErrorSources> variance{};
+  const double n = static_cast<double>(throws_.size());
+  for (const auto& throw_budgets : budgets) AddToBreakdown(throw_budgets, 1.0 / n, out, variance);
+  FinishBreakdown(variance, out);
+  return out;
+}
+
 std::vector<std::vector<FrameForecast>> TrajectoryObjective::Forecast(
     const std::vector<Camera>& cameras) const {
+  if (real_) return BudgetForecast(cameras, nullptr);
   if (kept.objective != id_) {
     kept.objective = id_;
     kept.cameras.clear();

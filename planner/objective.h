@@ -13,7 +13,9 @@
 
 #include "dynamics/trajectory.h"
 #include "imaging/camera.h"
+#include "imaging/error_budget.h"
 #include "imaging/error_model.h"
+#include "imaging/rig.h"
 
 namespace throwcam {
 
@@ -46,6 +48,8 @@ class Objective {
  public:
   virtual ~Objective() = default;
   virtual ObjectiveValue Evaluate(const std::vector<Camera>& cameras) const = 0;
+  // The set's error budget under the objective's rig (without one: all pixel noise).
+  virtual ErrorBreakdown Breakdown(const std::vector<Camera>& cameras) const = 0;
   // The throws it is evaluated on, and their most frames.
   virtual const std::vector<Trajectory>& throws() const = 0;
   virtual int frames() const = 0;
@@ -73,9 +77,25 @@ class TrajectoryObjective : public Objective {
   void SetSpread(std::vector<Trajectory> spread);
   const std::vector<Trajectory>& spread() const { return spread_; }
 
+  // A real rig's budget (rig.h, error_budget.h): each camera's tolerance by its name (a camera
+  // the budget does not name has its fallback's). The expected error is then the throw's
+  // reconstruction under it: random parts frame by frame, systematic ones correlated over the
+  // throw's frames, the ball's radius estimated from them. An ideal budget is the objective
+  // without one.
+  void SetBudget(RigBudget budget);
+  const RigBudget& budget() const { return budget_; }
+  ErrorBreakdown Breakdown(const std::vector<Camera>& cameras) const override;
+
  private:
+  // Forecast under the budget, and each frame's budget (empty where not forecast).
+  std::vector<std::vector<FrameForecast>> BudgetForecast(
+      const std::vector<Camera>& cameras,
+      std::vector<std::vector<std::optional<FrameErrorBudget>>>* budgets) const;
+
   std::vector<Trajectory> throws_;
   std::vector<Trajectory> spread_;
+  RigBudget budget_;
+  bool real_ = false;
   double radius_m_;
   NoiseModel noise_;
   SceneModel scene_;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/check.h"
+#include "imaging/error_budget.h"
 #include "imaging/reconstruction.h"
 #include "imaging/sphere_model.h"
 
@@ -198,24 +199,61 @@ bool CatchFilter::Initialise(const Fix& fix) {
                                   lift_per_m_ * speed * lift_s.cross(chord));
   x_[6] = drag_prior_;
   x_.segment<3>(7) = lift_s;
-  p_.setZero();
-  p_.block<3, 3>(0, 0) = fix.covariance_m2;
-  p_.block<3, 3>(0, 3) = fix.covariance_m2 / dt;
-  p_.block<3, 3>(3, 0) = fix.covariance_m2 / dt;
-  const double var_k = drag_prior_sd_ * drag_prior_sd_;
-  p_.block<3, 3>(3, 3) =
-      (a.covariance_m2 + fix.covariance_m2) / (dt * dt) + var_k * dv_dk * dv_dk.transpose();
-  p_.block<3, 1>(3, 6) = var_k * dv_dk;
-  p_.block<1, 3>(6, 3) = var_k * dv_dk.transpose();
-  p_(6, 6) = var_k;
-  p_.block<3, 3>(3, 3) += dv_ds * var_s * dv_ds.transpose();
-  p_.block<3, 3>(3, 7) = dv_ds * var_s;
-  p_.block<3, 3>(7, 3) = var_s * dv_ds.transpose();
-  p_.block<3, 3>(7, 7) = var_s;
-  // What the half-step leaves out (the change of the acceleration over the step), as the
-  // process noise of one step.
-  const double q = options_.process_accel_sigma * options_.process_accel_sigma;
-  p_.block<3, 3>(3, 3) += q * dt * Mat3::Identity();
+  // The state's covariance from the fixes' (independent) errors of covariance ca and cb.
+  const auto from_fixes = [&](const Mat3& ca, const Mat3& cb) {
+    StateMat p = StateMat::Zero();
+    p.block<3, 3>(0, 0) = cb;
+    p.block<3, 3>(0, 3) = cb / dt;
+    p.block<3, 3>(3, 0) = cb / dt;
+    const double var_k = drag_prior_sd_ * drag_prior_sd_;
+    p.block<3, 3>(3, 3) = (ca + cb) / (dt * dt) + var_k * dv_dk * dv_dk.transpose();
+    p.block<3, 1>(3, 6) = var_k * dv_dk;
+    p.block<1, 3>(6, 3) = var_k * dv_dk.transpose();
+    p(6, 6) = var_k;
+    p.block<3, 3>(3, 3) += dv_ds * var_s * dv_ds.transpose();
+    p.block<3, 3>(3, 7) = dv_ds * var_s;
+    p.block<3, 3>(7, 3) = var_s * dv_ds.transpose();
+    p.block<3, 3>(7, 7) = var_s;
+    // What the half-step leaves out (the change of the acceleration over the step), as the
+    // process noise of one step.
+    const double q = options_.process_accel_sigma * options_.process_accel_sigma;
+    p.block<3, 3>(3, 3) += q * dt * Mat3::Identity();
+    return p;
+  };
+  p_ = from_fixes(a.covariance_m2, fix.covariance_m2);
+  if (rig_) {
+    // The position's error is the second fix's, the velocity's their difference over dt: their
+    // parts through the consider parameters and through the extra states' errors follow alike
+    // (the fixes took those at their priors: a fix errs by -(d fix / d extra) their error).
+    RigMode& rig = *rig_;
+    const Eigen::Index e = rig.extra.size();
+    const Eigen::Index size = rig.size();
+    const Eigen::MatrixXd dp = fix.consider;
+    const Eigen::MatrixXd dv = (fix.consider - a.consider) / dt;
+    const auto with_extra = [&](const StateMat& p10) {
+      Eigen::MatrixXd p = Eigen::MatrixXd::Zero(size, size);
+      p.topLeftCorner<kStateSize, kStateSize>() = p10;
+      Eigen::MatrixXd r = Eigen::MatrixXd::Zero(size, e);
+      r.topRows<3>() = -fix.extra;
+      r.middleRows<3>(3) = -(fix.extra - a.extra) / dt;
+      r.bottomRows(e).setIdentity();
+      p += r * rig.extra_prior.asDiagonal() * r.transpose();
+      return p;
+    };
+    rig.own = with_extra(p_);
+    StateMat truth = from_fixes(a.random_m2, fix.random_m2);
+    const Eigen::VectorXd& sv = rig.consider_variance;
+    truth.block<3, 3>(0, 0) += dp * sv.asDiagonal() * dp.transpose();
+    truth.block<3, 3>(0, 3) += dp * sv.asDiagonal() * dv.transpose();
+    truth.block<3, 3>(3, 0) += dv * sv.asDiagonal() * dp.transpose();
+    truth.block<3, 3>(3, 3) += dv * sv.asDiagonal() * dv.transpose();
+    rig.truth = with_extra(truth);
+    rig.with_consider = Eigen::MatrixXd::Zero(size, sv.size());
+    rig.with_consider.topRows<3>() = dp * sv.asDiagonal();
+    rig.with_consider.middleRows<3>(3) = dv * sv.asDiagonal();
+    rig.extra.setZero();
+    p_ = rig.truth.topLeftCorner<kStateSize, kStateSize>();
+  }
   t_s_ = fix.t_s;
   initialised_ = true;
   frames_used_ = 2;
@@ -240,16 +278,28 @@ void CatchFilter::Predict(double t_s) {
   noise.block<3, 3>(3, 0) = noise.block<3, 3>(0, 3);
   noise.block<3, 3>(3, 3) = q * a * Mat3::Identity();
   p_ = phi * p_ * phi.transpose() + noise;
+  if (rig_) {
+    RigMode& rig = *rig_;
+    Eigen::MatrixXd big = Eigen::MatrixXd::Identity(rig.size(), rig.size());
+    big.topLeftCorner<kStateSize, kStateSize>() = phi;
+    Eigen::MatrixXd process = Eigen::MatrixXd::Zero(rig.size(), rig.size());
+    process.topLeftCorner<kStateSize, kStateSize>() = noise;
+    rig.own = big * rig.own * big.transpose() + process;
+    rig.truth = big * rig.truth * big.transpose() + process;
+    rig.with_consider = big * rig.with_consider;
+    p_ = rig.truth.topLeftCorner<kStateSize, kStateSize>();
+  }
   t_s_ = t_s;
 }
 
 bool CatchFilter::Update(double t_s, const std::vector<Measurement>& measurements) {
-  struct Seen {
+  if (rig_) return UpdateUnderBudget(t_s, measurements);
+  struct InView {
     const Camera* camera;
     Measurement ideal;
     Mat3 r;  // covariance of (u, v, r) in ideal pixels
   };
-  std::vector<Seen> seen;
+  std::vector<InView> seen;
   for (const Measurement& m : measurements) {
     if (!m.visible || m.touches_border || !(m.sigma_center_px > 0) || !(m.sigma_radius_px > 0)) {
       continue;
@@ -264,14 +314,14 @@ bool CatchFilter::Update(double t_s, const std::vector<Measurement>& measurement
   if (!initialised_) {
     const Reconstruction r = ReconstructFused(cameras_, measurements, prior_.object.radius_m);
     if (!r.ok()) return false;
-    return Initialise({t_s, r.position_m, r.covariance_m2});
+    return Initialise(Fix(t_s, r.position_m, r.covariance_m2));
   }
   Predict(t_s);
   const StateVec prior_x = x_;
   const StateMat prior_p = p_;
   // Gate once, at the prediction: a camera whose innovation is a gross error is left out.
-  std::vector<const Seen*> used;
-  for (const Seen& s : seen) {
+  std::vector<const InView*> used;
+  for (const InView& s : seen) {
     Mat3 j;
     const auto h = PredictSphere(*s.camera, prior_x.head<3>(), prior_.object.radius_m, &j);
     if (!h) continue;
@@ -291,7 +341,7 @@ bool CatchFilter::Update(double t_s, const std::vector<Measurement>& measurement
     h_mat.setZero();
     bool ok = true;
     for (size_t i = 0; i < used.size(); ++i) {
-      const Seen& s = *used[i];
+      const InView& s = *used[i];
       Mat3 j;
       const auto h = PredictSphere(*s.camera, x.head<3>(), prior_.object.radius_m, &j);
       if (!h) {
@@ -325,8 +375,36 @@ bool CatchFilter::Update(double t_s, const std::vector<Measurement>& measurement
 }
 
 bool CatchFilter::UpdatePosition(double t_s, const Vec3& position_m, const Mat3& covariance_m2) {
-  if (!initialised_) return Initialise({t_s, position_m, covariance_m2});
+  if (!initialised_) {
+    Fix fix(t_s, position_m, covariance_m2);
+    fix.random_m2 = covariance_m2;
+    if (rig_) {
+      fix.consider = Eigen::MatrixXd::Zero(3, rig_->consider_variance.size());
+      fix.extra = Eigen::MatrixXd::Zero(3, rig_->extra.size());
+    }
+    return Initialise(fix);
+  }
   Predict(t_s);
+  if (rig_) {
+    // A position measured to covariance_m2, its errors white: the same update of both.
+    RigMode& rig = *rig_;
+    Eigen::MatrixXd h = Eigen::MatrixXd::Zero(3, rig.size());
+    h.leftCols<3>() = Mat3::Identity();
+    const Mat3 s = rig.own.topLeftCorner<3, 3>() + covariance_m2;
+    const Eigen::MatrixXd k = rig.own.leftCols<3>() * s.inverse();
+    Eigen::VectorXd ext(rig.size());
+    ext << x_, rig.extra;
+    ext += k * (position_m - x_.head<3>());
+    const Eigen::MatrixXd a = Eigen::MatrixXd::Identity(rig.size(), rig.size()) - k * h;
+    rig.own = a * rig.own * a.transpose() + k * covariance_m2 * k.transpose();
+    rig.truth = a * rig.truth * a.transpose() + k * covariance_m2 * k.transpose();
+    rig.with_consider = a * rig.with_consider;
+    x_ = ext.head<kStateSize>();
+    rig.extra = ext.tail(rig.extra.size());
+    p_ = rig.truth.topLeftCorner<kStateSize, kStateSize>();
+    ++frames_used_;
+    return true;
+  }
   Eigen::Matrix<double, 3, kStateSize> h = Eigen::Matrix<double, 3, kStateSize>::Zero();
   h.leftCols<3>() = Mat3::Identity();
   const Mat3 s = p_.block<3, 3>(0, 0) + covariance_m2;
@@ -334,6 +412,242 @@ bool CatchFilter::UpdatePosition(double t_s, const Vec3& position_m, const Mat3&
   x_ += k * (position_m - x_.head<3>());
   const StateMat i_kh = StateMat::Identity() - k * h;
   p_ = i_kh * p_ * i_kh.transpose() + k * covariance_m2 * k.transpose();
+  ++frames_used_;
+  return true;
+}
+
+void CatchFilter::SetBudget(const RigBudget& budget) {
+  THROWCAM_CHECK(!initialised_ && !first_, "a catch filter's budget is set before its frames");
+  if (budget.IsIdeal()) {
+    rig_.reset();
+    return;
+  }
+  RigMode rig;
+  rig.budget = budget;
+  std::vector<double> consider;
+  std::vector<double> extra_prior;
+  if (budget.radius_sigma_m > 0) {
+    rig.radius = 0;
+    extra_prior.push_back(budget.radius_sigma_m * budget.radius_sigma_m);
+  }
+  for (size_t c = 0; c < cameras_.size(); ++c) {
+    const CameraTolerance& t = budget.Of(static_cast<int>(c));
+    rig.variances.push_back(SystematicVariances(DeviationVariances(t)));
+    rig.offset.push_back(static_cast<int>(consider.size()));
+    std::vector<int> active;
+    for (int p = 0; p < kRigParams; ++p) {
+      if (rig.variances.back()[p] <= 0) continue;
+      active.push_back(p);
+      consider.push_back(rig.variances.back()[p]);
+    }
+    rig.active.push_back(std::move(active));
+    rig.clock.push_back(t.clock_sigma_s > 0 ? static_cast<int>(extra_prior.size()) : -1);
+    if (t.clock_sigma_s > 0) extra_prior.push_back(t.clock_sigma_s * t.clock_sigma_s);
+  }
+  rig.consider_variance = Eigen::Map<const Eigen::VectorXd>(
+      consider.data(), static_cast<Eigen::Index>(consider.size()));
+  rig.extra_prior = Eigen::Map<const Eigen::VectorXd>(
+      extra_prior.data(), static_cast<Eigen::Index>(extra_prior.size()));
+  rig.extra = Eigen::VectorXd::Zero(rig.extra_prior.size());
+  rig_ = std::move(rig);
+}
+
+double CatchFilter::radius_m() const {
+  return rig_ ? rig_->RadiusM(prior_.object.radius_m) : prior_.object.radius_m;
+}
+
+std::vector<CatchFilter::Seen> CatchFilter::Visible(
+    const std::vector<Measurement>& measurements) const {
+  std::vector<Seen> seen;
+  for (const Measurement& m : measurements) {
+    if (!m.visible || m.touches_border || !(m.sigma_center_px > 0) || !(m.sigma_radius_px > 0)) {
+      continue;
+    }
+    THROWCAM_CHECK(m.camera >= 0 && m.camera < static_cast<int>(cameras_.size()),
+                   "measurement of camera", m.camera, "of", cameras_.size());
+    const Camera& c = cameras_[static_cast<size_t>(m.camera)];
+    seen.push_back({m.camera, ToIdealPixels(c, m), m.center_px.y()});
+  }
+  return seen;
+}
+
+bool CatchFilter::RowsOf(const Seen& s, const StateVec& x, const Eigen::VectorXd& extra,
+                         Rows* rows) const {
+  const RigMode& rig = *rig_;
+  const Camera& camera = cameras_[static_cast<size_t>(s.camera)];
+  const CameraTolerance& tol = rig.budget.Of(s.camera);
+  const Vec3 velocity = x.segment<3>(3);
+  const int clock = rig.clock[static_cast<size_t>(s.camera)];
+  // Where the ball was when the camera exposed its row: its clock's offset, its row's time.
+  const double late = RowTimeS(camera.intrinsics, tol.readout_s, s.row_px) +
+                      (clock >= 0 ? extra[clock] : 0.0);
+  const Vec3 at = x.head<3>() + velocity * late;
+  const double radius = rig.radius >= 0 ? prior_.object.radius_m + extra[rig.radius]
+                                        : prior_.object.radius_m;
+  const RigVector& variances = rig.variances[static_cast<size_t>(s.camera)];
+  const std::optional<MeasurementSensitivity> sens =
+      SensitivityOf(camera, at, radius, velocity, variances);
+  const auto h = PredictSphere(camera, at, radius);
+  if (!sens || !h) return false;
+  const MeasurementCovariance c =
+      BudgetCovariance(*sens, MeasurementWeight(camera, s.ideal).inverse(), tol, variances,
+                       rig.budget.out_of_roundness_m, velocity);
+  rows->h = Eigen::MatrixXd::Zero(3, rig.size());
+  rows->h.leftCols<3>() = sens->position;
+  rows->h.middleCols<3>(3) = sens->position * late;
+  if (rig.radius >= 0) rows->h.col(kStateSize + rig.radius) = sens->radius;
+  if (clock >= 0) rows->h.col(kStateSize + clock) = sens->position * velocity;
+  rows->predicted = Vec3(h->center_px.x(), h->center_px.y(), h->radius_px);
+  rows->total = c.Total();
+  rows->random = c.pixel + c.jitter + c.roundness;
+  const std::vector<int>& active = rig.active[static_cast<size_t>(s.camera)];
+  rows->consider.resize(3, static_cast<Eigen::Index>(active.size()));
+  for (size_t j = 0; j < active.size(); ++j) {
+    rows->consider.col(static_cast<Eigen::Index>(j)) = sens->rig.col(active[j]);
+  }
+  return true;
+}
+
+bool CatchFilter::BudgetFix(double t_s, const std::vector<Seen>& seen,
+                            const std::vector<Measurement>& measurements, const Vec3& velocity,
+                            Fix* fix) const {
+  const Reconstruction start = ReconstructFused(cameras_, measurements, prior_.object.radius_m);
+  if (!start.ok()) return false;
+  const RigMode& rig = *rig_;
+  // Gauss-Newton under the budget's weights from the pixel-weighted fix, the extra states at
+  // their priors (their errors are the state's, kept apart).
+  StateVec x = StateVec::Zero();
+  x.head<3>() = start.position_m;
+  x.segment<3>(3) = velocity;
+  const Eigen::VectorXd extra = Eigen::VectorXd::Zero(rig.extra.size());
+  const auto consider = static_cast<Eigen::Index>(rig.consider_variance.size());
+  Mat3 a = Mat3::Zero();
+  for (int iter = 0; iter < 4; ++iter) {
+    a.setZero();
+    Vec3 score = Vec3::Zero();
+    for (const Seen& s : seen) {
+      Rows r;
+      if (!RowsOf(s, x, extra, &r)) return false;
+      const Mat3 w = r.total.inverse();
+      const Mat3 j = r.h.leftCols<3>();
+      const Vec3 z(s.ideal.center_px.x(), s.ideal.center_px.y(), s.ideal.radius_px);
+      a += j.transpose() * w * j;
+      score += j.transpose() * w * (z - r.predicted);
+    }
+    const Vec3 step = a.ldlt().solve(score);
+    x.head<3>() += step;
+    if (step.norm() < 1e-10) break;
+  }
+  const Mat3 a_inv = a.inverse();
+  Mat3 random = Mat3::Zero();
+  Eigen::MatrixXd d_extra = Eigen::MatrixXd::Zero(3, rig.extra.size());
+  Eigen::MatrixXd d = Eigen::MatrixXd::Zero(3, consider);
+  for (const Seen& s : seen) {
+    Rows r;
+    if (!RowsOf(s, x, extra, &r)) return false;
+    const Mat3 w = r.total.inverse();
+    const Mat3 jtw = r.h.leftCols<3>().transpose() * w;
+    random += jtw * r.random * jtw.transpose();
+    d_extra += jtw * r.h.rightCols(rig.extra.size());
+    d.middleCols(rig.offset[static_cast<size_t>(s.camera)], r.consider.cols()) += jtw * r.consider;
+  }
+  fix->t_s = t_s;
+  fix->position_m = x.head<3>();
+  fix->covariance_m2 = a_inv;
+  fix->random_m2 = a_inv * random * a_inv;
+  fix->consider = a_inv * d;
+  fix->extra = a_inv * d_extra;
+  return true;
+}
+
+bool CatchFilter::UpdateUnderBudget(double t_s, const std::vector<Measurement>& measurements) {
+  const std::vector<Seen> seen = Visible(measurements);
+  if (seen.empty()) return false;
+  RigMode& rig = *rig_;
+  if (!initialised_) {
+    // The first fix, and at the second both again with the chord's velocity (the time terms
+    // need the ball's motion).
+    Fix fix(t_s, Vec3::Zero(), Mat3::Zero());
+    if (!BudgetFix(t_s, seen, measurements, Vec3::Zero(), &fix)) return false;
+    if (!first_ || !(t_s > first_->t_s)) {
+      rig.first_seen = seen;
+      return Initialise(fix);
+    }
+    const Vec3 chord = (fix.position_m - first_->position_m) / (t_s - first_->t_s);
+    std::vector<Measurement> first_measurements;
+    for (const Seen& s : rig.first_seen) {
+      first_measurements.push_back(FromIdealPixels(cameras_[static_cast<size_t>(s.camera)], s.ideal));
+    }
+    Fix first(first_->t_s, Vec3::Zero(), Mat3::Zero());
+    if (BudgetFix(first_->t_s, rig.first_seen, first_measurements, chord, &first)) first_ = first;
+    if (!BudgetFix(t_s, seen, measurements, chord, &fix)) return false;
+    return Initialise(fix);
+  }
+  Predict(t_s);
+  const StateVec prior_x = x_;
+  Eigen::VectorXd prior_ext(rig.size());
+  prior_ext << prior_x, rig.extra;
+  const Eigen::MatrixXd& own = rig.own;
+  // Gate once, at the prediction, as without a budget.
+  std::vector<const Seen*> used;
+  for (const Seen& s : seen) {
+    Rows r;
+    if (!RowsOf(s, prior_x, rig.extra, &r)) continue;
+    const Vec3 innovation = Vec3(s.ideal.center_px.x(), s.ideal.center_px.y(), s.ideal.radius_px) -
+                            r.predicted;
+    const Mat3 cov = r.h * own * r.h.transpose() + r.total;
+    if (innovation.dot(cov.ldlt().solve(innovation)) > options_.outlier_chi2) continue;
+    used.push_back(&s);
+  }
+  if (used.empty()) return false;
+  const auto n = static_cast<Eigen::Index>(3 * used.size());
+  const auto consider = static_cast<Eigen::Index>(rig.consider_variance.size());
+  Eigen::MatrixXd h(n, rig.size()), total = Eigen::MatrixXd::Zero(n, n),
+      random = Eigen::MatrixXd::Zero(n, n), hc = Eigen::MatrixXd::Zero(n, consider), gain;
+  Eigen::VectorXd residual(n);
+  Eigen::VectorXd x = prior_ext;
+  for (int iter = 0; iter < options_.iterations; ++iter) {
+    hc.setZero();
+    bool ok = true;
+    for (size_t i = 0; i < used.size(); ++i) {
+      const Seen& s = *used[i];
+      Rows r;
+      if (!RowsOf(s, x.head<kStateSize>(), x.tail(rig.extra.size()), &r)) {
+        ok = false;
+        break;
+      }
+      const auto row = static_cast<Eigen::Index>(3 * i);
+      h.middleRows<3>(row) = r.h;
+      total.block<3, 3>(row, row) = r.total;
+      random.block<3, 3>(row, row) = r.random;
+      hc.block(row, rig.offset[static_cast<size_t>(s.camera)], 3, r.consider.cols()) = r.consider;
+      residual.segment<3>(row) =
+          Vec3(s.ideal.center_px.x(), s.ideal.center_px.y(), s.ideal.radius_px) - r.predicted;
+    }
+    if (!ok) break;
+    // Iterated EKF, the budget's systematic errors taken as white for the gain.
+    residual -= h * (prior_ext - x);
+    const Eigen::MatrixXd s_mat = h * own * h.transpose() + total;
+    gain = own * h.transpose() * s_mat.ldlt().solve(Eigen::MatrixXd::Identity(n, n));
+    const Eigen::VectorXd next = prior_ext + gain * residual;
+    const double step = (next - x).head<3>().norm();
+    x = next;
+    if (step < 1e-9) break;
+  }
+  if (gain.size() == 0) return false;
+  // The error after the update: (I - K H) e + K (H_c c + n). Joseph forms, the true one with
+  // the consider parameters' correlation.
+  const Eigen::MatrixXd a = Eigen::MatrixXd::Identity(rig.size(), rig.size()) - gain * h;
+  const Eigen::MatrixXd khc = gain * hc;
+  const Eigen::MatrixXd cross = a * rig.with_consider * khc.transpose();
+  rig.own = a * rig.own * a.transpose() + gain * total * gain.transpose();
+  rig.truth = a * rig.truth * a.transpose() + gain * random * gain.transpose() +
+              khc * rig.consider_variance.asDiagonal() * khc.transpose() + cross +
+              cross.transpose();
+  rig.with_consider = a * rig.with_consider + khc * rig.consider_variance.asDiagonal();
+  x_ = x.head<kStateSize>();
+  rig.extra = x.tail(rig.extra.size());
+  p_ = rig.truth.topLeftCorner<kStateSize, kStateSize>();
   ++frames_used_;
   return true;
 }

@@ -23,6 +23,7 @@
 #include "dynamics/flight_model.h"
 #include "imaging/camera.h"
 #include "imaging/measurement.h"
+#include "imaging/rig.h"
 #include "prediction/physics_predictor.h"
 
 namespace throwcam {
@@ -74,6 +75,18 @@ class CatchFilter {
   // raw measurements are gone.
   bool UpdatePosition(double t_s, const Vec3& position_m, const Mat3& covariance_m2);
 
+  // A real rig's budget (rig.h), by camera index. Each measurement is then weighted by its
+  // covariance under it, the ball's radius is a state beside the flight's (its tolerance its
+  // prior), and the error's true covariance is kept with every camera's deviation as a
+  // "consider" parameter (Schmidt): its correlation over the frames a camera sees is what a
+  // filter that took it for white noise would miss. The gains are those of that filter (the
+  // reconstruction's weighting, which the catch objective forecasts); covariance() and the
+  // catch point's are the true ones, which hold on a drawn rig. An ideal budget changes
+  // nothing. Call before the first Update.
+  void SetBudget(const RigBudget& budget);
+  // The ball's radius as estimated (the prior's without a budget).
+  double radius_m() const;
+
   bool initialised() const { return initialised_; }
   // The state at the last frame used, its covariance and time (Estimate() without the flight
   // on to the plane).
@@ -110,10 +123,60 @@ class CatchFilter {
 
  private:
   struct Fix {
+    Fix(double t, const Vec3& p, const Mat3& c) : t_s(t), position_m(p), covariance_m2(c) {}
     double t_s;
     Vec3 position_m;
-    Mat3 covariance_m2;
+    Mat3 covariance_m2;  // as the filter takes it (under a budget: its errors as white)
+    // Under a budget: the part of the error that is random, its sensitivity to the consider
+    // parameters, and to the extra states' errors (d fix / d extra, the fix having taken them
+    // at their priors).
+    Mat3 random_m2 = Mat3::Zero();
+    Eigen::MatrixXd consider;
+    Eigen::MatrixXd extra;
   };
+  // A measurement seen, in ideal pixels, with the row it was taken in.
+  struct Seen {
+    int camera;
+    Measurement ideal;
+    double row_px;
+  };
+  // The budget's state: the extra states (the radius where it has a tolerance, each clock's
+  // offset where it has one), the consider parameters and the covariances over both.
+  struct RigMode {
+    RigBudget budget;
+    std::vector<RigVector> variances;      // per camera: its systematic deviations' (no clock)
+    std::vector<std::vector<int>> active;  // per camera: its deviations with a variance
+    std::vector<int> offset;               // per camera: where they start among the consider
+    std::vector<int> clock;                // per camera: its clock among the extra (-1: none)
+    int radius = -1;                       // the radius among the extra (-1: taken as known)
+    Eigen::VectorXd consider_variance;
+    Eigen::VectorXd extra;        // the extra states (the radius as its error from the prior's)
+    Eigen::VectorXd extra_prior;  // their prior variances
+    Eigen::MatrixXd own;          // the filter's own covariance of (state, extra): its gains
+    Eigen::MatrixXd truth;        // the error's covariance
+    Eigen::MatrixXd with_consider;  // Cov(error, consider)
+    std::vector<Seen> first_seen;   // the first fix's measurements (re-fixed at the second)
+    Eigen::Index size() const { return kStateSize + extra.size(); }
+    double RadiusM(double prior_m) const { return radius >= 0 ? prior_m + extra[radius] : prior_m; }
+  };
+  std::vector<Seen> Visible(const std::vector<Measurement>& measurements) const;
+  // A frame's fix under the budget, the ball moving at `velocity` (its errors' parts); false
+  // when it has none.
+  bool BudgetFix(double t_s, const std::vector<Seen>& seen,
+                 const std::vector<Measurement>& measurements, const Vec3& velocity,
+                 Fix* fix) const;
+  // One measurement's rows under the budget at state x and the extra states: d h / d (state,
+  // extra), the prediction, its total and random covariance, and d h / d consider (its
+  // camera's columns).
+  struct Rows {
+    Eigen::MatrixXd h;
+    Vec3 predicted;
+    Mat3 total;
+    Mat3 random;
+    Eigen::MatrixXd consider;  // 3 x its camera's active deviations
+  };
+  bool RowsOf(const Seen& s, const StateVec& x, const Eigen::VectorXd& extra, Rows* rows) const;
+  bool UpdateUnderBudget(double t_s, const std::vector<Measurement>& measurements);
   bool Initialise(const Fix& fix);
   void Predict(double t_s);
   StateVec Derivative(const StateVec& x) const;
@@ -151,6 +214,7 @@ class CatchFilter {
   StateVec x_ = StateVec::Zero();
   StateMat p_ = StateMat::Zero();
   int frames_used_ = 0;
+  std::optional<RigMode> rig_;
 };
 
 // The filter as a predictor of the dataset's kind (observed reconstructed positions, their

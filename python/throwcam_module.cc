@@ -195,9 +195,30 @@ py::dict PySimulate(const PyStudy& s) {
   return d;
 }
 
+// An error budget as a dict: {source: {"mm": ..., "share": ...}} (and the launch's own spread
+// for the catch point).
+py::dict BudgetDict(const ErrorBreakdown& b, bool catch_point) {
+  py::dict d;
+  for (int s = 0; s < kErrorSources; ++s) {
+    py::dict e;
+    e["mm"] = b.mm[static_cast<size_t>(s)];
+    e["share"] = b.share[static_cast<size_t>(s)];
+    d[py::str(std::string(ToString(static_cast<ErrorSource>(s))))] = e;
+  }
+  if (catch_point) {
+    py::dict e;
+    e["mm"] = b.flight_mm;
+    e["share"] = b.flight_share;
+    d["flight"] = e;
+  }
+  return d;
+}
+
 py::dict PyObserve(const PyStudy& s, const py::object& cameras, const std::string& sensor,
-                 int threads, int throws, int first_throw) {
+                 int threads, int throws, int first_throw, int rigs) {
   ObserveOptions options;
+  if (rigs == 0 || rigs < -1) throw InputError({"rigs", 0, 0}, "must be at least 1");
+  options.rigs = rigs;
   options.sensor = EnumArg<SensorKind>(sensor, "sensor");
   options.threads = threads;
   options.throws = throws;
@@ -337,6 +358,10 @@ py::dict PyPlan(const PyStudy& s, int cameras, const py::object& aim, const std:
     d["validation"] = vd;
   }
   d["validated"] = plan.validated;
+  if (!s.study().rig.IsIdeal()) {
+    d["error_budget"] =
+        BudgetDict(plan.budget, s.study().planner.objective == PlanObjective::kCatch);
+  }
   py::dict tolerance;
   tolerance["position_m"] = s.study().planner.pose_tolerance.position_m;
   tolerance["angle_deg"] = s.study().planner.pose_tolerance.angle_deg;
@@ -400,6 +425,7 @@ py::dict PySceneView(const PyStudy& s, const py::object& plan) {
     cd["pitch_deg"] = c.pitch_deg;
     cd["roll_deg"] = c.roll_deg;
     cd["frames"] = frames;
+    if (c.budget) cd["error_budget"] = BudgetDict(*c.budget, false);
     cameras.append(cd);
   }
   py::list sets;
@@ -418,6 +444,7 @@ py::dict PySceneView(const PyStudy& s, const py::object& plan) {
     sd["total_error_mm"] = set.total_error_mm;
     sd["lost_frames"] = set.lost_frames;
     sd["frames"] = frames;
+    if (set.budget) sd["error_budget"] = BudgetDict(*set.budget, false);
     sets.append(sd);
   }
   py::list flight;
@@ -642,10 +669,12 @@ PYBIND11_MODULE(throwcam, m) {
         "velocity_m_s) and each throw's catch-plane crossing.");
   m.def("observe", &PyObserve, py::arg("study"), py::arg("cameras") = py::none(),
         py::arg("sensor") = "image", py::arg("threads") = 2, py::arg("throws") = -1,
-        py::arg("first_throw") = 0,
+        py::arg("first_throw") = 0, py::arg("rigs") = -1,
         "Watch the throws with the cameras (names; default all) through the image pipeline or "
         "the analytic sensor: the error of every frame and the paper's sums (Eq. 3.1-3.6); the "
-        "analytic sensor also gives each frame's probability that the detector loses it.");
+        "analytic sensor also gives each frame's probability that the detector loses it. Where "
+        "the study's rig is not ideal the throws are watched by `rigs` true rigs drawn within "
+        "its tolerances (-1: its rig.draws) and reconstructed with the believed one.");
   m.def("grid", &PyGrid, py::arg("study"), py::arg("spacing_mm") = 0,
         py::arg("sensor") = "analytic", py::arg("threads") = 2,
         py::arg("max_work") = kDefaultMaxWork,

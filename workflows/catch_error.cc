@@ -4,6 +4,7 @@
 
 #include "prediction/catch_filter.h"
 #include "workflows/dataset.h"
+#include "workflows/observed_camera.h"
 
 namespace throwcam {
 
@@ -11,10 +12,12 @@ std::vector<std::optional<double>> MeasuredCatchErrors(
     const Study& study, const std::vector<Camera>& cameras,
     const std::vector<ThrowObservation>& throws) {
   const FlightPrior prior = FlightPriorOf(study);
+  const RigBudget budget = BudgetFor(study, cameras);
   std::vector<std::optional<double>> out;
   out.reserve(throws.size());
   for (const ThrowObservation& t : throws) {
     CatchFilter filter(cameras, prior);
+    filter.SetBudget(budget);
     const int n = std::min<int>(study.planner.decision_frame, static_cast<int>(t.frames.size()));
     for (int k = 0; k < n; ++k) {
       const auto i = static_cast<size_t>(k);

@@ -99,6 +99,7 @@ std::vector<PoseCheck> CheckPoses(const Study& checked, int first, int last,
     // compared with them as they come (memory: not the throws' observations).
     ObserveOptions observe;
     observe.threads = options.threads;
+    observe.rigs = options.rigs;
     observe.sensor = SensorKind::kImage;
     std::vector<std::vector<std::optional<double>>> measured;
     ObserveThrows(checked, {camera}, observe, [&](const ThrowObservation& t) {

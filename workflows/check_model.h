@@ -19,6 +19,7 @@ struct CheckModelOptions {
   int poses = 30;
   int throws = 10;  // per pose, at most the study's
   int threads = 2;
+  int rigs = -1;    // true rigs each pose's throws are split among (-1: the study's rig.draws)
   ProgressFn progress;
 };
 

@@ -94,7 +94,7 @@ FlightPrior FlightPriorOf(const Study& study) {
 }
 
 DatasetBuild BuildDataset(const Study& study, SensorKind sensor, int first_throw, int throws,
-                          int threads, const ProgressFn& progress) {
+                          int threads, const ProgressFn& progress, int rigs) {
   const PredictionOptions& po = study.prediction;
   const std::vector<ObservedCamera> cameras = PredictionCameras(study);
   DatasetBuild out;
@@ -106,6 +106,10 @@ DatasetBuild BuildDataset(const Study& study, SensorKind sensor, int first_throw
   observe.threads = threads;
   observe.first_throw = first_throw;
   observe.throws = throws < 0 ? total - first_throw : std::min(throws, total - first_throw);
+  // The true rigs spread over the whole dataset, whichever part of it this run makes.
+  observe.rig_first = 0;
+  observe.rig_throws = total;
+  observe.rigs = rigs;
   observe.progress = progress;
 
   // Validation throws: a seeded shuffle of the training range, the first share of it.
@@ -210,7 +214,8 @@ DatasetSummary MakeDataset(const Study& study, const DatasetOptions& options,
       for (int i = 0; i < count; ++i) progress.Tick();
     } else {
       const DatasetBuild build = BuildDataset(study, summary.sensor, first, count, options.threads,
-                                              [&](const ProgressUpdate&) { progress.Tick(); });
+                                              [&](const ProgressUpdate&) { progress.Tick(); },
+                                              options.rigs);
       chunk = Chunk{DatasetCsv(build.data, /*header=*/false), build.counts};
       if (checkpoint.enabled()) WriteChunk(file, *chunk);
     }

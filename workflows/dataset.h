@@ -41,12 +41,14 @@ struct DatasetBuild {
 // Throws first_throw .. first_throw + throws - 1 (-1: to the end) of the dataset's
 // prediction.throws + max(test_sets); the training range's validation throws are chosen by the
 // seed.
+// `rigs`: the true rigs the whole dataset's throws are split among (-1: the study's rig.draws).
 DatasetBuild BuildDataset(const Study& study, SensorKind sensor, int first_throw, int throws,
-                          int threads, const ProgressFn& progress = {});
+                          int threads, const ProgressFn& progress = {}, int rigs = -1);
 
 struct DatasetOptions {
   std::optional<SensorKind> sensor;  // empty: the study's prediction.sensor
   int threads = 2;
+  int rigs = -1;                     // true rigs (-1: the study's rig.draws)
   int checkpoint_every = 250;        // throws per chunk
   std::filesystem::path checkpoint;  // folder for finished chunks; empty: none
   bool resume = false;               // reuse the chunks in the checkpoint

@@ -1,10 +1,16 @@
 #include "workflows/observe.h"
 
+#include <map>
+#include <memory>
+#include <mutex>
+
 #include "core/check.h"
 #include "core/parallel.h"
 #include "dynamics/cvode_integrator.h"
+#include "dynamics/flight_model.h"
 #include "imaging/error_model.h"
 #include "imaging/image_pipeline.h"
+#include "imaging/sphere_model.h"
 
 namespace throwcam {
 namespace {
@@ -113,10 +119,15 @@ ObserveSummary MergeObserveShards(const ShardSet& set, bool predicted) {
   return summary.Finish();
 }
 
-std::vector<Vec3> ExposurePositions(const Trajectory& t, int k, const RenderOptions& render) {
-  const Vec3& p = t.position_m[static_cast<size_t>(k)];
+std::vector<Vec3> ExposurePositions(const Trajectory& t, int k, const RenderOptions& render,
+                                    double late_s, const Vec3& acceleration) {
+  Vec3 p = t.position_m[static_cast<size_t>(k)];
+  Vec3 v = t.velocity_m_s[static_cast<size_t>(k)];
+  if (late_s != 0.0) {
+    p += v * late_s + 0.5 * late_s * late_s * acceleration;
+    v += acceleration * late_s;
+  }
   if (render.exposure_s <= 0 || render.blur_samples <= 1) return {p};
-  const Vec3& v = t.velocity_m_s[static_cast<size_t>(k)];
   std::vector<Vec3> out;
   for (int j = 0; j < render.blur_samples; ++j) {
     const double dt = render.exposure_s * ((j + 0.5) / render.blur_samples - 0.5);
@@ -124,6 +135,53 @@ std::vector<Vec3> ExposurePositions(const Trajectory& t, int k, const RenderOpti
   }
   return out;
 }
+
+namespace {
+
+constexpr std::uint64_t kRealRigTag = 0x7265616c726967ULL;  // "realrig"
+
+// The sensors of one true rig: the image pipeline (its cameras rendering, the believed ones
+// detecting) or the analytic sensor of the true cameras.
+struct RigSensors {
+  TrueRig rig;
+  std::unique_ptr<ImagePipeline> pipeline;
+  std::unique_ptr<AnalyticSensor> sensor;
+};
+
+RigSensors MakeRigSensors(const Study& study, const std::vector<ObservedCamera>& observed,
+                          TrueRig rig, bool analytic, std::uint64_t seed) {
+  RigSensors out;
+  const ImagingOptions& im = study.imaging;
+  std::vector<ObservedCamera> real = observed;
+  for (size_t c = 0; c < real.size(); ++c) {
+    if (!(real[c].camera.pose.rotation == rig.cameras[c].pose.rotation &&
+          real[c].camera.pose.translation == rig.cameras[c].pose.translation)) {
+      real[c].view = PlantView();  // the true camera sees the plant from where it truly is
+    }
+    real[c].camera = rig.cameras[c];
+  }
+  if (!analytic) {
+    AttachViews(study, real);
+    std::vector<PlantView> views;
+    std::vector<double> noise;
+    std::vector<std::uint64_t> noise_seeds;
+    for (const ObservedCamera& c : real) {
+      views.push_back(c.view);
+      noise.push_back(c.noise_sigma_dn);
+      // Seeded by the camera's place in the study, not in the subset.
+      noise_seeds.push_back(MixSeed(seed ^ kObserveTag, static_cast<std::uint64_t>(c.study_index)));
+    }
+    out.pipeline = std::make_unique<ImagePipeline>(CamerasOf(real), views, noise, noise_seeds,
+                                                   im.render, im.detector, im.noise_model,
+                                                   CamerasOf(observed));
+  }
+  out.sensor = std::make_unique<AnalyticSensor>(CamerasOf(real), im.noise_model,
+                                                SceneFor(study, observed));
+  out.rig = std::move(rig);
+  return out;
+}
+
+}  // namespace
 
 ObserveSummary ObserveThrows(const Study& study, std::vector<ObservedCamera> observed,
                              const ObserveOptions& options,
@@ -133,74 +191,168 @@ ObserveSummary ObserveThrows(const Study& study, std::vector<ObservedCamera> obs
   const double radius = study.object.radius_m;
   const ImagingOptions& im = study.imaging;
   const bool analytic = options.sensor == SensorKind::kAnalytic;
+  if (!analytic) AttachViews(study, observed);
   const std::vector<Camera> cameras = CamerasOf(observed);
-
-  std::unique_ptr<ImagePipeline> pipeline;
-  if (!analytic) {
-    AttachViews(study, observed);
-    std::vector<PlantView> views;
-    std::vector<double> noise;
-    std::vector<std::uint64_t> noise_seeds;
-    for (const ObservedCamera& c : observed) {
-      views.push_back(c.view);
-      noise.push_back(c.noise_sigma_dn);
-      // Seeded by the camera's place in the study, not in the subset.
-      noise_seeds.push_back(MixSeed(seed ^ kObserveTag, static_cast<std::uint64_t>(c.study_index)));
-    }
-    pipeline = std::make_unique<ImagePipeline>(cameras, views, noise, noise_seeds, im.render,
-                                               im.detector, im.noise_model);
-  }
   const SceneModel scene = SceneFor(study, observed);
-  const AnalyticSensor sensor(cameras, im.noise_model, scene);
+  const RigBudget budget = BudgetFor(study, observed);
+  const bool real = !budget.IsIdeal();
+  const bool fused = im.reconstruction == ReconstructionMethod::kFused;
+  // The throws' true rigs: the believed one for an ideal rig, else draws in blocks of throws.
+  const int rig_first = options.rig_first < 0 ? options.first_throw : options.rig_first;
+  const int rig_throws = options.rig_throws < 0 ? throws : options.rig_throws;
+  const int draws = options.rigs < 0 ? study.rig.draws : std::max(1, options.rigs);
+  const auto rig_of = [&](int throw_index) {
+    return real ? RigOfThrow(throw_index - rig_first, rig_throws, draws) : 0;
+  };
+  std::vector<int> streams;
+  for (const ObservedCamera& c : observed) streams.push_back(c.study_index);
+  const auto sensors_of = [&](int draw) {
+    return MakeRigSensors(study, observed,
+                          real ? DrawTrueRig(cameras, streams, budget, radius, seed, draw)
+                               : BelievedRig(cameras, radius),
+                          analytic, seed);
+  };
 
   const int workers = std::clamp(options.threads, 1, std::max(1, throws));
   std::vector<std::unique_ptr<CvodeIntegrator>> integrators;
   for (int w = 0; w < workers; ++w) integrators.push_back(std::make_unique<CvodeIntegrator>());
   ProgressCounter progress(options.progress, "observe", throws);
 
-  const auto observe_one = [&](int item, int worker) {
+  const auto observe_one = [&](const RigSensors& rs, int throw_index, int worker) {
     ThrowObservation obs;
-    obs.throw_index = options.first_throw + item;
+    obs.throw_index = throw_index;
     const Throw t = DrawThrow(study.launch, study.object, seed, obs.throw_index);
     obs.truth = integrators[static_cast<size_t>(worker)]->Fly(t, study.environment, study.capture);
-    obs.frames.resize(static_cast<size_t>(obs.truth.frames()));
-    for (int k = 0; k < obs.truth.frames(); ++k) {
+    const FlightModel flight = FlightModel::Make(t.object, study.environment, t.launch.spin_rad_s);
+    const int frames = obs.truth.frames();
+    obs.frames.resize(static_cast<size_t>(frames));
+    for (int k = 0; k < frames; ++k) {
       FrameObservation& f = obs.frames[static_cast<size_t>(k)];
       const Vec3& x = obs.truth.position_m[static_cast<size_t>(k)];
+      const Vec3& v = obs.truth.velocity_m_s[static_cast<size_t>(k)];
+      const Vec3 a = real ? flight.Acceleration(v) : Vec3::Zero();
       for (size_t c = 0; c < observed.size(); ++c) {
         // One random stream per (throw, frame, study camera): independent of threads and of
-        // which other cameras take part.
-        Rng rng(seed ^ kObserveTag,
-                (static_cast<std::uint64_t>(obs.throw_index) * 1000 + static_cast<std::uint64_t>(k)) *
-                        64 +
-                    static_cast<std::uint64_t>(observed[c].study_index));
-        if (pipeline) {
-          f.measurements.push_back(pipeline
-                                       ->Measure(static_cast<int>(c),
-                                                 ExposurePositions(obs.truth, k, im.render), radius,
-                                                 study.object.color_rgb, rng)
-                                       .measurement);
+        // which other cameras take part; the real rig's per-frame draws from a stream of its own.
+        const std::uint64_t stream =
+            (static_cast<std::uint64_t>(obs.throw_index) * 1000 + static_cast<std::uint64_t>(k)) *
+                64 +
+            static_cast<std::uint64_t>(observed[c].study_index);
+        Rng rng(seed ^ kObserveTag, stream);
+        double late = 0.0;
+        double view_radius = radius;
+        if (real) {
+          Rng frame_rng(seed ^ kRealRigTag, stream);
+          late = rs.rig.clock_offset_s[c] + rs.rig.jitter_sigma_s[c] * frame_rng.Normal();
+          view_radius = rs.rig.radius_m + rs.rig.out_of_roundness_m * frame_rng.Normal();
+        }
+        if (rs.pipeline) {
+          RowMotion rows;
+          rows.readout_s = rs.rig.readout_s[c];
+          rows.velocity_m_s = v + a * late;
+          rows.acceleration_m_s2 = a;
+          f.measurements.push_back(
+              rs.pipeline
+                  ->Measure(static_cast<int>(c), ExposurePositions(obs.truth, k, im.render, late, a),
+                            view_radius, study.object.color_rgb, rng, rows)
+                  .measurement);
         } else {
-          f.measurements.push_back(sensor.Measure(static_cast<int>(c), x, radius, rng));
+          Vec3 at = x + v * late + 0.5 * late * late * a;
+          // A rolling shutter exposes the row the ball is seen in that much later: the ball is
+          // where it was when its own row was exposed (a fixed point, found in a few steps).
+          const Vec3 at_clock = at;
+          const Vec3 vt = v + a * late;
+          for (int step = 0; step < 4 && rs.rig.readout_s[c] > 0; ++step) {
+            const Camera& truth = rs.rig.cameras[c];
+            if (const auto seen = PredictSphere(truth, at, view_radius)) {
+              Measurement ideal;
+              ideal.visible = true;
+              ideal.center_px = seen->center_px;
+              const double tau = RowTimeS(truth.intrinsics, rs.rig.readout_s[c],
+                                          FromIdealPixels(truth, ideal).center_px.y());
+              at = at_clock + vt * tau + 0.5 * tau * tau * a;
+            }
+          }
+          f.measurements.push_back(rs.sensor->Measure(static_cast<int>(c), at, view_radius, rng));
         }
       }
-      f.reconstruction = Reconstruct(im.reconstruction, cameras, f.measurements, radius);
+    }
+    // Reconstructed with the believed rig: each frame alone, or under a real rig's budget the
+    // throw's frames together.
+    if (real && fused) {
+      std::vector<std::vector<Measurement>> measured;
+      for (const FrameObservation& f : obs.frames) measured.push_back(f.measurements);
+      ThrowReconstruction r = ReconstructThrow(cameras, budget, measured, obs.truth.t_s, radius);
+      for (int k = 0; k < frames; ++k) obs.frames[static_cast<size_t>(k)].reconstruction = r.frames[static_cast<size_t>(k)];
+    } else {
+      for (FrameObservation& f : obs.frames) {
+        f.reconstruction = Reconstruct(im.reconstruction, cameras, f.measurements, radius);
+      }
+    }
+    for (int k = 0; k < frames; ++k) {
+      FrameObservation& f = obs.frames[static_cast<size_t>(k)];
+      const Vec3& x = obs.truth.position_m[static_cast<size_t>(k)];
       if (f.reconstruction.ok()) f.error_mm = 1000.0 * (f.reconstruction.position_m - x).norm();
-      if (analytic) {
+    }
+    if (analytic && !real) {
+      for (int k = 0; k < frames; ++k) {
+        FrameObservation& f = obs.frames[static_cast<size_t>(k)];
+        const Vec3& x = obs.truth.position_m[static_cast<size_t>(k)];
         const auto covariance = PredictCovariance(cameras, x, radius, im.noise_model, scene,
                                                   &f.predicted_lost_probability);
         if (covariance) f.predicted_error_mm = 1000.0 * ExpectedErrorNorm(*covariance);
+      }
+    } else if (analytic) {
+      const std::vector<FrameBudgetForecast> forecast =
+          PredictFlightBudget(cameras, obs.truth.position_m, obs.truth.velocity_m_s, radius,
+                              im.noise_model, scene, budget);
+      for (int k = 0; k < frames; ++k) {
+        FrameObservation& f = obs.frames[static_cast<size_t>(k)];
+        const FrameBudgetForecast& p = forecast[static_cast<size_t>(k)];
+        f.predicted_lost_probability = p.lost_probability;
+        if (!p.budget) continue;
+        f.predicted_error_mm = 1000.0 * ExpectedErrorNorm(p.budget->total);
+        std::array<double, kErrorSources> by_source{};
+        for (int s = 0; s < kErrorSources; ++s) {
+          by_source[static_cast<size_t>(s)] =
+              1000.0 * ExpectedErrorNorm(p.budget->by_source[static_cast<size_t>(s)]);
+        }
+        f.predicted_by_source_mm = by_source;
       }
     }
     progress.Tick();
     return obs;
   };
+  // Each true rig's sensors are made when its first throw is taken and dropped after its
+  // last: throws of one rig are consecutive, so only the rigs of the throws in flight live.
+  std::mutex rigs_mutex;
+  std::map<int, std::shared_ptr<const RigSensors>> live;
+  std::map<int, int> remaining;
+  for (int i = 0; i < throws; ++i) ++remaining[rig_of(options.first_throw + i)];
+  const auto acquire = [&](int draw) {
+    std::lock_guard<std::mutex> lock(rigs_mutex);
+    std::shared_ptr<const RigSensors>& rs = live[draw];
+    if (!rs) rs = std::make_shared<const RigSensors>(sensors_of(draw));
+    return rs;
+  };
+  const auto release = [&](int draw) {
+    std::lock_guard<std::mutex> lock(rigs_mutex);
+    if (--remaining[draw] == 0) live.erase(draw);
+  };
   ObserveAccumulator summary(throws, study.capture.frames, analytic);
-  ParallelOrdered(throws, workers, 4 * workers, observe_one,
-                  [&](int, ThrowObservation&& obs) {
-                    summary.Add(obs);
-                    if (on_throw) on_throw(obs);
-                  });
+  ParallelOrdered(
+      throws, workers, 4 * workers,
+      [&](int item, int worker) {
+        const int index = options.first_throw + item;
+        const int draw = rig_of(index);
+        ThrowObservation obs = observe_one(*acquire(draw), index, worker);
+        release(draw);
+        return obs;
+      },
+      [&](int, ThrowObservation&& obs) {
+        summary.Add(obs);
+        if (on_throw) on_throw(obs);
+      });
   return summary.Finish();
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dynamics/trajectory.h"
+#include "imaging/error_budget.h"
 #include "imaging/measurement.h"
 #include "imaging/reconstruction.h"
 #include "imaging/renderer.h"
@@ -29,6 +30,8 @@ struct FrameObservation {
   std::optional<double> error_mm;            // Eq. 3.1; empty when not reconstructed
   std::optional<double> predicted_error_mm;  // the analytic model's E|e| (analytic sensor)
   double predicted_lost_probability = 0.0;   // and its chance that the frame is lost
+  // Under a real rig's budget, the E|e| of each source's part alone (ErrorSource order).
+  std::optional<std::array<double, kErrorSources>> predicted_by_source_mm;
 };
 
 struct ThrowObservation {
@@ -42,6 +45,13 @@ struct ObserveOptions {
   int threads = 1;
   int first_throw = 0;  // throws first_throw .. first_throw + throws - 1
   int throws = -1;      // -1: the study's launch.throws
+  // Where the study's rig is not ideal, the throws are observed with true rigs drawn within
+  // its tolerances (rig.h): throws rig_first .. rig_first + rig_throws - 1 split into `rigs`
+  // blocks, each with its own draw (-1: the study's rig.draws; rig_throws -1: the throws this
+  // run observes, so that a run's shards, which give the whole run's, draw as one run does).
+  int rigs = -1;
+  int rig_first = -1;
+  int rig_throws = -1;
   ProgressFn progress;
 };
 
@@ -81,8 +91,10 @@ void ObserveShardRows(const ThrowObservation& t, CsvWriter& rows);
 ObserveSummary MergeObserveShards(const ShardSet& set, bool predicted);
 
 // Ball positions over the exposure of frame k, centred on the frame time (straight motion:
-// an exposure lasts a few milliseconds); one position without motion blur.
-std::vector<Vec3> ExposurePositions(const Trajectory& t, int k, const RenderOptions& render);
+// an exposure lasts a few milliseconds); one position without motion blur. `late_s`: the
+// camera's exposure that much after the frame time (its clock), at `acceleration`.
+std::vector<Vec3> ExposurePositions(const Trajectory& t, int k, const RenderOptions& render,
+                                    double late_s = 0.0, const Vec3& acceleration = Vec3::Zero());
 
 // Observes the throws, handing each to `on_throw` in throw order as it is done (streaming:
 // memory does not grow with the number of throws), and returns their summary. Deterministic

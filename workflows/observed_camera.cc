@@ -72,4 +72,28 @@ std::vector<std::string> NamesOf(const std::vector<ObservedCamera>& cameras) {
   return out;
 }
 
+RigBudget BudgetFor(const Study& study, const std::vector<Camera>& cameras) {
+  RigBudget budget;
+  const double fps = study.capture.fps;
+  for (const Camera& camera : cameras) {
+    const CameraSpec* spec = nullptr;
+    for (const CameraSpec& c : study.cameras) {
+      if (c.name == camera.name) spec = &c;
+    }
+    const ReportedIntrinsicSigma* reported =
+        spec && spec->calibrated_sigma ? &*spec->calibrated_sigma : nullptr;
+    budget.cameras.push_back(
+        ToleranceOf(study.rig, spec ? spec->name : "", fps, reported, &camera.intrinsics));
+    budget.names.push_back(camera.name);
+  }
+  budget.fallback = ToleranceOf(study.rig, "", fps);
+  budget.radius_sigma_m = study.rig.object.radius_sigma_m;
+  budget.out_of_roundness_m = study.rig.object.out_of_roundness_m;
+  return budget;
+}
+
+RigBudget BudgetFor(const Study& study, const std::vector<ObservedCamera>& cameras) {
+  return BudgetFor(study, CamerasOf(cameras));
+}
+
 }  // namespace throwcam

@@ -11,6 +11,7 @@
 #include "imaging/camera.h"
 #include "imaging/error_model.h"
 #include "imaging/plant_view.h"
+#include "imaging/rig.h"
 #include "studies/study.h"
 
 namespace throwcam {
@@ -42,5 +43,11 @@ std::vector<Camera> CamerasOf(const std::vector<ObservedCamera>& cameras);
 SceneModel StudyScene(const Study& study);
 SceneModel SceneFor(const Study& study, const std::vector<ObservedCamera>& cameras);
 std::vector<std::string> NamesOf(const std::vector<ObservedCamera>& cameras);
+
+// The rig's budget (study.rig) for these cameras, by their place in the list: a study camera's
+// by its name (its calibration file's own figures and its overrides applied), any other
+// camera's (a planned one) the rig's own, as is the budget's fallback.
+RigBudget BudgetFor(const Study& study, const std::vector<ObservedCamera>& cameras);
+RigBudget BudgetFor(const Study& study, const std::vector<Camera>& cameras);
 
 }  // namespace throwcam

@@ -11,7 +11,7 @@ namespace throwcam {
 
 PlanValidation ValidateCameras(const Study& study, const std::vector<CameraSpec>& specs,
                                int first_throw, int throws, int threads,
-                               const ProgressFn& progress) {
+                               const ProgressFn& progress, int rigs) {
   Study checked = study;
   checked.cameras = specs;
   checked.launch.throws = first_throw + throws;
@@ -20,6 +20,7 @@ PlanValidation ValidateCameras(const Study& study, const std::vector<CameraSpec>
   observe.first_throw = first_throw;
   observe.throws = throws;
   observe.progress = progress;
+  observe.rigs = rigs;
   observe.sensor = SensorKind::kImage;
   const auto measured = ObserveAll(checked, StudyCameras(checked), observe);
   observe.sensor = SensorKind::kAnalytic;
@@ -129,6 +130,7 @@ void Search(const Study& study, const PlanOptions& options, PlanResult& plan) {
   for (const PlannedCamera& p : plan.search.cameras) planned.push_back(p.camera);
   plan.tolerance = CheckMountingTolerance(*nominal_objective, planned,
                                           study.planner.pose_tolerance, search.seed);
+  plan.budget = nominal_objective->Breakdown(planned);
 }
 
 // Whether round a held better than b: fewer lost frames, then measured/predicted nearer 1.
@@ -174,7 +176,7 @@ PlanResult PlanCameras(const Study& study, const PlanOptions& options) {
     if (options.validate_throws > 0) {
       const int first = study.planner.objective_throws + (r - 1) * options.validate_throws;
       plan.validation = ValidateCameras(study, plan.cameras, first, options.validate_throws,
-                                        options.threads, options.progress);
+                                        options.threads, options.progress, options.validate_rigs);
       round.validation = plan.validation;
       round.validated = Validates(*plan.validation);
     }

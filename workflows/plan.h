@@ -25,6 +25,7 @@ struct PlanOptions {
   int local_evaluations = 80;
   int starts = 1;  // polishes from the global stage's basins, beside the flight line's
   int validate_throws = 20;  // fresh throws through the image pipeline; 0: no validation
+  int validate_rigs = -1;    // true rigs those throws are split among (-1: the study's rig.draws)
   // Searches at most: when validation loses a frame or measured/predicted leaves
   // [0.8, 1.25], the search runs again with a wider view margin (planner.view_margin_px, plus
   // as much again, at least 4 px, per round), validated on throws no earlier round saw.
@@ -82,6 +83,7 @@ struct PlanResult {
   PoseSearchOptions search_options;  // as the search ran (aim, seed, budgets)
   PoseSearchSummary search;
   ToleranceCheck tolerance;  // the plan within planner.pose_tolerance, on the objective's throws
+  ErrorBreakdown budget;     // its error budget under the study's rig, on the objective's throws
   std::vector<CameraSpec> cameras;  // the plan as a study's cameras: P1, P2, ...
   std::optional<PlanValidation> validation;
   std::vector<PlanRound> rounds;  // in order; the plan is the last one, or the best if none
@@ -99,6 +101,6 @@ PlanResult PlanCameras(const Study& study, const PlanOptions& options);
 // through the image pipeline and predicted by the analytic model.
 PlanValidation ValidateCameras(const Study& study, const std::vector<CameraSpec>& cameras,
                                int first_throw, int throws, int threads,
-                               const ProgressFn& progress = {});
+                               const ProgressFn& progress = {}, int rigs = -1);
 
 }  // namespace throwcam

@@ -66,15 +66,18 @@ TrajectoryObjective MakeTrajectoryObjective(const Study& study) {
                                 PlanningNoise(study), study.planner.lost_frame_penalty_mm,
                                 StudyScene(study));
   if (study.planner.plan_for_spread) objective.SetSpread(LaunchSpread(study));
+  objective.SetBudget(BudgetFor(study, study.MakeCameras()));
   return objective;
 }
 
 CatchObjective MakeCatchObjective(const Study& study, std::vector<Trajectory> throws,
                                   bool planning) {
-  return CatchObjective(std::move(throws), FlightPriorOf(study), study.object.radius_m,
-                        planning ? PlanningNoise(study) : study.imaging.noise_model,
-                        study.planner.decision_frame, study.planner.lost_frame_penalty_mm,
-                        StudyScene(study));
+  CatchObjective objective(std::move(throws), FlightPriorOf(study), study.object.radius_m,
+                           planning ? PlanningNoise(study) : study.imaging.noise_model,
+                           study.planner.decision_frame, study.planner.lost_frame_penalty_mm,
+                           StudyScene(study));
+  objective.SetBudget(BudgetFor(study, study.MakeCameras()));
+  return objective;
 }
 
 std::unique_ptr<Objective> MakeObjective(const Study& study) {

@@ -25,13 +25,17 @@ struct RenderedFrame {
 };
 
 // One throw's flight, and for each camera its background and frames handed to `on_frame` as
-// they are rendered. InputError when the throw is not one of the study's.
+// they are rendered. Where the study's rig is not ideal the cameras are those of true rig
+// `rig_draw` (rig.h): where they truly are, their clocks, the true ball and rolling shutter;
+// `true_rig`, when given, receives it. The outline is the true camera's. InputError when the
+// throw is not one of the study's.
 Trajectory RenderThrow(const Study& study, const std::vector<ObservedCamera>& cameras,
                        int throw_index,
                        const std::function<void(const ObservedCamera&, const cv::Mat& background)>&
                            on_camera,
                        const std::function<void(const ObservedCamera&, const RenderedFrame&)>&
-                           on_frame);
+                           on_frame,
+                       int rig_draw = 0, TrueRig* true_rig = nullptr);
 
 // Frame `frame` of any flight (the nominal one, say) as each camera takes it, its views attached
 // here; the sensor noise is that of the study's throw `throw_index` at that frame.

@@ -180,6 +180,21 @@ SceneView BuildSceneView(const Study& study, const SceneViewOptions& options) {
                                       static_cast<int>(study_count + i)));
   }
   const SceneModel scene = SceneFor(study, cameras);
+  const RigBudget budget = BudgetFor(study, cameras);
+  const bool real = !budget.IsIdeal();
+  // A camera set's frames of the nominal flight under the rig's budget, its breakdown.
+  const auto under_budget = [&](const std::vector<ObservedCamera>& members, ErrorBreakdown* b) {
+    const std::vector<FrameBudgetForecast> f =
+        PredictFlightBudget(CamerasOf(members), nominal.position_m, nominal.velocity_m_s,
+                            study.object.radius_m, study.imaging.noise_model,
+                            SceneFor(study, members), BudgetFor(study, members));
+    std::vector<std::optional<FrameErrorBudget>> budgets;
+    for (const FrameBudgetForecast& p : f) budgets.push_back(p.budget);
+    std::array<double, kErrorSources> variance{};
+    AddToBreakdown(budgets, 1.0, *b, variance);
+    FinishBreakdown(variance, *b);
+    return f;
+  };
   ProgressCounter progress(options.progress, "view", static_cast<long>(cameras.size()));
   const NoiseModel& noise = study.imaging.noise_model;
   const double r = study.object.radius_m;
@@ -206,10 +221,21 @@ SceneView BuildSceneView(const Study& study, const SceneViewOptions& options) {
       if (a.measurement) f.radius_px = a.measurement->radius_px;
       if (a.hidden) f.hidden_by = HiddenBy(study, v.position_m, x);
       double lost = 1.0;
-      if (const auto cov = PredictCovariance({cameras[c].camera}, x, r, noise, one, &lost)) {
-        f.error_mm = 1000.0 * ExpectedErrorNorm(*cov);
+      if (!real) {
+        if (const auto cov = PredictCovariance({cameras[c].camera}, x, r, noise, one, &lost)) {
+          f.error_mm = 1000.0 * ExpectedErrorNorm(*cov);
+        }
       }
       v.frames.push_back(std::move(f));
+    }
+    if (real) {
+      ErrorBreakdown b;
+      const std::vector<FrameBudgetForecast> alone = under_budget({cameras[c]}, &b);
+      for (int k = 0; k < frames; ++k) {
+        const auto& p = alone[static_cast<size_t>(k)].budget;
+        if (p) v.frames[static_cast<size_t>(k)].error_mm = 1000.0 * ExpectedErrorNorm(p->total);
+      }
+      v.budget = b;
     }
     view.cameras.push_back(std::move(v));
     progress.Tick();
@@ -227,14 +253,26 @@ SceneView BuildSceneView(const Study& study, const SceneViewOptions& options) {
       set.cameras.push_back(oc.camera.name);
     }
     const SceneModel set_scene = SceneFor(study, observed);
+    std::vector<FrameBudgetForecast> fused;
+    if (real) {
+      ErrorBreakdown b;
+      fused = under_budget(observed, &b);
+      set.budget = b;
+    }
     for (int k = 0; k < frames; ++k) {
       SetFrameView f;
       for (size_t c = first; c < last; ++c) {
         if (view.cameras[c].frames[static_cast<size_t>(k)].seen) f.seen_by.push_back(cameras[c].camera.name);
       }
       const Vec3& x = nominal.position_m[static_cast<size_t>(k)];
-      if (const auto cov =
-              PredictCovariance(members, x, r, noise, set_scene, &f.lost_probability)) {
+      std::optional<Mat3> cov;
+      if (real) {
+        f.lost_probability = fused[static_cast<size_t>(k)].lost_probability;
+        if (fused[static_cast<size_t>(k)].budget) cov = fused[static_cast<size_t>(k)].budget->total;
+      } else {
+        cov = PredictCovariance(members, x, r, noise, set_scene, &f.lost_probability);
+      }
+      if (cov) {
         f.error_mm = 1000.0 * ExpectedErrorNorm(*cov);
         set.total_error_mm += *f.error_mm;
       } else {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/types.h"
+#include "imaging/error_budget.h"
 #include "studies/study.h"
 #include "workflows/progress.h"
 
@@ -67,6 +68,9 @@ struct SceneCameraView {
                                     // the top left
   std::vector<CameraFrameView> frames;
   cv::Mat image;  // BGR: image_frame of the nominal flight, rendered (empty without images)
+  // Under a real rig (the study's rig is not ideal): this camera's error budget alone over the
+  // nominal flight's frames (error_mm is then its error under the rig too).
+  std::optional<ErrorBreakdown> budget;
 };
 
 // What a camera set (the study's cameras, the plan's) makes of each frame.
@@ -82,6 +86,7 @@ struct SceneSet {
   std::vector<SetFrameView> frames;
   double total_error_mm = 0.0;  // over the frames it reconstructs
   int lost_frames = 0;
+  std::optional<ErrorBreakdown> budget;  // under a real rig: the set's error budget
 };
 
 struct SceneView {

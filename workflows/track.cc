@@ -116,6 +116,29 @@ struct Trackers {
   }
 };
 
+// Under a real rig's budget the fused reconstruction takes the throw's frames together
+// (ReconstructThrow); each frame alone otherwise, as it was reconstructed.
+void ReconstructTogether(const Study& study, const std::vector<Camera>& cameras,
+                         TrackResult& result) {
+  const RigBudget budget = BudgetFor(study, cameras);
+  if (budget.IsIdeal() || study.imaging.reconstruction != ReconstructionMethod::kFused) return;
+  std::vector<std::vector<Measurement>> measured;
+  std::vector<double> times;
+  for (size_t k = 0; k < result.frames.size(); ++k) {
+    std::vector<Measurement> ms;
+    const TrackedFrame& f = result.frames[k];
+    for (size_t c = 0; c < f.detections.size(); ++c) {
+      ms.push_back(MeasurementFromDetection(static_cast<int>(c), f.detections[c],
+                                            study.imaging.noise_model, cameras[c].intrinsics));
+    }
+    measured.push_back(std::move(ms));
+    times.push_back(study.capture.FrameTimeS(static_cast<int>(k)));
+  }
+  const ThrowReconstruction r =
+      ReconstructThrow(cameras, budget, measured, times, study.object.radius_m);
+  for (size_t k = 0; k < result.frames.size(); ++k) result.frames[k].reconstruction = r.frames[k];
+}
+
 }  // namespace
 
 TrackResult TrackRecordings(const Study& study, const TrackOptions& options) {
@@ -145,6 +168,7 @@ TrackResult TrackRecordings(const Study& study, const TrackOptions& options) {
         Reconstruct(study.imaging.reconstruction, cameras, ms, study.object.radius_m);
     progress.Tick();
   });
+  ReconstructTogether(study, cameras, result);
   for (const TrackedFrame& f : result.frames) result.tracked_frames += f.reconstruction.ok();
   return result;
 }
@@ -193,6 +217,7 @@ OnlineTrackResult TrackOnline(const Study& study, const OnlineTrackOptions& opti
   const std::vector<BallDetector>& detectors = trackers.detectors;
   const int frames = trackers.frames;
   CatchFilter filter(cameras, FlightPriorOf(study));
+  filter.SetBudget(BudgetFor(study, cameras));
   result.frames.resize(static_cast<size_t>(frames));
   out.online.resize(static_cast<size_t>(frames));
   ProgressCounter progress(options.progress, "track online", frames);
@@ -235,9 +260,10 @@ OnlineTrackResult TrackOnline(const Study& study, const OnlineTrackOptions& opti
     if (filter.initialised()) o.estimate = filter.Estimate();
     o.latency_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    result.tracked_frames += f.reconstruction.ok();
     progress.Tick();
   }
+  ReconstructTogether(study, cameras, result);
+  for (const TrackedFrame& f : result.frames) result.tracked_frames += f.reconstruction.ok();
   return out;
 }
 
@@ -246,6 +272,7 @@ DetectionsEstimate EstimateFromDetections(const Study& study, const DetectionsFi
   const std::vector<Camera> cameras = CamerasOf(
       SelectCameras(study, file.cameras, [](size_t) { return SourceLocation{}; }));
   CatchFilter filter(cameras, FlightPriorOf(study));
+  filter.SetBudget(BudgetFor(study, cameras));
   DetectionsEstimate out;
   out.frames = file.frames;
   for (size_t k = 0; k < file.frames.size(); ++k) {

@@ -68,7 +68,8 @@ void PrintModelCheck(const ModelCheck& c) {
 }
 
 std::string CheckShardOptions(const CheckModelOptions& o) {
-  return "poses=" + std::to_string(o.poses) + "; throws=" + std::to_string(o.throws);
+  return "poses=" + std::to_string(o.poses) + "; throws=" + std::to_string(o.throws) +
+         "; rigs=" + (o.rigs > 0 ? std::to_string(o.rigs) : std::string("study"));
 }
 
 int Run(const CheckArgs& a) {
@@ -117,6 +118,7 @@ void MergeCheckModel(const ShardSet& set, OutputDir& out, bool quiet) {
   CheckModelOptions options;
   options.poses = static_cast<int>(poses);
   options.throws = static_cast<int>(throws);
+  if (set.Option("rigs") != "study") options.rigs = static_cast<int>(set.IntegerOption("rigs"));
   set.RequireOptions(CheckShardOptions(options));
   const Study& study = set.study.study;
   Study checked = CheckedStudy(study, options);
@@ -139,6 +141,7 @@ Command CheckModelCommand() {
                 ->check(CLI::Range(1, 100000))
                 ->capture_default_str();
             AddThreads(cmd, a->options.threads);
+            AddRigs(cmd, a->options.rigs);
             AddShard(cmd, a->shard, "poses");
             return [a] { return Run(*a); };
           }};

@@ -57,11 +57,15 @@ void PrintObserve(const Study& study, const std::vector<std::string>& cameras, S
 }
 
 // The options every shard of an observe run shares.
-std::string ObserveShardOptions(SensorKind sensor, const std::vector<std::string>& cameras) {
+// `rigs`: --rigs as given ("study": the study's rig.draws).
+std::string ObserveShardOptions(SensorKind sensor, const std::vector<std::string>& cameras,
+                                const std::string& rigs) {
   std::string names;
   for (const std::string& c : cameras) names += (names.empty() ? "" : ",") + c;
-  return "sensor=" + std::string(ToString(sensor)) + "; cameras=" + names;
+  return "sensor=" + std::string(ToString(sensor)) + "; cameras=" + names + "; rigs=" + rigs;
 }
+
+std::string RigsText(int rigs) { return rigs > 0 ? std::to_string(rigs) : "study"; }
 
 }  // namespace
 
@@ -136,7 +140,7 @@ void MergeObserve(const ShardSet& set, OutputDir& out, bool quiet) {
   const std::optional<SensorKind> sensor = ParseEnum<SensorKind>(set.Option("sensor"));
   if (!sensor) throw InputError(set.Where(), "unknown sensor '" + set.Option("sensor") + "'");
   const std::vector<std::string> cameras = SplitList(set.Option("cameras"));
-  set.RequireOptions(ObserveShardOptions(*sensor, cameras));
+  set.RequireOptions(ObserveShardOptions(*sensor, cameras, set.Option("rigs")));
   for (const char* name : {"measurements.csv", "errors.csv"}) {
     std::ofstream joined(out.Path(name), std::ios::binary);
     JoinShardCsv(set, name, joined);
@@ -170,6 +174,7 @@ Command ObserveCommand() {
             AddSensor(cmd, a->options.sensor);
             cmd.add_option("--cameras", a->cameras, "cameras to use, e.g. C1,C3,C4 (default: all)");
             AddThreads(cmd, a->options.threads);
+            AddRigs(cmd, a->options.rigs);
             AddShard(cmd, a->shard, "throws");
             return [a] {
               const ShardSpec shard = ParseShard(a->shard);
@@ -189,9 +194,13 @@ Command ObserveCommand() {
               const auto [first, last] = shard.Block(study.launch.throws);
               options.first_throw = static_cast<int>(first);
               options.throws = static_cast<int>(last - first);
+              // The true rigs of the whole run, whichever block of its throws this shard takes.
+              options.rig_first = 0;
+              options.rig_throws = study.launch.throws;
               WriteObserve(run.out(), study, cameras, options, true, /*shard=*/true);
               ShardInfo info{"observe", shard.index, shard.count, study.launch.throws,
-                             ObserveShardOptions(options.sensor, cameras), options.threads};
+                             ObserveShardOptions(options.sensor, cameras, RigsText(options.rigs)),
+                             options.threads};
               WriteShardInfo(run.out(), info, run.quiet(),
                              Format("throws %lld-%lld of %d", static_cast<long long>(first),
                                     static_cast<long long>(last) - 1, study.launch.throws));

@@ -43,6 +43,11 @@ void PrintPlan(const Study& study, const PlanResult& plan) {
                         p.position_m.x(), p.position_m.y(), p.position_m.z(), on.c_str(),
                         RadToDeg(p.yaw_rad), RadToDeg(p.pitch_rad));
   }
+  const bool catch_point = study.planner.objective == PlanObjective::kCatch;
+  if (!study.rig.IsIdeal()) {  // an ideal rig's error is its pixel noise alone
+    std::cout << "error budget (each source alone; share of the variance): "
+              << BudgetText(plan.budget, catch_point, catch_point ? 4 : 2) << "\n";
+  }
   const ToleranceCheck& t = plan.tolerance;
   std::cout << Format("mounted within the tolerance (%d mountings): worst %.*f mm, %.2f lost "
                       "frames per throw\n",
@@ -142,6 +147,10 @@ void WritePlan(OutputDir& out, const Study& study, const PlanResult& plan) {
     summary["decision_frame"] = study.planner.decision_frame;
   }
   summary["total_error_mm"] = s.total_error_mm;
+  if (!study.rig.IsIdeal()) {
+    summary["error_budget"] =
+        BudgetJson(plan.budget, study.planner.objective == PlanObjective::kCatch);
+  }
   summary["sub_trajectory_error_mm"] = s.value.sub_mm;
   summary["lost_frames"] = s.value.lost_frames;
   summary["validated"] = plan.validated;
@@ -264,6 +273,10 @@ Command PlanCommand() {
                            "fresh throws for the image-pipeline check (0: none)")
                 ->check(CLI::Range(0, 100000))
                 ->capture_default_str();
+            cmd.add_option("--validate-rigs", o.validate_rigs,
+                           "true rigs the validation's throws are split among (default: the "
+                           "study's rig.draws)")
+                ->check(CLI::Range(1, 100000));
             cmd.add_option("--rounds", o.rounds,
                            "searches at most: a plan that loses a frame or leaves measured/"
                            "predicted 0.8-1.25 in validation is searched again with a wider "

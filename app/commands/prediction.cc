@@ -89,8 +89,9 @@ void PrintDataset(const DatasetSummary& s) {
 }
 
 // The options every shard of a dataset run shares.
-std::string DatasetShardOptions(SensorKind sensor, int every) {
-  return "sensor=" + std::string(ToString(sensor)) + "; chunk_throws=" + std::to_string(every);
+std::string DatasetShardOptions(SensorKind sensor, int every, const std::string& rigs) {
+  return "sensor=" + std::string(ToString(sensor)) + "; chunk_throws=" + std::to_string(every) +
+         "; rigs=" + rigs;
 }
 
 int RunDataset(const DatasetArgs& a) {
@@ -113,7 +114,9 @@ int RunDataset(const DatasetArgs& a) {
     const auto [first, last] = shard.Block(chunks);
     WriteShardInfo(run.out(),
                    {"dataset", shard.index, shard.count, DatasetThrows(study),
-                    DatasetShardOptions(sensor, options.checkpoint_every), options.threads},
+                    DatasetShardOptions(sensor, options.checkpoint_every,
+                                        options.rigs > 0 ? std::to_string(options.rigs) : "study"),
+                    options.threads},
                    run.quiet(),
                    Format("chunks %lld-%lld of %d (throws %d-%d of %d)",
                           static_cast<long long>(first), static_cast<long long>(last) - 1, chunks,
@@ -136,7 +139,7 @@ void MergeDataset(const ShardSet& set, OutputDir& out, bool quiet) {
   if (!sensor) throw InputError(set.Where(), "unknown sensor '" + set.Option("sensor") + "'");
   const long long every = set.IntegerOption("chunk_throws");
   if (every < 1 || every > 10000000) throw InputError(set.Where(), "chunk_throws must be 1 to 10^7");
-  set.RequireOptions(DatasetShardOptions(*sensor, static_cast<int>(every)));
+  set.RequireOptions(DatasetShardOptions(*sensor, static_cast<int>(every), set.Option("rigs")));
   {
     std::ofstream joined(out.Path("dataset.csv"), std::ios::binary);
     JoinShardCsv(set, "dataset.csv", joined);
@@ -454,6 +457,7 @@ Command DatasetCommand() {
             AddStudyArgs(cmd, a->study);
             AddSensor(cmd, a->options.sensor);
             AddThreads(cmd, a->options.threads);
+            AddRigs(cmd, a->options.rigs);
             AddCheckpointEvery(cmd, a->options.checkpoint_every, "throws");
             AddResume(cmd, a->options.resume);
             AddShard(cmd, a->shard, "chunks of --checkpoint-every throws");

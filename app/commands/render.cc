@@ -15,6 +15,7 @@ struct RenderArgs {
   StudyArgs study;
   std::string cameras;
   int throw_index = 0;
+  int rig = 0;
 };
 
 void WritePng(OutputDir& out, const std::string& name, const cv::Mat& image) {
@@ -33,6 +34,7 @@ int Run(const RenderArgs& a) {
   }
   OutputDir& out = run.out();
   std::map<std::string, CsvWriter> truth;
+  TrueRig true_rig;
   const Trajectory flight = RenderThrow(
       study, SelectCameras(study, names, [](size_t) { return SourceLocation{"--camera", 0, 0}; }),
       a.throw_index,
@@ -52,7 +54,8 @@ int Run(const RenderArgs& a) {
           row.Text("").Text("").Text("");
         }
         row.EndRow();
-      });
+      },
+      a.rig, &true_rig);
   for (const auto& [name, csv] : truth) out.WriteText(name + "/truth.csv", csv.str());
   CsvWriter positions("frame,t_s,x_m,y_m,z_m");
   for (int k = 0; k < flight.frames(); ++k) {
@@ -69,6 +72,26 @@ int Run(const RenderArgs& a) {
   summary["cameras"] = joined;
   summary["throw"] = a.throw_index;
   summary["frames"] = flight.frames();
+  if (!study.rig.IsIdeal()) {
+    // The true rig the frames were rendered with: what a calibration would have to find.
+    nlohmann::json cameras = nlohmann::json::array();
+    for (size_t c = 0; c < true_rig.cameras.size(); ++c) {
+      const Camera& t = true_rig.cameras[c];
+      const Vec3 ypr = t.pose.YawPitchRollRad();
+      cameras.push_back({{"name", t.name},
+                         {"position_m", JsonVec(t.pose.Center())},
+                         {"yaw_deg", RadToDeg(ypr.x())},
+                         {"pitch_deg", RadToDeg(ypr.y())},
+                         {"roll_deg", RadToDeg(ypr.z())},
+                         {"fx_px", t.intrinsics.fx_px},
+                         {"fy_px", t.intrinsics.fy_px},
+                         {"cx_px", t.intrinsics.cx_px},
+                         {"cy_px", t.intrinsics.cy_px},
+                         {"clock_offset_s", true_rig.clock_offset_s[c]},
+                         {"readout_s", true_rig.readout_s[c]}});
+    }
+    summary["true_rig"] = {{"draw", a.rig}, {"radius_m", true_rig.radius_m}, {"cameras", cameras}};
+  }
   if (!run.quiet()) {
     std::cout << "rendered " << flight.frames() << " frames of throw " << a.throw_index
               << " seen by " << joined << " (<camera>/<frame>.png, background.png, truth.csv; "
@@ -89,6 +112,11 @@ Command RenderCommand() {
             cmd.add_option("--cameras,--camera", a->cameras, "cameras, e.g. C1,C3 (default: all)");
             cmd.add_option("--throw", a->throw_index, "throw number")
                 ->check(CLI::Range(0, 10000000))
+                ->capture_default_str();
+            cmd.add_option("--rig", a->rig,
+                           "which true rig to render with, where the study's rig is not ideal "
+                           "(its summary.json's true_rig)")
+                ->check(CLI::Range(0, 1000000))
                 ->capture_default_str();
             return [a] { return Run(*a); };
           }};

@@ -59,7 +59,7 @@ nlohmann::json CameraJson(const SceneCameraView& c, const std::string& image) {
   }
   nlohmann::json corners = nlohmann::json::array();
   for (const Vec3& ray : c.corner_rays) corners.push_back(JsonVec(ray));
-  return {{"name", c.name},
+  nlohmann::json out = {{"name", c.name},
           {"group", c.group},
           {"position_m", JsonVec(c.position_m)},
           {"world_from_camera", rotation},
@@ -72,6 +72,8 @@ nlohmann::json CameraJson(const SceneCameraView& c, const std::string& image) {
           {"corner_rays", corners},
           {"image", image.empty() ? nlohmann::json(nullptr) : nlohmann::json(image)},
           {"frames", frames}};
+  if (c.budget) out["error_budget"] = BudgetJson(*c.budget, false);
+  return out;
 }
 
 nlohmann::json SetJson(const SceneSet& s) {
@@ -81,11 +83,13 @@ nlohmann::json SetJson(const SceneSet& s) {
                       {"error_mm", Optional(f.error_mm)},
                       {"lost_probability", f.lost_probability}});
   }
-  return {{"name", s.name},
-          {"cameras", s.cameras},
-          {"total_error_mm", s.total_error_mm},
-          {"lost_frames", s.lost_frames},
-          {"frames", frames}};
+  nlohmann::json out = {{"name", s.name},
+                        {"cameras", s.cameras},
+                        {"total_error_mm", s.total_error_mm},
+                        {"lost_frames", s.lost_frames},
+                        {"frames", frames}};
+  if (s.budget) out["error_budget"] = BudgetJson(*s.budget, false);
+  return out;
 }
 
 nlohmann::json Points(const std::vector<Vec3>& points) {

@@ -15,6 +15,9 @@
   // Frames coloured by how many cameras of the chosen set measure the ball.
   const SEEN_COLORS = [0xd62828, 0xf4a261, 0xe9c46a, 0x2a9d8f];
   const SEEN_LABELS = ['0 (lost)', '1', '2', '3 or more'];
+  // The sources of a real rig's error budget, as the panels name them.
+  const BUDGET_NAMES = { pixel_noise: 'pixel noise', extrinsics: 'extrinsics',
+    intrinsics: 'intrinsics', time: 'time', object: 'object' };
 
   function vec(p) { return new THREE.Vector3(p[0], p[1], p[2]); }
   function rgb(a) { return new THREE.Color(a[0] / 255, a[1] / 255, a[2] / 255); }
@@ -238,6 +241,14 @@
     if (set) {
       legend.appendChild(el('div', {}, set.name + ': predicted ' + mm(set.total_error_mm) +
         ' mm over the frames it reconstructs, ' + set.lost_frames + ' lost'));
+      if (set.error_budget) {
+        const b = set.error_budget;
+        legend.appendChild(el('div', { class: 'budget' }, 'error budget: ' +
+          Object.keys(BUDGET_NAMES).map(function (k) {
+            return BUDGET_NAMES[k] + ' ' + mm(b[k].mm) + ' mm (' + (100 * b[k].share).toFixed(0) +
+              ' %)';
+          }).join(', ')));
+      }
     }
     draw();
   }
@@ -355,6 +366,14 @@
     return svg;
   }
 
+  // An error budget (the real rig's sources): a table of each source's error alone and its
+  // share of the variance.
+  function budgetTable(budget) {
+    return table(['source', 'alone (mm)', 'share'], Object.keys(BUDGET_NAMES).map(function (k) {
+      return [BUDGET_NAMES[k], mm(budget[k].mm), (100 * budget[k].share).toFixed(0) + ' %'];
+    }));
+  }
+
   function show(title, parts) {
     body.textContent = '';
     body.appendChild(el('h2', {}, title));
@@ -376,13 +395,18 @@
         c.roll_deg.toFixed(2) + '°',
       el('h3', {}, 'Predicted error per frame, this camera alone (mm)'),
       bars(c.frames.map(function (f) { return f.error_mm; })),
+    ];
+    if (c.error_budget) {
+      parts.push(el('h3', {}, 'Error budget under the rig, this camera alone (the nominal flight)'));
+      parts.push(budgetTable(c.error_budget));
+    }
+    parts.push(
       table(['frame', 'sees', 'error (mm)', 'p(detect)', 'r (px)'], c.frames.map(function (f, k) {
         const what = f.seen ? 'yes' : f.hidden ? 'hidden' + (f.hidden_by ? ' by ' + f.hidden_by : '')
           : f.visibility;
         return [String(k), { text: what, lost: !f.seen }, mm(f.error_mm),
           f.detect_probability.toFixed(2), f.radius_px ? f.radius_px.toFixed(1) : '–'];
-      })),
-    ];
+      })));
     if (c.image) {
       parts.push(el('h3', {}, 'Its image of frame ' + data.image_frame + ' (rendered)'));
       parts.push(el('img', { src: c.image, alt: c.name + ', frame ' + data.image_frame }));

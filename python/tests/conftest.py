@@ -22,12 +22,27 @@ def scene(throwcam):
     return throwcam.load_study(str(SCENE))
 
 
+def with_ideal_rig(text):
+    """A study's text with its rig section replaced by `rig: ideal` (the exact rig)."""
+    lines, out, skipping = text.splitlines(), [], False
+    for line in lines:
+        if line.startswith("rig:"):
+            skipping = True
+            continue
+        if skipping and (line.startswith(" ") or line.startswith("#")):
+            continue
+        skipping = False
+        out.append(line)
+    return "\n".join(out) + "\nrig: ideal\n"
+
+
 @pytest.fixture()
 def small_scene(tmp_path):
-    """The paper's scene with 6 throws, as a file."""
+    """The paper's scene with 6 throws and the exact (ideal) rig, as a file."""
     path = tmp_path / "small.yaml"
-    path.write_text(SCENE.read_text().replace("throws: 50", "throws: 6")
-                    .replace("plant_file: lab.yaml", f"plant_file: {SCENE.parent / 'lab.yaml'}"))
+    path.write_text(with_ideal_rig(
+        SCENE.read_text().replace("throws: 50", "throws: 6")
+        .replace("plant_file: lab.yaml", f"plant_file: {SCENE.parent / 'lab.yaml'}")))
     return path
 
 

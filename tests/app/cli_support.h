@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "tests/ideal_rig.h"
+
 namespace throwcam_cli {
 
 namespace fs = std::filesystem;
@@ -91,18 +93,18 @@ class Cli : public ::testing::Test {
 };
 
 // The paper scene's text, its lab (plant_file) named by its absolute path so that the text
-// loads from anywhere.
-inline std::string PaperSceneText() {
+// loads from anywhere; with the ideal rig unless `real_rig` (the scene's own, the IDS cameras').
+inline std::string PaperSceneText(bool real_rig = false) {
   std::string text = ReadSourceFile("studies/paper/scene.yaml");
   const std::string from = "plant_file: lab.yaml";
   text.replace(text.find(from), from.size(),
                "plant_file: " + std::string(THROWCAM_SOURCE_DIR) + "/studies/paper/lab.yaml");
-  return text;
+  return real_rig ? text : throwcam::WithIdealRig(text);
 }
 
 // The paper scene with fewer throws, for quick end-to-end runs.
-inline std::string SmallScene(const fs::path& dir, int throws) {
-  std::string text = PaperSceneText();
+inline std::string SmallScene(const fs::path& dir, int throws, bool real_rig = false) {
+  std::string text = PaperSceneText(real_rig);
   text.replace(text.find("throws: 50"), 10, "throws: " + std::to_string(throws));
   const fs::path path = dir / "small.yaml";
   std::ofstream(path) << text;

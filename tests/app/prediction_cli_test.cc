@@ -29,6 +29,7 @@ std::string SmallPredictionStudy(const fs::path& dir, int observed_frames = 12) 
   replace("plant_file: lab.yaml",
           "plant_file: " + std::string(THROWCAM_SOURCE_DIR) + "/studies/paper/lab.yaml");
   text += "  bilstm: {units: 8, max_epochs: 3, batch_size: 16}\n";
+  text = throwcam::WithIdealRig(text);
   const fs::path path = dir / ("prediction-" + std::to_string(observed_frames) + ".yaml");
   std::ofstream(path) << text;
   return path.string();

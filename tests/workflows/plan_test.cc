@@ -84,7 +84,7 @@ TEST(Plan, APlanThatLosesAFrameIsSearchedAgainOnFreshThrows) {
                "  plan_for_spread: false");
   yaml.replace(yaml.find("plant_file: cell-plant.yaml"), 27,
                "plant_file: " + std::string(THROWCAM_SOURCE_DIR) + "/studies/plant/cell-plant.yaml");
-  const Study study = LoadStudyFromString(yaml, "cell.yaml").study;
+  const Study study = LoadStudyFromString(WithIdealRig(yaml), "cell.yaml").study;
   PlanOptions options;
   options.validate_throws = 40;
   const PlanResult plan = PlanCameras(study, options);

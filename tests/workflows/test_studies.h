@@ -6,10 +6,12 @@
 #include <string>
 
 #include "studies/study_loader.h"
+#include "tests/ideal_rig.h"
 
 namespace throwcam {
 
-inline std::string PaperSceneText(int throws) {
+// With the ideal rig unless `real_rig` (the scene's own).
+inline std::string PaperSceneText(int throws, bool real_rig = false) {
   std::ifstream in(std::string(THROWCAM_SOURCE_DIR) + "/studies/paper/scene.yaml");
   std::stringstream s;
   s << in.rdbuf();
@@ -18,7 +20,7 @@ inline std::string PaperSceneText(int throws) {
   const std::string lab = "plant_file: lab.yaml";
   text.replace(text.find(lab), lab.size(),
                "plant_file: " + std::string(THROWCAM_SOURCE_DIR) + "/studies/paper/lab.yaml");
-  return text;
+  return real_rig ? text : WithIdealRig(text);
 }
 
 inline Study PaperScene(int throws, const std::string& extra = "") {
