@@ -256,9 +256,12 @@ BENCHMARK(BM_PlantView)->Unit(benchmark::kMillisecond);
 // and contrast by ray casting), moved between evaluations as a search moves it: over the
 // objective's throws alone (0), and with the throws at the edges of the launch's spread (1),
 // as plan evaluates it.
+// The plant study's objective under its rig's budget (0), planned for the launch spread too (1),
+// and with the ideal rig of pixel noise alone (2).
 void BM_ObjectivePlant(benchmark::State& state) {
   Study study = PlantStudy();
   study.planner.plan_for_spread = state.range(0) == 1;
+  if (state.range(0) == 2) study.rig = RigOptions::Ideal();
   const TrajectoryObjective objective = MakeTrajectoryObjective(study);
   const std::array<std::vector<Camera>, 2> sets = Alternating({PlantCamera()});
   size_t i = 0;
@@ -266,7 +269,7 @@ void BM_ObjectivePlant(benchmark::State& state) {
   state.SetLabel(std::to_string(objective.throws().size()) + " throws + " +
                  std::to_string(objective.spread().size()) + " at the spread's edges");
 }
-BENCHMARK(BM_ObjectivePlant)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ObjectivePlant)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 // The planner's search for three freely aimed cameras on the paper scene (the default budgets,
 // validation excluded): joint (0) and greedy (1).

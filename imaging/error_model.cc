@@ -438,6 +438,33 @@ double ExpectedErrorNorm(const Mat3& covariance) {
   return std::sqrt(8.0 / kPi) * sum / 64.0;
 }
 
+Measurement AnalyticSensor::MeasureMoving(int camera_index, const Vec3& center_in_world,
+                                          const Vec3& velocity_m_s,
+                                          const Vec3& acceleration_m_s2, double readout_s,
+                                          double radius_m, Rng& rng) const {
+  if (readout_s <= 0) return Measure(camera_index, center_in_world, radius_m, rng);
+  const Camera& camera = cameras_[static_cast<size_t>(camera_index)];
+  Vec3 at = center_in_world;
+  for (int step = 0; step < 4; ++step) {
+    const auto seen = PredictSphere(camera, at, radius_m);
+    if (!seen) break;
+    Measurement ideal;
+    ideal.visible = true;
+    ideal.center_px = seen->center_px;
+    const double tau =
+        RowTimeS(camera.intrinsics, readout_s, FromIdealPixels(camera, ideal).center_px.y());
+    at = center_in_world + velocity_m_s * tau + 0.5 * tau * tau * acceleration_m_s2;
+  }
+  Measurement m = Measure(camera_index, at, radius_m, rng);
+  if (!m.visible) return m;
+  if (const auto sens = SensitivityOf(camera, at, radius_m, velocity_m_s, RigVector::Zero())) {
+    const Vec2 off = RollingShutterOutlineOffset(*sens, readout_s, velocity_m_s);
+    m.center_px.y() += off.x();
+    m.radius_px += off.y();
+  }
+  return m;
+}
+
 Measurement AnalyticSensor::Measure(int camera_index, const Vec3& center_in_world, double radius_m,
                                     Rng& rng) const {
   const Camera& camera = cameras_[static_cast<size_t>(camera_index)];

@@ -19,10 +19,6 @@ Mat3 Cross(const Vec3& a) {  // [a]x b = a x b
   return m;
 }
 
-double LocalScale(const Intrinsics& in, const Vec2& xy) {
-  if (!in.HasDistortion()) return 1.0;
-  return std::sqrt(std::abs(in.DistortJacobian(xy).determinant()));
-}
 
 }  // namespace
 
@@ -179,6 +175,7 @@ RigVector DeviationVariances(const CameraTolerance& t) {
                             t.distortion_sigma[static_cast<size_t>(j)];
   }
   v[kRigClock] = t.clock_sigma_s * t.clock_sigma_s;
+  v[kRigRowShape] = t.readout_s * t.readout_s;
   return v;
 }
 
@@ -199,12 +196,25 @@ Camera DeviatedCamera(const Camera& believed, const RigVector& d) {
   return out;
 }
 
+Vec2 RollingShutterOutlineOffset(const MeasurementSensitivity& s, double readout_s,
+                                 const Vec3& velocity_m_s) {
+  if (readout_s <= 0 || s.rows <= 0) return Vec2::Zero();
+  const Vec3 moving = s.position * velocity_m_s;  // dz / dt
+  const double rho = s.rows / readout_s;
+  const double k = 1.0 / std::max(0.2, 1.0 - moving.y() / rho);
+  const double shear = moving.x() / rho;
+  const double r = s.radius_px;
+  return Vec2(r * moving.z() / rho, r * (std::sqrt((1 + k) * (1 + k) + shear * shear) / 2 - 1));
+}
+
 std::optional<MeasurementSensitivity> SensitivityOf(const Camera& believed, const Vec3& x,
                                                     double radius_m, const Vec3& velocity_m_s,
                                                     const RigVector& variances) {
   MeasurementSensitivity out;
   const auto predicted = PredictSphere(believed, x, radius_m, &out.position, &out.radius);
   if (!predicted) return std::nullopt;
+  out.radius_px = predicted->radius_px;
+  out.rows = believed.intrinsics.height_px;
   const Mat3& j = out.position;
   // The camera moved by +p: the ball, as it sees it, by -p.
   if (variances.segment<3>(kRigPosition).any()) out.rig.middleCols<3>(kRigPosition) = -j;
@@ -214,6 +224,11 @@ std::optional<MeasurementSensitivity> SensitivityOf(const Camera& believed, cons
     out.rig.middleCols<3>(kRigAngle) = j * believed.pose.rotation.transpose() * Cross(c);
   }
   if (variances[kRigClock] > 0) out.rig.col(kRigClock) = j * velocity_m_s;
+  if (variances[kRigRowShape] > 0) {
+    const double readout = std::sqrt(variances[kRigRowShape]);
+    const Vec2 off = RollingShutterOutlineOffset(out, readout, velocity_m_s);
+    out.rig.col(kRigRowShape) = Vec3(0.0, off.x(), off.y()) / readout;
+  }
   const bool focal = variances[kRigFocal] > 0;
   const bool principal = variances.segment<2>(kRigPrincipal).any();
   const bool distortion = variances.segment<8>(kRigDistortion).any();
@@ -253,7 +268,7 @@ std::optional<MeasurementSensitivity> SensitivityOf(const Camera& believed, cons
       Vec2 minus = xy;
       plus[a] += kStep;
       minus[a] -= kStep;
-      grad[a] = std::log(LocalScale(in, plus) / LocalScale(in, minus)) / (2 * kStep);
+      grad[a] = std::log(in.LocalScale(plus) / in.LocalScale(minus)) / (2 * kStep);
     }
   }
   const auto through_scale = [&](int col) {
@@ -266,7 +281,7 @@ std::optional<MeasurementSensitivity> SensitivityOf(const Camera& believed, cons
     through_scale(kRigPrincipal + 1);
   }
   if (distortion) {
-    const double scale = LocalScale(in, xy);
+    const double scale = in.LocalScale(xy);
     for (int k = 0; k < 8; ++k) {
       if (variances[kRigDistortion + k] <= 0) continue;
       constexpr double kStep = 1e-6;
@@ -277,7 +292,7 @@ std::optional<MeasurementSensitivity> SensitivityOf(const Camera& believed, cons
       const Vec2 dxd = (plus.Distort(xy) - minus.Distort(xy)) / (2 * kStep);
       out.rig.block<2, 1>(0, kRigDistortion + k) = back * Vec2(in.fx_px * dxd.x(), in.fy_px * dxd.y());
       out.rig(2, kRigDistortion + k) =
-          r * (LocalScale(plus, xy) - LocalScale(minus, xy)) / (2 * kStep * scale);
+          r * (plus.LocalScale(xy) - minus.LocalScale(xy)) / (2 * kStep * scale);
       through_scale(kRigDistortion + k);
     }
   }

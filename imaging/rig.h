@@ -6,7 +6,7 @@
 // and the object's (radius, out-of-roundness). Each default names its source
 // (docs/parameters.md, `throwcam params`).
 //
-// A camera's deviation from its believed self is 18 numbers (RigParam): its centre moved along
+// A camera's deviation from its believed self is 19 numbers (RigParam): its centre moved along
 // the world's axes, its body turned about its own axes (cam_true_from_world = exp(-w) R), its
 // focal length scaled by (1 + df), its principal point moved, its distortion coefficients added
 // to, and its clock offset. MeasurementSensitivity gives d(u, v, r) / d deviation in the
@@ -247,7 +247,7 @@ CameraTolerance ToleranceOf(const RigOptions& rig, const std::string& camera_nam
                             const ReportedIntrinsicSigma* reported = nullptr,
                             const Intrinsics* believed = nullptr);
 
-// The 18 numbers of a camera's deviation from its believed self.
+// The 19 numbers of a camera's deviation from its believed self.
 enum RigParam : int {
   kRigPosition = 0,     // 3: its centre along world X, Y, Z (m)
   kRigAngle = 3,        // 3: its body turned about its own x, y, z (rad)
@@ -255,12 +255,16 @@ enum RigParam : int {
   kRigPrincipal = 7,    // 2: cx, cy (px)
   kRigDistortion = 9,   // 8: added to each distortion coefficient
   kRigClock = 17,       // 1: its exposures late by this (s)
-  kRigParams = 18,
+  // 1: a rolling shutter's deformed outline (RollingShutterOutlineOffset), not a deviation of
+  // the camera but the same in every frame: its variance is readout^2 and its column the
+  // offset per second of readout, so that it adds the offset's own outer product.
+  kRigRowShape = 18,
+  kRigParams = 19,
 };
 using RigVector = Eigen::Matrix<double, kRigParams, 1>;
 using RigJacobian = Eigen::Matrix<double, 3, kRigParams>;
 
-// The variances of a camera's 18 deviations under its tolerance (diagonal).
+// The variances of a camera's 19 deviations under its tolerance (diagonal).
 RigVector DeviationVariances(const CameraTolerance& tolerance);
 // The believed camera as deviated: the true camera.
 Camera DeviatedCamera(const Camera& believed, const RigVector& deviation);
@@ -273,7 +277,19 @@ struct MeasurementSensitivity {
   Mat3 position = Mat3::Zero();      // d(u, v, r) / dX
   Vec3 radius = Vec3::Zero();        // d(u, v, r) / dR
   RigJacobian rig = RigJacobian::Zero();
+  double radius_px = 0.0;            // the outline's radius (ideal pixels)
+  int rows = 0;                      // the believed camera's image height
 };
+// A rolling shutter draws a moving ball as the circle through x' = x + u' t(y), y' = y + v' t(y)
+// with the rows read at rho = rows / readout: sheared by s = u' / rho, stretched by
+// k = 1 / (1 - v' / rho), its size changing by r' / rho per row. The row-time correction puts
+// the centre back; what it leaves (to first order) is the centre's row, off by r r' / rho (an
+// egg, larger at the rows read first when it approaches), and the outline's mean radius, off
+// by r (sqrt((1 + k)^2 + s^2) / 2 - 1): (centre row offset, radius offset) in pixels. The
+// budget counts them as a systematic part of the view (time, kRigRowShape), the analytic
+// sensor draws them.
+Vec2 RollingShutterOutlineOffset(const MeasurementSensitivity& s, double readout_s,
+                                 const Vec3& velocity_m_s);
 std::optional<MeasurementSensitivity> SensitivityOf(const Camera& believed, const Vec3& x,
                                                     double radius_m, const Vec3& velocity_m_s,
                                                     const RigVector& variances);

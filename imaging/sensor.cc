@@ -81,6 +81,11 @@ Vec2 Intrinsics::Distort(const Vec2& xy) const {
           y * radial + p1 * (r2 + 2.0 * y * y) + 2.0 * p2 * x * y};
 }
 
+double Intrinsics::LocalScale(const Vec2& xy) const {
+  if (!HasDistortion()) return 1.0;
+  return std::sqrt(std::abs(DistortJacobian(xy).determinant()));
+}
+
 Mat2 Intrinsics::DistortJacobian(const Vec2& xy) const {
   const double x = xy.x();
   const double y = xy.y();

@@ -66,6 +66,8 @@ struct Intrinsics {
   Vec2 Distort(const Vec2& xy) const;
   // d Distort / d xy, analytic.
   Mat2 DistortJacobian(const Vec2& xy) const;
+  // How much the distortion magnifies lengths about xy: sqrt |det DistortJacobian| (1 without).
+  double LocalScale(const Vec2& xy) const;
   // Inverse of Distort (as cv::undistortPoints, cv::fisheye::undistortPoints), by Newton's
   // method. A fisheye point beyond 90 degrees from the axis has no such coordinates: it comes
   // back at the largest finite ones along its direction.

@@ -38,21 +38,12 @@ std::optional<SphereObservation> PredictSphere(const Camera& camera, const Vec3&
   return out;
 }
 
-namespace {
-
-double LocalScale(const Intrinsics& in, const Vec2& xy) {
-  if (!in.HasDistortion()) return 1.0;
-  return std::sqrt(std::abs(in.DistortJacobian(xy).determinant()));
-}
-
-}  // namespace
-
 Measurement ToIdealPixels(const Camera& camera, const Measurement& m) {
   const Intrinsics& in = camera.intrinsics;
   if (!in.HasDistortion() || !m.visible) return m;
   Measurement out = m;
   const Vec2 xy = in.NormalizedFromPixel(m.center_px);
-  const double scale = LocalScale(in, xy);
+  const double scale = in.LocalScale(xy);
   out.center_px = Vec2(in.fx_px * xy.x() + in.cx_px, in.fy_px * xy.y() + in.cy_px);
   out.radius_px = m.radius_px / scale;
   out.sigma_center_px = m.sigma_center_px / scale;
@@ -66,7 +57,7 @@ Measurement FromIdealPixels(const Camera& camera, const Measurement& ideal) {
   Measurement out = ideal;
   const Vec2 xy((ideal.center_px.x() - in.cx_px) / in.fx_px,
                 (ideal.center_px.y() - in.cy_px) / in.fy_px);
-  const double scale = LocalScale(in, xy);
+  const double scale = in.LocalScale(xy);
   out.center_px = in.PixelFromNormalized(xy);
   out.radius_px = ideal.radius_px * scale;
   out.sigma_center_px = ideal.sigma_center_px * scale;

@@ -8,6 +8,7 @@
 #include "core/parallel.h"
 #include "dynamics/cvode_integrator.h"
 #include "dynamics/flight_model.h"
+#include "imaging/error_budget.h"
 #include "imaging/error_model.h"
 #include "imaging/image_pipeline.h"
 #include "imaging/sphere_model.h"
@@ -183,6 +184,10 @@ RigSensors MakeRigSensors(const Study& study, const std::vector<ObservedCamera>&
 
 }  // namespace
 
+bool ObservePredicts(const Study& study, SensorKind sensor) {
+  return sensor == SensorKind::kAnalytic || !study.rig.IsIdeal();
+}
+
 ObserveSummary ObserveThrows(const Study& study, std::vector<ObservedCamera> observed,
                              const ObserveOptions& options,
                              const std::function<void(const ThrowObservation&)>& on_throw) {
@@ -257,23 +262,9 @@ ObserveSummary ObserveThrows(const Study& study, std::vector<ObservedCamera> obs
                             view_radius, study.object.color_rgb, rng, rows)
                   .measurement);
         } else {
-          Vec3 at = x + v * late + 0.5 * late * late * a;
-          // A rolling shutter exposes the row the ball is seen in that much later: the ball is
-          // where it was when its own row was exposed (a fixed point, found in a few steps).
-          const Vec3 at_clock = at;
-          const Vec3 vt = v + a * late;
-          for (int step = 0; step < 4 && rs.rig.readout_s[c] > 0; ++step) {
-            const Camera& truth = rs.rig.cameras[c];
-            if (const auto seen = PredictSphere(truth, at, view_radius)) {
-              Measurement ideal;
-              ideal.visible = true;
-              ideal.center_px = seen->center_px;
-              const double tau = RowTimeS(truth.intrinsics, rs.rig.readout_s[c],
-                                          FromIdealPixels(truth, ideal).center_px.y());
-              at = at_clock + vt * tau + 0.5 * tau * tau * a;
-            }
-          }
-          f.measurements.push_back(rs.sensor->Measure(static_cast<int>(c), at, view_radius, rng));
+          f.measurements.push_back(rs.sensor->MeasureMoving(
+              static_cast<int>(c), x + v * late + 0.5 * late * late * a, v + a * late, a,
+              rs.rig.readout_s[c], view_radius, rng));
         }
       }
     }
@@ -302,7 +293,8 @@ ObserveSummary ObserveThrows(const Study& study, std::vector<ObservedCamera> obs
                                                   &f.predicted_lost_probability);
         if (covariance) f.predicted_error_mm = 1000.0 * ExpectedErrorNorm(*covariance);
       }
-    } else if (analytic) {
+    } else if (real) {
+      // Under a real rig the model's forecast goes beside either sensor's measured errors.
       const std::vector<FrameBudgetForecast> forecast =
           PredictFlightBudget(cameras, obs.truth.position_m, obs.truth.velocity_m_s, radius,
                               im.noise_model, scene, budget);
@@ -339,7 +331,7 @@ ObserveSummary ObserveThrows(const Study& study, std::vector<ObservedCamera> obs
     std::lock_guard<std::mutex> lock(rigs_mutex);
     if (--remaining[draw] == 0) live.erase(draw);
   };
-  ObserveAccumulator summary(throws, study.capture.frames, analytic);
+  ObserveAccumulator summary(throws, study.capture.frames, ObservePredicts(study, options.sensor));
   ParallelOrdered(
       throws, workers, 4 * workers,
       [&](int item, int worker) {

@@ -28,7 +28,7 @@ struct FrameObservation {
   std::vector<Measurement> measurements;  // one per camera, in the cameras' order
   Reconstruction reconstruction;
   std::optional<double> error_mm;            // Eq. 3.1; empty when not reconstructed
-  std::optional<double> predicted_error_mm;  // the analytic model's E|e| (analytic sensor)
+  std::optional<double> predicted_error_mm;  // the analytic model's E|e| (ObservePredicts)
   double predicted_lost_probability = 0.0;   // and its chance that the frame is lost
   // Under a real rig's budget, the E|e| of each source's part alone (ErrorSource order).
   std::optional<std::array<double, kErrorSources>> predicted_by_source_mm;
@@ -62,7 +62,7 @@ struct ObserveSummary {
   std::vector<std::optional<double>> mean_error_mm_per_frame;
   // Eq. 3.2-3.6 averaged over the throws; lost_frames summed over them.
   TrajectoryErrors mean;
-  // The analytic model's predicted Eq. 3.2, averaged over the throws (analytic sensor only).
+  // The analytic model's predicted Eq. 3.2, averaged over the throws (ObservePredicts).
   std::optional<double> predicted_total_error_mm;
 };
 
@@ -88,6 +88,10 @@ std::string ObserveShardHeader();
 void ObserveShardRows(const ThrowObservation& t, CsvWriter& rows);
 // The summary of the whole run from the shard folders' shard.csv, replayed in throw order;
 // InputError at the row when a table is damaged or a throw is missing.
+// Whether observe puts the analytic model's forecast beside its errors: with the analytic
+// sensor, and with either sensor under a real rig (the model's budget beside the measured).
+bool ObservePredicts(const Study& study, SensorKind sensor);
+
 ObserveSummary MergeObserveShards(const ShardSet& set, bool predicted);
 
 // Ball positions over the exposure of frame k, centred on the frame time (straight motion:

@@ -73,7 +73,7 @@ ObserveSummary WriteObserve(OutputDir& out, const Study& study,
                             const std::vector<std::string>& cameras, const ObserveOptions& options,
                             bool rows, bool shard) {
   const auto start = Clock::now();
-  const bool analytic = options.sensor == SensorKind::kAnalytic;
+  const bool analytic = ObservePredicts(study, options.sensor);
   std::optional<CsvFile> measurements, errors, shard_rows;
   if (rows) {
     measurements.emplace(out.Path("measurements.csv"),
@@ -145,7 +145,7 @@ void MergeObserve(const ShardSet& set, OutputDir& out, bool quiet) {
     std::ofstream joined(out.Path(name), std::ios::binary);
     JoinShardCsv(set, name, joined);
   }
-  const ObserveSummary s = MergeObserveShards(set, *sensor == SensorKind::kAnalytic);
+  const ObserveSummary s = MergeObserveShards(set, ObservePredicts(study, *sensor));
   WriteStandardFiles(out, study,
                      ObserveSummaryJson(study, *sensor, cameras, s, set.info.threads,
                                         std::chrono::duration<double>(Clock::now() - start).count()));

@@ -16,6 +16,7 @@
 
 #include "app/commands.h"
 #include "studies/plan_file.h"
+#include "workflows/planning.h"
 #include "studies/text_file.h"
 #include "workflows/evaluate.h"
 #include "workflows/train.h"
@@ -290,9 +291,12 @@ std::string Table3(Context& c, OutputDir& out) {
 // ---------------------------------------------------------------------------------------------
 // Table 4: the paper's camera sets through the image pipeline, the analytic model, and the
 // paper's own detector and reconstruction.
+// `ideal`: with the exact rig (rig: ideal) in place of the study's.
 ObserveSummary Observe(Context& c, const std::string& file, const std::string& cameras,
-                       SensorKind sensor, OutputDir& out, const std::string& folder) {
-  const Study& study = c.Load(file).study;
+                       SensorKind sensor, OutputDir& out, const std::string& folder,
+                       bool ideal = false) {
+  Study study = c.Load(file).study;
+  if (ideal) study.rig = RigOptions::Ideal();
   ObserveOptions options;
   options.sensor = sensor;
   options.threads = c.threads;
@@ -334,11 +338,14 @@ void ErrorPerFramePlot(OutputDir& out, const std::vector<ObserveSummary>& image)
 }
 
 std::string Table4(Context& c, OutputDir& out) {
-  Say(c, "table4: 8 camera sets x (image, analytic, paper's method), 50 throws each");
-  Table t({"Cameras", "Paper (mm)", "Ours: image pipeline (mm)", "lost frames",
-           "Ours: analytic model (mm)", "Ours: paper's detector + on-axis (mm)"},
+  Say(c, "table4: 8 camera sets x (image and analytic, the paper's rig and the ideal rig; the "
+         "paper's method), 50 throws each");
+  Table t({"Cameras", "Paper (mm)", "Ours, paper's rig: image pipeline (mm)", "lost frames",
+           "model (mm)", "Ours, ideal rig: image pipeline (mm)", "model (mm)",
+           "Ours: paper's detector + on-axis (mm)"},
           {"cameras", "paper_total_error_mm", "image_total_error_mm", "image_lost_frames",
-           "analytic_total_error_mm", "paper_method_total_error_mm", "paper_method_lost_frames"});
+           "budget_total_error_mm", "ideal_image_total_error_mm", "analytic_total_error_mm",
+           "paper_method_total_error_mm", "paper_method_lost_frames"});
   OutputDir observe(out.Path("observe"));  // the runs' folder, committed into the section's
   std::vector<ObserveSummary> image_runs;
   for (const auto& [cameras, paper] : kTable4) {
@@ -346,18 +353,24 @@ std::string Table4(Context& c, OutputDir& out) {
     std::replace(id.begin(), id.end(), ',', '-');
     const ObserveSummary im =
         Observe(c, "scene.yaml", cameras, SensorKind::kImage, observe, id + "-image");
+    const ObserveSummary ideal =
+        Observe(c, "scene.yaml", cameras, SensorKind::kImage, observe, id + "-ideal-rig", true);
     const ObserveSummary pm = Observe(c, "paper-method.yaml", cameras, SensorKind::kImage,
                                       observe, id + "-paper-method");
-    const ObserveSummary an =
-        Observe(c, "scene.yaml", cameras, SensorKind::kAnalytic, observe, id + "-analytic");
+    const ObserveSummary an = Observe(c, "scene.yaml", cameras, SensorKind::kAnalytic, observe,
+                                      id + "-analytic", true);
     const int lost = im.mean.lost_frames, pm_lost = pm.mean.lost_frames;
+    const double budget = im.predicted_total_error_mm.value_or(*an.predicted_total_error_mm);
     t.Row({SetName(cameras), Fixed(paper, 0), Fixed(im.mean.total_mm, 1), std::to_string(lost),
+           Fixed(budget, 1), Fixed(ideal.mean.total_mm, 1) +
+               (ideal.mean.lost_frames ? " (" + std::to_string(ideal.mean.lost_frames) + " lost)"
+                                       : ""),
            Fixed(*an.predicted_total_error_mm, 1),
            Fixed(pm.mean.total_mm, 1) +
                (pm_lost ? " (" + std::to_string(pm_lost) + " lost)" : "")},
           {SetName(cameras), Fixed(paper, 0), Fixed(im.mean.total_mm, 3), std::to_string(lost),
-           Fixed(*an.predicted_total_error_mm, 3), Fixed(pm.mean.total_mm, 3),
-           std::to_string(pm_lost)});
+           Fixed(budget, 3), Fixed(ideal.mean.total_mm, 3), Fixed(*an.predicted_total_error_mm, 3),
+           Fixed(pm.mean.total_mm, 3), std::to_string(pm_lost)});
     image_runs.push_back(im);
   }
   observe.Commit();
@@ -366,10 +379,16 @@ std::string Table4(Context& c, OutputDir& out) {
   ErrorPerFramePlot(out, image_runs);
   std::string md = "## Table 4: camera sets\n\n";
   md += "Mean total trajectory error (Eq. 3.2, the sum over the 17 frames) of 50 throws of "
-        "`studies/paper/scene.yaml` with the paper's camera positions (Table 3). Lost frames "
-        "(none of the set's cameras could reconstruct the ball) are not in the sum and are "
-        "counted over all 50 throws. The last column is `studies/paper/paper-method.yaml`: the "
-        "paper's Hough detector and on-axis size formula.\n\n";
+        "`studies/paper/scene.yaml` with the paper's camera positions (Table 3). The paper's "
+        "rig is the study's `rig:` section: the IDS UI-1220RE-M-GL's global shutter and "
+        "hardware trigger, a good board calibration (1 mm, 0.05 deg, 0.3 % focal, 1 px) and "
+        "the ITF's ball (radius +/-0.46 mm); each run's throws are split among 20 true rigs "
+        "drawn within it, rendered with the true rig and reconstructed with the believed one. "
+        "Its model column is the analytic model under that error budget. The ideal rig "
+        "(`rig: ideal`) is the exact rig of pixel noise alone, as before the budget. Lost "
+        "frames (none of the set's cameras could reconstruct the ball) are not in the sum and "
+        "are counted over all 50 throws. The last column is `studies/paper/paper-method.yaml`: "
+        "the paper's Hough detector and on-axis size formula, on the paper's rig.\n\n";
   md += t.Markdown() + "\n![error per frame](table4/error-per-frame.png)\n";
   return md;
 }
@@ -475,6 +494,34 @@ std::string PlanSection(Context& c, OutputDir& out) {
   const PlanResult plan = PlanCameras(study, options);
   RunFolder(out, "plan-3-cameras", [&](OutputDir& run) { WritePlan(run, study, plan); });
   out.WriteText("study.resolved.yaml", ResolvedStudyYaml(study));
+  // The same search for the ideal rig (pixel noise alone), and both plans scored by the
+  // objective under the paper's rig's budget.
+  Study ideal_study = study;
+  ideal_study.rig = RigOptions::Ideal();
+  const PlanResult ideal = PlanCameras(ideal_study, options);
+  RunFolder(out, "plan-3-cameras-ideal-rig",
+            [&](OutputDir& run) { WritePlan(run, ideal_study, ideal); });
+  const TrajectoryObjective under_budget = MakeTrajectoryObjective(study);
+  const auto budget_total = [&](const PlanResult& p) {
+    std::vector<Camera> set;
+    for (const CameraSpec& spec : p.cameras) set.push_back(MakeCamera(spec, study.sensor));
+    return under_budget.Evaluate(set).total_mm;
+  };
+  Table rigs({"Plan for", "analytic, its own rig (mm)", "under the paper's rig's budget (mm)",
+              "validated: measured / predicted (mm)", "lost frames"},
+             {"plan_for", "own_total_error_mm", "budget_total_error_mm", "measured_error_mm",
+              "predicted_error_mm", "lost_frames"});
+  for (const auto& [name, p] : {std::pair<std::string, const PlanResult*>{"the paper's rig", &plan},
+                               {"the ideal rig", &ideal}}) {
+    const PlanValidation& pv = *p->validation;
+    rigs.Row({name, Fixed(p->search.total_error_mm, 2), Fixed(budget_total(*p), 2),
+              Fixed(pv.measured_error_mm, 2) + " / " + Fixed(pv.predicted_error_mm, 2),
+              std::to_string(pv.measured_lost_frames)},
+             {name, Fixed(p->search.total_error_mm, 3), Fixed(budget_total(*p), 3),
+              Fixed(pv.measured_error_mm, 3), Fixed(pv.predicted_error_mm, 3),
+              std::to_string(pv.measured_lost_frames)});
+  }
+  out.WriteText("plan-rigs.csv", rigs.Csv());
 
   std::vector<SceneCamera> cams;
   for (const Camera& cam : study.MakeCameras()) cams.push_back({cam, false});
@@ -498,8 +545,13 @@ std::string PlanSection(Context& c, OutputDir& out) {
         std::to_string(v.throws) + " fresh throws: " + Fixed(v.measured_error_mm, 2) +
         " mm measured against " + Fixed(v.predicted_error_mm, 2) + " mm predicted, " +
         std::to_string(v.measured_lost_frames) +
-        " lost frames. The paper's best set, C1 + C3 + C4, is in Table 4.\n\n";
-  md += t.Markdown() + "\n![scene from above](plan/scene-top.png)\n\n"
+        " lost frames. The paper's best set, C1 + C3 + C4, is in Table 4. Its error budget: " +
+        BudgetText(plan.budget, false, 2) + ".\n\n";
+  md += t.Markdown() + "\n";
+  md += "The same search for the ideal rig (`rig: ideal`, pixel noise alone), and both plans "
+        "under the paper's rig's budget (validation: 20 fresh throws through the image "
+        "pipeline, each plan on its own rig, the paper's over 20 drawn true rigs):\n\n" +
+        rigs.Markdown() + "\n![scene from above](plan/scene-top.png)\n\n"
         "![scene from the side](plan/scene-side.png)\n";
   return md;
 }

@@ -8,6 +8,7 @@
 #include "imaging/binary_median.h"
 #include "imaging/blobs.h"
 #include "imaging/renderer.h"
+#include "imaging/rig.h"
 #include "imaging/sphere_model.h"
 #include "tests/imaging/cluttered_plant.h"
 
@@ -512,6 +513,69 @@ TEST(ConnectedBlobs, EqualsOpenCvsConnectedComponentsWithStats) {
   }
   EXPECT_TRUE(ConnectedBlobs(cv::Mat(4, 4, CV_8U, cv::Scalar(0))).empty());
   EXPECT_THROW(ConnectedBlobs(cv::Mat(4, 4, CV_32F)), Error);
+}
+
+// A rolling shutter's row v sees the ball where it was at that row's time: row for row the
+// frame equals global-shutter frames of the ball moved on by each row's time.
+TEST(Renderer, ARollingShuttersRowsEachSeeTheBallAtTheirOwnTime) {
+  const Scene s = MakeScene(false);
+  RenderOptions flat;
+  flat.ambient = 1.0;
+  Renderer renderer(s.camera, s.view, flat, 0.0, 1);
+  RowMotion rows;
+  rows.readout_s = 0.01;
+  rows.velocity_m_s = Vec3(6.0, 1.0, -3.0);
+  rows.acceleration_m_s2 = Vec3(0, 0, -9.81);
+  const Vec3 x(0.02, 1.2, 0.12);
+  Rng rng(57, 1);
+  const cv::Mat frame = renderer.Render({x}, kBallRadiusM, kYellow, rng, rows);
+  int rows_with_ball = 0;
+  for (int v = 0; v < frame.rows; ++v) {
+    const double tau = RowTimeS(s.camera.intrinsics, rows.readout_s, v);
+    const Vec3 at = x + rows.velocity_m_s * tau + 0.5 * tau * tau * rows.acceleration_m_s2;
+    Rng global_rng(57, 1);
+    const cv::Mat global = renderer.Render({at}, kBallRadiusM, kYellow, global_rng);
+    cv::Mat diff;
+    cv::absdiff(frame.row(v), global.row(v), diff);
+    double max_diff = 0;
+    cv::minMaxLoc(diff.reshape(1), nullptr, &max_diff);
+    ASSERT_LE(max_diff, 1.0) << "row " << v;
+    cv::Mat ball;
+    cv::absdiff(global.row(v), s.background.row(v), ball);
+    if (cv::countNonZero(ball.reshape(1)) > 0) ++rows_with_ball;
+  }
+  EXPECT_GT(rows_with_ball, 20);
+}
+
+// The detector finds a rolling shutter's ball where the ball's own row saw it: the centre that
+// is the fixed point v = centre(x + v tau(v)), which the reconstruction corrects for, to the
+// outline's first-order deformation (RollingShutterOutlineOffset). (A ball sheared sideways by
+// more than a few per cent is reported occluded, never guessed: the detector fits circles.)
+TEST(Detector, ARollingShuttersBallIsFoundWhereItsOwnRowSawIt) {
+  const Scene s = MakeScene(false);
+  Renderer renderer(s.camera, s.view, RenderOptions{}, 2.0, 7);
+  BallDetector detector(s.background, DetectorOptions{});
+  RowMotion rows;
+  rows.readout_s = 0.01;
+  rows.acceleration_m_s2 = Vec3(0, 0, -9.81);
+  Rng rng(59, 1);
+  for (const Vec3& velocity : {Vec3(0, 10, 0), Vec3(0, -10, 0), Vec3(0.5, 11, 1)}) {
+    rows.velocity_m_s = velocity;
+    for (int i = 0; i < 10; ++i) {
+      const Vec3 x(rng.Symmetric(0.2), 0.8 + rng.Symmetric(0.3), 0.1 + rng.Symmetric(0.15));
+      Vec3 at = x;
+      for (int step = 0; step < 6; ++step) {
+        const double tau = RowTimeS(s.camera.intrinsics, rows.readout_s,
+                                    PredictSphere(s.camera, at, kBallRadiusM)->center_px.y());
+        at = x + velocity * tau + 0.5 * tau * tau * rows.acceleration_m_s2;
+      }
+      const auto truth = PredictSphere(s.camera, at, kBallRadiusM);
+      const Detection d = detector.Detect(renderer.Render({x}, kBallRadiusM, kYellow, rng, rows));
+      ASSERT_EQ(d.status, DetectionStatus::kFound);
+      EXPECT_LT((d.center_px - truth->center_px).norm(), 0.3);
+      EXPECT_LT(std::abs(d.radius_px - truth->radius_px), 0.03 * truth->radius_px);
+    }
+  }
 }
 
 }  // namespace

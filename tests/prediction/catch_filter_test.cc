@@ -14,6 +14,7 @@
 #include "dynamics/cvode_integrator.h"
 #include "imaging/error_model.h"
 #include "imaging/reconstruction.h"
+#include "imaging/rig.h"
 
 namespace throwcam {
 namespace {
@@ -107,8 +108,11 @@ struct FilterRun {
 // camera's frame with that probability; `positions` feeds fused reconstructions instead.
 // With `spin`, every throw spins (+/-5 rad/s per axis) with a Magnus lift of C_L 0.02, as in
 // the realistic regime; `filter_prior` is what the filter is told (default: the truth's).
+// With `rig`, each throw is seen by a true rig drawn within its tolerances (its cameras, clocks,
+// jitter, rolling shutter and ball) and the filter works under its budget with the believed.
 FilterRun Simulate(int throws, double miss, bool positions, int checked_frame, bool spin = false,
-                   std::optional<FlightPrior> filter_prior = std::nullopt) {
+                   std::optional<FlightPrior> filter_prior = std::nullopt,
+                   const RigOptions* rig = nullptr) {
   FlightPrior prior = Prior();
   if (spin) {
     prior.object.lift_coefficient = 0.02;
@@ -117,6 +121,16 @@ FilterRun Simulate(int throws, double miss, bool positions, int checked_frame, b
   const FlightPrior told = filter_prior.value_or(prior);
   const std::vector<Camera> cameras = PaperCameras();
   const AnalyticSensor sensor(cameras, NoiseModel{});
+  RigBudget budget;
+  if (rig) {
+    for (const Camera& c : cameras) {
+      budget.cameras.push_back(ToleranceOf(*rig, c.name, prior.capture.fps));
+      budget.names.push_back(c.name);
+    }
+    budget.fallback = ToleranceOf(*rig, "", prior.capture.fps);
+    budget.radius_sigma_m = rig->object.radius_sigma_m;
+    budget.out_of_roundness_m = rig->object.out_of_roundness_m;
+  }
   CvodeIntegrator cvode;
   FilterRun run;
   Rng rng(77, 3);
@@ -134,10 +148,28 @@ FilterRun Simulate(int throws, double miss, bool positions, int checked_frame, b
     const Trajectory t = cvode.Fly(model, Vec3::Zero(), v0, prior.capture);
     if (!t.catch_event || t.position_m.size() <= static_cast<size_t>(checked_frame)) continue;
     CatchFilter filter(cameras, told);
+    std::optional<TrueRig> true_rig;
+    std::optional<AnalyticSensor> true_sensor;
+    if (rig) {
+      filter.SetBudget(budget);
+      true_rig = DrawTrueRig(cameras, {0, 1, 2}, budget, o.radius_m, 91, i);
+      true_sensor.emplace(true_rig->cameras, NoiseModel{});
+    }
     for (size_t k = 0; k < t.position_m.size(); ++k) {
       std::vector<Measurement> ms;
       for (int c = 0; c < 3; ++c) {
-        Measurement m = sensor.Measure(c, t.position_m[k], o.radius_m, rng);
+        Measurement m;
+        if (true_rig) {
+          const auto cu = static_cast<size_t>(c);
+          const double late = true_rig->clock_offset_s[cu] + true_rig->jitter_sigma_s[cu] * rng.Normal();
+          const double radius = true_rig->radius_m + true_rig->out_of_roundness_m * rng.Normal();
+          const Vec3& v = t.velocity_m_s[k];
+          const Vec3 a = model.Acceleration(v);
+          m = true_sensor->MeasureMoving(c, t.position_m[k] + v * late + 0.5 * late * late * a,
+                                         v + a * late, a, true_rig->readout_s[cu], radius, rng);
+        } else {
+          m = sensor.Measure(c, t.position_m[k], o.radius_m, rng);
+        }
         if (rng.Uniform(0, 1) < miss) m.visible = false;
         ms.push_back(m);
       }
@@ -215,6 +247,26 @@ TEST(CatchFilter, IsConsistentOnCameraMeasurementsWithDragThatVaries) {
     ASSERT_GT(r.catch_nees.size(), 280u);
     EXPECT_GE(WithinBounds(r.catch_nees, 0.0506, 7.378), 0.90) << "frame " << frame;
     EXPECT_GE(WithinBounds(r.state_nees, 1.690, 16.013), 0.90) << "frame " << frame;
+  }
+}
+
+// On drawn true rigs (a good calibration, the ITF's ball; triggered by hardware and by
+// software) the filter under the budget stays consistent: its sigma covers the rig's errors.
+TEST(CatchFilter, StaysConsistentOnDrawnTrueRigsUnderTheirBudget) {
+  RigOptions hardware;
+  RigOptions software;
+  software.time.trigger = Trigger::kSoftware;
+  for (const RigOptions* rig : {&hardware, &software}) {
+    for (int frame : {6, 12}) {
+      const FilterRun r = Simulate(200, 0.0, false, frame, false, std::nullopt, rig);
+      ASSERT_GT(r.catch_nees.size(), 180u);
+      std::printf("trigger %s frame %d: catch %.3f state %.3f late %.2f mm\n",
+                  rig == &hardware ? "hardware" : "software", frame,
+                  WithinBounds(r.catch_nees, 0.0506, 7.378),
+                  WithinBounds(r.state_nees, 1.690, 16.013), r.late_error_mm);
+      EXPECT_GE(WithinBounds(r.catch_nees, 0.0506, 7.378), 0.90) << "frame " << frame;
+      EXPECT_GE(WithinBounds(r.state_nees, 1.690, 16.013), 0.90) << "frame " << frame;
+    }
   }
 }
 
