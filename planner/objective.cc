@@ -158,7 +158,8 @@ std::vector<std::vector<FrameForecast>> TrajectoryObjective::BudgetForecast(
       }
       bool seen = seeing > 0 && lost < 0.5;
       if (seen) {
-        Eigen::SelfAdjointEigenSolver<Mat3> eig(information);
+        Eigen::SelfAdjointEigenSolver<Mat3> eig;
+        eig.computeDirect(information, Eigen::EigenvaluesOnly);
         seen = eig.eigenvalues()[0] > 1e-12 * eig.eigenvalues()[2];
       }
       if (k < spread_lost.size() && !seen) spread_lost[k] = 1;
