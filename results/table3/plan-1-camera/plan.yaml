@@ -1,7 +1,7 @@
 # Cameras chosen by throwcam plan; paste into a study.
 cameras:
   - name: P1
-    position_m: [0.0890625, -0.23998839839252445, 0.013629432426047498]
-    yaw_deg: -20.360478690906792
-    pitch_deg: -3.0477674523163545
+    position_m: [-0.016937255859375014, -0.20753120730390345, 0.004346972803890013]
+    yaw_deg: 4.665742923162789
+    pitch_deg: -1.195973359998226
     roll_deg: 0.0

@@ -140,6 +140,7 @@ imaging:
     off_axis_factor:
       []
     max_off_axis_deg: 90.0
+rig: ideal
 planner:
   box_min_m: [-1.5, -0.5, -0.5]
   box_max_m: [1.5, 3.5, 1.5]

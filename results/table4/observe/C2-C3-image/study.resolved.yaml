@@ -140,6 +140,28 @@ imaging:
     off_axis_factor:
       []
     max_off_axis_deg: 90.0
+rig:
+  extrinsics:
+    position_sigma_m: 0.001
+    angle_sigma_deg: 0.05
+  intrinsics:
+    focal_sigma: 0.003
+    principal_point_sigma_px: 1.0
+    distortion_sigma:
+      - 0.005
+      - 0.0
+      - 5e-04
+      - 5e-04
+      - 0.0
+  time:
+    trigger: hardware
+    readout_s: 0.0
+  object:
+    radius_sigma_m: 0.00046
+    out_of_roundness_m: 1e-04
+  cameras:
+    []
+  draws: 20
 planner:
   box_min_m: [-1.5, -0.5, -0.5]
   box_max_m: [1.5, 3.5, 1.5]
