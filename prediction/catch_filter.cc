@@ -300,15 +300,9 @@ bool CatchFilter::Update(double t_s, const std::vector<Measurement>& measurement
     Mat3 r;  // covariance of (u, v, r) in ideal pixels
   };
   std::vector<InView> seen;
-  for (const Measurement& m : measurements) {
-    if (!m.visible || m.touches_border || !(m.sigma_center_px > 0) || !(m.sigma_radius_px > 0)) {
-      continue;
-    }
-    THROWCAM_CHECK(m.camera >= 0 && m.camera < static_cast<int>(cameras_.size()),
-                   "measurement of camera", m.camera, "of", cameras_.size());
-    const Camera& c = cameras_[static_cast<size_t>(m.camera)];
-    const Measurement ideal = ToIdealPixels(c, m);
-    seen.push_back({&c, ideal, MeasurementWeight(c, ideal).inverse()});
+  for (const Seen& v : Visible(measurements)) {
+    const Camera& c = cameras_[static_cast<size_t>(v.camera)];
+    seen.push_back({&c, v.ideal, MeasurementWeight(c, v.ideal).inverse()});
   }
   if (seen.empty()) return false;
   if (!initialised_) {
