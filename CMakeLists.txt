@@ -28,6 +28,10 @@ if(CCACHE_PROGRAM)
 endif()
 
 include(cmake/throwcam.cmake)
+# throwcam's private files (studies/private_files.h): the image-codecs module and the
+# prediction commands' executable, found at run time in lib/throwcam/ of the build tree, as
+# they are in that of the install.
+set(THROWCAM_PRIVATE_BUILD_DIR "${PROJECT_BINARY_DIR}/lib/throwcam")
 
 if(THROWCAM_PYTHON)
   # The module is a shared library over the static ones. Debian's interpreter, which has
@@ -85,4 +89,7 @@ set(THROWCAM_LINKS "core: $<TARGET_PROPERTY:throwcam_core,INTERFACE_LINK_LIBRARI
 foreach(lib IN LISTS THROWCAM_LAYER_TARGETS)
   string(APPEND THROWCAM_LINKS "${lib}: $<TARGET_PROPERTY:throwcam_${lib},LINK_LIBRARIES>\n")
 endforeach()
+# The throwcam executable and its commands' library link no LibTorch (app/prediction_commands.h).
+string(APPEND THROWCAM_LINKS "app: $<TARGET_PROPERTY:throwcam_app,LINK_LIBRARIES>\n")
+string(APPEND THROWCAM_LINKS "throwcam: $<TARGET_PROPERTY:throwcam,LINK_LIBRARIES>\n")
 file(GENERATE OUTPUT "${PROJECT_BINARY_DIR}/library_links.txt" CONTENT "${THROWCAM_LINKS}")

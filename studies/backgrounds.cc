@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
+#include "studies/image_codecs.h"
 #include "studies/image_header.h"
 #include "studies/study_error.h"
 
@@ -22,13 +23,12 @@ cv::Mat ReadImage(const std::string& path, int width_px, int height_px) {
                                 " px, the camera's sensor is " + std::to_string(width_px) + "x" +
                                 std::to_string(height_px) + " (not decoded)");
   }
-  cv::Mat image;
-  try {
-    image = cv::imread(path, cv::IMREAD_COLOR);
-  } catch (const cv::Exception& e) {
-    throw InputError(where, "cannot read the image (" + e.err + ")");
+  std::string decoder;
+  const cv::Mat image = DecodeImageFile(path, cv::IMREAD_COLOR, &decoder);
+  if (image.empty()) {
+    throw InputError(where, decoder.empty() ? "cannot read the image (not a PNG/JPEG/... file?)"
+                                            : "cannot read the image (" + decoder + ")");
   }
-  if (image.empty()) throw InputError(where, "cannot read the image (not a PNG/JPEG/... file?)");
   if (image.cols != width_px || image.rows != height_px) {
     throw InputError(where, "image is " + std::to_string(image.cols) + "x" +
                                 std::to_string(image.rows) + " px, the camera's sensor is " +

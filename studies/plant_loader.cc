@@ -2,6 +2,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "studies/image_codecs.h"
 #include "studies/image_header.h"
 #include "world/build.h"
 #include "world/generated_plant.h"
@@ -32,12 +33,7 @@ void LoadTexture(const Study& study, std::optional<TextureSpec>& texture, const 
                          std::to_string(kMaxTexturePx) + " x " + std::to_string(kMaxTexturePx) +
                          " (not decoded)");
   }
-  cv::Mat image;
-  try {
-    image = cv::imread(path, cv::IMREAD_COLOR);
-  } catch (const cv::Exception& e) {
-    image.release();
-  }
+  const cv::Mat image = DecodeImageFile(path, cv::IMREAD_COLOR);
   if (image.empty()) {
     throw InputError(study.Where(at + ".file"), "cannot read the texture image " + path);
   }

@@ -99,8 +99,9 @@ std::map<std::string, std::string> LinkLists() {
 
 TEST(Architecture, LibraryTargetsLinkNoCliJsonOrApp) {
   const std::map<std::string, std::string> links = LinkLists();
-  ASSERT_EQ(links.size(), 10u) << "library_links.txt lists every library target";
+  ASSERT_EQ(links.size(), 12u) << "library_links.txt lists every library target and the app's";
   for (const auto& [target, list] : links) {
+    if (target == "app" || target == "throwcam") continue;  // the command line is theirs
     EXPECT_EQ(list.find("CLI11"), std::string::npos) << target << ":" << list;
     EXPECT_EQ(list.find("nlohmann"), std::string::npos) << target << ":" << list;
     EXPECT_EQ(list.find("pybind11"), std::string::npos) << target << ":" << list;
@@ -114,6 +115,9 @@ TEST(Architecture, LibraryTargetsLinkNoCliJsonOrApp) {
       {"prediction", {"planner", "studies", "workflows", "torch"}},
       {"studies", {"workflows", "prediction_bilstm", "torch"}},
       {"workflows", {"prediction_bilstm", "workflows_prediction", "torch"}},
+      // Every command but the prediction commands starts without LibTorch.
+      {"app", {"prediction_bilstm", "workflows_prediction", "torch"}},
+      {"throwcam", {"prediction_bilstm", "workflows_prediction", "torch"}},
   };
   for (const auto& [target, names] : forbidden) {
     for (const std::string& name : names) {
@@ -122,6 +126,13 @@ TEST(Architecture, LibraryTargetsLinkNoCliJsonOrApp) {
     }
   }
   EXPECT_EQ(links.at("prediction").find("torch"), std::string::npos);
+  EXPECT_EQ(links.at("app").find("torch"), std::string::npos);
+  EXPECT_EQ(links.at("throwcam").find("torch"), std::string::npos);
+  // OpenCV's image codecs, and their 120 libraries, only in their module
+  // (studies/image_codecs.h).
+  for (const auto& [target, list] : links) {
+    EXPECT_EQ(list.find("imgcodecs"), std::string::npos) << target << ":" << list;
+  }
 }
 
 }  // namespace

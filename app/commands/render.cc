@@ -2,10 +2,10 @@
 // the true outline of the ball in each frame, in the layout `track` reads.
 #include <iostream>
 #include <map>
-#include <opencv2/imgcodecs.hpp>
 
 #include "app/commands.h"
 #include "studies/csv_writer.h"
+#include "studies/image_codecs.h"
 #include "workflows/render.h"
 
 namespace throwcam {
@@ -20,7 +20,7 @@ struct RenderArgs {
 
 void WritePng(OutputDir& out, const std::string& name, const cv::Mat& image) {
   const std::filesystem::path path = out.Path(name);
-  if (!cv::imwrite(path.string(), image)) throw Error("cannot write " + path.string());
+  if (!EncodeImageFile(path.string(), image)) throw Error("cannot write " + path.string());
 }
 
 int Run(const RenderArgs& a) {

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "app/prediction_commands.h"
 #include "studies/plan_file.h"
 #include "workflows/planning.h"
 #include "studies/text_file.h"
@@ -901,9 +902,7 @@ int RunReport(const ReportArgs& a) {
 }  // namespace
 
 Command ReportCommand() {
-  return {"report",
-          "regenerate results/ from the paper's study files: tables beside the paper's, CSV, "
-          "figures",
+  return {"report", std::string(PredictionHelp("report")),
           [](CLI::App& cmd) -> RunFn {
             auto a = std::make_shared<ReportArgs>();
             cmd.add_option("--studies", a->studies, "folder of the paper's study files")

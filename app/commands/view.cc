@@ -4,10 +4,10 @@
 // The page's script and three.js are built into the executable (app/view/, view_assets.cc).
 #include <fstream>
 #include <iostream>
-#include <opencv2/imgcodecs.hpp>
 
 #include "app/commands.h"
 #include "app/view/view_assets.h"
+#include "studies/image_codecs.h"
 #include "studies/plan_file.h"
 #include "studies/text_file.h"
 
@@ -214,7 +214,7 @@ ViewSummary WriteView(OutputDir& out, const Study& study, const SceneView& view,
     if (!c.image.empty()) {
       image = "images/" + c.name + ".png";
       const std::filesystem::path path = out.Path(image);
-      if (!cv::imwrite(path.string(), c.image)) throw Error("cannot write " + path.string());
+      if (!EncodeImageFile(path.string(), c.image)) throw Error("cannot write " + path.string());
       summary.bytes += static_cast<long>(std::filesystem::file_size(path));
     }
     cameras.push_back(CameraJson(c, image));

@@ -38,11 +38,12 @@ inline std::string ReadSourceFile(const std::string& relative) {
   return ReadFile(std::string(THROWCAM_SOURCE_DIR) + "/" + relative);
 }
 
-inline RunResult RunThrowcam(const std::string& arguments) {
+// Runs throwcam with `environment` (NAME=value ..., for the shell) set for it alone.
+inline RunResult RunThrowcamWith(const std::string& environment, const std::string& arguments) {
   const fs::path dir = fs::temp_directory_path() / ("throwcam_cli_" + std::to_string(getpid()));
   fs::create_directories(dir);
-  const std::string command = std::string(THROWCAM_EXE) + " " + arguments + " >" +
-                              (dir / "out").string() + " 2>" + (dir / "err").string();
+  const std::string command = environment + " " + std::string(THROWCAM_EXE) + " " + arguments +
+                              " >" + (dir / "out").string() + " 2>" + (dir / "err").string();
   const int status = std::system(command.c_str());
   RunResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -50,6 +51,7 @@ inline RunResult RunThrowcam(const std::string& arguments) {
   r.err = ReadFile(dir / "err");
   return r;
 }
+inline RunResult RunThrowcam(const std::string& arguments) { return RunThrowcamWith("", arguments); }
 
 // RunThrowcam in a child process of its own, so that the peak resident memory of what it ran
 // (getrusage of its children, in KiB) is this run's alone.

@@ -93,6 +93,66 @@ TEST_F(Cli, MissingStudyAndBadArgumentsExitTwo) {
   EXPECT_NE(help.out.find("simulate"), std::string::npos);
 }
 
+// A first word that names no command is named, with its nearest command, and exits 2 (CLI11
+// alone says "A subcommand is required", and gives `typo --help` the general help and 0).
+TEST_F(Cli, AnUnknownCommandIsNamedWithItsNearest) {
+  RunResult r = RunThrowcam("calibrat-noise " + PaperScene());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err,
+            "throwcam: no command 'calibrat-noise'; did you mean 'calibrate-noise'?\n"
+            "(run 'throwcam --help' for the commands)\n");
+  r = RunThrowcam("calibrate-rig --help");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no command 'calibrate-rig'; did you mean 'calibrate-noise'?"),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(r.out.empty()) << "no help for a command that does not exist";
+  r = RunThrowcam("xyzzy");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err.find("did you mean"), std::string::npos) << "nothing is near: " << r.err;
+  r = RunThrowcam("--version");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.out.rfind("throwcam ", 0), 0u) << r.out;
+}
+
+// The shared libraries a run loads, as the dynamic loader reports them (LD_DEBUG=files).
+std::string LoadedLibraries(const std::string& arguments) {
+  return RunThrowcamWith("LD_DEBUG=files", arguments).err;
+}
+
+// Every command but the prediction commands runs without LibTorch, and only those that read or
+// write an image load the image codecs (app/prediction_commands.h, studies/image_codecs.h); the
+// prediction commands run in throwcam-predict, through the same command line.
+TEST_F(Cli, OnlyThePredictionCommandsLoadLibTorchAndOnlyImagesTheCodecs) {
+  for (const std::string& args : {std::string("--version"), std::string("--help"),
+                                 "simulate " + PaperScene() + " --quiet --out " +
+                                     (work_ / "sim").string()}) {
+    const std::string loaded = LoadedLibraries(args);
+    EXPECT_NE(loaded.find("libopencv_core"), std::string::npos) << "LD_DEBUG works: " << args;
+    EXPECT_EQ(loaded.find("libtorch"), std::string::npos) << args;
+    EXPECT_EQ(loaded.find("libc10"), std::string::npos) << args;
+    EXPECT_EQ(loaded.find("imgcodecs"), std::string::npos) << args;
+  }
+  const std::string study = SmallScene(work_, 1);
+  const std::string rendered =
+      LoadedLibraries("render " + study + " --camera C1 --quiet --out " + (work_ / "r").string());
+  EXPECT_NE(rendered.find("libthrowcam_image_codecs.so"), std::string::npos);
+  EXPECT_NE(rendered.find("libopencv_imgcodecs"), std::string::npos);
+  EXPECT_EQ(rendered.find("libtorch"), std::string::npos);
+  EXPECT_TRUE(fs::exists(work_ / "r" / "C1" / "0.png"));
+
+  const RunResult help = RunThrowcam("predict --help");
+  EXPECT_EQ(help.exit_code, 0) << help.err;
+  EXPECT_NE(help.out.find("--observed"), std::string::npos) << help.out;
+  EXPECT_NE(help.out.find("Usage: throwcam predict"), std::string::npos) << help.out;
+  const std::string predicting = LoadedLibraries("predict --help");
+  EXPECT_NE(predicting.find("libtorch_cpu"), std::string::npos);
+  // Its errors are the command line's, as every command's.
+  const RunResult bad = RunThrowcam("evaluate " + (work_ / "none.yaml").string());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("none.yaml"), std::string::npos) << bad.err;
+}
+
 TEST_F(Cli, ObserveIsTheSameOnOneAndTwoThreads) {
   const std::string study = SmallScene(work_, 3);
   for (const char* pipeline : {"analytic", "image"}) {
