@@ -11,8 +11,22 @@
 
 namespace throwcam {
 
-std::vector<std::filesystem::path> PrivateFolders(const void* code) {
+std::vector<std::filesystem::path> PrivateFoldersOf(const std::filesystem::path& object) {
   std::vector<std::filesystem::path> folders;
+  if (!object.empty()) {
+    const std::filesystem::path own = object.parent_path();
+    if (own.filename() == "throwcam" && own.parent_path().filename() == "lib") {
+      folders.push_back(own);
+    } else {
+      folders.push_back(own.parent_path() / "lib" / "throwcam");
+    }
+  }
+  const std::filesystem::path installed = THROWCAM_INSTALL_PRIVATE_DIR;
+  if (folders.empty() || folders.front() != installed) folders.push_back(installed);
+  return folders;
+}
+
+std::vector<std::filesystem::path> PrivateFolders(const void* code) {
   // The object that holds `code`: a shared object by its own name, the executable (whose link
   // map has no name; dladdr would give argv[0]) as the kernel knows it.
   Dl_info info{};
@@ -24,10 +38,7 @@ std::vector<std::filesystem::path> PrivateFolders(const void* code) {
   }
   std::error_code error;
   const std::filesystem::path object = std::filesystem::canonical(object_name, error);
-  if (!error) folders.push_back(object.parent_path().parent_path() / "lib" / "throwcam");
-  const std::filesystem::path installed = THROWCAM_INSTALL_PRIVATE_DIR;
-  if (folders.empty() || folders.front() != installed) folders.push_back(installed);
-  return folders;
+  return PrivateFoldersOf(error ? std::filesystem::path() : object);
 }
 
 std::filesystem::path FindPrivateFile(const std::string& name, const void* code) {

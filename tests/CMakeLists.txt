@@ -10,6 +10,7 @@ throwcam_add_test(imaging_test
 throwcam_add_test(studies_test
   SOURCES studies/study_loader_test.cc studies/calibration_file_test.cc studies/image_header_test.cc
           studies/csv_table_test.cc studies/plan_file_test.cc studies/observed_track_file_test.cc
+          studies/private_files_test.cc
   DEPS throwcam::studies opencv_core opencv_imgcodecs opencv_calib3d)
 throwcam_add_test(app_test
   SOURCES app/cli_test.cc app/prediction_cli_test.cc app/commands_test.cc app/view_cli_test.cc
