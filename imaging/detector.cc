@@ -807,16 +807,18 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
       int level_samples = 0;
       const double level_from = std::max(0.35 * rs, 0.75 * rs - 1.0);
       // The samples along the ray from level_from, kept for the search outward (which starts
-      // there too); NaN where the ray leaves the window.
+      // there too); a NaN where the ray leaves the window, and none after it: the window is
+      // convex, so the ray does not come back, and the search stops at the NaN (a radius far
+      // beyond the window would otherwise cost rs / step samples per ray).
       samples.clear();
       for (double rho = level_from; rho <= std::max(0.35 * rs, rs - 1.5); rho += step) {
         double v = 0;
-        if (Sample(coverage, origin.x() + rho * dir.x(), origin.y() + rho * dir.y(), ensure, &v)) {
-          level += v;
-          ++level_samples;
-        } else {
-          v = std::numeric_limits<double>::quiet_NaN();
+        if (!Sample(coverage, origin.x() + rho * dir.x(), origin.y() + rho * dir.y(), ensure, &v)) {
+          samples.push_back(std::numeric_limits<double>::quiet_NaN());
+          break;
         }
+        level += v;
+        ++level_samples;
         samples.push_back(v);
       }
       if (level_samples == 0) continue;

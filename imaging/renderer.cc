@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <list>
+#include <mutex>
 #include <opencv2/imgproc.hpp>
+#include <tuple>
 
 #include "core/check.h"
 #include "imaging/pixel_coverage.h"
@@ -16,6 +19,62 @@ constexpr int kBankCount = 4;
 constexpr int kBankPad = 64;
 // Sub-rows per pixel of the coverage quadrature (midpoint rule on the outline's exact chords).
 constexpr int kCoverageRows = 32;
+
+std::vector<cv::Mat> MakeNoiseBanks(std::uint64_t seed, double sigma_dn, int width, int height) {
+  std::vector<cv::Mat> banks;
+  for (int b = 0; b < kBankCount; ++b) {
+    Rng rng(seed, static_cast<std::uint64_t>(b));
+    cv::Mat bank(height + kBankPad, width + kBankPad, CV_16SC3);
+    for (int y = 0; y < bank.rows; ++y) {
+      auto* row = bank.ptr<short>(y);
+      for (int x = 0; x < bank.cols * 3; ++x) {
+        row[x] = static_cast<short>(std::lround(sigma_dn * rng.Normal()));
+      }
+    }
+    banks.push_back(std::move(bank));
+  }
+  return banks;
+}
+
+// The banks of (seed, sigma, size), made once and kept: the most recently used sets stay while
+// they fit in kKeptBankBytes (the newest always), so the renderers of one camera's true rigs,
+// made one after the other, share one set (at 1920 x 1200 a set takes 1 s to draw, 60 MB).
+constexpr size_t kKeptBankBytes = size_t{256} << 20;
+
+std::shared_ptr<const std::vector<cv::Mat>> NoiseBanks(std::uint64_t seed, double sigma_dn,
+                                                       const Intrinsics& in) {
+  using Key = std::tuple<std::uint64_t, double, int, int>;
+  using Banks = std::shared_ptr<const std::vector<cv::Mat>>;
+  static std::mutex mutex;
+  static std::list<std::pair<Key, Banks>> kept;  // the most recently used first
+  const Key key{seed, sigma_dn, in.width_px, in.height_px};
+  const auto find = [&]() -> Banks {
+    for (auto it = kept.begin(); it != kept.end(); ++it) {
+      if (it->first != key) continue;
+      kept.splice(kept.begin(), kept, it);
+      return kept.front().second;
+    }
+    return nullptr;
+  };
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (Banks banks = find()) return banks;
+  }
+  // Drawn outside the lock (two threads may draw the same set at once: the same numbers).
+  Banks made = std::make_shared<const std::vector<cv::Mat>>(
+      MakeNoiseBanks(seed, sigma_dn, in.width_px, in.height_px));
+  std::lock_guard<std::mutex> lock(mutex);
+  if (Banks banks = find()) return banks;
+  kept.emplace_front(key, made);
+  size_t bytes = 0;
+  for (auto it = kept.begin(); it != kept.end();) {
+    size_t set_bytes = 0;
+    for (const cv::Mat& bank : *it->second) set_bytes += bank.total() * bank.elemSize();
+    bytes += set_bytes;
+    it = (it != kept.begin() && bytes > kKeptBankBytes) ? kept.erase(it) : std::next(it);
+  }
+  return made;
+}
 
 // The rays (x, y, 1) that meet the sphere of radius r centred at c (camera frame, c_z > r)
 // form the cone Q(d) = (d . c)^2 - |d|^2 (|c|^2 - r^2) >= 0: the outline is the conic Q = 0.
@@ -57,19 +116,7 @@ Renderer::Renderer(const Camera& camera, PlantView view, RenderOptions options,
       }
     }
   }
-  if (noise_sigma_dn_ > 0) {
-    for (int b = 0; b < kBankCount; ++b) {
-      Rng rng(noise_seed, static_cast<std::uint64_t>(b));
-      cv::Mat bank(in.height_px + kBankPad, in.width_px + kBankPad, CV_16SC3);
-      for (int y = 0; y < bank.rows; ++y) {
-        auto* row = bank.ptr<short>(y);
-        for (int x = 0; x < bank.cols * 3; ++x) {
-          row[x] = static_cast<short>(std::lround(noise_sigma_dn_ * rng.Normal()));
-        }
-      }
-      noise_bank_.push_back(std::move(bank));
-    }
-  }
+  if (noise_sigma_dn_ > 0) noise_bank_ = NoiseBanks(noise_seed, noise_sigma_dn_, in);
 }
 
 Vec2 Renderer::Ray(double u, double v) const {
@@ -318,12 +365,12 @@ double Renderer::VisibleShare(int u, int v, const Vec3& c, double r) const {
 }
 
 void Renderer::AddNoise(cv::Mat& frame, Rng& rng) const {
-  if (noise_bank_.empty()) {
+  if (!noise_bank_) {
     view_.image.copyTo(frame);
     return;
   }
   const Intrinsics& in = camera_.intrinsics;
-  const cv::Mat& bank = noise_bank_[rng.Bits() % noise_bank_.size()];
+  const cv::Mat& bank = (*noise_bank_)[rng.Bits() % noise_bank_->size()];
   const int ox = static_cast<int>(rng.Bits() % kBankPad);
   const int oy = static_cast<int>(rng.Bits() % kBankPad);
   cv::Mat sum;

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -90,7 +91,9 @@ class Renderer {
   // Banks of integer Gaussian noise larger than the frame; each frame adds a randomly chosen,
   // randomly shifted window of one (exactly round(bg + n) for the integer background), and
   // fresh Gaussian noise to the float value wherever the ball covers a pixel.
-  std::vector<cv::Mat> noise_bank_;
+  // A bank is a function of the noise's seed, sigma and the frame's size alone, so renderers of
+  // the same camera (one per true rig drawn) share it: made once while one of them lives.
+  std::shared_ptr<const std::vector<cv::Mat>> noise_bank_;
 };
 
 }  // namespace throwcam

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/check.h"
 
@@ -118,11 +119,15 @@ Vec2 Intrinsics::Undistort(const Vec2& xy_distorted) const {
     const double theta_d = xy_distorted.norm();
     if (theta_d < 1e-12) return xy_distorted;
     constexpr double kLast = 1.5707963267948966 - 1e-9;  // just short of 90 degrees
+    // Newton converges in a handful of steps; once rounding keeps the residual from shrinking
+    // (it need not fall below 1e-15 near 90 degrees), more steps only cost time.
     double theta = std::min(theta_d, kLast);
+    double last = std::numeric_limits<double>::infinity();
     for (int iter = 0; iter < 50; ++iter) {
       double slope = 0.0;
       const double residual = ThetaD(distortion, theta, &slope) - theta_d;
-      if (std::abs(residual) < 1e-15) break;
+      if (std::abs(residual) < 1e-15 || !(std::abs(residual) < last)) break;
+      last = std::abs(residual);
       if (!(slope > 0.0)) break;  // past the lens's monotone range
       theta = std::clamp(theta - residual / slope, 0.0, kLast);
     }
@@ -131,9 +136,11 @@ Vec2 Intrinsics::Undistort(const Vec2& xy_distorted) const {
   // Newton's method on Distort(xy) = xy_distorted: converges to machine precision within the
   // lens's valid field, unlike the plain fixed-point iteration.
   Vec2 xy = xy_distorted;
+  double last = std::numeric_limits<double>::infinity();
   for (int iter = 0; iter < 30; ++iter) {
     const Vec2 residual = Distort(xy) - xy_distorted;
-    if (residual.norm() < 1e-15) break;
+    if (residual.norm() < 1e-15 || !(residual.norm() < last)) break;
+    last = residual.norm();
     xy -= DistortJacobian(xy).lu().solve(residual);
   }
   return xy;

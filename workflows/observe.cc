@@ -317,15 +317,29 @@ ObserveSummary ObserveThrows(const Study& study, std::vector<ObservedCamera> obs
   };
   // Each true rig's sensors are made when its first throw is taken and dropped after its
   // last: throws of one rig are consecutive, so only the rigs of the throws in flight live.
+  // A rig's sensors are made by the first worker to need them, outside the table's lock: the
+  // other workers go on with the rigs they have (a pipeline of large frames takes seconds to set
+  // up), and wait only for the rig that is being made.
+  struct LiveRig {
+    std::once_flag made;
+    std::shared_ptr<const RigSensors> sensors;
+  };
   std::mutex rigs_mutex;
-  std::map<int, std::shared_ptr<const RigSensors>> live;
+  std::map<int, std::shared_ptr<LiveRig>> live;
   std::map<int, int> remaining;
   for (int i = 0; i < throws; ++i) ++remaining[rig_of(options.first_throw + i)];
   const auto acquire = [&](int draw) {
-    std::lock_guard<std::mutex> lock(rigs_mutex);
-    std::shared_ptr<const RigSensors>& rs = live[draw];
-    if (!rs) rs = std::make_shared<const RigSensors>(sensors_of(draw));
-    return rs;
+    std::shared_ptr<LiveRig> entry;
+    {
+      std::lock_guard<std::mutex> lock(rigs_mutex);
+      std::shared_ptr<LiveRig>& slot = live[draw];
+      if (!slot) slot = std::make_shared<LiveRig>();
+      entry = slot;
+    }
+    std::call_once(entry->made, [&] {
+      entry->sensors = std::make_shared<const RigSensors>(sensors_of(draw));
+    });
+    return entry->sensors;
   };
   const auto release = [&](int draw) {
     std::lock_guard<std::mutex> lock(rigs_mutex);
