@@ -34,7 +34,7 @@ configure_file(version.cc.in ${CMAKE_CURRENT_BINARY_DIR}/version.cc @ONLY)
 # The commands and what they share, but the prediction commands: every command of the throwcam
 # executable, which links no LibTorch (app/prediction_commands.h).
 throwcam_unity_sources(throwcam_app sources
-  command.cc command_line.cc output_dir.cc
+  command.cc command_line.cc output_dir.cc spawn.cc
   commands/simulate.cc commands/observe.cc commands/render.cc commands/track.cc
   commands/calibrate_noise.cc commands/check_model.cc commands/grid.cc commands/plan.cc
   commands/subsets.cc commands/dataset.cc commands/params.cc commands/merge.cc

@@ -14,7 +14,8 @@ throwcam_add_test(studies_test
   DEPS throwcam::studies opencv_core opencv_imgcodecs opencv_calib3d)
 throwcam_add_test(app_test
   SOURCES app/cli_test.cc app/prediction_cli_test.cc app/commands_test.cc app/view_cli_test.cc
-  DEPS throwcam::core z
+          app/spawn_test.cc
+  DEPS throwcam::core throwcam_app z
   COST 10)
 throwcam_add_test(planner_test
   SOURCES planner/grid_search_test.cc planner/pose_search_test.cc planner/objective_test.cc

@@ -87,6 +87,30 @@ TEST(Architecture, LibrariesIncludeOnlyTheLayersBelowThemAndNoCliOrJson) {
   EXPECT_GT(checked, 200);
 }
 
+// No shell anywhere: another program runs with an argument vector (app/spawn.h), so that no
+// path (`--out "runs/it's a $test"`) can be read as shell syntax.
+TEST(Architecture, NothingRunsAShell) {
+  int files = 0;
+  for (const std::string folder : {"core", "dynamics", "world", "imaging", "planner",
+                                   "prediction", "studies", "workflows", "app", "python"}) {
+    for (const auto& entry : fs::recursive_directory_iterator(fs::path(THROWCAM_SOURCE_DIR) / folder)) {
+      const std::string ext = entry.path().extension().string();
+      if (ext != ".h" && ext != ".cc" && ext != ".py") continue;
+      ++files;
+      std::ifstream in(entry.path());
+      int number = 0;
+      for (std::string line; std::getline(in, line);) {
+        ++number;
+        const std::string where = entry.path().string() + ":" + std::to_string(number);
+        for (const char* call : {"system(", "popen(", "os.system", "shell=True"}) {
+          EXPECT_EQ(line.find(call), std::string::npos) << where << ": " << line;
+        }
+      }
+    }
+  }
+  EXPECT_GT(files, 200);
+}
+
 std::map<std::string, std::string> LinkLists() {
   std::ifstream in(THROWCAM_LINKS_FILE);
   std::map<std::string, std::string> out;

@@ -7,7 +7,6 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -16,6 +15,7 @@
 
 #include "app/commands.h"
 #include "app/prediction_commands.h"
+#include "app/spawn.h"
 #include "studies/plan_file.h"
 #include "workflows/planning.h"
 #include "studies/text_file.h"
@@ -117,11 +117,13 @@ void Plot(OutputDir& out, const std::string& name, const std::string& script) {
       "set output '" + name + ".png'\nset encoding utf8\nset key box opaque\nset grid\n";
   out.WriteText(name + ".gp", preamble + script);
   out.Path(name + ".png");
-  const std::string command =
-      "cd '" + out.temp_path().string() + "' && gnuplot '" + name + ".gp'";
-  if (std::system(command.c_str()) != 0) {
-    throw Error("gnuplot failed on " + (out.temp_path() / (name + ".gp")).string() +
+  const ProgramRun gnuplot = RunProgram({"gnuplot", name + ".gp"}, out.temp_path(), false);
+  if (!gnuplot.started) {
+    throw Error("cannot run gnuplot for " + (out.temp_path() / (name + ".gp")).string() +
                 " (is gnuplot installed? scripts/setup.sh installs gnuplot-nox)");
+  }
+  if (gnuplot.exit_code != 0) {
+    throw Error("gnuplot failed on " + (out.temp_path() / (name + ".gp")).string());
   }
 }
 
@@ -819,12 +821,11 @@ std::string Prediction(Context& c, OutputDir& out) {
   return md;
 }
 
+// The last commit of the source tree that changed anything but results/ (git, without a shell).
 std::string SourceCommit() {
-  FILE* p = popen("git log -1 --format=%H -- . ':(exclude)results' 2>/dev/null", "r");
-  if (!p) return "unknown";
-  char buffer[128] = {};
-  std::string s = std::fgets(buffer, sizeof(buffer), p) ? buffer : "";
-  pclose(p);
+  const ProgramRun git =
+      RunProgram({"git", "log", "-1", "--format=%H", "--", ".", ":(exclude)results"}, {}, true);
+  std::string s = git.exit_code == 0 ? git.out : "";
   while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
   return s.empty() ? "unknown" : s;
 }
