@@ -15,6 +15,7 @@ option(THROWCAM_TSAN "Build with ThreadSanitizer" OFF)
 option(THROWCAM_BENCH "Build the Google Benchmark programs" ON)
 option(THROWCAM_FUZZ "Build the libFuzzer targets (clang; ASan + UBSan)" OFF)
 option(THROWCAM_PYTHON "Build the Python module (pybind11) and its pytest suite" ON)
+option(THROWCAM_TESTS "Build the test programs (off for the Debian package)" ON)
 # A unity build compiles each target's sources in batches of 8 as one translation unit: the
 # headers (CLI11, JSON, Eigen, OpenCV, GoogleTest) are parsed, and their inline code compiled,
 # once per batch instead of once per file. It halves a full build (the sanitizer and CI
@@ -57,8 +58,10 @@ find_package(assimp 5 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Torch REQUIRED)  # LibTorch: only the prediction_bilstm target uses it
 
-enable_testing()
-find_package(GTest REQUIRED)
+if(THROWCAM_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+endif()
 
 add_subdirectory(core)
 add_subdirectory(dynamics)
@@ -72,7 +75,9 @@ add_subdirectory(app)
 if(THROWCAM_PYTHON)
   add_subdirectory(python)
 endif()
-add_subdirectory(tests)
+if(THROWCAM_TESTS)
+  add_subdirectory(tests)
+endif()
 if(THROWCAM_FUZZ)
   add_subdirectory(fuzz)
 endif()
@@ -93,3 +98,6 @@ endforeach()
 string(APPEND THROWCAM_LINKS "app: $<TARGET_PROPERTY:throwcam_app,LINK_LIBRARIES>\n")
 string(APPEND THROWCAM_LINKS "throwcam: $<TARGET_PROPERTY:throwcam,LINK_LIBRARIES>\n")
 file(GENERATE OUTPUT "${PROJECT_BINARY_DIR}/library_links.txt" CONTENT "${THROWCAM_LINKS}")
+
+# cmake --install, find_package(throwcam), the Debian package (cmake/install.cmake).
+include(cmake/install.cmake)

@@ -47,7 +47,8 @@ target_link_libraries(throwcam_app PUBLIC throwcam::workflows CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 
 # throwcam-predict: the prediction commands, over LibTorch, in lib/throwcam/ beside the
-# image-codecs module; built whenever throwcam is, since throwcam runs it.
+# image-codecs module. `all` builds it; `ninja throwcam` alone does not (the quick start plans
+# and never predicts), and a test program that runs the prediction commands depends on it.
 throwcam_unity_sources(throwcam_predict sources
   predict_main.cc commands/prediction.cc commands/report.cc)
 add_executable(throwcam_predict ${sources})
@@ -59,4 +60,3 @@ target_link_libraries(throwcam_predict PRIVATE throwcam_app throwcam::workflows_
 add_executable(throwcam main.cc)
 target_compile_options(throwcam PRIVATE ${THROWCAM_WARNINGS})
 target_link_libraries(throwcam PRIVATE throwcam_app)
-add_dependencies(throwcam throwcam_predict)

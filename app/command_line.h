@@ -9,6 +9,7 @@
 
 #include "app/command.h"
 #include "app/prediction_commands.h"
+#include "app/version.h"
 
 namespace throwcam {
 
@@ -25,9 +26,5 @@ Command Elsewhere(const CommandInfo& info);
 // The name among `names` nearest to `given` by edit distance, when near enough to be a typo
 // (or `given` starts it); empty otherwise.
 std::string NearestName(std::string_view given, const std::vector<std::string>& names);
-
-// throwcam's version: `git describe` at configure time (v0.1.0-12-gabc1234), the project
-// version outside a git checkout.
-std::string_view Version();
 
 }  // namespace throwcam

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 
+#include "app/version.h"
 #include "dynamics/cvode_integrator.h"
 #include "prediction/bilstm.h"
 #include "studies/plan_file.h"
@@ -620,6 +621,7 @@ py::dict PyPredict(const PyStudy& s, const py::array_t<double>& observed, const 
 
 PYBIND11_MODULE(throwcam, m) {
   m.doc() = "throwcam: camera networks for catching robots (the workflows of the throwcam tool)";
+  m.attr("__version__") = std::string(Version());
   static py::exception<Error> error(m, "Error", PyExc_RuntimeError);
   static py::object input_error = [&] {
     py::object base = py::reinterpret_borrow<py::object>(PyExc_ValueError);

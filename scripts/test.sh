@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs what is needed, builds, and runs every test: the Release build and the check that
-# the fast sections of results/ regenerate byte for byte, then the same suite under
+# Installs what is needed, builds, and runs every test: the Release build, the check that the
+# fast sections of results/ regenerate byte for byte, and the Debian package built, installed
+# with apt-get and used outside the tree (scripts/package.sh); then the same suite under
 # AddressSanitizer + UndefinedBehaviorSanitizer, then the multi-threaded paths (observe,
 # dataset, grid and its shards, plan, track; the command-line tests) under ThreadSanitizer,
 # then a short fuzz run of each libFuzzer target. Each stage builds only the binaries it runs
@@ -64,6 +65,10 @@ scripts/check-results.sh build/release
 end
 
 if [ "${1:-}" = "--fast" ]; then exit 0; fi
+
+begin "package: the .deb built, installed and used"
+scripts/package.sh
+end
 
 begin "asan+ubsan: build (tests and throwcam)"
 scripts/build.sh asan

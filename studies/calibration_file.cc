@@ -205,9 +205,18 @@ Calibration ReadRos(const std::string& name, const YAML::Node& root) {
   Calibration c;
   c.format = CalibrationFormat::kRosCameraInfo;
   c.intrinsics = ReadMatrices(name, root, false);
-  const YAML::Node model_node = Need(name, root, "distortion_model", "distortion_model");
-  if (!model_node.IsScalar()) Fail(name, model_node, "'distortion_model' must be a name");
-  const std::string model = model_node.Scalar();
+  // camera_calibration_parsers reads a file without a distortion model as plumb_bob, for files
+  // older than the field, with a warning; throwcam reads it so and warns with ROS's words.
+  const YAML::Node model_node = root["distortion_model"];
+  std::string model = "plumb_bob";
+  if (model_node) {
+    if (!model_node.IsScalar()) Fail(name, model_node, "'distortion_model' must be a name");
+    model = model_node.Scalar();
+  } else {
+    c.warnings.push_back(name +
+                         ": warning: Camera calibration file did not specify distortion model, "
+                         "assuming plumb bob");
+  }
   int rows = 0, cols = 0;
   const std::vector<double> d = Matrix(name, root, "distortion_coefficients", false, &rows, &cols);
   const YAML::Node at = root["distortion_coefficients"];

@@ -41,6 +41,8 @@ struct Calibration {
   std::optional<Mat3> rotation_from_previous;
   std::optional<Vec3> translation_from_previous;
   std::optional<ReportedIntrinsicSigma> sigma;  // its own uncertainty, where it reports one
+  // What its own tool would warn of, read as that tool reads it ("file: warning: ...").
+  std::vector<std::string> warnings;
 };
 
 // `camera` picks a Kalibr chain's camera by name ("cam1") or index ("1"); empty: the chain's

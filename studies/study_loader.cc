@@ -230,6 +230,7 @@ void LoadCalibrations(LoadedStudy& loaded) {
         LoadCalibration(s.PathInStudy(*c.calibration_file), c.calibration_camera.value_or(""));
     c.calibrated = calibration.intrinsics;
     c.calibrated_sigma = calibration.sigma;
+    for (const std::string& w : calibration.warnings) loaded.warnings.push_back(w);
   }
   for (size_t i = 0; i < s.cameras.size(); ++i) {
     if (s.cameras[i].pose_from == PoseFrom::kChain) PoseFromChain(loaded, i);

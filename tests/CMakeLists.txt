@@ -17,6 +17,8 @@ throwcam_add_test(app_test
           app/spawn_test.cc
   DEPS throwcam::core throwcam_app z
   COST 10)
+# It runs both executables.
+add_dependencies(app_test throwcam throwcam_predict)
 throwcam_add_test(planner_test
   SOURCES planner/grid_search_test.cc planner/pose_search_test.cc planner/objective_test.cc
           planner/mounting_tolerance_test.cc planner/catch_objective_test.cc

@@ -186,6 +186,70 @@ TEST(CalibrationFile, ReadsRosCameraInfoAndProjectsAsOpenCv) {
             "(k1 k2 p1 p2 k3 k4 k5 k6), got 5 values");
 }
 
+// camera_info files as real repositories hold them: written before ROS had distortion_model
+// (a Point Grey camera's, 800x600, as ROS's camera_calibration wrote it then), and ROS 2's
+// without camera_name. camera_calibration_parsers reads the first as plumb_bob with a warning,
+// and needs no camera_name.
+const char* const kRosWithoutModel =
+    "image_width: 800\n"
+    "image_height: 600\n"
+    "camera_name: 00b09d0100990bb6\n"
+    "camera_matrix:\n"
+    "  rows: 3\n"
+    "  cols: 3\n"
+    "  data: [538.63, 0, 457.698, 0, 539.723, 297.003, 0, 0, 1]\n"
+    "distortion_coefficients:\n"
+    "  rows: 1\n"
+    "  cols: 5\n"
+    "  data: [-0.30678, 0.0825017, 0.0028784, -0.00015829, 0]\n"
+    "rectification_matrix:\n"
+    "  rows: 3\n"
+    "  cols: 3\n"
+    "  data: [1, 0, 0, 0, 1, 0, 0, 0, 1]\n"
+    "projection_matrix:\n"
+    "  rows: 3\n"
+    "  cols: 4\n"
+    "  data: [538.63, 0, 457.698, 0, 0, 539.723, 297.003, 0, 0, 0, 1, 0]\n";
+
+TEST(CalibrationFile, ReadsRosCameraInfoAsRosReadsItWithoutModelOrName) {
+  const Calibration old = ParseCalibration(kRosWithoutModel, "pg2_800x600_calib.yml");
+  EXPECT_EQ(old.format, CalibrationFormat::kRosCameraInfo);
+  EXPECT_EQ(old.intrinsics.model, LensModel::kRadialTangential);
+  EXPECT_EQ(old.intrinsics.fx_px, 538.63);
+  EXPECT_EQ(old.intrinsics.distortion[0], -0.30678);
+  ExpectOpenCvPixels(old.intrinsics, 30);
+  ASSERT_EQ(old.warnings.size(), 1u);
+  EXPECT_EQ(old.warnings[0],
+            "pg2_800x600_calib.yml: warning: Camera calibration file did not specify distortion "
+            "model, assuming plumb bob");
+  // Neither a model nor a name: still ROS's layout (its projection_matrix), still plumb_bob.
+  std::string nameless = kRosWithoutModel;
+  nameless.erase(nameless.find("camera_name:"), nameless.find("camera_matrix:") - nameless.find("camera_name:"));
+  const Calibration bare = ParseCalibration(nameless, "bare.yaml");
+  EXPECT_EQ(bare.format, CalibrationFormat::kRosCameraInfo);
+  EXPECT_EQ(bare.intrinsics.distortion[1], 0.0825017);
+  EXPECT_EQ(bare.warnings.size(), 1u);
+  // With its model and without a name (ROS 2's camera_info_manager files): no warning.
+  std::string ros2 = RosCameraInfo("plumb_bob", "-0.3412, 0.1221, 0.0012, -0.0007, -0.0201");
+  ros2.erase(ros2.find("camera_name:"), ros2.find("camera_matrix:") - ros2.find("camera_name:"));
+  const Calibration named = ParseCalibration(ros2, "ros2.yaml");
+  EXPECT_EQ(named.intrinsics.distortion[4], -0.0201);
+  EXPECT_TRUE(named.warnings.empty());
+  // What ROS refuses stays refused: a model it does not know, coefficients that do not fit.
+  std::string five_for_rational = kRosWithoutModel;
+  five_for_rational.insert(five_for_rational.find("distortion_coefficients:"),
+                           "distortion_model: rational_polynomial\n");
+  EXPECT_EQ(CalibrationErrorOf(five_for_rational),
+            "calib.yaml:10:3: 'distortion_coefficients' of rational_polynomial must hold 8 values "
+            "(k1 k2 p1 p2 k3 k4 k5 k6), got 5 values");
+  std::string eight_for_plumb = kRosWithoutModel;
+  eight_for_plumb.replace(eight_for_plumb.find("cols: 5"), 7, "cols: 8");
+  eight_for_plumb.replace(eight_for_plumb.find("-0.00015829, 0]"), 15, "-0.00015829, 0, 0, 0, 0]");
+  EXPECT_NE(CalibrationErrorOf(eight_for_plumb).find("of plumb_bob must hold 5 values"),
+            std::string::npos)
+      << CalibrationErrorOf(eight_for_plumb);
+}
+
 // Kalibr's camchain.yaml as kalibr_calibrate_cameras writes it: a stereo pair, radtan and
 // equidistant, the second with T_cn_cnm1 (a rotation of 0.8 degrees, written to 16 digits).
 Mat3 ChainRotation() {
@@ -332,6 +396,26 @@ TEST_F(ChainedStudy, TheSecondCameraSitsWhereTheChainPutsIt) {
   const std::vector<Camera> again = LoadStudyFromString(resolved, "resolved.yaml").study.MakeCameras();
   EXPECT_LT((again[1].pose.rotation - cameras[1].pose.rotation).norm(), 1e-12);
   EXPECT_LT((again[1].pose.translation - cameras[1].pose.translation).norm(), 1e-12);
+}
+
+// A study's camera calibrated by a camera_info without distortion_model loads, with ROS's
+// warning among the study's warnings, and is observed through its lens.
+TEST_F(ChainedStudy, ACameraInfoWithoutItsModelLoadsWithRossWarning) {
+  std::ofstream(dir_ / "pg2.yml") << kRosWithoutModel;
+  std::string text = throwcam_cli::PaperSceneText();
+  text = text.substr(0, text.find("cameras:")) +
+         "cameras:\n  - name: old\n    position_m: [-0.2, -0.5, 0.1]\n"
+         "    look_at_m: [0.0, 1.0, 0.0]\n    calibration_file: " + (dir_ / "pg2.yml").string() +
+         "\n" + text.substr(text.find("plant_file:"));
+  const LoadedStudy loaded = LoadStudyFromString(text, "ros.yaml");
+  const Camera camera = loaded.study.MakeCameras()[0];
+  EXPECT_EQ(camera.intrinsics.width_px, 800);
+  EXPECT_EQ(camera.intrinsics.model, LensModel::kRadialTangential);
+  EXPECT_EQ(camera.intrinsics.distortion[0], -0.30678);
+  ASSERT_EQ(loaded.warnings.size(), 1u);
+  EXPECT_EQ(loaded.warnings[0], (dir_ / "pg2.yml").string() +
+                                    ": warning: Camera calibration file did not specify "
+                                    "distortion model, assuming plumb bob");
 }
 
 TEST_F(ChainedStudy, AChainedCameraNeedsTheChainsFirstCameraAndNoPoseOfItsOwn) {
