@@ -23,7 +23,7 @@ SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 work="$(mktemp -d)"
 cleanup() {
-  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get remove -y -qq throwcam >/dev/null 2>&1 || true
+  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get purge -y -qq throwcam >/dev/null 2>&1 || true
   rm -rf "$work"
 }
 trap cleanup EXIT
