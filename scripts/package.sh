@@ -37,12 +37,13 @@ throwcam --version
 cp /usr/share/throwcam/studies/paper/scene.yaml /usr/share/throwcam/studies/paper/lab.yaml .
 throwcam plan scene.yaml --cameras 2 --quiet --out plan
 python3 -c 'import json; s = json.load(open("plan/summary.json")); assert s["validated"], s; print("package: plan of", s["cameras"], "cameras, validated at", round(s["validation"]["measured_error_mm"], 2), "mm")'
-printf 'frame,t_s,x_m,y_m,z_m\n' > observed.csv
 throwcam simulate scene.yaml --quiet --out sim
+# The first 12 frames of throw 0 as observed positions.
 python3 - <<'PY'
 import csv
 rows = [r for r in csv.DictReader(open("sim/trajectory.csv")) if r["throw"] == "0"][:12]
-with open("observed.csv", "a") as f:
+with open("observed.csv", "w") as f:
+    f.write("frame,t_s,x_m,y_m,z_m\n")
     for r in rows:
         f.write("%s,%s,%s,%s,%s\n" % (r["frame"], r["t_s"], r["x_m"], r["y_m"], r["z_m"]))
 PY
