@@ -11,7 +11,7 @@ packages=(
   clang libclang-rt-14-dev libtorch-dev libopenblas0-pthread gnuplot-nox
   libembree-dev libassimp-dev
   pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest
-  parallel hyperfine
+  parallel hyperfine mkdocs mkdocs-material
   libjs-three chromium python3-yaml
 )
 

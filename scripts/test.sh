@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is needed, builds, and runs every test: the Release build, the check that the
-# fast sections of results/ regenerate byte for byte, and the Debian package built, installed
+# fast sections of results/ regenerate byte for byte, the docs site built with --strict (a
+# broken link or a command without its page fails it), and the Debian package built, installed
 # with apt-get and used outside the tree (scripts/package.sh); then the same suite under
 # AddressSanitizer + UndefinedBehaviorSanitizer, then the multi-threaded paths (observe,
 # dataset, grid and its shards, plan, track; the command-line tests) under ThreadSanitizer,
@@ -62,6 +63,10 @@ ctest --test-dir build/release --output-on-failure -j"$jobs"
 end
 begin "release: results/ regenerated and compared"
 scripts/check-results.sh build/release
+end
+
+begin "docs: the site built with mkdocs --strict"
+scripts/docs.sh build/release
 end
 
 if [ "${1:-}" = "--fast" ]; then exit 0; fi

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Screenshots of a `throwcam view` page in headless Chromium, for the README:
+"""Screenshots of a `throwcam view` page in headless Chromium, for the docs (docs/images/):
     scripts/view-screenshots.py [results/view/paper-scene/view.html] [docs/images] [--camera P1]
 writes <out>/view-top.png (the top view) and <out>/view-camera.png (one camera's own view, with
 its panel open beside it), 1280x800, and prints how long the page took to be ready."""

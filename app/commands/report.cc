@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -285,9 +286,9 @@ std::string Table3(Context& c, OutputDir& out) {
         Fixed(best_total(dense), 2) + " mm in " + std::to_string(dense.result.evaluations) +
         "; NLopt (ISRES + SBPLX) " + Fixed(plan.search.total_error_mm, 2) + " mm in " +
         std::to_string(plan.search.evaluations) + ".\n\n";
-  md += "![heat map, sub-trajectory 1](table3/heatmap-sub1-z100.png)\n\n"
-        "![heat map, sub-trajectory 4](table3/heatmap-sub4-z100.png)\n\n"
-        "![convergence](table3/convergence.png)\n";
+  md += "![heat map, sub-trajectory 1](heatmap-sub1-z100.png)\n\n"
+        "![heat map, sub-trajectory 4](heatmap-sub4-z100.png)\n\n"
+        "![convergence](convergence.png)\n";
   return md;
 }
 
@@ -392,7 +393,7 @@ std::string Table4(Context& c, OutputDir& out) {
         "frames (none of the set's cameras could reconstruct the ball) are not in the sum and "
         "are counted over all 50 throws. The last column is `studies/paper/paper-method.yaml`: "
         "the paper's Hough detector and on-axis size formula, on the paper's rig.\n\n";
-  md += t.Markdown() + "\n![error per frame](table4/error-per-frame.png)\n";
+  md += t.Markdown() + "\n![error per frame](error-per-frame.png)\n";
   return md;
 }
 
@@ -554,8 +555,8 @@ std::string PlanSection(Context& c, OutputDir& out) {
   md += "The same search for the ideal rig (`rig: ideal`, pixel noise alone), and both plans "
         "under the paper's rig's budget (validation: 20 fresh throws through the image "
         "pipeline, each plan on its own rig, the paper's over 20 drawn true rigs):\n\n" +
-        rigs.Markdown() + "\n![scene from above](plan/scene-top.png)\n\n"
-        "![scene from the side](plan/scene-side.png)\n";
+        rigs.Markdown() + "\n![scene from above](scene-top.png)\n\n"
+        "![scene from the side](scene-side.png)\n";
   return md;
 }
 
@@ -583,11 +584,11 @@ std::string ViewSection(Context& c, OutputDir& out) {
   });
   return "## The scene in 3-D\n\n"
          "`throwcam view` pages (open them in a browser; they load nothing from the network): "
-         "[the paper's scene](view/paper-scene/view.html) with the plan above (P1-P3, orange) "
-         "beside the paper's C1-C4 (blue), and [the plant cell](view/plant-cell/view.html) of "
+         "[the paper's scene](paper-scene/view.html) with the plan above (P1-P3, orange) "
+         "beside the paper's C1-C4 (blue), and [the plant cell](plant-cell/view.html) of "
          "`studies/plant/cell.yaml`. Click a camera for its pose, its predicted error per frame "
          "and its image; click a frame for who reconstructs it.\n\n"
-         "![the paper's scene from above](../docs/images/view-top.png)\n";
+         "![the paper's scene from above](../../docs/images/view-top.png)\n";
 }
 
 std::string Drag(Context& c, OutputDir& out) {
@@ -801,7 +802,7 @@ std::string Prediction(Context& c, OutputDir& out) {
                ? ": the throws hardly differ, so this regime hardly tests a predictor.\n"
                : ".\n");
   }
-  md += "\n![Fig. 24](prediction/fig24.png)\n";
+  md += "\n![Fig. 24](fig24.png)\n";
   out.WriteText("decision_frames.csv", decision.Csv());
   // The figure: the realistic regime's final-point error by the frame the robot decides at.
   Plot(out, "decision_frames",
@@ -817,11 +818,33 @@ std::string Prediction(Context& c, OutputDir& out) {
   md += "\n### The final point after fewer frames\n\nThe robot may have to commit before 12 "
         "frames: the physics predictor and the online filter (ekf) given only the first frames, "
         "over every test throw, with the error the filter's own covariance predicts.\n\n" +
-        decision.Markdown() + "\n![Final-point RMSE by frames observed](prediction/decision_frames.png)\n";
+        decision.Markdown() + "\n![Final-point RMSE by frames observed](decision_frames.png)\n";
   return md;
 }
 
 // The last commit of the source tree that changed anything but results/ (git, without a shell).
+// A section's page links relative to its own folder; the index, one folder up, links the same
+// files through the section's folder.
+std::string RebaseLinks(const std::string& markdown, const std::string& section) {
+  static const std::regex link(R"(\]\(([^)\s]+)\))");
+  static const std::regex absolute("^([a-z]+:|#|/)");
+  std::string out;
+  auto last = markdown.cbegin();
+  for (auto it = std::sregex_iterator(markdown.begin(), markdown.end(), link);
+       it != std::sregex_iterator(); ++it) {
+    const std::smatch& m = *it;
+    out.append(last, m[0].first);
+    const std::string target = m[1].str();
+    out += "](" + (std::regex_search(target, absolute)
+                       ? target
+                       : (fs::path(section) / target).lexically_normal().generic_string()) +
+           ")";
+    last = m[0].second;
+  }
+  out.append(last, markdown.cend());
+  return out;
+}
+
 std::string SourceCommit() {
   const ProgramRun git =
       RunProgram({"git", "log", "-1", "--format=%H", "--", ".", ":(exclude)results"}, {}, true);
@@ -891,7 +914,7 @@ int RunReport(const ReportArgs& a) {
       "figures with their gnuplot scripts and data.\n\n";
   for (const std::string& section : kSections) {
     const fs::path md = results / section / (section + ".md");
-    if (fs::exists(md)) index += ReadTextFile(md, "section") + "\n";
+    if (fs::exists(md)) index += RebaseLinks(ReadTextFile(md, "section"), section) + "\n";
   }
   const fs::path tmp = results / ".README.md.tmp";
   std::ofstream(tmp) << index;

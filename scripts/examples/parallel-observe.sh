@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # observe through the image pipeline split into N jobs run by GNU parallel, then merged into
-# exactly the output of one run. From the README:
+# exactly the output of one run. From docs/tutorials/splitting-long-jobs.md:
 #   scripts/examples/parallel-observe.sh STUDY N OUT
 # On several machines that share the folder, give parallel their names: PARALLEL="-S a,b,:".
 set -euo pipefail

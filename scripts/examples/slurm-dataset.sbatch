@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The prediction dataset of STUDY made by a Slurm job array, one shard per task, into
 # OUT.shards/<task>; `throwcam merge OUT.shards/* --out OUT` then joins them into exactly the
-# dataset of one run. From the README:
+# dataset of one run. From docs/tutorials/splitting-long-jobs.md:
 #   jobs=$(sbatch --parsable --array=0-7 scripts/examples/slurm-dataset.sbatch STUDY OUT)
 #   sbatch --dependency=afterok:${jobs%%;*} --wrap "throwcam merge OUT.shards/* --out OUT"
 # Any array size works (up to one task per --checkpoint-every chunk of throws): each task reads

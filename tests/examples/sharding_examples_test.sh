@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The README's sharding examples, run as written: the Slurm job array (each task run with the
+# The splitting tutorial's sharding examples, run as written: the Slurm job array (each task run with the
 # variables Slurm gives it) and GNU parallel. Each merged folder must hold the files of one run,
-# byte for byte (summary.json's wall time aside), and the README must show the commands run.
+# byte for byte (summary.json's wall time aside), and the splitting tutorial must show the commands run.
 #   sharding_examples_test.sh THROWCAM_DIR SOURCE_DIR
 set -euo pipefail
 export PATH="$1:$PATH"
@@ -42,10 +42,10 @@ bash "$src/scripts/examples/parallel-observe.sh" study.yaml 3 runs/observe
 same one-observe runs/observe
 echo "GNU parallel example: merged observe is the observe of one run"
 
-# The README shows these commands.
+# The tutorial (docs/tutorials/splitting-long-jobs.md) shows these commands.
 for line in 'jobs=$(sbatch --parsable --array=0-7 scripts/examples/slurm-dataset.sbatch' \
             'sbatch --dependency=afterok:${jobs%%;*} --wrap "throwcam merge' \
             'scripts/examples/parallel-observe.sh studies/paper/scene.yaml'; do
-  grep -qF -- "$line" "$src/README.md" || { echo "FAIL: the README does not show: $line"; exit 1; }
+  grep -qF -- "$line" "$src/docs/tutorials/splitting-long-jobs.md" || { echo "FAIL: docs/tutorials/splitting-long-jobs.md does not show: $line"; exit 1; }
 done
 echo "PASS"

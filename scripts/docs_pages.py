@@ -1,0 +1,147 @@
+#!/usr/bin/env python3
+"""Lays out the docs site's sources (scripts/docs.sh builds them with mkdocs).
+
+The site mirrors the repository, so that a link that works on the repository's pages works on
+the site: README.md is the front page, docs/ the pages, and the files the pages link to
+(results/, studies/, ...) are copied beside them. Three kinds of page are generated from the
+built tool, so that they cannot fall behind it:
+  docs/reference/parameters.md     `throwcam params`
+  docs/reference/python-api.md     the docstrings of the Python module
+  docs/reference/commands/<c>.md   each command's page gets its `throwcam <c> --help`
+Every command that `throwcam --help` lists must have its page: a missing one fails the build.
+"""
+import argparse
+import importlib
+import inspect
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+# What the pages link to, besides docs/ itself.
+COPIED = ["README.md", "CHANGELOG.md", "CITATION.cff", "results", "studies", "scripts/examples",
+          "tests/install/consumer"]
+
+
+def fail(message):
+    print(f"docs_pages.py: {message}", file=sys.stderr)
+    sys.exit(1)
+
+
+def run(argv):
+    r = subprocess.run(argv, capture_output=True, text=True)
+    if r.returncode != 0:
+        fail(f"'{' '.join(argv)}' exited {r.returncode}: {r.stderr.strip()}")
+    return r.stdout
+
+
+def commands(throwcam):
+    """The subcommands that `throwcam --help` lists, in its order."""
+    text = run([throwcam, "--help"])
+    names, inside = [], False
+    for line in text.splitlines():
+        if line.startswith("Subcommands:"):
+            inside = True
+        elif inside and re.match(r"^  [a-z][a-z0-9-]* ", line):
+            names.append(line.split()[0])
+    if not names:
+        fail(f"'{throwcam} --help' lists no commands")
+    return names
+
+
+def parameters_page(throwcam):
+    return ("# Study-file parameters\n\n"
+            "Every parameter a study file takes: its type, its default, what it accepts and what "
+            "it means. This page is `throwcam params`, generated when the site is built, from the "
+            "same declaration that loads studies and writes `study.resolved.yaml`; see "
+            "[Study files](study-files.md) for how a study is laid out.\n\n"
+            + run([throwcam, "params"]))
+
+
+def signature_and_text(doc):
+    """pybind11's docstrings start with the signature; split it off."""
+    lines = (doc or "").strip().splitlines()
+    if lines and re.match(r"^\w+\(.*\)( -> .*)?$", lines[0]):
+        return lines[0], "\n".join(lines[1:]).strip()
+    return None, "\n".join(lines).strip()
+
+
+def python_page(module_dir):
+    sys.path.insert(0, module_dir)
+    try:
+        throwcam = importlib.import_module("throwcam")
+    except ImportError as e:
+        fail(f"cannot import the Python module from {module_dir}: {e}")
+    out = ["# Python API", "",
+           f"Generated from the docstrings of `throwcam` {throwcam.__version__} when the site was "
+           "built. [From Python](python.md) shows it at work.", ""]
+    names = sorted(n for n in dir(throwcam) if not n.startswith("_"))
+    kinds = [("Functions", lambda o: inspect.isroutine(o)),
+             ("Classes", lambda o: inspect.isclass(o) and not issubclass(o, BaseException)),
+             ("Exceptions", lambda o: inspect.isclass(o) and issubclass(o, BaseException))]
+    for title, belongs in kinds:
+        members = [n for n in names if belongs(getattr(throwcam, n))]
+        if not members:
+            continue
+        out += [f"## {title}", ""]
+        for n in members:
+            obj = getattr(throwcam, n)
+            sig, text = signature_and_text(inspect.getdoc(obj))
+            out += [f"### `{n}`", ""]
+            if sig:
+                out += ["```python", sig, "```", ""]
+            if inspect.isclass(obj) and issubclass(obj, BaseException):
+                bases = ", ".join(f"`{b.__module__}.{b.__qualname__}`".replace("builtins.", "")
+                                  for b in obj.__bases__)
+                out += [f"Derives from {bases}.", ""]
+            if text:
+                out += [text, ""]
+            if inspect.isclass(obj) and not issubclass(obj, BaseException):
+                for m in sorted(vars(obj)):
+                    if m.startswith("_"):
+                        continue
+                    member = getattr(obj, m)
+                    msig, mtext = signature_and_text(inspect.getdoc(member))
+                    kind = "property" if isinstance(vars(obj)[m], property) else "method"
+                    out += [f"- `{n}.{m}` ({kind})" + (f": {mtext}" if mtext else "")]
+                out += [""]
+    return "\n".join(out)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--throwcam", required=True, help="the built throwcam executable")
+    ap.add_argument("--python", required=True, help="the folder holding the built Python module")
+    ap.add_argument("--out", required=True, help="the site's source folder (made afresh)")
+    args = ap.parse_args()
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    out = args.out
+    if os.path.exists(out):
+        shutil.rmtree(out)
+    shutil.copytree(os.path.join(root, "docs"), os.path.join(out, "docs"))
+    for path in COPIED:
+        source, target = os.path.join(root, path), os.path.join(out, path)
+        os.makedirs(os.path.dirname(target), exist_ok=True)
+        (shutil.copytree if os.path.isdir(source) else shutil.copy)(source, target)
+
+    reference = os.path.join(out, "docs", "reference")
+    with open(os.path.join(reference, "parameters.md"), "w") as f:
+        f.write(parameters_page(args.throwcam))
+    with open(os.path.join(reference, "python-api.md"), "w") as f:
+        f.write(python_page(os.path.abspath(args.python)))
+    missing = []
+    for name in commands(args.throwcam):
+        page = os.path.join(reference, "commands", f"{name}.md")
+        if not os.path.exists(page):
+            missing.append(f"docs/reference/commands/{name}.md")
+            continue
+        with open(page, "a") as f:
+            f.write(f"\n## Options\n\n`throwcam {name} --help`:\n\n```\n"
+                    + run([args.throwcam, name, "--help"]) + "```\n")
+    if missing:
+        fail("a command without its page: " + ", ".join(missing))
+
+
+if __name__ == "__main__":
+    main()
