@@ -54,8 +54,9 @@ void WritePlan(OutputDir& out, const Study& study, const PlanResult& plan);
 std::string PlanCsv(const PlanResult& plan);
 // online.csv of the online estimator (track --online, predict --detections): per frame the
 // windows' work, the state and the catch point with its sigma.
+// `t_s`: each frame's time (empty: frame / fps).
 std::string OnlineCsv(const std::vector<long long>& frames, const std::vector<OnlineFrame>& online,
-                      double fps);
+                      double fps, const std::vector<double>& t_s = {});
 // The estimator's last catch point of `online`, for a summary and a line on the terminal.
 nlohmann::json FinalCatchJson(const std::vector<OnlineFrame>& online);
 std::string FinalCatchLine(const std::vector<OnlineFrame>& online);

@@ -15,6 +15,9 @@ struct Measurement {
   double sigma_center_px = 0.0;   // per axis
   double sigma_radius_px = 0.0;
   bool touches_border = false;  // cut by the sensor's edge: centre and size are biased
+  // When the camera exposed it, after the time of the frame set it belongs to (a real
+  // capture's per-camera stamps); the online filter takes the ball's motion over it.
+  double time_offset_s = 0.0;
 };
 
 }  // namespace throwcam

@@ -1,6 +1,7 @@
 #include "prediction/catch_filter.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 
 #include "core/check.h"
@@ -297,18 +298,49 @@ bool CatchFilter::Update(double t_s, const std::vector<Measurement>& measurement
   struct InView {
     const Camera* camera;
     Measurement ideal;
-    Mat3 r;  // covariance of (u, v, r) in ideal pixels
+    Mat3 r;         // covariance of (u, v, r) in ideal pixels
+    double late_s;  // its exposure after t_s: the ball is at p + v late_s
   };
   std::vector<InView> seen;
   for (const Seen& v : Visible(measurements)) {
     const Camera& c = cameras_[static_cast<size_t>(v.camera)];
-    seen.push_back({&c, v.ideal, MeasurementWeight(c, v.ideal).inverse()});
+    seen.push_back({&c, v.ideal, MeasurementWeight(c, v.ideal).inverse(), v.offset_s});
   }
   if (seen.empty()) return false;
   if (!initialised_) {
-    const Reconstruction r = ReconstructFused(cameras_, measurements, prior_.object.radius_m);
+    Reconstruction r = ReconstructFused(cameras_, measurements, prior_.object.radius_m);
     if (!r.ok()) return false;
-    return Initialise(Fix(t_s, r.position_m, r.covariance_m2));
+    const bool staggered = std::any_of(seen.begin(), seen.end(),
+                                       [](const InView& v) { return v.late_s != 0.0; }) ||
+                           !first_measurements_.empty();
+    if (staggered && first_ && t_s > first_->t_s) {
+      // Both fixes again with each camera's exposure brought to its frame's time by the
+      // chord's velocity.
+      // The chord from the fixes, the fixes from the chord: each pass's chord error is the
+      // last's times about the offsets over the frames' spacing.
+      Fix first = *first_;
+      Fix second(t_s, r.position_m, r.covariance_m2);
+      for (int pass = 0; pass < 4; ++pass) {
+        const double dt = t_s - first.t_s;
+        const Vec3 chord = (second.position_m - first.position_m) / dt;
+        // The velocity at each fix: the chord's, half a step of gravity and drag either way.
+        const Vec3 half = 0.5 * dt * (gravity_ - drag_prior_ * chord.norm() * chord);
+        const std::optional<Fix> a =
+            StaggeredFix(first.t_s, first_measurements_, first.position_m, chord - half);
+        const std::optional<Fix> b =
+            StaggeredFix(t_s, measurements, second.position_m, chord + half);
+        if (!a || !b) break;
+        first = *a;
+        second = *b;
+      }
+      r.position_m = second.position_m;
+      r.covariance_m2 = second.covariance_m2;
+      first_ = first;
+    }
+    if (Initialise(Fix(t_s, r.position_m, r.covariance_m2))) return true;
+    // This frame is now the first fix.
+    first_measurements_ = staggered ? measurements : std::vector<Measurement>();
+    return false;
   }
   Predict(t_s);
   const StateVec prior_x = x_;
@@ -317,12 +349,15 @@ bool CatchFilter::Update(double t_s, const std::vector<Measurement>& measurement
   std::vector<const InView*> used;
   for (const InView& s : seen) {
     Mat3 j;
-    const auto h = PredictSphere(*s.camera, prior_x.head<3>(), prior_.object.radius_m, &j);
+    const Vec3 at = Ahead(prior_x, s.late_s);
+    const auto h = PredictSphere(*s.camera, at, prior_.object.radius_m, &j);
     if (!h) continue;
+    Eigen::Matrix<double, 3, 6> jp;  // d h / d (position, velocity)
+    jp << j, j * s.late_s;
     const Vec3 innovation(s.ideal.center_px.x() - h->center_px.x(),
                           s.ideal.center_px.y() - h->center_px.y(),
                           s.ideal.radius_px - h->radius_px);
-    const Mat3 cov = j * prior_p.block<3, 3>(0, 0) * j.transpose() + s.r;
+    const Mat3 cov = jp * prior_p.topLeftCorner<6, 6>() * jp.transpose() + s.r;
     if (innovation.dot(cov.ldlt().solve(innovation)) > options_.outlier_chi2) continue;
     used.push_back(&s);
   }
@@ -337,13 +372,15 @@ bool CatchFilter::Update(double t_s, const std::vector<Measurement>& measurement
     for (size_t i = 0; i < used.size(); ++i) {
       const InView& s = *used[i];
       Mat3 j;
-      const auto h = PredictSphere(*s.camera, x.head<3>(), prior_.object.radius_m, &j);
+      const Vec3 at = Ahead(x, s.late_s);
+      const auto h = PredictSphere(*s.camera, at, prior_.object.radius_m, &j);
       if (!h) {
         ok = false;
         break;
       }
       const auto row = static_cast<Eigen::Index>(3 * i);
       h_mat.block<3, 3>(row, 0) = j;
+      h_mat.block<3, 3>(row, 3) = j * s.late_s;
       r_mat.block<3, 3>(row, row) = s.r;
       residual.segment<3>(row) =
           Vec3(s.ideal.center_px.x() - h->center_px.x(), s.ideal.center_px.y() - h->center_px.y(),
@@ -366,6 +403,49 @@ bool CatchFilter::Update(double t_s, const std::vector<Measurement>& measurement
   x_ = x;
   ++frames_used_;
   return true;
+}
+
+Vec3 CatchFilter::Ahead(const StateVec& x, double late_s) const {
+  if (late_s == 0.0) return x.head<3>();
+  const Vec3 v = x.segment<3>(3);
+  // To second order: a millisecond's gravity and drag is 5 um, more than the exact rig's sigma.
+  return x.head<3>() + v * late_s + 0.5 * late_s * late_s * (gravity_ - x[6] * v.norm() * v);
+}
+
+std::optional<CatchFilter::Fix> CatchFilter::StaggeredFix(double t_s,
+                                                           const std::vector<Measurement>& ms,
+                                                           const Vec3& start,
+                                                           const Vec3& velocity) const {
+  // Gauss-Newton on the ball's position at t_s, each camera seeing it at p + v late.
+  Vec3 p = start;
+  Mat3 information = Mat3::Zero();
+  const std::vector<Seen> seen = Visible(ms);
+  for (int iter = 0; iter < 6; ++iter) {
+    information.setZero();
+    Vec3 gradient = Vec3::Zero();
+    int used = 0;
+    for (const Seen& s : seen) {
+      const Camera& c = cameras_[static_cast<size_t>(s.camera)];
+      Mat3 j;
+      const Vec3 ahead = p + velocity * s.offset_s +
+                         0.5 * s.offset_s * s.offset_s *
+                             (gravity_ - drag_prior_ * velocity.norm() * velocity);
+      const auto h = PredictSphere(c, ahead, prior_.object.radius_m, &j);
+      if (!h) continue;
+      const Mat3 w = MeasurementWeight(c, s.ideal);
+      const Vec3 residual(s.ideal.center_px.x() - h->center_px.x(),
+                          s.ideal.center_px.y() - h->center_px.y(), s.ideal.radius_px - h->radius_px);
+      information += j.transpose() * w * j;
+      gradient += j.transpose() * w * residual;
+      ++used;
+    }
+    if (used == 0) return std::nullopt;
+    const Vec3 step = information.ldlt().solve(gradient);
+    if (!step.allFinite()) return std::nullopt;
+    p += step;
+    if (step.norm() < 1e-10) break;
+  }
+  return Fix(t_s, p, information.inverse());
 }
 
 bool CatchFilter::UpdatePosition(double t_s, const Vec3& position_m, const Mat3& covariance_m2) {
@@ -460,7 +540,7 @@ std::vector<CatchFilter::Seen> CatchFilter::Visible(
     THROWCAM_CHECK(m.camera >= 0 && m.camera < static_cast<int>(cameras_.size()),
                    "measurement of camera", m.camera, "of", cameras_.size());
     const Camera& c = cameras_[static_cast<size_t>(m.camera)];
-    seen.push_back({m.camera, ToIdealPixels(c, m), m.center_px.y()});
+    seen.push_back({m.camera, ToIdealPixels(c, m), m.center_px.y(), m.time_offset_s});
   }
   return seen;
 }
@@ -473,9 +553,9 @@ bool CatchFilter::RowsOf(const Seen& s, const StateVec& x, const Eigen::VectorXd
   const Vec3 velocity = x.segment<3>(3);
   const int clock = rig.clock[static_cast<size_t>(s.camera)];
   // Where the ball was when the camera exposed its row: its clock's offset, its row's time.
-  const double late = RowTimeS(camera.intrinsics, tol.readout_s, s.row_px) +
+  const double late = RowTimeS(camera.intrinsics, tol.readout_s, s.row_px) + s.offset_s +
                       (clock >= 0 ? extra[clock] : 0.0);
-  const Vec3 at = x.head<3>() + velocity * late;
+  const Vec3 at = Ahead(x, late);
   const double radius = rig.radius >= 0 ? prior_.object.radius_m + extra[rig.radius]
                                         : prior_.object.radius_m;
   const RigVector& variances = rig.variances[static_cast<size_t>(s.camera)];

@@ -139,6 +139,7 @@ class CatchFilter {
     int camera;
     Measurement ideal;
     double row_px;
+    double offset_s;  // its exposure after the frame set's time
   };
   // The budget's state: the extra states (the radius where it has a tolerance, each clock's
   // offset where it has one), the consider parameters and the covariances over both.
@@ -209,6 +210,15 @@ class CatchFilter {
   double drag_prior_sd_ = 0.0;
   double drag_spread_sd_ = 0.0;  // the launch distribution's own, without the floor
   std::optional<Fix> first_;
+  // The first fix's measurements, where their exposures differ from its time (per-camera
+  // stamps): it is fixed again at the second, with the ball's motion between them.
+  std::vector<Measurement> first_measurements_;
+  // Where the ball of state x is late_s after its time (gravity and drag to second order).
+  Vec3 Ahead(const StateVec& x, double late_s) const;
+  // The ball's position at t_s from measurements exposed at t_s + their time offsets, the
+  // ball moving at `velocity`, from `start` (empty when no camera sees it).
+  std::optional<Fix> StaggeredFix(double t_s, const std::vector<Measurement>& measurements,
+                                  const Vec3& start, const Vec3& velocity) const;
   bool initialised_ = false;
   double t_s_ = 0.0;
   StateVec x_ = StateVec::Zero();

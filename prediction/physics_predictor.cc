@@ -47,14 +47,19 @@ Ballistic FitBallistic(const ObservedTrack& o, double gravity_m_s2) {
 
 }  // namespace
 
-std::vector<int> FrameOffsets(const std::vector<double>& t_s, double t0, double fps) {
-  std::vector<int> out;
+std::vector<double> FlightTimes(const std::vector<double>& t_s, double t0, double fps) {
+  std::vector<double> out;
+  bool on_clock = true;
   for (double t : t_s) {
     const double frames = (t - t0) * fps;
-    const double k = std::round(frames);
-    THROWCAM_CHECK(std::abs(frames - k) < 1e-4 && k >= 0, "time", t,
-                   "s is not on the frame clock (", fps, "fps from", t0, "s)");
-    out.push_back(static_cast<int>(k));
+    THROWCAM_CHECK(std::isfinite(frames) && frames >= -1e-9, "time", t, "s before the first", t0,
+                   "s");
+    on_clock = on_clock && std::abs(frames - std::round(frames)) < 1e-4;
+  }
+  // On the clock, frame k's time exactly as the simulation takes it (k / fps); off it, the
+  // stamps as they are.
+  for (double t : t_s) {
+    out.push_back(on_clock ? std::round((t - t0) * fps) / fps : t - t0);
   }
   return out;
 }
@@ -116,16 +121,14 @@ LaunchFit PhysicsPredictor::Fit(const ObservedTrack& o) const {
   constexpr double kUncheckedDecrease = 1.0;
   THROWCAM_CHECK(o.frames() >= 3 && o.position_m.size() == o.t_s.size(), "observed frames",
                  o.frames());
-  const std::vector<int> offsets = FrameOffsets(o.t_s, o.t_s[0], prior_.capture.fps);
-  std::vector<double> times;
-  for (int k : offsets) times.push_back(prior_.capture.FrameTimeS(k));
+  const std::vector<double> times = FlightTimes(o.t_s, o.t_s[0], prior_.capture.fps);
   const bool fit_drag = FitsDrag();
   const bool fit_spin = FitsSpin();
   // Parameters: p0 (3), v0 (3), then C_d and s (3) where fitted.
   const int drag_at = 6;
   const int spin_at = fit_drag ? 7 : 6;
   const int n_params = spin_at + (fit_spin ? 3 : 0);
-  const int n_frames = static_cast<int>(offsets.size());
+  const int n_frames = static_cast<int>(times.size());
   const int n_res = 3 * n_frames + (fit_drag ? 1 : 0) + (fit_spin ? 3 : 0);
   const double c_d0 = prior_.object.drag_coefficient;
   const double sigma_cd = prior_.drag_jitter / std::sqrt(3.0);  // of the uniform jitter
@@ -246,9 +249,7 @@ LaunchFit PhysicsPredictor::Fit(const ObservedTrack& o) const {
 PredictedTrack PhysicsPredictor::Predict(const ObservedTrack& o,
                                          const std::vector<double>& future_t_s) const {
   const LaunchFit fit = Fit(o);
-  const std::vector<int> offsets = FrameOffsets(future_t_s, o.t_s[0], prior_.capture.fps);
-  std::vector<double> times;
-  for (int k : offsets) times.push_back(prior_.capture.FrameTimeS(k));
+  const std::vector<double> times = FlightTimes(future_t_s, o.t_s[0], prior_.capture.fps);
   // The future frames and the catch plane in one flight.
   const std::optional<double> plane = fit.position_m.y() < prior_.capture.catch_plane_y_m
                                           ? std::optional<double>(prior_.capture.catch_plane_y_m)

@@ -79,8 +79,9 @@ class ParabolaPredictor : public Predictor {
   FlightPrior prior_;
 };
 
-// Frame offsets of `t_s` from `t0` on the capture's frame clock; throws Error when a time is
-// off the clock.
-std::vector<int> FrameOffsets(const std::vector<double>& t_s, double t0, double fps);
+// The times of `t_s` since `t0` (t0 <= each): when every one lies on the capture's frame clock
+// (to 1e-4 of a frame), exactly k / fps, the simulation's frame times; otherwise the stamps
+// as they are (a real capture's: jittered, with frames dropped).
+std::vector<double> FlightTimes(const std::vector<double>& t_s, double t0, double fps);
 
 }  // namespace throwcam

@@ -549,6 +549,7 @@ py::dict PyEstimate(const PyStudy& s, const std::string& detections) {
   py::dict d;
   d["cameras"] = cameras;
   d["frame"] = Vector(frames);
+  d["t_s"] = Vector(e.t_s);
   d["updated"] = Vector(updated);
   d["state"] = Matrix(state, n, 6);
   d["catch_m"] = Matrix(catch_m, n, 3);
@@ -564,25 +565,26 @@ py::dict PyPredict(const PyStudy& s, const py::array_t<double>& observed, const 
   if (observed.ndim() != 2 || x.shape(1) != 3) {
     throw InputError({"observed", 0, 0}, "must be an (n, 3) array of positions in metres");
   }
-  ObservedTrackFile track;
-  const int m = study.prediction.observed_frames;
-  std::vector<double> times = t_s.is_none() ? std::vector<double>() : t_s.cast<std::vector<double>>();
-  for (py::ssize_t k = 0; k < x.shape(0) && k < m; ++k) {
-    const Vec3 p(x(k, 0), x(k, 1), x(k, 2));
-    if (!p.allFinite()) {
-      ++track.lost_frames;
-      continue;
+  std::vector<double> times;
+  if (!t_s.is_none()) {
+    times = t_s.cast<std::vector<double>>();
+    if (static_cast<py::ssize_t>(times.size()) != x.shape(0)) {
+      throw InputError({"t_s", 0, 0}, "has " + std::to_string(times.size()) +
+                                          " stamps for " + std::to_string(x.shape(0)) +
+                                          " observed rows");
     }
-    track.track.t_s.push_back(static_cast<size_t>(k) < times.size() ? times[static_cast<size_t>(k)]
-                                                                   : static_cast<double>(k) / study.capture.fps);
-    track.track.position_m.push_back(p);
-    track.track.sigma_m.push_back(0.0);
   }
-  track.complete = track.track.frames() == m && track.lost_frames == 0;
-  if (track.track.frames() < 3) {
-    throw InputError({"observed", 0, 0}, "at least 3 observed positions are needed, found " +
-                                             std::to_string(track.track.frames()));
+  // Every row, as predict --observed takes a file's: NaN rows are lost frames.
+  std::vector<ObservedRow> rows;
+  for (py::ssize_t k = 0; k < x.shape(0); ++k) {
+    ObservedRow row;
+    const Vec3 p(x(k, 0), x(k, 1), x(k, 2));
+    if (!p.array().isNaN().any()) row.position_m = p;
+    if (!times.empty()) row.t_s = times[static_cast<size_t>(k)];
+    row.where = {(times.empty() ? "observed[" : "t_s[") + std::to_string(k) + "]", 0, 0};
+    rows.push_back(row);
   }
+  const ObservedTrackFile track = ObservedTrackOf(rows, study, {"observed", 0, 0});
   std::vector<ModelKind> kinds;
   for (const std::string& name : models) kinds.push_back(EnumArg<ModelKind>(name, "models"));
   std::optional<BiLstmPredictor> bilstm;
@@ -623,10 +625,16 @@ PYBIND11_MODULE(throwcam, m) {
   m.doc() = "throwcam: camera networks for catching robots (the workflows of the throwcam tool)";
   m.attr("__version__") = std::string(Version());
   static py::exception<Error> error(m, "Error", PyExc_RuntimeError);
+  error.attr("__doc__") =
+      "A failure inside throwcam that is not the input's fault (a RuntimeError).";
   static py::object input_error = [&] {
     py::object base = py::reinterpret_borrow<py::object>(PyExc_ValueError);
     py::object e = py::reinterpret_steal<py::object>(
         PyErr_NewException("throwcam.InputError", py::make_tuple(error, base).ptr(), nullptr));
+    e.attr("__doc__") =
+        "Bad input: a study, calibration, plan, model or data file, or an argument. The message "
+        "is the one line the command line prints (file:line:col and the field at fault). A "
+        "ValueError and a throwcam.Error.";
     m.attr("InputError") = e;
     return e;
   }();
@@ -647,15 +655,19 @@ PYBIND11_MODULE(throwcam, m) {
   });
 
   py::class_<PyStudy>(m, "Study", "A loaded, validated study (load_study).")
-      .def_property_readonly("name", [](const PyStudy& s) { return s.study().name; })
-      .def_property_readonly("seed", [](const PyStudy& s) { return s.study().seed; })
+      .def_property_readonly("name", [](const PyStudy& s) { return s.study().name; },
+                             "the study's name (names its default output folder)")
+      .def_property_readonly("seed", [](const PyStudy& s) { return s.study().seed; },
+                             "the seed of every random draw")
       .def_property_readonly("cameras",
                              [](const PyStudy& s) {
                                std::vector<std::string> names;
                                for (const CameraSpec& c : s.study().cameras) names.push_back(c.name);
                                return names;
-                             })
-      .def_property_readonly("warnings", [](const PyStudy& s) { return s.loaded.warnings; })
+                             },
+                             "the names of the study's cameras, in order")
+      .def_property_readonly("warnings", [](const PyStudy& s) { return s.loaded.warnings; },
+                             "what loading the study and its calibration files warned about")
       .def("to_yaml", [](const PyStudy& s) { return ResolvedStudyYaml(s.study()); },
            "every parameter after defaults, as study.resolved.yaml holds it")
       .def("to_dict", [](const PyStudy& s) { return FromYaml(YAML::Load(ResolvedStudyYaml(s.study()))); },
@@ -702,11 +714,13 @@ PYBIND11_MODULE(throwcam, m) {
         "and look_at_m (or yaw_deg, pitch_deg).");
   m.def("estimate", &PyEstimate, py::arg("study"), py::arg("detections"),
         "The online estimator (the ekf) on a detections.csv of track, frame by frame: after "
-        "every frame its state (position, velocity), the catch point, its sigma in x and z "
-        "(metres) and the catch time (NaN before it has an estimate).");
+        "every frame its time t_s, its state (position, velocity), the catch point, its sigma in "
+        "x and z (metres) and the catch time (NaN before it has an estimate). A t_s column in "
+        "the file gives each camera's exposure stamp (jittered, per camera, frames dropped).");
   m.def("predict", &PyPredict, py::arg("study"), py::arg("observed"), py::arg("t_s") = py::none(),
         py::arg("models") = std::vector<std::string>{"physics"},
         py::arg("model_file") = py::none(),
         "The next frames and the catch point from observed positions ((n, 3) metres; NaN rows "
-        "are lost frames).");
+        "are lost frames), every row used; t_s: each row's time stamp (default frame k at "
+        "k / fps), which may jitter and skip frames but must increase.");
 }

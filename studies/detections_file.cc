@@ -1,6 +1,9 @@
 #include "studies/detections_file.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
 
 #include "studies/csv_table.h"
 
@@ -19,6 +22,18 @@ DetectionsFile ReadDetections(const std::filesystem::path& path, const Study& st
   const size_t c_frame = csv.Column("frame"), c_camera = csv.Column("camera"),
                c_status = csv.Column("status"), c_u = csv.Column("u_px"),
                c_v = csv.Column("v_px"), c_r = csv.Column("radius_px");
+  const bool has_t = csv.HasColumn("t_s");
+  const size_t c_t = has_t ? csv.Column("t_s") : 0;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double period_s = 1.0 / study.capture.fps;
+  const double longest_s = (study.capture.frames - 0.5) * period_s;
+  auto seconds = [](double t) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g s", t);
+    return std::string(text);
+  };
+  std::vector<double> last_t;  // per camera, its last stamp
+  double first_t = nan;
   DetectionsFile out;
   while (csv.Next()) {
     const long long frame = csv.Integer(c_frame);
@@ -37,11 +52,14 @@ DetectionsFile ReadDetections(const std::filesystem::path& path, const Study& st
     if (camera == out.cameras.end()) {
       out.cameras.push_back(name);
       for (auto& f : out.detections) f.emplace_back();
+      for (auto& f : out.t_s) f.push_back(nan);
+      last_t.push_back(nan);
       camera = out.cameras.end() - 1;
     }
     if (out.frames.empty() || frame != out.frames.back()) {
       out.frames.push_back(frame);
       out.detections.emplace_back(out.cameras.size());
+      if (has_t) out.t_s.emplace_back(out.cameras.size(), nan);
     }
     const auto c = static_cast<size_t>(camera - out.cameras.begin());
     Detection& d = out.detections.back()[c];
@@ -56,6 +74,31 @@ DetectionsFile ReadDetections(const std::filesystem::path& path, const Study& st
                                              std::to_string(frame));
     }
     d.status = *known;
+    if (has_t) {
+      const double t = csv.Number(c_t);
+      if (std::isnan(first_t)) first_t = t;
+      if (!std::isnan(last_t[c]) && !(t > last_t[c])) {
+        throw InputError(csv.At(c_t), "camera '" + name + "': time stamp " + seconds(t) +
+                                          (t == last_t[c] ? " repeats its previous frame's"
+                                                          : " comes before its previous frame's (" +
+                                                                seconds(last_t[c]) + ")"));
+      }
+      for (double other : out.t_s.back()) {
+        if (!std::isnan(other) && std::abs(t - other) > period_s) {
+          throw InputError(csv.At(c_t), "time stamp " + seconds(t) + " is more than a frame period (" +
+                                            seconds(period_s) + ") from another camera's " +
+                                            seconds(other) + " in frame " + std::to_string(frame));
+        }
+      }
+      if (t - first_t > longest_s) {
+        throw InputError(csv.At(c_t), "time stamp " + seconds(t) + " is " + seconds(t - first_t) +
+                                          " after the first, beyond the study's flight (" +
+                                          std::to_string(study.capture.frames) +
+                                          " frames: capture.frames, capture.fps)");
+      }
+      last_t[c] = t;
+      out.t_s.back()[c] = t;
+    }
     if (d.status == DetectionStatus::kNotFound) {
       d.radius_px = -1.0;  // seen in this frame (for the duplicate check)
       continue;

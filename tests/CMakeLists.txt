@@ -25,7 +25,7 @@ throwcam_add_test(planner_test
   DEPS throwcam::planner)
 throwcam_add_test(prediction_test
   SOURCES prediction/predictors_test.cc prediction/catch_filter_test.cc
-          prediction/flight_sensitivity_test.cc
+          prediction/flight_sensitivity_test.cc prediction/real_stamps_test.cc
   DEPS throwcam::prediction)
 throwcam_add_test(bilstm_test
   SOURCES prediction/bilstm_test.cc
@@ -39,14 +39,14 @@ throwcam_add_test(workflows_test
   SOURCES workflows/observe_test.cc workflows/dataset_test.cc workflows/grid_run_test.cc
           workflows/plan_test.cc workflows/calibrate_noise_test.cc workflows/check_model_test.cc
           workflows/checkpoint_test.cc workflows/occlusion_test.cc workflows/shard_test.cc
-          workflows/scene_view_test.cc
+          workflows/scene_view_test.cc workflows/real_stamps_estimate_test.cc
   DEPS throwcam::workflows opencv_calib3d
   COST 5)
 throwcam_add_test(world_test
   SOURCES world/world_test.cc
   DEPS throwcam::world)
 
-# The README's sharding examples (Slurm job array, GNU parallel), run as written: in the Release
+# The splitting tutorial's sharding examples (Slurm job array, GNU parallel), run as written: in the Release
 # build only, where they are fast; the sanitizer builds cover merge through the CLI tests.
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_test(NAME Examples.ShardingWithSlurmAndGnuParallel

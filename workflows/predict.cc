@@ -10,18 +10,20 @@ FlightPrediction PredictFlight(const Study& study, const ObservedTrackFile& obse
   const int m = study.prediction.observed_frames, n = study.prediction.predicted_frames;
   for (const auto& [kind, predictor] : predictors.models) {
     if ((kind == ModelKind::kBilstm || kind == ModelKind::kKnn) && !observed.complete) {
-      throw InputError(where, "the " + std::string(ToString(kind)) + " model needs " +
-                                  std::to_string(m) +
-                                  " consecutive observed frames; this file gives " +
-                                  std::to_string(observed.track.frames()) + " (" +
-                                  std::to_string(observed.lost_frames) + " lost)");
+      std::string why = std::to_string(observed.rows) + " rows";
+      if (observed.lost_frames > 0) why += ", " + std::to_string(observed.lost_frames) + " lost";
+      if (!observed.on_clock) why += ", off the frame clock";
+      throw InputError(where, "the " + std::string(ToString(kind)) + " model takes exactly " +
+                                  std::to_string(m) + " consecutive frames on the study's " +
+                                  "clock (prediction.observed_frames at capture.fps), none "
+                                  "lost; this input gives " + why +
+                                  " (physics, ekf and parabola take any)");
     }
   }
   FlightPrediction out;
-  for (int k = 0; k < n; ++k) {
-    out.frames.push_back(observed.first_frame + m + k);
-    out.t_s.push_back(static_cast<double>(out.frames.back()) / study.capture.fps);
-  }
+  const FramesAfter after = FramesAfterObserved(observed, study, n);
+  out.frames = after.frames;
+  out.t_s = after.t_s;
   for (const auto& [kind, predictor] : predictors.models) {
     const auto t0 = Clock::now();
     ModelPrediction p;

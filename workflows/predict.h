@@ -21,8 +21,9 @@ struct FlightPrediction {
   std::vector<ModelPrediction> models;
 };
 
-// InputError at `where` when a model that takes every frame (bilstm, knn) is given a track with
-// gaps or lost frames.
+// The predicted frames follow the observed ones on the study's frame clock. InputError at
+// `where` when a model that takes a fixed window (bilstm, knn) is given anything else: gaps,
+// lost frames, more or fewer rows, stamps off the clock.
 FlightPrediction PredictFlight(const Study& study, const ObservedTrackFile& observed,
                                const PredictorSet& predictors, const SourceLocation& where);
 

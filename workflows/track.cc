@@ -3,6 +3,8 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 
 #include "core/parallel.h"
 #include "imaging/image_pipeline.h"
@@ -277,13 +279,23 @@ DetectionsEstimate EstimateFromDetections(const Study& study, const DetectionsFi
   out.frames = file.frames;
   for (size_t k = 0; k < file.frames.size(); ++k) {
     const auto start = std::chrono::steady_clock::now();
+    // The frame set's time: its earliest stamp (each camera's exposure after it), or k / fps.
+    double t = static_cast<double>(file.frames[k]) / study.capture.fps;
+    if (!file.t_s.empty()) {
+      t = std::numeric_limits<double>::infinity();
+      for (double s : file.t_s[k]) {
+        if (!std::isnan(s)) t = std::min(t, s);
+      }
+    }
+    out.t_s.push_back(t);
     std::vector<Measurement> ms;
     for (size_t c = 0; c < cameras.size(); ++c) {
       ms.push_back(MeasurementFromDetection(static_cast<int>(c), file.detections[k][c],
                                             study.imaging.noise_model, cameras[c].intrinsics));
+      if (!file.t_s.empty() && !std::isnan(file.t_s[k][c])) ms.back().time_offset_s = file.t_s[k][c] - t;
     }
     OnlineFrame o;
-    o.updated = filter.Update(static_cast<double>(file.frames[k]) / study.capture.fps, ms);
+    o.updated = filter.Update(t, ms);
     if (filter.initialised()) o.estimate = filter.Estimate();
     o.latency_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

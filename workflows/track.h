@@ -89,6 +89,7 @@ OnlineTrackResult TrackOnline(const Study& study, const OnlineTrackOptions& opti
 // the estimate (frames from the file's first, at t = frame / fps).
 struct DetectionsEstimate {
   std::vector<long long> frames;
+  std::vector<double> t_s;          // per frame: its time (the earliest camera's stamp, or k / fps)
   std::vector<OnlineFrame> online;  // per frame (no windows: window_hits, whole_searches 0)
 };
 DetectionsEstimate EstimateFromDetections(const Study& study, const DetectionsFile& detections);

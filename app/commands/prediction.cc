@@ -157,6 +157,7 @@ struct PredictArgs {
   StudyArgs study;
   std::string observed, detections, model, dataset;
   std::string models = "physics,ekf";
+  int frames = 0;  // --frames: the first rows of --observed only (0: all)
 };
 
 // predict --detections: the online estimator on raw detections, frame by frame.
@@ -165,7 +166,7 @@ int RunPredictFromDetections(const PredictArgs& a) {
   const Study& study = run.study();
   const DetectionsFile file = ReadDetections(a.detections, study);
   const DetectionsEstimate e = EstimateFromDetections(study, file);
-  run.out().WriteText("online.csv", OnlineCsv(e.frames, e.online, study.capture.fps));
+  run.out().WriteText("online.csv", OnlineCsv(e.frames, e.online, study.capture.fps, e.t_s));
   nlohmann::json summary;
   summary["command"] = "predict";
   summary["study"] = study.name;
@@ -192,7 +193,7 @@ int RunPredict(const PredictArgs& a) {
   const std::vector<ModelKind> kinds = ModelList(a.models);
   CommandRun run(a.study, "predict");
   const Study& study = run.study();
-  const ObservedTrackFile observed = ReadObservedTrack(a.observed, study);
+  const ObservedTrackFile observed = ReadObservedTrack(a.observed, study, a.frames);
   const Predictors p = BuildPredictors(kinds, a.study, study, a.dataset, a.model, std::nullopt);
   const FlightPrediction f = PredictFlight(study, observed, p.set, {a.observed, 0, 0});
   CsvWriter frames("model,frame,t_s,x_m,y_m,z_m");
@@ -214,11 +215,16 @@ int RunPredict(const PredictArgs& a) {
   summary["observed"] = a.observed;
   summary["observed_frames"] = observed.track.frames();
   summary["lost_frames"] = observed.lost_frames;
+  summary["observed_rows"] = observed.rows;
+  summary["observed_t_s"] = {observed.first_t_s, observed.last_t_s};
+  summary["on_frame_clock"] = observed.on_clock;
   summary["catch_plane_y_m"] = study.capture.catch_plane_y_m;
   summary["models"] = models;
   if (!run.quiet()) {
-    std::cout << Format("from %d observed frames (%d lost) of %s:\n", observed.track.frames(),
-                        observed.lost_frames, a.observed.c_str());
+    std::cout << Format("from %d observed frames (%d lost%s) of %s:\n",
+                        observed.track.frames(), observed.lost_frames,
+                        observed.on_clock ? "" : "; stamps off the frame clock, taken as they are",
+                        a.observed.c_str());
     for (const ModelPrediction& m : f.models) {
       std::cout << Format("%s (%.2f ms):\n", std::string(ToString(m.model)).c_str(), m.latency_ms);
       for (size_t k = 0; k < f.frames.size(); ++k) {
@@ -362,8 +368,13 @@ Command PredictCommand() {
             AddStudyArgs(cmd, a->study);
             auto* observed =
                 cmd.add_option("--observed", a->observed,
-                               "CSV of observed positions: frame[,t_s],x_m,y_m,z_m (a track.csv "
-                               "will do)");
+                               "CSV of observed positions: [frame,][t_s,]x_m,y_m,z_m[,sigma_m] (a "
+                               "track.csv will do; real stamps may jitter and skip frames); "
+                               "every row is used");
+            cmd.add_option("--frames", a->frames,
+                           "use only the first N rows of --observed (default: all of them)")
+                ->check(CLI::Range(3, 1000000))
+                ->needs(observed);
             auto* detections = cmd.add_option(
                 "--detections", a->detections,
                 "instead: a detections.csv of track (frame,camera,status,u_px,v_px,radius_px); "

@@ -124,14 +124,14 @@ int Run(const TrackArgs& a) {
 }  // namespace
 
 std::string OnlineCsv(const std::vector<long long>& numbers, const std::vector<OnlineFrame>& frames,
-                      double fps) {
+                      double fps, const std::vector<double>& t_s) {
   CsvWriter csv(
       "frame,t_s,window_hits,whole_searches,updated,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,"
       "catch_x_m,catch_y_m,catch_z_m,catch_t_s,catch_sigma_x_mm,catch_sigma_z_mm,"
       "catch_t_sigma_ms");
   for (size_t k = 0; k < frames.size(); ++k) {
     const OnlineFrame& o = frames[k];
-    csv.Int(numbers[k]).Fixed(static_cast<double>(numbers[k]) / fps, 6);
+    csv.Int(numbers[k]).Fixed(t_s.empty() ? static_cast<double>(numbers[k]) / fps : t_s[k], 6);
     csv.Int(o.window_hits).Int(o.whole_searches).Int(o.updated ? 1 : 0);
     const bool state = o.estimate.has_value();
     for (int i = 0; i < 6; ++i) {

@@ -7,6 +7,7 @@
 #include "core/check.h"
 #include "dynamics/cvode_integrator.h"
 #include "dynamics/flight_model.h"
+#include "dynamics/flight_sensitivity.h"
 #include "prediction/dataset.h"
 #include "prediction/knn_predictor.h"
 #include "prediction/physics_predictor.h"
@@ -86,7 +87,7 @@ TEST(PhysicsPredictor, FitsTheDragCoefficient) {
   EXPECT_GT((wrong.future_m.back() - t.position_m.back()).norm(), 1e-3);
 }
 
-TEST(PhysicsPredictor, HandlesLostFramesAndRejectsTimesOffTheClock) {
+TEST(PhysicsPredictor, HandlesLostFramesAndTakesStampsOffTheClockAsTheyAre) {
   const FlightPrior prior = PaperPrior(0.0);
   PhysicsOptions options;
   options.drag = DragMode::kFixed;
@@ -101,8 +102,18 @@ TEST(PhysicsPredictor, HandlesLostFramesAndRejectsTimesOffTheClock) {
   }
   const PredictedTrack p = predictor.Predict(o, FutureTimes(t, 12));
   EXPECT_LT((p.future_m.back() - t.position_m.back()).norm(), 1e-6);
-  o.t_s[2] += 0.004;  // a quarter frame off
-  EXPECT_THROW(predictor.Predict(o, FutureTimes(t, 12)), Error);
+  // A quarter frame late, and the ball where it was then: the same prediction.
+  o.t_s[2] += 0.004;
+  CvodeOptions tight;
+  tight.relative_tolerance = 1e-11;
+  tight.absolute_tolerance = 1e-12;
+  LiftingFlight model;
+  model.drag_per_m = FlightModel::Make(prior.object, prior.environment, Vec3::Zero()).drag_per_m;
+  o.position_m[2] =
+      SensitivityIntegrator(tight).Fly(model, Vec3::Zero(), Vec3(0, 11, 1.5), {o.t_s[2]}, false)
+          .position_m[0];
+  const PredictedTrack late = predictor.Predict(o, FutureTimes(t, 12));
+  EXPECT_LT((late.future_m.back() - t.position_m.back()).norm(), 1e-6);
 }
 
 TEST(ParabolaPredictor, IsExactWithoutDrag) {
