@@ -1,5 +1,5 @@
 # libFuzzer targets (clang: scripts/fuzz.sh builds them with -fsanitize=fuzzer,address,undefined).
-foreach(target study_loader calibration detector image_header csv plan_file)
+foreach(target study_loader calibration detector image_header csv plan_file observed_track)
   add_executable(${target}_fuzz ${target}_fuzz.cc)
   target_compile_options(${target}_fuzz PRIVATE ${THROWCAM_WARNINGS} -fsanitize=fuzzer)
   target_link_options(${target}_fuzz PRIVATE -fsanitize=fuzzer)
@@ -10,3 +10,4 @@ target_link_libraries(detector_fuzz PRIVATE throwcam::imaging)
 target_link_libraries(image_header_fuzz PRIVATE throwcam::studies)
 target_link_libraries(csv_fuzz PRIVATE throwcam::studies)
 target_link_libraries(plan_file_fuzz PRIVATE throwcam::studies)
+target_link_libraries(observed_track_fuzz PRIVATE throwcam::workflows throwcam::prediction)

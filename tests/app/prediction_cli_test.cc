@@ -178,14 +178,14 @@ class Resume : public Cli {};
 TEST_F(Resume, KilledDatasetResumesToTheUninterruptedResult) {
   std::string study = SmallPredictionStudy(work_);
   {
-    // 20 + 5 throws in 5 chunks, through the image pipeline: slow enough to kill mid-way.
+    // 10 + 5 throws in 5 chunks, through the image pipeline: slow enough to kill mid-way.
     std::string text = ReadFile(study);
     text.replace(text.find("sensor: analytic"), 16, "sensor: image");
-    text.replace(text.find("throws: 60"), 10, "throws: 20");
+    text.replace(text.find("throws: 60"), 10, "throws: 10");
     text.replace(text.find("test_sets: [10, 20]"), 19, "test_sets: [5]");
     std::ofstream(study) << text;
   }
-  const std::string common = "dataset " + study + " --quiet --threads 1 --checkpoint-every 5";
+  const std::string common = "dataset " + study + " --quiet --threads 1 --checkpoint-every 3";
   ASSERT_EQ(RunThrowcam(common + " --out " + (work_ / "whole").string()).exit_code, 0);
 
   const fs::path out = work_ / "killed", checkpoint = work_ / "killed.checkpoint";
@@ -216,7 +216,7 @@ TEST_F(Resume, KilledDatasetResumesToTheUninterruptedResult) {
   // A checkpoint of another study is refused, not mixed in.
   RunThrowcamAndKillWhen(common + " --out " + out.string(), work_, [&] { return chunks() >= 1; });
   const std::string other = SmallPredictionStudy(work_, 10);
-  const RunResult refused = RunThrowcam("dataset " + other + " --quiet --resume --checkpoint-every 5 --out " + out.string());
+  const RunResult refused = RunThrowcam("dataset " + other + " --quiet --resume --checkpoint-every 3 --out " + out.string());
   EXPECT_EQ(refused.exit_code, 2);
   EXPECT_NE(refused.err.find("another study"), std::string::npos) << refused.err;
 }
