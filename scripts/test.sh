@@ -61,19 +61,38 @@ end
 begin "release: tests"
 ctest --test-dir build/release --output-on-failure -j"$jobs"
 end
-begin "release: results/ regenerated and compared"
-scripts/check-results.sh build/release
-end
+# The results check keeps about 1.3 of the 2 cores busy: the docs site and the package are
+# built beside it, and its output is shown when it ends.
+mkdir -p build
+results_log=build/results-check.log
+results_start=$(date +%s)
+(
+  status=0
+  scripts/check-results.sh build/release >"$results_log" 2>&1 || status=$?
+  echo "$status $(($(date +%s) - results_start))" >build/results-check.status
+) &
+results_pid=$!
+wait_results() {
+  local status seconds
+  wait "$results_pid" || true
+  read -r status seconds <build/results-check.status
+  echo "== release: results/ regenerated and compared (beside the stages above)"
+  cat "$results_log"
+  stages+=("$(printf '%-46s %6d s   (beside docs and package)' \
+    "release: results/ regenerated and compared" "$seconds")")
+  [ "$status" -eq 0 ] || { echo "the results check failed" >&2; exit "$status"; }
+}
 
 begin "docs: the site built with mkdocs --strict"
 scripts/docs.sh build/release
 end
 
-if [ "${1:-}" = "--fast" ]; then exit 0; fi
+if [ "${1:-}" = "--fast" ]; then wait_results; exit 0; fi
 
 begin "package: the .deb built, installed and used"
 scripts/package.sh
 end
+wait_results
 
 begin "asan+ubsan: build (tests and throwcam)"
 scripts/build.sh asan

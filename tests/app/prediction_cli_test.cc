@@ -316,15 +316,16 @@ int LinesIn(const fs::path& p) {
 // the rest and writes exactly the files of an uninterrupted run.
 TEST_F(Resume, KilledGridResumesToTheUninterruptedResult) {
   const std::string study = SmallScene(work_, 1);  // one throw per placement
-  const std::string common = "grid " + study + " --quiet --threads 1 --spacing-mm 1000 --sensor image";
+  // 24 placements through the image pipeline.
+  const std::string common = "grid " + study + " --quiet --threads 1 --spacing-mm 1250 --sensor image";
   ASSERT_EQ(RunThrowcam(common + " --out " + (work_ / "whole").string()).exit_code, 0);
 
   const fs::path out = work_ / "killed", points = work_ / "killed.checkpoint" / "points.csv";
   RunThrowcamAndKillWhen(common + " --out " + out.string(), work_,
-                         [&] { return LinesIn(points) >= 15; });
-  ASSERT_GE(LinesIn(points), 15) << "the grid never checkpointed";
+                         [&] { return LinesIn(points) >= 8; });
+  ASSERT_GE(LinesIn(points), 8) << "the grid never checkpointed";
   EXPECT_FALSE(fs::exists(out));
-  EXPECT_LT(LinesIn(points), 60) << "the grid finished before it was killed";
+  EXPECT_LT(LinesIn(points), 25) << "the grid finished before it was killed";
 
   const RunResult r = RunThrowcam(common + " --resume --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
