@@ -112,6 +112,34 @@ def test_predict_recovers_a_noise_free_flight(throwcam, scene):
     np.testing.assert_allclose(g["ekf"]["catch_m"], sim["catch_m"][0], atol=2e-4)
 
 
+def test_predict_takes_a_real_captures_stamps(throwcam, scene):
+    """Stamps jittered by up to 30 % of the frame period, a fifth of the frames dropped and an
+    arbitrary start: the same catch point as on the regular clock."""
+    fine = scene.to_dict()
+    fine["capture"]["fps"] = 600.0
+    fine["capture"]["frames"] = 170
+    fine["launch"]["throws"] = 1
+    sim = throwcam.simulate(throwcam.load_study(fine))
+    rng = np.random.default_rng(3)
+    slots = [k for k in range(12) if k % 5 != 3]               # frames 3 and 8 dropped
+    rows = [10 * k + (int(rng.integers(-3, 4)) if k else 0) for k in slots]  # +-30 % of 1/60 s
+    observed = sim["position_m"][rows]
+    t_s = 1000.0 + sim["t_s"][rows]                            # any time base
+    r = throwcam.predict(scene, observed, t_s=t_s, models=["physics", "ekf"])
+    regular = throwcam.predict(scene, sim["position_m"][0:120:10], models=["physics"])
+    assert r["t_s"][0] == pytest.approx(t_s[-1] + 1 / 60)
+    for model in ("physics", "ekf"):
+        np.testing.assert_allclose(r[model]["catch_m"], sim["catch_m"][0], atol=2e-4)
+    np.testing.assert_allclose(r["physics"]["catch_m"], regular["physics"]["catch_m"], atol=1e-5)
+    # Stamps that go back are refused at their row.
+    bad = t_s.copy()
+    bad[4] = bad[3] - 0.001
+    with pytest.raises(throwcam.InputError, match=r"t_s\[4\].*must increase"):
+        throwcam.predict(scene, observed, t_s=bad)
+    with pytest.raises(throwcam.InputError, match="2 stamps for 10 observed rows"):
+        throwcam.predict(scene, observed, t_s=t_s[:2])
+
+
 def test_estimate_on_raw_detections_is_the_clis_and_finds_the_catch(throwcam, small_scene, tmp_path):
     code, _, err = run_cli("render", small_scene, "--cameras", "C1,C3,C4", "--quiet", "--out",
                            tmp_path / "rec")
