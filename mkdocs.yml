@@ -52,6 +52,7 @@ nav:
       - params: docs/reference/commands/params.md
       - view: docs/reference/commands/view.md
       - export: docs/reference/commands/export.md
+      - identify: docs/reference/commands/identify.md
       - Study files: docs/reference/study-files.md
       - Parameters: docs/reference/parameters.md
       - From Python: docs/reference/python.md

@@ -39,6 +39,7 @@ Command ReportCommand();
 Command ParamsCommand();
 Command ViewCommand();
 Command ExportCommand();
+Command IdentifyCommand();
 
 // Each writes its command's tables, summary.json and study.resolved.yaml into `out` (not
 // committed). With `rows` false the per-throw tables are left out (the report keeps summaries).

@@ -21,7 +21,7 @@ import sys
 
 # What the pages link to, besides docs/ itself.
 COPIED = ["README.md", "CHANGELOG.md", "CITATION.cff", "results", "studies", "scripts/examples",
-          "tests/install/consumer"]
+          "tests/install/consumer", "data/real/jugglebot/README.md", "data/real/jugglebot/LICENSE"]
 
 
 def fail(message):

@@ -3,7 +3,7 @@
 throwcam_add_library(studies
   SOURCES study.cc yaml_archive.cc study_loader.cc text_file.cc calibration_file.cc
           backgrounds.cc image_header.cc plant_loader.cc study_work.cc plan_file.cc csv_table.cc dataset_file.cc observed_track_file.cc
-          detections_file.cc image_codecs.cc private_files.cc
+          detections_file.cc image_codecs.cc private_files.cc recorded_flights.cc
   DEPS throwcam::dynamics throwcam::imaging throwcam::planner throwcam::prediction throwcam::world yaml-cpp
        ${CMAKE_DL_LIBS})
 # The installed lib/throwcam/ (studies/private_files.h).

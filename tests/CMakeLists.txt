@@ -10,6 +10,7 @@ throwcam_add_test(imaging_test
 throwcam_add_test(studies_test
   SOURCES studies/study_loader_test.cc studies/calibration_file_test.cc studies/image_header_test.cc
           studies/csv_table_test.cc studies/plan_file_test.cc studies/observed_track_file_test.cc
+          studies/recorded_flights_test.cc
           studies/private_files_test.cc
   DEPS throwcam::studies opencv_core opencv_imgcodecs opencv_calib3d)
 throwcam_add_test(app_test
@@ -40,6 +41,7 @@ throwcam_add_test(workflows_test
           workflows/plan_test.cc workflows/calibrate_noise_test.cc workflows/check_model_test.cc
           workflows/checkpoint_test.cc workflows/occlusion_test.cc workflows/shard_test.cc
           workflows/scene_view_test.cc workflows/real_stamps_estimate_test.cc
+          workflows/identify_test.cc
   DEPS throwcam::workflows opencv_calib3d
   COST 5)
 throwcam_add_test(world_test

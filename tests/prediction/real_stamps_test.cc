@@ -14,6 +14,7 @@
 #include "prediction/physics_predictor.h"
 
 namespace throwcam {
+namespace real_stamps {
 namespace {
 
 FlightPrior Prior() {
@@ -140,4 +141,5 @@ TEST(RealStamps, NoiseFreeJitteredFlightsAreFittedExactly) {
 }
 
 }  // namespace
+}  // namespace real_stamps
 }  // namespace throwcam

@@ -16,6 +16,7 @@
 #include "workflows/track.h"
 
 namespace throwcam {
+namespace real_stamps_estimate {
 namespace {
 
 struct Recording {
@@ -142,4 +143,5 @@ TEST(RealStamps, TheEstimatorTakesEachCamerasStampOnTheExactRig) {
 }
 
 }  // namespace
+}  // namespace real_stamps_estimate
 }  // namespace throwcam

@@ -1,0 +1,148 @@
+// throwcam identify: the flight model fitted to recorded flights (Qualisys QTM JSON or TSV,
+// or a CSV of t_s, x, y, z), and the study fragment of the launch and the object they imply.
+#include <cmath>
+#include <iostream>
+
+#include "app/commands.h"
+#include "studies/csv_writer.h"
+#include "workflows/identify.h"
+
+namespace throwcam {
+
+namespace {
+
+struct IdentifyArgs {
+  StudyArgs study;
+  std::vector<std::string> flights;
+  bool align = false, no_lift = false, fixed_gravity = false, bounces = false;
+  double min_duration_s = 0.3;
+};
+
+nlohmann::json SpreadJson(const Spread& s) {
+  return {{"mean", s.mean}, {"sd", s.sd}, {"median", s.median}, {"min", s.min}, {"max", s.max}};
+}
+
+int RunIdentify(const IdentifyArgs& a) {
+  CommandRun run(a.study, "identify");
+  const Study& study = run.study();
+  FlightSplitOptions split;
+  split.gravity_m_s2 = study.environment.gravity_m_s2;
+  split.min_duration_s = a.min_duration_s;
+  std::vector<RecordedFlight> flights;
+  int tracks = 0, bounces = 0;
+  for (const std::string& file : a.flights) {
+    for (const RecordedTrack& t : ReadRecording(file)) {
+      ++tracks;
+      for (RecordedFlight& f : SplitFlights(t, split)) {
+        if (f.after_impact && !a.bounces) {
+          ++bounces;
+          continue;
+        }
+        flights.push_back(std::move(f));
+      }
+    }
+  }
+  IdentifyOptions options;
+  options.align = a.align;
+  options.lift = !a.no_lift;
+  options.gravity = !a.fixed_gravity;
+  const Identification id =
+      IdentifyFlights(study, flights, options, {a.flights.front(), 0, 0});
+
+  CsvWriter csv("flight,name,kind,samples,duration_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,speed_m_s,"
+                "azimuth_deg,inclination_deg,drag_coefficient,lift_coefficient,spin_axis_x,"
+                "spin_axis_y,spin_axis_z,gravity_m_s2,rms_mm,max_mm,parabola_rms_mm");
+  for (size_t i = 0; i < id.flights.size(); ++i) {
+    const FlightFit& f = id.flights[i];
+    csv.Int(static_cast<long long>(i)).Text(f.name).Text(f.kind).Int(f.samples).Fixed(f.duration_s, 4);
+    for (int c = 0; c < 3; ++c) csv.Fixed(f.position_m[c], 5);
+    for (int c = 0; c < 3; ++c) csv.Fixed(f.velocity_m_s[c], 5);
+    csv.Fixed(f.speed_m_s, 5).Fixed(f.azimuth_deg, 4).Fixed(f.inclination_deg, 4);
+    csv.Fixed(f.drag_coefficient, 5).Fixed(f.lift_coefficient, 5);
+    for (int c = 0; c < 3; ++c) csv.Fixed(f.spin_axis[c], 4);
+    csv.Fixed(f.gravity_m_s2, 4).Fixed(f.rms_mm, 3).Fixed(f.max_mm, 3).Fixed(f.parabola_rms_mm, 3);
+    csv.EndRow();
+  }
+  run.out().WriteText("flights.csv", csv.str());
+  run.out().WriteText("identified.yaml", IdentifiedStudyYaml(study, id, a.flights));
+  nlohmann::json summary;
+  summary["command"] = "identify";
+  summary["study"] = study.name;
+  summary["recordings"] = a.flights;
+  summary["tracks"] = tracks;
+  summary["flights"] = id.flights.size();
+  summary["launches"] = id.launches;
+  summary["bounces_left_out"] = bounces;
+  summary["model"] = {{"lift", options.lift}, {"gravity_fitted", options.gravity}};
+  summary["aligned"] = {{"origin_m", JsonVec(id.origin_m)}, {"yaw_deg", id.yaw_deg}};
+  summary["rms_mm"] = SpreadJson(id.rms_mm);
+  summary["speed_m_s"] = SpreadJson(id.speed_m_s);
+  summary["azimuth_deg"] = SpreadJson(id.azimuth_deg);
+  summary["inclination_deg"] = SpreadJson(id.inclination_deg);
+  summary["drag_coefficient"] = SpreadJson(id.drag_coefficient);
+  summary["lift_coefficient"] = SpreadJson(id.lift_coefficient);
+  summary["gravity_m_s2"] = SpreadJson(id.gravity_m_s2);
+  summary["gravity_scale"] = id.gravity_m_s2.median / study.environment.gravity_m_s2;
+  run.Finish(summary);
+  if (!run.quiet()) {
+    std::cout << Format("identified %zu flights of %d tracks in %zu recording(s), %d of them "
+                        "launches%s\n",
+                        id.flights.size(), tracks, a.flights.size(), id.launches,
+                        bounces ? Format(" (%d bounces left out)", bounces).c_str() : "")
+              << Format("fit residual: median %.2f mm RMS (%.2f-%.2f); a free parabola per axis: "
+                        "median %.2f mm\n",
+                        id.rms_mm.median, id.rms_mm.min, id.rms_mm.max,
+                        [&] {
+                          std::vector<double> p;
+                          for (const FlightFit& f : id.flights) p.push_back(f.parabola_rms_mm);
+                          std::sort(p.begin(), p.end());
+                          return p[p.size() / 2];
+                        }())
+              << Format("launches: %.3f +- %.3f m/s, azimuth %.2f +- %.2f deg, inclination %.2f +- "
+                        "%.2f deg (mean +- sd)\n",
+                        id.speed_m_s.mean, id.speed_m_s.sd, id.azimuth_deg.mean,
+                        id.azimuth_deg.sd, id.inclination_deg.mean, id.inclination_deg.sd)
+              << Format("object: C_d %.3f +- %.3f, C_L %.3f +- %.3f (with the study's radius %.4f m "
+                        "and mass %.4f kg)\n",
+                        id.drag_coefficient.mean, id.drag_coefficient.sd, id.lift_coefficient.mean,
+                        id.lift_coefficient.sd, study.object.radius_m, study.object.mass_kg)
+              << Format("gravity the flights imply: %.3f m/s^2 (median; %.3f-%.3f), %.4f of the "
+                        "study's %.2f: the capture's length or clock scale\n",
+                        id.gravity_m_s2.median, id.gravity_m_s2.min, id.gravity_m_s2.max,
+                        id.gravity_m_s2.median / study.environment.gravity_m_s2,
+                        study.environment.gravity_m_s2);
+    run.SayWrote();
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command IdentifyCommand() {
+  return {"identify",
+          "fit the flight model to recorded flights (Qualisys QTM JSON/TSV, CSV of t_s,x,y,z): "
+          "each flight's drag, lift and gravity, and the study's launch and object as a fragment",
+          [](CLI::App& cmd) -> RunFn {
+            auto a = std::make_shared<IdentifyArgs>();
+            AddStudyArgs(cmd, a->study);
+            cmd.add_option("--flights", a->flights,
+                           "recordings: .json or .tsv (Qualisys QTM exports) or .csv (t_s, x_m, "
+                           "y_m, z_m or x_mm..., optional flight id and sigma_m)")
+                ->required()
+                ->check(CLI::ExistingFile);
+            cmd.add_flag("--align", a->align,
+                         "move the flights to throwcam's frame: the origin at their mean start, "
+                         "their mean heading along +Y (the recording's Z must be up)");
+            cmd.add_flag("--no-lift", a->no_lift, "fit drag only, no Magnus lift");
+            cmd.add_flag("--fixed-gravity", a->fixed_gravity,
+                         "take the study's gravity instead of fitting it");
+            cmd.add_flag("--bounces", a->bounces, "keep the flights that follow an impact");
+            cmd.add_option("--min-duration", a->min_duration_s,
+                           "the shortest free flight taken, in seconds")
+                ->check(CLI::Range(0.05, 100.0))
+                ->capture_default_str();
+            return [a] { return RunIdentify(*a); };
+          }};
+}
+
+}  // namespace throwcam
