@@ -5,6 +5,7 @@ site_description: Camera networks for catching robots
 copyright: throwcam contributors; the paper is Qadeer et al. (see Citing)
 theme:
   name: material
+  font: false          # the system's fonts: the site loads nothing from the network
   features:
     - navigation.sections
     - navigation.top
