@@ -10,7 +10,6 @@
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -826,22 +825,25 @@ std::string Prediction(Context& c, OutputDir& out) {
 // A section's page links relative to its own folder; the index, one folder up, links the same
 // files through the section's folder.
 std::string RebaseLinks(const std::string& markdown, const std::string& section) {
-  static const std::regex link(R"(\]\(([^)\s]+)\))");
-  static const std::regex absolute("^([a-z]+:|#|/)");
   std::string out;
-  auto last = markdown.cbegin();
-  for (auto it = std::sregex_iterator(markdown.begin(), markdown.end(), link);
-       it != std::sregex_iterator(); ++it) {
-    const std::smatch& m = *it;
-    out.append(last, m[0].first);
-    const std::string target = m[1].str();
-    out += "](" + (std::regex_search(target, absolute)
-                       ? target
-                       : (fs::path(section) / target).lexically_normal().generic_string()) +
-           ")";
-    last = m[0].second;
+  size_t from = 0;
+  for (size_t at = markdown.find("](", from); at != std::string::npos;
+       at = markdown.find("](", from)) {
+    const size_t start = at + 2, end = markdown.find(')', start);
+    if (end == std::string::npos) break;
+    const std::string target = markdown.substr(start, end - start);
+    // A URL (scheme:), an anchor or an absolute path stays as it is.
+    const size_t colon = target.find(':');
+    const bool absolute =
+        target.empty() || target[0] == '#' || target[0] == '/' ||
+        target.find_first_of(" \t") != std::string::npos ||
+        (colon != std::string::npos && target.find('/') > colon);
+    out.append(markdown, from, start - from);
+    out += absolute ? target : (fs::path(section) / target).lexically_normal().generic_string();
+    out += ')';
+    from = end + 1;
   }
-  out.append(last, markdown.cend());
+  out.append(markdown, from, std::string::npos);
   return out;
 }
 
