@@ -713,6 +713,30 @@ TEST_F(Cli, PlanIsTheSameOnOneAndTwoThreadsAndValidatesOnFreshThrows) {
   EXPECT_NE(ReadFile(work_ / "one" / "plan.yaml").find("yaw_deg"), std::string::npos);
 }
 
+// identify on a real capture writes a fragment that loads as a study's launch and object; a
+// recording of no known format is refused by name with exit 2, and nothing is written.
+TEST_F(Cli, IdentifyFitsARecordingAndRefusesAnUnknownOne) {
+  const std::string study = SmallScene(work_, 2);
+  const std::string capture =
+      std::string(THROWCAM_SOURCE_DIR) + "/data/real/jugglebot/ballbutler/session4.json";
+  const RunResult r = RunThrowcam("identify " + study + " --align --flights " + capture +
+                                  " --out " + (work_ / "id").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("fit residual: median"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("gravity the flights imply"), std::string::npos) << r.out;
+  const std::string fragment = ReadFile(work_ / "id" / "identified.yaml");
+  EXPECT_NE(fragment.find("launch:\n  position_m:"), std::string::npos) << fragment;
+  EXPECT_GE(ReadCsv(work_ / "id" / "flights.csv").size(), 16u);
+  const fs::path odd = work_ / "capture.c3d";
+  std::ofstream(odd) << "binary";
+  const RunResult refused = RunThrowcam("identify " + study + " --flights " + odd.string() +
+                                        " --out " + (work_ / "no").string());
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find(odd.string() + ": a recording is .json or .tsv"), std::string::npos)
+      << refused.err;
+  EXPECT_FALSE(fs::exists(work_ / "no"));
+}
+
 TEST_F(Cli, ParamsListsEveryStudyParameter) {
   const RunResult r = RunThrowcam("params");
   ASSERT_EQ(r.exit_code, 0);
