@@ -8,7 +8,7 @@
 # then a short fuzz run of each libFuzzer target. Each stage builds only the binaries it runs
 # (scripts/build.sh); the wall time of each stage and ccache's hits are printed at the end.
 #   scripts/test.sh            everything (what CI runs)
-#   scripts/test.sh --fast     the Release build only
+#   scripts/test.sh --fast     the Release stages only (tests, results check, docs site)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="$(nproc)"
