@@ -18,6 +18,8 @@ std::string Short(double v) {
 }
 std::string Seconds(double t) { return Short(t) + " s"; }
 
+constexpr double kMaxSpeedM_S = 100.0;
+
 ObservedTrackFile ReadRows(CsvReader& csv, const Study& study, int first_rows) {
   const bool has_frame = csv.HasColumn("frame"), has_t = csv.HasColumn("t_s");
   if (!has_frame && !has_t) {
@@ -129,6 +131,17 @@ ObservedTrackFile ObservedTrackOf(const std::vector<ObservedRow>& rows, const St
     if (!(r.position_m->array().abs() <= 1e4).all()) {
       throw InputError(r.where, "a position is a finite number of metres, at most 1e4 from the "
                                 "origin per axis (millimetres in an _m column?)");
+    }
+    // A thrown part, not a bullet: a faster motion between two rows is a unit or an order
+    // mistaken, and would cost the predictors' flights out of all proportion.
+    if (!out.track.t_s.empty()) {
+      const double speed = (*r.position_m - out.track.position_m.back()).norm() /
+                           (t - out.track.t_s.back());
+      if (!(speed <= kMaxSpeedM_S)) {
+        throw InputError(r.where, "this position is " + Short(speed) +
+                                      " m/s from the last one, over the 100 m/s a thrown part "
+                                      "moves (millimetres in an _m column, or rows mixed up?)");
+      }
     }
     out.track.t_s.push_back(t);
     out.track.position_m.push_back(*r.position_m);

@@ -124,6 +124,9 @@ TEST(ObservedTrackFile, RefusesStampsThatRepeatGoBackOrLieBeyondTheFlightAtTheir
       {"t_s,x_m,y_m,z_m\nnan,0,0,0\n0.01,0,0.2,0\n0.03,0,0.4,0\n", "bad.csv:2:1", ""},
       {"frame,x_m,y_m,z_m\n-1,0,0,0\n0,0,0.2,0\n1,0,0.4,0\n", "bad.csv:2:1",
        "a frame number is 0 or more"},
+      // 185 m in a sixtieth of a second (a fuzzer's input that kept CVODE busy).
+      {"frame,x_m,y_m,z_m\n0,0,0,1\n1,0,185,0.024\n2,0,0.31,0604\n", "bad.csv:3:1",
+       "over the 100 m/s a thrown part moves"},
   };
   for (const Case& c : cases) {
     try {
