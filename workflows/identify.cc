@@ -234,13 +234,14 @@ Identification IdentifyFlights(const Study& study, std::vector<RecordedFlight> f
   cvode.relative_tolerance = 1e-8;
   cvode.absolute_tolerance = 1e-9;
   SensitivityIntegrator integrator(cvode);
-  std::vector<double> speed, azimuth, inclination, cd, cl, g, rms;
+  std::vector<double> speed, azimuth, inclination, cd, cl, g, rms, parabola;
   Vec3 axis = Vec3::Zero();
   for (const RecordedFlight& f : flights) {
     id.flights.push_back(FitFlight(study, f, options, integrator));
     const FlightFit& fit = id.flights.back();
     g.push_back(fit.gravity_m_s2);
     rms.push_back(fit.rms_mm);
+    parabola.push_back(fit.parabola_rms_mm);
   }
   // The launch distribution from the launches (from every flight when none is one).
   const bool any_launch = std::any_of(id.flights.begin(), id.flights.end(),
@@ -264,6 +265,7 @@ Identification IdentifyFlights(const Study& study, std::vector<RecordedFlight> f
   id.lift_coefficient = SpreadOf(cl);
   id.gravity_m_s2 = SpreadOf(g);
   id.rms_mm = SpreadOf(rms);
+  id.parabola_rms_mm = SpreadOf(parabola);
   if (axis.norm() > 0) id.spin_axis = axis.normalized();
   return id;
 }

@@ -57,7 +57,7 @@ struct Identification {
   double yaw_deg = 0.0;
   int launches = 0;  // the flights the launch distribution is made of
   Spread speed_m_s, azimuth_deg, inclination_deg, drag_coefficient, lift_coefficient, gravity_m_s2,
-      rms_mm;  // the launches', but rms_mm and gravity_m_s2: every flight's
+      rms_mm, parabola_rms_mm;  // the launches', but the last three: every flight's
   Vec3 position_m = Vec3::Zero();  // the mean start
   Vec3 spin_axis = Vec3::Zero();   // the mean lift direction (unit; 0: no lift fitted)
 };

@@ -76,6 +76,7 @@ int RunIdentify(const IdentifyArgs& a) {
   summary["model"] = {{"lift", options.lift}, {"gravity_fitted", options.gravity}};
   summary["aligned"] = {{"origin_m", JsonVec(id.origin_m)}, {"yaw_deg", id.yaw_deg}};
   summary["rms_mm"] = SpreadJson(id.rms_mm);
+  summary["parabola_rms_mm"] = SpreadJson(id.parabola_rms_mm);
   summary["speed_m_s"] = SpreadJson(id.speed_m_s);
   summary["azimuth_deg"] = SpreadJson(id.azimuth_deg);
   summary["inclination_deg"] = SpreadJson(id.inclination_deg);
@@ -91,13 +92,7 @@ int RunIdentify(const IdentifyArgs& a) {
                         bounces ? Format(" (%d bounces left out)", bounces).c_str() : "")
               << Format("fit residual: median %.2f mm RMS (%.2f-%.2f); a free parabola per axis: "
                         "median %.2f mm\n",
-                        id.rms_mm.median, id.rms_mm.min, id.rms_mm.max,
-                        [&] {
-                          std::vector<double> p;
-                          for (const FlightFit& f : id.flights) p.push_back(f.parabola_rms_mm);
-                          std::sort(p.begin(), p.end());
-                          return p[p.size() / 2];
-                        }())
+                        id.rms_mm.median, id.rms_mm.min, id.rms_mm.max, id.parabola_rms_mm.median)
               << Format("launches: %.3f +- %.3f m/s, azimuth %.2f +- %.2f deg, inclination %.2f +- "
                         "%.2f deg (mean +- sd)\n",
                         id.speed_m_s.mean, id.speed_m_s.sd, id.azimuth_deg.mean,

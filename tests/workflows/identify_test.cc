@@ -132,10 +132,7 @@ TEST(Identify, FitsTheBallButlerThrowsToTheirNoise) {
   EXPECT_LE(id.rms_mm.max, 5.0);
   EXPECT_GT(id.gravity_m_s2.median, 9.5);
   EXPECT_LT(id.gravity_m_s2.median, 9.81);
-  std::vector<double> parabola;
-  for (const FlightFit& f : id.flights) parabola.push_back(f.parabola_rms_mm);
-  std::sort(parabola.begin(), parabola.end());
-  EXPECT_LT(id.rms_mm.median, 0.5 * parabola[parabola.size() / 2]);
+  EXPECT_LT(id.rms_mm.median, 0.5 * id.parabola_rms_mm.median);
 }
 
 }  // namespace
