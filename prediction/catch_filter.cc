@@ -139,18 +139,30 @@ StateVec CatchFilter::NominalState(const Vec3& position_m, const Vec3& velocity_
   return x;
 }
 
+Eigen::RowVector3d CatchFilter::DragSpinCovariance() const {
+  if (!prior_.learned || !(prior_.object.drag_coefficient > 0)) return Eigen::RowVector3d::Zero();
+  return drag_prior_ / prior_.object.drag_coefficient *
+         prior_.learned->covariance.block<1, 3>(0, 1);
+}
+
 StateMat CatchFilter::PriorInformation(const StateVec& x) const {
+  Eigen::Matrix4d prior = Eigen::Matrix4d::Zero();
+  prior(0, 0) = drag_prior_sd_ * drag_prior_sd_;
+  prior.block<1, 3>(0, 1) = DragSpinCovariance();
+  prior.block<3, 1>(1, 0) = DragSpinCovariance().transpose();
+  prior.block<3, 3>(1, 1) = SpinPriorCovariance(x.segment<3>(3).normalized());
   StateMat info = StateMat::Zero();
-  info(6, 6) = 1.0 / (drag_prior_sd_ * drag_prior_sd_);
-  info.block<3, 3>(7, 7) = SpinPriorCovariance(x.segment<3>(3).normalized()).inverse();
+  info.block<4, 4>(6, 6) = prior.inverse();
   return info;
 }
 
 StateMat CatchFilter::LaunchSpread(const StateVec& x) const {
   StateMat spread = StateMat::Zero();
   spread(6, 6) = drag_spread_sd_ * drag_spread_sd_;
-  if (prior_.spin_jitter_rad_s.norm() > 0) {
+  if (prior_.spin_jitter_rad_s.norm() > 0 || prior_.learned) {
     spread.block<3, 3>(7, 7) = SpinPriorCovariance(x.segment<3>(3).normalized());
+    spread.block<1, 3>(6, 7) = DragSpinCovariance();
+    spread.block<3, 1>(7, 6) = DragSpinCovariance().transpose();
   }
   return spread;
 }
@@ -215,6 +227,16 @@ bool CatchFilter::Initialise(const Fix& fix) {
     p.block<3, 3>(3, 7) = dv_ds * var_s;
     p.block<3, 3>(7, 3) = var_s * dv_ds.transpose();
     p.block<3, 3>(7, 7) = var_s;
+    // A learned prior's correlation of the drag and the spin.
+    const Eigen::RowVector3d cov_ks = DragSpinCovariance();
+    p.block<1, 3>(6, 7) = cov_ks;
+    p.block<3, 1>(7, 6) = cov_ks.transpose();
+    const Mat3 cross = dv_dk * cov_ks * dv_ds.transpose();
+    p.block<3, 3>(3, 3) += cross + cross.transpose();
+    p.block<3, 1>(3, 6) += dv_ds * cov_ks.transpose();
+    p.block<1, 3>(6, 3) = p.block<3, 1>(3, 6).transpose();
+    p.block<3, 3>(3, 7) += dv_dk * cov_ks;
+    p.block<3, 3>(7, 3) = p.block<3, 3>(3, 7).transpose();
     // What the half-step leaves out (the change of the acceleration over the step), as the
     // process noise of one step.
     const double q = options_.process_accel_sigma * options_.process_accel_sigma;

@@ -108,6 +108,8 @@ class CatchFilter {
   // What the launch distribution alone knows of a throw's state: no information on its
   // position and velocity, the drag's and the spin's prior (their inverse covariances).
   StateMat PriorInformation(const StateVec& x) const;
+  // The covariance of the drag k with the spin state s under a learned prior (0 without).
+  Eigen::RowVector3d DragSpinCovariance() const;
   // The launch distribution's own spread of the drag and the spin (their covariance; 0 where
   // they do not vary, where the filter's prior keeps a floor): what the prior's error really is.
   StateMat LaunchSpread(const StateVec& x) const;

@@ -65,11 +65,13 @@ std::vector<double> FlightTimes(const std::vector<double>& t_s, double t0, doubl
 }
 
 Vec3 NominalSpinState(const FlightPrior& prior, const Vec3& along) {
+  if (prior.learned) return prior.learned->mean.tail<3>();
   const double nominal_across = prior.spin_rad_s.cross(along).norm();
   return nominal_across > 1e-9 ? Vec3(prior.spin_rad_s / nominal_across) : Vec3::Zero();
 }
 
 Mat3 SpinPriorCovariance(const FlightPrior& prior, const Vec3& along) {
+  if (prior.learned) return prior.learned->covariance.bottomRightCorner<3, 3>();
   if (!(prior.spin_jitter_rad_s.norm() > 0)) return 1e-6 * Mat3::Identity();
   const Mat3 across = Mat3::Identity() - along * along.transpose();
   return 0.5 * across + along * along.transpose();
@@ -105,7 +107,7 @@ bool PhysicsPredictor::FitsDrag() const {
 }
 
 bool PhysicsPredictor::FitsSpin() const {
-  return lift_per_m_ != 0.0 && prior_.spin_jitter_rad_s.norm() > 0;
+  return lift_per_m_ != 0.0 && (prior_.spin_jitter_rad_s.norm() > 0 || prior_.learned);
 }
 
 LiftingFlight PhysicsPredictor::Model(double c_d, const Vec3& spin_state) const {
@@ -130,8 +132,16 @@ LaunchFit PhysicsPredictor::Fit(const ObservedTrack& o) const {
   const int n_params = spin_at + (fit_spin ? 3 : 0);
   const int n_frames = static_cast<int>(times.size());
   const int n_res = 3 * n_frames + (fit_drag ? 1 : 0) + (fit_spin ? 3 : 0);
-  const double c_d0 = prior_.object.drag_coefficient;
+  const double c_d0 = prior_.learned ? prior_.learned->mean[0] : prior_.object.drag_coefficient;
   const double sigma_cd = prior_.drag_jitter / std::sqrt(3.0);  // of the uniform jitter
+  // A learned prior on both: one block of residuals L^T ((C_d, s) - mean), L L^T its
+  // information, so their correlation counts.
+  const bool joint = prior_.learned && fit_drag && fit_spin;
+  const Eigen::Matrix4d joint_root =
+      joint ? Eigen::Matrix4d(Eigen::LLT<Eigen::Matrix4d>(prior_.learned->covariance.inverse())
+                                  .matrixL()
+                                  .transpose())
+            : Eigen::Matrix4d::Zero();
 
   // The start: the flight with its nominal drag taken as constant over the frames, the drag's
   // acceleration at the middle frame's velocity (twice: from the parabola, then from that).
@@ -176,6 +186,14 @@ LaunchFit PhysicsPredictor::Fit(const ObservedTrack& o) const {
       if (fit_spin) jac->block<3, 3>(row, spin_at) = w * d.rightCols<3>();
     }
     Eigen::Index row = 3 * n_frames;
+    if (joint) {
+      Vec4 d;
+      d << c_d - c_d0, s - s0;
+      r.segment<4>(row) = joint_root * d;
+      jac->block<4, 1>(row, drag_at) = joint_root.col(0);
+      jac->block<4, 3>(row, spin_at) = joint_root.rightCols<3>();
+      return r;
+    }
     if (fit_drag) {
       r[row] = (c_d - c_d0) / sigma_cd;
       (*jac)(row, drag_at) = 1.0 / sigma_cd;

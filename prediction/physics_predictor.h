@@ -9,6 +9,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "dynamics/cvode_integrator.h"
 #include "dynamics/flight_sensitivity.h"
@@ -28,12 +29,22 @@ struct FlightPrior {
   double drag_jitter = 0.0;               // +/- half-width of the drag coefficient between throws
   Vec3 spin_rad_s = Vec3::Zero();         // the nominal launch's spin
   Vec3 spin_jitter_rad_s = Vec3::Zero();  // +/- per component between throws
+  // A prior on the drag coefficient and the lift's spin state learned from recorded flights
+  // (the whole-flight fits of `identify`, s_i = L_i / k_L): the mean and covariance of
+  // (C_d, s) over them, the two correlated as the flights make them, in place of the uniform
+  // jitters' (drag_jitter about object.drag_coefficient, the spin's).
+  struct Learned {
+    Vec4 mean = Vec4::Zero();                     // C_d, s
+    Eigen::Matrix4d covariance = Eigen::Matrix4d::Identity();
+  };
+  std::optional<Learned> learned;
 };
 
 // The lift's spin state s = w / |w x v^| for the launch distribution's nominal spin w along
 // `along` (0 when it has none across it), and s's prior covariance: where the spin varies, a
 // unit vector each way around the velocity (variance 1/2 across, 1 along, where only the
-// velocity's turn sees it); where it does not, nearly none.
+// velocity's turn sees it); where it does not, nearly none. With a learned prior, its mean and
+// covariance.
 Vec3 NominalSpinState(const FlightPrior& prior, const Vec3& along);
 Mat3 SpinPriorCovariance(const FlightPrior& prior, const Vec3& along);
 

@@ -41,7 +41,7 @@ throwcam_add_test(workflows_test
           workflows/plan_test.cc workflows/calibrate_noise_test.cc workflows/check_model_test.cc
           workflows/checkpoint_test.cc workflows/occlusion_test.cc workflows/shard_test.cc
           workflows/scene_view_test.cc workflows/real_stamps_estimate_test.cc
-          workflows/identify_test.cc
+          workflows/identify_test.cc workflows/cross_validate_test.cc
   DEPS throwcam::workflows opencv_calib3d
   COST 5)
 throwcam_add_test(world_test

@@ -5,6 +5,7 @@
 
 #include "app/commands.h"
 #include "studies/csv_writer.h"
+#include "workflows/cross_validate.h"
 #include "workflows/identify.h"
 
 namespace throwcam {
@@ -15,6 +16,7 @@ struct IdentifyArgs {
   StudyArgs study;
   std::vector<std::string> flights;
   bool align = false, no_lift = false, fixed_gravity = false, bounces = false;
+  bool cross_validate = false;
   double min_duration_s = 0.3;
 };
 
@@ -65,6 +67,32 @@ int RunIdentify(const IdentifyArgs& a) {
   }
   run.out().WriteText("flights.csv", csv.str());
   run.out().WriteText("identified.yaml", IdentifiedStudyYaml(study, id, a.flights));
+  std::optional<CrossValidation> cv;
+  if (a.cross_validate) {
+    std::vector<RecordedFlight> aligned = flights;
+    if (a.align) {
+      Vec3 origin;
+      double yaw;
+      AlignFlights(aligned, &origin, &yaw);
+    }
+    CrossValidationOptions cvo;
+    cvo.identify = options;
+    cv = CrossValidateFlights(study, aligned, cvo, {a.flights.front(), 0, 0});
+    CsvWriter rows("predictor,horizon_s,predictions,rmse_mm,median_mm,p90_mm,max_mm");
+    for (const CrossValidationRow& r : cv->rows) {
+      rows.Text(r.predictor).Fixed(r.horizon_s, 3).Int(r.predictions).Fixed(r.rmse_mm, 2);
+      rows.Fixed(r.median_mm, 2).Fixed(r.p90_mm, 2).Fixed(r.max_mm, 2).EndRow();
+    }
+    run.out().WriteText("cross_validation.csv", rows.str());
+    CsvWriter each("launch,half,horizon_s,ahead_s,predictor,error_mm,dx_mm,dy_mm,dz_mm");
+    for (const HeldOutPrediction& h : cv->predictions) {
+      each.Int(h.flight).Int(h.half).Fixed(h.horizon_s, 3).Fixed(h.ahead_s, 3).Text(h.predictor);
+      each.Fixed(h.error_mm, 3);
+      for (int c = 0; c < 3; ++c) each.Fixed(1000.0 * h.error_m[c], 3);
+      each.EndRow();
+    }
+    run.out().WriteText("held_out.csv", each.str());
+  }
   nlohmann::json summary;
   summary["command"] = "identify";
   summary["study"] = study.name;
@@ -84,6 +112,15 @@ int RunIdentify(const IdentifyArgs& a) {
   summary["lift_coefficient"] = SpreadJson(id.lift_coefficient);
   summary["gravity_m_s2"] = SpreadJson(id.gravity_m_s2);
   summary["gravity_scale"] = id.gravity_m_s2.median / study.environment.gravity_m_s2;
+  if (cv) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (const CrossValidationRow& r : cv->rows) {
+      rows.push_back({{"predictor", r.predictor}, {"horizon_s", r.horizon_s},
+                      {"predictions", r.predictions}, {"rmse_mm", r.rmse_mm},
+                      {"median_mm", r.median_mm}, {"p90_mm", r.p90_mm}, {"max_mm", r.max_mm}});
+    }
+    summary["cross_validation"] = {{"launches", cv->launches}, {"rows", rows}};
+  }
   run.Finish(summary);
   if (!run.quiet()) {
     std::cout << Format("identified %zu flights of %d tracks in %zu recording(s), %d of them "
@@ -106,6 +143,16 @@ int RunIdentify(const IdentifyArgs& a) {
                         id.gravity_m_s2.median, id.gravity_m_s2.min, id.gravity_m_s2.max,
                         id.gravity_m_s2.median / study.environment.gravity_m_s2,
                         study.environment.gravity_m_s2);
+    if (cv) {
+      std::cout << Format("cross-validated on %d launches (identified on one half, predicted the "
+                          "other, swapped): error at a plane 0.2-0.3 s ahead, mm\n",
+                          cv->launches)
+                << "  predictor       observed   RMSE  median   90th\n";
+      for (const CrossValidationRow& r : cv->rows) {
+        std::cout << Format("  %-14s %6.2f s %7.1f %7.1f %6.1f\n", r.predictor.c_str(),
+                            r.horizon_s, r.rmse_mm, r.median_mm, r.p90_mm);
+      }
+    }
     run.SayWrote();
   }
   return 0;
@@ -132,6 +179,10 @@ Command IdentifyCommand() {
             cmd.add_flag("--fixed-gravity", a->fixed_gravity,
                          "take the study's gravity instead of fitting it");
             cmd.add_flag("--bounces", a->bounces, "keep the flights that follow an impact");
+            cmd.add_flag("--cross-validate", a->cross_validate,
+                         "identify on half of the launches, predict the other half from their "
+                         "first 0.05-0.2 s and swap: the predictors against four baselines "
+                         "(cross_validation.csv, held_out.csv)");
             cmd.add_option("--min-duration", a->min_duration_s,
                            "the shortest free flight taken, in seconds")
                 ->check(CLI::Range(0.05, 100.0))
