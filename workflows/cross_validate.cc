@@ -8,6 +8,7 @@
 
 #include "dynamics/flight_model.h"
 #include "prediction/catch_filter.h"
+#include "studies/csv_writer.h"
 
 namespace throwcam {
 
@@ -226,6 +227,26 @@ CrossValidation CrossValidateFlights(const Study& study, const std::vector<Recor
     }
   }
   return cv;
+}
+
+std::string CrossValidationCsv(const CrossValidation& cv) {
+  CsvWriter rows("predictor,horizon_s,predictions,rmse_mm,median_mm,p90_mm,max_mm");
+  for (const CrossValidationRow& r : cv.rows) {
+    rows.Text(r.predictor).Fixed(r.horizon_s, 3).Int(r.predictions).Fixed(r.rmse_mm, 2);
+    rows.Fixed(r.median_mm, 2).Fixed(r.p90_mm, 2).Fixed(r.max_mm, 2).EndRow();
+  }
+  return rows.str();
+}
+
+std::string HeldOutCsv(const CrossValidation& cv) {
+  CsvWriter each("launch,half,horizon_s,ahead_s,predictor,error_mm,dx_mm,dy_mm,dz_mm");
+  for (const HeldOutPrediction& h : cv.predictions) {
+    each.Int(h.flight).Int(h.half).Fixed(h.horizon_s, 3).Fixed(h.ahead_s, 3).Text(h.predictor);
+    each.Fixed(h.error_mm, 3);
+    for (int c = 0; c < 3; ++c) each.Fixed(1000.0 * h.error_m[c], 3);
+    each.EndRow();
+  }
+  return each.str();
 }
 
 }  // namespace throwcam

@@ -68,4 +68,9 @@ CrossValidation CrossValidateFlights(const Study& study, const std::vector<Recor
                                      const CrossValidationOptions& options,
                                      const SourceLocation& where);
 
+// As CSV: the rows (cross_validation.csv) and every held-out prediction (held_out.csv, with
+// its error vector, predicted - recorded).
+std::string CrossValidationCsv(const CrossValidation& cv);
+std::string HeldOutCsv(const CrossValidation& cv);
+
 }  // namespace throwcam

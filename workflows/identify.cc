@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "dynamics/flight_sensitivity.h"
+#include "studies/csv_writer.h"
 
 namespace throwcam {
 
@@ -197,6 +198,42 @@ FlightFit FitFlight(const Study& study, const RecordedFlight& f, const IdentifyO
 }
 
 }  // namespace
+
+LoadedFlights LoadFlights(const std::vector<std::string>& files, const FlightSplitOptions& split,
+                          bool keep_bounces) {
+  LoadedFlights out;
+  for (const std::string& file : files) {
+    for (const RecordedTrack& t : ReadRecording(file)) {
+      ++out.tracks;
+      for (RecordedFlight& f : SplitFlights(t, split)) {
+        if (f.after_impact && !keep_bounces) {
+          ++out.bounces_left_out;
+          continue;
+        }
+        out.flights.push_back(std::move(f));
+      }
+    }
+  }
+  return out;
+}
+
+std::string FlightFitsCsv(const Identification& id) {
+  CsvWriter csv("flight,name,kind,samples,duration_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,speed_m_s,"
+                "azimuth_deg,inclination_deg,drag_coefficient,lift_coefficient,spin_axis_x,"
+                "spin_axis_y,spin_axis_z,gravity_m_s2,rms_mm,max_mm,parabola_rms_mm");
+  for (size_t i = 0; i < id.flights.size(); ++i) {
+    const FlightFit& f = id.flights[i];
+    csv.Int(static_cast<long long>(i)).Text(f.name).Text(f.kind).Int(f.samples).Fixed(f.duration_s, 4);
+    for (int c = 0; c < 3; ++c) csv.Fixed(f.position_m[c], 5);
+    for (int c = 0; c < 3; ++c) csv.Fixed(f.velocity_m_s[c], 5);
+    csv.Fixed(f.speed_m_s, 5).Fixed(f.azimuth_deg, 4).Fixed(f.inclination_deg, 4);
+    csv.Fixed(f.drag_coefficient, 5).Fixed(f.lift_coefficient, 5);
+    for (int c = 0; c < 3; ++c) csv.Fixed(f.spin_axis[c], 4);
+    csv.Fixed(f.gravity_m_s2, 4).Fixed(f.rms_mm, 3).Fixed(f.max_mm, 3).Fixed(f.parabola_rms_mm, 3);
+    csv.EndRow();
+  }
+  return csv.str();
+}
 
 void AlignFlights(std::vector<RecordedFlight>& flights, Vec3* origin_m, double* yaw_deg) {
   Vec3 origin = Vec3::Zero(), heading = Vec3::Zero();

@@ -62,6 +62,16 @@ struct Identification {
   Vec3 spin_axis = Vec3::Zero();   // the mean lift direction (unit; 0: no lift fitted)
 };
 
+// The free flights of recordings (ReadRecording, SplitFlights), in file order; the flights
+// that follow an impact only with `keep_bounces`.
+struct LoadedFlights {
+  std::vector<RecordedFlight> flights;
+  int tracks = 0;
+  int bounces_left_out = 0;
+};
+LoadedFlights LoadFlights(const std::vector<std::string>& files, const FlightSplitOptions& split,
+                          bool keep_bounces);
+
 // The recording's frame to throwcam's: the origin at the flights' mean start, the mean
 // horizontal launch direction along +Y (a rotation about Z; the recording's Z must be up).
 void AlignFlights(std::vector<RecordedFlight>& flights, Vec3* origin_m, double* yaw_deg);
@@ -70,6 +80,9 @@ void AlignFlights(std::vector<RecordedFlight>& flights, Vec3* origin_m, double* 
 // follow is refused by name.
 Identification IdentifyFlights(const Study& study, std::vector<RecordedFlight> flights,
                                const IdentifyOptions& options, const SourceLocation& where);
+
+// Each flight's fit as CSV (flights.csv): its start, launch, drag, lift, gravity, residuals.
+std::string FlightFitsCsv(const Identification& id);
 
 // The study fragment (launch: and object:) of the identification, as YAML with comments.
 std::string IdentifiedStudyYaml(const Study& study, const Identification& id,

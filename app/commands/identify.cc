@@ -4,7 +4,6 @@
 #include <iostream>
 
 #include "app/commands.h"
-#include "studies/csv_writer.h"
 #include "workflows/cross_validate.h"
 #include "workflows/identify.h"
 
@@ -30,20 +29,9 @@ int RunIdentify(const IdentifyArgs& a) {
   FlightSplitOptions split;
   split.gravity_m_s2 = study.environment.gravity_m_s2;
   split.min_duration_s = a.min_duration_s;
-  std::vector<RecordedFlight> flights;
-  int tracks = 0, bounces = 0;
-  for (const std::string& file : a.flights) {
-    for (const RecordedTrack& t : ReadRecording(file)) {
-      ++tracks;
-      for (RecordedFlight& f : SplitFlights(t, split)) {
-        if (f.after_impact && !a.bounces) {
-          ++bounces;
-          continue;
-        }
-        flights.push_back(std::move(f));
-      }
-    }
-  }
+  const LoadedFlights loaded = LoadFlights(a.flights, split, a.bounces);
+  const std::vector<RecordedFlight>& flights = loaded.flights;
+  const int tracks = loaded.tracks, bounces = loaded.bounces_left_out;
   IdentifyOptions options;
   options.align = a.align;
   options.lift = !a.no_lift;
@@ -51,21 +39,7 @@ int RunIdentify(const IdentifyArgs& a) {
   const Identification id =
       IdentifyFlights(study, flights, options, {a.flights.front(), 0, 0});
 
-  CsvWriter csv("flight,name,kind,samples,duration_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,speed_m_s,"
-                "azimuth_deg,inclination_deg,drag_coefficient,lift_coefficient,spin_axis_x,"
-                "spin_axis_y,spin_axis_z,gravity_m_s2,rms_mm,max_mm,parabola_rms_mm");
-  for (size_t i = 0; i < id.flights.size(); ++i) {
-    const FlightFit& f = id.flights[i];
-    csv.Int(static_cast<long long>(i)).Text(f.name).Text(f.kind).Int(f.samples).Fixed(f.duration_s, 4);
-    for (int c = 0; c < 3; ++c) csv.Fixed(f.position_m[c], 5);
-    for (int c = 0; c < 3; ++c) csv.Fixed(f.velocity_m_s[c], 5);
-    csv.Fixed(f.speed_m_s, 5).Fixed(f.azimuth_deg, 4).Fixed(f.inclination_deg, 4);
-    csv.Fixed(f.drag_coefficient, 5).Fixed(f.lift_coefficient, 5);
-    for (int c = 0; c < 3; ++c) csv.Fixed(f.spin_axis[c], 4);
-    csv.Fixed(f.gravity_m_s2, 4).Fixed(f.rms_mm, 3).Fixed(f.max_mm, 3).Fixed(f.parabola_rms_mm, 3);
-    csv.EndRow();
-  }
-  run.out().WriteText("flights.csv", csv.str());
+  run.out().WriteText("flights.csv", FlightFitsCsv(id));
   run.out().WriteText("identified.yaml", IdentifiedStudyYaml(study, id, a.flights));
   std::optional<CrossValidation> cv;
   if (a.cross_validate) {
@@ -78,20 +52,8 @@ int RunIdentify(const IdentifyArgs& a) {
     CrossValidationOptions cvo;
     cvo.identify = options;
     cv = CrossValidateFlights(study, aligned, cvo, {a.flights.front(), 0, 0});
-    CsvWriter rows("predictor,horizon_s,predictions,rmse_mm,median_mm,p90_mm,max_mm");
-    for (const CrossValidationRow& r : cv->rows) {
-      rows.Text(r.predictor).Fixed(r.horizon_s, 3).Int(r.predictions).Fixed(r.rmse_mm, 2);
-      rows.Fixed(r.median_mm, 2).Fixed(r.p90_mm, 2).Fixed(r.max_mm, 2).EndRow();
-    }
-    run.out().WriteText("cross_validation.csv", rows.str());
-    CsvWriter each("launch,half,horizon_s,ahead_s,predictor,error_mm,dx_mm,dy_mm,dz_mm");
-    for (const HeldOutPrediction& h : cv->predictions) {
-      each.Int(h.flight).Int(h.half).Fixed(h.horizon_s, 3).Fixed(h.ahead_s, 3).Text(h.predictor);
-      each.Fixed(h.error_mm, 3);
-      for (int c = 0; c < 3; ++c) each.Fixed(1000.0 * h.error_m[c], 3);
-      each.EndRow();
-    }
-    run.out().WriteText("held_out.csv", each.str());
+    run.out().WriteText("cross_validation.csv", CrossValidationCsv(*cv));
+    run.out().WriteText("held_out.csv", HeldOutCsv(*cv));
   }
   nlohmann::json summary;
   summary["command"] = "identify";

@@ -19,7 +19,9 @@
 #include "studies/plan_file.h"
 #include "workflows/planning.h"
 #include "studies/text_file.h"
+#include "workflows/cross_validate.h"
 #include "workflows/evaluate.h"
+#include "workflows/identify.h"
 #include "workflows/train.h"
 
 namespace throwcam {
@@ -41,9 +43,9 @@ const std::vector<std::pair<std::string, double>> kTable4 = {
     {"C1,C3", 65},    {"C1,C4", 79},    {"C2,C3", 72},    {"C1,C2,C3", 43},
     {"C1,C2,C4", 47}, {"C1,C3,C4", 31}, {"C2,C3,C4", 38}, {"C1,C2,C3,C4", 34}};
 
-const std::vector<std::string> kSections = {"table3", "table4", "plan", "view", "drag",
-                                            "prediction"};
-const std::set<std::string> kFastSections = {"table3", "table4", "plan", "view", "drag"};
+const std::vector<std::string> kSections = {"table3", "table4", "plan",      "view",
+                                            "drag",   "flights", "prediction"};
+const std::set<std::string> kFastSections = {"table3", "table4", "plan", "view", "drag", "flights"};
 
 struct Context {
   fs::path studies;  // studies/paper
@@ -645,6 +647,119 @@ std::string Drag(Context& c, OutputDir& out) {
   return md + t.Markdown();
 }
 
+// Real flights: the Ball Butler's recorded throws (data/real/jugglebot), identified, and the
+// predictors cross-validated on them.
+std::string Flights(Context& c, OutputDir& out) {
+  Say(c, "flights: the Ball Butler's 80 recorded throws, identified and cross-validated");
+  const std::string study_file = "studies/ballbutler/launcher.yaml";
+  const fs::path root = fs::absolute(c.studies).lexically_normal().parent_path().parent_path();
+  const Study& study = c.Load("../ballbutler/launcher.yaml").study;
+  std::vector<std::string> files, shown;
+  for (const char* session : {"session4.json", "session7.json", "session8.json",
+                              "session3_timing.json"}) {
+    shown.push_back(std::string("data/real/jugglebot/ballbutler/") + session);
+    files.push_back((root / shown.back()).string());
+  }
+  FlightSplitOptions split;
+  split.gravity_m_s2 = study.environment.gravity_m_s2;
+  split.min_duration_s = 0.3;  // identify's default
+  const LoadedFlights loaded = LoadFlights(files, split, false);
+  IdentifyOptions options;
+  options.align = true;
+  const Identification id = IdentifyFlights(study, loaded.flights, options, {files[0], 0, 0});
+  std::vector<RecordedFlight> aligned = loaded.flights;
+  Vec3 origin;
+  double yaw;
+  AlignFlights(aligned, &origin, &yaw);
+  CrossValidationOptions cvo;
+  cvo.identify = options;
+  const CrossValidation cv = CrossValidateFlights(study, aligned, cvo, {files[0], 0, 0});
+  out.WriteText("flights.csv", FlightFitsCsv(id));
+  out.WriteText("identified.yaml", IdentifiedStudyYaml(study, id, shown));
+  out.WriteText("cross_validation.csv", CrossValidationCsv(cv));
+  out.WriteText("held_out.csv", HeldOutCsv(cv));
+  out.WriteText("study.resolved.yaml", ResolvedStudyYaml(study));
+
+  std::string md = "## Real flights: the Ball Butler's throws\n\n";
+  md += Format("The Ball Butler launcher's recorded throws (`data/real/jugglebot/ballbutler/`: "
+               "Qualisys at 300 Hz, recorded by the jugglebot project, MIT licence), fitted by "
+               "`throwcam identify %s --align --cross-validate --flights "
+               "data/real/jugglebot/ballbutler/session{4,7,8,3_timing}.json`: %zu flights of %d "
+               "tracks, %d of them launches.\n\n",
+               study_file.c_str(), id.flights.size(), loaded.tracks, id.launches);
+  Table fit({"Fit", "median", "range"}, {"quantity", "median", "min", "max"});
+  fit.Row({"flight model residual, RMS (mm)", Fixed(id.rms_mm.median, 2),
+           Fixed(id.rms_mm.min, 2) + "-" + Fixed(id.rms_mm.max, 2)},
+          {"rms_mm", Fixed(id.rms_mm.median, 3), Fixed(id.rms_mm.min, 3), Fixed(id.rms_mm.max, 3)});
+  fit.Row({"free parabola per axis, RMS (mm)", Fixed(id.parabola_rms_mm.median, 2),
+           Fixed(id.parabola_rms_mm.min, 2) + "-" + Fixed(id.parabola_rms_mm.max, 2)},
+          {"parabola_rms_mm", Fixed(id.parabola_rms_mm.median, 3),
+           Fixed(id.parabola_rms_mm.min, 3), Fixed(id.parabola_rms_mm.max, 3)});
+  fit.Row({"gravity the capture implies (m/s^2)", Fixed(id.gravity_m_s2.median, 3),
+           Fixed(id.gravity_m_s2.min, 3) + "-" + Fixed(id.gravity_m_s2.max, 3)},
+          {"gravity_m_s2", Fixed(id.gravity_m_s2.median, 4), Fixed(id.gravity_m_s2.min, 4),
+           Fixed(id.gravity_m_s2.max, 4)});
+  fit.Row({"drag coefficient", Fixed(id.drag_coefficient.median, 3),
+           Fixed(id.drag_coefficient.min, 3) + "-" + Fixed(id.drag_coefficient.max, 3)},
+          {"drag_coefficient", Fixed(id.drag_coefficient.median, 4),
+           Fixed(id.drag_coefficient.min, 4), Fixed(id.drag_coefficient.max, 4)});
+  fit.Row({"lift coefficient", Fixed(id.lift_coefficient.median, 3),
+           Fixed(id.lift_coefficient.min, 3) + "-" + Fixed(id.lift_coefficient.max, 3)},
+          {"lift_coefficient", Fixed(id.lift_coefficient.median, 4),
+           Fixed(id.lift_coefficient.min, 4), Fixed(id.lift_coefficient.max, 4)});
+  fit.Row({"launch speed (m/s)", Fixed(id.speed_m_s.median, 3),
+           Fixed(id.speed_m_s.min, 3) + "-" + Fixed(id.speed_m_s.max, 3)},
+          {"speed_m_s", Fixed(id.speed_m_s.median, 4), Fixed(id.speed_m_s.min, 4),
+           Fixed(id.speed_m_s.max, 4)});
+  out.WriteText("identification.csv", fit.Csv());
+  md += fit.Markdown();
+  md += "\nThe study fragment it writes is [identified.yaml](identified.yaml); each flight's fit "
+        "is in [flights.csv](flights.csv).\n\n";
+  md += Format("### Predicting held-out throws\n\nIdentified on one half of the %d launches "
+               "that last 0.5 s, each throw of the other half predicted from its first samples, "
+               "then the halves swapped. The error is at a plane y = const (the catch plane's "
+               "orientation) 0.2, 0.25 and 0.3 s after the last observed sample, through the "
+               "recorded position there: the distance from it to the predicted crossing. "
+               "physics and ekf take the identified half's prior (the fits' joint mean and "
+               "covariance of drag and spin, the gravity the capture implies); the baselines "
+               "are fitted to the same points: a free quadratic per axis, the vacuum parabola "
+               "(the study's gravity), the drag-and-spin flight unconstrained, and the same with "
+               "a Gaussian prior on drag and spin from the other half's whole-flight fits "
+               "(MAP, the study's gravity).\n\n",
+               cv.launches);
+  std::vector<std::string> header = {"Predictor"};
+  for (double h : cvo.horizons_s) header.push_back(Format("%.2f s observed: RMSE / median / 90th (mm)", h));
+  Table t(header, {"predictor", "horizon_s", "rmse_mm", "median_mm", "p90_mm"});
+  for (const std::string& name : cv.predictors) {
+    std::vector<std::string> cells = {name};
+    for (const CrossValidationRow& r : cv.rows) {
+      if (r.predictor != name) continue;
+      cells.push_back(Fixed(r.rmse_mm, 1) + " / " + Fixed(r.median_mm, 1) + " / " +
+                      Fixed(r.p90_mm, 1));
+    }
+    t.Row(cells, {});
+  }
+  md += t.Markdown();
+  md += "\nEvery prediction is in [held_out.csv](held_out.csv) with its error vector; the rows "
+        "in [cross_validation.csv](cross_validation.csv).\n\n![median and 90th percentile "
+        "against the time observed](horizon.png)\n";
+  std::string script =
+      "set datafile separator ','\nset xlabel 'observed (s)'\nset ylabel 'error at the plane "
+      "(mm)'\nset logscale y\nset yrange [1:200]\nset key outside right top\nplot ";
+  const char* colours[] = {"#2a9d8f", "#f4a261", "#8d99ae", "#264653", "#e76f51", "#6a4c93"};
+  for (size_t i = 0; i < cv.predictors.size(); ++i) {
+    const std::string& n = cv.predictors[i];
+    script += Format("%s'cross_validation.csv' using 2:(strcol(1) eq '%s' ? $5 : 1/0) with "
+                     "linespoints lw 2 pt 7 lc rgb '%s' title '%s median', "
+                     "'cross_validation.csv' using 2:(strcol(1) eq '%s' ? $6 : 1/0) with "
+                     "linespoints lw 1 dt 2 pt 6 lc rgb '%s' title '%s 90th'",
+                     i ? ", " : "", n.c_str(), colours[i % 6], n.c_str(), n.c_str(),
+                     colours[i % 6], n.c_str());
+  }
+  Plot(out, "horizon", script + "\n");
+  return md;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Catch-point prediction: the paper's Table 5 and Fig. 24, in the paper's regime and a
 // realistic one.
@@ -873,7 +988,7 @@ std::vector<std::string> WantedSections(const ReportArgs& a) {
   for (const std::string& s : wanted) {
     if (std::find(kSections.begin(), kSections.end(), s) == kSections.end()) {
       throw InputError({"--only", 0, 0},
-                       "unknown section '" + s + "' (table3, table4, plan, drag, prediction)");
+                       "unknown section '" + s + "' (table3, table4, plan, view, drag, flights, prediction)");
     }
   }
   return wanted;
@@ -899,6 +1014,7 @@ int RunReport(const ReportArgs& a) {
                                                    {"plan", PlanSection},
                                                    {"view", ViewSection},
                                                    {"drag", Drag},
+                                                   {"flights", Flights},
                                                    {"prediction", Prediction}};
   for (const std::string& section : kSections) {
     if (std::find(wanted.begin(), wanted.end(), section) == wanted.end()) continue;
@@ -935,7 +1051,7 @@ Command ReportCommand() {
                 ->capture_default_str();
             AddOut(cmd, a->out);
             cmd.add_option("--only", a->only,
-                           "sections, comma-separated: table3, table4, plan, view, drag, prediction");
+                           "sections, comma-separated: table3, table4, plan, view, drag, flights, prediction");
             cmd.add_flag("--fast", a->fast, "the sections CI checks (all but prediction)");
             AddThreads(cmd, a->threads);
             AddQuiet(cmd, a->quiet);
