@@ -80,6 +80,10 @@ struct Detection {
   DetectionStatus status = DetectionStatus::kNotFound;
   Vec2 center_px = Vec2::Zero();
   double radius_px = 0.0;
+  // A detector that gives the centre alone (detections.csv without a radius): no size, and
+  // the centre's sigma where it is known (0: the default of a centre-only detection, 1 px).
+  bool has_radius = true;
+  double sigma_center_px = 0.0;
   // The first guess: the paper's circular Hough answer; for the refined detector the blob's
   // centroid and the radius of its area (the refinement needs no more to start from).
   Vec2 hough_center_px = Vec2::Zero();

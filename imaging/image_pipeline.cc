@@ -42,6 +42,14 @@ Measurement MeasurementFromDetection(int camera_index, const Detection& d,
   const double off_axis = m.visible ? OffAxisDegOfPixel(intrinsics, d.center_px) : 0.0;
   if (off_axis > noise.max_off_axis_deg) m.visible = false;
   const double factor = noise.OffAxisFactor(off_axis);
+  if (!d.has_radius) {
+    // A centre alone: its sigma as the detector gave it (a pixel without), no size.
+    m.centre_only = true;
+    m.radius_px = 1.0;
+    m.sigma_center_px = d.sigma_center_px > 0 ? d.sigma_center_px : 1.0;
+    m.sigma_radius_px = kCentreOnlySigmaRadiusPx;
+    return m;
+  }
   m.sigma_center_px = factor * noise.SigmaCenterPx(d.radius_px);
   m.sigma_radius_px = factor * noise.SigmaRadiusPx(d.radius_px);
   return m;

@@ -171,11 +171,18 @@ Reconstruction FuseVisible(const std::vector<Camera>& cameras, std::vector<Measu
 
   // Start: triangulated centres if the rays allow, else the size cue of the nearest camera
   // (ms are in ideal pixels already).
+  // Centres alone need two cameras' rays.
+  const bool any_size = std::any_of(ms.begin(), ms.end(),
+                                    [](const Measurement& m) { return !m.centre_only; });
+  if (!any_size && ms.size() < 2) {
+    out.status = ReconstructionStatus::kDegenerate;
+    return out;
+  }
   std::optional<Vec3> start = TriangulateCentres(cameras, measurements);
-  if (!start) {
-    const Measurement* largest = &ms[0];
+  if (!start && any_size) {
+    const Measurement* largest = nullptr;
     for (const Measurement& m : ms) {
-      if (m.radius_px > largest->radius_px) largest = &m;
+      if (!m.centre_only && (!largest || m.radius_px > largest->radius_px)) largest = &m;
     }
     start = SizeCueStart(cameras[static_cast<size_t>(largest->camera)], *largest, radius_m);
   }
@@ -469,16 +476,21 @@ ThrowReconstruction ReconstructThrow(const std::vector<Camera>& cameras, const R
 Reconstruction ReconstructPaper(const std::vector<Camera>& cameras,
                                 const std::vector<Measurement>& measurements, double radius_m) {
   Reconstruction out;
-  const std::vector<Measurement> ms = IdealVisible(cameras, measurements);
+  // The paper's method sizes the ball in every camera: a centre alone is not one of its.
+  std::vector<Measurement> sized;
+  for (const Measurement& m : measurements) {
+    if (!m.centre_only) sized.push_back(m);
+  }
+  const std::vector<Measurement> ms = IdealVisible(cameras, sized);
   out.cameras_used = static_cast<int>(ms.size());
   if (ms.empty()) return out;
   std::optional<Vec3> x;
   if (ms.size() == 1) {
-    for (const Measurement& m : measurements) {
+    for (const Measurement& m : sized) {
       if (m.visible) x = OnAxisSizeEstimate(cameras[static_cast<size_t>(m.camera)], m, radius_m);
     }
   } else {
-    x = TriangulateCentres(cameras, measurements);
+    x = TriangulateCentres(cameras, sized);
   }
   if (!x) {
     out.status = ReconstructionStatus::kDegenerate;

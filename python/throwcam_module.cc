@@ -17,6 +17,8 @@
 #include "studies/study_loader.h"
 #include "studies/study_work.h"
 #include "studies/detections_file.h"
+#include "workflows/cross_validate.h"
+#include "workflows/identify.h"
 #include "workflows/track.h"
 #include "workflows/grid_run.h"
 #include "workflows/observe.h"
@@ -558,6 +560,106 @@ py::dict PyEstimate(const PyStudy& s, const std::string& detections) {
   return d;
 }
 
+py::dict SpreadDict(const Spread& s) {
+  py::dict d;
+  d["mean"] = s.mean;
+  d["sd"] = s.sd;
+  d["median"] = s.median;
+  d["min"] = s.min;
+  d["max"] = s.max;
+  return d;
+}
+
+py::dict PyIdentify(const PyStudy& s, const std::vector<std::string>& flights, bool align,
+                    bool lift, bool gravity, bool bounces, double min_duration_s,
+                    bool cross_validate) {
+  const Study& study = s.study();
+  if (flights.empty()) throw InputError({"flights", 0, 0}, "give at least one recording");
+  if (!(min_duration_s >= 0.05 && min_duration_s <= 100.0)) {
+    throw InputError({"min_duration_s", 0, 0}, "must be within 0.05-100 s");
+  }
+  Identification id;
+  LoadedFlights loaded;
+  std::optional<CrossValidation> cv;
+  IdentifyOptions options;
+  options.align = align;
+  options.lift = lift;
+  options.gravity = gravity;
+  {
+    py::gil_scoped_release release;
+    FlightSplitOptions split;
+    split.gravity_m_s2 = study.environment.gravity_m_s2;
+    split.min_duration_s = min_duration_s;
+    loaded = LoadFlights(flights, split, bounces);
+    id = IdentifyFlights(study, loaded.flights, options, {flights.front(), 0, 0});
+    if (cross_validate) {
+      std::vector<RecordedFlight> aligned = loaded.flights;
+      if (align) {
+        Vec3 origin;
+        double yaw;
+        AlignFlights(aligned, &origin, &yaw);
+      }
+      CrossValidationOptions cvo;
+      cvo.identify = options;
+      cv = CrossValidateFlights(study, aligned, cvo, {flights.front(), 0, 0});
+    }
+  }
+  py::list fits;
+  for (const FlightFit& f : id.flights) {
+    py::dict d;
+    d["name"] = f.name;
+    d["kind"] = f.kind;
+    d["samples"] = f.samples;
+    d["duration_s"] = f.duration_s;
+    d["position_m"] = Vector({f.position_m.x(), f.position_m.y(), f.position_m.z()});
+    d["velocity_m_s"] = Vector({f.velocity_m_s.x(), f.velocity_m_s.y(), f.velocity_m_s.z()});
+    d["speed_m_s"] = f.speed_m_s;
+    d["azimuth_deg"] = f.azimuth_deg;
+    d["inclination_deg"] = f.inclination_deg;
+    d["drag_coefficient"] = f.drag_coefficient;
+    d["lift_coefficient"] = f.lift_coefficient;
+    d["spin_axis"] = Vector({f.spin_axis.x(), f.spin_axis.y(), f.spin_axis.z()});
+    d["gravity_m_s2"] = f.gravity_m_s2;
+    d["rms_mm"] = f.rms_mm;
+    d["max_mm"] = f.max_mm;
+    d["parabola_rms_mm"] = f.parabola_rms_mm;
+    fits.append(d);
+  }
+  py::dict out;
+  out["flights"] = fits;
+  out["tracks"] = loaded.tracks;
+  out["bounces_left_out"] = loaded.bounces_left_out;
+  out["launches"] = id.launches;
+  out["aligned_origin_m"] = Vector({id.origin_m.x(), id.origin_m.y(), id.origin_m.z()});
+  out["aligned_yaw_deg"] = id.yaw_deg;
+  out["rms_mm"] = SpreadDict(id.rms_mm);
+  out["parabola_rms_mm"] = SpreadDict(id.parabola_rms_mm);
+  out["speed_m_s"] = SpreadDict(id.speed_m_s);
+  out["azimuth_deg"] = SpreadDict(id.azimuth_deg);
+  out["inclination_deg"] = SpreadDict(id.inclination_deg);
+  out["drag_coefficient"] = SpreadDict(id.drag_coefficient);
+  out["lift_coefficient"] = SpreadDict(id.lift_coefficient);
+  out["gravity_m_s2"] = SpreadDict(id.gravity_m_s2);
+  out["gravity_scale"] = id.gravity_m_s2.median / study.environment.gravity_m_s2;
+  out["identified_yaml"] = IdentifiedStudyYaml(study, id, flights);
+  if (cv) {
+    py::list rows;
+    for (const CrossValidationRow& r : cv->rows) {
+      py::dict d;
+      d["predictor"] = r.predictor;
+      d["horizon_s"] = r.horizon_s;
+      d["predictions"] = r.predictions;
+      d["rmse_mm"] = r.rmse_mm;
+      d["median_mm"] = r.median_mm;
+      d["p90_mm"] = r.p90_mm;
+      d["max_mm"] = r.max_mm;
+      rows.append(d);
+    }
+    out["cross_validation"] = rows;
+  }
+  return out;
+}
+
 py::dict PyPredict(const PyStudy& s, const py::array_t<double>& observed, const py::object& t_s,
                  const std::vector<std::string>& models, const py::object& model_file) {
   const Study& study = s.study();
@@ -717,6 +819,14 @@ PYBIND11_MODULE(throwcam, m) {
         "every frame its time t_s, its state (position, velocity), the catch point, its sigma in "
         "x and z (metres) and the catch time (NaN before it has an estimate). A t_s column in "
         "the file gives each camera's exposure stamp (jittered, per camera, frames dropped).");
+  m.def("identify", &PyIdentify, py::arg("study"), py::arg("flights"), py::arg("align") = false,
+        py::arg("lift") = true, py::arg("gravity") = true, py::arg("bounces") = false,
+        py::arg("min_duration_s") = 0.3, py::arg("cross_validate") = false,
+        "throwcam identify: the flight model fitted to recorded flights (Qualisys .json/.tsv, "
+        "or .csv of t_s, x_m, y_m, z_m): each flight's fit (kind, start, launch, C_d, C_L, spin "
+        "axis, gravity, residuals), the spreads across the launches, the study fragment "
+        "(identified_yaml) and, with cross_validate, the predictors against the baselines on "
+        "held-out halves of the launches.");
   m.def("predict", &PyPredict, py::arg("study"), py::arg("observed"), py::arg("t_s") = py::none(),
         py::arg("models") = std::vector<std::string>{"physics"},
         py::arg("model_file") = py::none(),

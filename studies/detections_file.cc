@@ -24,9 +24,12 @@ DetectionsFile ReadDetections(const std::filesystem::path& path, const Study& st
                c_v = csv.Column("v_px"), c_r = csv.Column("radius_px");
   const bool has_t = csv.HasColumn("t_s");
   const size_t c_t = has_t ? csv.Column("t_s") : 0;
+  const bool has_sigma = csv.HasColumn("sigma_px");
+  const size_t c_sigma = has_sigma ? csv.Column("sigma_px") : 0;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double period_s = 1.0 / study.capture.fps;
-  const double longest_s = (study.capture.frames - 0.5) * period_s;
+  // The study's frames, and half a period either end for stamps that jitter about them.
+  const double longest_s = static_cast<double>(study.capture.frames) * period_s;
   auto seconds = [](double t) {
     char text[32];
     std::snprintf(text, sizeof text, "%.6g s", t);
@@ -104,12 +107,27 @@ DetectionsFile ReadDetections(const std::filesystem::path& path, const Study& st
       continue;
     }
     d.center_px = Vec2(csv.Number(c_u), csv.Number(c_v));
+    if (!(d.center_px.array().abs() <= 1e6).all()) {
+      throw InputError(csv.At(c_u), "a centre more than 1e6 px off the image");
+    }
+    if (has_sigma && !csv.Empty(c_sigma)) {
+      d.sigma_center_px = csv.Number(c_sigma);
+      if (!(d.sigma_center_px > 0 && d.sigma_center_px <= 1e4)) {
+        throw InputError(csv.At(c_sigma), "a centre's sigma is > 0 px and at most 1e4 px");
+      }
+    }
+    if (csv.Empty(c_r)) {
+      // A centre-only detector (a box's centre): no size.
+      d.has_radius = false;
+      d.radius_px = -1.0;  // seen in this frame (for the duplicate check)
+      continue;
+    }
     d.radius_px = csv.Number(c_r);
     if (!(d.radius_px > 0)) throw InputError(csv.At(c_r), "a detection's radius is > 0");
   }
   for (auto& f : out.detections) {
     for (Detection& d : f) {
-      if (d.status == DetectionStatus::kNotFound) d.radius_px = 0.0;
+      if (d.status == DetectionStatus::kNotFound || !d.has_radius) d.radius_px = 0.0;
     }
   }
   if (out.frames.empty()) {

@@ -90,6 +90,7 @@ Trajectory RenderThrow(const Study& study, const std::vector<ObservedCamera>& ca
       RenderedFrame f;
       f.frame = k;
       f.t_s = flight.t_s[static_cast<size_t>(k)];
+      f.exposure_t_s = f.t_s;
       f.image = RenderImage(study, oc, renderer, flight, throw_index, k, rig ? &*rig : nullptr, c,
                             &model);
       // The outline as rendered: under a true rig, where the ball was when this camera exposed
@@ -101,6 +102,7 @@ Trajectory RenderThrow(const Study& study, const std::vector<ObservedCamera>& ca
         const Vec3& v = flight.velocity_m_s[static_cast<size_t>(k)];
         at = x + v * late + 0.5 * late * late * model.Acceleration(v);
         radius = view_radius;
+        f.exposure_t_s = f.t_s + late;
       }
       const SphereImage image = ProjectSphere(camera, at, radius);
       f.visibility = image.visibility;

@@ -19,6 +19,9 @@ namespace throwcam {
 struct RenderedFrame {
   int frame = 0;
   double t_s = 0.0;
+  // When the camera exposed it: t_s, and under a true rig that late by its clock (offset and
+  // jitter); a time-stamping camera's stamp.
+  double exposure_t_s = 0.0;
   cv::Mat image;                       // BGR 8-bit
   Visibility visibility = Visibility::kOutsideImage;
   std::optional<Measurement> outline;  // the exact outline in the camera's own pixels, if seen

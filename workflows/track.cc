@@ -4,12 +4,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "core/parallel.h"
 #include "imaging/image_pipeline.h"
 #include "imaging/sphere_model.h"
 #include "studies/backgrounds.h"
+#include "studies/csv_table.h"
 #include "workflows/dataset.h"
 #include "workflows/observed_camera.h"
 
@@ -21,18 +23,21 @@ namespace fs = std::filesystem;
 struct Sequence {
   Camera camera;
   fs::path dir;
-  int frames = 0;
+  int frames = 0;              // the highest frame index + 1
+  std::vector<bool> present;   // per index
+  std::vector<double> stamps;  // per index (NaN where dropped); empty without timestamps.csv
+  std::vector<SourceLocation> stamp_at;  // each stamp's field, for messages
   cv::Mat background;
+  bool Has(int k) const { return k < frames && present[static_cast<size_t>(k)]; }
 };
 
 fs::path FramePath(const fs::path& dir, int k) { return dir / (std::to_string(k) + ".png"); }
 
-// Frame files of one camera; InputError for gaps.
-int CountFrames(const fs::path& dir) {
+// The frame files of one camera ("<digits>.png"; background.png and notes are not), sorted.
+std::vector<int> ListFrames(const fs::path& dir) {
   std::vector<int> indices;
   for (const auto& entry : fs::directory_iterator(dir)) {
     const std::string name = entry.path().filename().string();
-    // "<digits>.png"; anything else (background.png, notes) is not a frame.
     if (name.size() <= 4 || name.compare(name.size() - 4, 4, ".png") != 0) continue;
     const std::string stem = name.substr(0, name.size() - 4);
     if (stem.find_first_not_of("0123456789") != std::string::npos) continue;
@@ -40,22 +45,104 @@ int CountFrames(const fs::path& dir) {
     indices.push_back(std::stoi(stem));
   }
   std::sort(indices.begin(), indices.end());
+  return indices;
+}
+
+std::string Seconds(double t) {
+  char s[64];
+  std::snprintf(s, sizeof s, "%.6f s", t);
+  return s;
+}
+
+// A camera's timestamps.csv (frame,t_s): its stamps by frame index. Every frame file has one
+// row and every row a file; frames and stamps increase, and a stamp is at most a frame period
+// per frame index after the previous one (so that no gap is longer than the frames allow).
+void ReadStamps(const fs::path& file, const std::vector<int>& indices, double period_s,
+                Sequence& s) {
+  const CsvTable csv = CsvTable::Read(file);
+  const size_t c_frame = csv.Column("frame"), c_t = csv.Column("t_s");
+  s.stamps.assign(static_cast<size_t>(s.frames), std::numeric_limits<double>::quiet_NaN());
+  s.stamp_at.assign(static_cast<size_t>(s.frames), SourceLocation{file.string(), 0, 0});
+  long long last_frame = -1;
+  double last_t = 0.0;
+  for (size_t r = 0; r < csv.rows(); ++r) {
+    const long long frame = csv.Integer(r, c_frame);
+    if (frame <= last_frame) {
+      throw InputError(csv.At(r, c_frame),
+                       "frame " + std::to_string(frame) + " after frame " +
+                           std::to_string(last_frame) + ": one row per frame, in frame order");
+    }
+    if (frame >= s.frames || !s.present[static_cast<size_t>(frame)]) {
+      throw InputError(csv.At(r, c_frame), "frame " + std::to_string(frame) + " has no " +
+                                               std::to_string(frame) + ".png beside it");
+    }
+    const double t = csv.Number(r, c_t);
+    if (std::abs(t) > 1e12) {
+      throw InputError(csv.At(r, c_t), "time stamp " + Seconds(t) + " is beyond 1e12 s");
+    }
+    if (last_frame >= 0) {
+      if (!(t > last_t)) {
+        throw InputError(csv.At(r, c_t), "time stamp " + Seconds(t) +
+                                             (t == last_t ? " repeats the previous frame's"
+                                                          : " comes before the previous frame's (" +
+                                                                Seconds(last_t) + ")"));
+      }
+      const double most = static_cast<double>(frame - last_frame + 1) * period_s;
+      if (t - last_t > most) {
+        throw InputError(csv.At(r, c_t),
+                         "time stamp " + Seconds(t) + " is " + Seconds(t - last_t) +
+                             " after frame " + std::to_string(last_frame) + "'s, more than " +
+                             std::to_string(frame - last_frame) +
+                             " frame(s) at capture.fps allow (" + Seconds(most) + ")");
+      }
+    }
+    s.stamps[static_cast<size_t>(frame)] = t;
+    s.stamp_at[static_cast<size_t>(frame)] = csv.At(r, c_t);
+    last_frame = frame;
+    last_t = t;
+  }
+  for (int k : indices) {
+    if (std::isnan(s.stamps[static_cast<size_t>(k)])) {
+      throw InputError({FramePath(s.dir, k).string(), 0, 0},
+                       "frame " + std::to_string(k) + " has no row in " + file.string());
+    }
+  }
+}
+
+// One camera's frames: without time stamps numbered 0, 1, 2, ... without gaps; with them, any
+// indices (the missing ones dropped), each with its stamp.
+void ReadFrames(const fs::path& dir, double period_s, Sequence& s) {
+  const std::vector<int> indices = ListFrames(dir);
+  if (indices.empty()) throw InputError({dir.string(), 0, 0}, "no frames (0.png, 1.png, ...)");
+  s.frames = indices.back() + 1;
+  s.present.assign(static_cast<size_t>(s.frames), false);
+  for (int k : indices) s.present[static_cast<size_t>(k)] = true;
+  const fs::path stamps = dir / "timestamps.csv";
+  if (fs::exists(stamps)) {
+    ReadStamps(stamps, indices, period_s, s);
+    return;
+  }
   for (size_t i = 0; i < indices.size(); ++i) {
     if (indices[i] != static_cast<int>(i)) {
       throw InputError({FramePath(dir, static_cast<int>(i)).string(), 0, 0},
                        "frame " + std::to_string(i) +
-                           " is missing (frames must be numbered 0, 1, 2, ... without gaps)");
+                           " is missing (frames must be numbered 0, 1, 2, ... without gaps, or "
+                           "come with their stamps in timestamps.csv)");
     }
   }
-  return static_cast<int>(indices.size());
 }
 
-cv::Mat MedianBackground(const fs::path& dir, int frames, int width, int height) {
-  const int used = std::min(frames, 25);
+cv::Mat MedianBackground(const Sequence& s, int width, int height) {
+  std::vector<int> indices;
+  for (int k = 0; k < s.frames; ++k) {
+    if (s.Has(k)) indices.push_back(k);
+  }
+  const int n = static_cast<int>(indices.size());
+  const int used = std::min(n, 25);
   std::vector<cv::Mat> images;
   for (int i = 0; i < used; ++i) {
-    const int k = used == 1 ? 0 : i * (frames - 1) / (used - 1);
-    images.push_back(ReadImage(FramePath(dir, k).string(), width, height));
+    const int k = indices[static_cast<size_t>(used == 1 ? 0 : i * (n - 1) / (used - 1))];
+    images.push_back(ReadImage(FramePath(s.dir, k).string(), width, height));
   }
   cv::Mat out(height, width, CV_8UC3);
   std::vector<uchar> values(images.size());
@@ -77,6 +164,19 @@ std::vector<Sequence> FindSequences(const Study& study, const fs::path& root, Tr
     throw InputError({root.string(), 0, 0}, "not a folder of image sequences");
   }
   std::vector<Sequence> sequences;
+  // Every camera's stamps or none, before any is read.
+  std::string with, without;
+  for (const ObservedCamera& c : StudyCameras(study)) {
+    const fs::path dir = root / c.camera.name;
+    if (!fs::is_directory(dir)) continue;
+    std::string& name = fs::exists(dir / "timestamps.csv") ? with : without;
+    if (name.empty()) name = c.camera.name;
+  }
+  if (!with.empty() && !without.empty()) {
+    throw InputError({(root / without / "timestamps.csv").string(), 0, 0},
+                     "camera '" + without + "' has no time stamps and '" + with +
+                         "' has: give every camera's timestamps.csv or none");
+  }
   for (const ObservedCamera& c : StudyCameras(study)) {
     const fs::path dir = root / c.camera.name;
     if (!fs::is_directory(dir)) {
@@ -84,24 +184,95 @@ std::vector<Sequence> FindSequences(const Study& study, const fs::path& root, Tr
                                 c.camera.name + "'");
       continue;
     }
-    Sequence s{c.camera, dir, CountFrames(dir), cv::Mat()};
-    if (s.frames == 0) throw InputError({dir.string(), 0, 0}, "no frames (0.png, 1.png, ...)");
-    sequences.push_back(s);
+    Sequence s;
+    s.camera = c.camera;
+    s.dir = dir;
+    ReadFrames(dir, 1.0 / study.capture.fps, s);
+    sequences.push_back(std::move(s));
   }
   if (sequences.empty()) {
     std::string names;
     for (const CameraSpec& c : study.cameras) names += (names.empty() ? "" : ", ") + c.name;
     throw InputError({root.string(), 0, 0}, "no folder named after a study camera (" + names + ")");
   }
+  result.stamped = !sequences.front().stamps.empty();
   for (Sequence& s : sequences) {
     const Intrinsics& in = s.camera.intrinsics;
     const fs::path bg = s.dir / "background.png";
     const bool median = !fs::exists(bg);
-    s.background = median ? MedianBackground(s.dir, s.frames, in.width_px, in.height_px)
+    s.background = median ? MedianBackground(s, in.width_px, in.height_px)
                           : ReadImage(bg.string(), in.width_px, in.height_px);
-    result.cameras.push_back({s.camera.name, s.frames, median});
+    int dropped = 0;
+    for (int k = 0; k < s.frames; ++k) dropped += s.Has(k) ? 0 : 1;
+    result.cameras.push_back({s.camera.name, s.frames, dropped, median});
   }
   return sequences;
+}
+
+// Each frame set's cameras, stamps and time (TrackedFrame); InputError where a set's stamps
+// lie more than a frame period apart (they are not one frame set).
+void FrameSets(const std::vector<Sequence>& sequences, int frames, double fps,
+               std::vector<TrackedFrame>& out) {
+  const double period = 1.0 / fps;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  out.resize(static_cast<size_t>(frames));
+  for (int k = 0; k < frames; ++k) {
+    TrackedFrame& f = out[static_cast<size_t>(k)];
+    f.t_s = nan;
+    for (const Sequence& s : sequences) {
+      const bool has = s.Has(k);
+      f.present.push_back(has);
+      const double stamp =
+          !has ? nan : s.stamps.empty() ? static_cast<double>(k) / fps : s.stamps[static_cast<size_t>(k)];
+      f.stamps_s.push_back(stamp);
+      if (has && (std::isnan(f.t_s) || stamp < f.t_s)) f.t_s = stamp;
+    }
+    if (sequences.front().stamps.empty()) f.t_s = static_cast<double>(k) / fps;
+    for (size_t c = 0; c < sequences.size(); ++c) {
+      if (f.present[c] && f.stamps_s[c] - f.t_s > period) {
+        throw InputError(sequences[c].stamp_at[static_cast<size_t>(k)],
+                         "camera '" + sequences[c].camera.name + "': time stamp " +
+                             Seconds(f.stamps_s[c]) + " of frame " + std::to_string(k) +
+                             " is more than a frame period after another camera's " +
+                             Seconds(f.t_s) + ": the frames of one index are one frame set");
+      }
+    }
+  }
+  // Sets that every camera dropped: a period on from the previous set, or back from the next.
+  for (int k = 1; k < frames; ++k) {
+    TrackedFrame& f = out[static_cast<size_t>(k)];
+    if (std::isnan(f.t_s)) f.t_s = out[static_cast<size_t>(k - 1)].t_s + period;
+  }
+  for (int k = frames - 2; k >= 0; --k) {
+    TrackedFrame& f = out[static_cast<size_t>(k)];
+    if (std::isnan(f.t_s)) f.t_s = out[static_cast<size_t>(k + 1)].t_s - period;
+  }
+}
+
+// Where the frames come with their stamps, the clocks' offsets and jitter are measured: the
+// stamps are the exposures' times (a rolling shutter's rows still differ).
+RigBudget StampedBudget(RigBudget budget) {
+  budget.fallback.clock_sigma_s = budget.fallback.jitter_sigma_s = 0.0;
+  for (CameraTolerance& c : budget.cameras) c.clock_sigma_s = c.jitter_sigma_s = 0.0;
+  return budget;
+}
+
+// A detection's centre alone, with the sigma the noise model gives a ball of its size.
+Detection CentreOnly(Detection d, const NoiseModel& noise) {
+  if (d.status != DetectionStatus::kFound && d.status != DetectionStatus::kTouchesBorder) return d;
+  d.sigma_center_px = noise.SigmaCenterPx(d.radius_px);
+  d.has_radius = false;
+  return d;
+}
+
+// Camera c's measurement of frame set f at its own stamp.
+Measurement StampedMeasurement(const Study& study, const Camera& camera, int c,
+                               const TrackedFrame& f, const Detection& d) {
+  Measurement m =
+      MeasurementFromDetection(c, d, study.imaging.noise_model, camera.intrinsics);
+  const double stamp = f.stamps_s[static_cast<size_t>(c)];
+  if (!std::isnan(stamp)) m.time_offset_s = stamp - f.t_s;
+  return m;
 }
 
 // The recordings' cameras, a detector for each on its empty scene, and the longest's frames.
@@ -122,7 +293,8 @@ struct Trackers {
 // (ReconstructThrow); each frame alone otherwise, as it was reconstructed.
 void ReconstructTogether(const Study& study, const std::vector<Camera>& cameras,
                          TrackResult& result) {
-  const RigBudget budget = BudgetFor(study, cameras);
+  const RigBudget budget = result.stamped ? StampedBudget(BudgetFor(study, cameras))
+                                          : BudgetFor(study, cameras);
   if (budget.IsIdeal() || study.imaging.reconstruction != ReconstructionMethod::kFused) return;
   std::vector<std::vector<Measurement>> measured;
   std::vector<double> times;
@@ -130,11 +302,10 @@ void ReconstructTogether(const Study& study, const std::vector<Camera>& cameras,
     std::vector<Measurement> ms;
     const TrackedFrame& f = result.frames[k];
     for (size_t c = 0; c < f.detections.size(); ++c) {
-      ms.push_back(MeasurementFromDetection(static_cast<int>(c), f.detections[c],
-                                            study.imaging.noise_model, cameras[c].intrinsics));
+      ms.push_back(StampedMeasurement(study, cameras[c], static_cast<int>(c), f, f.detections[c]));
     }
     measured.push_back(std::move(ms));
-    times.push_back(study.capture.FrameTimeS(static_cast<int>(k)));
+    times.push_back(f.t_s);
   }
   const ThrowReconstruction r =
       ReconstructThrow(cameras, budget, measured, times, study.object.radius_m);
@@ -150,7 +321,7 @@ TrackResult TrackRecordings(const Study& study, const TrackOptions& options) {
   const std::vector<Camera>& cameras = trackers.cameras;
   const std::vector<BallDetector>& detectors = trackers.detectors;
   const int frames = trackers.frames;
-  result.frames.resize(static_cast<size_t>(frames));
+  FrameSets(sequences, frames, study.capture.fps, result.frames);
   ProgressCounter progress(options.progress, "track", frames);
   ParallelFor(frames, options.threads, [&](int k, int) {
     TrackedFrame& f = result.frames[static_cast<size_t>(k)];
@@ -158,13 +329,13 @@ TrackResult TrackRecordings(const Study& study, const TrackOptions& options) {
     for (size_t c = 0; c < sequences.size(); ++c) {
       const Sequence& s = sequences[c];
       Detection d;
-      if (k < s.frames) {
+      if (s.Has(k)) {
         const Intrinsics& in = s.camera.intrinsics;
         d = detectors[c].Detect(ReadImage(FramePath(s.dir, k).string(), in.width_px, in.height_px));
+        if (options.centres_only) d = CentreOnly(d, study.imaging.noise_model);
       }
       f.detections.push_back(d);
-      ms.push_back(MeasurementFromDetection(static_cast<int>(c), d, study.imaging.noise_model,
-                                            s.camera.intrinsics));
+      ms.push_back(StampedMeasurement(study, s.camera, static_cast<int>(c), f, d));
     }
     f.reconstruction =
         Reconstruct(study.imaging.reconstruction, cameras, ms, study.object.radius_m);
@@ -219,16 +390,17 @@ OnlineTrackResult TrackOnline(const Study& study, const OnlineTrackOptions& opti
   const std::vector<BallDetector>& detectors = trackers.detectors;
   const int frames = trackers.frames;
   CatchFilter filter(cameras, FlightPriorOf(study));
-  filter.SetBudget(BudgetFor(study, cameras));
-  result.frames.resize(static_cast<size_t>(frames));
+  filter.SetBudget(result.stamped ? StampedBudget(BudgetFor(study, cameras))
+                                  : BudgetFor(study, cameras));
+  FrameSets(sequences, frames, study.capture.fps, result.frames);
   out.online.resize(static_cast<size_t>(frames));
   ProgressCounter progress(options.progress, "track online", frames);
   std::vector<cv::Mat> images(sequences.size());
   for (int k = 0; k < frames; ++k) {
-    const double t = study.capture.FrameTimeS(k);
+    const double t = result.frames[static_cast<size_t>(k)].t_s;
     for (size_t c = 0; c < sequences.size(); ++c) {
       const Sequence& s = sequences[c];
-      images[c] = k < s.frames
+      images[c] = s.Has(k)
                       ? ReadImage(FramePath(s.dir, k).string(), s.camera.intrinsics.width_px,
                                   s.camera.intrinsics.height_px)
                       : cv::Mat();
@@ -251,10 +423,10 @@ OnlineTrackResult TrackOnline(const Study& study, const OnlineTrackOptions& opti
           d = detectors[c].Detect(images[c]);
           ++o.whole_searches;
         }
+        if (options.centres_only) d = CentreOnly(d, study.imaging.noise_model);
       }
       f.detections.push_back(d);
-      ms.push_back(MeasurementFromDetection(static_cast<int>(c), d, study.imaging.noise_model,
-                                            cameras[c].intrinsics));
+      ms.push_back(StampedMeasurement(study, cameras[c], static_cast<int>(c), f, d));
     }
     f.reconstruction =
         Reconstruct(study.imaging.reconstruction, cameras, ms, study.object.radius_m);
@@ -274,7 +446,8 @@ DetectionsEstimate EstimateFromDetections(const Study& study, const DetectionsFi
   const std::vector<Camera> cameras = CamerasOf(
       SelectCameras(study, file.cameras, [](size_t) { return SourceLocation{}; }));
   CatchFilter filter(cameras, FlightPriorOf(study));
-  filter.SetBudget(BudgetFor(study, cameras));
+  filter.SetBudget(file.t_s.empty() ? BudgetFor(study, cameras)
+                                    : StampedBudget(BudgetFor(study, cameras)));
   DetectionsEstimate out;
   out.frames = file.frames;
   for (size_t k = 0; k < file.frames.size(); ++k) {

@@ -16,6 +16,7 @@ struct RenderArgs {
   std::string cameras;
   int throw_index = 0;
   int rig = 0;
+  bool stamps = false;
 };
 
 void WritePng(OutputDir& out, const std::string& name, const cv::Mat& image) {
@@ -33,7 +34,7 @@ int Run(const RenderArgs& a) {
                                             std::to_string(study.launch.throws - 1) + ")");
   }
   OutputDir& out = run.out();
-  std::map<std::string, CsvWriter> truth;
+  std::map<std::string, CsvWriter> truth, stamps;
   TrueRig true_rig;
   const Trajectory flight = RenderThrow(
       study, SelectCameras(study, names, [](size_t) { return SourceLocation{"--camera", 0, 0}; }),
@@ -42,9 +43,11 @@ int Run(const RenderArgs& a) {
         out.Folder(c.camera.name);
         WritePng(out, c.camera.name + "/background.png", background);
         truth.emplace(c.camera.name, CsvWriter("frame,t_s,visibility,u_px,v_px,radius_px"));
+        if (a.stamps) stamps.emplace(c.camera.name, CsvWriter("frame,t_s"));
       },
       [&](const ObservedCamera& c, const RenderedFrame& f) {
         WritePng(out, c.camera.name + "/" + std::to_string(f.frame) + ".png", f.image);
+        if (a.stamps) stamps.at(c.camera.name).Int(f.frame).Fixed(f.exposure_t_s, 9).EndRow();
         CsvWriter& row = truth.at(c.camera.name);
         row.Int(f.frame).Fixed(f.t_s, 6).Text(ToString(f.visibility));
         if (f.outline) {
@@ -57,6 +60,7 @@ int Run(const RenderArgs& a) {
       },
       a.rig, &true_rig);
   for (const auto& [name, csv] : truth) out.WriteText(name + "/truth.csv", csv.str());
+  for (const auto& [name, csv] : stamps) out.WriteText(name + "/timestamps.csv", csv.str());
   CsvWriter positions("frame,t_s,x_m,y_m,z_m");
   for (int k = 0; k < flight.frames(); ++k) {
     positions.Int(k).Fixed(flight.t_s[static_cast<size_t>(k)], 6);
@@ -118,6 +122,10 @@ Command RenderCommand() {
                            "(its summary.json's true_rig)")
                 ->check(CLI::Range(0, 1000000))
                 ->capture_default_str();
+            cmd.add_flag("--stamps", a->stamps,
+                         "write each camera's timestamps.csv (frame,t_s): when it exposed each "
+                         "frame, its true rig's clock included, as a time-stamping camera "
+                         "reports it and `track` reads it");
             return [a] { return Run(*a); };
           }};
 }

@@ -30,6 +30,7 @@ int Run(const TrackArgs& a) {
     OnlineTrackOptions o;
     o.images = a.images;
     o.window_margin_px = a.window_margin_px;
+    o.centres_only = a.options.centres_only;
     o.progress = run.progress();
     online = TrackOnline(study, o);
   }
@@ -39,12 +40,17 @@ int Run(const TrackArgs& a) {
   }
   // sigma_m: the fused reconstruction's error per axis, sqrt(trace(covariance) / 3), as the
   // prediction datasets weight their frames; empty where it has none.
+  // With time stamps, detections.csv gives each camera's (predict --detections takes them) and
+  // has no row where a camera dropped the frame.
   CsvWriter track("frame,t_s,x_m,y_m,z_m,cameras,sigma_m");
-  CsvWriter detections("frame,camera,status,u_px,v_px,radius_px");
+  // Centres only: no radius, and each centre's sigma.
+  const bool centres = a.options.centres_only;
+  CsvWriter detections(std::string("frame,camera,status,u_px,v_px,radius_px") +
+                       (r.stamped ? ",t_s" : "") + (centres ? ",sigma_px" : ""));
   for (size_t k = 0; k < r.frames.size(); ++k) {
     const TrackedFrame& f = r.frames[k];
     const Reconstruction& rec = f.reconstruction;
-    track.Int(static_cast<long long>(k)).Fixed(study.capture.FrameTimeS(static_cast<int>(k)), 6);
+    track.Int(static_cast<long long>(k)).Fixed(f.t_s, 6);
     if (rec.ok()) {
       for (int c = 0; c < 3; ++c) track.Fixed(rec.position_m[c], 6);
     } else {
@@ -59,12 +65,26 @@ int Run(const TrackArgs& a) {
     }
     track.EndRow();
     for (size_t c = 0; c < r.cameras.size(); ++c) {
+      if (r.stamped && !f.present[c]) continue;
       const Detection& d = f.detections[c];
       detections.Int(static_cast<long long>(k)).Text(r.cameras[c].name).Text(ToString(d.status));
       if (d.status != DetectionStatus::kNotFound) {
-        detections.Fixed(d.center_px.x(), 4).Fixed(d.center_px.y(), 4).Fixed(d.radius_px, 4);
+        detections.Fixed(d.center_px.x(), 4).Fixed(d.center_px.y(), 4);
+        if (d.has_radius) {
+          detections.Fixed(d.radius_px, 4);
+        } else {
+          detections.Text("");
+        }
       } else {
         detections.Text("").Text("").Text("");
+      }
+      if (r.stamped) detections.Fixed(f.stamps_s[c], 6);
+      if (centres) {
+        if (d.status != DetectionStatus::kNotFound && !d.has_radius) {
+          detections.Fixed(d.sigma_center_px, 4);
+        } else {
+          detections.Text("");
+        }
       }
       detections.EndRow();
     }
@@ -74,7 +94,9 @@ int Run(const TrackArgs& a) {
   if (online) {
     std::vector<long long> numbers(online->online.size());
     for (size_t k = 0; k < numbers.size(); ++k) numbers[k] = static_cast<long long>(k);
-    run.out().WriteText("online.csv", OnlineCsv(numbers, online->online, study.capture.fps));
+    std::vector<double> times;
+    for (const TrackedFrame& f : r.frames) times.push_back(f.t_s);
+    run.out().WriteText("online.csv", OnlineCsv(numbers, online->online, study.capture.fps, times));
   }
   nlohmann::json summary;
   summary["command"] = "track";
@@ -82,10 +104,12 @@ int Run(const TrackArgs& a) {
   summary["images"] = a.images;
   summary["frames"] = r.frames.size();
   summary["tracked_frames"] = r.tracked_frames;
+  summary["time_stamps"] = r.stamped ? "timestamps.csv" : "frame index / capture.fps";
   nlohmann::json used = nlohmann::json::array();
   for (const TrackedCamera& c : r.cameras) {
     used.push_back({{"camera", c.name},
                     {"frames", c.frames},
+                    {"dropped_frames", c.dropped},
                     {"background", c.median_background ? "median of the sequence"
                                                        : "background.png"}});
   }
@@ -197,6 +221,9 @@ Command TrackCommand() {
             auto a = std::make_shared<TrackArgs>();
             AddStudyArgs(cmd, a->study);
             cmd.add_option("--images", a->images, "folder of the recordings")->required();
+            cmd.add_flag("--centres-only", a->options.centres_only,
+                         "use the detections' centres alone, as a box detector gives them (no "
+                         "size; a position needs two cameras)");
             AddThreads(cmd, a->options.threads);
             cmd.add_flag("--online", a->online,
                          "the real-time path: frames in order, each camera's detector in a "

@@ -221,3 +221,29 @@ def test_scene_view_is_the_pages_data(throwcam, scene, tmp_path):
     for mine, page in zip(v["cameras"], data["cameras"]):
         assert [f["seen"] for f in mine["frames"]] == [f["seen"] for f in page["frames"]]
         assert [f["error_mm"] for f in mine["frames"]] == [f["error_mm"] for f in page["frames"]]
+
+
+def test_identify_is_the_clis(throwcam, tmp_path):
+    """identify on the Ball Butler's recordings (data/real/jugglebot, MIT): the same fits and
+    the same study fragment as `throwcam identify`, and a bad recording is an InputError."""
+    from conftest import SOURCE
+    study_file = SOURCE / "studies/ballbutler/launcher.yaml"
+    session = str(SOURCE / "data/real/jugglebot/ballbutler/session4.json")
+    r = throwcam.identify(throwcam.load_study(str(study_file)), [session], align=True)
+    code, _, err = run_cli("identify", study_file, "--align", "--flights", session, "--quiet",
+                           "--out", tmp_path / "cli")
+    assert code == 0, err
+    with open(tmp_path / "cli" / "flights.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == len(r["flights"]) and r["launches"] >= 10
+    for row, fit in zip(rows, r["flights"]):
+        assert row["kind"] == fit["kind"]
+        assert float(row["rms_mm"]) == pytest.approx(fit["rms_mm"], abs=1e-3)
+        assert float(row["drag_coefficient"]) == pytest.approx(fit["drag_coefficient"], abs=1e-5)
+    assert (tmp_path / "cli" / "identified.yaml").read_text() == r["identified_yaml"]
+    assert r["rms_mm"]["median"] < 2.5
+    assert 0.98 < r["gravity_scale"] < 1.0
+    bad = tmp_path / "bad.csv"
+    bad.write_text("t_s,x_m,y_m,z_m\n0,0,0,0\n0,1,1,1\n")
+    with pytest.raises(throwcam.InputError, match="bad.csv:3"):
+        throwcam.identify(throwcam.load_study(str(study_file)), [str(bad)])
