@@ -200,7 +200,7 @@ prediction:
     max_iterations: 30
 plant:
   floor:
-    z_m: -1.0
+    z_m: -2.2
     color_rgb: [120, 120, 125]
   walls:
     distance_m: 8.0

@@ -3,7 +3,9 @@
 # then identified.yaml pasted below), for planning its cameras.
 name: ballbutler-identified
 seed: 1
-capture: {fps: 60, frames: 60, catch_plane_y_m: 0.8}
+capture: {fps: 60, frames: 60, catch_plane_y_m: 0.55}   # caught at about the launcher's height, on the way down
+# The floor of the recordings: the launcher is 2.24 m above it (the aligned origin's z).
+plant: {floor: {z_m: -2.2}}
 sensor: {resolution_px: [1280, 1024], pixel_pitch_m: 4.8e-6, focal_length_m: 6.0e-3}
 cameras:
   - {name: C1, position_m: [-1.5, -0.5, 0.3], look_at_m: [0, 0.4, 0.2]}
