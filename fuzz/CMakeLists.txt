@@ -1,5 +1,6 @@
 # libFuzzer targets (clang: scripts/fuzz.sh builds them with -fsanitize=fuzzer,address,undefined).
-foreach(target study_loader calibration detector image_header csv plan_file observed_track)
+foreach(target study_loader calibration detector image_header csv plan_file observed_track
+               recordings)
   add_executable(${target}_fuzz ${target}_fuzz.cc)
   target_compile_options(${target}_fuzz PRIVATE ${THROWCAM_WARNINGS} -fsanitize=fuzzer)
   target_link_options(${target}_fuzz PRIVATE -fsanitize=fuzzer)
@@ -11,3 +12,4 @@ target_link_libraries(image_header_fuzz PRIVATE throwcam::studies)
 target_link_libraries(csv_fuzz PRIVATE throwcam::studies)
 target_link_libraries(plan_file_fuzz PRIVATE throwcam::studies)
 target_link_libraries(observed_track_fuzz PRIVATE throwcam::workflows throwcam::prediction)
+target_link_libraries(recordings_fuzz PRIVATE throwcam::workflows)

@@ -18,7 +18,7 @@ if [ ! -f "$dir/build.ninja" ]; then
     -DTHROWCAM_UNITY=ON >/dev/null
 fi
 cmake --build "$dir" --target study_loader_fuzz calibration_fuzz detector_fuzz image_header_fuzz csv_fuzz \
-  plan_file_fuzz observed_track_fuzz -- -j"$(nproc)"
+  plan_file_fuzz observed_track_fuzz recordings_fuzz -- -j"$(nproc)"
 
 mkdir -p "$dir/artifacts"
 # One target per core at a time (libFuzzer runs one process per target): each still gets its
@@ -47,7 +47,7 @@ fuzz_one() {
   } >"$dir/${target}.summary"
   return "$status"
 }
-targets=(study_loader calibration detector image_header csv plan_file observed_track)
+targets=(study_loader calibration detector image_header csv plan_file observed_track recordings)
 pids=()
 for target in "${targets[@]}"; do
   while [ "$(jobs -rp | wc -l)" -ge "$(nproc)" ]; do wait -n || true; done

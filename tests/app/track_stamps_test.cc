@@ -238,3 +238,51 @@ TEST_F(TrackCentres, ThreeCamerasCentresAloneReconstructAndPredictWithConsistent
 }
 
 }  // namespace track_stamps_test
+
+namespace fuzz_corpus_test {
+
+using namespace throwcam_cli;  // NOLINT(google-build-using-namespace): test helpers
+
+class FuzzCorpus : public Cli {};
+
+// The fuzzers' committed inputs through the commands users run on such files: each ends in a
+// result or in one message and exit 2, never in a check failure or a crash.
+TEST_F(FuzzCorpus, EveryRecordingInputEndsInAResultOrOneMessage) {
+  const fs::path corpus = fs::path(THROWCAM_SOURCE_DIR) / "fuzz" / "corpus";
+  const std::string study = SmallScene(work_, 1);
+  int runs = 0;
+  auto check = [&](const std::string& arguments, const fs::path& input) {
+    const RunResult r = RunThrowcam(arguments + " --quiet --out " + (work_ / "out").string());
+    EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 2) << input << ": exit " << r.exit_code << "\n"
+                                                      << r.err;
+    EXPECT_EQ(r.err.find("check failed"), std::string::npos) << input << "\n" << r.err;
+    if (r.exit_code == 2) {
+      EXPECT_NE(r.err.find(':'), std::string::npos) << input << "\n" << r.err;
+    }
+    fs::remove_all(work_ / "out");
+    ++runs;
+  };
+  for (const auto& entry : fs::directory_iterator(corpus / "observed_track")) {
+    check("predict " + study + " --observed " + entry.path().string(), entry.path());
+  }
+  // recordings: the first byte picks the reader (fuzz/recordings_fuzz.cc).
+  const char* extensions[] = {".csv", ".csv", ".json", ".tsv"};
+  const std::string launcher =
+      std::string(THROWCAM_SOURCE_DIR) + "/studies/ballbutler/launcher.yaml";
+  int n = 0;
+  for (const auto& entry : fs::directory_iterator(corpus / "recordings")) {
+    const std::string bytes = ReadFile(entry.path());
+    if (bytes.empty()) continue;
+    const int kind = static_cast<unsigned char>(bytes[0]) % 4;
+    const fs::path input = work_ / ("input" + std::to_string(n++) + extensions[kind]);
+    std::ofstream(input, std::ios::binary) << bytes.substr(1);
+    if (kind == 0) {
+      check("predict " + study + " --detections " + input.string(), entry.path());
+    } else {
+      check("identify " + launcher + " --align --flights " + input.string(), entry.path());
+    }
+  }
+  EXPECT_GE(runs, 7);
+}
+
+}  // namespace fuzz_corpus_test
