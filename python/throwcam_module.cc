@@ -578,32 +578,21 @@ py::dict PyIdentify(const PyStudy& s, const std::vector<std::string>& flights, b
   if (!(min_duration_s >= 0.05 && min_duration_s <= 100.0)) {
     throw InputError({"min_duration_s", 0, 0}, "must be within 0.05-100 s");
   }
-  Identification id;
-  LoadedFlights loaded;
-  std::optional<CrossValidation> cv;
-  IdentifyOptions options;
-  options.align = align;
-  options.lift = lift;
-  options.gravity = gravity;
+  IdentifyRecordingsOptions options;
+  options.identify.align = align;
+  options.identify.lift = lift;
+  options.identify.gravity = gravity;
+  options.min_duration_s = min_duration_s;
+  options.keep_bounces = bounces;
+  options.cross_validate = cross_validate;
+  IdentifiedRecordings identified;
   {
     py::gil_scoped_release release;
-    FlightSplitOptions split;
-    split.gravity_m_s2 = study.environment.gravity_m_s2;
-    split.min_duration_s = min_duration_s;
-    loaded = LoadFlights(flights, split, bounces);
-    id = IdentifyFlights(study, loaded.flights, options, {flights.front(), 0, 0});
-    if (cross_validate) {
-      std::vector<RecordedFlight> aligned = loaded.flights;
-      if (align) {
-        Vec3 origin;
-        double yaw;
-        AlignFlights(aligned, &origin, &yaw);
-      }
-      CrossValidationOptions cvo;
-      cvo.identify = options;
-      cv = CrossValidateFlights(study, aligned, cvo, {flights.front(), 0, 0});
-    }
+    identified = IdentifyRecordings(study, flights, options);
   }
+  const Identification& id = identified.id;
+  const LoadedFlights& loaded = identified.loaded;
+  const std::optional<CrossValidation>& cv = identified.cross_validation;
   py::list fits;
   for (const FlightFit& f : id.flights) {
     py::dict d;

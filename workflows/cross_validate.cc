@@ -19,18 +19,13 @@ class FreeQuadraticPredictor : public Predictor {
  public:
   std::string name() const override { return "quadratic"; }
   PredictedTrack Predict(const ObservedTrack& o, const std::vector<double>& future_t_s) const override {
-    const auto n = static_cast<Eigen::Index>(o.t_s.size());
-    Eigen::MatrixXd a(n, 3), y(n, 3);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double t = o.t_s[static_cast<size_t>(i)] - o.t_s[0];
-      a.row(i) << 1.0, t, t * t;
-      y.row(i) = o.position_m[static_cast<size_t>(i)].transpose();
-    }
-    const Eigen::MatrixXd c = a.colPivHouseholderQr().solve(y);
+    std::vector<double> t;
+    for (double s : o.t_s) t.push_back(s - o.t_s[0]);
+    const Quadratic q = FitQuadratic(t, o.position_m);
     PredictedTrack out;
-    for (double t : future_t_s) {
-      const double u = t - o.t_s[0];
-      out.future_m.push_back((c.row(0) + u * c.row(1) + u * u * c.row(2)).transpose());
+    for (double s : future_t_s) {
+      const double u = s - o.t_s[0];
+      out.future_m.push_back(q.p0 + q.v0 * u + 0.5 * q.a * u * u);
     }
     return out;
   }
@@ -47,16 +42,15 @@ double Percentile(std::vector<double> v, double q) {
 
 bool IsLaunch(const RecordedFlight& f) { return f.seen_from_start && !f.after_impact; }
 
-// Where the predicted positions (at `times`, increasing) first reach y = plane going up,
-// linearly between them; the last one when they never do.
-Vec3 Crossing(const std::vector<double>& times, const std::vector<Vec3>& p, double plane) {
+// Where the predicted positions (in time order) first reach y = plane going up, linearly
+// between them; the last one when they never do.
+Vec3 Crossing(const std::vector<Vec3>& p, double plane) {
   for (size_t i = 1; i < p.size(); ++i) {
     if (p[i - 1].y() < plane && p[i].y() >= plane) {
       const double f = (plane - p[i - 1].y()) / (p[i].y() - p[i - 1].y());
       return p[i - 1] + f * (p[i] - p[i - 1]);
     }
   }
-  (void)times;
   return p.back();
 }
 
@@ -192,7 +186,7 @@ CrossValidation CrossValidateFlights(const Study& study, const std::vector<Recor
               ++j;
             }
             const Vec3& truth = f.position_m[j];
-            const Vec3 at = Crossing(times, predicted, truth.y());
+            const Vec3 at = Crossing(predicted, truth.y());
             HeldOutPrediction h;
             h.flight = index;
             h.half = half;
@@ -227,6 +221,29 @@ CrossValidation CrossValidateFlights(const Study& study, const std::vector<Recor
     }
   }
   return cv;
+}
+
+IdentifiedRecordings IdentifyRecordings(const Study& study, const std::vector<std::string>& files,
+                                        const IdentifyRecordingsOptions& options) {
+  const SourceLocation where{files.front(), 0, 0};
+  FlightSplitOptions split;
+  split.gravity_m_s2 = study.environment.gravity_m_s2;
+  split.min_duration_s = options.min_duration_s;
+  IdentifiedRecordings out;
+  out.loaded = LoadFlights(files, split, options.keep_bounces);
+  out.id = IdentifyFlights(study, out.loaded.flights, options.identify, where);
+  if (options.cross_validate) {
+    std::vector<RecordedFlight> flights = out.loaded.flights;
+    if (options.identify.align) {
+      Vec3 origin;
+      double yaw;
+      AlignFlights(flights, &origin, &yaw);
+    }
+    CrossValidationOptions cvo;
+    cvo.identify = options.identify;
+    out.cross_validation = CrossValidateFlights(study, flights, cvo, where);
+  }
+  return out;
 }
 
 std::string CrossValidationCsv(const CrossValidation& cv) {

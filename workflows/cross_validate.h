@@ -17,6 +17,7 @@
 //             whole-flight fits, the study's gravity (a MAP fit, as a script would do it).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,23 @@ FlightPrior IdentifiedFlightPrior(const Study& study, const Identification& id, 
 CrossValidation CrossValidateFlights(const Study& study, const std::vector<RecordedFlight>& flights,
                                      const CrossValidationOptions& options,
                                      const SourceLocation& where);
+
+// identify on recordings as the command, the report and the Python module run it: the files
+// read and cut into flights (at the study's gravity), the flights identified and, with
+// cross_validate, cross-validated (in throwcam's frame where identify aligns them).
+struct IdentifyRecordingsOptions {
+  IdentifyOptions identify;
+  double min_duration_s = 0.3;  // the shortest free flight taken
+  bool keep_bounces = false;
+  bool cross_validate = false;
+};
+struct IdentifiedRecordings {
+  LoadedFlights loaded;
+  Identification id;
+  std::optional<CrossValidation> cross_validation;
+};
+IdentifiedRecordings IdentifyRecordings(const Study& study, const std::vector<std::string>& files,
+                                        const IdentifyRecordingsOptions& options);
 
 // As CSV: the rows (cross_validation.csv) and every held-out prediction (held_out.csv, with
 // its error vector, predicted - recorded).

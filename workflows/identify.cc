@@ -11,27 +11,6 @@
 
 namespace throwcam {
 
-namespace {
-
-Spread SpreadOf(std::vector<double> v) {
-  Spread s;
-  if (v.empty()) return s;
-  std::sort(v.begin(), v.end());
-  s.min = v.front();
-  s.max = v.back();
-  const size_t n = v.size();
-  s.median = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-  for (double x : v) s.mean += x / static_cast<double>(n);
-  for (double x : v) s.sd += (x - s.mean) * (x - s.mean);
-  s.sd = n > 1 ? std::sqrt(s.sd / static_cast<double>(n - 1)) : 0.0;
-  return s;
-}
-
-// A quadratic per axis: p0 + v t + a t^2 / 2, least squares.
-struct Quadratic {
-  Vec3 p0, v0, a;
-  double rms_m = 0.0;
-};
 Quadratic FitQuadratic(const std::vector<double>& t, const std::vector<Vec3>& p) {
   Eigen::MatrixXd a(static_cast<Eigen::Index>(t.size()), 3);
   Eigen::MatrixXd y(static_cast<Eigen::Index>(t.size()), 3);
@@ -49,6 +28,22 @@ Quadratic FitQuadratic(const std::vector<double>& t, const std::vector<Vec3>& p)
   q.a = x.row(2).transpose();
   q.rms_m = std::sqrt((a * x - y).squaredNorm() / static_cast<double>(t.size()));
   return q;
+}
+
+namespace {
+
+Spread SpreadOf(std::vector<double> v) {
+  Spread s;
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  s.min = v.front();
+  s.max = v.back();
+  const size_t n = v.size();
+  s.median = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  for (double x : v) s.mean += x / static_cast<double>(n);
+  for (double x : v) s.sd += (x - s.mean) * (x - s.mean);
+  s.sd = n > 1 ? std::sqrt(s.sd / static_cast<double>(n - 1)) : 0.0;
+  return s;
 }
 
 // Two unit vectors across `along`.

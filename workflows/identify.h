@@ -62,6 +62,14 @@ struct Identification {
   Vec3 spin_axis = Vec3::Zero();   // the mean lift direction (unit; 0: no lift fitted)
 };
 
+// A quadratic per axis, p0 + v0 t + a t^2 / 2, fitted by least squares; its RMS residual
+// per axis.
+struct Quadratic {
+  Vec3 p0, v0, a;
+  double rms_m = 0.0;
+};
+Quadratic FitQuadratic(const std::vector<double>& t, const std::vector<Vec3>& p);
+
 // The free flights of recordings (ReadRecording, SplitFlights), in file order; the flights
 // that follow an impact only with `keep_bounces`.
 struct LoadedFlights {

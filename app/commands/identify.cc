@@ -16,7 +16,7 @@ struct IdentifyArgs {
   std::vector<std::string> flights;
   bool align = false, no_lift = false, fixed_gravity = false, bounces = false;
   bool cross_validate = false;
-  double min_duration_s = 0.3;
+  double min_duration_s = IdentifyRecordingsOptions{}.min_duration_s;
 };
 
 nlohmann::json SpreadJson(const Spread& s) {
@@ -26,32 +26,21 @@ nlohmann::json SpreadJson(const Spread& s) {
 int RunIdentify(const IdentifyArgs& a) {
   CommandRun run(a.study, "identify");
   const Study& study = run.study();
-  FlightSplitOptions split;
-  split.gravity_m_s2 = study.environment.gravity_m_s2;
-  split.min_duration_s = a.min_duration_s;
-  const LoadedFlights loaded = LoadFlights(a.flights, split, a.bounces);
-  const std::vector<RecordedFlight>& flights = loaded.flights;
-  const int tracks = loaded.tracks, bounces = loaded.bounces_left_out;
-  IdentifyOptions options;
-  options.align = a.align;
-  options.lift = !a.no_lift;
-  options.gravity = !a.fixed_gravity;
-  const Identification id =
-      IdentifyFlights(study, flights, options, {a.flights.front(), 0, 0});
+  IdentifyRecordingsOptions options;
+  options.identify.align = a.align;
+  options.identify.lift = !a.no_lift;
+  options.identify.gravity = !a.fixed_gravity;
+  options.min_duration_s = a.min_duration_s;
+  options.keep_bounces = a.bounces;
+  options.cross_validate = a.cross_validate;
+  const IdentifiedRecordings identified = IdentifyRecordings(study, a.flights, options);
+  const Identification& id = identified.id;
+  const std::optional<CrossValidation>& cv = identified.cross_validation;
+  const int tracks = identified.loaded.tracks, bounces = identified.loaded.bounces_left_out;
 
   run.out().WriteText("flights.csv", FlightFitsCsv(id));
   run.out().WriteText("identified.yaml", IdentifiedStudyYaml(study, id, a.flights));
-  std::optional<CrossValidation> cv;
-  if (a.cross_validate) {
-    std::vector<RecordedFlight> aligned = flights;
-    if (a.align) {
-      Vec3 origin;
-      double yaw;
-      AlignFlights(aligned, &origin, &yaw);
-    }
-    CrossValidationOptions cvo;
-    cvo.identify = options;
-    cv = CrossValidateFlights(study, aligned, cvo, {a.flights.front(), 0, 0});
+  if (cv) {
     run.out().WriteText("cross_validation.csv", CrossValidationCsv(*cv));
     run.out().WriteText("held_out.csv", HeldOutCsv(*cv));
   }
@@ -63,7 +52,8 @@ int RunIdentify(const IdentifyArgs& a) {
   summary["flights"] = id.flights.size();
   summary["launches"] = id.launches;
   summary["bounces_left_out"] = bounces;
-  summary["model"] = {{"lift", options.lift}, {"gravity_fitted", options.gravity}};
+  summary["model"] = {{"lift", options.identify.lift},
+                      {"gravity_fitted", options.identify.gravity}};
   summary["aligned"] = {{"origin_m", JsonVec(id.origin_m)}, {"yaw_deg", id.yaw_deg}};
   summary["rms_mm"] = SpreadJson(id.rms_mm);
   summary["parabola_rms_mm"] = SpreadJson(id.parabola_rms_mm);

@@ -660,20 +660,13 @@ std::string Flights(Context& c, OutputDir& out) {
     shown.push_back(std::string("data/real/jugglebot/ballbutler/") + session);
     files.push_back((root / shown.back()).string());
   }
-  FlightSplitOptions split;
-  split.gravity_m_s2 = study.environment.gravity_m_s2;
-  split.min_duration_s = 0.3;  // identify's default
-  const LoadedFlights loaded = LoadFlights(files, split, false);
-  IdentifyOptions options;
-  options.align = true;
-  const Identification id = IdentifyFlights(study, loaded.flights, options, {files[0], 0, 0});
-  std::vector<RecordedFlight> aligned = loaded.flights;
-  Vec3 origin;
-  double yaw;
-  AlignFlights(aligned, &origin, &yaw);
-  CrossValidationOptions cvo;
-  cvo.identify = options;
-  const CrossValidation cv = CrossValidateFlights(study, aligned, cvo, {files[0], 0, 0});
+  IdentifyRecordingsOptions options;
+  options.identify.align = true;
+  options.cross_validate = true;
+  const IdentifiedRecordings identified = IdentifyRecordings(study, files, options);
+  const LoadedFlights& loaded = identified.loaded;
+  const Identification& id = identified.id;
+  const CrossValidation& cv = *identified.cross_validation;
   out.WriteText("flights.csv", FlightFitsCsv(id));
   out.WriteText("identified.yaml", IdentifiedStudyYaml(study, id, shown));
   out.WriteText("cross_validation.csv", CrossValidationCsv(cv));
@@ -688,29 +681,25 @@ std::string Flights(Context& c, OutputDir& out) {
                "tracks, %d of them launches.\n\n",
                study_file.c_str(), id.flights.size(), loaded.tracks, id.launches);
   Table fit({"Fit", "median", "range"}, {"quantity", "median", "min", "max"});
-  fit.Row({"flight model residual, RMS (mm)", Fixed(id.rms_mm.median, 2),
-           Fixed(id.rms_mm.min, 2) + "-" + Fixed(id.rms_mm.max, 2)},
-          {"rms_mm", Fixed(id.rms_mm.median, 3), Fixed(id.rms_mm.min, 3), Fixed(id.rms_mm.max, 3)});
-  fit.Row({"free parabola per axis, RMS (mm)", Fixed(id.parabola_rms_mm.median, 2),
-           Fixed(id.parabola_rms_mm.min, 2) + "-" + Fixed(id.parabola_rms_mm.max, 2)},
-          {"parabola_rms_mm", Fixed(id.parabola_rms_mm.median, 3),
-           Fixed(id.parabola_rms_mm.min, 3), Fixed(id.parabola_rms_mm.max, 3)});
-  fit.Row({"gravity the capture implies (m/s^2)", Fixed(id.gravity_m_s2.median, 3),
-           Fixed(id.gravity_m_s2.min, 3) + "-" + Fixed(id.gravity_m_s2.max, 3)},
-          {"gravity_m_s2", Fixed(id.gravity_m_s2.median, 4), Fixed(id.gravity_m_s2.min, 4),
-           Fixed(id.gravity_m_s2.max, 4)});
-  fit.Row({"drag coefficient", Fixed(id.drag_coefficient.median, 3),
-           Fixed(id.drag_coefficient.min, 3) + "-" + Fixed(id.drag_coefficient.max, 3)},
-          {"drag_coefficient", Fixed(id.drag_coefficient.median, 4),
-           Fixed(id.drag_coefficient.min, 4), Fixed(id.drag_coefficient.max, 4)});
-  fit.Row({"lift coefficient", Fixed(id.lift_coefficient.median, 3),
-           Fixed(id.lift_coefficient.min, 3) + "-" + Fixed(id.lift_coefficient.max, 3)},
-          {"lift_coefficient", Fixed(id.lift_coefficient.median, 4),
-           Fixed(id.lift_coefficient.min, 4), Fixed(id.lift_coefficient.max, 4)});
-  fit.Row({"launch speed (m/s)", Fixed(id.speed_m_s.median, 3),
-           Fixed(id.speed_m_s.min, 3) + "-" + Fixed(id.speed_m_s.max, 3)},
-          {"speed_m_s", Fixed(id.speed_m_s.median, 4), Fixed(id.speed_m_s.min, 4),
-           Fixed(id.speed_m_s.max, 4)});
+  struct Quantity {
+    const char* label;
+    const char* key;
+    const Spread& spread;
+    int digits;  // in the table; one more in the CSV
+  };
+  for (const Quantity& q :
+       {Quantity{"flight model residual, RMS (mm)", "rms_mm", id.rms_mm, 2},
+        Quantity{"free parabola per axis, RMS (mm)", "parabola_rms_mm", id.parabola_rms_mm, 2},
+        Quantity{"gravity the capture implies (m/s^2)", "gravity_m_s2", id.gravity_m_s2, 3},
+        Quantity{"drag coefficient", "drag_coefficient", id.drag_coefficient, 3},
+        Quantity{"lift coefficient", "lift_coefficient", id.lift_coefficient, 3},
+        Quantity{"launch speed (m/s)", "speed_m_s", id.speed_m_s, 3}}) {
+    const Spread& v = q.spread;
+    fit.Row({q.label, Fixed(v.median, q.digits),
+             Fixed(v.min, q.digits) + "-" + Fixed(v.max, q.digits)},
+            {q.key, Fixed(v.median, q.digits + 1), Fixed(v.min, q.digits + 1),
+             Fixed(v.max, q.digits + 1)});
+  }
   out.WriteText("identification.csv", fit.Csv());
   md += fit.Markdown();
   md += "\nThe study fragment it writes is [identified.yaml](identified.yaml); each flight's fit "
@@ -728,7 +717,7 @@ std::string Flights(Context& c, OutputDir& out) {
                "(MAP, the study's gravity).\n\n",
                cv.launches);
   std::vector<std::string> header = {"Predictor"};
-  for (double h : cvo.horizons_s) header.push_back(Format("%.2f s observed: RMSE / median / 90th (mm)", h));
+  for (double h : CrossValidationOptions{}.horizons_s) header.push_back(Format("%.2f s observed: RMSE / median / 90th (mm)", h));
   Table t(header, {"predictor", "horizon_s", "rmse_mm", "median_mm", "p90_mm"});
   for (const std::string& name : cv.predictors) {
     std::vector<std::string> cells = {name};
