@@ -55,6 +55,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(NLopt 2.7 REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(assimp 5 REQUIRED)
+find_package(Ceres 2.1 REQUIRED)  # bundle adjustment: calibrate-rig (workflows/calibrate_rig.cc)
 find_package(Threads REQUIRED)
 find_package(Torch REQUIRED)  # LibTorch: only the prediction_bilstm target uses it
 

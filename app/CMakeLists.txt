@@ -47,7 +47,7 @@ throwcam_unity_sources(throwcam_app sources
   commands/simulate.cc commands/observe.cc commands/render.cc commands/track.cc
   commands/calibrate_noise.cc commands/check_model.cc commands/grid.cc commands/plan.cc
   commands/subsets.cc commands/dataset.cc commands/params.cc commands/merge.cc
-  commands/view.cc commands/export.cc commands/identify.cc
+  commands/view.cc commands/export.cc commands/identify.cc commands/calibrate_rig.cc
   ${CMAKE_CURRENT_BINARY_DIR}/view_assets.cc ${CMAKE_CURRENT_BINARY_DIR}/version.cc)
 add_library(throwcam_app STATIC ${sources})
 target_include_directories(throwcam_app PUBLIC ${PROJECT_SOURCE_DIR})

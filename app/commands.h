@@ -40,6 +40,7 @@ Command ParamsCommand();
 Command ViewCommand();
 Command ExportCommand();
 Command IdentifyCommand();
+Command CalibrateRigCommand();
 
 // Each writes its command's tables, summary.json and study.resolved.yaml into `out` (not
 // committed). With `rows` false the per-throw tables are left out (the report keeps summaries).

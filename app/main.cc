@@ -22,7 +22,7 @@ std::vector<throwcam::Command> CommandTable() {
           SubsetsCommand(),        DatasetCommand(),      Elsewhere(kPredictionCommands[0]),
           Elsewhere(kPredictionCommands[1]), Elsewhere(kPredictionCommands[2]),
           Elsewhere(kPredictionCommands[3]), ParamsCommand(), ViewCommand(),
-          ExportCommand(),         IdentifyCommand()};
+          ExportCommand(),         IdentifyCommand(),     CalibrateRigCommand()};
 }
 
 // Replaces this process by throwcam-predict with the same arguments; returns only on failure.

@@ -195,8 +195,10 @@ SensitiveTrajectory SensitivityIntegrator::Fly(const LiftingFlight& model, const
 
   SensitiveTrajectory out;
   out.position_m.reserve(times_s.size());
+  out.velocity_m_s.reserve(times_s.size());
   auto record = [&]() {
     out.position_m.emplace_back(y[0], y[1], y[2]);
+    out.velocity_m_s.emplace_back(y[3], y[4], y[5]);
     if (!sensitivities) return;
     PositionSensitivity d = PositionSensitivity::Zero();
     for (int i = 0; i < ns; ++i) {

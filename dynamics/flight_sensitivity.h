@@ -3,7 +3,7 @@
 //   p' = v,  v' = g - k |v| v + k_L |v| (s x v),
 // k the drag per metre, k_L the lift per metre (the study's C_L) and s the spin state: the
 // spin scaled so that |s x v^| = 1 at the start, which makes the lift linear in it (the online
-// filter's model, prediction/catch_filter.h). Positions at the requested times and
+// filter's model, prediction/catch_filter.h). Positions and velocities at the requested times and
 // d p(t) / d (v0, k, s): the flight is translation invariant, so d p(t) / d p0 is the
 // identity and is not integrated. Not thread-safe: one per thread.
 #pragma once
@@ -30,6 +30,7 @@ using PositionSensitivity = Eigen::Matrix<double, 3, 7>;
 
 struct SensitiveTrajectory {
   std::vector<Vec3> position_m;                 // at each requested time
+  std::vector<Vec3> velocity_m_s;               // at each requested time
   std::vector<PositionSensitivity> d_position;  // empty unless asked for
   // Where the flight crosses y = catch_plane_y_m upward, when asked for and reached in time.
   std::optional<CatchEvent> catch_event;

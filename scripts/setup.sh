@@ -9,7 +9,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev libtorch-dev libopenblas0-pthread gnuplot-nox
-  libembree-dev libassimp-dev
+  libembree-dev libassimp-dev libceres-dev
   pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest
   parallel hyperfine mkdocs mkdocs-material
   libjs-three chromium python3-yaml

@@ -31,6 +31,14 @@ class CsvWriter {
     text_ += buffer;
     return *this;
   }
+  // Scientific with `digits` after the point ("%.4e": values across many decades).
+  CsvWriter& Sci(double v, int digits) {
+    Sep();
+    char buffer[64];
+    std::snprintf(buffer, sizeof(buffer), "%.*e", digits, v);
+    text_ += buffer;
+    return *this;
+  }
   CsvWriter& Text(std::string_view v) {
     Sep();
     text_ += v;

@@ -1,0 +1,224 @@
+// Self-calibration from throws (`throwcam calibrate-rig`): a bundle adjustment on Ceres whose
+// target is the thrown ball itself. A few recorded throws, seen by every camera at once, are
+// fitted jointly:
+//   - each throw's flight: its state (position, velocity) at a reference time before its first
+//     frame, its drag where the study jitters it, its lift's spin state where the study's ball
+//     has lift and the launch jitters its spin; flown by CVODES with forward sensitivities
+//     (flight_sensitivity.h), the flight ODE as the motion model;
+//   - each camera's clock offset (its exposures late by it), centre, orientation and, on
+//     request, its focal length, principal point and first distortion terms (k1, p1, p2);
+//   - the ball's radius.
+// The observations are the detections' centre and radius in each camera's own pixels
+// (sphere_model.h's exact outline, the lens applied), weighted by their covariance: the
+// detector's noise, the ball's out-of-roundness, each frame's time-stamp jitter along the
+// ball's motion. Centre-only detections give their centre alone. A Huber loss on each
+// detection. The believed rig (the study's) is the start and, through its declared
+// tolerances (study.rig), the prior.
+//
+// The gauge: the flight fixes the scale (gravity in metres per second squared, the clocks in
+// seconds) and the vertical, so the throws cannot say where the rig stands or which way it
+// faces about the vertical, nor when the clocks started. The anchor camera (the first, or a
+// named one) fixes them: its centre, its turn about the world's vertical and its clock stay the
+// believed ones. Every other value is relative to it, and its prior is the declared tolerance
+// as seen from the anchor (its own error and the anchor's, the anchor's turn about the vertical
+// carried to the camera by their distance).
+//
+// What the throws do not determine (a single throw in one plane; two cameras in a line with
+// the flight) is found from the problem's covariance: a value whose posterior sigma is not
+// below `determined_ratio` of its prior's is reported as not determined and left at the
+// believed value. A camera moved further than its declared tolerance allows (chi-square of
+// its extrinsics' move under the prior beyond the 99.9 % point) is reported too.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "imaging/camera.h"
+#include "imaging/error_model.h"
+#include "imaging/measurement.h"
+#include "imaging/rig.h"
+#include "studies/detections_file.h"
+#include "studies/study.h"
+#include "workflows/observed_camera.h"
+#include "workflows/progress.h"
+#include "workflows/track.h"
+
+namespace throwcam {
+
+// One recorded throw: per frame set, each camera's measurement (in the cameras' order; not
+// visible where it has none) and its stamp (the time its frame was taken on the recording's
+// time base, as the camera reports it: the clock offset being estimated is on top of it).
+struct CalibrationThrow {
+  std::string source;  // where it came from (a folder, a file), for the report
+  std::vector<std::vector<Measurement>> frames;
+  std::vector<std::vector<double>> stamps_s;  // per frame set, per camera
+};
+
+// The measurements of a track run (track.h) and of a detections.csv, in the study's noise model.
+CalibrationThrow CalibrationThrowFrom(const Study& study, const TrackResult& track,
+                                      const std::vector<Camera>& cameras, std::string source);
+CalibrationThrow CalibrationThrowFrom(const Study& study, const DetectionsFile& detections,
+                                      const std::vector<Camera>& cameras, std::string source);
+
+struct CalibrateRigOptions {
+  // Also refine focal length, principal point and distortion (k1, p1, p2).
+  bool intrinsics = false;
+  std::string anchor;  // the camera fixing the gauge; empty: the first
+  // The detector's noise from the residuals: a second pass with each size class's measured
+  // scatter in place of the noise model's.
+  bool measure_noise = true;
+  double huber_sigma = 3.0;         // the loss turns linear beyond this many sigma
+  double determined_ratio = 0.5;    // posterior / prior sigma below which a value is determined
+  int max_iterations = 200;
+  int threads = 2;
+  ProgressFn progress;
+};
+
+// The 13 values of a camera's refinement (CameraParam order), in the anchor's gauge: its centre
+// moved along the world's axes, its body turned about the world's axes (world_from_cam' =
+// exp(w) world_from_cam), fx and fy scaled by 1 + df, the principal point moved, k1, p1, p2
+// added to, and its clock.
+enum CameraParam : int {
+  kCalPosition = 0,  // 3 (m)
+  kCalAngle = 3,     // 3 (rad)
+  kCalFocal = 6,     // 1
+  kCalPrincipal = 7, // 2 (px)
+  kCalK1 = 9,        // 1
+  kCalP1 = 10,       // 2: p1, p2
+  kCalClock = 12,    // 1 (s)
+  kCalParams = 13,
+};
+using CameraVector = Eigen::Matrix<double, kCalParams, 1>;
+const char* CameraParamName(int index);  // "position_x_m", ..., "clock_s"
+
+// The camera `believed` refined by `delta`.
+Camera RefinedCamera(const Camera& believed, const CameraVector& delta);
+// The refinement that takes `believed` to `truth` (the inverse of RefinedCamera; clock 0).
+CameraVector RefinementBetween(const Camera& believed, const Camera& truth);
+
+struct CalibratedCamera {
+  std::string name;
+  Camera believed;
+  Camera refined;             // believed with `delta` applied where determined
+  CameraVector delta = CameraVector::Zero();       // as estimated (all values)
+  CameraVector sigma = CameraVector::Zero();       // posterior (0: held fixed)
+  CameraVector prior_sigma = CameraVector::Zero(); // the declared tolerance in the gauge
+  std::array<bool, kCalParams> estimated{};        // free in the problem
+  std::array<bool, kCalParams> determined{};       // estimated, and the throws determined it
+  int detections = 0;
+  double rms_before_px = 0.0;  // centre residual RMS with the believed rig and its flights
+  double rms_after_px = 0.0;
+  double radius_rms_before_px = 0.0;
+  double radius_rms_after_px = 0.0;
+  double move_chi2 = 0.0;       // of its extrinsics' move under the prior
+  bool outside_tolerance = false;
+};
+
+struct CalibratedThrow {
+  std::string source;
+  int detections = 0;
+  double rms_before_px = 0.0, rms_after_px = 0.0;  // centres
+  double drag_coefficient = 0.0;
+  // The reconstructed frames against the fitted flight, each frame alone with the refined rig
+  // (per-frame 3-D RMS, mm), and with the believed rig against its own fit.
+  double flight_rms_before_mm = 0.0, flight_rms_after_mm = 0.0;
+};
+
+// The detector's scatter on the recordings by apparent size, from the residuals: what the
+// noise model's table says and what was measured (after the rig's other per-view sources).
+struct NoiseClass {
+  double radius_px = 0.0;  // median apparent radius of the class
+  int detections = 0;
+  double model_sigma_center_px = 0.0, model_sigma_radius_px = 0.0;
+  double sigma_center_px = 0.0, sigma_radius_px = 0.0;  // measured
+};
+
+// The per-frame reprojection residual of one detection (for residuals.csv).
+struct DetectionResidual {
+  int throw_index = 0, frame = 0, camera = 0;
+  double radius_px = 0.0;
+  Vec3 before = Vec3::Zero();  // (du, dv, dr) px; dr NaN for centre-only
+  Vec3 after = Vec3::Zero();
+  double weight = 1.0;  // the robust loss's at the solution
+};
+
+// The covariance after n of the throws (the first n, n = 1 .. throws): how many suffice.
+struct ThrowCurvePoint {
+  int throws = 0;
+  double median_position_sigma_mm = 0.0;  // of the non-anchor cameras' centres, per axis
+  double median_angle_sigma_deg = 0.0;
+  double median_clock_sigma_us = 0.0;
+  double radius_sigma_mm = 0.0;
+};
+
+struct RigCalibration {
+  std::vector<CalibratedCamera> cameras;
+  int anchor = 0;
+  double believed_radius_m = 0.0;
+  double radius_m = 0.0, radius_sigma_m = 0.0, radius_prior_sigma_m = 0.0;
+  bool radius_determined = false;
+  std::vector<CalibratedThrow> throws;
+  std::vector<NoiseClass> noise;
+  std::vector<DetectionResidual> residuals;
+  std::vector<ThrowCurvePoint> curve;
+  // The covariance of every estimated value, in `labels`' order ("C2.position_x_m",
+  // "radius_m", ...): the cameras' then the radius.
+  std::vector<std::string> labels;
+  Eigen::MatrixXd covariance;
+  Eigen::VectorXd estimate;  // of the same values
+  double cost_before = 0.0, cost_after = 0.0;  // Ceres' (robust, halved) at start and end
+  int iterations = 0;
+  double seconds = 0.0;
+  std::string termination;  // Ceres' brief report
+  std::vector<std::string> warnings;  // undetermined values, cameras moved too far, ...
+};
+
+// InputError: fewer than one throw, a camera with no detections, an anchor the cameras do not
+// have, throws that determine nothing. `cameras`: the believed rig, as the throws index it.
+RigCalibration CalibrateRig(const Study& study, const std::vector<ObservedCamera>& cameras,
+                            const std::vector<CalibrationThrow>& throws,
+                            const CalibrateRigOptions& options);
+
+// The refined rig as a study fragment (YAML): the cameras' poses, intrinsics and clock offsets
+// and the ball's radius, each with its sigma in a comment, where determined; the remaining
+// tolerances (the posterior sigmas) as the fragment's rig section.
+std::string CalibrationFragment(const Study& study, const RigCalibration& calibration);
+
+// --- The check against simulated truth (`calibrate-rig --check-rigs N`) -----------------------
+
+struct SelfCalibrationCheckOptions {
+  int rigs = 20;           // true rigs drawn within the study's tolerances
+  int throws = 5;          // rendered throws per rig
+  bool analytic = false;   // the analytic sensor in place of rendered frames
+  CalibrateRigOptions calibrate;
+  int threads = 2;
+  ProgressFn progress;
+};
+
+// One drawn rig: the errors left, relative to the anchor (the truth seen in its gauge).
+struct SelfCalibrationTrial {
+  int rig = 0;
+  double max_clock_error_us = 0.0, max_clock_error_before_us = 0.0;
+  double radius_error_mm = 0.0, radius_error_before_mm = 0.0;
+  double max_centre_error_mm = 0.0, max_centre_error_before_mm = 0.0;
+  double max_angle_error_deg = 0.0;
+  double max_centre_sigma_mm = 0.0;  // the largest non-anchor centre's posterior sigma (3-D)
+  // Per-frame 3-D error (mean over the throws' reconstructed frames, each frame alone by the
+  // fused reconstruction): with the true rig (the ideal), the believed and the refined one.
+  double frame_error_ideal_mm = 0.0, frame_error_before_mm = 0.0, frame_error_after_mm = 0.0;
+  double nees = 0.0;  // of every estimated value against the truth, under the covariance
+  int dof = 0;
+  bool nees_in_band = false;  // within the chi-square 95 % band of dof
+  double seconds = 0.0;
+  int warnings = 0;
+};
+
+std::vector<SelfCalibrationTrial> CheckSelfCalibration(const Study& study,
+                                                       const std::vector<ObservedCamera>& cameras,
+                                                       const SelfCalibrationCheckOptions& options);
+
+}  // namespace throwcam
