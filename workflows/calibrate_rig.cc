@@ -97,6 +97,19 @@ CameraVector RefinementBetween(const Camera& believed, const Camera& truth) {
 
 namespace {
 
+}  // namespace
+
+Eigen::Matrix<double, 3, 2> AnchorPrincipalTurn(const Camera& camera) {
+  // A body turn w_b moves the image by (-fx w_by, fy w_bx) near the axis: a principal point's
+  // move (dcx, dcy) is the turn w_b = (dcy / fy, -dcx / fx, 0), about the world's axes R^T w_b.
+  Eigen::Matrix<double, 3, 2> body = Eigen::Matrix<double, 3, 2>::Zero();
+  body(0, 1) = 1.0 / camera.intrinsics.fy_px;
+  body(1, 0) = -1.0 / camera.intrinsics.fx_px;
+  return camera.pose.rotation.transpose() * body;
+}
+
+namespace {
+
 // (u, v, r) of the ball in the camera's own (distorted) pixels.
 std::optional<Vec3> PredictOwnPixels(const Camera& camera, const Vec3& x, double radius_m) {
   const auto ideal = PredictSphere(camera, x, radius_m);
@@ -121,6 +134,7 @@ struct Observation {
   double stamp_s = 0.0;     // since the throw's reference time
   double row_time_s = 0.0;  // a rolling shutter's row, after the frame's stamp
   Mat3 whiten = Mat3::Identity();  // residual = whiten (h - z)
+  Mat3 per_view = Mat3::Zero();    // the covariance's per-view part (roundness, jitter)
   double sigma_center_px = 0.0, sigma_radius_px = 0.0;  // the detector's, as weighted
   // The flight where the camera saw it, at the current parameters (the callback's).
   Vec3 x = Vec3::Zero(), v = Vec3::Zero();
@@ -134,6 +148,7 @@ struct Observation {
 // problem's columns are alike in size: Ceres' steps and the covariance's condition number
 // depend on it (the clocks are microseconds, the principal points pixels).
 using ThrowVector = Eigen::Matrix<double, kThrowParams, 1>;
+using CameraMatrix = Eigen::Matrix<double, kCalParams, kCalParams>;
 struct Adjustment {
   std::vector<Camera> believed;
   std::vector<std::array<double, kThrowParams>> throws;  // scaled
@@ -143,6 +158,10 @@ struct Adjustment {
   std::vector<CameraVector> camera_scale;
   double radius_scale = 1.0;
   double radius0 = 0.0;
+  // Each camera's detector bias: a constant offset of its centres and sizes (the ball's shading,
+  // the outline's edge model), scaled by its prior sigma bias_scale (0: none).
+  std::vector<std::array<double, 3>> bias;
+  double bias_scale = 0.0;
 
   ThrowVector Throw(int k) const {
     return Eigen::Map<const ThrowVector>(throws[static_cast<size_t>(k)].data()).cwiseProduct(throw_scale);
@@ -150,10 +169,15 @@ struct Adjustment {
   void SetThrow(int k, const ThrowVector& v) {
     Eigen::Map<ThrowVector>(throws[static_cast<size_t>(k)].data()) = v.cwiseQuotient(throw_scale);
   }
-  CameraVector Delta(int c) const {
+  // A camera's values as stored (unscaled), and as the camera's refinement: the anchor stores
+  // its effective heading (its turn about the vertical with its principal point's) in place of
+  // its turn about the vertical, which the map turns back.
+  std::vector<CameraMatrix> camera_map;
+  CameraVector Stored(int c) const {
     return Eigen::Map<const CameraVector>(cameras[static_cast<size_t>(c)].data())
         .cwiseProduct(camera_scale[static_cast<size_t>(c)]);
   }
+  CameraVector Delta(int c) const { return camera_map[static_cast<size_t>(c)] * Stored(c); }
   double Radius() const { return radius0 + radius_scale * radius; }
   std::vector<Observation> obs;
   std::vector<std::vector<int>> obs_of_throw;
@@ -239,6 +263,7 @@ class DetectionCost : public ceres::CostFunction {
     mutable_parameter_block_sizes()->push_back(kThrowParams);
     mutable_parameter_block_sizes()->push_back(kCalParams);
     mutable_parameter_block_sizes()->push_back(1);
+    mutable_parameter_block_sizes()->push_back(3);
   }
 
   bool Evaluate(double const* const* parameters, double* residuals,
@@ -247,13 +272,20 @@ class DetectionCost : public ceres::CostFunction {
     if (!o.flown) return false;
     const Camera& believed = a_->believed[static_cast<size_t>(o.camera)];
     const CameraVector& scale = a_->camera_scale[static_cast<size_t>(o.camera)];
-    const CameraVector d = Eigen::Map<const CameraVector>(parameters[1]).cwiseProduct(scale);
+    const CameraMatrix& map = a_->camera_map[static_cast<size_t>(o.camera)];
+    const CameraVector d = map * Eigen::Map<const CameraVector>(parameters[1]).cwiseProduct(scale);
     const double radius = a_->radius0 + a_->radius_scale * parameters[2][0];
     const Camera camera = RefinedCamera(believed, d);
     const auto h = PredictOwnPixels(camera, o.x, radius);
     if (!h) return false;
+    // The camera's detector bias (scaled: in units of its prior sigma).
+    const Vec3 bias = a_->bias_scale * Eigen::Map<const Vec3>(parameters[3]);
     Eigen::Map<Vec3> res(residuals);
-    res = o.whiten * (*h - o.z);
+    res = o.whiten * (*h + bias - o.z);
+    if (jacobians != nullptr && jacobians[3] != nullptr) {
+      Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> jb(jacobians[3]);
+      jb = o.whiten * a_->bias_scale;
+    }
     if (jacobians == nullptr) return true;
 
     // d h / d x, d h / d R and d h / d (camera) by central differences of the exact model.
@@ -284,7 +316,7 @@ class DetectionCost : public ceres::CostFunction {
         j.col(i) = o.whiten * (*hp - *hm) / (2 * kStep[static_cast<size_t>(i)]);
       }
       j.col(kCalClock) = o.whiten * hx * o.v;
-      j = j * scale.asDiagonal();
+      j = j * map * scale.asDiagonal();
     }
     if (jacobians[2] != nullptr) {
       const auto hp = PredictOwnPixels(camera, o.x, radius + 1e-7);
@@ -458,6 +490,7 @@ struct Prepared {
 // Builds and solves the problem on the throws `use` (all observations of those throws).
 struct Solution {
   ceres::Solver::Summary summary;
+  double plain_cost = 0.0;  // without the robust loss
   Eigen::MatrixXd covariance;  // of [free camera values..., radius (if free)]
   bool covariance_ok = false;
 };
@@ -487,7 +520,8 @@ Solution Solve(Adjustment& a, const Prepared& p, const std::vector<int>& use, bo
     for (int id : a.obs_of_throw[static_cast<size_t>(k)]) {
       const Observation& o = a.obs[static_cast<size_t>(id)];
       problem.AddResidualBlock(new DetectionCost(&a, id), new ceres::HuberLoss(options.huber_sigma),
-                               tp, a.cameras[static_cast<size_t>(o.camera)].data(), &a.radius);
+                               tp, a.cameras[static_cast<size_t>(o.camera)].data(), &a.radius,
+                               a.bias[static_cast<size_t>(o.camera)].data());
       camera_seen[static_cast<size_t>(o.camera)] = true;
     }
     // The throw's drag and spin: fixed or with their prior.
@@ -552,6 +586,17 @@ Solution Solve(Adjustment& a, const Prepared& p, const std::vector<int>& use, bo
     sizes.push_back(kCalParams);
     index.push_back(p.index[static_cast<size_t>(c)]);
   }
+  for (int c = 0; c < n_cameras; ++c) {
+    double* bp = a.bias[static_cast<size_t>(c)].data();
+    if (!problem.HasParameterBlock(bp)) continue;
+    if (!cameras_free || a.bias_scale <= 0) {
+      problem.SetParameterBlockConstant(bp);
+    } else {
+      problem.AddResidualBlock(new LinearPrior({3}, {{0, 1, 2}}, Eigen::MatrixXd::Identity(3, 3),
+                                               Eigen::VectorXd::Zero(3)),
+                               nullptr, bp);
+    }
+  }
   const bool radius_free = cameras_free && p.radius_sigma > 0;
   if (!radius_free) problem.SetParameterBlockConstant(&a.radius);
   if (cameras_free && p.prior_cov.rows() > 0) {
@@ -602,6 +647,10 @@ Solution Solve(Adjustment& a, const Prepared& p, const std::vector<int>& use, bo
   so.logging_type = ceres::SILENT;
   Solution s;
   ceres::Solve(so, &problem, &s.summary);
+  ceres::Problem::EvaluateOptions eo;
+  eo.apply_loss_function = false;
+  eo.num_threads = so.num_threads;
+  problem.Evaluate(eo, &s.plain_cost, nullptr, nullptr, nullptr);
   if (!covariance || !cameras_free) return s;
 
   // The covariance of the free camera values and the radius, in the prior's order.
@@ -676,12 +725,13 @@ void Weigh(Adjustment& a, const RigBudget& budget) {
     const auto rm = PredictOwnPixels(camera, o.x, radius - 1e-7);
     if (rp && rm) hr = (*rp - *rm) / 2e-7;
     const CameraTolerance& tol = budget.Of(o.camera);
-    Mat3 cov = Mat3::Zero();
-    cov(0, 0) = cov(1, 1) = o.sigma_center_px * o.sigma_center_px;
-    cov(2, 2) = o.sigma_radius_px * o.sigma_radius_px;
-    cov += hr * hr.transpose() * budget.out_of_roundness_m * budget.out_of_roundness_m;
     const Vec3 motion = hx * o.v;
-    cov += motion * motion.transpose() * tol.jitter_sigma_s * tol.jitter_sigma_s;
+    o.per_view = hr * hr.transpose() * budget.out_of_roundness_m * budget.out_of_roundness_m +
+                 motion * motion.transpose() * tol.jitter_sigma_s * tol.jitter_sigma_s;
+    Mat3 cov = o.per_view;
+    cov(0, 0) += o.sigma_center_px * o.sigma_center_px;
+    cov(1, 1) += o.sigma_center_px * o.sigma_center_px;
+    cov(2, 2) += o.sigma_radius_px * o.sigma_radius_px;
     if (o.centre_only) {
       const Eigen::Matrix2d c2 = cov.topLeftCorner<2, 2>();
       o.whiten.setZero();
@@ -700,7 +750,7 @@ std::vector<Vec3> Residuals(const Adjustment& a) {
     if (o.flown) {
       const Camera camera = RefinedCamera(a.believed[static_cast<size_t>(o.camera)], a.Delta(o.camera));
       if (const auto h = PredictOwnPixels(camera, o.x, a.Radius())) {
-        r = *h - o.z;
+        r = *h + a.bias_scale * Eigen::Map<const Vec3>(a.bias[static_cast<size_t>(o.camera)].data()) - o.z;
         if (o.centre_only) r[2] = std::numeric_limits<double>::quiet_NaN();
       }
     }
@@ -751,6 +801,8 @@ RigCalibration CalibrateRig(const Study& study, const std::vector<ObservedCamera
   a.radius = 0.0;
   a.radius_scale = budget.radius_sigma_m > 0 ? budget.radius_sigma_m : 1e-4;
   a.cameras.assign(static_cast<size_t>(n_cameras), {});
+  a.bias.assign(static_cast<size_t>(n_cameras), {});
+  a.bias_scale = options.detector_bias_px;
 
   // The priors: clocks bounded well beyond their tolerance.
   Prepared p;
@@ -792,19 +844,32 @@ RigCalibration CalibrateRig(const Study& study, const std::vector<ObservedCamera
   }
   const Vec3 ez(0, 0, 1);
   const Vec3 anchor_centre = cameras[static_cast<size_t>(anchor)].pose.Center();
+  // The anchor's effective heading: its principal point's move is, to first order, a turn of
+  // its body (AnchorPrincipalTurn), which the images cannot tell from one, so the gauge holds
+  // the heading of the two together. psi: that heading, as a row over z.
+  const int anchor_row = kCalParams * anchor;
+  const Eigen::Matrix<double, 3, 2> pp_turn = AnchorPrincipalTurn(cameras[static_cast<size_t>(anchor)]);
+  Eigen::RowVectorXd psi = Eigen::RowVectorXd::Zero(nz);
+  psi[anchor_row + kCalAngle + 2] = 1.0;
+  psi[anchor_row + kCalPrincipal] += pp_turn(2, 0);
+  psi[anchor_row + kCalPrincipal + 1] += pp_turn(2, 1);
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(nz, nz);
   for (int c = 0; c < n_cameras; ++c) {
-    const int r = kCalParams * c, ra = kCalParams * anchor;
+    const int r = kCalParams * c;
     for (int i = 0; i < kCalParams; ++i) A(r + i, r + i) = 1.0;
     const Vec3 lever = cameras[static_cast<size_t>(c)].pose.Center() - anchor_centre;
     const Vec3 turn = ez.cross(lever);  // d position / d (anchor's turn about the vertical)
     for (int i = 0; i < 3; ++i) {
-      A(r + kCalPosition + i, ra + kCalPosition + i) -= 1.0;
-      A(r + kCalPosition + i, ra + kCalAngle + 2) -= turn[i];
+      A(r + kCalPosition + i, anchor_row + kCalPosition + i) -= 1.0;
+      A.row(r + kCalPosition + i) -= turn[i] * psi;
     }
-    A(r + kCalAngle + 2, ra + kCalAngle + 2) -= 1.0;
-    A(r + kCalClock, ra + kCalClock) -= 1.0;
+    A.row(r + kCalAngle + 2) -= psi;
+    A(r + kCalClock, anchor_row + kCalClock) -= 1.0;
   }
+  // The anchor stores its effective heading, held at 0: its row is its turn about the vertical
+  // with its principal point's.
+  A(anchor_row + kCalAngle + 2, anchor_row + kCalPrincipal) += pp_turn(2, 0);
+  A(anchor_row + kCalAngle + 2, anchor_row + kCalPrincipal + 1) += pp_turn(2, 1);
   const Eigen::MatrixXd y_cov = A * z_var.asDiagonal() * A.transpose();
   std::vector<int> free_rows;
   for (int c = 0; c < n_cameras; ++c) {
@@ -838,6 +903,10 @@ RigCalibration CalibrateRig(const Study& study, const std::vector<ObservedCamera
       a.camera_scale.push_back(sc);
     }
     a.throw_scale << 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, std::max(p.drag_sigma, 0.01), 1.0, 1.0, 1.0;
+    a.camera_map.assign(static_cast<size_t>(n_cameras), CameraMatrix::Identity());
+    CameraMatrix& m = a.camera_map[static_cast<size_t>(anchor)];
+    m(kCalAngle + 2, kCalPrincipal) = -pp_turn(2, 0);
+    m(kCalAngle + 2, kCalPrincipal + 1) = -pp_turn(2, 1);
   }
   // The observations, and each throw's start from its frames reconstructed with the believed rig.
   PhysicsPredictor fitter(flight_prior, study.prediction.physics);
@@ -949,52 +1018,89 @@ RigCalibration CalibrateRig(const Study& study, const std::vector<ObservedCamera
     const auto class_of = [&](double r) {
       return static_cast<int>(std::upper_bound(edges.begin(), edges.end(), r) - edges.begin());
     };
+    // Each class's detector variances (centre a, size b) by maximum likelihood beside the
+    // per-view parts, which are known: the EM iteration of variance components,
+    //   a <- a + a^2 mean(tr_uv(S^-1 r r^T S^-1 - S^-1)) / 2,  b alike on the size,
+    // S = diag(a, a, b) + per-view, over the detections the robust loss keeps whole.
     const std::vector<Vec3> res = Residuals(a);
-    std::vector<std::vector<double>> cu(static_cast<size_t>(classes)), cr(static_cast<size_t>(classes)), rr(static_cast<size_t>(classes));
-    std::vector<std::vector<double>> mc(static_cast<size_t>(classes)), mr(static_cast<size_t>(classes));
-    // The detector's part of each residual: the per-view sources (roundness, jitter) taken out
-    // in quadrature through the whitening, class by class.
-    for (size_t i = 0; i < a.obs.size(); ++i) {
-      const Observation& o = a.obs[i];
-      Vec3 ri = res[i];
-      if (o.centre_only) ri[2] = 0.0;
-      if (!ri.allFinite()) continue;
-      const int cls = class_of(o.z[2]);
-      const Vec3 w = o.whiten * ri;
-      cu[static_cast<size_t>(cls)].push_back(w[0] * w[0]);
-      cu[static_cast<size_t>(cls)].push_back(w[1] * w[1]);
-      if (!o.centre_only) cr[static_cast<size_t>(cls)].push_back(w[2] * w[2]);
-      rr[static_cast<size_t>(cls)].push_back(o.z[2]);
-      mc[static_cast<size_t>(cls)].push_back(o.sigma_center_px);
-      mr[static_cast<size_t>(cls)].push_back(o.sigma_radius_px);
-    }
     for (int cls = 0; cls < classes; ++cls) {
-      const auto cl = static_cast<size_t>(cls);
+      std::vector<size_t> members;
+      std::vector<double> rr, mc, mr;
+      for (size_t i = 0; i < a.obs.size(); ++i) {
+        const Observation& o = a.obs[i];
+        if (class_of(o.z[2]) != cls) continue;
+        Vec3 ri = res[i];
+        if (o.centre_only) ri[2] = 0.0;
+        if (!ri.allFinite()) continue;
+        if ((o.whiten * ri).norm() > options.huber_sigma) continue;
+        members.push_back(i);
+        rr.push_back(o.z[2]);
+        mc.push_back(o.sigma_center_px);
+        mr.push_back(o.sigma_radius_px);
+      }
       NoiseClass nc;
-      nc.radius_px = MedianOf(rr[cl]);
-      nc.detections = static_cast<int>(rr[cl].size());
-      nc.model_sigma_center_px = MedianOf(mc[cl]);
-      nc.model_sigma_radius_px = MedianOf(mr[cl]);
-      // The whitened residuals' robust variance (the median of chi-square 1 is 0.455).
-      const double fc = cu[cl].empty() ? 1.0 : std::sqrt(MedianOf(cu[cl]) / 0.4549);
-      const double fr = cr[cl].empty() ? 1.0 : std::sqrt(MedianOf(cr[cl]) / 0.4549);
-      nc.sigma_center_px = nc.model_sigma_center_px * fc;
-      nc.sigma_radius_px = nc.model_sigma_radius_px * fr;
+      nc.radius_px = MedianOf(rr);
+      nc.detections = static_cast<int>(members.size());
+      nc.model_sigma_center_px = MedianOf(mc);
+      nc.model_sigma_radius_px = MedianOf(mr);
+      double va = nc.model_sigma_center_px * nc.model_sigma_center_px;
+      double vb = nc.model_sigma_radius_px * nc.model_sigma_radius_px;
+      if (members.size() >= 10) {
+        for (int iteration = 0; iteration < 100; ++iteration) {
+          double ga = 0, gb = 0;
+          int na = 0, nb = 0;
+          for (size_t i : members) {
+            const Observation& o = a.obs[i];
+            if (o.centre_only) {
+              Eigen::Matrix2d S = o.per_view.topLeftCorner<2, 2>() + va * Eigen::Matrix2d::Identity();
+              const Eigen::Matrix2d Si = S.inverse();
+              const Eigen::Vector2d q = Si * res[i].head<2>();
+              const Eigen::Matrix2d G = q * q.transpose() - Si;
+              ga += 0.5 * (G(0, 0) + G(1, 1));
+              ++na;
+              continue;
+            }
+            Mat3 S = o.per_view;
+            S(0, 0) += va;
+            S(1, 1) += va;
+            S(2, 2) += vb;
+            const Mat3 Si = S.inverse();
+            const Vec3 q = Si * res[i];
+            const Mat3 G = q * q.transpose() - Si;
+            ga += 0.5 * (G(0, 0) + G(1, 1));
+            gb += G(2, 2);
+            ++na;
+            ++nb;
+          }
+          const double na_new = std::max(va + va * va * ga / std::max(na, 1), 1e-3 * va);
+          const double nb_new = nb ? std::max(vb + vb * vb * gb / nb, 1e-3 * vb) : vb;
+          const bool done = std::abs(na_new - va) < 1e-6 * va && std::abs(nb_new - vb) < 1e-6 * vb;
+          va = na_new;
+          vb = nb_new;
+          if (done) break;
+        }
+      }
+      nc.sigma_center_px = std::sqrt(va);
+      nc.sigma_radius_px = std::sqrt(vb);
       out.noise.push_back(nc);
       for (Observation& o : a.obs) {
         if (class_of(o.z[2]) != cls) continue;
-        // The factor scales the whole covariance's detector part; where the per-view sources
-        // dominate, the factor applies to those too (a conservative choice).
-        o.sigma_center_px *= fc;
-        if (!o.centre_only) o.sigma_radius_px *= fr;
+        o.sigma_center_px = nc.sigma_center_px;
+        if (!o.centre_only) o.sigma_radius_px = nc.sigma_radius_px;
       }
     }
-    // The whitening scaled as a whole by the classes' factors: re-weigh with the new sigmas.
+    // Re-weighed with the measured sigmas, and solved again.
     Weigh(a, budget);
     s = Solve(a, p, all, true, options, true);
     a.FlyAll();
   }
   out.cost_after = s.summary.final_cost;
+  // The a-posteriori variance factor: the residuals' scatter against their weights. Where it
+  // exceeds 1 the weights were optimistic (the detector's systematic errors, a model's) and the
+  // covariance is widened by it.
+  const int dof = s.summary.num_residuals - s.summary.num_effective_parameters;
+  out.variance_factor = dof > 0 ? 2.0 * s.plain_cost / dof : 1.0;
+  if (out.variance_factor > 1.0 && s.covariance_ok) s.covariance *= out.variance_factor;
   out.iterations = static_cast<int>(s.summary.iterations.size());
   out.termination = s.summary.BriefReport();
   const std::vector<Vec3> after = Residuals(a);
@@ -1025,11 +1131,11 @@ RigCalibration CalibrateRig(const Study& study, const std::vector<ObservedCamera
       cc.estimated[static_cast<size_t>(i)] = e >= 0;
       if (e < 0) continue;
       out.labels[static_cast<size_t>(e)] = cc.name + "." + CameraParamName(i);
-      out.estimate[e] = cc.delta[i];
+      out.estimate[e] = a.Stored(c)[i];
       if (s.covariance_ok) cc.sigma[i] = std::sqrt(std::max(0.0, s.covariance(e, e)));
       cc.determined[static_cast<size_t>(i)] =
           s.covariance_ok && cc.sigma[i] < options.determined_ratio * cc.prior_sigma[i];
-      if (cc.determined[static_cast<size_t>(i)]) written[i] = cc.delta[i];
+      if (cc.determined[static_cast<size_t>(i)]) written[i] = a.Stored(c)[i];
     }
     // The extrinsics' move under their prior.
     std::vector<int> ext;
@@ -1065,7 +1171,7 @@ RigCalibration CalibrateRig(const Study& study, const std::vector<ObservedCamera
                                     "below %.0f %% of the prior's): left at the believed values",
                                     list.c_str(), cc.name.c_str(), 100 * options.determined_ratio));
     }
-    cc.refined = RefinedCamera(cc.believed, written);
+    cc.refined = RefinedCamera(cc.believed, a.camera_map[static_cast<size_t>(c)] * written);
     out.cameras.push_back(cc);
   }
   if (radius_free) {
@@ -1207,6 +1313,9 @@ RigCalibration CalibrateRig(const Study& study, const std::vector<ObservedCamera
         sub.radius_scale = full.radius_scale;
         sub.throw_scale = full.throw_scale;
         sub.camera_scale = full.camera_scale;
+        sub.camera_map = full.camera_map;
+        sub.bias = full.bias;
+        sub.bias_scale = full.bias_scale;
         sub.obs = full.obs;
         sub.obs_of_throw = full.obs_of_throw;
         sub.gravity = full.gravity;
@@ -1310,6 +1419,7 @@ std::vector<SelfCalibrationTrial> CheckSelfCalibration(const Study& study,
                                                        const std::vector<ObservedCamera>& cameras,
                                                        const SelfCalibrationCheckOptions& options) {
   std::vector<SelfCalibrationTrial> trials;
+  const bool o_intrinsics = options.calibrate.intrinsics;
   const std::vector<Camera> believed = CamerasOf(cameras);
   const RigBudget budget = BudgetFor(study, cameras);
   RigBudget per_view = budget;
@@ -1363,12 +1473,18 @@ std::vector<SelfCalibrationTrial> CheckSelfCalibration(const Study& study,
       continue;
     }
     trial.warnings = static_cast<int>(cal.warnings.size());
+    trial.variance_factor = cal.variance_factor;
     // The truth in the anchor's gauge: moved so that the anchor's centre and its turn about
     // the vertical are the believed ones, the clocks relative to the anchor's.
     const int an = cal.anchor;
     const Camera& ta = truth.cameras[static_cast<size_t>(an)];
     const CameraVector anchor_dev = RefinementBetween(believed[static_cast<size_t>(an)], ta);
-    const double psi = anchor_dev[kCalAngle + 2];
+    // Its effective turn: its own and its principal point's (which the gauge holds).
+    const Vec3 anchor_pp_turn =
+        o_intrinsics ? Vec3(AnchorPrincipalTurn(believed[static_cast<size_t>(an)]) *
+                            anchor_dev.segment<2>(kCalPrincipal))
+                     : Vec3::Zero();
+    const double psi = anchor_dev[kCalAngle + 2] + anchor_pp_turn.z();
     const Mat3 rz = RotationOf(Vec3(0, 0, -psi));
     const Vec3 ca_true = ta.pose.Center(), ca_believed = believed[static_cast<size_t>(an)].pose.Center();
     const auto gauge = [&](const Vec3& x) -> Vec3 { return rz * (x - ca_true) + ca_believed; };
@@ -1409,6 +1525,12 @@ std::vector<SelfCalibrationTrial> CheckSelfCalibration(const Study& study,
     }
     trial.radius_error_mm = 1000 * std::abs(cal.radius_m - truth.radius_m);
     trial.radius_error_before_mm = 1000 * std::abs(study.object.radius_m - truth.radius_m);
+    trial.labels = cal.labels;
+    for (int i = 0; i < static_cast<int>(cal.labels.size()); ++i) {
+      trial.estimate.push_back(cal.estimate[i]);
+      trial.truth.push_back(truth_vec[i]);
+      trial.sigma.push_back(cal.covariance.rows() > i ? std::sqrt(std::max(0.0, cal.covariance(i, i))) : 0.0);
+    }
     if (cal.covariance.rows() == cal.estimate.size() && cal.estimate.size() > 0) {
       const Eigen::VectorXd e = cal.estimate - truth_vec;
       trial.nees = e.dot(cal.covariance.ldlt().solve(e));
@@ -1418,8 +1540,9 @@ std::vector<SelfCalibrationTrial> CheckSelfCalibration(const Study& study,
     }
     // Per-frame error: each frame alone, its measurements moved to the frame's time by each
     // rig's own clocks (the true ones, none, the estimated ones).
+    // As the user gets it: the values the throws determined.
     std::vector<Camera> refined;
-    for (const CalibratedCamera& cc : cal.cameras) refined.push_back(RefinedCamera(cc.believed, cc.delta));
+    for (const CalibratedCamera& cc : cal.cameras) refined.push_back(cc.refined);
     double sum[3] = {0, 0, 0};
     int count[3] = {0, 0, 0};
     std::array<std::vector<std::vector<Measurement>>, 3> frames;

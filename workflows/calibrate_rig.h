@@ -19,7 +19,8 @@
 // seconds) and the vertical, so the throws cannot say where the rig stands or which way it
 // faces about the vertical, nor when the clocks started. The anchor camera (the first, or a
 // named one) fixes them: its centre, its turn about the world's vertical and its clock stay the
-// believed ones. Every other value is relative to it, and its prior is the declared tolerance
+// believed ones, and, where intrinsics are refined, its principal point (whose move is to first
+// order a turn of the camera, which the images cannot tell apart from one). Every other value is relative to it, and its prior is the declared tolerance
 // as seen from the anchor (its own error and the anchor's, the anchor's turn about the vertical
 // carried to the camera by their distance).
 //
@@ -72,7 +73,11 @@ struct CalibrateRigOptions {
   // scatter in place of the noise model's.
   bool measure_noise = true;
   double huber_sigma = 3.0;         // the loss turns linear beyond this many sigma
-  double determined_ratio = 0.5;    // posterior / prior sigma below which a value is determined
+  // The sigma of each camera's detector bias (px): a constant offset of every centre and size
+  // it measures, estimated beside the rig (marginalised: it widens what it could be confused
+  // with, the principal point above all). 0: none.
+  double detector_bias_px = 0.0;
+  double determined_ratio = 0.9;    // posterior / prior sigma below which a value is determined
   int max_iterations = 200;
   int threads = 2;
   ProgressFn progress;
@@ -99,6 +104,11 @@ const char* CameraParamName(int index);  // "position_x_m", ..., "clock_s"
 Camera RefinedCamera(const Camera& believed, const CameraVector& delta);
 // The refinement that takes `believed` to `truth` (the inverse of RefinedCamera; clock 0).
 CameraVector RefinementBetween(const Camera& believed, const Camera& truth);
+
+// A principal point's move as the turn of the camera's body it equals to first order (the
+// image shifts alike), about the world's axes: d w / d (cx, cy). The anchor's principal point is
+// held with its pose (the gauge), its orientation carrying both.
+Eigen::Matrix<double, 3, 2> AnchorPrincipalTurn(const Camera& camera);
 
 struct CalibratedCamera {
   std::string name;
@@ -171,6 +181,9 @@ struct RigCalibration {
   Eigen::MatrixXd covariance;
   Eigen::VectorXd estimate;  // of the same values
   double cost_before = 0.0, cost_after = 0.0;  // Ceres' (robust, halved) at start and end
+  // The residuals' reduced chi-square at the solution; the covariance is widened by it where
+  // it exceeds 1.
+  double variance_factor = 1.0;
   int iterations = 0;
   double seconds = 0.0;
   std::string termination;  // Ceres' brief report
@@ -210,11 +223,16 @@ struct SelfCalibrationTrial {
   // Per-frame 3-D error (mean over the throws' reconstructed frames, each frame alone by the
   // fused reconstruction): with the true rig (the ideal), the believed and the refined one.
   double frame_error_ideal_mm = 0.0, frame_error_before_mm = 0.0, frame_error_after_mm = 0.0;
+  double variance_factor = 1.0;  // the calibration's a-posteriori factor
   double nees = 0.0;  // of every estimated value against the truth, under the covariance
   int dof = 0;
   bool nees_in_band = false;  // within the chi-square 95 % band of dof
   double seconds = 0.0;
   int warnings = 0;
+  // Each estimated value (RigCalibration::labels): as estimated, the truth in the anchor's
+  // gauge, its sigma.
+  std::vector<std::string> labels;
+  std::vector<double> estimate, truth, sigma;
 };
 
 std::vector<SelfCalibrationTrial> CheckSelfCalibration(const Study& study,

@@ -124,6 +124,7 @@ nlohmann::json CalibrationJson(const RigCalibration& cal) {
   j["iterations"] = cal.iterations;
   j["seconds"] = cal.seconds;
   j["ceres"] = cal.termination;
+  j["variance_factor"] = cal.variance_factor;
   j["radius_m"] = {{"study", cal.believed_radius_m}, {"estimate", cal.radius_m},
                    {"sigma", cal.radius_sigma_m}, {"determined", cal.radius_determined}};
   nlohmann::json cams = nlohmann::json::array();
@@ -188,17 +189,26 @@ int RunCheck(const CalibrateRigArgs& a, CommandRun& run) {
   CsvWriter csv(
       "rig,clock_error_us,clock_error_before_us,radius_error_mm,radius_error_before_mm,"
       "centre_error_mm,centre_error_before_mm,centre_sigma_mm,angle_error_deg,frame_error_ideal_mm,"
-      "frame_error_before_mm,frame_error_after_mm,nees,dof,nees_in_band,seconds,warnings");
+      "frame_error_before_mm,frame_error_after_mm,variance_factor,nees,dof,nees_in_band,seconds,warnings");
   for (const SelfCalibrationTrial& t : trials) {
     csv.Int(t.rig).Fixed(t.max_clock_error_us, 3).Fixed(t.max_clock_error_before_us, 3);
     csv.Fixed(t.radius_error_mm, 5).Fixed(t.radius_error_before_mm, 5);
     csv.Fixed(t.max_centre_error_mm, 5).Fixed(t.max_centre_error_before_mm, 5).Fixed(t.max_centre_sigma_mm, 5);
     csv.Fixed(t.max_angle_error_deg, 6).Fixed(t.frame_error_ideal_mm, 5);
     csv.Fixed(t.frame_error_before_mm, 5).Fixed(t.frame_error_after_mm, 5);
-    csv.Fixed(t.nees, 3).Int(t.dof).Int(t.nees_in_band ? 1 : 0).Fixed(t.seconds, 2);
+    csv.Fixed(t.variance_factor, 4).Fixed(t.nees, 3).Int(t.dof).Int(t.nees_in_band ? 1 : 0).Fixed(t.seconds, 2);
     csv.Int(t.warnings).EndRow();
   }
   run.out().WriteText("check.csv", csv.str());
+  CsvWriter values("rig,value,estimate,truth,sigma,error_over_sigma");
+  for (const SelfCalibrationTrial& t : trials) {
+    for (size_t i = 0; i < t.labels.size(); ++i) {
+      values.Int(t.rig).Text(t.labels[i]).Sci(t.estimate[i], 6).Sci(t.truth[i], 6);
+      values.Sci(t.sigma[i], 4);
+      values.Fixed(t.sigma[i] > 0 ? (t.estimate[i] - t.truth[i]) / t.sigma[i] : 0.0, 3).EndRow();
+    }
+  }
+  run.out().WriteText("check_values.csv", values.str());
   // Median and range of each figure over the rigs.
   const auto spread = [&](auto get) {
     std::vector<double> v;
@@ -335,6 +345,11 @@ Command CalibrateRigCommand() {
             cmd.add_option("--huber", a->options.huber_sigma,
                            "the robust loss turns linear beyond this many sigma")
                 ->check(CLI::Range(0.5, 100.0))
+                ->capture_default_str();
+            cmd.add_option("--detector-bias", a->options.detector_bias_px,
+                           "sigma (px) of each camera's constant detector offset, estimated "
+                           "beside the rig (0: none)")
+                ->check(CLI::Range(0.0, 10.0))
                 ->capture_default_str();
             cmd.add_option("--check-rigs", a->check_rigs,
                            "check instead: draw N true rigs within the study's tolerances, render "
