@@ -15,7 +15,7 @@ throwcam_add_test(studies_test
   DEPS throwcam::studies opencv_core opencv_imgcodecs opencv_calib3d)
 throwcam_add_test(app_test
   SOURCES app/cli_test.cc app/prediction_cli_test.cc app/commands_test.cc app/view_cli_test.cc
-          app/spawn_test.cc app/track_stamps_test.cc
+          app/spawn_test.cc app/track_stamps_test.cc app/calibrate_rig_cli_test.cc
   DEPS throwcam::core throwcam_app z
   COST 10)
 # It runs both executables.
@@ -41,7 +41,7 @@ throwcam_add_test(workflows_test
           workflows/plan_test.cc workflows/calibrate_noise_test.cc workflows/check_model_test.cc
           workflows/checkpoint_test.cc workflows/occlusion_test.cc workflows/shard_test.cc
           workflows/scene_view_test.cc workflows/real_stamps_estimate_test.cc
-          workflows/identify_test.cc workflows/cross_validate_test.cc
+          workflows/identify_test.cc workflows/cross_validate_test.cc workflows/calibrate_rig_test.cc
   DEPS throwcam::workflows opencv_calib3d
   COST 5)
 throwcam_add_test(world_test

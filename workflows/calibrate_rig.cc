@@ -947,6 +947,19 @@ RigCalibration CalibrateRig(const Study& study, const std::vector<ObservedCamera
         track.t_s.push_back(stamp);
         track.position_m.push_back(r.position_m);
         track.sigma_m.push_back(std::sqrt(std::max(r.covariance_m2.trace() / 3.0, 1e-12)));
+      } else if (std::isfinite(stamp)) {
+        // Centres alone from rays close to parallel: the linear triangulation, loosely weighted.
+        std::vector<Measurement> usable;
+        for (const Measurement& m : t.frames[f]) {
+          if (m.visible && !m.touches_border) usable.push_back(m);
+        }
+        if (usable.size() >= 2) {
+          if (const auto x = TriangulateCentres(cameras, usable)) {
+            track.t_s.push_back(stamp);
+            track.position_m.push_back(*x);
+            track.sigma_m.push_back(0.01);
+          }
+        }
       }
     }
     if (track.frames() < 4) {

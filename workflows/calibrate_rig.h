@@ -74,9 +74,13 @@ struct CalibrateRigOptions {
   bool measure_noise = true;
   double huber_sigma = 3.0;         // the loss turns linear beyond this many sigma
   // The sigma of each camera's detector bias (px): a constant offset of every centre and size
-  // it measures, estimated beside the rig (marginalised: it widens what it could be confused
-  // with, the principal point above all). 0: none.
-  double detector_bias_px = 0.0;
+  // it measures (the ball's shading, the edge model), estimated beside the rig and marginalised:
+  // it widens what it could be confused with, the principal point above all. Default 0.01 px:
+  // about twice the noise model's centre sigma at 20 px, which is what throwcam's own renderer
+  // and detector need for the covariance to hold (calibrate-rig --check-rigs on
+  // studies/calibration/self-calibration.yaml: the NEES within its 95 % band on 15 of 20 rigs
+  // without it, 19 with it). 0: none.
+  double detector_bias_px = 0.01;
   double determined_ratio = 0.9;    // posterior / prior sigma below which a value is determined
   int max_iterations = 200;
   int threads = 2;
