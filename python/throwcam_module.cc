@@ -18,6 +18,7 @@
 #include "studies/study_work.h"
 #include "studies/detections_file.h"
 #include "workflows/cross_validate.h"
+#include "workflows/calibrate_rig.h"
 #include "workflows/identify.h"
 #include "workflows/track.h"
 #include "workflows/grid_run.h"
@@ -649,6 +650,88 @@ py::dict PyIdentify(const PyStudy& s, const std::vector<std::string>& flights, b
   return out;
 }
 
+py::dict PyCalibrateRig(const PyStudy& s, const std::vector<std::string>& images,
+                        const std::vector<std::string>& detections, bool intrinsics,
+                        const std::string& anchor, double detector_bias_px, int threads) {
+  const Study& study = s.study();
+  if (images.empty() && detections.empty()) {
+    throw InputError({"images", 0, 0}, "give the throws: images (folders) or detections (files)");
+  }
+  if (!(detector_bias_px >= 0.0 && detector_bias_px <= 10.0)) {
+    throw InputError({"detector_bias_px", 0, 0}, "must be within 0-10 px");
+  }
+  CalibrateRigOptions options;
+  options.intrinsics = intrinsics;
+  options.anchor = anchor;
+  options.detector_bias_px = detector_bias_px;
+  options.threads = std::max(1, threads);
+  RigCalibration cal;
+  {
+    py::gil_scoped_release release;
+    std::vector<ObservedCamera> cameras;
+    const std::vector<CalibrationThrow> throws =
+        LoadCalibrationThrows(study, images, detections, options.threads, {}, cameras);
+    cal = CalibrateRig(study, cameras, throws, options);
+  }
+  py::list cams;
+  for (const CalibratedCamera& c : cal.cameras) {
+    py::dict d;
+    d["name"] = c.name;
+    py::dict values;
+    for (int i = 0; i < kCalParams; ++i) {
+      if (!c.estimated[static_cast<size_t>(i)]) continue;
+      py::dict v;
+      v["estimate"] = c.delta[i];
+      v["sigma"] = c.sigma[i];
+      v["prior_sigma"] = c.prior_sigma[i];
+      v["determined"] = c.determined[static_cast<size_t>(i)];
+      values[CameraParamName(i)] = v;
+    }
+    d["values"] = values;
+    const Vec3 centre = c.refined.pose.Center();
+    d["position_m"] = Vector({centre.x(), centre.y(), centre.z()});
+    d["detections"] = c.detections;
+    d["rms_before_px"] = c.rms_before_px;
+    d["rms_after_px"] = c.rms_after_px;
+    d["clock_s"] = c.delta[kCalClock];
+    d["outside_tolerance"] = c.outside_tolerance;
+    cams.append(d);
+  }
+  py::list noise;
+  for (const NoiseClass& n : cal.noise) {
+    py::dict d;
+    d["radius_px"] = n.radius_px;
+    d["detections"] = n.detections;
+    d["sigma_center_px"] = n.sigma_center_px;
+    d["sigma_radius_px"] = n.sigma_radius_px;
+    d["model_sigma_center_px"] = n.model_sigma_center_px;
+    d["model_sigma_radius_px"] = n.model_sigma_radius_px;
+    noise.append(d);
+  }
+  py::list curve;
+  for (const ThrowCurvePoint& p : cal.curve) {
+    py::dict d;
+    d["throws"] = p.throws;
+    d["position_sigma_mm"] = p.median_position_sigma_mm;
+    d["angle_sigma_deg"] = p.median_angle_sigma_deg;
+    d["clock_sigma_us"] = p.median_clock_sigma_us;
+    d["radius_sigma_mm"] = p.radius_sigma_mm;
+    curve.append(d);
+  }
+  py::dict out;
+  out["cameras"] = cams;
+  out["anchor"] = cal.cameras[static_cast<size_t>(cal.anchor)].name;
+  out["radius_m"] = cal.radius_m;
+  out["radius_sigma_m"] = cal.radius_sigma_m;
+  out["radius_determined"] = cal.radius_determined;
+  out["variance_factor"] = cal.variance_factor;
+  out["noise"] = noise;
+  out["throws_curve"] = curve;
+  out["warnings"] = cal.warnings;
+  out["rig_yaml"] = CalibrationFragment(study, cal);
+  return out;
+}
+
 py::dict PyPredict(const PyStudy& s, const py::array_t<double>& observed, const py::object& t_s,
                  const std::vector<std::string>& models, const py::object& model_file) {
   const Study& study = s.study();
@@ -816,6 +899,14 @@ PYBIND11_MODULE(throwcam, m) {
         "axis, gravity, residuals), the spreads across the launches, the study fragment "
         "(identified_yaml) and, with cross_validate, the predictors against the baselines on "
         "held-out halves of the launches.");
+  m.def("calibrate_rig", &PyCalibrateRig, py::arg("study"), py::arg("images") = std::vector<std::string>{},
+        py::arg("detections") = std::vector<std::string>{}, py::arg("intrinsics") = false,
+        py::arg("anchor") = "", py::arg("detector_bias_px") = 0.01, py::arg("threads") = 2,
+        "throwcam calibrate-rig: the rig refined from recorded throws (folders in track's "
+        "layout, or track's detections.csv files): per camera each value refined with its "
+        "sigma, whether the throws determined it, the residuals before and after; the ball's "
+        "radius; the detector's noise measured; the sigmas after 1..n throws; the study "
+        "fragment (rig_yaml) and the warnings.");
   m.def("predict", &PyPredict, py::arg("study"), py::arg("observed"), py::arg("t_s") = py::none(),
         py::arg("models") = std::vector<std::string>{"physics"},
         py::arg("model_file") = py::none(),

@@ -65,6 +65,16 @@ CalibrationThrow CalibrationThrowFrom(const Study& study, const TrackResult& tra
 CalibrationThrow CalibrationThrowFrom(const Study& study, const DetectionsFile& detections,
                                       const std::vector<Camera>& cameras, std::string source);
 
+// The throws of `images` (folders in track's layout, each tracked) and `detections` (track's
+// detections.csv files), in that order, and the study cameras they are seen by (`cameras`, in
+// the order of the first recording). InputError naming the recording whose cameras differ
+// from the first's, or come in another order; the track and detections readers' own.
+std::vector<CalibrationThrow> LoadCalibrationThrows(const Study& study,
+                                                    const std::vector<std::string>& images,
+                                                    const std::vector<std::string>& detections,
+                                                    int threads, const ProgressFn& progress,
+                                                    std::vector<ObservedCamera>& cameras);
+
 struct CalibrateRigOptions {
   // Also refine focal length, principal point and distortion (k1, p1, p2).
   bool intrinsics = false;

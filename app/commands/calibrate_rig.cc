@@ -23,67 +23,6 @@ struct CalibrateRigArgs {
   bool analytic = false;
 };
 
-// The study cameras a set of recordings has, in the order of the first; InputError where a
-// recording's cameras differ from the first's.
-std::vector<ObservedCamera> RecordedCameras(const Study& study,
-                                            const std::vector<std::string>& names,
-                                            const std::string& first) {
-  return SelectCameras(study, names, [&](size_t) { return SourceLocation{first, 0, 0}; });
-}
-
-std::vector<CalibrationThrow> LoadThrows(const Study& study, const CalibrateRigArgs& a,
-                                         std::vector<ObservedCamera>& cameras,
-                                         const ProgressFn& progress) {
-  std::vector<CalibrationThrow> throws;
-  std::vector<std::string> names;
-  const auto same_cameras = [&](const std::vector<std::string>& these, const std::string& where) {
-    if (names.empty()) {
-      names = these;
-      cameras = RecordedCameras(study, names, where);
-      return;
-    }
-    std::vector<std::string> x = these, y = names;
-    std::sort(x.begin(), x.end());
-    std::sort(y.begin(), y.end());
-    if (x != y) {
-      throw InputError(SourceLocation{where, 0, 0},
-                       "its cameras differ from the first recording's: every calibration throw "
-                       "must be seen by the same cameras");
-    }
-  };
-  for (const std::string& dir : a.images) {
-    TrackOptions t;
-    t.images = dir;
-    t.threads = a.options.threads;
-    t.progress = progress;
-    const TrackResult r = TrackRecordings(study, t);
-    std::vector<std::string> these;
-    for (const TrackedCamera& c : r.cameras) these.push_back(c.name);
-    same_cameras(these, dir);
-    if (these != names) {
-      throw InputError(SourceLocation{dir, 0, 0},
-                       "its camera folders come in another order than the first recording's");
-    }
-    throws.push_back(CalibrationThrowFrom(study, r, CamerasOf(cameras), dir));
-  }
-  for (const std::string& file : a.detections) {
-    DetectionsFile d = ReadDetections(file, study);
-    same_cameras(d.cameras, file);
-    // In the order of the first recording.
-    DetectionsFile ordered = d;
-    for (size_t k = 0; k < d.frames.size(); ++k) {
-      for (size_t c = 0; c < names.size(); ++c) {
-        const auto at = std::find(d.cameras.begin(), d.cameras.end(), names[c]) - d.cameras.begin();
-        ordered.detections[k][c] = d.detections[k][static_cast<size_t>(at)];
-        if (!d.t_s.empty()) ordered.t_s[k][c] = d.t_s[k][static_cast<size_t>(at)];
-      }
-    }
-    ordered.cameras = names;
-    throws.push_back(CalibrationThrowFrom(study, ordered, CamerasOf(cameras), file));
-  }
-  return throws;
-}
-
 std::string CamerasCsv(const RigCalibration& cal) {
   CsvWriter csv("camera,value,believed_offset,estimate,sigma,prior_sigma,determined");
   for (const CalibratedCamera& c : cal.cameras) {
@@ -284,7 +223,8 @@ int Run(const CalibrateRigArgs& a) {
                      "or --check-rigs N to check the refinement on drawn rigs");
   }
   std::vector<ObservedCamera> cameras;
-  const std::vector<CalibrationThrow> throws = LoadThrows(study, a, cameras, run.progress());
+  const std::vector<CalibrationThrow> throws = LoadCalibrationThrows(
+      study, a.images, a.detections, a.options.threads, run.progress(), cameras);
   CalibrateRigOptions options = a.options;
   options.progress = run.progress();
   const RigCalibration cal = CalibrateRig(study, cameras, throws, options);

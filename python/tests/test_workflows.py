@@ -247,3 +247,34 @@ def test_identify_is_the_clis(throwcam, tmp_path):
     bad.write_text("t_s,x_m,y_m,z_m\n0,0,0,0\n0,1,1,1\n")
     with pytest.raises(throwcam.InputError, match="bad.csv:3"):
         throwcam.identify(throwcam.load_study(str(study_file)), [str(bad)])
+
+
+def test_calibrate_rig_is_the_clis(throwcam, tmp_path):
+    """calibrate_rig on three throws rendered by a true rig within the study's tolerances: the
+    same refined rig as `throwcam calibrate-rig`, and a folder that is not a recording is an
+    InputError naming it."""
+    from conftest import SOURCE
+    text = (SOURCE / "studies/calibration/self-calibration.yaml").read_text().replace(
+        "plant_file: ../paper/lab.yaml", f"plant_file: {SOURCE}/studies/paper/lab.yaml")
+    study_file = tmp_path / "calibration.yaml"
+    study_file.write_text(text)
+    dirs = []
+    for t in range(3):
+        d = tmp_path / f"throw{t}"
+        code, _, err = run_cli("render", study_file, "--cameras", "C1,C2,C3", "--rig", "1",
+                               "--throw", str(t), "--quiet", "--out", d)
+        assert code == 0, err
+        dirs.append(str(d))
+    r = throwcam.calibrate_rig(throwcam.load_study(str(study_file)), images=dirs)
+    code, _, err = run_cli("calibrate-rig", study_file, "--images", *dirs, "--quiet", "--out",
+                           tmp_path / "cli")
+    assert code == 0, err
+    assert (tmp_path / "cli" / "rig.yaml").read_text() == r["rig_yaml"]
+    assert [c["name"] for c in r["cameras"]] == ["C1", "C2", "C3"]
+    for c in r["cameras"]:
+        assert c["rms_after_px"] < c["rms_before_px"]
+    assert abs(r["cameras"][1]["values"]["clock_s"]["estimate"]) < 5e-3
+    assert len(r["throws_curve"]) == 3
+    with pytest.raises(throwcam.InputError, match="empty"):
+        (tmp_path / "empty").mkdir()
+        throwcam.calibrate_rig(throwcam.load_study(str(study_file)), images=[str(tmp_path / "empty")])

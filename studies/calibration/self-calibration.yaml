@@ -56,5 +56,9 @@ cameras:                     # Table 3 of the paper, each aimed at the launch po
 # The lab as a 3-D plant, shared by the paper's studies.
 plant_file: ../paper/lab.yaml
 
+# Every default tolerance of a real rig (extrinsics, intrinsics, the ball), software trigger
+# (each camera's clock off by sigma 0.5 ms for the run), global shutter; the frames stamped by
+# the cameras themselves (industrial cameras report each exposure's start on their own clock:
+# 20 us once converted to the host's time base, where host arrival stamps jitter 0.1 ms).
 rig:
-  time: {trigger: software, readout_s: 0}
+  time: {trigger: software, timestamp_jitter_s: 2.0e-5, readout_s: 0}
