@@ -10,7 +10,7 @@ out=build/results-check
 rm -rf "$out"
 "$exe" report --fast --quiet --out "$out"
 status=0
-for section in table3 table4 plan view drag flights; do
+for section in table3 table4 plan view drag flights calibration; do
   while IFS= read -r -d '' file; do
     rel="${file#results/}"
     if [ ! -f "$out/$rel" ]; then

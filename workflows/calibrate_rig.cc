@@ -23,6 +23,7 @@
 #include "prediction/physics_predictor.h"
 #include "studies/study_error.h"
 #include "workflows/dataset.h"
+#include "studies/csv_writer.h"
 #include "workflows/observe.h"
 
 namespace throwcam {
@@ -640,7 +641,10 @@ Solution Solve(Adjustment& a, const Prepared& p, const std::vector<int>& use, bo
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;
   so.max_num_iterations = options.max_iterations;
-  so.num_threads = std::max(1, options.threads);
+  // One thread: Ceres sums its threads' partial costs in the order they finish, and the last
+  // bits of a cost decide steps at the tolerance's edge; one thread gives the same bytes on
+  // every run (the problem is small: the tracking of the frames is what threads help).
+  so.num_threads = 1;
   so.function_tolerance = 1e-12;
   so.gradient_tolerance = 1e-12;
   so.parameter_tolerance = 1e-12;
@@ -1683,6 +1687,72 @@ std::vector<SelfCalibrationTrial> CheckSelfCalibration(const Study& study,
     progress.Tick();
   }
   return trials;
+}
+
+SelfCalibrationSummary SummariseSelfCalibration(const std::vector<SelfCalibrationTrial>& trials) {
+  SelfCalibrationSummary s;
+  s.rigs = static_cast<int>(trials.size());
+  const auto spread = [&](auto get) {
+    std::vector<double> v;
+    for (const SelfCalibrationTrial& t : trials) v.push_back(get(t));
+    CheckSpread c;
+    if (v.empty()) return c;
+    std::sort(v.begin(), v.end());
+    c.median = MedianOf(v);
+    c.min = v.front();
+    c.max = v.back();
+    return c;
+  };
+  const auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
+  for (const SelfCalibrationTrial& t : trials) s.nees_in_band += t.nees_in_band ? 1 : 0;
+  s.clock_us = spread([](const SelfCalibrationTrial& t) { return t.max_clock_error_us; });
+  s.clock_before_us = spread([](const SelfCalibrationTrial& t) { return t.max_clock_error_before_us; });
+  s.radius_mm = spread([](const SelfCalibrationTrial& t) { return t.radius_error_mm; });
+  s.radius_before_mm = spread([](const SelfCalibrationTrial& t) { return t.radius_error_before_mm; });
+  s.centre_mm = spread([](const SelfCalibrationTrial& t) { return t.max_centre_error_mm; });
+  s.centre_before_mm = spread([](const SelfCalibrationTrial& t) { return t.max_centre_error_before_mm; });
+  s.centre_sigma_mm = spread([](const SelfCalibrationTrial& t) { return t.max_centre_sigma_mm; });
+  s.frame_ideal_mm = spread([](const SelfCalibrationTrial& t) { return t.frame_error_ideal_mm; });
+  s.frame_before_mm = spread([](const SelfCalibrationTrial& t) { return t.frame_error_before_mm; });
+  s.frame_after_mm = spread([](const SelfCalibrationTrial& t) { return t.frame_error_after_mm; });
+  s.after_over_ideal = spread([&](const SelfCalibrationTrial& t) {
+    return ratio(t.frame_error_after_mm, t.frame_error_ideal_mm);
+  });
+  s.before_over_ideal = spread([&](const SelfCalibrationTrial& t) {
+    return ratio(t.frame_error_before_mm, t.frame_error_ideal_mm);
+  });
+  s.seconds = spread([](const SelfCalibrationTrial& t) { return t.seconds; });
+  return s;
+}
+
+std::string SelfCalibrationCheckCsv(const std::vector<SelfCalibrationTrial>& trials) {
+  CsvWriter csv(
+      "rig,clock_error_us,clock_error_before_us,radius_error_mm,radius_error_before_mm,"
+      "centre_error_mm,centre_error_before_mm,centre_sigma_mm,angle_error_deg,"
+      "frame_error_ideal_mm,frame_error_before_mm,frame_error_after_mm,variance_factor,nees,"
+      "dof,nees_in_band,warnings");
+  for (const SelfCalibrationTrial& t : trials) {
+    csv.Int(t.rig).Fixed(t.max_clock_error_us, 3).Fixed(t.max_clock_error_before_us, 3);
+    csv.Fixed(t.radius_error_mm, 5).Fixed(t.radius_error_before_mm, 5);
+    csv.Fixed(t.max_centre_error_mm, 5).Fixed(t.max_centre_error_before_mm, 5);
+    csv.Fixed(t.max_centre_sigma_mm, 5).Fixed(t.max_angle_error_deg, 6);
+    csv.Fixed(t.frame_error_ideal_mm, 5).Fixed(t.frame_error_before_mm, 5);
+    csv.Fixed(t.frame_error_after_mm, 5).Fixed(t.variance_factor, 4).Fixed(t.nees, 3);
+    csv.Int(t.dof).Int(t.nees_in_band ? 1 : 0).Int(t.warnings).EndRow();
+  }
+  return csv.str();
+}
+
+std::string SelfCalibrationValuesCsv(const std::vector<SelfCalibrationTrial>& trials) {
+  CsvWriter values("rig,value,estimate,truth,sigma,error_over_sigma");
+  for (const SelfCalibrationTrial& t : trials) {
+    for (size_t i = 0; i < t.labels.size(); ++i) {
+      values.Int(t.rig).Text(t.labels[i]).Sci(t.estimate[i], 6).Sci(t.truth[i], 6);
+      values.Sci(t.sigma[i], 4);
+      values.Fixed(t.sigma[i] > 0 ? (t.estimate[i] - t.truth[i]) / t.sigma[i] : 0.0, 3).EndRow();
+    }
+  }
+  return values.str();
 }
 
 }  // namespace throwcam

@@ -93,7 +93,7 @@ struct CalibrateRigOptions {
   double detector_bias_px = 0.01;
   double determined_ratio = 0.9;    // posterior / prior sigma below which a value is determined
   int max_iterations = 200;
-  int threads = 2;
+  int threads = 2;  // for tracking the recordings; the adjustment itself runs on one
   ProgressFn progress;
 };
 
@@ -252,5 +252,21 @@ struct SelfCalibrationTrial {
 std::vector<SelfCalibrationTrial> CheckSelfCalibration(const Study& study,
                                                        const std::vector<ObservedCamera>& cameras,
                                                        const SelfCalibrationCheckOptions& options);
+
+// The check over its rigs: each figure's median and range.
+struct CheckSpread {
+  double median = 0.0, min = 0.0, max = 0.0;
+};
+struct SelfCalibrationSummary {
+  int rigs = 0;
+  int nees_in_band = 0;
+  CheckSpread clock_us, clock_before_us, radius_mm, radius_before_mm, centre_mm,
+      centre_before_mm, centre_sigma_mm, frame_ideal_mm, frame_before_mm, frame_after_mm,
+      after_over_ideal, before_over_ideal, seconds;
+};
+SelfCalibrationSummary SummariseSelfCalibration(const std::vector<SelfCalibrationTrial>& trials);
+// check.csv (a row per rig) and check_values.csv (a row per rig and estimated value).
+std::string SelfCalibrationCheckCsv(const std::vector<SelfCalibrationTrial>& trials);
+std::string SelfCalibrationValuesCsv(const std::vector<SelfCalibrationTrial>& trials);
 
 }  // namespace throwcam

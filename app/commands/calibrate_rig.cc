@@ -125,66 +125,32 @@ int RunCheck(const CalibrateRigArgs& a, CommandRun& run) {
   const std::vector<ObservedCamera> cameras = SelectCameras(
       study, CameraNames(study, a.cameras), [](size_t) { return SourceLocation{"--cameras", 0, 0}; });
   const std::vector<SelfCalibrationTrial> trials = CheckSelfCalibration(study, cameras, o);
-  CsvWriter csv(
-      "rig,clock_error_us,clock_error_before_us,radius_error_mm,radius_error_before_mm,"
-      "centre_error_mm,centre_error_before_mm,centre_sigma_mm,angle_error_deg,frame_error_ideal_mm,"
-      "frame_error_before_mm,frame_error_after_mm,variance_factor,nees,dof,nees_in_band,seconds,warnings");
-  for (const SelfCalibrationTrial& t : trials) {
-    csv.Int(t.rig).Fixed(t.max_clock_error_us, 3).Fixed(t.max_clock_error_before_us, 3);
-    csv.Fixed(t.radius_error_mm, 5).Fixed(t.radius_error_before_mm, 5);
-    csv.Fixed(t.max_centre_error_mm, 5).Fixed(t.max_centre_error_before_mm, 5).Fixed(t.max_centre_sigma_mm, 5);
-    csv.Fixed(t.max_angle_error_deg, 6).Fixed(t.frame_error_ideal_mm, 5);
-    csv.Fixed(t.frame_error_before_mm, 5).Fixed(t.frame_error_after_mm, 5);
-    csv.Fixed(t.variance_factor, 4).Fixed(t.nees, 3).Int(t.dof).Int(t.nees_in_band ? 1 : 0).Fixed(t.seconds, 2);
-    csv.Int(t.warnings).EndRow();
-  }
-  run.out().WriteText("check.csv", csv.str());
-  CsvWriter values("rig,value,estimate,truth,sigma,error_over_sigma");
-  for (const SelfCalibrationTrial& t : trials) {
-    for (size_t i = 0; i < t.labels.size(); ++i) {
-      values.Int(t.rig).Text(t.labels[i]).Sci(t.estimate[i], 6).Sci(t.truth[i], 6);
-      values.Sci(t.sigma[i], 4);
-      values.Fixed(t.sigma[i] > 0 ? (t.estimate[i] - t.truth[i]) / t.sigma[i] : 0.0, 3).EndRow();
-    }
-  }
-  run.out().WriteText("check_values.csv", values.str());
-  // Median and range of each figure over the rigs.
-  const auto spread = [&](auto get) {
-    std::vector<double> v;
-    for (const SelfCalibrationTrial& t : trials) v.push_back(get(t));
-    std::sort(v.begin(), v.end());
-    nlohmann::json j;
-    j["median"] = v.empty() ? 0.0 : v[v.size() / 2];
-    j["min"] = v.empty() ? 0.0 : v.front();
-    j["max"] = v.empty() ? 0.0 : v.back();
-    return j;
+  run.out().WriteText("check.csv", SelfCalibrationCheckCsv(trials));
+  run.out().WriteText("check_values.csv", SelfCalibrationValuesCsv(trials));
+  const SelfCalibrationSummary sum = SummariseSelfCalibration(trials);
+  const auto spread = [](const CheckSpread& c) {
+    return nlohmann::json{{"median", c.median}, {"min", c.min}, {"max", c.max}};
   };
-  int in_band = 0;
-  for (const SelfCalibrationTrial& t : trials) in_band += t.nees_in_band ? 1 : 0;
   nlohmann::json summary;
   summary["command"] = "calibrate-rig";
   summary["study"] = study.name;
   summary["check"] = {{"rigs", o.rigs}, {"throws_per_rig", o.throws},
                       {"sensor", o.analytic ? "analytic" : "image"},
                       {"intrinsics", o.calibrate.intrinsics}};
-  summary["clock_error_us"] = spread([](const auto& t) { return t.max_clock_error_us; });
-  summary["clock_error_before_us"] = spread([](const auto& t) { return t.max_clock_error_before_us; });
-  summary["radius_error_mm"] = spread([](const auto& t) { return t.radius_error_mm; });
-  summary["radius_error_before_mm"] = spread([](const auto& t) { return t.radius_error_before_mm; });
-  summary["centre_error_mm"] = spread([](const auto& t) { return t.max_centre_error_mm; });
-  summary["centre_error_before_mm"] = spread([](const auto& t) { return t.max_centre_error_before_mm; });
-  summary["centre_sigma_mm"] = spread([](const auto& t) { return t.max_centre_sigma_mm; });
-  summary["frame_error_ideal_mm"] = spread([](const auto& t) { return t.frame_error_ideal_mm; });
-  summary["frame_error_before_mm"] = spread([](const auto& t) { return t.frame_error_before_mm; });
-  summary["frame_error_after_mm"] = spread([](const auto& t) { return t.frame_error_after_mm; });
-  summary["after_over_ideal"] = spread([](const auto& t) {
-    return t.frame_error_ideal_mm > 0 ? t.frame_error_after_mm / t.frame_error_ideal_mm : 0.0;
-  });
-  summary["before_over_ideal"] = spread([](const auto& t) {
-    return t.frame_error_ideal_mm > 0 ? t.frame_error_before_mm / t.frame_error_ideal_mm : 0.0;
-  });
-  summary["seconds"] = spread([](const auto& t) { return t.seconds; });
-  summary["nees_in_band"] = in_band;
+  summary["clock_error_us"] = spread(sum.clock_us);
+  summary["clock_error_before_us"] = spread(sum.clock_before_us);
+  summary["radius_error_mm"] = spread(sum.radius_mm);
+  summary["radius_error_before_mm"] = spread(sum.radius_before_mm);
+  summary["centre_error_mm"] = spread(sum.centre_mm);
+  summary["centre_error_before_mm"] = spread(sum.centre_before_mm);
+  summary["centre_sigma_mm"] = spread(sum.centre_sigma_mm);
+  summary["frame_error_ideal_mm"] = spread(sum.frame_ideal_mm);
+  summary["frame_error_before_mm"] = spread(sum.frame_before_mm);
+  summary["frame_error_after_mm"] = spread(sum.frame_after_mm);
+  summary["after_over_ideal"] = spread(sum.after_over_ideal);
+  summary["before_over_ideal"] = spread(sum.before_over_ideal);
+  summary["seconds"] = spread(sum.seconds);
+  summary["nees_in_band"] = sum.nees_in_band;
   run.Finish(summary);
   if (!run.quiet()) {
     const auto line = [&](const char* what, const char* key, const char* before, double scale) {
@@ -206,8 +172,8 @@ int RunCheck(const CalibrateRigArgs& a, CommandRun& run) {
     line("ideal rig's, mm", "frame_error_ideal_mm", nullptr, 1);
     line("after / ideal", "after_over_ideal", "before_over_ideal", 1);
     line("seconds per rig", "seconds", nullptr, 1);
-    std::cout << Format("  NEES within the chi-square 95 %% band on %d of %zu rigs\n", in_band,
-                        trials.size());
+    std::cout << Format("  NEES within the chi-square 95 %% band on %d of %zu rigs\n",
+                        sum.nees_in_band, trials.size());
     run.SayWrote();
   }
   return 0;

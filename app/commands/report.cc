@@ -19,6 +19,7 @@
 #include "studies/plan_file.h"
 #include "workflows/planning.h"
 #include "studies/text_file.h"
+#include "workflows/calibrate_rig.h"
 #include "workflows/cross_validate.h"
 #include "workflows/evaluate.h"
 #include "workflows/identify.h"
@@ -43,9 +44,10 @@ const std::vector<std::pair<std::string, double>> kTable4 = {
     {"C1,C3", 65},    {"C1,C4", 79},    {"C2,C3", 72},    {"C1,C2,C3", 43},
     {"C1,C2,C4", 47}, {"C1,C3,C4", 31}, {"C2,C3,C4", 38}, {"C1,C2,C3,C4", 34}};
 
-const std::vector<std::string> kSections = {"table3", "table4", "plan",      "view",
-                                            "drag",   "flights", "prediction"};
-const std::set<std::string> kFastSections = {"table3", "table4", "plan", "view", "drag", "flights"};
+const std::vector<std::string> kSections = {"table3", "table4",  "plan",        "view",
+                                            "drag",   "flights", "calibration", "prediction"};
+const std::set<std::string> kFastSections = {"table3", "table4",  "plan",       "view",
+                                             "drag",   "flights", "calibration"};
 
 struct Context {
   fs::path studies;  // studies/paper
@@ -647,6 +649,69 @@ std::string Drag(Context& c, OutputDir& out) {
   return md + t.Markdown();
 }
 
+// Self-calibration from throws: calibrate-rig checked against drawn true rigs whose throws are
+// rendered (studies/calibration/self-calibration.yaml).
+std::string Calibration(Context& c, OutputDir& out) {
+  Say(c, "calibration: calibrate-rig on 20 drawn true rigs, 5 rendered throws each");
+  const std::string study_file = "studies/calibration/self-calibration.yaml";
+  const Study& study = c.Load("../calibration/self-calibration.yaml").study;
+  SelfCalibrationCheckOptions o;
+  o.rigs = 20;
+  o.throws = 5;
+  o.calibrate.intrinsics = true;
+  o.threads = c.threads;
+  const std::vector<ObservedCamera> cameras =
+      SelectCameras(study, {"C1", "C2", "C3"}, [](size_t) { return SourceLocation{}; });
+  const std::vector<SelfCalibrationTrial> trials = CheckSelfCalibration(study, cameras, o);
+  const SelfCalibrationSummary sum = SummariseSelfCalibration(trials);
+  out.WriteText("check.csv", SelfCalibrationCheckCsv(trials));
+  out.WriteText("check_values.csv", SelfCalibrationValuesCsv(trials));
+  out.WriteText("study.resolved.yaml", ResolvedStudyYaml(study));
+
+  std::string md = "## Self-calibration from throws\n\n";
+  md += Format("`throwcam calibrate-rig %s --check-rigs 20 --throws 5 --cameras C1,C2,C3 "
+               "--intrinsics`: 20 true rigs drawn within the study's tolerances (every default "
+               "of a real rig: each camera's centre 1 mm and orientation 0.05 deg, focal length "
+               "0.3 %%, principal point 1 px, distortion; software trigger, clocks 0.5 ms, the "
+               "cameras' own stamps 20 us; the ITF's ball), five throws of each rendered and "
+               "detected, the rig refined from them and compared with the truth as the anchor "
+               "C1 sees it. Per rig: the largest error of the other cameras' clocks and centres, "
+               "the radius's, and the per-frame 3-D error with the true rig, the study's "
+               "(believed) rig and the refined one.\n\n",
+               study_file.c_str());
+  Table t({"Figure", "refined: median", "range", "believed rig: median"},
+          {"figure", "median", "min", "max", "believed_median"});
+  struct Figure {
+    const char* label;
+    const char* key;
+    const CheckSpread& after;
+    const CheckSpread* before;
+    int digits;
+  };
+  for (const Figure& f :
+       {Figure{"clock offset error (us)", "clock_error_us", sum.clock_us, &sum.clock_before_us, 1},
+        Figure{"ball radius error (mm)", "radius_error_mm", sum.radius_mm, &sum.radius_before_mm, 4},
+        Figure{"camera centre error (mm)", "centre_error_mm", sum.centre_mm, &sum.centre_before_mm, 2},
+        Figure{"camera centre sigma, reported (mm)", "centre_sigma_mm", sum.centre_sigma_mm, nullptr, 2},
+        Figure{"per-frame error (mm)", "frame_error_mm", sum.frame_after_mm, &sum.frame_before_mm, 2},
+        Figure{"per-frame error with the true rig (mm)", "frame_error_ideal_mm", sum.frame_ideal_mm, nullptr, 2},
+        Figure{"per-frame error / the true rig's", "over_ideal", sum.after_over_ideal, &sum.before_over_ideal, 2}}) {
+    const std::string before = f.before ? Fixed(f.before->median, f.digits) : "";
+    t.Row({f.label, Fixed(f.after.median, f.digits),
+           Fixed(f.after.min, f.digits) + "-" + Fixed(f.after.max, f.digits), before},
+          {f.key, Fixed(f.after.median, f.digits + 2), Fixed(f.after.min, f.digits + 2),
+           Fixed(f.after.max, f.digits + 2), f.before ? Fixed(f.before->median, f.digits + 2) : ""});
+  }
+  out.WriteText("calibration.csv", t.Csv());
+  md += t.Markdown();
+  md += Format("\nThe reported covariance against the actual errors: the NEES of every refined "
+               "value within the chi-square 95 %% band on %d of %d rigs. Each rig's figures are "
+               "in [check.csv](check.csv), each value's estimate, truth and sigma in "
+               "[check_values.csv](check_values.csv).\n\n",
+               sum.nees_in_band, sum.rigs);
+  return md;
+}
+
 // Real flights: the Ball Butler's recorded throws (data/real/jugglebot), identified, and the
 // predictors cross-validated on them.
 std::string Flights(Context& c, OutputDir& out) {
@@ -977,7 +1042,7 @@ std::vector<std::string> WantedSections(const ReportArgs& a) {
   for (const std::string& s : wanted) {
     if (std::find(kSections.begin(), kSections.end(), s) == kSections.end()) {
       throw InputError({"--only", 0, 0},
-                       "unknown section '" + s + "' (table3, table4, plan, view, drag, flights, prediction)");
+                       "unknown section '" + s + "' (table3, table4, plan, view, drag, flights, calibration, prediction)");
     }
   }
   return wanted;
@@ -1004,6 +1069,7 @@ int RunReport(const ReportArgs& a) {
                                                    {"view", ViewSection},
                                                    {"drag", Drag},
                                                    {"flights", Flights},
+                                                   {"calibration", Calibration},
                                                    {"prediction", Prediction}};
   for (const std::string& section : kSections) {
     if (std::find(wanted.begin(), wanted.end(), section) == wanted.end()) continue;
@@ -1040,7 +1106,8 @@ Command ReportCommand() {
                 ->capture_default_str();
             AddOut(cmd, a->out);
             cmd.add_option("--only", a->only,
-                           "sections, comma-separated: table3, table4, plan, view, drag, flights, prediction");
+                           "sections, comma-separated: table3, table4, plan, view, drag, flights, calibration, "
+                           "prediction");
             cmd.add_flag("--fast", a->fast, "the sections CI checks (all but prediction)");
             AddThreads(cmd, a->threads);
             AddQuiet(cmd, a->quiet);
