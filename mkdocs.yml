@@ -54,6 +54,7 @@ nav:
       - view: docs/reference/commands/view.md
       - export: docs/reference/commands/export.md
       - identify: docs/reference/commands/identify.md
+      - calibrate-rig: docs/reference/commands/calibrate-rig.md
       - Study files: docs/reference/study-files.md
       - Parameters: docs/reference/parameters.md
       - From Python: docs/reference/python.md
