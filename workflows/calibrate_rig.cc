@@ -1,6 +1,14 @@
 #include "workflows/calibrate_rig.h"
 
-#include <ceres/ceres.h>
+// Ceres' own headers one by one (ceres.h brings its automatic differentiation too: a minute of
+// compiling on two cores for nothing used here).
+#include <ceres/cost_function.h>
+#include <ceres/covariance.h>
+#include <ceres/evaluation_callback.h>
+#include <ceres/loss_function.h>
+#include <ceres/manifold.h>
+#include <ceres/problem.h>
+#include <ceres/solver.h>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
@@ -801,6 +809,14 @@ RigCalibration CalibrateRig(const Study& study, const std::vector<ObservedCamera
                           return o;
                         }(), study.environment, Vec3::Zero()).drag_per_m;
   a.lift_per_m = FlightModel::Make(study.object, study.environment, Vec3(0, 0, 1)).lift_per_m;
+  // A ball the study gives no lift, its Magnus lift fitted all the same: C_L 1 as the scale, the
+  // spin state's size then the throw's C_L.
+  const bool free_lift = options.fit_lift && a.lift_per_m == 0.0;
+  if (free_lift) {
+    ObjectProperties lifting = study.object;
+    lifting.lift_coefficient = 1.0;
+    a.lift_per_m = FlightModel::Make(lifting, study.environment, Vec3(0, 0, 1)).lift_per_m;
+  }
   a.radius0 = study.object.radius_m;
   a.radius = 0.0;
   a.radius_scale = budget.radius_sigma_m > 0 ? budget.radius_sigma_m : 1e-4;
@@ -814,11 +830,15 @@ RigCalibration CalibrateRig(const Study& study, const std::vector<ObservedCamera
   p.radius_sigma = budget.radius_sigma_m;
   p.drag_mean = study.object.drag_coefficient;
   p.drag_sigma = study.launch.jitter.drag_coefficient / std::sqrt(3.0);
+  if (options.fit_drag && !(p.drag_sigma > 0)) {
+    p.drag_sigma = std::max(0.5 * study.object.drag_coefficient, 0.1);
+  }
   FlightPrior flight_prior = FlightPriorOf(study);
   const Vec3 along = study.launch.nominal.VelocityMS().normalized();
-  p.fit_spin = a.lift_per_m != 0.0 && study.launch.jitter.spin_rad_s.norm() > 0;
-  p.spin_mean = a.lift_per_m != 0.0 ? NominalSpinState(flight_prior, along) : Vec3::Zero();
-  p.spin_cov = SpinPriorCovariance(flight_prior, along);
+  p.fit_spin = a.lift_per_m != 0.0 && (study.launch.jitter.spin_rad_s.norm() > 0 || free_lift);
+  p.spin_mean = a.lift_per_m != 0.0 && !free_lift ? NominalSpinState(flight_prior, along)
+                                                   : Vec3::Zero();
+  p.spin_cov = free_lift ? Mat3(0.3 * 0.3 * Mat3::Identity()) : SpinPriorCovariance(flight_prior, along);
   double max_clock = 0.0;
   for (int c = 0; c < n_cameras; ++c) max_clock = std::max(max_clock, budget.Of(c).clock_sigma_s);
   p.clock_bound_s = std::max(8 * max_clock, 1e-3);

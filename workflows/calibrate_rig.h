@@ -2,8 +2,8 @@
 // target is the thrown ball itself. A few recorded throws, seen by every camera at once, are
 // fitted jointly:
 //   - each throw's flight: its state (position, velocity) at a reference time before its first
-//     frame, its drag where the study jitters it, its lift's spin state where the study's ball
-//     has lift and the launch jitters its spin; flown by CVODES with forward sensitivities
+//     frame, its drag (fit_drag), its lift's spin state where the study's ball has lift and the
+//     launch jitters its spin (or fit_lift); flown by CVODES with forward sensitivities
 //     (flight_sensitivity.h), the flight ODE as the motion model;
 //   - each camera's clock offset (its exposures late by it), centre, orientation and, on
 //     request, its focal length, principal point and first distortion terms (k1, p1, p2);
@@ -78,6 +78,13 @@ std::vector<CalibrationThrow> LoadCalibrationThrows(const Study& study,
 struct CalibrateRigOptions {
   // Also refine focal length, principal point and distortion (k1, p1, p2).
   bool intrinsics = false;
+  // Each throw's drag: with the study's jitter as its prior, or where the study has none a broad
+  // one (sigma half the study's C_d, at least 0.1): a real ball's drag is seldom the study's.
+  // false: the study's C_d (or its jitter's prior) only.
+  bool fit_drag = true;
+  // Each throw's Magnus lift where the study's ball has none (C_L 0): a spin state per throw
+  // with a prior of sigma 0.3 in C_L per axis, for balls that spin in a recording.
+  bool fit_lift = false;
   std::string anchor;  // the camera fixing the gauge; empty: the first
   // The detector's noise from the residuals: a second pass with each size class's measured
   // scatter in place of the noise model's.

@@ -245,6 +245,12 @@ Command CalibrateRigCommand() {
                            "with --check-rigs: the cameras to check, e.g. C1,C2,C3 (default all)");
             cmd.add_flag("--intrinsics", a->options.intrinsics,
                          "also refine focal length, principal point and k1, p1, p2");
+            cmd.add_flag("!--fixed-drag", a->options.fit_drag,
+                         "take the study's drag coefficient (or its jitter) instead of fitting "
+                         "each throw's with a broad prior");
+            cmd.add_flag("--lift", a->options.fit_lift,
+                         "fit each throw's Magnus lift where the study's ball has none (balls "
+                         "that spin in the recording)");
             cmd.add_option("--anchor", a->options.anchor,
                            "the camera that fixes the world: its centre, its heading and its "
                            "clock stay the study's (default: the first)");

@@ -101,9 +101,9 @@ TEST_F(Cli, AnUnknownCommandIsNamedWithItsNearest) {
   EXPECT_EQ(r.err,
             "throwcam: no command 'calibrat-noise'; did you mean 'calibrate-noise'?\n"
             "(run 'throwcam --help' for the commands)\n");
-  r = RunThrowcam("calibrate-rig --help");
+  r = RunThrowcam("calibrate-nose --help");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("no command 'calibrate-rig'; did you mean 'calibrate-noise'?"),
+  EXPECT_NE(r.err.find("no command 'calibrate-nose'; did you mean 'calibrate-noise'?"),
             std::string::npos)
       << r.err;
   EXPECT_TRUE(r.out.empty()) << "no help for a command that does not exist";

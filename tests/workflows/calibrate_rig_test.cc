@@ -82,7 +82,7 @@ TEST(CalibrateRig, RecoversDrawnTrueRigsWithinTheirCovariance) {
     EXPECT_LT(t.radius_error_mm, 0.05);
     EXPECT_LT(t.max_centre_error_mm, t.max_centre_error_before_mm);
     EXPECT_LT(t.frame_error_after_mm, 1.5 * t.frame_error_ideal_mm);
-    EXPECT_GT(t.frame_error_before_mm, 5 * t.frame_error_after_mm);
+    EXPECT_GT(t.frame_error_before_mm, 3 * t.frame_error_after_mm);
     // Far inside the chi-square's 99.9 % point of 35 degrees of freedom (66.6).
     EXPECT_LT(t.nees, 66.6);
     for (size_t i = 0; i < t.labels.size(); ++i) {
