@@ -1520,6 +1520,95 @@ std::string CalibrationFragment(const Study& study, const RigCalibration& cal) {
 
 // ------------------------------------------------------------------------------------------
 
+CalibrationNeed CalibrationThrowsNeeded(const Study& study, const std::vector<CameraSpec>& specs,
+                                        double fraction) {
+  CalibrationNeed need;
+  need.fraction = fraction;
+  Study planned = study;
+  planned.cameras = specs;
+  const std::vector<ObservedCamera> cameras = StudyCameras(planned);
+  std::vector<Camera> rig = CamerasOf(cameras);
+  // The error budget's size: its sources (each alone) added in variance.
+  const auto objective_of = [&](const Study& s) {
+    const ErrorBreakdown b = MakeObjective(AtNominalMounting(s))->Breakdown(rig);
+    double v = b.flight_mm * b.flight_mm;
+    for (double mm : b.mm) v += mm * mm;
+    return std::sqrt(v);
+  };
+  CalibrationNeedPoint start;
+  start.budget_mm = objective_of(study);
+  need.curve.push_back(start);
+  if (study.rig.IsIdeal()) return need;
+
+  constexpr int kFirstThrow = 1000000;
+  constexpr int kMost = 20;
+  Study session = planned;
+  session.launch.throws = kFirstThrow + kMost;
+  ObserveOptions oo;
+  oo.sensor = SensorKind::kAnalytic;
+  oo.first_throw = kFirstThrow;
+  oo.throws = kMost;
+  oo.rigs = 1;
+  const std::vector<ThrowObservation> observed = ObserveAll(session, cameras, oo);
+  std::vector<CalibrationThrow> all;
+  for (const ThrowObservation& t : observed) {
+    CalibrationThrow ct;
+    ct.source = Fmt("calibration throw %d", t.throw_index);
+    for (size_t k = 0; k < t.frames.size(); ++k) {
+      ct.frames.push_back(t.frames[k].measurements);
+      ct.stamps_s.emplace_back(cameras.size(), t.truth.t_s[k]);
+    }
+    all.push_back(std::move(ct));
+  }
+  CalibrateRigOptions options;
+  options.intrinsics = true;
+  for (int n : {1, 2, 3, 5, 8, 13, 20}) {
+    const std::vector<CalibrationThrow> first(all.begin(), all.begin() + n);
+    RigCalibration cal;
+    try {
+      cal = CalibrateRig(session, cameras, first, options);
+    } catch (const InputError&) {
+      continue;  // too few frames seen yet
+    }
+    // The tolerances left: the medians over the cameras but the anchor, as the rig's own (a
+    // plan's cameras take the rig's tolerances, not per-camera ones).
+    std::vector<double> pos, ang, focal, pp, clock, k1, p1, p2;
+    for (size_t c = 0; c < cal.cameras.size(); ++c) {
+      if (static_cast<int>(c) == cal.anchor) continue;
+      const CalibratedCamera& cc = cal.cameras[c];
+      k1.push_back(cc.sigma[kCalK1]);
+      p1.push_back(cc.sigma[kCalP1]);
+      p2.push_back(cc.sigma[kCalP1 + 1]);
+      for (int i = 0; i < 3; ++i) pos.push_back(cc.sigma[kCalPosition + i]);
+      for (int i = 0; i < 3; ++i) ang.push_back(cc.sigma[kCalAngle + i]);
+      focal.push_back(cc.sigma[kCalFocal]);
+      pp.push_back(cc.sigma[kCalPrincipal]);
+      pp.push_back(cc.sigma[kCalPrincipal + 1]);
+      clock.push_back(cc.sigma[kCalClock]);
+    }
+    Study after = study;
+    after.rig.extrinsics.position_sigma_m = MedianOf(pos);
+    after.rig.extrinsics.angle_sigma_deg = MedianOf(ang) * 180.0 / kPi;
+    after.rig.intrinsics.focal_sigma = MedianOf(focal);
+    after.rig.intrinsics.principal_point_sigma_px = MedianOf(pp);
+    after.rig.time.sync_sigma_s = MedianOf(clock);
+    after.rig.intrinsics.distortion_sigma = {MedianOf(k1), 0.0, MedianOf(p1), MedianOf(p2), 0.0};
+    if (cal.radius_sigma_m > 0) after.rig.object.radius_sigma_m = cal.radius_sigma_m;
+    CalibrationNeedPoint point;
+    point.throws = n;
+    point.budget_mm = objective_of(after);
+    point.position_sigma_mm = 1000 * MedianOf(pos);
+    point.angle_sigma_deg = MedianOf(ang) * 180.0 / kPi;
+    point.clock_sigma_us = 1e6 * MedianOf(clock);
+    point.radius_sigma_mm = 1000 * cal.radius_sigma_m;
+    need.curve.push_back(point);
+    if (!need.throws && point.budget_mm <= fraction * start.budget_mm) need.throws = n;
+  }
+  return need;
+}
+
+// ------------------------------------------------------------------------------------------
+
 std::vector<SelfCalibrationTrial> CheckSelfCalibration(const Study& study,
                                                        const std::vector<ObservedCamera>& cameras,
                                                        const SelfCalibrationCheckOptions& options) {

@@ -45,6 +45,7 @@
 #include "studies/detections_file.h"
 #include "studies/study.h"
 #include "workflows/observed_camera.h"
+#include "workflows/planning.h"
 #include "workflows/progress.h"
 #include "workflows/track.h"
 
@@ -221,6 +222,31 @@ RigCalibration CalibrateRig(const Study& study, const std::vector<ObservedCamera
 // and the ball's radius, each with its sigma in a comment, where determined; the remaining
 // tolerances (the posterior sigmas) as the fragment's rig section.
 std::string CalibrationFragment(const Study& study, const RigCalibration& calibration);
+
+// --- How many calibration throws a plan needs (`plan --calibration-throws F`) ----------------
+
+struct CalibrationNeedPoint {
+  int throws = 0;            // calibration throws (0: the rig as declared)
+  double budget_mm = 0.0;    // the plan's error budget under the rig they leave (its sources in variance)
+  // The tolerances they leave (medians over the cameras but the anchor): centre per axis,
+  // orientation, clock.
+  double position_sigma_mm = 0.0, angle_sigma_deg = 0.0, clock_sigma_us = 0.0;
+  double radius_sigma_mm = 0.0;
+};
+struct CalibrationNeed {
+  double fraction = 0.0;
+  std::vector<CalibrationNeedPoint> curve;  // 0, 1, 2, 3, 5, 8, 13, 20 throws
+  std::optional<int> throws;  // the fewest that bring the budget to `fraction` of it at 0
+};
+// The cameras' (a plan's) error budget (the objective's breakdown by source, added in variance)
+// after 1 .. 20 calibration throws: throws of the study's
+// launch (beyond the objective's and the validation's: from throw 1000000) seen by the
+// analytic sensor through a true rig drawn within the tolerances, refined by CalibrateRig
+// (intrinsics too), the posterior sigmas then the rig's tolerances (the anchor, the first
+// camera, defines the world). With the study's rig ideal there is nothing to calibrate: the
+// curve is its one point.
+CalibrationNeed CalibrationThrowsNeeded(const Study& study, const std::vector<CameraSpec>& cameras,
+                                        double fraction);
 
 // --- The check against simulated truth (`calibrate-rig --check-rigs N`) -----------------------
 

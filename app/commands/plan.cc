@@ -7,6 +7,7 @@
 #include "studies/csv_writer.h"
 #include "studies/plan_file.h"
 #include "studies/yaml_archive.h"
+#include "workflows/calibrate_rig.h"
 
 namespace throwcam {
 namespace {
@@ -17,7 +18,42 @@ constexpr int kExitNotValidated = 3;
 struct PlanArgs {
   StudyArgs study;
   PlanOptions options;
+  // How many calibration throws bring the plan's error budget to this fraction of it (0: not asked).
+  double calibration_fraction = 0.0;
 };
+
+// calibration_throws.csv, and a line on the terminal.
+void WriteCalibrationNeed(OutputDir& out, const CalibrationNeed& need) {
+  CsvWriter csv("throws,budget_mm,position_sigma_mm,angle_sigma_deg,clock_sigma_us,"
+                "radius_sigma_mm");
+  for (const CalibrationNeedPoint& p : need.curve) {
+    csv.Int(p.throws).Fixed(p.budget_mm, 4).Fixed(p.position_sigma_mm, 4);
+    csv.Fixed(p.angle_sigma_deg, 5).Fixed(p.clock_sigma_us, 2).Fixed(p.radius_sigma_mm, 5).EndRow();
+  }
+  out.WriteText("calibration_throws.csv", csv.str());
+}
+
+void PrintCalibrationNeed(const CalibrationNeed& need) {
+  const CalibrationNeedPoint& start = need.curve.front();
+  if (need.curve.size() < 2) {
+    std::cout << "calibration throws: none needed (the study's rig is ideal)\n";
+    return;
+  }
+  std::string curve;
+  for (const CalibrationNeedPoint& p : need.curve) {
+    curve += Format("%s%d: %.2f", curve.empty() ? "" : ", ", p.throws, p.budget_mm);
+  }
+  if (need.throws) {
+    std::cout << Format("calibration throws for the error budget to fall to %.0f %% of %.2f mm: %d "
+                        "(calibrate-rig; throws: mm %s)\n",
+                        100 * need.fraction, start.budget_mm, *need.throws, curve.c_str());
+  } else {
+    std::cout << Format("calibration throws: %d do not bring the error budget to %.0f %% of %.2f mm "
+                        "(throws: mm %s)\n",
+                        need.curve.back().throws, 100 * need.fraction, start.budget_mm,
+                        curve.c_str());
+  }
+}
 
 std::string ObjectiveName(const Study& study) {
   return study.planner.objective == PlanObjective::kCatch
@@ -84,8 +120,14 @@ int Run(const PlanArgs& a) {
   options.progress = run.progress();
   const PlanResult plan = PlanCameras(run.study(), options);
   WritePlan(run.out(), run.study(), plan);
+  std::optional<CalibrationNeed> need;
+  if (a.calibration_fraction > 0) {
+    need = CalibrationThrowsNeeded(run.study(), plan.cameras, a.calibration_fraction);
+    WriteCalibrationNeed(run.out(), *need);
+  }
   run.Commit();
   if (!run.quiet()) PrintPlan(run.study(), plan);
+  if (need && !run.quiet()) PrintCalibrationNeed(*need);
   run.SayWrote();
   if (!plan.validated) {
     // Written for inspection, but not a plan to mount: one line on stderr and its own status.
@@ -283,6 +325,10 @@ Command PlanCommand() {
                            "view margin, on fresh throws; exit 3 if none validates")
                 ->check(CLI::Range(1, 20))
                 ->capture_default_str();
+            cmd.add_option("--calibration-throws", a->calibration_fraction,
+                           "also say how many throws calibrate-rig needs for the plan's "
+                           "error budget to fall to this fraction (calibration_throws.csv)")
+                ->check(CLI::Range(0.01, 1.0));
             AddThreads(cmd, o.threads);
             return [a] { return Run(*a); };
           }};

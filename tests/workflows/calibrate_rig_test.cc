@@ -214,3 +214,32 @@ TEST(CalibrateRig, RefusesWhatItCannotUse) {
 }  // namespace
 }  // namespace calibrate_rig
 }  // namespace throwcam
+
+namespace throwcam {
+namespace calibrate_rig {
+namespace {
+
+// plan --calibration-throws: the study's three cameras after 1 .. 20 calibration throws. The
+// error budget falls from the declared rig's as the throws fix the rig; an ideal rig needs none.
+TEST(CalibrationThrowsNeeded, TheBudgetFallsWithTheThrowsAndAnIdealRigNeedsNone) {
+  const Study study = SelfCalibration();
+  std::vector<CameraSpec> specs(study.cameras.begin(), study.cameras.begin() + 3);
+  const CalibrationNeed need = CalibrationThrowsNeeded(study, specs, 0.9);
+  ASSERT_GE(need.curve.size(), 6u);
+  EXPECT_EQ(need.curve.front().throws, 0);
+  EXPECT_LT(need.curve.back().budget_mm, 0.9 * need.curve.front().budget_mm);
+  ASSERT_TRUE(need.throws.has_value());
+  EXPECT_LE(*need.throws, 20);
+  EXPECT_LT(need.curve.back().clock_sigma_us, 50.0);
+  EXPECT_LT(need.curve.back().radius_sigma_mm, need.curve[1].radius_sigma_mm);
+
+  Study ideal = study;
+  ideal.rig = RigOptions::Ideal();
+  const CalibrationNeed none = CalibrationThrowsNeeded(ideal, specs, 0.5);
+  EXPECT_EQ(none.curve.size(), 1u);
+  EXPECT_FALSE(none.throws.has_value());
+}
+
+}  // namespace
+}  // namespace calibrate_rig
+}  // namespace throwcam
