@@ -935,23 +935,85 @@ RigCalibration CalibrateRig(const Study& study, const std::vector<ObservedCamera
   // The observations, and each throw's start from its frames reconstructed with the believed rig.
   PhysicsPredictor fitter(flight_prior, study.prediction.physics);
   std::vector<int> seen(static_cast<size_t>(n_cameras), 0);
+  std::vector<int> frames_left_out(throws.size(), 0);
   a.throws.resize(throws.size());
   a.obs_of_throw.resize(throws.size());
   for (size_t k = 0; k < throws.size(); ++k) {
     const CalibrationThrow& t = throws[k];
-    double first = std::numeric_limits<double>::infinity();
-    for (const auto& s : t.stamps_s) {
-      for (double v : s) first = std::min(first, v);
-    }
-    const double t_ref = first - p.clock_bound_s - 1.0 / fps;
-    ObservedTrack track;
+    // Each frame set reconstructed with the believed rig, at its earliest stamp.
+    ObservedTrack all_frames;
+    std::vector<double> frame_stamp(t.frames.size(), std::numeric_limits<double>::quiet_NaN());
     for (size_t f = 0; f < t.frames.size(); ++f) {
-      const Reconstruction r = ReconstructFused(cameras, t.frames[f], study.object.radius_m);
       double stamp = std::numeric_limits<double>::infinity();
+      std::vector<Measurement> usable;
       for (size_t c = 0; c < t.frames[f].size(); ++c) {
         const Measurement& m = t.frames[f][c];
         if (!m.visible || m.touches_border) continue;
         stamp = std::min(stamp, t.stamps_s[f][c]);
+        usable.push_back(m);
+      }
+      if (!std::isfinite(stamp)) continue;
+      frame_stamp[f] = stamp;
+      const Reconstruction r = ReconstructFused(cameras, t.frames[f], study.object.radius_m);
+      if (r.ok()) {
+        all_frames.t_s.push_back(stamp);
+        all_frames.position_m.push_back(r.position_m);
+        all_frames.sigma_m.push_back(std::sqrt(std::max(r.covariance_m2.trace() / 3.0, 1e-12)));
+      } else if (usable.size() >= 2) {
+        // Centres alone from rays close to parallel: the linear triangulation, loosely weighted.
+        if (const auto x = TriangulateCentres(cameras, usable)) {
+          all_frames.t_s.push_back(stamp);
+          all_frames.position_m.push_back(*x);
+          all_frames.sigma_m.push_back(0.01);
+        }
+      }
+    }
+    // Its free flight: a recording may hold the ball at rest or in a hand before the launch
+    // and after the catch, which the flight model does not fly. A thrown ball moves at its
+    // speed; one at rest or carried, at a fraction of it. From either end, the frame sets whose
+    // speed to the next is under a quarter of the recording's median are left out (the believed
+    // rig's errors are centimetres a frame, a throw's motion tens of them).
+    double t_lo = -std::numeric_limits<double>::infinity();
+    double t_hi = std::numeric_limits<double>::infinity();
+    if (all_frames.t_s.size() >= 3) {
+      const size_t n = all_frames.t_s.size();
+      std::vector<double> speed(n - 1);
+      for (size_t i = 0; i + 1 < n; ++i) {
+        speed[i] = (all_frames.position_m[i + 1] - all_frames.position_m[i]).norm() /
+                   (all_frames.t_s[i + 1] - all_frames.t_s[i]);
+      }
+      const double slow = 0.25 * MedianOf(speed);
+      size_t lo = 0, hi = n - 1;
+      while (lo + 1 < n && speed[lo] < slow) ++lo;
+      while (hi > lo && speed[hi - 1] < slow) --hi;
+      if (lo > 0) t_lo = all_frames.t_s[lo] - 1e-9;
+      if (hi < n - 1) t_hi = all_frames.t_s[hi] + 1e-9;
+    }
+    int left_out = 0;
+    double first = std::numeric_limits<double>::infinity();
+    for (size_t f = 0; f < t.frames.size(); ++f) {
+      if (std::isnan(frame_stamp[f])) continue;
+      if (frame_stamp[f] < t_lo || frame_stamp[f] > t_hi) {
+        ++left_out;
+        continue;
+      }
+      for (size_t c = 0; c < t.frames[f].size(); ++c) {
+        if (t.frames[f][c].visible) first = std::min(first, t.stamps_s[f][c]);
+      }
+    }
+    const double t_ref = first - p.clock_bound_s - 1.0 / fps;
+    ObservedTrack track;
+    for (size_t i = 0; i < all_frames.t_s.size(); ++i) {
+      if (all_frames.t_s[i] < t_lo || all_frames.t_s[i] > t_hi) continue;
+      track.t_s.push_back(all_frames.t_s[i]);
+      track.position_m.push_back(all_frames.position_m[i]);
+      track.sigma_m.push_back(all_frames.sigma_m[i]);
+    }
+    for (size_t f = 0; f < t.frames.size(); ++f) {
+      if (std::isnan(frame_stamp[f]) || frame_stamp[f] < t_lo || frame_stamp[f] > t_hi) continue;
+      for (size_t c = 0; c < t.frames[f].size(); ++c) {
+        const Measurement& m = t.frames[f][c];
+        if (!m.visible || m.touches_border) continue;
         Observation o;
         o.throw_index = static_cast<int>(k);
         o.frame = static_cast<int>(f);
@@ -967,24 +1029,12 @@ RigCalibration CalibrateRig(const Study& study, const std::vector<ObservedCamera
         a.obs.push_back(o);
         ++seen[c];
       }
-      if (r.ok() && std::isfinite(stamp)) {
-        track.t_s.push_back(stamp);
-        track.position_m.push_back(r.position_m);
-        track.sigma_m.push_back(std::sqrt(std::max(r.covariance_m2.trace() / 3.0, 1e-12)));
-      } else if (std::isfinite(stamp)) {
-        // Centres alone from rays close to parallel: the linear triangulation, loosely weighted.
-        std::vector<Measurement> usable;
-        for (const Measurement& m : t.frames[f]) {
-          if (m.visible && !m.touches_border) usable.push_back(m);
-        }
-        if (usable.size() >= 2) {
-          if (const auto x = TriangulateCentres(cameras, usable)) {
-            track.t_s.push_back(stamp);
-            track.position_m.push_back(*x);
-            track.sigma_m.push_back(0.01);
-          }
-        }
-      }
+    }
+    frames_left_out[k] = left_out;
+    if (left_out > 0) {
+      out.warnings.push_back(Fmt("%s: %d frame set(s) outside the ball's free flight (at rest, "
+                                 "in a hand, after an impact) left out",
+                                 t.source.c_str(), left_out));
     }
     if (track.frames() < 4) {
       throw InputError(SourceLocation{t.source, 0, 0},
@@ -1293,6 +1343,7 @@ RigCalibration CalibrateRig(const Study& study, const std::vector<ObservedCamera
     ct.rms_before_px = rms(tb[k]);
     ct.rms_after_px = rms(ta[k]);
     ct.drag_coefficient = a.Throw(static_cast<int>(k))[kThrowDrag];
+    ct.frames_left_out = frames_left_out[k];
     for (int pass = 0; pass < 2; ++pass) {
       const std::vector<Camera>& rig = pass == 0 ? cameras : refined_rig;
       const double radius = pass == 0 ? study.object.radius_m : a.Radius();

@@ -153,6 +153,7 @@ struct CalibratedCamera {
 struct CalibratedThrow {
   std::string source;
   int detections = 0;
+  int frames_left_out = 0;  // frame sets outside its free flight (at rest, in a hand)
   double rms_before_px = 0.0, rms_after_px = 0.0;  // centres
   double drag_coefficient = 0.0;
   // The reconstructed frames against the fitted flight, each frame alone with the refined rig

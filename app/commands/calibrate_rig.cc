@@ -85,6 +85,7 @@ nlohmann::json CalibrationJson(const RigCalibration& cal) {
   for (const CalibratedThrow& t : cal.throws) {
     ts.push_back({{"source", t.source},
                   {"detections", t.detections},
+                  {"frames_left_out", t.frames_left_out},
                   {"rms_before_px", t.rms_before_px},
                   {"rms_after_px", t.rms_after_px},
                   {"drag_coefficient", t.drag_coefficient},

@@ -243,3 +243,40 @@ TEST(CalibrationThrowsNeeded, TheBudgetFallsWithTheThrowsAndAnIdealRigNeedsNone)
 }  // namespace
 }  // namespace calibrate_rig
 }  // namespace throwcam
+
+namespace throwcam {
+namespace calibrate_rig {
+namespace {
+
+// A recording that holds the ball still before the launch: those frames are not the flight's,
+// and are left out (and said to be), the rest refined as without them.
+TEST(CalibrateRig, FramesOfTheBallAtRestAreLeftOut) {
+  const Study study = SelfCalibration();
+  const auto cameras = ThreeCameras(study);
+  std::vector<CalibrationThrow> throws = AnalyticThrows(study, cameras, 3);
+  CalibrateRigOptions options;
+  const RigCalibration plain = CalibrateRig(study, cameras, throws, options);
+  // Six frame sets before the first, a frame period apart, of the ball where the flight starts.
+  CalibrationThrow& first = throws[0];
+  const double period = 1.0 / study.capture.fps;
+  const std::vector<Measurement> start = first.frames.front();
+  const std::vector<double> start_stamps = first.stamps_s.front();
+  for (int i = 1; i <= 6; ++i) {
+    std::vector<double> stamps = start_stamps;
+    for (double& t : stamps) t -= i * period;
+    first.frames.insert(first.frames.begin(), start);
+    first.stamps_s.insert(first.stamps_s.begin(), stamps);
+  }
+  const RigCalibration trimmed = CalibrateRig(study, cameras, throws, options);
+  EXPECT_TRUE(Mentions(trimmed, "6 frame set(s) outside the ball's free flight")) << trimmed.warnings.size();
+  EXPECT_EQ(trimmed.throws[0].frames_left_out, 6);
+  EXPECT_EQ(trimmed.throws[1].frames_left_out, 0);
+  EXPECT_NEAR(trimmed.radius_m, plain.radius_m, 2e-6);
+  for (size_t c = 0; c < plain.cameras.size(); ++c) {
+    EXPECT_LT((trimmed.cameras[c].delta - plain.cameras[c].delta).segment<3>(kCalPosition).norm(), 1e-5);
+  }
+}
+
+}  // namespace
+}  // namespace calibrate_rig
+}  // namespace throwcam
