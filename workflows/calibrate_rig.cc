@@ -40,7 +40,7 @@ const char* CameraParamName(int index) {
   static constexpr std::array<const char*, kCalParams> kNames = {
       "position_x_m", "position_y_m", "position_z_m", "angle_x_rad", "angle_y_rad",
       "angle_z_rad",  "focal_scale",  "cx_px",        "cy_px",       "k1",
-      "p1",           "p2",           "clock_s"};
+      "p1",           "p2",           "clock_s",     "clock_rate"};
   THROWCAM_CHECK(index >= 0 && index < kCalParams, "camera parameter", index);
   return kNames[static_cast<size_t>(index)];
 }
@@ -141,6 +141,7 @@ struct Observation {
   Vec3 z = Vec3::Zero();  // measured u, v, r (own pixels)
   bool centre_only = false;
   double stamp_s = 0.0;     // since the throw's reference time
+  double session_s = 0.0;   // its stamp since the session's middle (a clock rate's lever)
   double row_time_s = 0.0;  // a rolling shutter's row, after the frame's stamp
   Mat3 whiten = Mat3::Identity();  // residual = whiten (h - z)
   Mat3 per_view = Mat3::Zero();    // the covariance's per-view part (roundness, jitter)
@@ -207,7 +208,8 @@ struct Adjustment {
   }
 
   double QueryTime(const Observation& o) const {
-    return o.stamp_s + o.row_time_s + Delta(o.camera)[kCalClock];
+    const CameraVector d = Delta(o.camera);
+    return o.stamp_s + o.row_time_s + d[kCalClock] + d[kCalRate] * o.session_s;
   }
 
   // Flies every throw to each of its observations' times (each camera's clock applied).
@@ -325,6 +327,7 @@ class DetectionCost : public ceres::CostFunction {
         j.col(i) = o.whiten * (*hp - *hm) / (2 * kStep[static_cast<size_t>(i)]);
       }
       j.col(kCalClock) = o.whiten * hx * o.v;
+      j.col(kCalRate) = j.col(kCalClock) * o.session_s;
       j = j * map * scale.asDiagonal();
     }
     if (jacobians[2] != nullptr) {
@@ -843,7 +846,21 @@ RigCalibration CalibrateRig(const Study& study, const std::vector<ObservedCamera
   for (int c = 0; c < n_cameras; ++c) max_clock = std::max(max_clock, budget.Of(c).clock_sigma_s);
   p.clock_bound_s = std::max(8 * max_clock, 1e-3);
 
-  // The independent deviations z (13 per camera) and the gauge-frame values y = A z.
+  // The session's span and middle: a clock's rate shows over a long one.
+  double session_first = std::numeric_limits<double>::infinity();
+  double session_last = -std::numeric_limits<double>::infinity();
+  for (const CalibrationThrow& t : throws) {
+    for (const auto& f : t.stamps_s) {
+      for (double v : f) {
+        if (!std::isfinite(v)) continue;
+        session_first = std::min(session_first, v);
+        session_last = std::max(session_last, v);
+      }
+    }
+  }
+  const double session_span = session_last - session_first;
+  const double session_mid = 0.5 * (session_first + session_last);
+  // The independent deviations z (14 per camera) and the gauge-frame values y = A z.
   p.free.assign(static_cast<size_t>(n_cameras), {});
   p.index.assign(static_cast<size_t>(n_cameras), std::vector<int>(kCalParams, -1));
   p.prior_sigma.assign(static_cast<size_t>(n_cameras), CameraVector::Zero());
@@ -864,6 +881,9 @@ RigCalibration CalibrateRig(const Study& study, const std::vector<ObservedCamera
       }
     }
     v[kCalClock] = t.clock_sigma_s * t.clock_sigma_s;
+    if (session_span > options.drift_after_s) {
+      v[kCalRate] = 1e-12 * options.clock_drift_ppm * options.clock_drift_ppm;
+    }
     z_var.segment<kCalParams>(kCalParams * c) = v;
   }
   const Vec3 ez(0, 0, 1);
@@ -889,6 +909,7 @@ RigCalibration CalibrateRig(const Study& study, const std::vector<ObservedCamera
     }
     A.row(r + kCalAngle + 2) -= psi;
     A(r + kCalClock, anchor_row + kCalClock) -= 1.0;
+    A(r + kCalRate, anchor_row + kCalRate) -= 1.0;
   }
   // The anchor stores its effective heading, held at 0: its row is its turn about the vertical
   // with its principal point's.
@@ -900,7 +921,8 @@ RigCalibration CalibrateRig(const Study& study, const std::vector<ObservedCamera
     for (int i = 0; i < kCalParams; ++i) {
       const int row = kCalParams * c + i;
       const bool gauge = c == anchor && ((i >= kCalPosition && i < kCalPosition + 3) ||
-                                         i == kCalAngle + 2 || i == kCalClock);
+                                         i == kCalAngle + 2 || i == kCalClock ||
+                                         i == kCalRate);
       const bool free = !gauge && y_cov(row, row) > 0;
       p.free[static_cast<size_t>(c)][static_cast<size_t>(i)] = free;
       p.prior_sigma[static_cast<size_t>(c)][i] = std::sqrt(std::max(0.0, y_cov(row, row)));
@@ -918,7 +940,7 @@ RigCalibration CalibrateRig(const Study& study, const std::vector<ObservedCamera
   // The scales: each value's prior sigma, or a typical size where it has none.
   {
     CameraVector typical;
-    typical << 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1.0, 1.0, 1e-3, 1e-4, 1e-4, 1e-4;
+    typical << 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1.0, 1.0, 1e-3, 1e-4, 1e-4, 1e-4, 1e-5;
     for (int c = 0; c < n_cameras; ++c) {
       CameraVector sc = p.prior_sigma[static_cast<size_t>(c)];
       for (int i = 0; i < kCalParams; ++i) {
@@ -1021,6 +1043,7 @@ RigCalibration CalibrateRig(const Study& study, const std::vector<ObservedCamera
         o.z = Vec3(m.center_px.x(), m.center_px.y(), m.radius_px);
         o.centre_only = m.centre_only;
         o.stamp_s = t.stamps_s[f][c] - t_ref;
+        o.session_s = t.stamps_s[f][c] - session_mid;
         o.row_time_s = RowTimeS(cameras[c].intrinsics, budget.Of(static_cast<int>(c)).readout_s,
                                 m.center_px.y());
         o.sigma_center_px = m.sigma_center_px;
@@ -1537,6 +1560,12 @@ std::string CalibrationFragment(const Study& study, const RigCalibration& cal) {
       y << Fmt("    # clock: exposes %.1f us after its stamps, relative to %s (sigma %.1f us)\n",
                   1e6 * c.delta[kCalClock], cal.cameras[static_cast<size_t>(cal.anchor)].name.c_str(),
                   1e6 * c.sigma[kCalClock]);
+    }
+    if (c.determined[kCalRate]) {
+      y << Fmt("    # clock rate: %.2f ppm fast against %s's (sigma %.2f ppm), at the session's "
+               "middle\n",
+               1e6 * c.delta[kCalRate], cal.cameras[static_cast<size_t>(cal.anchor)].name.c_str(),
+               1e6 * c.sigma[kCalRate]);
     }
     bool intr = false;
     for (int i = kCalFocal; i < kCalClock; ++i) intr = intr || c.determined[static_cast<size_t>(i)];

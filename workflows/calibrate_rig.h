@@ -91,6 +91,11 @@ struct CalibrateRigOptions {
   // scatter in place of the noise model's.
   bool measure_noise = true;
   double huber_sigma = 3.0;         // the loss turns linear beyond this many sigma
+  // Each camera's clock rate, where the throws' stamps span more than `drift_after_s` (one time
+  // base over a session): its prior sigma (default 20 ppm, a crystal oscillator's tolerance;
+  // industrial cameras' clocks are specified to 20-50 ppm). 0: none.
+  double clock_drift_ppm = 20.0;
+  double drift_after_s = 10.0;
   // The sigma of each camera's detector bias (px): a constant offset of every centre and size
   // it measures (the ball's shading, the edge model), estimated beside the rig and marginalised:
   // it widens what it could be confused with, the principal point above all. Default 0.01 px:
@@ -105,10 +110,10 @@ struct CalibrateRigOptions {
   ProgressFn progress;
 };
 
-// The 13 values of a camera's refinement (CameraParam order), in the anchor's gauge: its centre
+// The 14 values of a camera's refinement (CameraParam order), in the anchor's gauge: its centre
 // moved along the world's axes, its body turned about the world's axes (world_from_cam' =
 // exp(w) world_from_cam), fx and fy scaled by 1 + df, the principal point moved, k1, p1, p2
-// added to, and its clock.
+// added to, and its clock: late by clock + rate (t - the session's middle).
 enum CameraParam : int {
   kCalPosition = 0,  // 3 (m)
   kCalAngle = 3,     // 3 (rad)
@@ -117,10 +122,11 @@ enum CameraParam : int {
   kCalK1 = 9,        // 1
   kCalP1 = 10,       // 2: p1, p2
   kCalClock = 12,    // 1 (s)
-  kCalParams = 13,
+  kCalRate = 13,     // 1: the clock's rate error (s/s), where the throws span a long session
+  kCalParams = 14,
 };
 using CameraVector = Eigen::Matrix<double, kCalParams, 1>;
-const char* CameraParamName(int index);  // "position_x_m", ..., "clock_s"
+const char* CameraParamName(int index);  // "position_x_m", ..., "clock_s", "clock_rate"
 
 // The camera `believed` refined by `delta`.
 Camera RefinedCamera(const Camera& believed, const CameraVector& delta);

@@ -45,7 +45,7 @@ TEST(CalibrateRigCamera, RefinementRoundTripsAndThePrincipalPointTurnsTheImage) 
   const Study study = SelfCalibration();
   const Camera believed = ThreeCameras(study)[1].camera;
   CameraVector d;
-  d << 1e-3, -2e-3, 0.5e-3, 1e-3, -0.5e-3, 2e-3, 3e-3, 0.7, -1.2, 4e-3, 3e-4, -2e-4, 0.0;
+  d << 1e-3, -2e-3, 0.5e-3, 1e-3, -0.5e-3, 2e-3, 3e-3, 0.7, -1.2, 4e-3, 3e-4, -2e-4, 0.0, 0.0;
   const CameraVector back = RefinementBetween(believed, RefinedCamera(believed, d));
   EXPECT_LT((back - d).cwiseAbs().maxCoeff(), 1e-12);
   // A principal point moved by (0.8, -0.6) px projects a point near the axis where the turn
@@ -275,6 +275,39 @@ TEST(CalibrateRig, FramesOfTheBallAtRestAreLeftOut) {
   for (size_t c = 0; c < plain.cameras.size(); ++c) {
     EXPECT_LT((trimmed.cameras[c].delta - plain.cameras[c].delta).segment<3>(kCalPosition).norm(), 1e-5);
   }
+}
+
+}  // namespace
+}  // namespace calibrate_rig
+}  // namespace throwcam
+
+namespace throwcam {
+namespace calibrate_rig {
+namespace {
+
+// Throws a minute apart on one time base, one camera's clock running 30 ppm fast: over the four
+// minutes its exposures drift 7 ms against its stamps, and the refinement finds the rate.
+TEST(CalibrateRig, FindsAClocksRateOverALongSession) {
+  const Study study = SelfCalibration();
+  const auto cameras = ThreeCameras(study);
+  std::vector<CalibrationThrow> throws = AnalyticThrows(study, cameras, 5);
+  const double rate = 30e-6, mid = 120.0;
+  for (size_t k = 0; k < throws.size(); ++k) {
+    for (auto& stamps : throws[k].stamps_s) {
+      for (size_t c = 0; c < stamps.size(); ++c) {
+        stamps[c] += 60.0 * static_cast<double>(k);
+        // C2 stamps its frames early by its rate's drift: its exposures are late by it.
+        if (c == 1) stamps[c] -= rate * (stamps[c] - mid);
+      }
+    }
+  }
+  const RigCalibration cal = CalibrateRig(study, cameras, throws, {});
+  const CalibratedCamera& c2 = cal.cameras[1];
+  ASSERT_TRUE(c2.estimated[kCalRate]);
+  EXPECT_FALSE(cal.cameras[0].estimated[kCalRate]) << "the anchor's rate is the time base";
+  EXPECT_NEAR(c2.delta[kCalRate], rate, 4 * c2.sigma[kCalRate]);
+  EXPECT_LT(c2.sigma[kCalRate], 5e-6);
+  EXPECT_NEAR(cal.cameras[2].delta[kCalRate], 0.0, 4 * cal.cameras[2].sigma[kCalRate]);
 }
 
 }  // namespace
