@@ -252,6 +252,11 @@ Command CalibrateRigCommand() {
             cmd.add_flag("--lift", a->options.fit_lift,
                          "fit each throw's Magnus lift where the study's ball has none (balls "
                          "that spin in the recording)");
+            cmd.add_option("--clock-drift-ppm", a->options.clock_drift_ppm,
+                           "prior sigma of each camera's clock rate, fitted where the throws' "
+                           "stamps span more than 10 s (0: no rate)")
+                ->check(CLI::Range(0.0, 10000.0))
+                ->capture_default_str();
             cmd.add_option("--anchor", a->options.anchor,
                            "the camera that fixes the world: its centre, its heading and its "
                            "clock stay the study's (default: the first)");
