@@ -17,6 +17,7 @@
 #include "planner/objective.h"
 #include "studies/study_loader.h"
 #include "tests/imaging/cluttered_plant.h"
+#include "workflows/calibrate_rig.h"
 #include "workflows/dataset.h"
 #include "workflows/observe.h"
 #include "workflows/plan.h"
@@ -308,6 +309,42 @@ BENCHMARK(BM_ObserveImagePipeline50x4)
     ->Unit(benchmark::kSecond)
     ->UseRealTime()
     ->Iterations(1);
+
+
+// calibrate-rig's adjustment on 5 throws x 3 cameras (studies/calibration/self-calibration.yaml,
+// C1, C2, C3, intrinsics too): the analytic sensor's measurements of a drawn true rig, then
+// the flights, the bundle adjustment twice (the noise measured between), the covariance and
+// the throws' curve; the measurements made once, outside the timing.
+void BM_CalibrateRig(benchmark::State& state) {
+  const LoadedStudy loaded =
+      LoadStudy(std::string(THROWCAM_SOURCE_DIR) + "/studies/calibration/self-calibration.yaml");
+  const Study& study = loaded.study;
+  const std::vector<ObservedCamera> cameras =
+      SelectCameras(study, {"C1", "C2", "C3"}, [](size_t) { return SourceLocation{}; });
+  ObserveOptions oo;
+  oo.sensor = SensorKind::kAnalytic;
+  oo.throws = 5;
+  oo.rigs = 1;
+  std::vector<CalibrationThrow> throws;
+  for (const ThrowObservation& t : ObserveAll(study, cameras, oo)) {
+    CalibrationThrow ct;
+    for (size_t k = 0; k < t.frames.size(); ++k) {
+      ct.frames.push_back(t.frames[k].measurements);
+      ct.stamps_s.emplace_back(cameras.size(), t.truth.t_s[k]);
+    }
+    throws.push_back(ct);
+  }
+  CalibrateRigOptions options;
+  options.intrinsics = true;
+  int iterations = 0;
+  for (auto _ : state) {
+    const RigCalibration cal = CalibrateRig(study, cameras, throws, options);
+    iterations = cal.iterations;
+    benchmark::DoNotOptimize(cal.radius_m);
+  }
+  state.SetLabel(std::to_string(iterations) + " Ceres iterations in the last solve");
+}
+BENCHMARK(BM_CalibrateRig)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace throwcam
