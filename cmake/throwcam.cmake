@@ -10,8 +10,15 @@ if(THROWCAM_WERROR)
   list(APPEND THROWCAM_WARNINGS -Werror)
 endif()
 
+# Under AddressSanitizer Eigen stops trusting malloc's 16-byte alignment and allocates with its
+# own offset blocks (Memory.h: EIGEN_GLIBC_MALLOC_ALREADY_ALIGNED needs !__SANITIZE_ADDRESS__).
+# Ceres (Debian's libceres, built without the sanitizer) frees the vectors its inlined Eigen
+# code shares with ours by plain free(): a bad free. ASan's malloc aligns to 16 bytes, as glibc's
+# does, so the sanitized builds keep Eigen on malloc as every other build is.
+set(THROWCAM_ASAN_EIGEN -DEIGEN_MALLOC_ALREADY_ALIGNED=1)
 if(THROWCAM_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+                      ${THROWCAM_ASAN_EIGEN})
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(THROWCAM_FUZZ)
@@ -19,7 +26,7 @@ if(THROWCAM_FUZZ)
     message(FATAL_ERROR "THROWCAM_FUZZ needs clang (CXX=clang++); scripts/fuzz.sh sets it")
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=all)
+                      -fno-sanitize-recover=all ${THROWCAM_ASAN_EIGEN})
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(THROWCAM_TSAN)
