@@ -80,8 +80,10 @@ struct ViewSummary {
   int frames = 0;
   long bytes = 0;  // the page, its scripts and images
 };
+// `calibration`: a calibrate-rig run's values by camera name (null: none).
 ViewSummary WriteView(OutputDir& out, const Study& study, const SceneView& view,
-                      const nlohmann::json& observed, const std::string& plan);
+                      const nlohmann::json& observed, const std::string& plan,
+                      const nlohmann::json& calibration = nlohmann::json());
 
 // A shard's shard.yaml beside its command's files and its shard.csv (workflows/shard.h); and
 // "shard 0/2 of observe: throws 0-4 of 10 ..." on stdout unless quiet.

@@ -79,6 +79,15 @@ nlohmann::json CalibrationJson(const RigCalibration& cal) {
                     {"clock_us", 1e6 * c.delta[kCalClock]},
                     {"clock_sigma_us", 1e6 * c.sigma[kCalClock]},
                     {"outside_tolerance", c.outside_tolerance}});
+    nlohmann::json values = nlohmann::json::object();
+    for (int i = 0; i < kCalParams; ++i) {
+      if (!c.estimated[static_cast<size_t>(i)]) continue;
+      values[CameraParamName(i)] = {{"estimate", c.delta[i]},
+                                    {"sigma", c.sigma[i]},
+                                    {"prior_sigma", c.prior_sigma[i]},
+                                    {"determined", c.determined[static_cast<size_t>(i)]}};
+    }
+    cams.back()["values"] = values;
   }
   j["cameras"] = cams;
   nlohmann::json ts = nlohmann::json::array();

@@ -18,6 +18,7 @@ struct ViewArgs {
   StudyArgs study;
   std::string plan;
   std::string observe;
+  std::string calibration;
   int frame = -1;
   int cloud_throws = 100;
 };
@@ -166,6 +167,53 @@ nlohmann::json ReadObserved(const std::string& dir, const Study& study) {
           {"mean_error_mm_per_frame", per_frame}};
 }
 
+// What calibrate-rig refined, from its summary.json: each camera's values with their sigma
+// before (the declared tolerance, as the anchor sees it) and after, by camera name.
+nlohmann::json ReadCalibration(const std::string& dir, const Study& study) {
+  const std::filesystem::path path = std::filesystem::path(dir) / "summary.json";
+  const std::string text = ReadTextFile(path, "calibrate-rig summary", 16u << 20);
+  nlohmann::json s;
+  try {
+    s = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError({path.string(), 0, 0}, std::string("not JSON: ") + e.what());
+  }
+  const auto bad = [&](const std::string& what) {
+    return InputError({path.string(), 0, 0}, what);
+  };
+  if (!s.is_object() || !s.contains("command") || s["command"] != "calibrate-rig") {
+    throw bad("not the summary.json of throwcam calibrate-rig");
+  }
+  if (!s.contains("study") || s["study"] != study.name) {
+    throw bad("calibrated the study '" + s.value("study", std::string("?")) + "', not '" +
+              study.name + "'");
+  }
+  if (!s.contains("cameras") || !s["cameras"].is_array()) throw bad("no 'cameras' list");
+  nlohmann::json by_name = nlohmann::json::object();
+  for (const nlohmann::json& c : s["cameras"]) {
+    if (!c.is_object() || !c.contains("camera") || !c["camera"].is_string() ||
+        !c.contains("values") || !c["values"].is_object()) {
+      throw bad("a camera without its 'camera' name and 'values'");
+    }
+    nlohmann::json rows = nlohmann::json::array();
+    for (const auto& [name, v] : c["values"].items()) {
+      if (!v.is_object() || !v.contains("sigma") || !v["sigma"].is_number() ||
+          !v.contains("prior_sigma") || !v["prior_sigma"].is_number() ||
+          !v.contains("estimate") || !v["estimate"].is_number()) {
+        throw bad("camera " + c["camera"].get<std::string>() + ": value '" + name +
+                  "' without its estimate, sigma and prior_sigma");
+      }
+      rows.push_back({{"value", name},
+                      {"estimate", v["estimate"]},
+                      {"sigma", v["sigma"]},
+                      {"prior_sigma", v["prior_sigma"]},
+                      {"determined", v.value("determined", false)}});
+    }
+    by_name[c["camera"].get<std::string>()] = rows;
+  }
+  return by_name;
+}
+
 void WriteFile(OutputDir& out, const std::string& name, std::string_view bytes) {
   const std::filesystem::path path = out.Path(name);
   std::ofstream file(path, std::ios::binary);
@@ -183,8 +231,10 @@ int Run(const ViewArgs& a) {
   options.progress = run.progress();
   nlohmann::json observed;
   if (!a.observe.empty()) observed = ReadObserved(a.observe, study);
+  nlohmann::json calibration;
+  if (!a.calibration.empty()) calibration = ReadCalibration(a.calibration, study);
   const SceneView view = BuildSceneView(study, options);
-  const ViewSummary s = WriteView(run.out(), study, view, observed, a.plan);
+  const ViewSummary s = WriteView(run.out(), study, view, observed, a.plan, calibration);
   if (!run.quiet()) {
     for (const SceneSurface& surface : view.surfaces) {
       if (surface.simplified) {
@@ -205,7 +255,8 @@ int Run(const ViewArgs& a) {
 }  // namespace
 
 ViewSummary WriteView(OutputDir& out, const Study& study, const SceneView& view,
-                      const nlohmann::json& observed, const std::string& plan) {
+                      const nlohmann::json& observed, const std::string& plan,
+                      const nlohmann::json& calibration) {
   ViewSummary summary;
   out.Folder("images");
   nlohmann::json cameras = nlohmann::json::array();
@@ -218,6 +269,9 @@ ViewSummary WriteView(OutputDir& out, const Study& study, const SceneView& view,
       summary.bytes += static_cast<long>(std::filesystem::file_size(path));
     }
     cameras.push_back(CameraJson(c, image));
+    if (calibration.is_object() && calibration.contains(c.name) && c.group == "study") {
+      cameras.back()["calibration"] = calibration[c.name];
+    }
   }
   nlohmann::json surfaces = nlohmann::json::array();
   for (const SceneSurface& s : view.surfaces) surfaces.push_back(SurfaceJson(s));
@@ -283,6 +337,8 @@ Command ViewCommand() {
             cmd.add_option("--observe", a->observe,
                            "an observe folder: its measured error per frame beside the "
                            "prediction");
+            cmd.add_option("--calibration", a->calibration,
+                           "a calibrate-rig folder: each camera's sigma before and after");
             cmd.add_option("--frame", a->frame,
                            "the frame each camera's image shows (default: the middle one)")
                 ->check(CLI::NonNegativeNumber);

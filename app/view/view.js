@@ -382,6 +382,25 @@
     draw();
   }
 
+  // A calibrate-rig run's values of one camera: each value's move and its sigma as declared and
+  // as refined, in units a reader knows.
+  function calibrationTable(rows) {
+    function unit(name) {
+      if (name.startsWith('position')) return [1000, 'mm', 3];
+      if (name.startsWith('angle')) return [180 / Math.PI, '°', 4];
+      if (name === 'focal_scale') return [100, '%', 4];
+      if (name === 'clock_s') return [1e6, 'µs', 1];
+      if (name === 'clock_rate') return [1e6, 'ppm', 2];
+      if (name.endsWith('_px')) return [1, 'px', 3];
+      return [1, '', 6];
+    }
+    return table(['value', 'moved', 'σ declared', 'σ refined', 'determined'], rows.map(function (r) {
+      const u = unit(r.value);
+      const f = function (v) { return (u[0] * v).toFixed(u[2]) + (u[1] ? ' ' + u[1] : ''); };
+      return [r.value, f(r.estimate), f(r.prior_sigma), f(r.sigma), r.determined ? 'yes' : 'no'];
+    }));
+  }
+
   function openCamera(name) {
     const cam = cameras.find(function (c) { return c.data.name === name; });
     const c = cam.data;
@@ -399,6 +418,10 @@
     if (c.error_budget) {
       parts.push(el('h3', {}, 'Error budget under the rig, this camera alone (the nominal flight)'));
       parts.push(budgetTable(c.error_budget));
+    }
+    if (c.calibration) {
+      parts.push(el('h3', {}, 'Refined from throws (calibrate-rig): sigma before → after'));
+      parts.push(calibrationTable(c.calibration));
     }
     parts.push(
       table(['frame', 'sees', 'error (mm)', 'p(detect)', 'r (px)'], c.frames.map(function (f, k) {

@@ -101,6 +101,13 @@ TEST_F(CalibrateRigCli, RefusesThrowsItCannotUse) {
   EXPECT_NE(r.err.find((work_ / "t1").string()), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("cameras differ"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(work_ / "y/rig.yaml"));
+
+  // view --calibration takes calibrate-rig's folder only.
+  r = RunThrowcam("view " + study + " --calibration " + (work_ / "t0").string() + " --out " +
+                  (work_ / "v").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("not the summary.json of throwcam calibrate-rig"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(work_ / "v/view.html"));
 }
 
 }  // namespace calibrate_rig_cli_test

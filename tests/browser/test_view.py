@@ -181,6 +181,36 @@ def test_the_plant_study_shows_its_plant(pages, browser):
     assert panel_problems(page, "aisle") == []
 
 
+def test_a_calibrated_camera_shows_its_sigma_before_and_after(browser, tmp_path):
+    """calibrate-rig on three throws rendered by a true rig, then view --calibration: C2's panel
+    holds a row per refined value, its sigma as declared above its sigma as refined for the
+    clock (which the throws determine)."""
+    study = SOURCE / "studies/calibration/self-calibration.yaml"
+    dirs = []
+    for t in range(3):
+        run("render", study, "--cameras", "C1,C2,C3", "--rig", 1, "--throw", t, "--out",
+            tmp_path / f"throw{t}")
+        dirs.append(tmp_path / f"throw{t}")
+    run("calibrate-rig", study, "--images", *dirs, "--out", tmp_path / "cal")
+    run("view", study, "--calibration", tmp_path / "cal", "--out", tmp_path / "view")
+    page = open_page(browser, tmp_path / "view")
+    assert errors_of(page) == []
+    assert panel_problems(page, "C2") == []
+    body = page.evaluate("document.getElementById('panel-body').textContent")
+    assert "Refined from throws" in body
+    rows = page.evaluate("""Array.from(document.querySelectorAll('#panel-body h3'))
+        .find(function (h) { return h.textContent.startsWith('Refined from throws'); })
+        .nextElementSibling.querySelectorAll('tr').length""")
+    summary = json.loads((tmp_path / "cal" / "summary.json").read_text())
+    c2 = next(c for c in summary["cameras"] if c["camera"] == "C2")
+    assert rows == 1 + len(c2["values"])
+    clock = c2["values"]["clock_s"]
+    assert clock["sigma"] < 0.2 * clock["prior_sigma"]
+    assert "%.1f µs" % (1e6 * clock["sigma"]) in body
+    # The three cameras the run calibrated carry it; the study's fourth, C4, does not.
+    assert (tmp_path / "view" / "view.html").read_text().count('"calibration":[') == 3
+
+
 def slab_blocks(lo, hi, origin, to):
     """Whether the segment origin -> to meets the axis-aligned box [lo, hi] (no Embree)."""
     enter, leave = 0.0, 1.0
