@@ -574,9 +574,6 @@ Solution Solve(Adjustment& a, const Prepared& p, const std::vector<int>& use, bo
     }
   }
   // The cameras: their free values and the joint prior (gauge-aware), or held.
-  std::vector<double*> camera_blocks;
-  std::vector<int> sizes;
-  std::vector<std::vector<int>> index;
   for (int c = 0; c < n_cameras; ++c) {
     if (!camera_seen[static_cast<size_t>(c)]) continue;
     double* cp = a.cameras[static_cast<size_t>(c)].data();
@@ -594,9 +591,6 @@ Solution Solve(Adjustment& a, const Prepared& p, const std::vector<int>& use, bo
         problem.SetParameterUpperBound(cp, kCalClock, bound);
       }
     }
-    camera_blocks.push_back(cp);
-    sizes.push_back(kCalParams);
-    index.push_back(p.index[static_cast<size_t>(c)]);
   }
   for (int c = 0; c < n_cameras; ++c) {
     double* bp = a.bias[static_cast<size_t>(c)].data();
