@@ -97,13 +97,13 @@ wait_results
 begin "asan+ubsan: build (tests and throwcam)"
 scripts/build.sh asan
 end
-# TrackCentres renders and tracks six throws end to end (35 s under ASan), CalibrateRigCli five
+# TrackCentres renders and tracks six throws end to end (35 s under ASan), CalibrateRigEndToEnd five
 # (the command's path, with the renderer and tracker), CalibrationThrowsNeeded refines a rig
 # seven times: they run in Release; the centre-only paths run here through FuzzCorpus and the
 # reader's tests, calibrate-rig's through the workflow's own tests (CalibrateRig.*).
 begin "asan+ubsan: tests"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build/asan -E '^(TrackCentres|CalibrateRigCli|CalibrationThrowsNeeded)\.' --output-on-failure -j"$jobs"
+  ctest --test-dir build/asan -E '^(TrackCentres|CalibrateRigEndToEnd|CalibrationThrowsNeeded)\.' --output-on-failure -j"$jobs"
 end
 
 # The threaded paths: the command-line tests (throwcam's workflows on 1 and 2 threads), the

@@ -15,7 +15,7 @@ namespace calibrate_rig_cli_test {
 
 using namespace throwcam_cli;  // NOLINT(google-build-using-namespace): test helpers
 
-class CalibrateRigCli : public Cli {
+class CalibrateRigEndToEnd : public Cli {
  protected:
   // The self-calibration study, its lab named by absolute path.
   std::string Study() const {
@@ -30,7 +30,7 @@ class CalibrateRigCli : public Cli {
   nlohmann::json Json(const fs::path& p) const { return nlohmann::json::parse(ReadFile(p)); }
 };
 
-TEST_F(CalibrateRigCli, RefinesTheRigFromRenderedThrowsFramesAndDetections) {
+TEST_F(CalibrateRigEndToEnd, RefinesTheRigFromRenderedThrowsFramesAndDetections) {
   const std::string study = Study();
   std::string dirs;
   for (int t = 0; t < 3; ++t) {
@@ -80,7 +80,7 @@ TEST_F(CalibrateRigCli, RefinesTheRigFromRenderedThrowsFramesAndDetections) {
   EXPECT_NE(c.out.find("do not determine the ball's radius"), std::string::npos) << c.out;
 }
 
-TEST_F(CalibrateRigCli, RefusesThrowsItCannotUse) {
+TEST_F(CalibrateRigEndToEnd, RefusesThrowsItCannotUse) {
   const std::string study = Study();
   RunResult r = RunThrowcam("calibrate-rig " + study + " --out " + (work_ / "x").string());
   EXPECT_NE(r.exit_code, 0);
