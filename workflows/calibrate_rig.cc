@@ -3,6 +3,7 @@
 // Ceres' own headers one by one (ceres.h brings its automatic differentiation too: a minute of
 // compiling on two cores for nothing used here).
 #include <ceres/cost_function.h>
+#include <ceres/sized_cost_function.h>
 #include <ceres/covariance.h>
 #include <ceres/evaluation_callback.h>
 #include <ceres/loss_function.h>
@@ -22,6 +23,7 @@
 #include <memory>
 #include <numeric>
 #include <sstream>
+#include <tuple>
 
 #include "core/check.h"
 #include "dynamics/flight_sensitivity.h"
@@ -386,6 +388,34 @@ class LinearPrior : public ceres::CostFunction {
   Eigen::VectorXd mean_;
 };
 
+// A measured distance between two cameras' centres: (|c_a - c_b| - d) / sigma over their
+// blocks (scaled: the centre's move is scale * u).
+class BaselineCost : public ceres::SizedCostFunction<1, kCalParams, kCalParams> {
+ public:
+  BaselineCost(Vec3 a0, Vec3 b0, Vec3 scale_a, Vec3 scale_b, double distance, double sigma)
+      : a0_(a0), b0_(b0), sa_(scale_a), sb_(scale_b), d_(distance), sigma_(sigma) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const Vec3 a = a0_ + sa_.cwiseProduct(Eigen::Map<const Vec3>(parameters[0] + kCalPosition));
+    const Vec3 b = b0_ + sb_.cwiseProduct(Eigen::Map<const Vec3>(parameters[1] + kCalPosition));
+    const double n = (a - b).norm();
+    residuals[0] = (n - d_) / sigma_;
+    if (jacobians == nullptr) return true;
+    const Vec3 u = n > 0 ? Vec3((a - b) / n) : Vec3::Zero();
+    for (int k = 0; k < 2; ++k) {
+      if (jacobians[k] == nullptr) continue;
+      std::fill(jacobians[k], jacobians[k] + kCalParams, 0.0);
+      const Vec3 g = (k == 0 ? 1.0 : -1.0) * u.cwiseProduct(k == 0 ? sa_ : sb_) / sigma_;
+      for (int i = 0; i < 3; ++i) jacobians[k][kCalPosition + i] = g[i];
+    }
+    return true;
+  }
+
+ private:
+  Vec3 a0_, b0_, sa_, sb_;
+  double d_, sigma_;
+};
+
 // The upper-triangular root of an information matrix: R^T R = information.
 Eigen::MatrixXd InformationRoot(const Eigen::MatrixXd& covariance) {
   const Eigen::MatrixXd information = covariance.inverse();
@@ -497,6 +527,7 @@ struct Prepared {
   Vec3 spin_mean = Vec3::Zero();
   Mat3 spin_cov = Mat3::Identity();
   double clock_bound_s = 0.0;
+  std::vector<std::tuple<int, int, double, double>> baselines;  // cameras, distance, sigma
 };
 
 // Builds and solves the problem on the throws `use` (all observations of those throws).
@@ -601,6 +632,20 @@ Solution Solve(Adjustment& a, const Prepared& p, const std::vector<int>& use, bo
       problem.AddResidualBlock(new LinearPrior({3}, {{0, 1, 2}}, Eigen::MatrixXd::Identity(3, 3),
                                                Eigen::VectorXd::Zero(3)),
                                nullptr, bp);
+    }
+  }
+  if (cameras_free) {
+    for (const auto& [ia, ib, d, sigma] : p.baselines) {
+      double* pa = a.cameras[static_cast<size_t>(ia)].data();
+      double* pb = a.cameras[static_cast<size_t>(ib)].data();
+      if (!problem.HasParameterBlock(pa) || !problem.HasParameterBlock(pb)) continue;
+      problem.AddResidualBlock(
+          new BaselineCost(a.believed[static_cast<size_t>(ia)].pose.Center(),
+                           a.believed[static_cast<size_t>(ib)].pose.Center(),
+                           a.camera_scale[static_cast<size_t>(ia)].segment<3>(kCalPosition),
+                           a.camera_scale[static_cast<size_t>(ib)].segment<3>(kCalPosition), d,
+                           sigma),
+          nullptr, pa, pb);
     }
   }
   const bool radius_free = cameras_free && p.radius_sigma > 0;
@@ -824,6 +869,22 @@ RigCalibration CalibrateRig(const Study& study, const std::vector<ObservedCamera
   // The priors: clocks bounded well beyond their tolerance.
   Prepared p;
   p.anchor = anchor;
+  for (const CameraBaseline& b : options.baselines) {
+    int ia = -1, ib = -1;
+    for (int c = 0; c < n_cameras; ++c) {
+      if (cameras[static_cast<size_t>(c)].name == b.first) ia = c;
+      if (cameras[static_cast<size_t>(c)].name == b.second) ib = c;
+    }
+    if (ia < 0 || ib < 0 || ia == ib) {
+      throw InputError(here, "the baseline " + Quote(b.first + ":" + b.second) +
+                                 " is not between two of the cameras");
+    }
+    if (!(b.distance_m > 0) || !(b.sigma_m > 0)) {
+      throw InputError(here, "the baseline " + Quote(b.first + ":" + b.second) +
+                                 " needs a distance and a sigma above 0");
+    }
+    p.baselines.emplace_back(ia, ib, b.distance_m, b.sigma_m);
+  }
   p.radius_sigma = budget.radius_sigma_m;
   p.drag_mean = study.object.drag_coefficient;
   p.drag_sigma = study.launch.jitter.drag_coefficient / std::sqrt(3.0);
@@ -1732,9 +1793,24 @@ std::vector<SelfCalibrationTrial> CheckSelfCalibration(const Study& study,
     }
     SelfCalibrationTrial trial;
     trial.rig = r;
+    CalibrateRigOptions calibrate = options.calibrate;
+    Rng tape(seed ^ 0x7a9e5ULL, static_cast<std::uint64_t>(r));
+    for (CameraBaseline b : options.measured_baselines) {
+      const auto at = [&](const std::string& name) {
+        for (size_t c = 0; c < believed.size(); ++c) {
+          if (believed[c].name == name) return static_cast<int>(c);
+        }
+        throw InputError(SourceLocation{"--baseline", 0, 0},
+                         Quote(name) + " is not one of the cameras");
+      };
+      const Vec3 a = truth.cameras[static_cast<size_t>(at(b.first))].pose.Center();
+      const Vec3 c = truth.cameras[static_cast<size_t>(at(b.second))].pose.Center();
+      b.distance_m = (a - c).norm() + b.sigma_m * tape.Normal();
+      calibrate.baselines.push_back(b);
+    }
     RigCalibration cal;
     try {
-      cal = CalibrateRig(study, cameras, throws, options.calibrate);
+      cal = CalibrateRig(study, cameras, throws, calibrate);
     } catch (const InputError& e) {
       trial.warnings = 1;
       trials.push_back(trial);

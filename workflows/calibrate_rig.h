@@ -76,6 +76,14 @@ std::vector<CalibrationThrow> LoadCalibrationThrows(const Study& study,
                                                     int threads, const ProgressFn& progress,
                                                     std::vector<ObservedCamera>& cameras);
 
+// A measured distance between two cameras' centres (a tape, a laser tracker, a drawing): it
+// fixes the rig's scale, which the flights alone set only through gravity.
+struct CameraBaseline {
+  std::string first, second;  // camera names
+  double distance_m = 0.0;
+  double sigma_m = 0.0;  // the measurement's
+};
+
 struct CalibrateRigOptions {
   // Also refine focal length, principal point and distortion (k1, p1, p2).
   bool intrinsics = false;
@@ -87,6 +95,7 @@ struct CalibrateRigOptions {
   // with a prior of sigma 0.3 in C_L per axis, for balls that spin in a recording.
   bool fit_lift = false;
   std::string anchor;  // the camera fixing the gauge; empty: the first
+  std::vector<CameraBaseline> baselines;
   // The detector's noise from the residuals: a second pass with each size class's measured
   // scatter in place of the noise model's.
   bool measure_noise = true;
@@ -260,6 +269,9 @@ CalibrationNeed CalibrationThrowsNeeded(const Study& study, const std::vector<Ca
 struct SelfCalibrationCheckOptions {
   int rigs = 20;           // true rigs drawn within the study's tolerances
   int throws = 5;          // rendered throws per rig
+  // Camera pairs whose distance is measured, to this sigma (m): each rig's true distance with
+  // a draw of that error (the options' own baselines' distances are not used).
+  std::vector<CameraBaseline> measured_baselines;
   bool analytic = false;   // the analytic sensor in place of rendered frames
   CalibrateRigOptions calibrate;
   int threads = 2;

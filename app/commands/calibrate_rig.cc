@@ -3,6 +3,7 @@
 // against drawn true rigs whose throws throwcam renders itself.
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 
 #include "app/commands.h"
@@ -13,6 +14,7 @@ namespace throwcam {
 namespace {
 
 struct CalibrateRigArgs {
+  std::vector<std::string> baselines;  // A:B=DIST,SIGMA (m); DIST 'true' with --check-rigs
   StudyArgs study;
   std::vector<std::string> images;
   std::vector<std::string> detections;
@@ -123,6 +125,40 @@ void PrintCalibration(const RigCalibration& cal) {
   for (const std::string& w : cal.warnings) std::cout << "  warning: " << w << "\n";
 }
 
+// --baseline A:B=DIST,SIGMA; with `check`, DIST may be 'true' (each drawn rig's own distance,
+// measured to SIGMA). InputError at the flag otherwise.
+void ParseBaselines(const std::vector<std::string>& texts, bool check,
+                    std::vector<CameraBaseline>& given, std::vector<CameraBaseline>& measured) {
+  for (const std::string& t : texts) {
+    const SourceLocation where{"--baseline " + t, 0, 0};
+    const size_t colon = t.find(':'), eq = t.find('='), comma = t.find(',');
+    if (colon == std::string::npos || eq == std::string::npos || comma == std::string::npos ||
+        !(colon < eq && eq < comma)) {
+      throw InputError(where, "write it A:B=DIST,SIGMA (metres), e.g. C1:C3=3.4123,0.0002");
+    }
+    CameraBaseline b;
+    b.first = t.substr(0, colon);
+    b.second = t.substr(colon + 1, eq - colon - 1);
+    const std::string distance = t.substr(eq + 1, comma - eq - 1);
+    char* end = nullptr;
+    const std::string sigma = t.substr(comma + 1);
+    b.sigma_m = std::strtod(sigma.c_str(), &end);
+    if (end == sigma.c_str() || *end != '\0' || !(b.sigma_m > 0 && b.sigma_m < 1)) {
+      throw InputError(where, "its sigma must be a number of metres in (0, 1)");
+    }
+    if (distance == "true") {
+      if (!check) throw InputError(where, "'true' is for --check-rigs, which draws the rig");
+      measured.push_back(b);
+      continue;
+    }
+    b.distance_m = std::strtod(distance.c_str(), &end);
+    if (end == distance.c_str() || *end != '\0' || !(b.distance_m > 0 && b.distance_m < 1e3)) {
+      throw InputError(where, "its distance must be a number of metres above 0");
+    }
+    given.push_back(b);
+  }
+}
+
 int RunCheck(const CalibrateRigArgs& a, CommandRun& run) {
   const Study& study = run.study();
   SelfCalibrationCheckOptions o;
@@ -130,6 +166,7 @@ int RunCheck(const CalibrateRigArgs& a, CommandRun& run) {
   o.throws = a.check_throws;
   o.analytic = a.analytic;
   o.calibrate = a.options;
+  ParseBaselines(a.baselines, true, o.calibrate.baselines, o.measured_baselines);
   o.threads = a.options.threads;
   o.progress = run.progress();
   const std::vector<ObservedCamera> cameras = SelectCameras(
@@ -202,6 +239,8 @@ int Run(const CalibrateRigArgs& a) {
   const std::vector<CalibrationThrow> throws = LoadCalibrationThrows(
       study, a.images, a.detections, a.options.threads, run.progress(), cameras);
   CalibrateRigOptions options = a.options;
+  std::vector<CameraBaseline> unused;
+  ParseBaselines(a.baselines, false, options.baselines, unused);
   options.progress = run.progress();
   const RigCalibration cal = CalibrateRig(study, cameras, throws, options);
   run.out().WriteText("rig.yaml", CalibrationFragment(study, cal));
@@ -266,6 +305,10 @@ Command CalibrateRigCommand() {
                            "stamps span more than 10 s (0: no rate)")
                 ->check(CLI::Range(0.0, 10000.0))
                 ->capture_default_str();
+            cmd.add_option("--baseline", a->baselines,
+                           "a measured distance between two cameras' centres, A:B=DIST,SIGMA in "
+                           "metres (it fixes the scale); with --check-rigs DIST 'true' takes each "
+                           "drawn rig's own, measured to SIGMA");
             cmd.add_option("--anchor", a->options.anchor,
                            "the camera that fixes the world: its centre, its heading and its "
                            "clock stay the study's (default: the first)");

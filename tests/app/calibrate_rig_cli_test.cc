@@ -102,6 +102,12 @@ TEST_F(CalibrateRigEndToEnd, RefusesThrowsItCannotUse) {
   EXPECT_NE(r.err.find("cameras differ"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(work_ / "y/rig.yaml"));
 
+  // A baseline is A:B=DIST,SIGMA in metres.
+  r = RunThrowcam("calibrate-rig " + study + " --images " + (work_ / "t0").string() +
+                  " --baseline C1-C3=3.4 --out " + (work_ / "b").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--baseline C1-C3=3.4: write it A:B=DIST,SIGMA"), std::string::npos) << r.err;
+
   // view --calibration takes calibrate-rig's folder only.
   r = RunThrowcam("view " + study + " --calibration " + (work_ / "t0").string() + " --out " +
                   (work_ / "v").string());

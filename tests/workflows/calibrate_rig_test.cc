@@ -313,3 +313,44 @@ TEST(CalibrateRig, FindsAClocksRateOverALongSession) {
 }  // namespace
 }  // namespace calibrate_rig
 }  // namespace throwcam
+
+namespace throwcam {
+namespace calibrate_rig {
+namespace {
+
+// A distance between two cameras measured to 0.2 mm fixes the scale the flights leave loose:
+// the refined C1-C3 distance comes within 3 sigma of the tape's accuracy of the truth. Bad
+// baselines are refused.
+TEST(CalibrateRig, AMeasuredBaselineFixesTheScale) {
+  const Study study = SelfCalibration();
+  const auto cameras = ThreeCameras(study);
+  SelfCalibrationCheckOptions o;
+  o.rigs = 2;
+  o.throws = 5;
+  o.analytic = true;
+  o.calibrate.intrinsics = true;
+  o.measured_baselines.push_back({"C1", "C3", 0.0, 2e-4});
+  for (const SelfCalibrationTrial& t : CheckSelfCalibration(study, cameras, o)) {
+    Vec3 c3 = Vec3::Zero(), c3_true = Vec3::Zero();
+    for (size_t i = 0; i < t.labels.size(); ++i) {
+      for (int k = 0; k < 3; ++k) {
+        if (t.labels[i] == std::string("C3.") + CameraParamName(kCalPosition + k)) {
+          c3[k] = t.estimate[i];
+          c3_true[k] = t.truth[i];
+        }
+      }
+    }
+    const Vec3 base = cameras[2].camera.pose.Center() - cameras[0].camera.pose.Center();
+    // Along the baseline the anchor's place is the gauge's: the error of C3's move along it.
+    EXPECT_LT(std::abs((c3 - c3_true).dot(base.normalized())), 3 * 2e-4 + 1e-4) << t.rig;
+  }
+  CalibrateRigOptions bad;
+  bad.baselines.push_back({"C1", "C9", 3.4, 2e-4});
+  EXPECT_THROW(CalibrateRig(study, cameras, AnalyticThrows(study, cameras, 2), bad), InputError);
+  bad.baselines = {{"C1", "C3", 0.0, 2e-4}};
+  EXPECT_THROW(CalibrateRig(study, cameras, AnalyticThrows(study, cameras, 2), bad), InputError);
+}
+
+}  // namespace
+}  // namespace calibrate_rig
+}  // namespace throwcam
