@@ -325,15 +325,8 @@ void BM_CalibrateRig(benchmark::State& state) {
   oo.sensor = SensorKind::kAnalytic;
   oo.throws = 5;
   oo.rigs = 1;
-  std::vector<CalibrationThrow> throws;
-  for (const ThrowObservation& t : ObserveAll(study, cameras, oo)) {
-    CalibrationThrow ct;
-    for (size_t k = 0; k < t.frames.size(); ++k) {
-      ct.frames.push_back(t.frames[k].measurements);
-      ct.stamps_s.emplace_back(cameras.size(), t.truth.t_s[k]);
-    }
-    throws.push_back(ct);
-  }
+  const std::vector<CalibrationThrow> throws =
+      CalibrationThrowsOf(ObserveAll(study, cameras, oo), cameras.size());
   CalibrateRigOptions options;
   options.intrinsics = true;
   int iterations = 0;

@@ -133,6 +133,21 @@ std::optional<Vec3> PredictOwnPixels(const Camera& camera, const Vec3& x, double
   return Vec3(own.center_px.x(), own.center_px.y(), own.radius_px);
 }
 
+// d (u, v, r) / d x of PredictOwnPixels by central differences (empty where a step leaves the
+// ball behind the camera).
+std::optional<Mat3> OwnPixelsJacobian(const Camera& camera, const Vec3& x, double radius_m) {
+  Mat3 j;
+  for (int i = 0; i < 3; ++i) {
+    Vec3 e = Vec3::Zero();
+    e[i] = 1e-6;
+    const auto hp = PredictOwnPixels(camera, x + e, radius_m);
+    const auto hm = PredictOwnPixels(camera, x - e, radius_m);
+    if (!hp || !hm) return std::nullopt;
+    j.col(i) = (*hp - *hm) / 2e-6;
+  }
+  return j;
+}
+
 // The throw's parameter block: position and velocity at its reference time, C_d, spin state.
 constexpr int kThrowParams = 10;
 constexpr int kThrowDrag = 6;
@@ -302,15 +317,9 @@ class DetectionCost : public ceres::CostFunction {
     if (jacobians == nullptr) return true;
 
     // d h / d x, d h / d R and d h / d (camera) by central differences of the exact model.
-    Mat3 hx;
-    for (int i = 0; i < 3; ++i) {
-      Vec3 e = Vec3::Zero();
-      e[i] = 1e-6;
-      const auto hp = PredictOwnPixels(camera, o.x + e, radius);
-      const auto hm = PredictOwnPixels(camera, o.x - e, radius);
-      if (!hp || !hm) return false;
-      hx.col(i) = (*hp - *hm) / 2e-6;
-    }
+    const std::optional<Mat3> dh_dx = OwnPixelsJacobian(camera, o.x, radius);
+    if (!dh_dx) return false;
+    const Mat3& hx = *dh_dx;
     if (jacobians[0] != nullptr) {
       Eigen::Map<Eigen::Matrix<double, 3, kThrowParams, Eigen::RowMajor>> j(jacobians[0]);
       j = o.whiten * hx * o.dx * a_->throw_scale.asDiagonal();
@@ -490,6 +499,21 @@ CalibrationThrow CalibrationThrowFrom(const Study& study, const TrackResult& tra
     t.stamps_s.push_back(std::move(stamps));
   }
   return t;
+}
+
+std::vector<CalibrationThrow> CalibrationThrowsOf(const std::vector<ThrowObservation>& observed,
+                                                 size_t cameras) {
+  std::vector<CalibrationThrow> throws;
+  for (const ThrowObservation& t : observed) {
+    CalibrationThrow ct;
+    ct.source = Fmt("throw %d", t.throw_index);
+    for (size_t k = 0; k < t.frames.size(); ++k) {
+      ct.frames.push_back(t.frames[k].measurements);
+      ct.stamps_s.emplace_back(cameras, t.truth.t_s[k]);
+    }
+    throws.push_back(std::move(ct));
+  }
+  return throws;
 }
 
 CalibrationThrow CalibrationThrowFrom(const Study& study, const DetectionsFile& file,
@@ -766,15 +790,8 @@ void Weigh(Adjustment& a, const RigBudget& budget) {
     if (!o.flown) continue;
     const Camera camera = RefinedCamera(a.believed[static_cast<size_t>(o.camera)], a.Delta(o.camera));
     const double radius = a.Radius();
-    Mat3 hx = Mat3::Zero();
+    const Mat3 hx = OwnPixelsJacobian(camera, o.x, radius).value_or(Mat3::Zero());
     Vec3 hr = Vec3::Zero();
-    for (int i = 0; i < 3; ++i) {
-      Vec3 e = Vec3::Zero();
-      e[i] = 1e-6;
-      const auto hp = PredictOwnPixels(camera, o.x + e, radius);
-      const auto hm = PredictOwnPixels(camera, o.x - e, radius);
-      if (hp && hm) hx.col(i) = (*hp - *hm) / 2e-6;
-    }
     const auto rp = PredictOwnPixels(camera, o.x, radius + 1e-7);
     const auto rm = PredictOwnPixels(camera, o.x, radius - 1e-7);
     if (rp && rm) hr = (*rp - *rm) / 2e-7;
@@ -1684,17 +1701,8 @@ CalibrationNeed CalibrationThrowsNeeded(const Study& study, const std::vector<Ca
   oo.first_throw = kFirstThrow;
   oo.throws = kMost;
   oo.rigs = 1;
-  const std::vector<ThrowObservation> observed = ObserveAll(session, cameras, oo);
-  std::vector<CalibrationThrow> all;
-  for (const ThrowObservation& t : observed) {
-    CalibrationThrow ct;
-    ct.source = Fmt("calibration throw %d", t.throw_index);
-    for (size_t k = 0; k < t.frames.size(); ++k) {
-      ct.frames.push_back(t.frames[k].measurements);
-      ct.stamps_s.emplace_back(cameras.size(), t.truth.t_s[k]);
-    }
-    all.push_back(std::move(ct));
-  }
+  const std::vector<CalibrationThrow> all =
+      CalibrationThrowsOf(ObserveAll(session, cameras, oo), cameras.size());
   CalibrateRigOptions options;
   options.intrinsics = true;
   for (int n : {1, 2, 3, 5, 8, 13, 20}) {
@@ -1781,16 +1789,7 @@ std::vector<SelfCalibrationTrial> CheckSelfCalibration(const Study& study,
     const std::vector<ThrowObservation> observed = ObserveAll(study, cameras, oo);
     const TrueRig truth =
         DrawTrueRig(believed, streams, budget, study.object.radius_m, seed, RigOfThrow(r * options.throws, total, options.rigs));
-    std::vector<CalibrationThrow> throws;
-    for (const ThrowObservation& t : observed) {
-      CalibrationThrow ct;
-      ct.source = Fmt("throw %d", t.throw_index);
-      for (size_t k = 0; k < t.frames.size(); ++k) {
-        ct.frames.push_back(t.frames[k].measurements);
-        ct.stamps_s.emplace_back(believed.size(), t.truth.t_s[k]);
-      }
-      throws.push_back(std::move(ct));
-    }
+    const std::vector<CalibrationThrow> throws = CalibrationThrowsOf(observed, believed.size());
     SelfCalibrationTrial trial;
     trial.rig = r;
     CalibrateRigOptions calibrate = options.calibrate;
@@ -1906,14 +1905,7 @@ std::vector<SelfCalibrationTrial> CheckSelfCalibration(const Study& study,
             const double late = which == 0 ? truth_delta[c][kCalClock] : which == 1 ? 0.0 : cal.cameras[c].delta[kCalClock];
             if (late == 0.0) continue;
             // First order: the image moved back along the ball's motion over `late`.
-            Mat3 hx = Mat3::Zero();
-            for (int i = 0; i < 3; ++i) {
-              Vec3 e = Vec3::Zero();
-              e[i] = 1e-6;
-              const auto hp = PredictOwnPixels(rig[c], x + e, radius);
-              const auto hm = PredictOwnPixels(rig[c], x - e, radius);
-              if (hp && hm) hx.col(i) = (*hp - *hm) / 2e-6;
-            }
+            const Mat3 hx = OwnPixelsJacobian(rig[c], x, radius).value_or(Mat3::Zero());
             const Vec3 shift = hx * v * late;
             ms[c].center_px -= shift.head<2>();
             ms[c].radius_px -= shift[2];

@@ -44,6 +44,7 @@
 #include "imaging/rig.h"
 #include "studies/detections_file.h"
 #include "studies/study.h"
+#include "workflows/observe.h"
 #include "workflows/observed_camera.h"
 #include "workflows/planning.h"
 #include "workflows/progress.h"
@@ -65,6 +66,10 @@ CalibrationThrow CalibrationThrowFrom(const Study& study, const TrackResult& tra
                                       const std::vector<Camera>& cameras, std::string source);
 CalibrationThrow CalibrationThrowFrom(const Study& study, const DetectionsFile& detections,
                                       const std::vector<Camera>& cameras, std::string source);
+// Simulated throws as recorded: each frame's measurements, stamped at the frame's time for all
+// `cameras` (a true rig's clocks are what the calibration finds); source "throw N".
+std::vector<CalibrationThrow> CalibrationThrowsOf(const std::vector<ThrowObservation>& observed,
+                                                 size_t cameras);
 
 // The throws of `images` (folders in track's layout, each tracked) and `detections` (track's
 // detections.csv files), in that order, and the study cameras they are seen by (`cameras`, in

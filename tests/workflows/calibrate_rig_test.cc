@@ -98,17 +98,7 @@ std::vector<CalibrationThrow> AnalyticThrows(const Study& study,
   oo.sensor = SensorKind::kAnalytic;
   oo.throws = n;
   oo.rigs = 1;
-  std::vector<CalibrationThrow> throws;
-  for (const ThrowObservation& t : ObserveAll(study, cameras, oo)) {
-    CalibrationThrow ct;
-    ct.source = "throw " + std::to_string(t.throw_index);
-    for (size_t k = 0; k < t.frames.size(); ++k) {
-      ct.frames.push_back(t.frames[k].measurements);
-      ct.stamps_s.emplace_back(cameras.size(), t.truth.t_s[k]);
-    }
-    throws.push_back(ct);
-  }
-  return throws;
+  return CalibrationThrowsOf(ObserveAll(study, cameras, oo), cameras.size());
 }
 
 bool Mentions(const RigCalibration& cal, const std::string& what) {
@@ -211,13 +201,6 @@ TEST(CalibrateRig, RefusesWhatItCannotUse) {
   }
 }
 
-}  // namespace
-}  // namespace calibrate_rig
-}  // namespace throwcam
-
-namespace throwcam {
-namespace calibrate_rig {
-namespace {
 
 // plan --calibration-throws: the study's three cameras after 1 .. 20 calibration throws. The
 // error budget falls from the declared rig's as the throws fix the rig; an ideal rig needs none.
@@ -240,13 +223,6 @@ TEST(CalibrationThrowsNeeded, TheBudgetFallsWithTheThrowsAndAnIdealRigNeedsNone)
   EXPECT_FALSE(none.throws.has_value());
 }
 
-}  // namespace
-}  // namespace calibrate_rig
-}  // namespace throwcam
-
-namespace throwcam {
-namespace calibrate_rig {
-namespace {
 
 // A recording that holds the ball still before the launch: those frames are not the flight's,
 // and are left out (and said to be), the rest refined as without them.
@@ -277,13 +253,6 @@ TEST(CalibrateRig, FramesOfTheBallAtRestAreLeftOut) {
   }
 }
 
-}  // namespace
-}  // namespace calibrate_rig
-}  // namespace throwcam
-
-namespace throwcam {
-namespace calibrate_rig {
-namespace {
 
 // Throws a minute apart on one time base, one camera's clock running 30 ppm fast: over the four
 // minutes its exposures drift 7 ms against its stamps, and the refinement finds the rate.
@@ -310,13 +279,6 @@ TEST(CalibrateRig, FindsAClocksRateOverALongSession) {
   EXPECT_NEAR(cal.cameras[2].delta[kCalRate], 0.0, 4 * cal.cameras[2].sigma[kCalRate]);
 }
 
-}  // namespace
-}  // namespace calibrate_rig
-}  // namespace throwcam
-
-namespace throwcam {
-namespace calibrate_rig {
-namespace {
 
 // A distance between two cameras measured to 0.2 mm fixes the scale the flights leave loose:
 // the refined C1-C3 distance comes within 3 sigma of the tape's accuracy of the truth. Bad
