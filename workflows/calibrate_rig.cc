@@ -557,7 +557,6 @@ struct Prepared {
 // Builds and solves the problem on the throws `use` (all observations of those throws).
 struct Solution {
   ceres::Solver::Summary summary;
-  double plain_cost = 0.0;  // without the robust loss
   Eigen::MatrixXd covariance;  // of [free camera values..., radius (if free)]
   bool covariance_ok = false;
 };
@@ -725,10 +724,6 @@ Solution Solve(Adjustment& a, const Prepared& p, const std::vector<int>& use, bo
   so.logging_type = ceres::SILENT;
   Solution s;
   ceres::Solve(so, &problem, &s.summary);
-  ceres::Problem::EvaluateOptions eo;
-  eo.apply_loss_function = false;
-  eo.num_threads = so.num_threads;
-  problem.Evaluate(eo, &s.plain_cost, nullptr, nullptr, nullptr);
   if (!covariance || !cameras_free) return s;
 
   // The covariance of the free camera values and the radius, in the prior's order.
@@ -1048,6 +1043,9 @@ RigCalibration CalibrateRig(const Study& study, const std::vector<ObservedCamera
       }
       if (!std::isfinite(stamp)) continue;
       frame_stamp[f] = stamp;
+      // The start's fit needs increasing times: a frame set whose earliest stamp is not after
+      // the last one's (cameras' stamps interleaving within a period) only gives observations.
+      if (!all_frames.t_s.empty() && !(stamp > all_frames.t_s.back())) continue;
       const Reconstruction r = ReconstructFused(cameras, t.frames[f], study.object.radius_m);
       if (r.ok()) {
         all_frames.t_s.push_back(stamp);
@@ -1277,11 +1275,12 @@ RigCalibration CalibrateRig(const Study& study, const std::vector<ObservedCamera
     a.FlyAll();
   }
   out.cost_after = s.summary.final_cost;
-  // The a-posteriori variance factor: the residuals' scatter against their weights. Where it
-  // exceeds 1 the weights were optimistic (the detector's systematic errors, a model's) and the
-  // covariance is widened by it.
+  // The a-posteriori variance factor: the residuals' scatter against their weights, through the
+  // robust loss (a few wild detections must not widen every sigma). Where it exceeds 1 the
+  // weights were optimistic (the detector's systematic errors, a model's) and the covariance is
+  // widened by it.
   const int dof = s.summary.num_residuals - s.summary.num_effective_parameters;
-  out.variance_factor = dof > 0 ? 2.0 * s.plain_cost / dof : 1.0;
+  out.variance_factor = dof > 0 ? 2.0 * s.summary.final_cost / dof : 1.0;
   if (out.variance_factor > 1.0 && s.covariance_ok) s.covariance *= out.variance_factor;
   out.iterations = static_cast<int>(s.summary.iterations.size());
   out.termination = s.summary.BriefReport();
@@ -1372,9 +1371,10 @@ RigCalibration CalibrateRig(const Study& study, const std::vector<ObservedCamera
       for (bool d : cc.determined) any = any || d;
     }
     if (!any) {
-      throw InputError(here, "the throws determine none of the rig's values (every posterior "
-                             "sigma is at least half the prior's): record throws that cross "
-                             "every camera's view, in more than one plane");
+      throw InputError(here, Fmt("the throws determine none of the rig's values (every "
+                                 "posterior sigma is at least %.0f %% of the prior's): record "
+                                 "throws that cross every camera's view, in more than one plane",
+                                 100 * options.determined_ratio));
     }
   }
 

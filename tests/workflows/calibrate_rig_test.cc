@@ -283,6 +283,23 @@ TEST(CalibrateRig, FindsAClocksRateOverALongSession) {
 // A distance between two cameras measured to 0.2 mm fixes the scale the flights leave loose:
 // the refined C1-C3 distance comes within 3 sigma of the tape's accuracy of the truth. Bad
 // baselines are refused.
+// Frame sets whose earliest stamps go back in time (one camera alone in a set, another's stamp
+// earlier in the next) are refined as the others, not refused by the start's fit.
+TEST(CalibrateRig, FrameSetsWhoseStampsInterleaveAreTaken) {
+  const Study study = SelfCalibration();
+  const auto cameras = ThreeCameras(study);
+  std::vector<CalibrationThrow> throws = AnalyticThrows(study, cameras, 3);
+  CalibrationThrow& t = throws[0];
+  const double period = 1.0 / study.capture.fps;
+  t.frames[5][1].visible = t.frames[5][2].visible = false;
+  t.frames[6][0].visible = t.frames[6][2].visible = false;
+  t.stamps_s[6][1] -= 1.2 * period;  // before frame 5's only stamp
+  ASSERT_TRUE(t.frames[5][0].visible && t.frames[6][1].visible);
+  const RigCalibration cal = CalibrateRig(study, cameras, throws, {});
+  EXPECT_EQ(cal.throws.size(), 3u);
+  EXPECT_LT(cal.cameras[1].rms_after_px, cal.cameras[1].rms_before_px);
+}
+
 TEST(CalibrateRig, AMeasuredBaselineFixesTheScale) {
   const Study study = SelfCalibration();
   const auto cameras = ThreeCameras(study);
