@@ -48,6 +48,7 @@ throwcam_unity_sources(throwcam_app sources
   commands/calibrate_noise.cc commands/check_model.cc commands/grid.cc commands/plan.cc
   commands/subsets.cc commands/dataset.cc commands/params.cc commands/merge.cc
   commands/view.cc commands/export.cc commands/identify.cc commands/calibrate_rig.cc
+  commands/network.cc
   ${CMAKE_CURRENT_BINARY_DIR}/view_assets.cc ${CMAKE_CURRENT_BINARY_DIR}/version.cc)
 add_library(throwcam_app STATIC ${sources})
 target_include_directories(throwcam_app PUBLIC ${PROJECT_SOURCE_DIR})

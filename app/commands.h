@@ -41,6 +41,7 @@ Command ViewCommand();
 Command ExportCommand();
 Command IdentifyCommand();
 Command CalibrateRigCommand();
+Command NetworkCommand();
 
 // Each writes its command's tables, summary.json and study.resolved.yaml into `out` (not
 // committed). With `rows` false the per-throw tables are left out (the report keeps summaries).

@@ -22,7 +22,8 @@ std::vector<throwcam::Command> CommandTable() {
           SubsetsCommand(),        DatasetCommand(),      Elsewhere(kPredictionCommands[0]),
           Elsewhere(kPredictionCommands[1]), Elsewhere(kPredictionCommands[2]),
           Elsewhere(kPredictionCommands[3]), ParamsCommand(), ViewCommand(),
-          ExportCommand(),         IdentifyCommand(),     CalibrateRigCommand()};
+          ExportCommand(),         IdentifyCommand(),     CalibrateRigCommand(),
+          NetworkCommand()};
 }
 
 // Replaces this process by throwcam-predict with the same arguments; returns only on failure.

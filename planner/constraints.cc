@@ -41,22 +41,29 @@ Vec3 PositionFromParameters(const std::vector<Mount>& mounts, const Vec3& box_mi
 
 PlanningConstraints::PlanningConstraints(PlannerOptions options, Trajectory nominal,
                                          double radius_m, std::shared_ptr<const World> world)
+    : PlanningConstraints(std::move(options), std::vector<Trajectory>{std::move(nominal)},
+                          radius_m, std::move(world)) {}
+
+PlanningConstraints::PlanningConstraints(PlannerOptions options, std::vector<Trajectory> nominals,
+                                         double radius_m, std::shared_ptr<const World> world)
     : options_(std::move(options)),
-      nominal_(std::move(nominal)),
+      nominals_(std::move(nominals)),
       radius_m_(radius_m),
       world_(std::move(world)) {}
 
 double PlanningConstraints::FlightDistanceM(const Vec3& p) const {
-  std::vector<Vec3> path = nominal_.position_m;
-  if (nominal_.catch_event) path.push_back(nominal_.catch_event->position_m);
   double nearest = INFINITY;
-  for (size_t k = 0; k + 1 < path.size(); ++k) {
-    const Vec3 ab = path[k + 1] - path[k];
-    const double t =
-        std::clamp((p - path[k]).dot(ab) / std::max(ab.squaredNorm(), 1e-30), 0.0, 1.0);
-    nearest = std::min(nearest, (path[k] + t * ab - p).norm());
+  for (const Trajectory& nominal : nominals_) {
+    std::vector<Vec3> path = nominal.position_m;
+    if (nominal.catch_event) path.push_back(nominal.catch_event->position_m);
+    for (size_t k = 0; k + 1 < path.size(); ++k) {
+      const Vec3 ab = path[k + 1] - path[k];
+      const double t =
+          std::clamp((p - path[k]).dot(ab) / std::max(ab.squaredNorm(), 1e-30), 0.0, 1.0);
+      nearest = std::min(nearest, (path[k] + t * ab - p).norm());
+    }
+    if (path.size() == 1) nearest = std::min(nearest, (path[0] - p).norm());
   }
-  if (path.size() == 1) nearest = (path[0] - p).norm();
   return nearest;
 }
 
@@ -87,9 +94,11 @@ Feasibility PlanningConstraints::CheckPosition(const Vec3& p) const {
     }
   }
   if (FlightDistanceM(p) < options_.flight_clearance_m) return Feasibility::kTooCloseToFlight;
-  if (nominal_.catch_event &&
-      (nominal_.catch_event->position_m - p).norm() < options_.catch_clearance_m) {
-    return Feasibility::kTooCloseToCatch;
+  for (const Trajectory& nominal : nominals_) {
+    if (nominal.catch_event &&
+        (nominal.catch_event->position_m - p).norm() < options_.catch_clearance_m) {
+      return Feasibility::kTooCloseToCatch;
+    }
   }
   return Feasibility::kOk;
 }
@@ -98,11 +107,15 @@ Feasibility PlanningConstraints::Check(const Camera& camera) const {
   const Feasibility f = CheckPosition(camera.pose.Center());
   if (f != Feasibility::kOk) return f;
   if (options_.min_visible_frames > 0) {
-    int seen = 0;
-    for (const Vec3& x : nominal_.position_m) {
-      seen += ProjectSphere(camera, x, radius_m_).visibility == Visibility::kInImage ? 1 : 0;
+    int most = 0;
+    for (const Trajectory& nominal : nominals_) {
+      int seen = 0;
+      for (const Vec3& x : nominal.position_m) {
+        seen += ProjectSphere(camera, x, radius_m_).visibility == Visibility::kInImage ? 1 : 0;
+      }
+      most = std::max(most, seen);
     }
-    if (seen < options_.min_visible_frames) return Feasibility::kSeesTooLittle;
+    if (most < options_.min_visible_frames) return Feasibility::kSeesTooLittle;
   }
   return Feasibility::kOk;
 }

@@ -32,6 +32,10 @@ class PlanningConstraints {
   // `world`: the plant, if any (cameras in the search box keep clear of its solids).
   PlanningConstraints(PlannerOptions options, Trajectory nominal, double radius_m,
                       std::shared_ptr<const World> world = nullptr);
+  // Several flights (a plant's lanes, in the plant's frame): a camera keeps clear of every one
+  // and of every catch, and must see planner.min_visible_frames of at least one.
+  PlanningConstraints(PlannerOptions options, std::vector<Trajectory> nominals, double radius_m,
+                      std::shared_ptr<const World> world = nullptr);
 
   // Position-only checks (box, keep-outs, clearances).
   Feasibility CheckPosition(const Vec3& position_m) const;
@@ -43,7 +47,7 @@ class PlanningConstraints {
 
  private:
   PlannerOptions options_;
-  Trajectory nominal_;
+  std::vector<Trajectory> nominals_;
   double radius_m_;
   std::shared_ptr<const World> world_;
 };

@@ -58,6 +58,26 @@ void TrajectoryObjective::SetBudget(RigBudget budget) {
   id_ = next_objective_id.fetch_add(1);  // the kept contributions are of another kind now
 }
 
+void TrajectoryObjective::SetCameraNoise(std::vector<std::pair<std::string, double>> noise_by_name) {
+  noise_by_name_ = std::move(noise_by_name);
+  id_ = next_objective_id.fetch_add(1);
+}
+
+SceneModel TrajectoryObjective::SceneOf(const std::vector<Camera>& cameras) const {
+  SceneModel scene = scene_;
+  if (noise_by_name_.empty()) return scene;
+  for (size_t c = 0; c < cameras.size(); ++c) {
+    for (const auto& [name, noise_dn] : noise_by_name_) {
+      if (name != cameras[c].name) continue;
+      if (scene.camera_noise_dn.size() <= c) {
+        scene.camera_noise_dn.resize(c + 1, scene.noise_sigma_dn);
+      }
+      scene.camera_noise_dn[c] = noise_dn;
+    }
+  }
+  return scene;
+}
+
 ObjectiveValue PenalisedObjective(
     const std::vector<std::vector<std::optional<double>>>& errors_per_throw, double penalty_mm) {
   ObjectiveValue out;
@@ -117,6 +137,7 @@ std::vector<std::vector<FrameForecast>> TrajectoryObjective::BudgetForecast(
   }
   kept.cameras.resize(cameras.size());
   kept.budgeted.resize(cameras.size());
+  const SceneModel scene = SceneOf(cameras);
   for (size_t c = 0; c < cameras.size(); ++c) {
     std::vector<BudgetedContribution>& frames = kept.budgeted[c];
     if (!frames.empty() && SameCamera(kept.cameras[c], cameras[c]) &&
@@ -131,7 +152,7 @@ std::vector<std::vector<FrameForecast>> TrajectoryObjective::BudgetForecast(
       for (const Trajectory& t : *set) {
         for (size_t k = 0; k < t.position_m.size(); ++k) {
           frames.push_back(BudgetedContributionOf(cameras[c], static_cast<int>(c), t.position_m[k],
-                                                  t.velocity_m_s[k], radius_m_, noise_, scene_,
+                                                  t.velocity_m_s[k], radius_m_, noise_, scene,
                                                   tolerance, variances,
                                                   budget_.out_of_roundness_m));
         }
@@ -202,6 +223,7 @@ ErrorBreakdown TrajectoryObjective::Breakdown(const std::vector<Camera>& cameras
     BudgetForecast(cameras, &budgets);
   } else {
     // Without a budget every frame's error is its pixel noise.
+    const SceneModel scene = SceneOf(cameras);
     const std::vector<std::vector<FrameForecast>> f = Forecast(cameras);
     budgets.resize(f.size());
     for (size_t i = 0; i < throws_.size(); ++i) {
@@ -210,7 +232,7 @@ ErrorBreakdown TrajectoryObjective::Breakdown(const std::vector<Camera>& cameras
         if (f[i][k].error_mm) {
           double lost = 0.0;
           const auto cov = PredictCovariance(cameras, throws_[i].position_m[k], radius_m_, noise_,
-                                             scene_, &lost);
+                                             scene, &lost);
           if (cov) {
             b = FrameErrorBudget{};
             b->total = *cov;
@@ -238,16 +260,20 @@ std::vector<std::vector<FrameForecast>> TrajectoryObjective::Forecast(
   }
   kept.cameras.resize(cameras.size());
   kept.frames.resize(cameras.size());
+  const SceneModel scene = SceneOf(cameras);
   for (size_t c = 0; c < cameras.size(); ++c) {
     std::vector<CameraContribution>& frames = kept.frames[c];
-    if (!frames.empty() && SameCamera(kept.cameras[c], cameras[c])) continue;
+    if (!frames.empty() && SameCamera(kept.cameras[c], cameras[c]) &&
+        kept.cameras[c].name == cameras[c].name) {
+      continue;
+    }
     kept.cameras[c] = cameras[c];
     frames.clear();
     for (const std::vector<Trajectory>* set : {&throws_, &spread_}) {
       for (const Trajectory& t : *set) {
         for (const Vec3& x : t.position_m) {
           frames.push_back(
-              ContributionOf(cameras[c], static_cast<int>(c), x, radius_m_, noise_, scene_));
+              ContributionOf(cameras[c], static_cast<int>(c), x, radius_m_, noise_, scene));
         }
       }
     }

@@ -9,6 +9,8 @@
 
 #include <array>
 #include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "dynamics/trajectory.h"
@@ -86,7 +88,14 @@ class TrajectoryObjective : public Objective {
   const RigBudget& budget() const { return budget_; }
   ErrorBreakdown Breakdown(const std::vector<Camera>& cameras) const override;
 
+  // Sensor noise (8-bit grey levels) by camera name: cameras of different bodies in one set
+  // (a network's). A camera whose name is not listed has the scene's noise for its place.
+  void SetCameraNoise(std::vector<std::pair<std::string, double>> noise_by_name);
+
  private:
+  // The scene as a set of cameras sees it: each named camera's own sensor noise in its place.
+  SceneModel SceneOf(const std::vector<Camera>& cameras) const;
+
   // Forecast under the budget, and each frame's budget (empty where not forecast).
   std::vector<std::vector<FrameForecast>> BudgetForecast(
       const std::vector<Camera>& cameras,
@@ -99,6 +108,7 @@ class TrajectoryObjective : public Objective {
   double radius_m_;
   NoiseModel noise_;
   SceneModel scene_;
+  std::vector<std::pair<std::string, double>> noise_by_name_;
   double penalty_mm_;
   int frames_ = 0;
   std::uint64_t id_ = 0;  // tells this objective's kept contributions from another's

@@ -72,12 +72,13 @@ class Problem {
  public:
   Problem(const Objective& objective, const PlanningConstraints& constraints,
           const PoseSearchOptions& options, std::vector<Camera> fixed, int count,
-          PoseSearchSummary* summary)
+          PoseSearchSummary* summary, int first = 0)
       : objective_(objective),
         constraints_(constraints),
         options_(options),
         fixed_(std::move(fixed)),
         count_(count),
+        first_(first),
         summary_(summary) {
     // An infeasible pose costs more than the worst feasible set: every frame lost, twice.
     worst_mm_ = 2.0 * constraints.options().lost_frame_penalty_mm * objective.frames() + 1.0;
@@ -134,11 +135,15 @@ class Problem {
         const std::string& name = o.mounts[static_cast<size_t>(mount)].name;
         p.mount = name.empty() ? "mounts[" + std::to_string(mount) + "]" : name;
       }
-      p.camera.name = "plan";
-      p.camera.intrinsics = Intrinsics::Ideal(options_.sensor);
+      const size_t searched = static_cast<size_t>(first_ + c);
+      p.camera.name = searched < options_.names.size() ? options_.names[searched] : "plan";
+      p.camera.intrinsics = Intrinsics::Ideal(
+          searched < options_.sensors.size() ? options_.sensors[searched] : options_.sensor);
       if (per_camera() == 5) {
         // Yaw and pitch are searched as offsets from the direction to the middle of the flight.
-        const Vec3 d = options_.view_center_m - p.position_m;
+        const Vec3 d = (searched < options_.view_centers_m.size() ? options_.view_centers_m[searched]
+                                                                   : options_.view_center_m) -
+                       p.position_m;
         p.yaw_rad = std::remainder(YawOf(d) + v[3], 2.0 * kPi);
         p.pitch_rad = std::clamp(PitchOf(d) + v[4], -0.5 * kPi + 0.05, 0.5 * kPi - 0.05);
         p.camera.pose = CameraPose::FromYawPitch(p.position_m, p.yaw_rad, p.pitch_rad);
@@ -239,6 +244,7 @@ class Problem {
   const PoseSearchOptions& options_;
   std::vector<Camera> fixed_;
   int count_;
+  int first_;  // the first of these cameras' place among the searched (sensors, names)
   PoseSearchSummary* summary_;
   double worst_mm_ = 0.0;
   std::vector<double> best_x_;
@@ -394,7 +400,7 @@ PoseSearchSummary SearchPoses(const Objective& objective,
     std::vector<PlannedCamera> chosen;
     for (int c = 0; c < options.cameras; ++c) {
       PoseSearchSummary step;
-      Problem problem(objective, constraints, options, placed, 1, &step);
+      Problem problem(objective, constraints, options, placed, 1, &step, c);
       Optimise(problem, options, static_cast<std::uint64_t>(c + 1), &step);
       summary.evaluations += step.evaluations;
       for (PolishRecord& r : step.polishes) {
@@ -410,31 +416,11 @@ PoseSearchSummary SearchPoses(const Objective& objective,
       chosen.push_back(step.cameras[0]);
     }
     if (static_cast<int>(chosen.size()) == options.cameras) {
-      PoseSearchSummary polish;
-      polish.evaluations = summary.evaluations;
-      polish.polishes = summary.polishes;
-      Problem problem(objective, constraints, options, fixed, options.cameras, &polish);
-      std::vector<double> x;
-      for (const PlannedCamera& p : chosen) x.insert(x.end(), p.parameters.begin(), p.parameters.end());
-      const std::vector<double> start_x = x;
-      const int before = polish.evaluations;
-      problem.Value(x);
-      nlopt::opt local(LocalAlgorithm(options.local), static_cast<unsigned>(x.size()));
-      local.set_lower_bounds(problem.Lower());
-      local.set_upper_bounds(problem.Upper());
-      local.set_min_objective(&Problem::Callback, &problem);
-      local.set_maxeval(options.local_evaluations * options.cameras);
-      local.set_xtol_abs(1e-4);
-      local.set_ftol_rel(1e-6);
-      polish.termination = ResultText(Run(local, x));
-      PolishRecord joint;
-      joint.from = "joint polish";
-      joint.start = start_x;
-      joint.total_error_mm = polish.total_error_mm;
-      joint.evaluations = polish.evaluations - before;
-      joint.cameras = polish.cameras;
-      joint.value = polish.value;
-      polish.polishes.push_back(std::move(joint));
+      PoseSearchSummary polish = PolishPoses(objective, constraints, options, chosen, fixed);
+      for (auto& [e, v] : polish.convergence) e += summary.evaluations;
+      polish.evaluations += summary.evaluations;
+      polish.polishes.insert(polish.polishes.begin(), summary.polishes.begin(),
+                             summary.polishes.end());
       polish.convergence.insert(polish.convergence.begin(), summary.convergence.begin(),
                                 summary.convergence.end());
       summary = polish;
@@ -442,6 +428,41 @@ PoseSearchSummary SearchPoses(const Objective& objective,
   }
   summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
+}
+
+PoseSearchSummary PolishPoses(const Objective& objective, const PlanningConstraints& constraints,
+                              const PoseSearchOptions& options,
+                              const std::vector<PlannedCamera>& start,
+                              const std::vector<Camera>& fixed) {
+  const auto began = std::chrono::steady_clock::now();
+  const int count = static_cast<int>(start.size());
+  THROWCAM_CHECK(count >= 1, "nothing to polish");
+  PoseSearchSummary polish;
+  Problem problem(objective, constraints, options, fixed, count, &polish);
+  std::vector<double> x;
+  for (const PlannedCamera& p : start) x.insert(x.end(), p.parameters.begin(), p.parameters.end());
+  THROWCAM_CHECK(static_cast<int>(x.size()) == problem.dimension(), "parameters", x.size(),
+                 "for", problem.dimension());
+  const std::vector<double> start_x = x;
+  problem.Value(x);
+  nlopt::opt local(LocalAlgorithm(options.local), static_cast<unsigned>(x.size()));
+  local.set_lower_bounds(problem.Lower());
+  local.set_upper_bounds(problem.Upper());
+  local.set_min_objective(&Problem::Callback, &problem);
+  local.set_maxeval(options.local_evaluations * count);
+  local.set_xtol_abs(1e-4);
+  local.set_ftol_rel(1e-6);
+  polish.termination = ResultText(Run(local, x));
+  PolishRecord joint;
+  joint.from = "joint polish";
+  joint.start = start_x;
+  joint.total_error_mm = polish.total_error_mm;
+  joint.evaluations = polish.evaluations;
+  joint.cameras = polish.cameras;
+  joint.value = polish.value;
+  polish.polishes.push_back(std::move(joint));
+  polish.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  return polish;
 }
 
 }  // namespace throwcam

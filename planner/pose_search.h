@@ -57,6 +57,13 @@ struct PoseSearchOptions {
   Vec3 aim_point_m = Vec3::Zero();  // for aim = launch
   Vec3 view_center_m = Vec3(0, 1.5, 0.3);  // for aim = free: yaw, pitch are offsets from it
   SensorOptions sensor;
+  // Per searched camera, in order (a network of mixed hardware): its sensor and the name its
+  // cameras carry (what the objective's rig budget knows it by). Empty, or shorter than the
+  // cameras: `sensor` and "plan" for the rest.
+  std::vector<SensorOptions> sensors;
+  std::vector<std::string> names;
+  // And (aim = free) the point its yaw and pitch are offsets from; empty: view_center_m.
+  std::vector<Vec3> view_centers_m;
   // Camera positions worth a local polish whatever the global stage finds (the planner gives
   // the line of the flight, behind the launch and beyond the catch: the views that see a whole
   // throw lie along it). Used for cameras in the search box; ignored on mounts.
@@ -106,6 +113,14 @@ struct PoseSearchSummary {
 PoseSearchSummary SearchPoses(const Objective& objective,
                               const PlanningConstraints& constraints,
                               const PoseSearchOptions& options,
+                              const std::vector<Camera>& fixed = {});
+
+// The joint local polish of cameras already placed (their search parameters under `options`,
+// which sensors, names and view centres are per camera): greedy's last stage, from any start.
+// Never worse than the start, which it evaluates first.
+PoseSearchSummary PolishPoses(const Objective& objective, const PlanningConstraints& constraints,
+                              const PoseSearchOptions& options,
+                              const std::vector<PlannedCamera>& start,
                               const std::vector<Camera>& fixed = {});
 
 }  // namespace throwcam

@@ -18,6 +18,8 @@
 #include "imaging/imaging_options.h"
 #include "imaging/rig.h"
 #include "imaging/sensor.h"
+#include "planner/hardware.h"
+#include "planner/network_options.h"
 #include "planner/planner_options.h"
 #include "prediction/prediction_options.h"
 #include "world/plant.h"
@@ -94,6 +96,10 @@ struct Study {
   PredictionOptions prediction;
   PlantOptions plant;
   std::string plant_file;  // a YAML file of the plant section, relative to the study
+  NetworkOptions network;
+  // The network's hardware catalogue, read by the loader from network.catalogue with the
+  // study's prices in place (not a field; empty without one).
+  std::shared_ptr<const HardwareCatalogue> catalogue;
   std::string directory;  // of the study file: relative paths in it start here (not a field)
   // Where each field came from, for errors found after loading (not a field).
   std::shared_ptr<const SourceMap> source;
@@ -121,6 +127,8 @@ struct Study {
             "cylinders, meshes");
     a.Field("plant_file", plant_file, Spec(),
             "a YAML file holding the plant section instead (shared by several studies)");
+    a.Field("network", network, Spec(),
+            "a whole network: the hardware catalogue, the plant's lanes, target and budget");
   }
 
   // Cameras built from their specs (look-at or yaw/pitch pose, own or shared sensor, or the

@@ -134,6 +134,73 @@ void ReadPlantFile(Study& study, SourceMap& source) {
   study.plant = std::move(plant);
 }
 
+// The network's hardware catalogue from its file (its fields' places join the study's as
+// "catalogue.*"), checked, with the study's prices in place.
+void ReadCatalogueFile(Study& study, SourceMap& source) {
+  const std::string path = study.PathInStudy(study.network.catalogue);
+  SourceMap catalogue_source;
+  catalogue_source.file = path;
+  YAML::Node root;
+  try {
+    root = YAML::Load(ReadTextFile(path, "hardware catalogue"));
+  } catch (const YAML::ParserException& e) {
+    throw InputError(Locate(catalogue_source, e.mark), "YAML syntax error: " + e.msg);
+  } catch (const InputError& e) {
+    throw InputError(source.At("network.catalogue"), e.what());
+  }
+  auto catalogue = std::make_shared<HardwareCatalogue>();
+  YamlReader::Load(root, *catalogue, &catalogue_source);
+  const auto at = [&](const std::string& field) { return catalogue_source.At(field); };
+  const auto unique = [&](const auto& items, const std::string& section) {
+    std::set<std::string> names;
+    for (size_t i = 0; i < items.size(); ++i) {
+      if (!names.insert(items[i].name).second) {
+        throw InputError(at(section + "[" + std::to_string(i) + "].name"),
+                         Quote(items[i].name) + " is in the catalogue twice");
+      }
+    }
+  };
+  unique(catalogue->bodies, "bodies");
+  unique(catalogue->lenses, "lenses");
+  unique(catalogue->interfaces, "interfaces");
+  const std::set<std::string> mounts = {"c", "cs", "s"};
+  for (size_t i = 0; i < catalogue->bodies.size(); ++i) {
+    const CameraBody& b = catalogue->bodies[i];
+    const std::string p = "bodies[" + std::to_string(i) + "].";
+    if (!catalogue->Interface(b.interface)) {
+      throw InputError(at(p + "interface"), "body " + Quote(b.name) + " has interface " +
+                                                Quote(b.interface) + ", which the catalogue's "
+                                                "interfaces do not list");
+    }
+    if (!mounts.count(b.mount)) {
+      throw InputError(at(p + "mount"), "mount " + Quote(b.mount) + " is not one of c, cs, s");
+    }
+    if (b.shutter == Shutter::kRolling && !(b.readout_s > 0)) {
+      throw InputError(at(p + "readout_s"),
+                       "body " + Quote(b.name) + " has a rolling shutter: give its readout_s");
+    }
+    if (b.shutter == Shutter::kGlobal && b.readout_s > 0) {
+      throw InputError(at(p + "readout_s"),
+                       "body " + Quote(b.name) + " has a global shutter, which has no readout");
+    }
+  }
+  for (size_t i = 0; i < catalogue->lenses.size(); ++i) {
+    if (!mounts.count(catalogue->lenses[i].mount)) {
+      throw InputError(at("lenses[" + std::to_string(i) + "].mount"),
+                       "mount " + Quote(catalogue->lenses[i].mount) + " is not one of c, cs, s");
+    }
+  }
+  for (size_t i = 0; i < study.network.prices.size(); ++i) {
+    std::string unknown;
+    if (!catalogue->Override(study.network.prices[i], &unknown)) {
+      throw InputError(source.At("network.prices[" + std::to_string(i) + "].name"),
+                       Quote(unknown) + " is not a body, lens or interface of " + path);
+    }
+  }
+  for (const auto& [field, where] : catalogue_source.fields) source.fields["catalogue." + field] = where;
+  study.catalogue = std::move(catalogue);
+}
+
 LoadedStudy Parse(const std::string& text, const std::string& file_name,
                   const std::string& directory) {
   LoadedStudy loaded;
@@ -148,6 +215,7 @@ LoadedStudy Parse(const std::string& text, const std::string& file_name,
   YamlReader::Load(root, loaded.study, source.get());
   loaded.study.directory = directory;
   if (!loaded.study.plant_file.empty()) ReadPlantFile(loaded.study, *source);
+  if (!loaded.study.network.catalogue.empty()) ReadCatalogueFile(loaded.study, *source);
   loaded.study.source = std::move(source);
   ValidateStudy(loaded);
   return loaded;
@@ -287,6 +355,32 @@ void ValidateImaging(LoadedStudy& loaded) {
   }
 }
 
+void ValidateNetwork(LoadedStudy& loaded) {
+  const Study& study = loaded.study;
+  const NetworkOptions& n = study.network;
+  std::set<std::string> names;
+  for (size_t i = 0; i < n.lanes.size(); ++i) {
+    const Lane& lane = n.lanes[i];
+    const std::string path = "network.lanes[" + std::to_string(i) + "]";
+    if (!names.insert(lane.name).second) {
+      throw InputError(study.Where(path + ".name"), "lane name " + Quote(lane.name) + " is used twice");
+    }
+    const LaunchOptions& launch = lane.launch ? *lane.launch : study.launch;
+    const double plane = lane.catch_plane_y_m.value_or(study.capture.catch_plane_y_m);
+    if (!(launch.nominal.position_m.y() < plane)) {
+      throw InputError(study.Where(path + (lane.catch_plane_y_m ? ".catch_plane_y_m" : ".launch")),
+                       "lane " + Quote(lane.name) + " launches at y = " +
+                           std::to_string(launch.nominal.position_m.y()) +
+                           " m of its own frame, not before its catch plane y = " +
+                           std::to_string(plane) + " m");
+    }
+  }
+  if (!n.lanes.empty() && n.catalogue.empty()) {
+    throw InputError(study.Where("network.lanes"),
+                     "a network's lanes need its hardware: give 'network.catalogue'");
+  }
+}
+
 void ValidatePlanner(LoadedStudy& loaded) {
   const PlannerOptions& p = loaded.study.planner;
   if (p.decision_frame > loaded.study.capture.frames) {
@@ -387,6 +481,7 @@ void ValidateStudy(LoadedStudy& loaded) {
   LoadCalibrations(loaded);
   ValidateImaging(loaded);
   ValidatePlanner(loaded);
+  ValidateNetwork(loaded);
   ValidatePrediction(loaded);
   ValidateFlightAndViews(loaded);
 }

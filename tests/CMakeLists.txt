@@ -23,6 +23,7 @@ add_dependencies(app_test throwcam throwcam_predict)
 throwcam_add_test(planner_test
   SOURCES planner/grid_search_test.cc planner/pose_search_test.cc planner/objective_test.cc
           planner/mounting_tolerance_test.cc planner/catch_objective_test.cc
+          planner/network_test.cc
   DEPS throwcam::planner)
 throwcam_add_test(prediction_test
   SOURCES prediction/predictors_test.cc prediction/catch_filter_test.cc
@@ -42,6 +43,7 @@ throwcam_add_test(workflows_test
           workflows/checkpoint_test.cc workflows/occlusion_test.cc workflows/shard_test.cc
           workflows/scene_view_test.cc workflows/real_stamps_estimate_test.cc
           workflows/identify_test.cc workflows/cross_validate_test.cc workflows/calibrate_rig_test.cc
+          workflows/network_test.cc
   DEPS throwcam::workflows opencv_calib3d
   COST 5)
 throwcam_add_test(world_test

@@ -227,7 +227,8 @@ ObserveSummary ObserveThrows(const Study& study, std::vector<ObservedCamera> obs
     ThrowObservation obs;
     obs.throw_index = throw_index;
     const Throw t = DrawThrow(study.launch, study.object, seed, obs.throw_index);
-    obs.truth = integrators[static_cast<size_t>(worker)]->Fly(t, study.environment, study.capture);
+    obs.truth = InPlant(options.frame, integrators[static_cast<size_t>(worker)]->Fly(
+                                           t, study.environment, study.capture));
     const FlightModel flight = FlightModel::Make(t.object, study.environment, t.launch.spin_rad_s);
     const int frames = obs.truth.frames();
     obs.frames.resize(static_cast<size_t>(frames));
@@ -235,7 +236,10 @@ ObserveSummary ObserveThrows(const Study& study, std::vector<ObservedCamera> obs
       FrameObservation& f = obs.frames[static_cast<size_t>(k)];
       const Vec3& x = obs.truth.position_m[static_cast<size_t>(k)];
       const Vec3& v = obs.truth.velocity_m_s[static_cast<size_t>(k)];
-      const Vec3 a = real ? flight.Acceleration(v) : Vec3::Zero();
+      // (the flight model's lift is of the lane's frame)
+      const Vec3 a = real ? options.frame.DirectionToPlant(flight.Acceleration(
+                                options.frame.Rotation().transpose() * v))
+                          : Vec3::Zero();
       for (size_t c = 0; c < observed.size(); ++c) {
         // One random stream per (throw, frame, study camera): independent of threads and of
         // which other cameras take part; the real rig's per-frame draws from a stream of its own.

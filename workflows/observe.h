@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "dynamics/lane_frame.h"
 #include "dynamics/trajectory.h"
 #include "imaging/error_budget.h"
 #include "imaging/measurement.h"
@@ -52,6 +53,9 @@ struct ObserveOptions {
   int rigs = -1;
   int rig_first = -1;
   int rig_throws = -1;
+  // The lane of a plant the throws are thrown in: each is flown in the lane's frame and
+  // observed in the plant's, where the cameras and the plant's solids are (lane_frame.h).
+  LaneFrame frame;
   ProgressFn progress;
 };
 

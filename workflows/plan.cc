@@ -11,7 +11,7 @@ namespace throwcam {
 
 PlanValidation ValidateCameras(const Study& study, const std::vector<CameraSpec>& specs,
                                int first_throw, int throws, int threads,
-                               const ProgressFn& progress, int rigs) {
+                               const ProgressFn& progress, int rigs, const LaneFrame& frame) {
   Study checked = study;
   checked.cameras = specs;
   checked.launch.throws = first_throw + throws;
@@ -21,8 +21,9 @@ PlanValidation ValidateCameras(const Study& study, const std::vector<CameraSpec>
   observe.throws = throws;
   observe.progress = progress;
   observe.rigs = rigs;
+  observe.frame = frame;
   observe.sensor = SensorKind::kImage;
-  const auto measured = ObserveAll(checked, StudyCameras(checked), observe);
+  std::vector<ThrowObservation> measured = ObserveAll(checked, StudyCameras(checked), observe);
   observe.sensor = SensorKind::kAnalytic;
   const auto predicted = ObserveAll(checked, StudyCameras(checked), observe);
   const double penalty = study.planner.lost_frame_penalty_mm;
@@ -38,8 +39,17 @@ PlanValidation ValidateCameras(const Study& study, const std::vector<CameraSpec>
   v.measured_error_mm = ObservedObjective(measured, 0.0).total_mm;
   v.measured_lost_frames = std::lround(m.lost_frames * n);
   v.predicted_lost_frames = std::lround(p.lost_frames * n);
-  // The catch point, as the robot gets it, and as the catch objective forecasts it.
-  const std::vector<Camera> cameras = CamerasOf(StudyCameras(checked));
+  // The catch point, as the robot gets it, and as the catch objective forecasts it: in the
+  // lane's frame, where its catch plane is.
+  std::vector<Camera> cameras = CamerasOf(StudyCameras(checked));
+  if (!frame.IsIdentity()) {
+    const Mat3 plant_from_lane = frame.Rotation();
+    for (Camera& c : cameras) {
+      c.pose.translation = c.pose.rotation * frame.origin_m + c.pose.translation;
+      c.pose.rotation = c.pose.rotation * plant_from_lane;
+    }
+    for (ThrowObservation& t : measured) t.truth = InLane(frame, std::move(t.truth));
+  }
   v.objective = study.planner.objective;
   v.decision_frame = study.planner.decision_frame;
   const std::vector<std::optional<double>> errors = MeasuredCatchErrors(study, cameras, measured);

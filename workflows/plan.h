@@ -99,8 +99,11 @@ PlanResult PlanCameras(const Study& study, const PlanOptions& options);
 
 // The study's throws first_throw .. + throws - 1 observed by `cameras` (specs not in the study)
 // through the image pipeline and predicted by the analytic model.
+// With a lane frame, the study's throws are a lane's, flown in its frame and observed in the
+// plant's (the cameras' and the plant's); the catch point is judged in the lane's.
 PlanValidation ValidateCameras(const Study& study, const std::vector<CameraSpec>& cameras,
                                int first_throw, int throws, int threads,
-                               const ProgressFn& progress = {}, int rigs = -1);
+                               const ProgressFn& progress = {}, int rigs = -1,
+                               const LaneFrame& frame = {});
 
 }  // namespace throwcam

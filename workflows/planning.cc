@@ -48,6 +48,8 @@ namespace {
 
 constexpr double kKeepUnderMaxRadius = 0.9;
 
+}  // namespace
+
 NoiseModel PlanningNoise(const Study& study) {
   NoiseModel noise = study.imaging.noise_model;
   noise.border_margin_px = std::max(noise.border_margin_px, study.planner.view_margin_px);
@@ -58,8 +60,6 @@ NoiseModel PlanningNoise(const Study& study) {
   noise.mount_angle_rad = DegToRad(study.planner.pose_tolerance.angle_deg);
   return noise;
 }
-
-}  // namespace
 
 TrajectoryObjective MakeTrajectoryObjective(const Study& study) {
   TrajectoryObjective objective(ObjectiveThrows(study), study.object.radius_m,

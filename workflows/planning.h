@@ -20,6 +20,9 @@ int ObjectiveThrowCount(const Study& study);
 // The throws at the edges of the launch's spread (SpreadThrows), flown; none where they stay
 // within 1 mm of the nominal flight (the objective's own throws then span the spread).
 std::vector<Trajectory> LaunchSpread(const Study& study);
+// The detector's noise as the planner counts it: the view margin, and the radius limits, held
+// with the camera anywhere within planner.pose_tolerance.
+NoiseModel PlanningNoise(const Study& study);
 // The analytic objective over the objective's throws. A frame counts as seen only
 // planner.view_margin_px inside the image and with the ball under 90 % of the detector's
 // largest radius, with the camera mounted anywhere within planner.pose_tolerance (first order
