@@ -55,8 +55,10 @@ nav:
       - export: docs/reference/commands/export.md
       - identify: docs/reference/commands/identify.md
       - calibrate-rig: docs/reference/commands/calibrate-rig.md
+      - network: docs/reference/commands/network.md
       - Study files: docs/reference/study-files.md
       - Parameters: docs/reference/parameters.md
+      - Hardware catalogue: docs/reference/catalogue.md
       - From Python: docs/reference/python.md
       - Python API: docs/reference/python-api.md
       - Source layout: docs/reference/layout.md

@@ -8,6 +8,7 @@
 #include "app/command.h"
 #include "workflows/dataset.h"
 #include "workflows/grid_run.h"
+#include "workflows/network.h"
 #include "workflows/observe.h"
 #include "workflows/plan.h"
 #include "workflows/scene_view.h"
@@ -53,6 +54,11 @@ ObserveSummary WriteObserve(OutputDir& out, const Study& study,
                             bool rows, bool shard = false);
 void WriteGrid(OutputDir& out, const Study& study, const GridRun& run, double wall_s);
 void WritePlan(OutputDir& out, const Study& study, const PlanResult& plan);
+// network's files: visited.csv, pareto.csv, refused.csv, catalogue.yaml, and for the chosen
+// network bom.csv, mounts.csv, network.yaml and network-study.yaml.
+void WriteNetwork(OutputDir& out, const Study& study, const NetworkPlan& plan);
+// A placed network's bill of materials as a Markdown table.
+std::string BomMarkdown(const NetworkPlan& plan, const PlacedNetwork& network);
 // plan.csv: camera,x_m,y_m,z_m,yaw_deg,pitch_deg.
 std::string PlanCsv(const PlanResult& plan);
 // online.csv of the online estimator (track --online, predict --detections): per frame the

@@ -273,13 +273,19 @@ class Search {
     return best;
   }
 
+  int Searched() const {
+    const int n = static_cast<int>(result_.options.size());
+    return options_.searched_per_step > 0 ? std::clamp(options_.searched_per_step, 1, std::max(1, n))
+                                          : std::clamp(n / 3, 1, 4);
+  }
+
   void Report(const std::string& what) const {
     if (options_.progress) options_.progress(result_.searches, planned_searches_, what);
   }
 
   void Run() {
     const int n = static_cast<int>(result_.options.size());
-    const int searched = std::clamp(options_.searched_per_step, 1, std::max(1, n));
+    const int searched = Searched();
     // Greedy steps' searches, then some for the swaps.
     planned_searches_ = (searched + 1) * options_.max_cameras + 2 * searched;
     NetworkPoint current = Point({}, {}, {}, "none");
@@ -340,7 +346,7 @@ class Search {
     std::optional<size_t> best = CheapestMeeting();
     if (!best) return;
     NetworkPoint current = result_.visited[*best];
-    int budget = 2 * std::clamp(options_.searched_per_step, 1, static_cast<int>(result_.options.size()));
+    int budget = 2 * Searched();
     std::vector<int> by_price(result_.options.size());
     for (size_t o = 0; o < by_price.size(); ++o) by_price[o] = static_cast<int>(o);
     std::stable_sort(by_price.begin(), by_price.end(), [&](int a, int b) {

@@ -69,8 +69,9 @@ struct NetworkSearchOptions {
   std::vector<std::vector<Vec3>> lane_starts_m;
   std::vector<double> lane_targets_mm;  // empty or infinite: no target
   // Each greedy step screens every option at the poses found so far (a few evaluations each)
-  // and searches the poses of this many of the best screened in full.
-  int searched_per_step = 4;
+  // and searches the poses of this many of the best screened in full (0: a third of the
+  // options, 1 to 4).
+  int searched_per_step = 0;
   std::optional<double> budget;
   // Called after each pose search: searches done, an estimate of the total, what it did.
   std::function<void(int, int, const std::string&)> progress;

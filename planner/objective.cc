@@ -1,6 +1,7 @@
 #include "planner/objective.h"
 
 #include <algorithm>
+#include <array>
 #include <Eigen/Eigenvalues>
 #include <atomic>
 
@@ -30,7 +31,33 @@ struct KeptContributions {
   std::vector<std::vector<CameraContribution>> frames;
   std::vector<std::vector<BudgetedContribution>> budgeted;  // under a real rig's budget
 };
-thread_local KeptContributions kept;
+// A few objectives' at once: a network's lanes are evaluated in turn on every set, and each
+// lane keeps its own (the least recently used goes).
+constexpr size_t kKeptObjectives = 8;
+struct KeptSlots {
+  std::array<KeptContributions, kKeptObjectives> slots;
+  std::array<std::uint64_t, kKeptObjectives> used{};
+  std::uint64_t clock = 0;
+  // The objective's kept contributions: its slot, or the least recently used one emptied.
+  KeptContributions& For(std::uint64_t objective) {
+    size_t pick = 0;
+    for (size_t i = 0; i < kKeptObjectives; ++i) {
+      if (slots[i].objective == objective) {
+        used[i] = ++clock;
+        return slots[i];
+      }
+      if (used[i] < used[pick]) pick = i;
+    }
+    used[pick] = ++clock;
+    KeptContributions& k = slots[pick];
+    k.objective = objective;
+    k.cameras.clear();
+    k.frames.clear();
+    k.budgeted.clear();
+    return k;
+  }
+};
+thread_local KeptSlots kept_slots;
 
 }  // namespace
 
@@ -130,11 +157,7 @@ ObjectiveValue ExpectedObjective(const std::vector<std::vector<FrameForecast>>& 
 std::vector<std::vector<FrameForecast>> TrajectoryObjective::BudgetForecast(
     const std::vector<Camera>& cameras,
     std::vector<std::vector<std::optional<FrameErrorBudget>>>* budgets) const {
-  if (kept.objective != id_) {
-    kept.objective = id_;
-    kept.cameras.clear();
-    kept.budgeted.clear();
-  }
+  KeptContributions& kept = kept_slots.For(id_);
   kept.cameras.resize(cameras.size());
   kept.budgeted.resize(cameras.size());
   const SceneModel scene = SceneOf(cameras);
@@ -253,11 +276,7 @@ ErrorBreakdown TrajectoryObjective::Breakdown(const std::vector<Camera>& cameras
 std::vector<std::vector<FrameForecast>> TrajectoryObjective::Forecast(
     const std::vector<Camera>& cameras) const {
   if (real_) return BudgetForecast(cameras, nullptr);
-  if (kept.objective != id_) {
-    kept.objective = id_;
-    kept.cameras.clear();
-    kept.frames.clear();
-  }
+  KeptContributions& kept = kept_slots.For(id_);
   kept.cameras.resize(cameras.size());
   kept.frames.resize(cameras.size());
   const SceneModel scene = SceneOf(cameras);

@@ -8,6 +8,7 @@ built tool, so that they cannot fall behind it:
   docs/reference/parameters.md     `throwcam params`
   docs/reference/python-api.md     the docstrings of the Python module
   docs/reference/commands/<c>.md   each command's page gets its `throwcam <c> --help`
+  docs/reference/catalogue.md      the shipped hardware catalogue's entries, from its file
 Every command that `throwcam --help` lists must have its page: a missing one fails the build.
 """
 import argparse
@@ -21,7 +22,8 @@ import sys
 
 # What the pages link to, besides docs/ itself.
 COPIED = ["README.md", "CHANGELOG.md", "CITATION.cff", "results", "studies", "scripts/examples",
-          "tests/install/consumer", "data/real/jugglebot/README.md", "data/real/jugglebot/LICENSE"]
+          "tests/install/consumer", "data/real/jugglebot/README.md", "data/real/jugglebot/LICENSE",
+          "data/hardware/catalogue.yaml"]
 
 
 def fail(message):
@@ -109,6 +111,60 @@ def python_page(module_dir):
     return "\n".join(out)
 
 
+def catalogue_page(path):
+    """The shipped catalogue's bodies, lenses and interfaces as tables, with their sources."""
+    import yaml
+    with open(path) as f:
+        c = yaml.safe_load(f)
+    cur = c.get("currency", "EUR")
+    lines = [
+        "# The hardware catalogue",
+        "",
+        "[`data/hardware/catalogue.yaml`](../../data/hardware/catalogue.yaml) is what "
+        "[`throwcam network`](commands/network.md) buys from unless a study names its own "
+        "(`network.catalogue`). Every figure names the datasheet it is from. Prices are "
+        f"approximate single-unit list prices in {cur} as of {c['price_date']}: override them "
+        "with your quotes (`network.prices`), and check each figure against the current "
+        "datasheet before you buy. A camera costs its body, its lens and "
+        f"{c.get('per_camera_cost', 0):g} {cur} of bracket and cabling; each interface's hosts "
+        "are priced on their own.",
+        "",
+        "A body's sensor noise, where the catalogue gives its EMVA 1288 saturation capacity and "
+        "dark noise, is the noise at half the full well in 8-bit grey levels, "
+        "255 √(saturation/2 + dark²)/saturation; otherwise the study's `sensor.noise_sigma_dn`. "
+        "A lens's distortion class scales the rig's k1 tolerance (low ½, medium 1, high 2): how "
+        "much of its distortion a calibration leaves. A body without a trigger input runs on its "
+        "own clock where the rig is triggered; a rolling shutter's readout enters the budget.",
+        "",
+        "## Bodies",
+        "",
+        "| key | model | sensor | resolution | pitch (µm) | max fps | shutter | trigger | interface | mount | price | source |",
+        "|---|---|---|---|---:|---:|---|---|---|---|---:|---|",
+    ]
+    for b in c["bodies"]:
+        shutter = b["shutter"] + (f" ({1e3 * b['readout_s']:g} ms)" if b.get("readout_s") else "")
+        lines.append(
+            f"| `{b['name']}` | {b['model']} | {b.get('sensor_chip', '')} | "
+            f"{b['resolution_px'][0]}×{b['resolution_px'][1]} | {1e6 * b['pixel_pitch_m']:g} | "
+            f"{b['max_fps']:g} | {shutter} | {'yes' if b['trigger_input'] else 'no'} | "
+            f"{b['interface']} | {b['mount'].upper()} | {b['price']:g} | {b['source']} |")
+    lines += ["", "## Lenses", "",
+              "| key | model | focal (mm) | mount | image circle (mm) | distortion | price | source |",
+              "|---|---|---:|---|---:|---|---:|---|"]
+    for l in c["lenses"]:
+        lines.append(
+            f"| `{l['name']}` | {l['model']} | {1e3 * l['focal_length_m']:g} | {l['mount'].upper()} | "
+            f"{1e3 * l['image_circle_m']:g} | {l['distortion']} | {l['price']:g} | {l['source']} |")
+    lines += ["", "## Interfaces", "",
+              "| key | host | bandwidth (Gbit/s) | cameras per host | price | source |",
+              "|---|---|---:|---:|---:|---|"]
+    for i in c["interfaces"]:
+        lines.append(
+            f"| `{i['name']}` | {i['host']} | {i['bandwidth_gbit_s']:g} | {i['max_cameras']} | "
+            f"{i['price']:g} | {i.get('source', '')} |")
+    return "\n".join(lines) + "\n"
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--throwcam", required=True, help="the built throwcam executable")
@@ -128,6 +184,8 @@ def main():
     reference = os.path.join(out, "docs", "reference")
     with open(os.path.join(reference, "parameters.md"), "w") as f:
         f.write(parameters_page(args.throwcam))
+    with open(os.path.join(reference, "catalogue.md"), "w") as f:
+        f.write(catalogue_page(os.path.join(root, "data", "hardware", "catalogue.yaml")))
     with open(os.path.join(reference, "python-api.md"), "w") as f:
         f.write(python_page(os.path.abspath(args.python)))
     missing = []

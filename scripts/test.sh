@@ -99,11 +99,12 @@ scripts/build.sh asan
 end
 # TrackCentres renders and tracks six throws end to end (35 s under ASan), CalibrateRigEndToEnd five
 # (the command's path, with the renderer and tracker), CalibrationThrowsNeeded refines a rig
-# seven times: they run in Release; the centre-only paths run here through FuzzCorpus and the
-# reader's tests, calibrate-rig's through the workflow's own tests (CalibrateRig.*).
+# seven times, NetworkEndToEnd renders its validation: they run in Release; the centre-only
+# paths run here through FuzzCorpus and the reader's tests, calibrate-rig's through the
+# workflow's own tests (CalibrateRig.*), network's through Network.*.
 begin "asan+ubsan: tests"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build/asan -E '^(TrackCentres|CalibrateRigEndToEnd|CalibrationThrowsNeeded)\.' --output-on-failure -j"$jobs"
+  ctest --test-dir build/asan -E '^(TrackCentres|CalibrateRigEndToEnd|CalibrationThrowsNeeded|NetworkEndToEnd)\.' --output-on-failure -j"$jobs"
 end
 
 # The threaded paths: the command-line tests (throwcam's workflows on 1 and 2 threads), the

@@ -16,6 +16,7 @@ throwcam_add_test(studies_test
 throwcam_add_test(app_test
   SOURCES app/cli_test.cc app/prediction_cli_test.cc app/commands_test.cc app/view_cli_test.cc
           app/spawn_test.cc app/track_stamps_test.cc app/calibrate_rig_cli_test.cc
+          app/network_cli_test.cc
   DEPS throwcam::core throwcam_app z
   COST 10)
 # It runs both executables.

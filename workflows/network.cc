@@ -115,6 +115,22 @@ NetworkPlan PlanNetwork(const Study& study, const NetworkPlanOptions& options) {
   NetworkPlan plan;
   plan.catalogue = *study.catalogue;
   plan.lanes = LanesOf(study);
+  if (!options.lanes.empty()) {
+    std::vector<Lane> kept;
+    for (const std::string& name : options.lanes) {
+      bool found = false;
+      for (const Lane& lane : plan.lanes) {
+        if (lane.name == name) {
+          kept.push_back(lane);
+          found = true;
+        }
+      }
+      if (!found) {
+        throw InputError(study.Where("network.lanes"), "the study has no lane " + Quote(name));
+      }
+    }
+    plan.lanes = std::move(kept);
+  }
   const double fps = study.capture.fps;
   std::vector<HardwareOption> hardware =
       HardwareOptions(plan.catalogue, fps, study.sensor.noise_sigma_dn, &plan.refused);
@@ -293,6 +309,7 @@ NetworkPlan PlanNetwork(const Study& study, const NetworkPlanOptions& options) {
         const Study s = LaneStudy(network, lane);
         LaneCheck check;
         check.lane = lane.name;
+        check.frames = s.capture.frames;
         check.validation = ValidateCameras(s, placed.cameras, next_throw, options.validate_throws,
                                            options.threads, options.progress, options.validate_rigs,
                                            lane.frame);

@@ -37,11 +37,14 @@ struct NetworkPlanOptions {
   // small catalogues), or the one network of these options (body+lens keys, in order).
   bool exhaustive = false;
   std::vector<std::string> hardware;
+  // Plan for these of the study's lanes only (empty: all): a lane's own cheapest network.
+  std::vector<std::string> lanes;
   ProgressFn progress;
 };
 
 struct LaneCheck {
   std::string lane;
+  int frames = 0;  // the lane's capture.frames: its errors per frame are the totals over these
   PlanValidation validation;
   bool validated = true;
 };

@@ -108,6 +108,21 @@ std::string OptionsText(const NetworkPlan& plan, const NetworkPoint& p) {
   return out;
 }
 
+}  // namespace
+
+std::string BomMarkdown(const NetworkPlan& plan, const PlacedNetwork& n) {
+  const std::string& cur = plan.catalogue.currency;
+  std::string md = "| Item | Model | Count | Unit (" + cur + ") | Total (" + cur + ") |\n|---|---|---:|---:|---:|\n";
+  double total = 0.0;
+  for (const BomLine& l : Bom(plan, n)) {
+    md += Format("| `%s` | %s | %d | %.2f | %.2f |\n", l.item.c_str(), l.model.c_str(), l.count,
+                 l.unit, l.unit * l.count);
+    total += l.unit * l.count;
+  }
+  md += Format("| **total** | | | | **%.2f** |\n", total);
+  return md;
+}
+
 void WriteNetwork(OutputDir& out, const Study& study, const NetworkPlan& plan) {
   const NetworkSearchResult& s = plan.search;
   // Every network the search visited, and which of them are the front.
@@ -189,6 +204,7 @@ void WriteNetwork(OutputDir& out, const Study& study, const NetworkPlan& plan) {
     nlohmann::json checks = nlohmann::json::array();
     for (const LaneCheck& c : n.lanes) {
       checks.push_back({{"lane", c.lane},
+                        {"frames", c.frames},
                         {"throws", c.validation.throws},
                         {"first_throw", c.validation.first_throw},
                         {"predicted_error_mm", c.validation.predicted_error_mm},
@@ -227,6 +243,11 @@ void WriteNetwork(OutputDir& out, const Study& study, const NetworkPlan& plan) {
                   "# The network chosen by throwcam network: paste 'cameras' into a study and\n"
                   "# 'rig_cameras' into its rig section as 'cameras'.\n" +
                       YamlWriter::Write(fragment));
+    // And the whole study with it: for export (ROS 2), view, observe.
+    Study with = network;
+    with.network.catalogue = "catalogue.yaml";
+    with.network.prices.clear();
+    out.WriteText("network-study.yaml", ResolvedStudyYaml(with));
   }
   // The catalogue as it was priced, beside the resolved study that names it.
   HardwareCatalogue priced = plan.catalogue;
@@ -237,6 +258,8 @@ void WriteNetwork(OutputDir& out, const Study& study, const NetworkPlan& plan) {
   resolved.network.prices.clear();  // in catalogue.yaml
   WriteStandardFiles(out, resolved, summary);
 }
+
+namespace {
 
 void PrintNetwork(const NetworkPlan& plan) {
   const NetworkSearchResult& s = plan.search;
@@ -249,14 +272,15 @@ void PrintNetwork(const NetworkPlan& plan) {
     const PlacedNetwork& n = plan.placed[i];
     std::string lanes;
     for (const LaneCheck& c : n.lanes) {
-      lanes += Format("%s%s %.2f/%.2f mm%s", lanes.empty() ? "" : ", ", c.lane.c_str(),
-                      c.validation.measured_error_mm, c.validation.predicted_error_mm,
+      const double n = std::max(1, c.frames);
+      lanes += Format("%s%s %.3f/%.3f mm%s", lanes.empty() ? "" : ", ", c.lane.c_str(),
+                      c.validation.measured_error_mm / n, c.validation.predicted_error_mm / n,
                       c.validation.measured_lost_frames ? " LOST" : "");
     }
     std::cout << Format("%s %-6s %8.0f %s  %.3f mm  %s%s%s\n", plan.chosen && *plan.chosen == i ? "*" : " ",
                         n.role.c_str(), n.point.price, cur.c_str(), n.point.error_mm,
                         OptionsText(plan, n.point).c_str(),
-                        lanes.empty() ? "" : ("  [measured/predicted: " + lanes + "]").c_str(),
+                        lanes.empty() ? "" : ("  [per frame, measured/predicted: " + lanes + "]").c_str(),
                         n.lanes.empty() ? "" : (n.validated ? " validates" : " does not validate"));
   }
   if (!plan.chosen) return;
@@ -344,6 +368,9 @@ Command NetworkCommand() {
                            "budget of each local polish")
                 ->check(CLI::Range(0, 10000000))
                 ->capture_default_str();
+            cmd.add_option("--lane", o.lanes,
+                           "plan for this lane of the study only (repeatable): a lane's own "
+                           "cheapest network, to compare with the shared one");
             cmd.add_flag("--exhaustive", o.exhaustive,
                          "place every multiset of catalogue cameras up to --max-cameras instead "
                          "of the greedy search (a reference for small catalogues: it grows as "

@@ -45,7 +45,8 @@ const std::vector<std::pair<std::string, double>> kTable4 = {
     {"C1,C2,C4", 47}, {"C1,C3,C4", 31}, {"C2,C3,C4", 38}, {"C1,C2,C3,C4", 34}};
 
 const std::vector<std::string> kSections = {"table3", "table4",  "plan",        "view",
-                                            "drag",   "flights", "calibration", "prediction"};
+                                            "drag",   "flights", "calibration", "network",
+                                            "prediction"};
 const std::set<std::string> kFastSections = {"table3", "table4",  "plan",       "view",
                                              "drag",   "flights", "calibration"};
 
@@ -649,6 +650,141 @@ std::string Drag(Context& c, OutputDir& out) {
   return md + t.Markdown();
 }
 
+// The whole network of the plant cell's three lanes from the shipped catalogue
+// (studies/plant/three-lanes.yaml): the cheapest for 1 mm per frame on every lane, the front,
+// each lane's own cheapest network beside the shared one.
+std::string Network(Context& c, OutputDir& out) {
+  Say(c, "network: three lanes, the cheapest network for 1 mm per frame, the front, each lane alone");
+  const std::string study_file = "studies/plant/three-lanes.yaml";
+  const Study& study = c.Load("../plant/three-lanes.yaml").study;
+  NetworkPlanOptions o;
+  o.threads = c.threads;
+  o.validate_rigs = 5;  // two throws per drawn rig and lane
+  const auto start = Clock::now();
+  const NetworkPlan plan = PlanNetwork(study, o);
+  const double wall_s = SecondsSince(start);
+  RunFolder(out, "three-lanes", [&](OutputDir& run) { WriteNetwork(run, study, plan); });
+  // Each lane's own cheapest network (searched and validated as the shared one is).
+  struct Alone {
+    std::string lane;
+    double price = NAN;
+    std::string hardware;
+    bool validated = false;
+  };
+  std::vector<Alone> alone;
+  for (const Lane& lane : plan.lanes) {
+    NetworkPlanOptions one = o;
+    one.lanes = {lane.name};
+    one.validate_points = 0;
+    const NetworkPlan p = PlanNetwork(study, one);
+    Alone a;
+    a.lane = lane.name;
+    if (p.chosen) {
+      const PlacedNetwork& n = p.placed[*p.chosen];
+      a.price = n.point.price;
+      a.validated = n.validated;
+      std::map<std::string, int> count;
+      for (const std::string& k : n.option_keys) ++count[k];
+      for (const auto& [k, m] : count) a.hardware += (a.hardware.empty() ? "" : ", ") + Format("%d× `%s`", m, k.c_str());
+    }
+    alone.push_back(a);
+  }
+  // The front as a figure: every network visited, the front, the validated points.
+  std::string visited, front, placed;
+  for (const NetworkPoint& p : plan.search.visited) {
+    if (p.lost_frames < 0.01) visited += Fixed(p.price, 2) + " " + Fixed(p.error_mm, 4) + "\n";
+  }
+  for (size_t i : plan.search.front) {
+    const NetworkPoint& p = plan.search.visited[i];
+    if (p.lost_frames < 0.01) front += Fixed(p.price, 2) + " " + Fixed(p.error_mm, 4) + "\n";
+  }
+  for (const PlacedNetwork& n : plan.placed) {
+    double measured = 0.0;
+    for (const LaneCheck& l : n.lanes) {
+      measured = std::max(measured, l.validation.measured_error_mm / std::max(1, l.frames));
+    }
+    placed += Fixed(n.point.price, 2) + " " + Fixed(n.point.error_mm, 4) + " " + Fixed(measured, 4) + "\n";
+  }
+  out.WriteText("front-visited.dat", visited);
+  out.WriteText("front-front.dat", front);
+  out.WriteText("front-placed.dat", placed);
+  Plot(out, "front",
+       "set xlabel 'network price (" + plan.catalogue.currency + ", list prices of " +
+           plan.catalogue.price_date + ")'\nset ylabel 'worst lane: error per frame (mm)'\n"
+           "set logscale y\nset title 'three lanes of the plant cell: networks visited and the front'\n"
+           "plot 'front-visited.dat' using 1:2 with points pt 7 ps 0.4 lc rgb '#bbbbbb' title 'visited', "
+           "'front-front.dat' using 1:2 with steps lw 2 lc rgb '#1f77b4' title 'front (analytic)', "
+           "'front-placed.dat' using 1:2 with points pt 5 ps 1.2 lc rgb '#1f77b4' title 'placed', "
+           "'front-placed.dat' using 1:3 with points pt 9 ps 1.4 lc rgb '#d62728' title "
+           "'measured (image pipeline, worst lane)', 1.0 with lines dt 2 lc rgb '#444444' title 'target'\n");
+
+  std::string md = "## A whole network: three lanes, one catalogue\n\n";
+  md += Format("`throwcam network %s`: the plant cell with three lanes (two parallel, one crossing "
+               "them 0.5 m higher), cameras bought from the shipped catalogue "
+               "([data/hardware/catalogue.yaml](../data/hardware/catalogue.yaml): %zu compatible "
+               "body + lens options, %zu pairs refused), the cheapest network for 1 mm per frame on "
+               "every lane (the worst lane's total trajectory error over its 24 frames, under the "
+               "study's rig: a calibrated and self-refined one), validated lane by lane on %d fresh "
+               "throws each, drawn on true rigs. %d pose searches, %d evaluations, %.0f s in all "
+               "(validation included) on this machine.\n\n",
+               study_file.c_str(), plan.search.options.size(), plan.refused.size(),
+               o.validate_throws, plan.search.searches, plan.search.evaluations, wall_s);
+  if (!plan.unmet.empty()) md += "**No network met the target:** " + plan.unmet + ".\n\n";
+  Table t({"Network", "price", "error per frame, analytic (mm)", "measured / predicted per lane",
+           "lost frames", "validated", "hardware"},
+          {"role", "price", "error_mm", "ratios", "lost_frames", "validated", "hardware"});
+  for (const PlacedNetwork& n : plan.placed) {
+    std::string ratios, ratios_csv;
+    long lost = 0;
+    for (const LaneCheck& l : n.lanes) {
+      ratios += (ratios.empty() ? "" : ", ") + l.lane + " " + Fixed(l.validation.Ratio(), 2);
+      ratios_csv += (ratios_csv.empty() ? "" : ";") + Fixed(l.validation.Ratio(), 4);
+      lost += l.validation.measured_lost_frames;
+    }
+    std::map<std::string, int> count;
+    for (const std::string& k : n.option_keys) ++count[k];
+    std::string hw;
+    for (const auto& [k, m] : count) hw += (hw.empty() ? "" : ", ") + Format("%d× `%s`", m, k.c_str());
+    t.Row({n.role, Fixed(n.point.price, 0), Fixed(n.point.error_mm, 3), ratios, std::to_string(lost),
+           n.validated ? "yes" : "no", hw},
+          {n.role, Fixed(n.point.price, 2), Fixed(n.point.error_mm, 5), ratios_csv, std::to_string(lost),
+           n.validated ? "1" : "0", hw});
+  }
+  out.WriteText("network.csv", t.Csv());
+  md += t.Markdown();
+  md += "\n![the front](network/front.png)\n\n";
+  if (plan.chosen) {
+    const PlacedNetwork& n = plan.placed[*plan.chosen];
+    md += "The cheapest network for the target, its bill of materials "
+          "([bom.csv](network/three-lanes/bom.csv); mounting positions and the lanes each camera "
+          "serves: [mounts.csv](network/three-lanes/mounts.csv)):\n\n";
+    md += BomMarkdown(plan, n);
+    double separate = 0.0;
+    bool all = true;
+    Table a({"Lane alone", "its cheapest network", "price", "validated"},
+            {"lane", "hardware", "price", "validated"});
+    for (const Alone& l : alone) {
+      a.Row({l.lane, l.hardware.empty() ? "none meets the target" : l.hardware,
+             std::isfinite(l.price) ? Fixed(l.price, 0) : "", l.validated ? "yes" : "no"},
+            {l.lane, l.hardware, std::isfinite(l.price) ? Fixed(l.price, 2) : "", l.validated ? "1" : "0"});
+      if (std::isfinite(l.price)) {
+        separate += l.price;
+      } else {
+        all = false;
+      }
+    }
+    out.WriteText("lanes-alone.csv", a.Csv());
+    md += "\nEach lane's own cheapest network for the same target, searched alone:\n\n" + a.Markdown();
+    if (all) {
+      md += Format("\nThe three lanes' own networks cost %.0f %s together; the shared one %.0f %s "
+                   "(%.0f %% of it).\n\n",
+                   separate, plan.catalogue.currency.c_str(), n.point.price,
+                   plan.catalogue.currency.c_str(), 100.0 * n.point.price / separate);
+    }
+  }
+  return md;
+}
+
 // Self-calibration from throws: calibrate-rig checked against drawn true rigs whose throws are
 // rendered (studies/calibration/self-calibration.yaml).
 std::string Calibration(Context& c, OutputDir& out) {
@@ -1042,7 +1178,7 @@ std::vector<std::string> WantedSections(const ReportArgs& a) {
   for (const std::string& s : wanted) {
     if (std::find(kSections.begin(), kSections.end(), s) == kSections.end()) {
       throw InputError({"--only", 0, 0},
-                       "unknown section '" + s + "' (table3, table4, plan, view, drag, flights, calibration, prediction)");
+                       "unknown section '" + s + "' (table3, table4, plan, view, drag, flights, calibration, network, prediction)");
     }
   }
   return wanted;
@@ -1070,6 +1206,7 @@ int RunReport(const ReportArgs& a) {
                                                    {"drag", Drag},
                                                    {"flights", Flights},
                                                    {"calibration", Calibration},
+                                                   {"network", Network},
                                                    {"prediction", Prediction}};
   for (const std::string& section : kSections) {
     if (std::find(wanted.begin(), wanted.end(), section) == wanted.end()) continue;
@@ -1107,9 +1244,9 @@ Command ReportCommand() {
                 ->capture_default_str();
             AddOut(cmd, a->out);
             cmd.add_option("--only", a->only,
-                           "sections, comma-separated: table3, table4, plan, view, drag, flights, calibration, "
+                           "sections, comma-separated: table3, table4, plan, view, drag, flights, calibration, network, "
                            "prediction");
-            cmd.add_flag("--fast", a->fast, "the sections CI checks (all but prediction)");
+            cmd.add_flag("--fast", a->fast, "the sections CI checks (all but network and prediction)");
             AddThreads(cmd, a->threads);
             AddQuiet(cmd, a->quiet);
             return [a] { return RunReport(*a); };

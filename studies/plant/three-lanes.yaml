@@ -35,11 +35,14 @@ sensor:   # the paper's; each network camera has its catalogue body's and lens's
   focal_length_m: 6.0e-3
   noise_sigma_dn: 2.0
 
-# A rig calibrated in place and refined from throws (calibrate-rig): centres to 0.3 mm, aims to
-# 0.02 deg, focal lengths to 0.1 %, a hardware trigger; balls sorted to 0.1 mm in radius.
+# A rig calibrated in place with a target board and refined from throws (calibrate-rig):
+# centres to 0.3 mm, aims to 0.01 deg (Kalibr reports 0.01-0.05 deg for a board calibration),
+# focal lengths to 0.1 %, principal points to 0.3 px, k1 to 0.001 (scaled by each lens's
+# distortion class), a hardware trigger; balls sorted to 0.1 mm in radius.
 rig:
-  extrinsics: {position_sigma_m: 0.0003, angle_sigma_deg: 0.02}
-  intrinsics: {focal_sigma: 0.001, principal_point_sigma_px: 0.5}
+  extrinsics: {position_sigma_m: 0.0003, angle_sigma_deg: 0.01}
+  intrinsics: {focal_sigma: 0.001, principal_point_sigma_px: 0.3,
+               distortion_sigma: [0.001, 0.0, 0.0001, 0.0001, 0.0]}
   time: {trigger: hardware}
   object: {radius_sigma_m: 0.0001, out_of_roundness_m: 0.00005}
   draws: 10
