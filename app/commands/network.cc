@@ -272,9 +272,9 @@ void PrintNetwork(const NetworkPlan& plan) {
     const PlacedNetwork& n = plan.placed[i];
     std::string lanes;
     for (const LaneCheck& c : n.lanes) {
-      const double n = std::max(1, c.frames);
+      const double frames = std::max(1, c.frames);
       lanes += Format("%s%s %.3f/%.3f mm%s", lanes.empty() ? "" : ", ", c.lane.c_str(),
-                      c.validation.measured_error_mm / n, c.validation.predicted_error_mm / n,
+                      c.validation.measured_error_mm / frames, c.validation.predicted_error_mm / frames,
                       c.validation.measured_lost_frames ? " LOST" : "");
     }
     std::cout << Format("%s %-6s %8.0f %s  %.3f mm  %s%s%s\n", plan.chosen && *plan.chosen == i ? "*" : " ",
