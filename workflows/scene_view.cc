@@ -151,6 +151,20 @@ SceneView BuildSceneView(const Study& study, const SceneViewOptions& options) {
   view.frame_t_s = nominal.t_s;
   view.frames_m = nominal.position_m;
   const Trajectory curve = NominalFlight(study, std::max(1, options.curve_oversample));
+  // A network's lanes, each in its colour, where they are in the plant.
+  for (const Lane& lane : study.network.lanes) {
+    Study s = study;
+    if (lane.launch) s.launch = *lane.launch;
+    if (lane.catch_plane_y_m) s.capture.catch_plane_y_m = *lane.catch_plane_y_m;
+    if (lane.frames) s.capture.frames = *lane.frames;
+    const Trajectory path = InPlant(lane.frame, NominalFlight(s, options.curve_oversample));
+    SceneLane l;
+    l.name = lane.name;
+    l.rgb = lane.color_rgb;
+    l.curve_m = path.position_m;
+    if (path.catch_event) l.curve_m.push_back(path.catch_event->position_m);
+    view.lanes.push_back(std::move(l));
+  }
   view.curve_m = curve.position_m;
   if (curve.catch_event) {
     view.curve_m.push_back(curve.catch_event->position_m);

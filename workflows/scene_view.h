@@ -89,6 +89,12 @@ struct SceneSet {
   std::optional<ErrorBreakdown> budget;  // under a real rig: the set's error budget
 };
 
+// One of the study's network lanes (network.lanes), its nominal flight in the plant's frame.
+struct SceneLane {
+  std::string name;
+  std::array<int, 3> rgb = {0, 0, 0};
+  std::vector<Vec3> curve_m;
+};
 struct SceneView {
   std::string study;
   double ball_radius_m = 0.0;
@@ -102,6 +108,7 @@ struct SceneView {
   std::optional<Vec3> catch_point_m;  // where the nominal flight crosses the catch plane
   std::vector<SceneCameraView> cameras;
   std::vector<SceneSet> sets;
+  std::vector<SceneLane> lanes;  // a network study's lanes (empty: none)
   int image_frame = 0;
 };
 

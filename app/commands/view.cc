@@ -279,6 +279,10 @@ ViewSummary WriteView(OutputDir& out, const Study& study, const SceneView& view,
   for (const SceneSet& s : view.sets) sets.push_back(SetJson(s));
   nlohmann::json throws = nlohmann::json::array();
   for (const std::vector<Vec3>& t : view.throws_m) throws.push_back(Points(t));
+  nlohmann::json lanes = nlohmann::json::array();
+  for (const SceneLane& l : view.lanes) {
+    lanes.push_back({{"name", l.name}, {"rgb", l.rgb}, {"curve_m", Points(l.curve_m)}});
+  }
   const nlohmann::json data = {
       {"study", view.study},
       {"ball", {{"radius_m", view.ball_radius_m}, {"rgb", view.ball_rgb}}},
@@ -293,6 +297,7 @@ ViewSummary WriteView(OutputDir& out, const Study& study, const SceneView& view,
          view.catch_point_m ? JsonVec(*view.catch_point_m) : nlohmann::json(nullptr)}}},
       {"cameras", cameras},
       {"sets", sets},
+      {"lanes", lanes},
       {"image_frame", view.image_frame},
       {"observed", observed}};
   std::string page(ViewAsset::kHtml);

@@ -88,6 +88,15 @@
   const curve = new THREE.Line(new THREE.BufferGeometry().setFromPoints(flight.curve_m.map(vec)),
     new THREE.LineBasicMaterial({ color: COLORS.curve }));
   scene.add(curve);
+  // A network's lanes, each in its own colour.
+  (data.lanes || []).forEach(function (lane) {
+    const color = (lane.rgb[0] << 16) | (lane.rgb[1] << 8) | lane.rgb[2];
+    const line = new THREE.Line(new THREE.BufferGeometry().setFromPoints(lane.curve_m.map(vec)),
+      new THREE.LineBasicMaterial({ color: color, linewidth: 2 }));
+    line.name = 'lane ' + lane.name;
+    line.userData = { kind: 'lane', name: lane.name };
+    scene.add(line);
+  });
   const spread = new THREE.Group();
   scene.add(spread);
   const spreadPoints = [];
