@@ -276,7 +276,7 @@ class Search {
   int Searched() const {
     const int n = static_cast<int>(result_.options.size());
     return options_.searched_per_step > 0 ? std::clamp(options_.searched_per_step, 1, std::max(1, n))
-                                          : std::clamp(n / 3, 1, 4);
+                                          : std::clamp(n / 6, 1, 4);
   }
 
   void Report(const std::string& what) const {
@@ -284,18 +284,30 @@ class Search {
   }
 
   void Run() {
+    const int searched = Searched();
+    // Two greedy passes' searches, then some for the swaps.
+    planned_searches_ = 2 * searched * options_.max_cameras + 2 * searched;
+    std::vector<PlannedCamera> found;  // every camera a full search placed: poses to screen at
+    // By value for price (what a cheap network is made of), then by gain alone (the most
+    // accurate, which meets a target the cheap path may not reach within max_cameras).
+    Greedy(/*by_price=*/true, found);
+    Greedy(/*by_price=*/false, found);
+    Swaps(found);
+  }
+
+  // Cameras added one by one from none: each step screens every option within the budget at
+  // the poses found so far, searches the best screened in full, and buys the one that lowers
+  // the shortfall most per unit of price (by_price) or most.
+  void Greedy(bool by_price, std::vector<PlannedCamera>& found) {
     const int n = static_cast<int>(result_.options.size());
     const int searched = Searched();
-    // Greedy steps' searches, then some for the swaps.
-    planned_searches_ = (searched + 1) * options_.max_cameras + 2 * searched;
     NetworkPoint current = Point({}, {}, {}, "none");
-    std::vector<PlannedCamera> found;  // every camera a full search placed: poses to screen at
     const auto rate_of = [&](const NetworkPoint& p) {
-      return (Shortfall(current) - Shortfall(p)) / std::max(p.price - current.price, 1e-9);
+      const double gain = Shortfall(current) - Shortfall(p);
+      return by_price ? gain / std::max(p.price - current.price, 1e-9) : gain;
     };
     for (int step = 0; step < options_.max_cameras; ++step) {
       const size_t lane = NeediestLane(current);
-      // Screen every option within the budget at the poses found so far.
       std::vector<std::pair<double, int>> screened;
       for (int o = 0; o < n; ++o) {
         if (options_.budget &&
@@ -309,7 +321,6 @@ class Search {
       }
       std::stable_sort(screened.begin(), screened.end(),
                        [](const auto& a, const auto& b) { return a.first > b.first; });
-      // The best screened, searched in full.
       std::optional<NetworkPoint> pick;
       double best_rate = -std::numeric_limits<double>::infinity();
       for (size_t i = 0; i < screened.size() && static_cast<int>(i) < searched; ++i) {
@@ -328,7 +339,6 @@ class Search {
       // unless a budget asks for the most accurate within it.
       if (current.meets_target && !options_.budget) break;
     }
-    Swaps(found);
   }
 
   std::vector<HardwareOption> Bought(const NetworkPoint& p, int extra) const {
@@ -426,6 +436,18 @@ class Search {
     return current;
   }
 
+  // The options placed as the plan places k cameras (its greedy search, with the mounting
+  // tolerance's preference, then the joint polish), toward the first lane.
+  std::optional<NetworkPoint> PlaceAsPlan(const std::vector<int>& chosen) {
+    PoseSearchOptions pose = options_.pose;
+    if (!options_.lane_centers_m.empty()) pose.view_center_m = options_.lane_centers_m[0];
+    if (!options_.lane_starts_m.empty()) pose.start_positions_m = options_.lane_starts_m[0];
+    const PoseSearchSummary s = PlaceNetwork(objective_, constraints_, result_.options, chosen, pose);
+    result_.evaluations += s.evaluations;
+    if (!s.feasible || s.cameras.size() != chosen.size()) return std::nullopt;
+    return Point(chosen, s.cameras, std::vector<Vec3>(chosen.size(), pose.view_center_m), "plan");
+  }
+
   std::optional<size_t> CheapestMeeting() const {
     std::optional<size_t> best;
     for (size_t i = 0; i < result_.visited.size(); ++i) {
@@ -500,11 +522,16 @@ NetworkSearchResult SearchNetworkExhaustively(const NetworkObjective& objective,
     last = std::move(next);
   }
   Search s(objective, constraints, catalogue, search, result);
+  // Each list placed twice, the network search's way and the plan's; the better is its point.
   for (const std::vector<int>& l : lists) {
+    std::optional<NetworkPoint> best;
     NetworkPoint p = s.Place(l);
-    if (p.options.size() == l.size()) {
-      p.how = "exhaustive";
-      result.visited.push_back(std::move(p));
+    if (p.options.size() == l.size()) best = std::move(p);
+    std::optional<NetworkPoint> q = s.PlaceAsPlan(l);
+    if (q && (!best || q->error_mm < best->error_mm)) best = std::move(q);
+    if (best) {
+      best->how = "exhaustive";
+      result.visited.push_back(std::move(*best));
     }
   }
   Conclude(result, search);

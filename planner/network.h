@@ -1,9 +1,10 @@
 // Planning a whole camera network: several throwing lanes in one plant sharing cameras, each
 // camera a body and a lens from a hardware catalogue (hardware.h), the network priced. The
-// search is greedy addition over catalogue options x poses (each option's pose by the pose
-// search with the cameras so far fixed), then swaps toward cheaper options and removals that
-// keep the target; every network it visits is a point of cost against error, and the front is
-// what no other point beats on both.
+// search is greedy addition over catalogue options x poses, twice (by gain per price, and by
+// gain): each step screens every option at the poses found so far and places the best few by
+// the pose search with the cameras so far fixed; then removals and swaps toward cheaper options
+// that keep the target. Every network it visits is a point of cost against error, and the
+// front is what no other point beats on both.
 #pragma once
 
 #include <array>
@@ -97,9 +98,10 @@ NetworkSearchResult SearchNetwork(const NetworkObjective& objective,
                                   std::vector<HardwareOption> options,
                                   const NetworkSearchOptions& search);
 
-// Every multiset of at most search.max_cameras options placed by PlaceOptions (in option
-// order): the reference the greedy search is measured against on small catalogues. Its
-// evaluations grow as the multisets do: (options + cameras choose cameras).
+// Every multiset of at most search.max_cameras options, each placed twice (by PlaceOptions in
+// option order, and as the plan places k cameras: PlaceNetwork) and the better kept: the
+// reference the greedy search is measured against on small catalogues. Its evaluations grow as
+// the multisets do: (options + cameras choose cameras).
 NetworkSearchResult SearchNetworkExhaustively(const NetworkObjective& objective,
                                               const PlanningConstraints& constraints,
                                               const HardwareCatalogue& catalogue,

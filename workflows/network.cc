@@ -164,9 +164,10 @@ NetworkPlan PlanNetwork(const Study& study, const NetworkPlanOptions& options) {
     flights.push_back(InPlant(lane.frame, NominalFlight(s, 10)));
   }
   const PlanningConstraints constraints(study.planner, flights, study.object.radius_m, study.world);
-  // One lane where the study's own launch is: the plan's search, aimed as the study says. Several
-  // (or one moved): free aim, each camera toward the lane it was placed for.
-  const bool one_lane = plan.lanes.size() == 1 && plan.lanes[0].frame.IsIdentity();
+  // A study without lanes (its own launch the one lane): the plan's search, aimed as the study
+  // says. With lanes (all, or one of them alone): free aim, each camera toward the lane it was
+  // placed for, so that a lane alone is planned as it is among the others.
+  const bool one_lane = study.network.lanes.empty();
   plan.aim = one_lane ? study.planner.aim : Aim::kFree;
   PoseSearchOptions& pose = search.pose;
   pose.aim = plan.aim;

@@ -659,7 +659,6 @@ std::string Network(Context& c, OutputDir& out) {
   const Study& study = c.Load("../plant/three-lanes.yaml").study;
   NetworkPlanOptions o;
   o.threads = c.threads;
-  o.validate_rigs = 5;  // two throws per drawn rig and lane
   const auto start = Clock::now();
   const NetworkPlan plan = PlanNetwork(study, o);
   const double wall_s = SecondsSince(start);
