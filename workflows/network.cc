@@ -1,6 +1,7 @@
 #include "workflows/network.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -203,8 +204,12 @@ NetworkPlan PlanNetwork(const Study& study, const NetworkPlanOptions& options) {
       chosen.push_back(found);
     }
     plan.search.options = hardware;
+    const auto start = std::chrono::steady_clock::now();
     plan.search.visited.push_back(PlaceOptions(*objective, constraints, plan.catalogue, hardware,
                                                chosen, search, &plan.search.evaluations));
+    plan.search.searches = static_cast<int>(chosen.size());
+    plan.search.wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     plan.search.visited.back().how = "given";
     plan.search.front = ParetoFront(plan.search.visited);
     if (plan.search.visited.back().meets_target) plan.search.cheapest_meeting_target = 0;
