@@ -289,3 +289,12 @@ plant:
   meshes:
     []
 plant_file: ""
+network:
+  catalogue: ""
+  prices:
+    []
+  lanes:
+    []
+  combine: worst
+  max_cameras: 6
+  validate_points: 5
