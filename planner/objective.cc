@@ -32,8 +32,9 @@ struct KeptContributions {
   std::vector<std::vector<BudgetedContribution>> budgeted;  // under a real rig's budget
 };
 // A few objectives' at once: a network's lanes are evaluated in turn on every set, and each
-// lane keeps its own (the least recently used goes).
-constexpr size_t kKeptObjectives = 8;
+// lane keeps its own (the least recently used goes). Three: a network of three lanes; one of
+// more recomputes its fixed cameras on each evaluation (correct, slower).
+constexpr size_t kKeptObjectives = 3;
 struct KeptSlots {
   std::array<KeptContributions, kKeptObjectives> slots;
   std::array<std::uint64_t, kKeptObjectives> used{};
@@ -160,7 +161,8 @@ std::vector<std::vector<FrameForecast>> TrajectoryObjective::BudgetForecast(
   KeptContributions& kept = kept_slots.For(id_);
   kept.cameras.resize(cameras.size());
   kept.budgeted.resize(cameras.size());
-  const SceneModel scene = SceneOf(cameras);
+  const SceneModel named = noise_by_name_.empty() ? SceneModel{} : SceneOf(cameras);
+  const SceneModel& scene = noise_by_name_.empty() ? scene_ : named;
   for (size_t c = 0; c < cameras.size(); ++c) {
     std::vector<BudgetedContribution>& frames = kept.budgeted[c];
     if (!frames.empty() && SameCamera(kept.cameras[c], cameras[c]) &&
@@ -246,7 +248,8 @@ ErrorBreakdown TrajectoryObjective::Breakdown(const std::vector<Camera>& cameras
     BudgetForecast(cameras, &budgets);
   } else {
     // Without a budget every frame's error is its pixel noise.
-    const SceneModel scene = SceneOf(cameras);
+    const SceneModel named = noise_by_name_.empty() ? SceneModel{} : SceneOf(cameras);
+  const SceneModel& scene = noise_by_name_.empty() ? scene_ : named;
     const std::vector<std::vector<FrameForecast>> f = Forecast(cameras);
     budgets.resize(f.size());
     for (size_t i = 0; i < throws_.size(); ++i) {
@@ -279,7 +282,8 @@ std::vector<std::vector<FrameForecast>> TrajectoryObjective::Forecast(
   KeptContributions& kept = kept_slots.For(id_);
   kept.cameras.resize(cameras.size());
   kept.frames.resize(cameras.size());
-  const SceneModel scene = SceneOf(cameras);
+  const SceneModel named = noise_by_name_.empty() ? SceneModel{} : SceneOf(cameras);
+  const SceneModel& scene = noise_by_name_.empty() ? scene_ : named;
   for (size_t c = 0; c < cameras.size(); ++c) {
     std::vector<CameraContribution>& frames = kept.frames[c];
     if (!frames.empty() && SameCamera(kept.cameras[c], cameras[c]) &&
