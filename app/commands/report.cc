@@ -720,7 +720,7 @@ std::string Network(Context& c, OutputDir& out) {
   std::string md = "## A whole network: three lanes, one catalogue\n\n";
   md += Format("`throwcam network %s`: the plant cell with three lanes (two parallel, one crossing "
                "them 0.5 m higher), cameras bought from the shipped catalogue "
-               "([data/hardware/catalogue.yaml](../data/hardware/catalogue.yaml): %zu compatible "
+               "([data/hardware/catalogue.yaml](../../data/hardware/catalogue.yaml): %zu compatible "
                "body + lens options, %zu pairs refused), the cheapest network for 1 mm per frame on "
                "every lane (the worst lane's total trajectory error over its 24 frames, under the "
                "study's rig: a calibrated and self-refined one), validated lane by lane on %d fresh "
@@ -751,12 +751,12 @@ std::string Network(Context& c, OutputDir& out) {
   }
   out.WriteText("network.csv", t.Csv());
   md += t.Markdown();
-  md += "\n![the front](network/front.png)\n\n";
+  md += "\n![the front](front.png)\n\n";
   if (plan.chosen) {
     const PlacedNetwork& n = plan.placed[*plan.chosen];
     md += "The cheapest network for the target, its bill of materials "
-          "([bom.csv](network/three-lanes/bom.csv); mounting positions and the lanes each camera "
-          "serves: [mounts.csv](network/three-lanes/mounts.csv)):\n\n";
+          "([bom.csv](three-lanes/bom.csv); mounting positions and the lanes each camera "
+          "serves: [mounts.csv](three-lanes/mounts.csv)):\n\n";
     md += BomMarkdown(plan, n);
     double separate = 0.0;
     bool all = true;
