@@ -251,6 +251,11 @@ NetworkPlan PlanNetwork(const Study& study, const NetworkPlanOptions& options) {
     if (!have) picks.emplace_back(i, "front");
   }
 
+  // Each lane's nominal flight at the frames, in the plant: what a camera serves is judged on.
+  std::vector<Trajectory> lane_paths;
+  for (const Lane& lane : plan.lanes) {
+    lane_paths.push_back(InPlant(lane.frame, NominalFlight(LaneStudy(study, lane), 1)));
+  }
   int next_throw = study.planner.objective_throws;
   for (const auto& [index, role] : picks) {
     const NetworkPoint& visited = plan.search.visited[index];
@@ -295,7 +300,7 @@ NetworkPlan PlanNetwork(const Study& study, const NetworkPlanOptions& options) {
       std::vector<std::string> serves;
       for (size_t l = 0; l < plan.lanes.size(); ++l) {
         int seen = 0;
-        const Trajectory path = InPlant(plan.lanes[l].frame, NominalFlight(LaneStudy(study, plan.lanes[l]), 1));
+        const Trajectory& path = lane_paths[l];
         for (const Vec3& x : path.position_m) {
           seen += ProjectSphere(p.camera, x, study.object.radius_m).visibility == Visibility::kInImage;
         }
@@ -334,10 +339,8 @@ NetworkPlan PlanNetwork(const Study& study, const NetworkPlanOptions& options) {
 Study NetworkStudy(const Study& study, const NetworkPlan& plan, const PlacedNetwork& network) {
   Study out = study;
   out.cameras = network.cameras;
-  const std::vector<HardwareOption> hardware =
-      HardwareOptions(plan.catalogue, study.capture.fps, study.sensor.noise_sigma_dn);
   for (size_t i = 0; i < network.cameras.size(); ++i) {
-    for (const HardwareOption& o : hardware) {
+    for (const HardwareOption& o : plan.search.options) {
       if (o.key != network.option_keys[i]) continue;
       if (auto over = OptionOverride(plan.catalogue, o, study.rig, network.cameras[i].name)) {
         out.rig.cameras.push_back(*over);

@@ -7,6 +7,7 @@
 #include "dynamics/cvode_integrator.h"
 #include "dynamics/launch.h"
 #include "imaging/sphere_projection.h"
+#include "workflows/network.h"
 #include "workflows/observed_camera.h"
 #include "workflows/render.h"
 
@@ -153,11 +154,8 @@ SceneView BuildSceneView(const Study& study, const SceneViewOptions& options) {
   const Trajectory curve = NominalFlight(study, std::max(1, options.curve_oversample));
   // A network's lanes, each in its colour, where they are in the plant.
   for (const Lane& lane : study.network.lanes) {
-    Study s = study;
-    if (lane.launch) s.launch = *lane.launch;
-    if (lane.catch_plane_y_m) s.capture.catch_plane_y_m = *lane.catch_plane_y_m;
-    if (lane.frames) s.capture.frames = *lane.frames;
-    const Trajectory path = InPlant(lane.frame, NominalFlight(s, options.curve_oversample));
+    const Trajectory path =
+        InPlant(lane.frame, NominalFlight(LaneStudy(study, lane), options.curve_oversample));
     SceneLane l;
     l.name = lane.name;
     l.rgb = lane.color_rgb;
