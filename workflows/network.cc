@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <iomanip>
 #include <sstream>
 
 #include "dynamics/lane_frame.h"
@@ -346,6 +347,41 @@ Study NetworkStudy(const Study& study, const NetworkPlan& plan, const PlacedNetw
         out.rig.cameras.push_back(*over);
       }
     }
+  }
+  return out;
+}
+
+Study NetworkViewStudy(const Study& study, const NetworkPlan& plan,
+                       std::vector<SceneNetwork>* networks) {
+  Study out = study;
+  out.cameras.clear();  // a network replaces the study's cameras (as NetworkStudy does)
+  std::vector<size_t> order;
+  if (plan.chosen) order.push_back(*plan.chosen);
+  for (size_t i = 0; i < plan.placed.size(); ++i) {
+    if (!plan.chosen || i != *plan.chosen) order.push_back(i);
+  }
+  networks->clear();
+  for (size_t i : order) {
+    const PlacedNetwork& n = plan.placed[i];
+    const std::string prefix = plan.chosen && i == *plan.chosen ? "" : "F" + std::to_string(i + 1) + "-";
+    SceneNetwork view;
+    std::ostringstream name;
+    name << n.role << " " << std::llround(n.point.price) << " " << plan.catalogue.currency << ", "
+         << std::fixed << std::setprecision(3) << n.point.error_mm << " mm";
+    if (!n.lanes.empty()) name << (n.validated ? ", validated" : ", not validated");
+    view.name = name.str();
+    for (size_t c = 0; c < n.cameras.size(); ++c) {
+      CameraSpec spec = n.cameras[c];
+      spec.name = prefix + spec.name;
+      view.cameras.push_back(spec);
+      for (const HardwareOption& o : plan.search.options) {
+        if (o.key != n.option_keys[c]) continue;
+        if (auto over = OptionOverride(plan.catalogue, o, study.rig, spec.name)) {
+          out.rig.cameras.push_back(*over);
+        }
+      }
+    }
+    networks->push_back(std::move(view));
   }
   return out;
 }

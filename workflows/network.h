@@ -14,6 +14,7 @@
 #include "studies/study.h"
 #include "workflows/plan.h"
 #include "workflows/progress.h"
+#include "workflows/scene_view.h"
 
 namespace throwcam {
 
@@ -85,5 +86,12 @@ NetworkPlan PlanNetwork(const Study& study, const NetworkPlanOptions& options);
 // The study with its cameras the network's and each one's hardware in the rig's tolerances: what
 // observe, validation and export take.
 Study NetworkStudy(const Study& study, const NetworkPlan& plan, const PlacedNetwork& network);
+
+// Every placed network as one of the 3-D page's alternatives, the chosen first (its cameras
+// N1, N2, ... as in network.yaml; the others' F2-N1, F2-N2, ... by their place in
+// plan.placed), each named by its role, price and error; and the study with each of their
+// cameras' hardware in the rig's tolerances, for the page's error budgets.
+Study NetworkViewStudy(const Study& study, const NetworkPlan& plan,
+                       std::vector<SceneNetwork>* networks);
 
 }  // namespace throwcam

@@ -187,9 +187,23 @@ SceneView BuildSceneView(const Study& study, const SceneViewOptions& options) {
   // The study's cameras, then the plan's (numbered after them, as the planner's candidates).
   std::vector<ObservedCamera> cameras = StudyCameras(study);
   const size_t study_count = cameras.size();
-  for (size_t i = 0; i < options.plan.size(); ++i) {
-    cameras.push_back(CandidateCamera(study, MakeCamera(options.plan[i], study.sensor),
-                                      static_cast<int>(study_count + i)));
+  // Then each network's, as if the plan's: spec and network by camera.
+  std::vector<const CameraSpec*> specs;
+  std::vector<std::string> network_of;
+  for (const CameraSpec& c : study.cameras) specs.push_back(&c);
+  network_of.resize(specs.size());
+  for (const CameraSpec& c : options.plan) {
+    specs.push_back(&c);
+    network_of.emplace_back();
+  }
+  for (const SceneNetwork& n : options.networks) {
+    for (const CameraSpec& c : n.cameras) {
+      specs.push_back(&c);
+      network_of.push_back(n.name);
+    }
+  }
+  for (size_t i = study_count; i < specs.size(); ++i) {
+    cameras.push_back(CandidateCamera(study, MakeCamera(*specs[i], study.sensor), static_cast<int>(i)));
   }
   const SceneModel scene = SceneFor(study, cameras);
   const RigBudget budget = BudgetFor(study, cameras);
@@ -212,8 +226,8 @@ SceneView BuildSceneView(const Study& study, const SceneViewOptions& options) {
   const double r = study.object.radius_m;
   for (size_t c = 0; c < cameras.size(); ++c) {
     const bool planned = c >= study_count;
-    const CameraSpec& spec = planned ? options.plan[c - study_count] : study.cameras[c];
-    SceneCameraView v = CameraView(cameras[c].camera, spec, planned ? "plan" : "study");
+    SceneCameraView v = CameraView(cameras[c].camera, *specs[c], planned ? "plan" : "study");
+    v.network = network_of[c];
     const SceneModel one = OneCameraScene(scene, static_cast<int>(c));
     for (int k = 0; k < frames; ++k) {
       const Vec3& x = nominal.position_m[static_cast<size_t>(k)];
@@ -295,7 +309,13 @@ SceneView BuildSceneView(const Study& study, const SceneViewOptions& options) {
     view.sets.push_back(std::move(set));
   };
   add_set("study", 0, study_count);
-  add_set("plan", study_count, cameras.size());
+  const size_t plan_end = study_count + options.plan.size();
+  add_set("plan", study_count, plan_end);
+  size_t first = plan_end;
+  for (const SceneNetwork& n : options.networks) {
+    add_set(n.name, first, first + n.cameras.size());
+    first += n.cameras.size();
+  }
 
   if (options.images) {
     const std::vector<cv::Mat> images = RenderFrame(study, cameras, nominal, view.image_frame);

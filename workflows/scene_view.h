@@ -17,8 +17,17 @@
 
 namespace throwcam {
 
+// One of several alternative camera networks (throwcam network's placed front points): drawn
+// in the plan's colour, one at a time, each its own camera set. Its cameras' names are unique
+// across the page and name their rig overrides in the study.
+struct SceneNetwork {
+  std::string name;  // the set's name, e.g. "target: 1070 EUR"
+  std::vector<CameraSpec> cameras;
+};
+
 struct SceneViewOptions {
   std::vector<CameraSpec> plan;  // a plan's cameras (studies/plan_file.h), beside the study's
+  std::vector<SceneNetwork> networks;  // after the plan's, each its own set
   int image_frame = -1;          // the frame each camera renders (-1: the middle one)
   int cloud_throws = 100;        // of the study's throws, drawn as the spread (at most)
   int curve_oversample = 8;      // points of the nominal curve per frame interval
@@ -56,6 +65,7 @@ struct CameraFrameView {
 struct SceneCameraView {
   std::string name;
   std::string group;  // "study" or "plan"
+  std::string network;  // the SceneNetwork it belongs to (group "plan"); empty: none
   Vec3 position_m = Vec3::Zero();
   Mat3 world_from_camera = Mat3::Identity();  // columns: the camera's x (right), y (down), z
   double yaw_deg = 0.0;

@@ -22,7 +22,21 @@ constexpr int kExitNotValidated = 3;
 struct NetworkArgs {
   StudyArgs study;
   NetworkPlanOptions options;
+  bool no_view = false;
 };
+
+// view/: the 3-D page of every placed network (the chosen first, the front's one at a time),
+// the lanes in their colours, as throwcam view writes it.
+void WriteNetworkView(OutputDir& out, const Study& study, const NetworkPlan& plan,
+                      const ProgressFn& progress) {
+  SceneViewOptions options;
+  const Study with = NetworkViewStudy(study, plan, &options.networks);
+  options.progress = progress;
+  const SceneView view = BuildSceneView(with, options);
+  OutputDir folder(out.Path("view/"));
+  WriteView(folder, with, view, nlohmann::json(), "", nlohmann::json());
+  folder.Commit();
+}
 
 // One placed network's bill of materials: per body+lens the count, then the hosts.
 struct BomLine {
@@ -309,6 +323,7 @@ int Run(const NetworkArgs& a) {
   options.progress = run.progress();
   const NetworkPlan plan = PlanNetwork(run.study(), options);
   WriteNetwork(run.out(), run.study(), plan);
+  if (!a.no_view && !plan.placed.empty()) WriteNetworkView(run.out(), run.study(), plan, options.progress);
   run.Commit();
   if (!run.quiet()) PrintNetwork(plan);
   run.SayWrote();
@@ -378,6 +393,8 @@ Command NetworkCommand() {
             cmd.add_option("--hardware", o.hardware,
                            "place and validate exactly these cameras (body+lens keys of the "
                            "catalogue, in order) instead of searching");
+            cmd.add_flag("--no-view", a->no_view,
+                         "skip view/, the 3-D page of the placed networks");
             AddThreads(cmd, o.threads);
             return [a] { return Run(*a); };
           }};

@@ -62,6 +62,7 @@ nlohmann::json CameraJson(const SceneCameraView& c, const std::string& image) {
   for (const Vec3& ray : c.corner_rays) corners.push_back(JsonVec(ray));
   nlohmann::json out = {{"name", c.name},
           {"group", c.group},
+          {"network", c.network.empty() ? nlohmann::json(nullptr) : nlohmann::json(c.network)},
           {"position_m", JsonVec(c.position_m)},
           {"world_from_camera", rotation},
           {"yaw_deg", c.yaw_deg},

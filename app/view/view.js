@@ -191,6 +191,7 @@
     groups[c.group].add(rig, frustum, far);
     // Red lines of sight where the plant hides the ball from this camera.
     const hidden = [];
+    let hiddenLines = null;
     c.frames.forEach(function (f, k) {
       if (f.hidden && f.pixel) hidden.push(vec(c.position_m), vec(flight.frames_m[k]));
     });
@@ -199,8 +200,10 @@
         new THREE.LineBasicMaterial({ color: COLORS.hidden }));
       lines.userData = { kind: 'hidden', name: c.name };
       sightlines[c.group].add(lines);
+      hiddenLines = lines;
     }
-    return { data: c, rig: rig, frustum: frustum, far: far, x: x, y: y, z: z, target: target };
+    return { data: c, rig: rig, frustum: frustum, far: far, x: x, y: y, z: z, target: target,
+      hiddenLines: hiddenLines };
   });
 
   function cutFrusta(distance) {
@@ -230,11 +233,34 @@
       s.name + ' (' + s.cameras.join(', ') + ')'));
   });
   if (data.sets.some(function (s) { return s.name === 'plan'; })) setSelect.value = 'plan';
+  // Alternative networks (throwcam network's front): one at a time, the first to begin with.
+  const networks = data.cameras.filter(function (c) { return c.network; })
+    .map(function (c) { return c.network; })
+    .filter(function (n, i, all) { return all.indexOf(n) === i; });
+  if (networks.length && !data.sets.some(function (s) { return s.name === 'plan'; })) {
+    setSelect.value = networks[0];
+  }
+  // The network on show: the active set when it is one, else the one last shown.
+  let shownNetwork = networks.length ? networks[0] : null;
+  function showNetwork() {
+    if (networks.indexOf(setSelect.value) >= 0) shownNetwork = setSelect.value;
+    cameras.forEach(function (cam) {
+      if (!cam.data.network) return;
+      const on = cam.data.network === shownNetwork;
+      cam.rig.visible = on;
+      cam.frustum.visible = on;
+      cam.far.visible = on;
+      if (cam.hiddenLines) cam.hiddenLines.visible = on;
+      const b = document.getElementById('view-' + cam.data.name);
+      if (b) b.hidden = !on;
+    });
+  }
   function activeSet() {
     return data.sets.find(function (s) { return s.name === setSelect.value; }) || data.sets[0];
   }
   function colourFrames() {
     const set = activeSet();
+    showNetwork();
     frames.forEach(function (m, k) {
       const n = set ? set.frames[k].seen_by.length : 0;
       m.material.color.setHex(SEEN_COLORS[Math.min(n, 3)]);
@@ -502,7 +528,7 @@
     const ndc = new THREE.Vector2(((e.clientX - r.left) / r.width) * 2 - 1,
       -((e.clientY - r.top) / r.height) * 2 + 1);
     raycaster.setFromCamera(ndc, eye);
-    const pickable = frames.concat(cameras.filter(function (c) { return c.rig.parent.visible; })
+    const pickable = frames.concat(cameras.filter(function (c) { return c.rig.parent.visible && c.rig.visible; })
       .map(function (c) { return c.target; }));
     const hit = raycaster.intersectObjects(pickable, false)[0];
     if (!hit) return;
@@ -516,7 +542,8 @@
     const world = function (o) { return o.getWorldPosition(new THREE.Vector3()).toArray(); };
     return {
       cameras: cameras.map(function (c) {
-        return { name: c.data.name, group: c.data.group, position: world(c.rig) };
+        return { name: c.data.name, group: c.data.group, network: c.data.network,
+          visible: c.rig.visible, position: world(c.rig) };
       }),
       boxes: boxes.map(function (b) {
         b.mesh.geometry.computeBoundingBox();
@@ -549,6 +576,10 @@
     return screenOf(cameras.find(function (x) { return x.data.name === name; }).rig);
   };
   page.screenOfFrame = function (k) { return screenOf(frames[k]); };
+  page.selectSet = function (name) {
+    setSelect.value = name;
+    colourFrames();
+  };
   page.view = function (name) {
     if (views[name]) views[name]();
     else cameraView(cameras.find(function (c) { return c.data.name === name; }));

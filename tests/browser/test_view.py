@@ -211,6 +211,41 @@ def test_a_calibrated_camera_shows_its_sigma_before_and_after(browser, tmp_path)
     assert (tmp_path / "view" / "view.html").read_text().count('"calibration":[') == 3
 
 
+def test_a_network_page_shows_each_placed_network_one_at_a_time(browser, tmp_path):
+    """throwcam network writes view/: every network it placed (the chosen, then the front's) is
+    a camera set of the page; the chosen shows at first, a set's choice shows its cameras alone,
+    each where summary.json puts it."""
+    study = SOURCE / "studies/paper/network-small.yaml"
+    out = tmp_path / "net"
+    subprocess.run([EXE, "network", str(study), "--max-cameras", "2", "--global-evaluations", "20",
+                    "--local-evaluations", "10", "--validate-throws", "0", "--validate-points", "3",
+                    "--target-mm", "5", "--quiet", "--out", str(out)], check=True)
+    summary = json.loads((out / "summary.json").read_text())
+    placed = summary["networks"]
+    assert len(placed) >= 3 and placed[0]["role"] == "target"
+    page = open_page(browser, out / "view")
+    assert errors_of(page) == []
+    assert canvas_problems(page) == []
+    sets = page.evaluate(
+        "Array.from(document.querySelectorAll('#set option')).map(function (o) { return o.value; })")
+    assert len(sets) == len(placed)
+    assert sets[0].startswith("target %d EUR" % round(placed[0]["price"]))
+    for k, n in enumerate(placed):
+        prefix = "" if k == 0 else "F%d-" % (k + 1)
+        page.evaluate("throwcamView.selectSet(%s)" % json.dumps(sets[k]))
+        shown = [c for c in page.evaluate("throwcamView.objects()")["cameras"] if c["visible"]]
+        assert sorted(c["name"] for c in shown) == sorted(prefix + c["name"] for c in n["cameras"])
+        for c in n["cameras"]:
+            at = next(s for s in shown if s["name"] == prefix + c["name"])
+            assert max(abs(a - b) for a, b in zip(at["position"], c["position_m"])) < 1 * MM
+            assert at["network"] == sets[k]
+        # Its camera buttons alone, and its panel opens.
+        buttons = page.evaluate("""Array.from(document.querySelectorAll('#camera-views button'))
+            .filter(function (b) { return !b.hidden; }).map(function (b) { return b.textContent; })""")
+        assert sorted(buttons) == sorted(prefix + c["name"] for c in n["cameras"])
+    assert errors_of(page) == []
+
+
 def slab_blocks(lo, hi, origin, to):
     """Whether the segment origin -> to meets the axis-aligned box [lo, hi] (no Embree)."""
     enter, leave = 0.0, 1.0
