@@ -258,7 +258,11 @@ class Search {
       }
     }
     std::optional<NetworkPoint> best;
+    const double spacing = constraints_.options().camera_spacing_m;
     for (const auto& [position, yaw, pitch] : tries) {
+      bool apart = true;
+      for (const PlannedCamera& c : base.cameras) apart &= (c.position_m - position).norm() >= spacing;
+      if (!apart) continue;  // where a camera already is
       const std::optional<PlannedCamera> camera = AtPose(o, position, yaw, pitch, center);
       if (!camera) continue;
       std::vector<int> chosen = base.options;
@@ -523,7 +527,9 @@ NetworkSearchResult SearchNetworkExhaustively(const NetworkObjective& objective,
   }
   Search s(objective, constraints, catalogue, search, result);
   // Each list placed twice, the network search's way and the plan's; the better is its point.
-  for (const std::vector<int>& l : lists) {
+  std::vector<std::optional<size_t>> point_of(lists.size());
+  for (size_t i = 0; i < lists.size(); ++i) {
+    const std::vector<int>& l = lists[i];
     std::optional<NetworkPoint> best;
     NetworkPoint p = s.Place(l);
     if (p.options.size() == l.size()) best = std::move(p);
@@ -531,10 +537,42 @@ NetworkSearchResult SearchNetworkExhaustively(const NetworkObjective& objective,
     if (q && (!best || q->error_mm < best->error_mm)) best = std::move(q);
     if (best) {
       best->how = "exhaustive";
+      point_of[i] = result.visited.size();
       result.visited.push_back(std::move(*best));
     }
   }
   Conclude(result, search);
+  // The lists that could be the answer (at most the cheapest meeting network's price) placed
+  // again harder: in every other order of their cameras, and in their own with three times the
+  // starts; the best placement of each is its point.
+  if (result.cheapest_meeting_target) {
+    const double ceiling = result.visited[*result.cheapest_meeting_target].price;
+    NetworkSearchOptions harder = search;
+    harder.pose.starts = 3 * std::max(1, search.pose.starts);
+    Search h(objective, constraints, catalogue, harder, result);
+    for (size_t i = 0; i < lists.size(); ++i) {
+      const std::vector<int>& l = lists[i];
+      std::vector<HardwareOption> bought;
+      for (int o : l) bought.push_back(result.options[static_cast<size_t>(o)]);
+      if (NetworkPrice(catalogue, bought) > ceiling + 1e-9) continue;
+      std::vector<NetworkPoint> tries;
+      std::vector<int> order = l;
+      while (std::next_permutation(order.begin(), order.end())) tries.push_back(s.Place(order));
+      tries.push_back(h.Place(l));
+      for (NetworkPoint& p : tries) {
+        if (p.options.size() != l.size()) continue;
+        if (point_of[i] && !(p.error_mm < result.visited[*point_of[i]].error_mm)) continue;
+        p.how = "exhaustive";
+        if (point_of[i]) {
+          result.visited[*point_of[i]] = std::move(p);
+        } else {
+          point_of[i] = result.visited.size();
+          result.visited.push_back(std::move(p));
+        }
+      }
+    }
+    Conclude(result, search);
+  }
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

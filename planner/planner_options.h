@@ -116,6 +116,7 @@ struct PlannerOptions {
   std::vector<KeepOutBox> keep_out;
   double flight_clearance_m = 0.15;       // camera centre to the nominal flight path, at least
   double catch_clearance_m = 0.3;         // camera centre to the nominal catch point, at least
+  double camera_spacing_m = 0.1;          // between two planned cameras' centres, at least
   int min_visible_frames = 1;             // a camera must see at least this many frames whole
   Aim aim = Aim::kLaunch;
   double lost_frame_penalty_mm = 1000.0;  // added per frame no camera set can reconstruct
@@ -136,6 +137,10 @@ struct PlannerOptions {
             "least distance from a camera to the nominal flight path");
     a.Field("catch_clearance_m", catch_clearance_m, Spec().NonNegative(),
             "least distance from a camera to the nominal catch point");
+    a.Field("camera_spacing_m", camera_spacing_m, Spec().NonNegative().Below(10.0),
+            "least distance between the centres of two cameras a search places (each beside "
+            "the others it places and those it holds): a body with its bracket; two cameras "
+            "cannot share a place");
     a.Field("min_visible_frames", min_visible_frames, Spec().InRange(0, 100000),
             "frames each camera must see whole");
     a.Field("aim", aim, Spec(), "'launch' (aimed at the launch point) or 'free' (yaw, pitch)");

@@ -170,6 +170,21 @@ class Problem {
       }
       out->push_back(p);
     }
+    // Apart from each other and from the cameras held.
+    const double spacing = constraints_.options().camera_spacing_m;
+    if (spacing > 0) {
+      for (size_t a = 0; a < out->size(); ++a) {
+        const Vec3& pa = (*out)[a].position_m;
+        const auto near = [&](const Vec3& pb) {
+          const double d = (pa - pb).norm();
+          if (d >= spacing) return;
+          ok = false;
+          *violation += 1.0 + (spacing - d);
+        };
+        for (size_t b = a + 1; b < out->size(); ++b) near((*out)[b].position_m);
+        for (const Camera& f : fixed_) near(f.pose.Center());
+      }
+    }
     return ok;
   }
 

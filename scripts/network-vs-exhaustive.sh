@@ -18,8 +18,8 @@ for s in $(seq 1 "$seeds"); do
       -e "s|catalogue: small-catalogue.yaml|catalogue: $root/studies/paper/small-catalogue.yaml|" \
       -e "s|plant_file: lab.yaml|plant_file: $root/studies/paper/lab.yaml|" \
       "$root/studies/paper/network-small.yaml" > "$work/s$s.yaml"
-  "$exe" network "$work/s$s.yaml" --validate-throws 0 --quiet --out "$work/g$s" || true
-  "$exe" network "$work/s$s.yaml" --validate-throws 0 --exhaustive --quiet --out "$work/e$s" || true
+  "$exe" network "$work/s$s.yaml" --validate-throws 0 --no-view --quiet --out "$work/g$s" || true
+  "$exe" network "$work/s$s.yaml" --validate-throws 0 --no-view --exhaustive --quiet --out "$work/e$s" || true
   python3 - "$s" "$work/g$s/summary.json" "$work/e$s/summary.json" <<'PY'
 import json, sys
 seed, g, e = sys.argv[1], json.load(open(sys.argv[2])), json.load(open(sys.argv[3]))
