@@ -22,10 +22,16 @@ PlantView RenderPlantView(const Camera& camera, std::shared_ptr<const World> wor
   const Vec3 origin = camera.pose.Center();
   std::vector<Vec3> dirs(static_cast<size_t>(in.width_px));
   std::vector<std::optional<WorldHit>> hits(dirs.size());
+  // Every pixel's ray, as PixelRay's (to rounding), the lens's inverse solved pixel to pixel.
+  const std::vector<Vec2> grid = in.NormalizedGrid();
+  const Mat3 world_from_camera = camera.pose.rotation.transpose();
   for (int v = 0; v < in.height_px; ++v) {
     auto* row = view.image.ptr<cv::Vec3b>(v);
     auto* depth = view.depth_m.ptr<float>(v);
-    for (int u = 0; u < in.width_px; ++u) dirs[static_cast<size_t>(u)] = PixelRay(camera, u, v);
+    const Vec2* xy = &grid[static_cast<size_t>(v) * static_cast<size_t>(in.width_px)];
+    for (int u = 0; u < in.width_px; ++u) {
+      dirs[static_cast<size_t>(u)] = world_from_camera * Vec3(xy[u].x(), xy[u].y(), 1.0).normalized();
+    }
     world->IntersectMany(origin, dirs, hits);
     for (int u = 0; u < in.width_px; ++u) {
       const std::optional<WorldHit>& hit = hits[static_cast<size_t>(u)];

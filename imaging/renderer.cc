@@ -108,12 +108,11 @@ Renderer::Renderer(const Camera& camera, PlantView view, RenderOptions options,
   }
   if (in.HasDistortion()) {
     ray_lut_.create(in.height_px, in.width_px, CV_64FC2);
+    const std::vector<Vec2> grid = in.NormalizedGrid();
     for (int v = 0; v < in.height_px; ++v) {
       auto* row = ray_lut_.ptr<cv::Vec2d>(v);
-      for (int u = 0; u < in.width_px; ++u) {
-        const Vec2 xy = in.NormalizedFromPixel(Vec2(u, v));
-        row[u] = cv::Vec2d(xy.x(), xy.y());
-      }
+      const Vec2* xy = &grid[static_cast<size_t>(v) * static_cast<size_t>(in.width_px)];
+      for (int u = 0; u < in.width_px; ++u) row[u] = cv::Vec2d(xy[u].x(), xy[u].y());
     }
   }
   if (noise_sigma_dn_ > 0) noise_bank_ = NoiseBanks(noise_seed, noise_sigma_dn_, in);

@@ -133,17 +133,71 @@ Vec2 Intrinsics::Undistort(const Vec2& xy_distorted) const {
     }
     return (std::tan(theta) / theta_d) * xy_distorted;
   }
+  return Undistort(xy_distorted, xy_distorted);
+}
+
+Vec2 Intrinsics::Undistort(const Vec2& xy_distorted, const Vec2& start, double* residual) const {
+  if (residual) *residual = 0.0;
+  if (!HasDistortion()) return xy_distorted;
+  if (model == LensModel::kEquidistant) {
+    const Vec2 xy = Undistort(xy_distorted);
+    if (residual) *residual = (Distort(xy) - xy_distorted).norm();
+    return xy;
+  }
   // Newton's method on Distort(xy) = xy_distorted: converges to machine precision within the
   // lens's valid field, unlike the plain fixed-point iteration.
-  Vec2 xy = xy_distorted;
+  Vec2 xy = start;
   double last = std::numeric_limits<double>::infinity();
+  double at = std::numeric_limits<double>::quiet_NaN();  // the residual at xy, once known
   for (int iter = 0; iter < 30; ++iter) {
-    const Vec2 residual = Distort(xy) - xy_distorted;
-    if (residual.norm() < 1e-15 || !(residual.norm() < last)) break;
-    last = residual.norm();
-    xy -= DistortJacobian(xy).lu().solve(residual);
+    const Vec2 r = Distort(xy) - xy_distorted;
+    at = r.norm();
+    if (at < 1e-15 || !(at < last)) break;
+    last = at;
+    xy -= DistortJacobian(xy).lu().solve(r);
+    at = std::numeric_limits<double>::quiet_NaN();
   }
+  if (residual) *residual = at == at ? at : (Distort(xy) - xy_distorted).norm();
   return xy;
+}
+
+std::vector<Vec2> Intrinsics::NormalizedGrid() const {
+  std::vector<Vec2> out(static_cast<size_t>(width_px) * static_cast<size_t>(height_px));
+  const auto distorted = [&](int u, int v) {
+    return Vec2((u - cx_px) / fx_px, (v - cy_px) / fy_px);
+  };
+  const bool newton = HasDistortion() && model == LensModel::kRadialTangential;
+  for (int v = 0; v < height_px; ++v) {
+    Vec2* row = &out[static_cast<size_t>(v) * static_cast<size_t>(width_px)];
+    const Vec2* above = v > 0 ? row - width_px : nullptr;
+    const Vec2* above2 = v > 1 ? row - 2 * width_px : nullptr;
+    for (int u = 0; u < width_px; ++u) {
+      const Vec2 d = distorted(u, v);
+      if (!newton) {
+        row[u] = HasDistortion() ? Undistort(d) : d;
+        continue;
+      }
+      // Linear extrapolation from the two pixels to the left (or above, at a row's start).
+      Vec2 start = d;
+      if (u > 1) {
+        start = 2.0 * row[u - 1] - row[u - 2];
+      } else if (above2) {
+        start = 2.0 * above[u] - above2[u];
+      } else if (u > 0) {
+        start = row[u - 1];
+      } else if (above) {
+        start = above[u];
+      }
+      double residual = 0.0;
+      row[u] = Undistort(d, start, &residual);
+      if (!(residual < 1e-12)) {  // a neighbour off the lens's field, or the start too far
+        double cold = 0.0;
+        const Vec2 xy = Undistort(d, d, &cold);
+        if (cold < residual || !(residual == residual)) row[u] = xy;
+      }
+    }
+  }
+  return out;
 }
 
 Vec2 Intrinsics::PixelFromNormalized(const Vec2& xy) const {

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <optional>
+#include <vector>
 
 #include "core/enum_names.h"
 #include "core/params.h"
@@ -72,6 +73,15 @@ struct Intrinsics {
   // method. A fisheye point beyond 90 degrees from the axis has no such coordinates: it comes
   // back at the largest finite ones along its direction.
   Vec2 Undistort(const Vec2& xy_distorted) const;
+  // The same from a nearby solution (a neighbouring pixel's): the same result to rounding, in
+  // fewer steps.
+  // `residual`: |Distort(result) - xy_distorted| (0 without distortion).
+  Vec2 Undistort(const Vec2& xy_distorted, const Vec2& start, double* residual = nullptr) const;
+  // NormalizedFromPixel of every pixel centre (u, v), row by row (width x height, x then y),
+  // each solved from its neighbours' solutions extrapolated (from the distorted point itself
+  // where that does not converge): a renderer's rays in a fraction of the time of one
+  // Undistort per pixel.
+  std::vector<Vec2> NormalizedGrid() const;
   // Normalised (undistorted) coordinates <-> pixels.
   Vec2 PixelFromNormalized(const Vec2& xy) const;
   Vec2 NormalizedFromPixel(const Vec2& uv) const;

@@ -149,6 +149,55 @@ TEST(Intrinsics, UndistortInvertsDistortAsOpenCvDoes) {
   }
 }
 
+// The grid of every pixel's normalised coordinates, each solved from its neighbours', against
+// one cold Undistort per pixel (and so against cv::undistortPoints above): radtan with strong
+// barrel and pincushion, the rational model, and the equidistant fisheye.
+TEST(Intrinsics, TheNormalizedGridIsEveryPixelsUndistort) {
+  Rng rng(11, 12);
+  for (int trial = 0; trial < 6; ++trial) {
+    Intrinsics k = Intrinsics::Ideal(SensorOptions{});
+    k.width_px = 320;
+    k.height_px = 240;
+    k.cx_px = 161.3;
+    k.cy_px = 118.7;
+    k.fx_px = k.fy_px = 300.0;  // a wide field: the corners 28 degrees off the axis
+    if (trial == 5) {
+      k.model = LensModel::kEquidistant;
+      k.distortion = {0.02, -0.01, 0.003, 0, 0, 0, 0, 0};
+    } else {
+      k.distortion = {trial % 2 ? 0.2 : -0.3, rng.Symmetric(0.08), rng.Symmetric(0.002),
+                      rng.Symmetric(0.002), rng.Symmetric(0.01), 0, 0, 0};
+      // Trial 4's rational term folds the corners (no inverse there): off the field, the grid
+      // must not do worse than a cold Undistort.
+      if (trial >= 3) k.distortion[5] = rng.Symmetric(0.2);
+    }
+    const std::vector<Vec2> grid = k.NormalizedGrid();
+    ASSERT_EQ(grid.size(), 320u * 240u);
+    double worst = 0.0;
+    int worse = 0;
+    for (int v = 0; v < k.height_px; ++v) {
+      for (int u = 0; u < k.width_px; ++u) {
+        const Vec2 uv(u, v);
+        const Vec2 cold = k.NormalizedFromPixel(uv);
+        const Vec2 warm = grid[static_cast<size_t>(v * k.width_px + u)];
+        const double cold_px = (k.PixelFromNormalized(cold) - uv).norm();
+        const double warm_px = (k.PixelFromNormalized(warm) - uv).norm();
+        // Where the pixel is inside the lens's field (the cold solution inverts it), the same
+        // point (on the folded lens the fold's other root may invert it as well); anywhere,
+        // never a worse one.
+        if (cold_px < 1e-9 && trial != 4) worst = std::max(worst, (warm - cold).norm());
+        worse += warm_px > std::max(cold_px, 1e-9);
+      }
+    }
+    EXPECT_LT(worst, 1e-13) << trial;
+    EXPECT_EQ(worse, 0) << trial;
+  }
+  // Without distortion: the pinhole's coordinates exactly.
+  const Intrinsics ideal = Intrinsics::Ideal(SensorOptions{});
+  const std::vector<Vec2> grid = ideal.NormalizedGrid();
+  EXPECT_EQ(grid[5 * 752 + 7], Vec2((7 - ideal.cx_px) / ideal.fx_px, (5 - ideal.cy_px) / ideal.fy_px));
+}
+
 // The rational model (ROS's rational_polynomial): k1-k6 with p1, p2, as cv::projectPoints with
 // 8 coefficients, and its analytic Jacobian against finite differences.
 TEST(Intrinsics, TheRationalModelIsOpenCvsEightTermModel) {
