@@ -318,7 +318,12 @@ SceneView BuildSceneView(const Study& study, const SceneViewOptions& options) {
   }
 
   if (options.images) {
-    const std::vector<cv::Mat> images = RenderFrame(study, cameras, nominal, view.image_frame);
+    size_t drawn = plan_end;
+    for (size_t n = 0; n < options.networks.size() && n < options.image_networks; ++n) {
+      drawn += options.networks[n].cameras.size();
+    }
+    const std::vector<ObservedCamera> shown(cameras.begin(), cameras.begin() + static_cast<long>(drawn));
+    const std::vector<cv::Mat> images = RenderFrame(study, shown, nominal, view.image_frame);
     for (size_t c = 0; c < images.size(); ++c) view.cameras[c].image = images[c];
   }
   return view;

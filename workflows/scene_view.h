@@ -36,6 +36,8 @@ struct SceneViewOptions {
   // few megabytes).
   size_t max_triangles = 200000;
   bool images = true;            // render each camera's image of image_frame
+  // Of `networks`, only the first this many render theirs (the study's and plan's always do).
+  size_t image_networks = static_cast<size_t>(-1);
   ProgressFn progress;
 };
 

@@ -25,18 +25,22 @@ struct NetworkArgs {
   bool no_view = false;
 };
 
-// view/: the 3-D page of every placed network (the chosen first, the front's one at a time),
-// the lanes in their colours, as throwcam view writes it.
-void WriteNetworkView(OutputDir& out, const Study& study, const NetworkPlan& plan,
+}  // namespace
+
+void WriteNetworkView(OutputDir& out, const Study& study, const NetworkPlan& plan, bool images,
                       const ProgressFn& progress) {
   SceneViewOptions options;
   const Study with = NetworkViewStudy(study, plan, &options.networks);
   options.progress = progress;
+  options.images = images;
+  options.image_networks = 1;  // the chosen's (or the first placed)
   const SceneView view = BuildSceneView(with, options);
   OutputDir folder(out.Path("view/"));
   WriteView(folder, with, view, nlohmann::json(), "", nlohmann::json());
   folder.Commit();
 }
+
+namespace {
 
 // One placed network's bill of materials: per body+lens the count, then the hosts.
 struct BomLine {
@@ -323,7 +327,7 @@ int Run(const NetworkArgs& a) {
   options.progress = run.progress();
   const NetworkPlan plan = PlanNetwork(run.study(), options);
   WriteNetwork(run.out(), run.study(), plan);
-  if (!a.no_view && !plan.placed.empty()) WriteNetworkView(run.out(), run.study(), plan, options.progress);
+  if (!a.no_view && !plan.placed.empty()) WriteNetworkView(run.out(), run.study(), plan, true, options.progress);
   run.Commit();
   if (!run.quiet()) PrintNetwork(plan);
   run.SayWrote();

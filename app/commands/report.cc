@@ -662,7 +662,12 @@ std::string Network(Context& c, OutputDir& out) {
   const auto start = Clock::now();
   const NetworkPlan plan = PlanNetwork(study, o);
   const double wall_s = SecondsSince(start);
-  RunFolder(out, "three-lanes", [&](OutputDir& run) { WriteNetwork(run, study, plan); });
+  // The 3-D page of the placed networks beside it, without the cameras' images (megabytes of
+  // rendered noise in the repository).
+  RunFolder(out, "three-lanes", [&](OutputDir& run) {
+    WriteNetwork(run, study, plan);
+    if (!plan.placed.empty()) WriteNetworkView(run, study, plan, false, nullptr);
+  });
   // Each lane's own cheapest network (searched and validated as the shared one is).
   struct Alone {
     std::string lane;
