@@ -312,6 +312,30 @@ NetworkPlan PlanNetwork(const Study& study, const NetworkPlanOptions& options) {
     plan.placed.push_back(std::move(placed));
   }
   if (!plan.placed.empty() && plan.placed[0].role != "front") plan.chosen = 0;
+  // Placed again, a front network may meet the target for less than the one chosen among the
+  // visited: the cheapest placed network that meets it is the target's.
+  if (target && plan.chosen && plan.placed[*plan.chosen].role == "target") {
+    const auto meets = [&](const PlacedNetwork& n) {
+      for (size_t l = 0; l < n.point.lane_mm.size(); ++l) {
+        if (!(n.point.lane_mm[l] <= plan.lane_targets_mm[l])) return false;
+      }
+      return n.point.lost_frames < 0.01;
+    };
+    size_t best = *plan.chosen;
+    for (size_t i = 0; i < plan.placed.size(); ++i) {
+      const NetworkPoint& p = plan.placed[i].point;
+      const NetworkPoint& b = plan.placed[best].point;
+      if (meets(plan.placed[i]) &&
+          (p.price < b.price - 1e-9 || (p.price <= b.price + 1e-9 && p.error_mm < b.error_mm))) {
+        best = i;
+      }
+    }
+    if (best != *plan.chosen) {
+      plan.placed[*plan.chosen].role = "front";
+      plan.placed[best].role = "target";
+      plan.chosen = best;
+    }
+  }
 
   // Each placed network through the image pipeline, lane by lane, on fresh throws.
   if (options.validate_throws > 0) {

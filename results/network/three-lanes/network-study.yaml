@@ -261,6 +261,7 @@ planner:
       occludes: true
   flight_clearance_m: 0.15
   catch_clearance_m: 0.3
+  camera_spacing_m: 0.1
   min_visible_frames: 1
   aim: launch
   lost_frame_penalty_mm: 1000.0
