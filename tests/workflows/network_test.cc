@@ -87,6 +87,37 @@ TEST(Network, TwoLanesShareANetworkThatValidatesOnEach) {
   EXPECT_EQ(served, (std::set<std::string>{"along", "across"}));
 }
 
+// The target's network is the cheapest of the placed ones that meets the target on every lane,
+// and no two cameras of any placed network are closer than planner.camera_spacing_m.
+TEST(Network, TheTargetIsTheCheapestPlacedNetworkMeetingItAndCamerasKeepApart) {
+  // The small catalogue's study (three bodies, two lenses, at most three cameras, 3 mm).
+  const Study study =
+      LoadStudy(std::string(THROWCAM_SOURCE_DIR) + "/studies/paper/network-small.yaml").study;
+  NetworkPlanOptions options;
+  options.validate_throws = 0;
+  options.validate_points = 5;
+  const NetworkPlan plan = PlanNetwork(study, options);
+  ASSERT_TRUE(plan.unmet.empty()) << plan.unmet;
+  ASSERT_TRUE(plan.chosen.has_value());
+  const PlacedNetwork& chosen = plan.placed[*plan.chosen];
+  EXPECT_EQ(chosen.role, "target");
+  EXPECT_GT(plan.placed.size(), 1u);
+  for (const PlacedNetwork& n : plan.placed) {
+    bool meets = n.point.lost_frames < 0.01;
+    for (double mm : n.point.lane_mm) meets &= mm <= 3.0;  // the study's target_mm
+    if (meets) {
+      EXPECT_GE(n.point.price, chosen.point.price - 1e-9) << n.role;
+    }
+    for (size_t a = 0; a < n.cameras.size(); ++a) {
+      for (size_t b = a + 1; b < n.cameras.size(); ++b) {
+        EXPECT_GE((n.cameras[a].position_m - n.cameras[b].position_m).norm(),
+                  study.planner.camera_spacing_m - 1e-9)
+            << n.role << " " << n.cameras[a].name << " " << n.cameras[b].name;
+      }
+    }
+  }
+}
+
 void ExpectRefused(const std::string& yaml, const std::string& message, int line) {
   try {
     LoadStudyFromString(yaml, "net.yaml");
