@@ -20,6 +20,7 @@
 #include "workflows/cross_validate.h"
 #include "workflows/calibrate_rig.h"
 #include "workflows/identify.h"
+#include "workflows/network.h"
 #include "workflows/track.h"
 #include "workflows/grid_run.h"
 #include "workflows/observe.h"
@@ -301,6 +302,122 @@ py::dict PyGrid(const PyStudy& s, int spacing_mm, const std::string& sensor, int
   d["best_total"] = run.best_total;
   d["evaluations"] = run.result.evaluations;
   return d;
+}
+
+// throwcam network as data: the options, the search's front, each placed network with its
+// cameras and lanes, the chosen one's index (None: no network met the target or the budget,
+// 'unmet' says why).
+py::dict PyNetwork(const PyStudy& s, const py::object& target_mm, const py::object& budget,
+                   int max_cameras, int validate_points, int validate_throws, int validate_rigs,
+                   int global_evaluations, int local_evaluations, bool exhaustive,
+                   const std::vector<std::string>& hardware, const std::vector<std::string>& lanes,
+                   int threads) {
+  NetworkPlanOptions o;
+  if (!target_mm.is_none()) o.target_mm = target_mm.cast<double>();
+  if (!budget.is_none()) o.budget = budget.cast<double>();
+  if (o.target_mm && !(*o.target_mm > 0)) throw InputError({"target_mm", 0, 0}, "must be positive");
+  if (o.budget && !(*o.budget > 0)) throw InputError({"budget", 0, 0}, "must be positive");
+  if (max_cameras != -1 && (max_cameras < 1 || max_cameras > 32)) {
+    throw InputError({"max_cameras", 0, 0}, "must be 1-32 (or -1: the study's)");
+  }
+  if (validate_points < -1 || validate_points > 100) {
+    throw InputError({"validate_points", 0, 0}, "must be 0-100 (or -1: the study's)");
+  }
+  if (validate_throws < 0 || validate_throws > 100000) {
+    throw InputError({"validate_throws", 0, 0}, "must be 0-100000");
+  }
+  if (validate_rigs == 0 || validate_rigs < -1) {
+    throw InputError({"validate_rigs", 0, 0}, "must be at least 1 (or -1: the study's)");
+  }
+  if (global_evaluations < 10 || local_evaluations < 0) {
+    throw InputError({"global_evaluations", 0, 0}, "at least 10 global and 0 local evaluations");
+  }
+  o.max_cameras = max_cameras;
+  o.validate_points = validate_points;
+  o.validate_throws = validate_throws;
+  o.validate_rigs = validate_rigs;
+  o.global_evaluations = global_evaluations;
+  o.local_evaluations = local_evaluations;
+  o.exhaustive = exhaustive;
+  o.hardware = hardware;
+  o.lanes = lanes;
+  o.threads = threads;
+  NetworkPlan plan;
+  {
+    py::gil_scoped_release release;
+    plan = PlanNetwork(s.study(), o);
+  }
+  const auto keys = [&](const NetworkPoint& p) {
+    py::list out;
+    for (int i : p.options) out.append(plan.search.options[static_cast<size_t>(i)].key);
+    return out;
+  };
+  py::list front;
+  for (size_t i : plan.search.front) {
+    const NetworkPoint& p = plan.search.visited[i];
+    py::dict f;
+    f["price"] = p.price;
+    f["error_mm"] = p.error_mm;
+    f["lane_error_mm"] = p.lane_mm;
+    f["hardware"] = keys(p);
+    f["how"] = p.how;
+    front.append(f);
+  }
+  py::list networks;
+  for (const PlacedNetwork& n : plan.placed) {
+    py::dict d;
+    d["role"] = n.role;
+    d["price"] = n.point.price;
+    d["error_mm"] = n.point.error_mm;
+    d["lane_error_mm"] = n.point.lane_mm;
+    d["validated"] = n.validated;
+    d["hardware"] = keys(n.point);
+    py::list cameras;
+    for (size_t i = 0; i < n.cameras.size(); ++i) {
+      py::dict c;
+      c["name"] = n.cameras[i].name;
+      c["hardware"] = n.option_keys[i];
+      c["position_m"] = VecList(n.cameras[i].position_m);
+      c["yaw_deg"] = *n.cameras[i].yaw_deg;
+      c["pitch_deg"] = *n.cameras[i].pitch_deg;
+      c["serves"] = n.serves[i];
+      cameras.append(c);
+    }
+    d["cameras"] = cameras;
+    py::list checks;
+    for (const LaneCheck& c : n.lanes) {
+      py::dict l;
+      l["lane"] = c.lane;
+      l["frames"] = c.frames;
+      l["throws"] = c.validation.throws;
+      l["predicted_error_mm"] = c.validation.predicted_error_mm;
+      l["measured_error_mm"] = c.validation.measured_error_mm;
+      l["ratio"] = c.validation.Ratio();
+      l["measured_lost_frames"] = c.validation.measured_lost_frames;
+      l["validated"] = c.validated;
+      checks.append(l);
+    }
+    d["lanes"] = checks;
+    networks.append(d);
+  }
+  py::list refused;
+  for (const auto& [option, why] : plan.refused) refused.append(py::make_tuple(option, why));
+  py::list lane_names;
+  for (const Lane& l : plan.lanes) lane_names.append(l.name);
+  py::dict out;
+  out["lanes"] = lane_names;
+  out["currency"] = plan.catalogue.currency;
+  out["options"] = static_cast<int>(plan.search.options.size());
+  out["refused"] = refused;
+  out["evaluations"] = plan.search.evaluations;
+  out["searches"] = plan.search.searches;
+  out["visited"] = static_cast<int>(plan.search.visited.size());
+  out["search_wall_s"] = plan.search.wall_s;
+  out["front"] = front;
+  out["networks"] = networks;
+  out["chosen"] = plan.chosen ? py::object(py::int_(*plan.chosen)) : py::object(py::none());
+  out["unmet"] = plan.unmet;
+  return out;
 }
 
 py::dict PyPlan(const PyStudy& s, int cameras, const py::object& aim, const std::string& global,
@@ -876,6 +993,16 @@ PYBIND11_MODULE(throwcam, m) {
         "Place cameras with NLopt on the analytic model, then validate through the image "
         "pipeline on fresh throws, searching again with a wider view margin when a frame is "
         "lost (as throwcam plan); 'validated' says whether the plan held.");
+  m.def("network", &PyNetwork, py::arg("study"), py::arg("target_mm") = py::none(),
+        py::arg("budget") = py::none(), py::arg("max_cameras") = -1,
+        py::arg("validate_points") = -1, py::arg("validate_throws") = 10,
+        py::arg("validate_rigs") = -1, py::arg("global_evaluations") = 75,
+        py::arg("local_evaluations") = 80, py::arg("exhaustive") = false,
+        py::arg("hardware") = std::vector<std::string>{},
+        py::arg("lanes") = std::vector<std::string>{}, py::arg("threads") = 2,
+        "throwcam network: the cheapest network of the study's catalogue that meets target_mm "
+        "per frame on every lane (or the most accurate within budget), the front of price "
+        "against error and each placed network validated lane by lane; -1: the study's.");
   m.def("scene_view", &PySceneView, py::arg("study"), py::arg("plan") = py::none(),
         "The scene of throwcam view as data: each camera's pose and, per frame of the nominal "
         "flight, whether the analytic model expects it to measure the ball (and why not), and "

@@ -278,3 +278,36 @@ def test_calibrate_rig_is_the_clis(throwcam, tmp_path):
     with pytest.raises(throwcam.InputError, match="empty"):
         (tmp_path / "empty").mkdir()
         throwcam.calibrate_rig(throwcam.load_study(str(study_file)), images=[str(tmp_path / "empty")])
+
+
+def test_network_is_the_clis(throwcam, tmp_path):
+    """throwcam.network on the small catalogue's study: the networks the command places, at the
+    same prices, errors and poses, the chosen one the cheapest that meets the target."""
+    study = SCENE.parent / "network-small.yaml"
+    args = dict(target_mm=5.0, max_cameras=2, validate_points=3, validate_throws=0,
+                global_evaluations=20, local_evaluations=10)
+    r = throwcam.network(throwcam.load_study(str(study)), **args)
+    code, _, err = run_cli("network", study, "--target-mm", 5, "--max-cameras", 2,
+                           "--validate-points", 3, "--validate-throws", 0,
+                           "--global-evaluations", 20, "--local-evaluations", 10, "--no-view",
+                           "--quiet", "--out", tmp_path / "net")
+    assert code == 0, err
+    summary = json.loads((tmp_path / "net/summary.json").read_text())
+    assert r["chosen"] == summary["chosen"]
+    assert r["unmet"] == ""
+    assert r["evaluations"] == summary["evaluations"]
+    assert len(r["networks"]) == len(summary["networks"]) >= 2
+    for mine, cli in zip(r["networks"], summary["networks"]):
+        assert mine["role"] == cli["role"]
+        assert mine["price"] == cli["price"]
+        assert mine["error_mm"] == cli["error_mm"]
+        for a, b in zip(mine["cameras"], cli["cameras"]):
+            assert a["hardware"] == b["hardware"]
+            assert a["position_m"] == b["position_m"]
+    chosen = r["networks"][r["chosen"]]
+    assert chosen["role"] == "target" and max(chosen["lane_error_mm"]) <= 5.0
+    meeting = [n["price"] for n in r["networks"] if max(n["lane_error_mm"]) <= 5.0]
+    assert chosen["price"] == min(meeting)
+    assert r["front"] and all(f["price"] > 0 for f in r["front"])
+    with pytest.raises(Exception, match="target_mm"):
+        throwcam.network(throwcam.load_study(str(study)), target_mm=-1.0)
