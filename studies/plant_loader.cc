@@ -4,6 +4,7 @@
 
 #include "studies/image_codecs.h"
 #include "studies/image_header.h"
+#include "studies/yaml_archive.h"
 #include "world/build.h"
 #include "world/generated_plant.h"
 #include "world/mesh_file.h"
@@ -58,7 +59,8 @@ bool Inside(const BoxSpec& b, const Vec3& p, double margin) {
 
 // Cameras must not sit inside a solid, and the ball must not fly through one.
 void CheckPlacements(const LoadedStudy& loaded, const std::vector<BoxSpec>& boxes,
-                     const std::vector<Vec3>& flight, bool from_study) {
+                     const std::vector<Vec3>& flight, bool from_study,
+                     const std::vector<LanePath>& lanes = {}) {
   const Study& s = loaded.study;
   for (size_t b = 0; b < boxes.size(); ++b) {
     const BoxSpec& box = boxes[b];
@@ -75,12 +77,23 @@ void CheckPlacements(const LoadedStudy& loaded, const std::vector<BoxSpec>& boxe
       throw InputError(s.Where(at), "plant box " + Quote(box.name.empty() ? at : box.name) +
                                         " is in the ball's path");
     }
+    for (const LanePath& lane : lanes) {
+      for (const Vec3& p : lane.points) {
+        if (!Inside(box, p, s.object.radius_m)) continue;
+        throw InputError(s.Where(lane.field),
+                         "lane " + Quote(lane.name) + " flies through plant box " +
+                             Quote(box.name.empty() ? at : box.name) + " (its nominal flight at " +
+                             FormatDouble(p.x()) + ", " + FormatDouble(p.y()) + ", " +
+                             FormatDouble(p.z()) + " m in the plant)");
+      }
+    }
   }
 }
 
 }  // namespace
 
-void BuildPlant(LoadedStudy& loaded, const std::vector<Vec3>& flight) {
+void BuildPlant(LoadedStudy& loaded, const std::vector<Vec3>& flight,
+                const std::vector<LanePath>& lanes) {
   Study& s = loaded.study;
   PlantOptions& p = s.plant;
   LoadTexture(s, p.floor.texture, "plant.floor.texture");
@@ -101,7 +114,7 @@ void BuildPlant(LoadedStudy& loaded, const std::vector<Vec3>& flight) {
       throw InputError(s.Where(at + ".file"), e.what());
     }
   }
-  CheckPlacements(loaded, p.boxes, flight, true);
+  CheckPlacements(loaded, p.boxes, flight, true, lanes);
   if (p.generated) {
     // Clear of the flight and of the study's cameras.
     std::vector<Vec3> clear = flight;

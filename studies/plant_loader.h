@@ -8,6 +8,15 @@
 namespace throwcam {
 
 // `flight`: the nominal flight, finely sampled.
-void BuildPlant(LoadedStudy& loaded, const std::vector<Vec3>& flight);
+// A network lane's nominal flight in the plant, and the study field that gives the lane.
+struct LanePath {
+  std::string field;  // network.lanes[i]
+  std::string name;
+  std::vector<Vec3> points;
+};
+// InputError where a camera is inside a plant box, or a box is in the path of the study's
+// flight or of a lane's.
+void BuildPlant(LoadedStudy& loaded, const std::vector<Vec3>& flight,
+                const std::vector<LanePath>& lanes = {});
 
 }  // namespace throwcam

@@ -46,6 +46,14 @@ Trajectory NominalFlight(const Study& study, int oversample) {
   return integrator.Fly(nominal, study.environment, dense);
 }
 
+Study LaneStudy(const Study& study, const Lane& lane) {
+  Study s = study;
+  if (lane.launch) s.launch = *lane.launch;
+  if (lane.catch_plane_y_m) s.capture.catch_plane_y_m = *lane.catch_plane_y_m;
+  if (lane.frames) s.capture.frames = *lane.frames;
+  return s;
+}
+
 std::string Study::PathInStudy(const std::string& path) const {
   if (path.empty() || path[0] == '/' || directory.empty()) return path;
   return directory + "/" + path;

@@ -148,6 +148,10 @@ struct Study {
 // clearances, visibility checks and candidate filters.
 Trajectory NominalFlight(const Study& study, int oversample);
 
+// The study as one of its network lanes sees it: the lane's launch, catch plane and frames (its
+// flights flown in the lane's own frame).
+Study LaneStudy(const Study& study, const Lane& lane);
+
 Camera MakeCamera(const CameraSpec& spec, const SensorOptions& shared_sensor);
 
 }  // namespace throwcam

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "dynamics/cvode_integrator.h"
+#include "dynamics/lane_frame.h"
 #include "imaging/sphere_projection.h"
 #include "studies/backgrounds.h"
 #include "studies/calibration_file.h"
@@ -76,7 +77,26 @@ void ValidateFlightAndViews(LoadedStudy& loaded) {
   }
   std::vector<Vec3> path = flight.position_m;
   if (flight.catch_event) path.push_back(flight.catch_event->position_m);
-  BuildPlant(loaded, path);
+  // Each network lane's nominal flight, in the plant: clear of its solids too.
+  std::vector<LanePath> lanes;
+  for (size_t i = 0; i < s.network.lanes.size(); ++i) {
+    const Lane& lane = s.network.lanes[i];
+    LanePath lp;
+    lp.field = "network.lanes[" + std::to_string(i) + "]";
+    lp.name = lane.name;
+    Trajectory t;
+    try {
+      t = InPlant(lane.frame, NominalFlight(LaneStudy(s, lane), 10));
+    } catch (const FlightError& e) {
+      throw InputError(loaded.study.Where(lp.field),
+                       "lane " + Quote(lane.name) + "'s nominal throw cannot be flown (" +
+                           e.what() + ")");
+    }
+    lp.points = t.position_m;
+    if (t.catch_event) lp.points.push_back(t.catch_event->position_m);
+    lanes.push_back(std::move(lp));
+  }
+  BuildPlant(loaded, path, lanes);
 
   const std::vector<Camera> cameras = s.MakeCameras();
   for (size_t i = 0; i < cameras.size(); ++i) {

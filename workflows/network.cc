@@ -21,14 +21,6 @@ std::vector<Lane> LanesOf(const Study& study) {
   return {lane};
 }
 
-Study LaneStudy(const Study& study, const Lane& lane) {
-  Study s = study;
-  if (lane.launch) s.launch = *lane.launch;
-  if (lane.catch_plane_y_m) s.capture.catch_plane_y_m = *lane.catch_plane_y_m;
-  if (lane.frames) s.capture.frames = *lane.frames;
-  return s;
-}
-
 namespace {
 
 constexpr double kServesShare = 0.25;

@@ -20,8 +20,7 @@ namespace throwcam {
 
 // The study's lanes, or its own launch as the one lane "lane".
 std::vector<Lane> LanesOf(const Study& study);
-// The study as one lane sees it: the lane's launch, catch plane and frames (in its own frame).
-Study LaneStudy(const Study& study, const Lane& lane);
+// LaneStudy (studies/study.h): the study as one lane sees it.
 
 struct NetworkPlanOptions {
   std::optional<double> target_mm;  // empty: the study's network.target_mm (and lanes' own)

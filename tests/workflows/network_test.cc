@@ -143,6 +143,19 @@ TEST(Network, MistakesAreRefusedAtTheirLine) {
                     "\n  lanes:\n    - {name: a, catch_plane_y_m: -1.0}\n",
                 "not before its catch plane", 0);
   ExpectRefused(base + "network:\n  lanes:\n    - {name: a}\n", "give 'network.catalogue'", 0);
+  // A plant box clear of the study's own flight but in a lane's, at the lane's line.
+  {
+    std::string boxed = base;
+    const size_t at = boxed.find("plant_file: ");
+    boxed.replace(at, boxed.find('\n', at) - at,
+                  "plant:\n  boxes:\n    - {name: rack, center_m: [-0.2, 1.6, 0.7], size_m: [0.2, 0.2, 0.2]}");
+    const int lines = static_cast<int>(std::count(boxed.begin(), boxed.end(), '\n'));
+    const std::string lanes = "network:\n  catalogue: " + PaperCatalogue() +
+                              "\n  lanes:\n    - {name: along}\n"
+                              "    - {name: across, frame: {origin_m: [-1.2, 1.6, 0.6], heading_deg: 90}}\n";
+    LoadStudyFromString(boxed + "network: {catalogue: " + PaperCatalogue() + "}\n", "net.yaml");
+    ExpectRefused(boxed + lanes, "lane 'across' flies through plant box 'rack'", lines + 5);
+  }
   ExpectRefused(base + "network:\n  catalogue: /no/such/catalogue.yaml\n", "catalogue", 0);
   // A catalogue's own mistake, at its own file's line.
   std::ifstream in(PaperCatalogue());
