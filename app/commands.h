@@ -57,8 +57,8 @@ void WritePlan(OutputDir& out, const Study& study, const PlanResult& plan);
 // network's files: visited.csv, pareto.csv, refused.csv, catalogue.yaml, and for the chosen
 // network bom.csv, mounts.csv, network.yaml and network-study.yaml.
 void WriteNetwork(OutputDir& out, const Study& study, const NetworkPlan& plan);
-// view/ beside it: the 3-D page of every placed network (the chosen first, the others one at a
-// time), the lanes in their colours; `images`: the chosen network's cameras' images with it.
+// view/ beside it (nothing without a placed network): the 3-D page of every placed network (the
+// chosen first, the others one at a time), the lanes in their colours; `images`: the chosen network's cameras' images with it.
 void WriteNetworkView(OutputDir& out, const Study& study, const NetworkPlan& plan, bool images,
                       const ProgressFn& progress);
 // A placed network's bill of materials as a Markdown table.

@@ -157,7 +157,7 @@ Vec2 Intrinsics::Undistort(const Vec2& xy_distorted, const Vec2& start, double* 
     xy -= DistortJacobian(xy).lu().solve(r);
     at = std::numeric_limits<double>::quiet_NaN();
   }
-  if (residual) *residual = at == at ? at : (Distort(xy) - xy_distorted).norm();
+  if (residual) *residual = std::isnan(at) ? (Distort(xy) - xy_distorted).norm() : at;
   return xy;
 }
 
@@ -193,7 +193,7 @@ std::vector<Vec2> Intrinsics::NormalizedGrid() const {
       if (!(residual < 1e-12)) {  // a neighbour off the lens's field, or the start too far
         double cold = 0.0;
         const Vec2 xy = Undistort(d, d, &cold);
-        if (cold < residual || !(residual == residual)) row[u] = xy;
+        if (cold < residual || std::isnan(residual)) row[u] = xy;
       }
     }
   }

@@ -91,9 +91,11 @@ void TrajectoryObjective::SetCameraNoise(std::vector<std::pair<std::string, doub
   id_ = next_objective_id.fetch_add(1);
 }
 
-SceneModel TrajectoryObjective::SceneOf(const std::vector<Camera>& cameras) const {
-  SceneModel scene = scene_;
-  if (noise_by_name_.empty()) return scene;
+const SceneModel& TrajectoryObjective::SceneOf(const std::vector<Camera>& cameras,
+                                               SceneModel& storage) const {
+  if (noise_by_name_.empty()) return scene_;
+  storage = scene_;
+  SceneModel& scene = storage;
   for (size_t c = 0; c < cameras.size(); ++c) {
     for (const auto& [name, noise_dn] : noise_by_name_) {
       if (name != cameras[c].name) continue;
@@ -161,8 +163,8 @@ std::vector<std::vector<FrameForecast>> TrajectoryObjective::BudgetForecast(
   KeptContributions& kept = kept_slots.For(id_);
   kept.cameras.resize(cameras.size());
   kept.budgeted.resize(cameras.size());
-  const SceneModel named = noise_by_name_.empty() ? SceneModel{} : SceneOf(cameras);
-  const SceneModel& scene = noise_by_name_.empty() ? scene_ : named;
+  SceneModel named;
+  const SceneModel& scene = SceneOf(cameras, named);
   for (size_t c = 0; c < cameras.size(); ++c) {
     std::vector<BudgetedContribution>& frames = kept.budgeted[c];
     if (!frames.empty() && SameCamera(kept.cameras[c], cameras[c]) &&
@@ -248,8 +250,8 @@ ErrorBreakdown TrajectoryObjective::Breakdown(const std::vector<Camera>& cameras
     BudgetForecast(cameras, &budgets);
   } else {
     // Without a budget every frame's error is its pixel noise.
-    const SceneModel named = noise_by_name_.empty() ? SceneModel{} : SceneOf(cameras);
-  const SceneModel& scene = noise_by_name_.empty() ? scene_ : named;
+    SceneModel named;
+    const SceneModel& scene = SceneOf(cameras, named);
     const std::vector<std::vector<FrameForecast>> f = Forecast(cameras);
     budgets.resize(f.size());
     for (size_t i = 0; i < throws_.size(); ++i) {
@@ -282,8 +284,8 @@ std::vector<std::vector<FrameForecast>> TrajectoryObjective::Forecast(
   KeptContributions& kept = kept_slots.For(id_);
   kept.cameras.resize(cameras.size());
   kept.frames.resize(cameras.size());
-  const SceneModel named = noise_by_name_.empty() ? SceneModel{} : SceneOf(cameras);
-  const SceneModel& scene = noise_by_name_.empty() ? scene_ : named;
+  SceneModel named;
+  const SceneModel& scene = SceneOf(cameras, named);
   for (size_t c = 0; c < cameras.size(); ++c) {
     std::vector<CameraContribution>& frames = kept.frames[c];
     if (!frames.empty() && SameCamera(kept.cameras[c], cameras[c]) &&

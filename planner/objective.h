@@ -93,8 +93,9 @@ class TrajectoryObjective : public Objective {
   void SetCameraNoise(std::vector<std::pair<std::string, double>> noise_by_name);
 
  private:
-  // The scene as a set of cameras sees it: each named camera's own sensor noise in its place.
-  SceneModel SceneOf(const std::vector<Camera>& cameras) const;
+  // The scene as a set of cameras sees it: each named camera's own sensor noise in its place
+  // (built in `storage`); the objective's own scene when no camera has its own noise.
+  const SceneModel& SceneOf(const std::vector<Camera>& cameras, SceneModel& storage) const;
 
   // Forecast under the budget, and each frame's budget (empty where not forecast).
   std::vector<std::vector<FrameForecast>> BudgetForecast(

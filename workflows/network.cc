@@ -274,9 +274,11 @@ NetworkPlan PlanNetwork(const Study& study, const NetworkPlanOptions& options) {
         placed.point.error_mm = error;
         placed.point.lane_mm.clear();
         placed.point.lost_frames = 0;
-        for (const ObjectiveValue& v : lanes) {
-          placed.point.lane_mm.push_back(v.total_mm);
-          placed.point.lost_frames = std::max(placed.point.lost_frames, v.lost_frames);
+        placed.point.meets_target = target.has_value();
+        for (size_t l = 0; l < lanes.size(); ++l) {
+          placed.point.lane_mm.push_back(lanes[l].total_mm);
+          placed.point.lost_frames = std::max(placed.point.lost_frames, lanes[l].lost_frames);
+          placed.point.meets_target &= lanes[l].total_mm <= plan.lane_targets_mm[l];
         }
       }
     }
@@ -307,17 +309,11 @@ NetworkPlan PlanNetwork(const Study& study, const NetworkPlanOptions& options) {
   // Placed again, a front network may meet the target for less than the one chosen among the
   // visited: the cheapest placed network that meets it is the target's.
   if (target && plan.chosen && plan.placed[*plan.chosen].role == "target") {
-    const auto meets = [&](const PlacedNetwork& n) {
-      for (size_t l = 0; l < n.point.lane_mm.size(); ++l) {
-        if (!(n.point.lane_mm[l] <= plan.lane_targets_mm[l])) return false;
-      }
-      return n.point.lost_frames < 0.01;
-    };
     size_t best = *plan.chosen;
     for (size_t i = 0; i < plan.placed.size(); ++i) {
       const NetworkPoint& p = plan.placed[i].point;
       const NetworkPoint& b = plan.placed[best].point;
-      if (meets(plan.placed[i]) &&
+      if (p.meets_target && p.lost_frames < 0.01 &&
           (p.price < b.price - 1e-9 || (p.price <= b.price + 1e-9 && p.error_mm < b.error_mm))) {
         best = i;
       }
@@ -353,16 +349,24 @@ NetworkPlan PlanNetwork(const Study& study, const NetworkPlanOptions& options) {
   return plan;
 }
 
+namespace {
+
+// The rig's tolerances of the camera `name`, of catalogue option `key`, added to `out`'s rig.
+void AddOptionTolerance(const Study& study, const NetworkPlan& plan, const std::string& key,
+                        const std::string& name, Study& out) {
+  for (const HardwareOption& o : plan.search.options) {
+    if (o.key != key) continue;
+    if (auto over = OptionOverride(plan.catalogue, o, study.rig, name)) out.rig.cameras.push_back(*over);
+  }
+}
+
+}  // namespace
+
 Study NetworkStudy(const Study& study, const NetworkPlan& plan, const PlacedNetwork& network) {
   Study out = study;
   out.cameras = network.cameras;
   for (size_t i = 0; i < network.cameras.size(); ++i) {
-    for (const HardwareOption& o : plan.search.options) {
-      if (o.key != network.option_keys[i]) continue;
-      if (auto over = OptionOverride(plan.catalogue, o, study.rig, network.cameras[i].name)) {
-        out.rig.cameras.push_back(*over);
-      }
-    }
+    AddOptionTolerance(study, plan, network.option_keys[i], network.cameras[i].name, out);
   }
   return out;
 }
@@ -389,13 +393,8 @@ Study NetworkViewStudy(const Study& study, const NetworkPlan& plan,
     for (size_t c = 0; c < n.cameras.size(); ++c) {
       CameraSpec spec = n.cameras[c];
       spec.name = prefix + spec.name;
+      AddOptionTolerance(study, plan, n.option_keys[c], spec.name, out);
       view.cameras.push_back(spec);
-      for (const HardwareOption& o : plan.search.options) {
-        if (o.key != n.option_keys[c]) continue;
-        if (auto over = OptionOverride(plan.catalogue, o, study.rig, spec.name)) {
-          out.rig.cameras.push_back(*over);
-        }
-      }
     }
     networks->push_back(std::move(view));
   }

@@ -29,6 +29,7 @@ struct NetworkArgs {
 
 void WriteNetworkView(OutputDir& out, const Study& study, const NetworkPlan& plan, bool images,
                       const ProgressFn& progress) {
+  if (plan.placed.empty()) return;
   SceneViewOptions options;
   const Study with = NetworkViewStudy(study, plan, &options.networks);
   options.progress = progress;
@@ -327,7 +328,7 @@ int Run(const NetworkArgs& a) {
   options.progress = run.progress();
   const NetworkPlan plan = PlanNetwork(run.study(), options);
   WriteNetwork(run.out(), run.study(), plan);
-  if (!a.no_view && !plan.placed.empty()) WriteNetworkView(run.out(), run.study(), plan, true, options.progress);
+  if (!a.no_view) WriteNetworkView(run.out(), run.study(), plan, true, options.progress);
   run.Commit();
   if (!run.quiet()) PrintNetwork(plan);
   run.SayWrote();

@@ -666,7 +666,7 @@ std::string Network(Context& c, OutputDir& out) {
   // rendered noise in the repository).
   RunFolder(out, "three-lanes", [&](OutputDir& run) {
     WriteNetwork(run, study, plan);
-    if (!plan.placed.empty()) WriteNetworkView(run, study, plan, false, nullptr);
+    WriteNetworkView(run, study, plan, false, nullptr);
   });
   // Each lane's own cheapest network (searched and validated as the shared one is).
   struct Alone {
