@@ -821,7 +821,8 @@ CatchFilter EkfPredictor::Run(const ObservedTrack& o) const {
     const auto i = static_cast<size_t>(k);
     // Without a sigma the dataset's noise is unknown: a millimetre, loosely.
     const double sigma = i < o.sigma_m.size() && o.sigma_m[i] > 0 ? o.sigma_m[i] : 1e-3;
-    filter.UpdatePosition(o.t_s[i], o.position_m[i], sigma * sigma * Mat3::Identity());
+    const Vec3 seen = o.position_m[i] + prior_.model_error.At(o.position_m[i]);
+    filter.UpdatePosition(o.t_s[i], seen, sigma * sigma * Mat3::Identity());
   }
   return filter;
 }
@@ -832,9 +833,11 @@ PredictedTrack EkfPredictor::Predict(const ObservedTrack& o,
   THROWCAM_CHECK(filter.initialised(), "the ekf needs two observed frames, got", o.frames());
   const CatchEstimate e = filter.Estimate();
   PredictedTrack out;
-  for (double t : future_t_s)
-    out.future_m.push_back(filter.Propagate(e.state, t - e.t_s, nullptr).head<3>());
-  out.catch_m = e.catch_m;
+  for (double t : future_t_s) {
+    const Vec3 p = filter.Propagate(e.state, t - e.t_s, nullptr).head<3>();
+    out.future_m.push_back(p - prior_.model_error.At(p));
+  }
+  if (e.catch_m) out.catch_m = *e.catch_m - prior_.model_error.At(*e.catch_m);
   return out;
 }
 

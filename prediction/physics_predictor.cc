@@ -124,6 +124,9 @@ LaunchFit PhysicsPredictor::Fit(const ObservedTrack& o) const {
   THROWCAM_CHECK(o.frames() >= 3 && o.position_m.size() == o.t_s.size(), "observed frames",
                  o.frames());
   const std::vector<double> times = FlightTimes(o.t_s, o.t_s[0], prior_.capture.fps);
+  // What the model would show: the recorded positions with the model's known mean error on.
+  std::vector<Vec3> seen = o.position_m;
+  for (Vec3& p : seen) p += prior_.model_error.At(p);
   const bool fit_drag = FitsDrag();
   const bool fit_spin = FitsSpin();
   // Parameters: p0 (3), v0 (3), then C_d and s (3) where fitted.
@@ -177,7 +180,7 @@ LaunchFit PhysicsPredictor::Fit(const ObservedTrack& o) const {
       const auto u = static_cast<size_t>(i);
       const double w = WeightOf(o, u);
       const Eigen::Index row = 3 * i;
-      r.segment<3>(row) = w * (flight.position_m[u] - o.position_m[u]);
+      r.segment<3>(row) = w * (flight.position_m[u] - seen[u]);
       const PositionSensitivity& d = flight.d_position[u];
       // The flight is translation invariant: d p(t) / d p0 = I.
       jac->block<3, 3>(row, 0) = w * Mat3::Identity();
@@ -277,7 +280,8 @@ PredictedTrack PhysicsPredictor::Predict(const ObservedTrack& o,
                        fit.velocity_m_s, times, false, plane);
   PredictedTrack out;
   out.future_m = t.position_m;
-  if (t.catch_event) out.catch_m = t.catch_event->position_m;
+  for (Vec3& p : out.future_m) p -= prior_.model_error.At(p);
+  if (t.catch_event) out.catch_m = t.catch_event->position_m - prior_.model_error.At(t.catch_event->position_m);
   return out;
 }
 

@@ -13,6 +13,7 @@
 
 #include "dynamics/cvode_integrator.h"
 #include "dynamics/flight_sensitivity.h"
+#include "dynamics/model_error.h"
 #include "dynamics/object.h"
 #include "dynamics/trajectory.h"
 #include "prediction/prediction_options.h"
@@ -38,6 +39,9 @@ struct FlightPrior {
     Eigen::Matrix4d covariance = Eigen::Matrix4d::Identity();
   };
   std::optional<Learned> learned;
+  // The model's error field learned from recorded flights (identify): physics and ekf add it
+  // to what they observe and take it off what they predict. Empty: none.
+  FlightModelError model_error;
 };
 
 // The lift's spin state s = w / |w x v^| for the launch distribution's nominal spin w along

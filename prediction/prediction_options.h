@@ -72,6 +72,7 @@ struct PredictionOptions {
   int knn_neighbours = 5;
   BiLstmOptions bilstm;
   PhysicsOptions physics;
+  std::string model_error;  // identify's model_error.csv, relative to the study (empty: none)
 
   int TestThrows() const {
     int most = 0;
@@ -96,6 +97,9 @@ struct PredictionOptions {
             "k of the nearest-neighbour baseline");
     a.Field("bilstm", bilstm, Spec(), "the encoder-decoder Bi-LSTM");
     a.Field("physics", physics, Spec(), "the physics predictor");
+    a.Field("model_error", model_error, Spec(),
+            "the flight model's error field that `identify` learned from recorded flights "
+            "(its model_error.csv, relative to the study): physics and ekf take it off");
   }
 };
 

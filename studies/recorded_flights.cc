@@ -11,6 +11,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "studies/csv_table.h"
+#include "studies/csv_writer.h"
 
 namespace throwcam {
 
@@ -434,6 +435,44 @@ std::vector<RecordedFlight> SplitFlights(const RecordedTrack& track,
     run_start = end;
   }
   return out;
+}
+
+FlightModelError ReadModelError(const std::filesystem::path& path) {
+  CsvLimits limits;
+  limits.max_rows = 100000;
+  limits.max_line_bytes = 4096;
+  const CsvTable csv = CsvTable::Read(path, limits);
+  const std::string file = path.string();
+  if (csv.rows() == 0) throw InputError({file, 1, 0}, "the model error field has no rows");
+  const size_t at[3] = {csv.Column("x_m"), csv.Column("y_m"), csv.Column("z_m")};
+  const size_t d[3] = {csv.Column("dx_mm"), csv.Column("dy_mm"), csv.Column("dz_mm")};
+  constexpr double kMostMm = 100.0;
+  FlightModelError e;
+  for (size_t r = 0; r < csv.rows(); ++r) {
+    Vec3 p, q;
+    for (int c = 0; c < 3; ++c) {
+      p[c] = csv.Number(r, at[c]);
+      q[c] = csv.Number(r, d[c]);
+      if (std::abs(q[c]) > kMostMm) {
+        throw InputError(csv.At(r, d[c]), "a model error of " + std::to_string(q[c]) +
+                                              " mm: over " + std::to_string(kMostMm) +
+                                              " mm, this is no flight model's error field");
+      }
+    }
+    e.at_m.push_back(p);
+    e.residual_m.push_back(1e-3 * q);
+  }
+  return e;
+}
+
+std::string ModelErrorCsv(const FlightModelError& e) {
+  CsvWriter rows("x_m,y_m,z_m,dx_mm,dy_mm,dz_mm");
+  for (size_t i = 0; i < e.at_m.size(); ++i) {
+    for (int c = 0; c < 3; ++c) rows.Fixed(e.at_m[i][c], 5);
+    for (int c = 0; c < 3; ++c) rows.Fixed(1000.0 * e.residual_m[i][c], 4);
+    rows.EndRow();
+  }
+  return rows.str();
 }
 
 }  // namespace throwcam

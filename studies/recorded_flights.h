@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "core/types.h"
+#include "dynamics/model_error.h"
 #include "studies/study_error.h"
 
 namespace throwcam {
@@ -62,5 +63,12 @@ struct FlightSplitOptions {
 // the second differences see the launch or the impact).
 std::vector<RecordedFlight> SplitFlights(const RecordedTrack& track,
                                          const FlightSplitOptions& options = {});
+
+// The flight model's error field as identify writes it (model_error.csv): one row per residual,
+// x_m, y_m, z_m where it was recorded and dx_mm, dy_mm, dz_mm the model's position minus the
+// recorded one. InputError at the file's line for a missing column, a bad number, a residual
+// over 100 mm (no capture is that far off: the file is not one), more than 100000 rows or none.
+FlightModelError ReadModelError(const std::filesystem::path& path);
+std::string ModelErrorCsv(const FlightModelError& e);
 
 }  // namespace throwcam

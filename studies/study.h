@@ -12,6 +12,7 @@
 #include "core/params.h"
 #include "core/types.h"
 #include "dynamics/launch.h"
+#include "dynamics/model_error.h"
 #include "dynamics/object.h"
 #include "dynamics/trajectory.h"
 #include "imaging/camera.h"
@@ -100,6 +101,9 @@ struct Study {
   // The network's hardware catalogue, read by the loader from network.catalogue with the
   // study's prices in place (not a field; empty without one).
   std::shared_ptr<const HardwareCatalogue> catalogue;
+  // The flight model's error field, read by the loader from prediction.model_error (not a
+  // field; empty without one).
+  std::shared_ptr<const FlightModelError> model_error;
   std::string directory;  // of the study file: relative paths in it start here (not a field)
   // Where each field came from, for errors found after loading (not a field).
   std::shared_ptr<const SourceMap> source;

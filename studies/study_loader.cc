@@ -13,6 +13,7 @@
 #include "studies/backgrounds.h"
 #include "studies/calibration_file.h"
 #include "studies/plant_loader.h"
+#include "studies/recorded_flights.h"
 #include "studies/text_file.h"
 
 namespace throwcam {
@@ -236,6 +237,18 @@ LoadedStudy Parse(const std::string& text, const std::string& file_name,
   loaded.study.directory = directory;
   if (!loaded.study.plant_file.empty()) ReadPlantFile(loaded.study, *source);
   if (!loaded.study.network.catalogue.empty()) ReadCatalogueFile(loaded.study, *source);
+  if (!loaded.study.prediction.model_error.empty()) {
+    try {
+      loaded.study.model_error = std::make_shared<const FlightModelError>(
+          ReadModelError(loaded.study.PathInStudy(loaded.study.prediction.model_error)));
+    } catch (const InputError& e) {
+      // A file that is not there is the study's field's mistake; one that is wrong, its own.
+      if (!std::filesystem::exists(loaded.study.PathInStudy(loaded.study.prediction.model_error))) {
+        throw InputError(source->At("prediction.model_error"), e.what());
+      }
+      throw;
+    }
+  }
   loaded.study.source = std::move(source);
   ValidateStudy(loaded);
   return loaded;

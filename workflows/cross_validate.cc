@@ -67,6 +67,7 @@ FlightPrior IdentifiedFlightPrior(const Study& study, const Identification& id, 
   p.capture = study.capture;
   p.capture.fps = fps;
   p.capture.catch_plane_y_m = -1e3;  // none: the predictions are to times
+  p.model_error = id.model_error;
   p.drag_jitter = std::sqrt(3.0) * id.drag_coefficient.sd;
   if (id.lift_coefficient.mean > 0) {
     // (C_d, s) per flight, s = L / k_L with k_L the mean lift's.
@@ -120,7 +121,8 @@ CrossValidation CrossValidateFlights(const Study& study, const std::vector<Recor
 
   CrossValidation cv;
   cv.launches = static_cast<int>(launches.size());
-  cv.predictors = {"physics", "ekf", "quadratic", "ballistic", "drag-spin-ls", "drag-spin-map"};
+  cv.predictors = {"physics", "ekf", "quadratic", "ballistic", "drag-spin-ls", "drag-spin-map",
+                   "physics-uncorrected"};
   IdentifyOptions fixed_g = options.identify;
   fixed_g.align = false;
   fixed_g.gravity = false;
@@ -139,7 +141,11 @@ CrossValidation CrossValidateFlights(const Study& study, const std::vector<Recor
     const Identification id = IdentifyFlights(study, train, free_g, where);
     const Identification id_fixed = IdentifyFlights(study, train, fixed_g, where);
     const FlightPrior identified = IdentifiedFlightPrior(study, id, fps, true);
-    const FlightPrior map_prior = IdentifiedFlightPrior(study, id_fixed, fps, false);
+    // The baselines are the drag-and-spin family as it is: no learned model error.
+    FlightPrior map_prior = IdentifiedFlightPrior(study, id_fixed, fps, false);
+    map_prior.model_error = {};
+    FlightPrior uncorrected = identified;
+    uncorrected.model_error = {};
     FlightPrior flat = map_prior;
     flat.drag_jitter = 1e3;
     if (flat.learned) flat.learned->covariance = 1e8 * Eigen::Matrix4d::Identity();
@@ -152,6 +158,7 @@ CrossValidation CrossValidateFlights(const Study& study, const std::vector<Recor
     predictors.push_back(std::make_unique<ParabolaPredictor>(map_prior));
     predictors.push_back(std::make_unique<PhysicsPredictor>(flat, physics_options));
     predictors.push_back(std::make_unique<PhysicsPredictor>(map_prior, physics_options));
+    predictors.push_back(std::make_unique<PhysicsPredictor>(uncorrected, physics_options));
 
     for (int index : test) {
       const RecordedFlight& f = launches[static_cast<size_t>(index)];

@@ -59,7 +59,8 @@ struct CrossValidation {
 // The prior the physics predictor and the filter take from an identification: its mean drag
 // and lift, their spread (drag as a uniform jitter of the same sd, the spin state's mean and
 // covariance from the fits), the recording's frame rate, no catch plane; with `gravity`, the
-// gravity the flights imply (their median) in place of the study's.
+// gravity the flights imply (their median) in place of the study's; the identification's model
+// error field.
 FlightPrior IdentifiedFlightPrior(const Study& study, const Identification& id, double fps,
                                   bool gravity);
 

@@ -90,6 +90,7 @@ FlightPrior FlightPriorOf(const Study& study) {
   p.drag_jitter = study.launch.jitter.drag_coefficient;
   p.spin_rad_s = study.launch.nominal.spin_rad_s;
   p.spin_jitter_rad_s = study.launch.jitter.spin_rad_s;
+  if (study.model_error) p.model_error = *study.model_error;
   return p;
 }
 

@@ -173,6 +173,9 @@ FlightFit FitFlight(const Study& study, const RecordedFlight& f, const IdentifyO
     sum += e * e;
     worst = std::max(worst, e);
   }
+  fit.t_s = t;
+  fit.at_m = f.position_m;
+  for (Eigen::Index i = 0; i < n; ++i) fit.residual_m.push_back(r.segment<3>(3 * i));
   fit.rms_mm = 1000.0 * std::sqrt(sum / static_cast<double>(n));
   fit.max_mm = 1000.0 * worst;
   fit.parabola_rms_mm = 1000.0 * q.rms_m * std::sqrt(3.0);  // per axis -> 3-D
@@ -190,6 +193,44 @@ FlightFit FitFlight(const Study& study, const RecordedFlight& f, const IdentifyO
     if (lift.norm() > 0) fit.spin_axis = lift.normalized();
   }
   return fit;
+}
+
+// A field of the fits' residuals, from flights i with i % 2 == half (all: half < 0), every
+// stride-th sample.
+FlightModelError FieldOf(const std::vector<FlightFit>& fits, int half, size_t stride) {
+  FlightModelError e;
+  for (size_t f = 0; f < fits.size(); ++f) {
+    if (half >= 0 && static_cast<int>(f % 2) != half) continue;
+    const FlightFit& fit = fits[f];
+    for (size_t i = 0; i < fit.t_s.size(); i += stride) {
+      e.at_m.push_back(fit.at_m[i]);
+      e.residual_m.push_back(fit.residual_m[i]);
+    }
+  }
+  return e;
+}
+
+void ModelErrorOf(Identification& id) {
+  constexpr size_t kModelErrorPoints = 6000;
+  size_t samples = 0;
+  for (const FlightFit& f : id.flights) samples += f.t_s.size();
+  if (id.flights.size() < 4 || samples == 0) return;
+  id.model_error = FieldOf(id.flights, -1, (samples + kModelErrorPoints - 1) / kModelErrorPoints);
+  // Two-fold: each half's residuals against the other half's field.
+  double before = 0.0, after = 0.0;
+  for (int half = 0; half < 2; ++half) {
+    const FlightModelError other =
+        FieldOf(id.flights, 1 - half, (samples + kModelErrorPoints - 1) / kModelErrorPoints);
+    for (size_t f = static_cast<size_t>(half); f < id.flights.size(); f += 2) {
+      const FlightFit& fit = id.flights[f];
+      for (size_t i = 0; i < fit.t_s.size(); ++i) {
+        before += fit.residual_m[i].squaredNorm();
+        after += (fit.residual_m[i] - other.At(fit.at_m[i])).squaredNorm();
+      }
+    }
+  }
+  id.residual_rms_mm = 1000.0 * std::sqrt(before / static_cast<double>(samples));
+  id.corrected_rms_mm = 1000.0 * std::sqrt(after / static_cast<double>(samples));
 }
 
 }  // namespace
@@ -299,6 +340,7 @@ Identification IdentifyFlights(const Study& study, std::vector<RecordedFlight> f
   id.rms_mm = SpreadOf(rms);
   id.parabola_rms_mm = SpreadOf(parabola);
   if (axis.norm() > 0) id.spin_axis = axis.normalized();
+  ModelErrorOf(id);
   return id;
 }
 
@@ -345,6 +387,14 @@ std::string IdentifiedStudyYaml(const Study& study, const Identification& id,
   y << "  mass_kg: " << num(study.object.mass_kg, 5) << "\n";
   y << "  drag_coefficient: " << num(id.drag_coefficient.mean) << "\n";
   y << "  lift_coefficient: " << num(id.lift_coefficient.mean) << "\n";
+  if (!id.model_error.empty()) {
+    y << "prediction:\n";
+    y << "  # The flight model's error field where these flights went (written beside this fragment;\n"
+      << "  # the path is relative to the study it goes into). Each half of the flights corrected by\n"
+      << "  # the other half's field: fit residual " << num(id.residual_rms_mm, 2) << " -> "
+      << num(id.corrected_rms_mm, 2) << " mm RMS.\n";
+    y << "  model_error: model_error.csv\n";
+  }
   return y.str();
 }
 

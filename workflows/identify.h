@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "dynamics/model_error.h"
 #include "studies/recorded_flights.h"
 #include "studies/study.h"
 
@@ -43,6 +44,10 @@ struct FlightFit {
   double max_mm = 0.0;
   double parabola_rms_mm = 0.0;    // a free quadratic per axis, for comparison
   int iterations = 0;
+  // Each sample: its time since the flight's first, where it was recorded, and the fit's
+  // residual there (its flight minus the recorded position).
+  std::vector<double> t_s;
+  std::vector<Vec3> at_m, residual_m;
 };
 
 struct Spread {
@@ -60,6 +65,12 @@ struct Identification {
       rms_mm, parabola_rms_mm;  // the launches', but the last three: every flight's
   Vec3 position_m = Vec3::Zero();  // the mean start
   Vec3 spin_axis = Vec3::Zero();   // the mean lift direction (unit; 0: no lift fitted)
+  // The model's error field from every flight's residuals (every k-th sample, at most
+  // kModelErrorPoints of them), and the fit residual's RMS over the flights before and after
+  // taking it off, each half of the flights corrected by the other half's field (so it is
+  // no flight's own residual that is taken off).
+  FlightModelError model_error;
+  double residual_rms_mm = 0.0, corrected_rms_mm = 0.0;
 };
 
 // A quadratic per axis, p0 + v0 t + a t^2 / 2, fitted by least squares; its RMS residual

@@ -5,6 +5,7 @@
 
 #include "app/commands.h"
 #include "workflows/cross_validate.h"
+#include "studies/recorded_flights.h"
 #include "workflows/identify.h"
 
 namespace throwcam {
@@ -40,6 +41,7 @@ int RunIdentify(const IdentifyArgs& a) {
 
   run.out().WriteText("flights.csv", FlightFitsCsv(id));
   run.out().WriteText("identified.yaml", IdentifiedStudyYaml(study, id, a.flights));
+  if (!id.model_error.empty()) run.out().WriteText("model_error.csv", ModelErrorCsv(id.model_error));
   if (cv) {
     run.out().WriteText("cross_validation.csv", CrossValidationCsv(*cv));
     run.out().WriteText("held_out.csv", HeldOutCsv(*cv));
@@ -64,6 +66,12 @@ int RunIdentify(const IdentifyArgs& a) {
   summary["lift_coefficient"] = SpreadJson(id.lift_coefficient);
   summary["gravity_m_s2"] = SpreadJson(id.gravity_m_s2);
   summary["gravity_scale"] = id.gravity_m_s2.median / study.environment.gravity_m_s2;
+  if (!id.model_error.empty()) {
+    summary["model_error"] = {{"points", id.model_error.at_m.size()},
+                              {"bandwidth_m", id.model_error.bandwidth_m},
+                              {"residual_rms_mm", id.residual_rms_mm},
+                              {"corrected_rms_mm", id.corrected_rms_mm}};
+  }
   if (cv) {
     nlohmann::json rows = nlohmann::json::array();
     for (const CrossValidationRow& r : cv->rows) {
@@ -95,13 +103,18 @@ int RunIdentify(const IdentifyArgs& a) {
                         id.gravity_m_s2.median, id.gravity_m_s2.min, id.gravity_m_s2.max,
                         id.gravity_m_s2.median / study.environment.gravity_m_s2,
                         study.environment.gravity_m_s2);
+    if (!id.model_error.empty()) {
+      std::cout << Format("model error field (model_error.csv): each half of the flights "
+                          "corrected by the other's, residual %.2f -> %.2f mm RMS\n",
+                          id.residual_rms_mm, id.corrected_rms_mm);
+    }
     if (cv) {
       std::cout << Format("cross-validated on %d launches (identified on one half, predicted the "
                           "other, swapped): error at a plane 0.2-0.3 s ahead, mm\n",
                           cv->launches)
-                << "  predictor       observed   RMSE  median   90th\n";
+                << "  predictor            observed   RMSE  median   90th\n";
       for (const CrossValidationRow& r : cv->rows) {
-        std::cout << Format("  %-14s %6.2f s %7.1f %7.1f %6.1f\n", r.predictor.c_str(),
+        std::cout << Format("  %-19s %6.2f s %7.1f %7.1f %6.1f\n", r.predictor.c_str(),
                             r.horizon_s, r.rmse_mm, r.median_mm, r.p90_mm);
       }
     }

@@ -22,6 +22,7 @@
 #include "workflows/calibrate_rig.h"
 #include "workflows/cross_validate.h"
 #include "workflows/evaluate.h"
+#include "studies/recorded_flights.h"
 #include "workflows/identify.h"
 #include "workflows/train.h"
 
@@ -874,6 +875,7 @@ std::string Flights(Context& c, OutputDir& out) {
   const CrossValidation& cv = *identified.cross_validation;
   out.WriteText("flights.csv", FlightFitsCsv(id));
   out.WriteText("identified.yaml", IdentifiedStudyYaml(study, id, shown));
+  out.WriteText("model_error.csv", ModelErrorCsv(id.model_error));
   out.WriteText("cross_validation.csv", CrossValidationCsv(cv));
   out.WriteText("held_out.csv", HeldOutCsv(cv));
   out.WriteText("study.resolved.yaml", ResolvedStudyYaml(study));
@@ -909,13 +911,22 @@ std::string Flights(Context& c, OutputDir& out) {
   md += fit.Markdown();
   md += "\nThe study fragment it writes is [identified.yaml](identified.yaml); each flight's fit "
         "is in [flights.csv](flights.csv).\n\n";
+  md += Format("The fits' residuals are not noise: throws through the same place miss the model "
+               "alike, by a field of a millimetre or two (mostly the capture's own distortion). "
+               "identify keeps it as the flight model's error field, [model_error.csv]"
+               "(model_error.csv) (%zu residuals, kernel-weighted within %.0f mm): each half of "
+               "the flights corrected by the other half's field, the residual goes from %.2f to "
+               "%.2f mm RMS.\n\n",
+               id.model_error.at_m.size(), 1000.0 * id.model_error.bandwidth_m,
+               id.residual_rms_mm, id.corrected_rms_mm);
   md += Format("### Predicting held-out throws\n\nIdentified on one half of the %d launches "
                "that last 0.5 s, each throw of the other half predicted from its first samples, "
                "then the halves swapped. The error is at a plane y = const (the catch plane's "
                "orientation) 0.2, 0.25 and 0.3 s after the last observed sample, through the "
                "recorded position there: the distance from it to the predicted crossing. "
                "physics and ekf take the identified half's prior (the fits' joint mean and "
-               "covariance of drag and spin, the gravity the capture implies); the baselines "
+               "covariance of drag and spin, the gravity the capture implies) and its model "
+               "error field (physics-uncorrected: the same without the field); the baselines "
                "are fitted to the same points: a free quadratic per axis, the vacuum parabola "
                "(the study's gravity), the drag-and-spin flight unconstrained, and the same with "
                "a Gaussian prior on drag and spin from the other half's whole-flight fits "
@@ -940,15 +951,16 @@ std::string Flights(Context& c, OutputDir& out) {
   std::string script =
       "set datafile separator ','\nset xlabel 'observed (s)'\nset ylabel 'error at the plane "
       "(mm)'\nset logscale y\nset yrange [1:200]\nset key outside right top\nplot ";
-  const char* colours[] = {"#2a9d8f", "#f4a261", "#8d99ae", "#264653", "#e76f51", "#6a4c93"};
+  const char* colours[] = {"#2a9d8f", "#f4a261", "#8d99ae", "#264653", "#e76f51", "#6a4c93",
+                           "#b5838d"};
   for (size_t i = 0; i < cv.predictors.size(); ++i) {
     const std::string& n = cv.predictors[i];
     script += Format("%s'cross_validation.csv' using 2:(strcol(1) eq '%s' ? $5 : 1/0) with "
                      "linespoints lw 2 pt 7 lc rgb '%s' title '%s median', "
                      "'cross_validation.csv' using 2:(strcol(1) eq '%s' ? $6 : 1/0) with "
                      "linespoints lw 1 dt 2 pt 6 lc rgb '%s' title '%s 90th'",
-                     i ? ", " : "", n.c_str(), colours[i % 6], n.c_str(), n.c_str(),
-                     colours[i % 6], n.c_str());
+                     i ? ", " : "", n.c_str(), colours[i % 7], n.c_str(), n.c_str(),
+                     colours[i % 7], n.c_str());
   }
   Plot(out, "horizon", script + "\n");
   return md;

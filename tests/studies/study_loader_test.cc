@@ -226,6 +226,45 @@ TEST(StudyLoader, CamerasTakeIntrinsicsFromOpenCvCalibrationFiles) {
   std::filesystem::remove_all(dir);
 }
 
+// prediction.model_error: identify's field, read beside the study; a missing file is the
+// field's mistake, a bad row the file's own (at its line), and a residual no capture makes is
+// refused.
+TEST(StudyLoader, ThePredictionsModelErrorFieldIsReadAndCheckedAtItsLine) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("throwcam_model_error_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string text = PaperSceneText() + "prediction: {model_error: field.csv}\n";
+  std::ofstream(dir / "study.yaml") << text;
+  std::ofstream(dir / "field.csv") << "x_m,y_m,z_m,dx_mm,dy_mm,dz_mm\n0,1,0.5,1.5,0,-0.5\n"
+                                      "0,1.02,0.5,1.0,0,-0.25\n";
+  const LoadedStudy loaded = LoadStudy((dir / "study.yaml").string());
+  ASSERT_TRUE(loaded.study.model_error);
+  ASSERT_EQ(loaded.study.model_error->at_m.size(), 2u);
+  EXPECT_DOUBLE_EQ(loaded.study.model_error->residual_m[1].x(), 1.0e-3);
+  const auto error_of = [&](const std::string& csv) {
+    std::ofstream(dir / "field.csv") << csv;
+    try {
+      LoadStudy((dir / "study.yaml").string());
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("loaded");
+  };
+  const std::string file = (dir / "field.csv").string();
+  EXPECT_EQ(error_of("x_m,y_m,z_m,dx_mm,dy_mm,dz_mm\n0,1,0.5,1.5,0,-0.5\n0,1,x,1,0,0\n")
+                .rfind(file + ":3:", 0),
+            0u);
+  EXPECT_NE(error_of("x_m,y_m,z_m,dx_mm,dy_mm,dz_mm\n0,1,0.5,150,0,0\n").find(file + ":2:"),
+            std::string::npos);
+  EXPECT_NE(error_of("x_m,y_m,z_m,dx_mm,dy_mm\n0,1,0.5,1,0\n").find("dz_mm"), std::string::npos);
+  EXPECT_NE(error_of("x_m,y_m,z_m,dx_mm,dy_mm,dz_mm\n").find("no rows"), std::string::npos);
+  std::ofstream(dir / "study.yaml") << Replace(text, "field.csv", "none.csv");
+  const std::string missing = error_of("");
+  EXPECT_EQ(missing.rfind((dir / "study.yaml").string() + ":", 0), 0u) << missing;
+  EXPECT_NE(missing.find("none.csv"), std::string::npos) << missing;
+  std::filesystem::remove_all(dir);
+}
+
 // A texture image is sized from its header before it is decoded: one that declares more than
 // 8192 x 8192 px is refused at its field, however small the file.
 TEST(StudyLoader, TextureImagesAreBoundedFromTheirHeaders) {

@@ -5,10 +5,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <random>
 
+#include <unistd.h>
+
 #include "dynamics/flight_sensitivity.h"
+#include "studies/recorded_flights.h"
 #include "studies/study_loader.h"
+#include "workflows/cross_validate.h"
 #include "tests/workflows/test_studies.h"
 
 namespace throwcam {
@@ -84,17 +89,85 @@ TEST(Identify, RecoversTheDragLiftAndGravityOfKnownFlights) {
   }
   EXPECT_NEAR(id.speed_m_s.mean, v0.norm(), 0.01);
   EXPECT_NEAR(id.inclination_deg.mean, RadToDeg(std::atan2(3.0, std::hypot(0.3, 4.0))), 0.1);
-  // The fragment loads as the study's launch and object.
+  // The fragment loads as the study's launch and object, with its model error field beside it.
   const std::string fragment = IdentifiedStudyYaml(study, id, {"synthetic"});
-  const Study again = LoadStudyFromString(
-      fragment + "capture: {fps: 300, frames: 300, catch_plane_y_m: 2.0}\n"
-                 "sensor: {resolution_px: [752, 480], pixel_pitch_m: 6.0e-6, "
-                 "focal_length_m: 6.0e-3}\n"
-                 "cameras:\n  - {name: C1, position_m: [-2, -1, 1], look_at_m: [0, 1, 0.5]}\n",
-      "identified.yaml")
-                          .study;
+  ASSERT_NE(fragment.find("model_error: model_error.csv"), std::string::npos) << fragment;
+  const fs::path dir = fs::temp_directory_path() / ("throwcam_identified_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "model_error.csv") << ModelErrorCsv(id.model_error);
+  std::ofstream(dir / "identified.yaml")
+      << fragment + "capture: {fps: 300, frames: 300, catch_plane_y_m: 2.0}\n"
+                    "sensor: {resolution_px: [752, 480], pixel_pitch_m: 6.0e-6, "
+                    "focal_length_m: 6.0e-3}\n"
+                    "cameras:\n  - {name: C1, position_m: [-2, -1, 1], look_at_m: [0, 1, 0.5]}\n";
+  const Study again = LoadStudy((dir / "identified.yaml").string()).study;
+  fs::remove_all(dir);
+  ASSERT_TRUE(again.model_error);
+  EXPECT_EQ(again.model_error->at_m.size(), id.model_error.at_m.size());
+  EXPECT_LT((again.model_error->At(id.model_error.at_m[7]) - id.model_error.At(id.model_error.at_m[7])).norm(), 1e-6);
   EXPECT_NEAR(again.object.drag_coefficient, 0.5, 0.03);
   EXPECT_NEAR(again.launch.nominal.speed_m_s, v0.norm(), 0.01);
+}
+
+// The field is the kernel-weighted mean of the residuals near a point, with a zero residual of
+// weight prior_weight: against the closed form at two residuals, and none far from them.
+TEST(Identify, TheModelErrorFieldIsTheKernelMeanOfItsResiduals) {
+  FlightModelError e;
+  EXPECT_EQ(e.At(Vec3(1, 2, 3)), Vec3::Zero());
+  e.bandwidth_m = 0.02;
+  e.prior_weight = 0.5;
+  e.at_m = {Vec3(0, 0, 0), Vec3(0.01, 0, 0)};
+  e.residual_m = {Vec3(1e-3, 0, 0), Vec3(0, 2e-3, 0)};
+  const Vec3 p(0.004, 0.003, 0.0);
+  const double w0 = std::exp(-0.5 * (0.004 * 0.004 + 0.003 * 0.003) / (0.02 * 0.02));
+  const double w1 = std::exp(-0.5 * (0.006 * 0.006 + 0.003 * 0.003) / (0.02 * 0.02));
+  const Vec3 expected = (w0 * e.residual_m[0] + w1 * e.residual_m[1]) / (0.5 + w0 + w1);
+  EXPECT_LT((e.At(p) - expected).norm(), 1e-15);
+  EXPECT_EQ(e.At(Vec3(0.2, 0, 0)), Vec3::Zero());  // beyond four bandwidths
+}
+
+// Throws through a capture that bends space by 2 mm (a smooth field along the flight): the
+// fits' residuals hold it, identify learns it from ten throws, and the physics predictor with it
+// predicts two more throws' recorded positions from their first 0.1 s far better than without.
+TEST(Identify, LearnsTheCapturesDistortionAndThePredictorsTakeItOff) {
+  const Study study = PingPong();
+  const auto distortion = [](const Vec3& p) {
+    return Vec3(2e-3 * std::sin(p.y() / 0.25), 0.0, 2e-3 * std::cos(p.y() / 0.25));
+  };
+  std::vector<RecordedFlight> flights;
+  for (unsigned k = 0; k < 12; ++k) {
+    const Vec3 v0(0.3 + 0.02 * std::sin(k), 4.0 + 0.05 * std::cos(3.0 * k), 3.0 + 0.04 * std::sin(2.0 * k));
+    RecordedFlight f = Fly(study, v0, 0.4, Vec3::Zero(), 9.81, 1e-4, 40 + k);
+    for (Vec3& p : f.position_m) p += distortion(p);
+    flights.push_back(f);
+  }
+  const std::vector<RecordedFlight> train(flights.begin(), flights.begin() + 10);
+  const Identification id = IdentifyFlights(study, train, {}, {"test", 0, 0});
+  ASSERT_FALSE(id.model_error.empty());
+  EXPECT_GT(id.residual_rms_mm, 0.5);
+  EXPECT_LT(id.corrected_rms_mm, 0.4 * id.residual_rms_mm) << id.residual_rms_mm;
+  FlightPrior with = IdentifiedFlightPrior(study, id, 300.0, true);
+  FlightPrior without = with;
+  without.model_error = {};
+  PhysicsOptions options;
+  options.max_iterations = 50;
+  const PhysicsPredictor corrected(with, options), uncorrected(without, options);
+  for (size_t k = 10; k < 12; ++k) {
+    const RecordedFlight& f = flights[k];
+    ObservedTrack o;
+    for (size_t i = 0; i <= 30; ++i) {
+      o.t_s.push_back(f.t_s[i]);
+      o.position_m.push_back(f.position_m[i]);
+    }
+    const std::vector<double> ahead = {f.t_s[105], f.t_s[150]};
+    const PredictedTrack a = corrected.Predict(o, ahead), b = uncorrected.Predict(o, ahead);
+    for (size_t j = 0; j < ahead.size(); ++j) {
+      const Vec3& truth = f.position_m[j == 0 ? 105 : 150];
+      const double err_with = (a.future_m[j] - truth).norm(), err_without = (b.future_m[j] - truth).norm();
+      EXPECT_LT(err_with, 0.5 * err_without) << "throw " << k << " at " << ahead[j];
+      EXPECT_LT(err_with, 1.5e-3) << "throw " << k << " at " << ahead[j] << ", without " << err_without;
+    }
+  }
 }
 
 TEST(Identify, AlignsTheRecordingWithThrowcamsFrame) {
