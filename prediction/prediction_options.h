@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -72,7 +73,7 @@ struct PredictionOptions {
   int knn_neighbours = 5;
   BiLstmOptions bilstm;
   PhysicsOptions physics;
-  std::string model_error;  // identify's model_error.csv, relative to the study (empty: none)
+  std::optional<std::string> model_error;  // identify's model_error.csv, relative to the study
 
   int TestThrows() const {
     int most = 0;

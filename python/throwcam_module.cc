@@ -19,6 +19,7 @@
 #include "studies/detections_file.h"
 #include "workflows/cross_validate.h"
 #include "workflows/calibrate_rig.h"
+#include "studies/recorded_flights.h"
 #include "workflows/identify.h"
 #include "workflows/network.h"
 #include "workflows/track.h"
@@ -749,6 +750,10 @@ py::dict PyIdentify(const PyStudy& s, const std::vector<std::string>& flights, b
   out["gravity_m_s2"] = SpreadDict(id.gravity_m_s2);
   out["gravity_scale"] = id.gravity_m_s2.median / study.environment.gravity_m_s2;
   out["identified_yaml"] = IdentifiedStudyYaml(study, id, flights);
+  // The model error field: model_error_csv is the file identified_yaml names.
+  out["model_error_csv"] = id.model_error.empty() ? std::string() : ModelErrorCsv(id.model_error);
+  out["model_error_residual_rms_mm"] = id.residual_rms_mm;
+  out["model_error_corrected_rms_mm"] = id.corrected_rms_mm;
   if (cv) {
     py::list rows;
     for (const CrossValidationRow& r : cv->rows) {

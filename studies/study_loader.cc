@@ -237,13 +237,13 @@ LoadedStudy Parse(const std::string& text, const std::string& file_name,
   loaded.study.directory = directory;
   if (!loaded.study.plant_file.empty()) ReadPlantFile(loaded.study, *source);
   if (!loaded.study.network.catalogue.empty()) ReadCatalogueFile(loaded.study, *source);
-  if (!loaded.study.prediction.model_error.empty()) {
+  if (const std::optional<std::string>& file = loaded.study.prediction.model_error) {
+    const std::string path = loaded.study.PathInStudy(*file);
     try {
-      loaded.study.model_error = std::make_shared<const FlightModelError>(
-          ReadModelError(loaded.study.PathInStudy(loaded.study.prediction.model_error)));
+      loaded.study.model_error = std::make_shared<const FlightModelError>(ReadModelError(path));
     } catch (const InputError& e) {
       // A file that is not there is the study's field's mistake; one that is wrong, its own.
-      if (!std::filesystem::exists(loaded.study.PathInStudy(loaded.study.prediction.model_error))) {
+      if (!std::filesystem::is_regular_file(path)) {
         throw InputError(source->At("prediction.model_error"), e.what());
       }
       throw;

@@ -241,6 +241,11 @@ def test_identify_is_the_clis(throwcam, tmp_path):
         assert float(row["rms_mm"]) == pytest.approx(fit["rms_mm"], abs=1e-3)
         assert float(row["drag_coefficient"]) == pytest.approx(fit["drag_coefficient"], abs=1e-5)
     assert (tmp_path / "cli" / "identified.yaml").read_text() == r["identified_yaml"]
+    # The model error field the fragment names, as the command wrote it; it explains part of the
+    # residual on the half of the flights it was not learned from.
+    assert (tmp_path / "cli" / "model_error.csv").read_text() == r["model_error_csv"]
+    assert "model_error: model_error.csv" in r["identified_yaml"]
+    assert r["model_error_corrected_rms_mm"] < r["model_error_residual_rms_mm"]
     assert r["rms_mm"]["median"] < 2.5
     assert 0.98 < r["gravity_scale"] < 1.0
     bad = tmp_path / "bad.csv"
