@@ -18,3 +18,8 @@ object:
   mass_kg: 0.06000
   drag_coefficient: 0.6346
   lift_coefficient: 0.4156
+prediction:
+  # The flight model's error field where these flights went (written beside this fragment;
+  # the path is relative to the study it goes into). Each half of the flights corrected by
+  # the other half's field: fit residual 1.68 -> 0.95 mm RMS.
+  model_error: model_error.csv
