@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <opencv2/imgproc.hpp>
 
 #include "core/check.h"
@@ -576,6 +578,47 @@ TEST(Detector, ARollingShuttersBallIsFoundWhereItsOwnRowSawIt) {
       EXPECT_LT(std::abs(d.radius_px - truth->radius_px), 0.03 * truth->radius_px);
     }
   }
+}
+
+// The rolling shutter's first-order outline (RollingShutterOutlineOffset) is the detector's
+// own change of the radius to a few per cent of it: noise-free balls moving up, down and away
+// at 3-11 m/s, against the radius the ball's own row would see.
+TEST(Detector, TheRollingShuttersOutlineIsTheFormulasToAFewPerCent) {
+  const Scene s = MakeScene(false);
+  Renderer renderer(s.camera, s.view, RenderOptions{}, 0.0, 7);
+  BallDetector detector(s.background, DetectorOptions{});
+  RowMotion rows;
+  rows.readout_s = 0.01;
+  Rng rng(59, 1);
+  std::vector<double> share;
+  for (const Vec3& velocity : {Vec3(0, 0, 3), Vec3(0, 0, -3), Vec3(0, 0, 6), Vec3(0, 0, -6),
+                               Vec3(0, 10, 0), Vec3(0.5, 11, 1)}) {
+    rows.velocity_m_s = velocity;
+    for (int i = 0; i < 4; ++i) {
+      const Vec3 x(rng.Symmetric(0.2), 0.8 + rng.Symmetric(0.3), 0.1 + rng.Symmetric(0.15));
+      Vec3 at = x;
+      for (int step = 0; step < 8; ++step) {
+        const double tau = RowTimeS(s.camera.intrinsics, rows.readout_s,
+                                    PredictSphere(s.camera, at, kBallRadiusM)->center_px.y());
+        at = x + velocity * tau;
+      }
+      MeasurementSensitivity sens;
+      const auto truth = PredictSphere(s.camera, at, kBallRadiusM, &sens.position, &sens.radius);
+      sens.radius_px = truth->radius_px;
+      sens.rows = s.camera.intrinsics.height_px;
+      const Vec2 off = RollingShutterOutlineOffset(sens, rows.readout_s, velocity);
+      const Detection d = detector.Detect(renderer.Render({x}, kBallRadiusM, kYellow, rng, rows));
+      if (d.status != DetectionStatus::kFound) continue;  // sheared past a circle: occluded
+      const double change = d.radius_px - truth->radius_px;
+      ASSERT_GT(std::abs(off.y()), 0.05);
+      EXPECT_GT(change * off.y(), 0.0) << "the same sign";
+      share.push_back(std::abs(change - off.y()) / std::abs(off.y()));
+    }
+  }
+  ASSERT_GE(share.size(), 18u);
+  std::sort(share.begin(), share.end());
+  EXPECT_LT(share[share.size() / 2], 0.07);
+  EXPECT_LT(share.back(), 0.2);
 }
 
 }  // namespace
