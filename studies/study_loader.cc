@@ -238,17 +238,14 @@ LoadedStudy Parse(const std::string& text, const std::string& file_name,
   if (!loaded.study.plant_file.empty()) ReadPlantFile(loaded.study, *source);
   if (!loaded.study.network.catalogue.empty()) ReadCatalogueFile(loaded.study, *source);
   if (const std::optional<std::string>& file = loaded.study.prediction.model_error) {
+    // A file that is not there is the study's field's mistake; one that is wrong, its own.
     const std::string path = loaded.study.PathInStudy(*file);
-    try {
-      loaded.study.model_error = std::make_shared<const FlightModelError>(ReadModelError(path));
-    } catch (const InputError& e) {
-      // A file that is not there is the study's field's mistake; one that is wrong, its own.
-      if (!std::filesystem::is_regular_file(path)) {
-        throw InputError(source->At("prediction.model_error"), e.what());
-      }
-      throw;
+    if (!std::filesystem::is_regular_file(path)) {
+      throw InputError(source->At("prediction.model_error"), path + ": cannot read this file");
     }
+    loaded.study.model_error = std::make_shared<const FlightModelError>(ReadModelError(path));
   }
+
   loaded.study.source = std::move(source);
   ValidateStudy(loaded);
   return loaded;

@@ -173,7 +173,6 @@ FlightFit FitFlight(const Study& study, const RecordedFlight& f, const IdentifyO
     sum += e * e;
     worst = std::max(worst, e);
   }
-  fit.t_s = t;
   fit.at_m = f.position_m;
   for (Eigen::Index i = 0; i < n; ++i) fit.residual_m.push_back(r.segment<3>(3 * i));
   fit.rms_mm = 1000.0 * std::sqrt(sum / static_cast<double>(n));
@@ -202,7 +201,7 @@ FlightModelError FieldOf(const std::vector<FlightFit>& fits, int half, size_t st
   for (size_t f = 0; f < fits.size(); ++f) {
     if (half >= 0 && static_cast<int>(f % 2) != half) continue;
     const FlightFit& fit = fits[f];
-    for (size_t i = 0; i < fit.t_s.size(); i += stride) {
+    for (size_t i = 0; i < fit.residual_m.size(); i += stride) {
       e.at_m.push_back(fit.at_m[i]);
       e.residual_m.push_back(fit.residual_m[i]);
     }
@@ -213,17 +212,17 @@ FlightModelError FieldOf(const std::vector<FlightFit>& fits, int half, size_t st
 void ModelErrorOf(Identification& id) {
   constexpr size_t kModelErrorPoints = 6000;
   size_t samples = 0;
-  for (const FlightFit& f : id.flights) samples += f.t_s.size();
+  for (const FlightFit& f : id.flights) samples += f.residual_m.size();
   if (id.flights.size() < 4 || samples == 0) return;
-  id.model_error = FieldOf(id.flights, -1, (samples + kModelErrorPoints - 1) / kModelErrorPoints);
+  const size_t stride = (samples + kModelErrorPoints - 1) / kModelErrorPoints;
+  id.model_error = FieldOf(id.flights, -1, stride);
   // Two-fold: each half's residuals against the other half's field.
   double before = 0.0, after = 0.0;
   for (int half = 0; half < 2; ++half) {
-    const FlightModelError other =
-        FieldOf(id.flights, 1 - half, (samples + kModelErrorPoints - 1) / kModelErrorPoints);
+    const FlightModelError other = FieldOf(id.flights, 1 - half, stride);
     for (size_t f = static_cast<size_t>(half); f < id.flights.size(); f += 2) {
       const FlightFit& fit = id.flights[f];
-      for (size_t i = 0; i < fit.t_s.size(); ++i) {
+      for (size_t i = 0; i < fit.residual_m.size(); ++i) {
         before += fit.residual_m[i].squaredNorm();
         after += (fit.residual_m[i] - other.At(fit.at_m[i])).squaredNorm();
       }

@@ -44,9 +44,8 @@ struct FlightFit {
   double max_mm = 0.0;
   double parabola_rms_mm = 0.0;    // a free quadratic per axis, for comparison
   int iterations = 0;
-  // Each sample: its time since the flight's first, where it was recorded, and the fit's
-  // residual there (its flight minus the recorded position).
-  std::vector<double> t_s;
+  // Each sample: where it was recorded, and the fit's residual there (its flight minus the
+  // recorded position).
   std::vector<Vec3> at_m, residual_m;
 };
 

@@ -875,7 +875,7 @@ std::string Flights(Context& c, OutputDir& out) {
   const CrossValidation& cv = *identified.cross_validation;
   out.WriteText("flights.csv", FlightFitsCsv(id));
   out.WriteText("identified.yaml", IdentifiedStudyYaml(study, id, shown));
-  out.WriteText("model_error.csv", ModelErrorCsv(id.model_error));
+  if (!id.model_error.empty()) out.WriteText("model_error.csv", ModelErrorCsv(id.model_error));
   out.WriteText("cross_validation.csv", CrossValidationCsv(cv));
   out.WriteText("held_out.csv", HeldOutCsv(cv));
   out.WriteText("study.resolved.yaml", ResolvedStudyYaml(study));

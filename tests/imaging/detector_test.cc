@@ -549,6 +549,18 @@ TEST(Renderer, ARollingShuttersRowsEachSeeTheBallAtTheirOwnTime) {
   EXPECT_GT(rows_with_ball, 20);
 }
 
+// Where a rolling shutter's row saw the ball that is at x at the frame's time: the fixed point
+// at = x + v tau + a tau^2 / 2 with tau the row time of at's centre, after `steps` steps.
+Vec3 WhereItsRowSawIt(const Camera& camera, const Vec3& x, const RowMotion& rows, int steps) {
+  Vec3 at = x;
+  for (int step = 0; step < steps; ++step) {
+    const double tau = RowTimeS(camera.intrinsics, rows.readout_s,
+                                PredictSphere(camera, at, kBallRadiusM)->center_px.y());
+    at = x + rows.velocity_m_s * tau + 0.5 * tau * tau * rows.acceleration_m_s2;
+  }
+  return at;
+}
+
 // The detector finds a rolling shutter's ball where the ball's own row saw it: the centre that
 // is the fixed point v = centre(x + v tau(v)), which the reconstruction corrects for, to the
 // outline's first-order deformation (RollingShutterOutlineOffset). (A ball sheared sideways by
@@ -565,12 +577,7 @@ TEST(Detector, ARollingShuttersBallIsFoundWhereItsOwnRowSawIt) {
     rows.velocity_m_s = velocity;
     for (int i = 0; i < 10; ++i) {
       const Vec3 x(rng.Symmetric(0.2), 0.8 + rng.Symmetric(0.3), 0.1 + rng.Symmetric(0.15));
-      Vec3 at = x;
-      for (int step = 0; step < 6; ++step) {
-        const double tau = RowTimeS(s.camera.intrinsics, rows.readout_s,
-                                    PredictSphere(s.camera, at, kBallRadiusM)->center_px.y());
-        at = x + velocity * tau + 0.5 * tau * tau * rows.acceleration_m_s2;
-      }
+      const Vec3 at = WhereItsRowSawIt(s.camera, x, rows, 6);
       const auto truth = PredictSphere(s.camera, at, kBallRadiusM);
       const Detection d = detector.Detect(renderer.Render({x}, kBallRadiusM, kYellow, rng, rows));
       ASSERT_EQ(d.status, DetectionStatus::kFound);
@@ -596,12 +603,7 @@ TEST(Detector, TheRollingShuttersOutlineIsTheFormulasToAFewPerCent) {
     rows.velocity_m_s = velocity;
     for (int i = 0; i < 4; ++i) {
       const Vec3 x(rng.Symmetric(0.2), 0.8 + rng.Symmetric(0.3), 0.1 + rng.Symmetric(0.15));
-      Vec3 at = x;
-      for (int step = 0; step < 8; ++step) {
-        const double tau = RowTimeS(s.camera.intrinsics, rows.readout_s,
-                                    PredictSphere(s.camera, at, kBallRadiusM)->center_px.y());
-        at = x + velocity * tau;
-      }
+      const Vec3 at = WhereItsRowSawIt(s.camera, x, rows, 8);
       MeasurementSensitivity sens;
       const auto truth = PredictSphere(s.camera, at, kBallRadiusM, &sens.position, &sens.radius);
       sens.radius_px = truth->radius_px;
