@@ -29,6 +29,9 @@ MeasurementCovariance BudgetCovariance(const MeasurementSensitivity& s, const Ma
   c.pixel = pixel;
   const Vec3 moving = s.position * velocity_m_s;  // dz / dt
   c.jitter = tolerance.jitter_sigma_s * tolerance.jitter_sigma_s * moving * moving.transpose();
+  // What the rolling shutter's first-order outline leaves: the frame's own, like its jitter.
+  const Vec3 rows = RowShapeResidualPx(s, tolerance.readout_s, velocity_m_s);
+  c.jitter += rows.cwiseProduct(rows).asDiagonal();
   c.roundness = out_of_roundness_m * out_of_roundness_m * s.radius * s.radius.transpose();
   c.systematic = s.rig * SystematicVariances(variances).asDiagonal() * s.rig.transpose();
   return c;

@@ -1,8 +1,9 @@
 // The error budget of a throw's reconstruction under a real rig's tolerances (rig.h).
 //
 // Each camera's measurement z = (u, v, r) of frame k, in the believed camera's ideal pixels,
-// errs by its pixel noise, a frame's own time-stamp jitter (J v dt) and the ball's
-// out-of-roundness (dr/dR dR_view), all random from frame to frame; by the camera's deviation
+// errs by its pixel noise, a frame's own time-stamp jitter (J v dt, and what a rolling
+// shutter's first-order outline leaves of the detector's circle: RowShapeResidualPx) and the
+// ball's out-of-roundness (dr/dR dR_view), all random from frame to frame; by the camera's deviation
 // from its believed self H d (extrinsics, intrinsics), the same in every frame of a trial; by
 // the camera's clock offset, also the same in every frame; and by the ball's true radius. The
 // reconstruction weights each measurement by the inverse of its covariance under the random
@@ -58,7 +59,7 @@ using Mat34 = Eigen::Matrix<double, 3, 4>;
 // in it (the reconstruction estimates it).
 struct MeasurementCovariance {
   Mat3 pixel = Mat3::Zero();       // the detector's noise
-  Mat3 jitter = Mat3::Zero();      // the frame's time-stamp jitter
+  Mat3 jitter = Mat3::Zero();      // the frame's time-stamp jitter and rolling-shutter residual
   Mat3 roundness = Mat3::Zero();   // the ball's out-of-roundness
   Mat3 systematic = Mat3::Zero();  // H diag(variances) H^T, the clock's left out
   Mat3 Total() const { return pixel + jitter + roundness + systematic; }

@@ -342,6 +342,10 @@ BudgetedContribution BudgetedContributionOf(const Camera& camera, int camera_ind
   const std::optional<MeasurementSensitivity> sens =
       SensitivityOf(camera, center_in_world, radius_m, velocity_m_s, variances);
   if (!sens) return out;
+  // A rolling shutter's ball sheared past a circle is lost as the detector loses it.
+  // (AssessView's rule: a view the detector more likely loses than finds brings nothing.)
+  out.detect_probability *= RowShapeDetectProbability(*sens, tolerance.readout_s, velocity_m_s);
+  if (out.detect_probability < 0.5) return out;
   const Measurement ideal = ToIdealPixels(camera, *m);
   const MeasurementCovariance c =
       BudgetCovariance(*sens, MeasurementWeight(camera, ideal).inverse(), tolerance, variances,
@@ -456,11 +460,21 @@ Measurement AnalyticSensor::MeasureMoving(int camera_index, const Vec3& center_i
     at = center_in_world + velocity_m_s * tau + 0.5 * tau * tau * acceleration_m_s2;
   }
   Measurement m = Measure(camera_index, at, radius_m, rng);
+  // Drawn either way, as Measure's are.
+  const Vec3 shape_noise(rng.Normal(), rng.Normal(), rng.Normal());
+  const double kept = rng.Uniform(0, 1);
   if (!m.visible) return m;
   if (const auto sens = SensitivityOf(camera, at, radius_m, velocity_m_s, RigVector::Zero())) {
+    if (kept >= RowShapeDetectProbability(*sens, readout_s, velocity_m_s)) {
+      Measurement none;
+      none.camera = camera_index;
+      return none;
+    }
     const Vec2 off = RollingShutterOutlineOffset(*sens, readout_s, velocity_m_s);
-    m.center_px.y() += off.x();
-    m.radius_px += off.y();
+    const Vec3 residual =
+        RowShapeResidualPx(*sens, readout_s, velocity_m_s).cwiseProduct(shape_noise);
+    m.center_px += Vec2(residual.x(), off.x() + residual.y());
+    m.radius_px += off.y() + residual.z();
   }
   return m;
 }

@@ -264,7 +264,8 @@ class AnalyticSensor {
                       Rng& rng) const;
   // The ball at `center_in_world` at the frame's time, moving, seen through a rolling shutter
   // of `readout_s` (0: global): where its own row saw it (the fixed point of the row time),
-  // its outline deformed as RollingShutterOutlineOffset says.
+  // its outline deformed as RollingShutterOutlineOffset says, and what the detector's circle
+  // leaves of it drawn as RowShapeResidualPx says.
   Measurement MeasureMoving(int camera_index, const Vec3& center_in_world,
                             const Vec3& velocity_m_s, const Vec3& acceleration_m_s2,
                             double readout_s, double radius_m, Rng& rng) const;

@@ -294,7 +294,8 @@ ThrowReconstruction ReconstructThrow(const std::vector<Camera>& cameras, const R
   const double sr = budget.radius_sigma_m;
   // The weight of an ideal-pixel measurement under the budget, the ball at x moving at v with
   // radius R; with `alone`, R's and the clock's own tolerances and the rolling shutter's row
-  // time added (a frame alone neither estimates the first nor corrects for the last).
+  // time and outline added (a frame alone neither estimates the first nor corrects for the
+  // others).
   const auto weight = [&](const Measurement& m, const Vec3& x, const Vec3& v, double radius,
                           bool alone) -> Mat3 {
     const Camera& camera = cameras[static_cast<size_t>(m.camera)];
@@ -313,8 +314,10 @@ ThrowReconstruction ReconstructThrow(const std::vector<Camera>& cameras, const R
                                            : 0.0;
       const double late2 = tol.clock_sigma_s * tol.clock_sigma_s + row * row;
       const Vec3 moving = sens->position * v;
+      const Vec2 off = RollingShutterOutlineOffset(*sens, tol.readout_s, v);
+      const Vec3 shape(0.0, off.x(), off.y());
       total += sr * sr * sens->radius * sens->radius.transpose() +
-               late2 * moving * moving.transpose();
+               late2 * moving * moving.transpose() + shape * shape.transpose();
     }
     return total.inverse();
   };
@@ -347,7 +350,8 @@ ThrowReconstruction ReconstructThrow(const std::vector<Camera>& cameras, const R
   // Then all frames together with the nuisances: R, and the clock offset of every camera that
   // has one (error_budget.h); each measurement predicted where the ball was when its camera
   // exposed its row (its clock, and its rolling shutter's row time, which the believed rig
-  // knows). Gauss-Newton on the block-arrow normal equations.
+  // knows), its outline as that row's shutter deformed it (RollingShutterOutlineOffset).
+  // Gauss-Newton on the block-arrow normal equations.
   std::vector<int> clock_of(cameras.size(), -1);
   std::vector<double> prior;
   int radius = -1;
@@ -416,9 +420,15 @@ ThrowReconstruction ReconstructThrow(const std::vector<Camera>& cameras, const R
           seen = false;
           break;
         }
+        MeasurementSensitivity shape;
+        shape.position = j;
+        shape.radius_px = predicted->radius_px;
+        shape.rows = cameras[static_cast<size_t>(m.camera)].intrinsics.height_px;
+        const Vec2 off =
+            RollingShutterOutlineOffset(shape, budget.Of(m.camera).readout_s, velocity[k]);
         const Vec3 residual(m.center_px.x() - predicted->center_px.x(),
-                            m.center_px.y() - predicted->center_px.y(),
-                            m.radius_px - predicted->radius_px);
+                            m.center_px.y() - predicted->center_px.y() - off.x(),
+                            m.radius_px - predicted->radius_px - off.y());
         MatrixXd gn = MatrixXd::Zero(3, p);  // d z / d nuisances
         if (radius >= 0) gn.col(radius) = jr;
         if (clock >= 0) gn.col(clock) = j * velocity[k];

@@ -12,6 +12,16 @@ namespace throwcam {
 namespace {
 
 constexpr std::uint64_t kTrueRigTag = 0x74727565726967ULL;  // "truerig"
+// The detector's circle on a rolling shutter's deformed ball, after the first-order outline
+// (RollingShutterOutlineOffset) is taken off: sigma of u, v and r as a share of the radius
+// times the deformation per row (shear, stretch and growth together). Measured on the
+// renderer (Detector.WhatTheRollingShuttersOutlineLeavesAndLosesIsTheModels).
+constexpr double kRowShapeResidualCentre = 0.035;
+constexpr double kRowShapeResidualRadius = 0.028;
+// Where the detector's outline check stops finding a sheared or stretched ball: the logistic's
+// midpoint and width in pixels of r sqrt(s^2 + (k - 1)^2) (2.6 px with 2 DN of sensor noise).
+constexpr double kRowShapeLostPx = 2.55;
+constexpr double kRowShapeLostWidthPx = 0.15;
 
 Mat3 Cross(const Vec3& a) {  // [a]x b = a x b
   Mat3 m;
@@ -175,7 +185,6 @@ RigVector DeviationVariances(const CameraTolerance& t) {
                             t.distortion_sigma[static_cast<size_t>(j)];
   }
   v[kRigClock] = t.clock_sigma_s * t.clock_sigma_s;
-  v[kRigRowShape] = t.readout_s * t.readout_s;
   return v;
 }
 
@@ -207,6 +216,29 @@ Vec2 RollingShutterOutlineOffset(const MeasurementSensitivity& s, double readout
   return Vec2(r * moving.z() / rho, r * (std::sqrt((1 + k) * (1 + k) + shear * shear) / 2 - 1));
 }
 
+Vec3 RowShapeResidualPx(const MeasurementSensitivity& s, double readout_s,
+                        const Vec3& velocity_m_s) {
+  if (readout_s <= 0 || s.rows <= 0) return Vec3::Zero();
+  const Vec3 moving = s.position * velocity_m_s;
+  const double rho = s.rows / readout_s;
+  const double shear = moving.x() / rho;
+  const double stretch = moving.y() / rho;
+  const double growth = moving.z() / rho;
+  const double deformation = std::sqrt(shear * shear + stretch * stretch + growth * growth);
+  const double scale = s.radius_px * deformation;
+  return Vec3(kRowShapeResidualCentre * scale, kRowShapeResidualCentre * scale,
+              kRowShapeResidualRadius * scale);
+}
+
+double RowShapeDetectProbability(const MeasurementSensitivity& s, double readout_s,
+                                 const Vec3& velocity_m_s) {
+  if (readout_s <= 0 || s.rows <= 0) return 1.0;
+  const Vec3 moving = s.position * velocity_m_s;
+  const double rho = s.rows / readout_s;
+  const double skew = s.radius_px * std::hypot(moving.x(), moving.y()) / rho;
+  return 1.0 / (1.0 + std::exp(std::min(50.0, (skew - kRowShapeLostPx) / kRowShapeLostWidthPx)));
+}
+
 std::optional<MeasurementSensitivity> SensitivityOf(const Camera& believed, const Vec3& x,
                                                     double radius_m, const Vec3& velocity_m_s,
                                                     const RigVector& variances) {
@@ -224,11 +256,6 @@ std::optional<MeasurementSensitivity> SensitivityOf(const Camera& believed, cons
     out.rig.middleCols<3>(kRigAngle) = j * believed.pose.rotation.transpose() * Cross(c);
   }
   if (variances[kRigClock] > 0) out.rig.col(kRigClock) = j * velocity_m_s;
-  if (variances[kRigRowShape] > 0) {
-    const double readout = std::sqrt(variances[kRigRowShape]);
-    const Vec2 off = RollingShutterOutlineOffset(out, readout, velocity_m_s);
-    out.rig.col(kRigRowShape) = Vec3(0.0, off.x(), off.y()) / readout;
-  }
   const bool focal = variances[kRigFocal] > 0;
   const bool principal = variances.segment<2>(kRigPrincipal).any();
   const bool distortion = variances.segment<8>(kRigDistortion).any();

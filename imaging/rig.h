@@ -247,7 +247,7 @@ CameraTolerance ToleranceOf(const RigOptions& rig, const std::string& camera_nam
                             const ReportedIntrinsicSigma* reported = nullptr,
                             const Intrinsics* believed = nullptr);
 
-// The 19 numbers of a camera's deviation from its believed self.
+// The 18 numbers of a camera's deviation from its believed self.
 enum RigParam : int {
   kRigPosition = 0,     // 3: its centre along world X, Y, Z (m)
   kRigAngle = 3,        // 3: its body turned about its own x, y, z (rad)
@@ -255,16 +255,12 @@ enum RigParam : int {
   kRigPrincipal = 7,    // 2: cx, cy (px)
   kRigDistortion = 9,   // 8: added to each distortion coefficient
   kRigClock = 17,       // 1: its exposures late by this (s)
-  // 1: a rolling shutter's deformed outline (RollingShutterOutlineOffset), not a deviation of
-  // the camera but the same in every frame: its variance is readout^2 and its column the
-  // offset per second of readout, so that it adds the offset's own outer product.
-  kRigRowShape = 18,
-  kRigParams = 19,
+  kRigParams = 18,
 };
 using RigVector = Eigen::Matrix<double, kRigParams, 1>;
 using RigJacobian = Eigen::Matrix<double, 3, kRigParams>;
 
-// The variances of a camera's 19 deviations under its tolerance (diagonal).
+// The variances of a camera's 18 deviations under its tolerance (diagonal).
 RigVector DeviationVariances(const CameraTolerance& tolerance);
 // The believed camera as deviated: the true camera.
 Camera DeviatedCamera(const Camera& believed, const RigVector& deviation);
@@ -286,9 +282,21 @@ struct MeasurementSensitivity {
 // the centre back; what it leaves (to first order) is the centre's row, off by r r' / rho (an
 // egg, larger at the rows read first when it approaches), and the outline's mean radius, off
 // by r (sqrt((1 + k)^2 + s^2) / 2 - 1): (centre row offset, radius offset) in pixels. The
-// budget counts them as a systematic part of the view (time, kRigRowShape), the analytic
-// sensor draws them.
+// believed rig knows the readout: the reconstruction and the online filter predict each
+// measurement with it, the analytic sensor draws it.
 Vec2 RollingShutterOutlineOffset(const MeasurementSensitivity& s, double readout_s,
+                                 const Vec3& velocity_m_s);
+// What the first-order outline leaves of the detector's circle fitted to the deformed ball,
+// as a random error of each frame: sigma of (u, v, r) in pixels (RowShapeResidual in rig.cc,
+// measured with the renderer and the detector in the detector's tests). 0 for a global
+// shutter.
+Vec3 RowShapeResidualPx(const MeasurementSensitivity& s, double readout_s,
+                        const Vec3& velocity_m_s);
+// The chance that the detector still finds the deformed ball: sheared or stretched by more
+// than about 2.5 px over its outline (r sqrt(s^2 + (k - 1)^2)), it is no circle to the
+// detector's outline check and is reported occluded (an egg of the same size is found). A
+// logistic measured on the renderer (Detector tests); 1 for a global shutter.
+double RowShapeDetectProbability(const MeasurementSensitivity& s, double readout_s,
                                  const Vec3& velocity_m_s);
 std::optional<MeasurementSensitivity> SensitivityOf(const Camera& believed, const Vec3& x,
                                                     double radius_m, const Vec3& velocity_m_s,

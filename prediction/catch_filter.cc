@@ -593,7 +593,9 @@ bool CatchFilter::RowsOf(const Seen& s, const StateVec& x, const Eigen::VectorXd
   rows->h.middleCols<3>(3) = sens->position * late;
   if (rig.radius >= 0) rows->h.col(kStateSize + rig.radius) = sens->radius;
   if (clock >= 0) rows->h.col(kStateSize + clock) = sens->position * velocity;
-  rows->predicted = Vec3(h->center_px.x(), h->center_px.y(), h->radius_px);
+  // Its outline as that row's shutter deformed it.
+  const Vec2 shape = RollingShutterOutlineOffset(*sens, tol.readout_s, velocity);
+  rows->predicted = Vec3(h->center_px.x(), h->center_px.y() + shape.x(), h->radius_px + shape.y());
   rows->total = c.Total();
   rows->random = c.pixel + c.jitter + c.roundness;
   const std::vector<int>& active = rig.active[static_cast<size_t>(s.camera)];

@@ -623,5 +623,62 @@ TEST(Detector, TheRollingShuttersOutlineIsTheFormulasToAFewPerCent) {
   EXPECT_LT(share.back(), 0.2);
 }
 
+
+// What the first-order outline leaves of the detector's circle is the model's random residual
+// (RowShapeResidualPx) to within 0.8-1.25 in each of u, v and r, and the detector loses a
+// ball sheared past a circle as often as RowShapeDetectProbability says: balls 0.4-2 m away
+// moving every way at up to 12 m/s under a 10 ms readout, noise-free.
+TEST(Detector, WhatTheRollingShuttersOutlineLeavesAndLosesIsTheModels) {
+  const Scene s = MakeScene(false);
+  Renderer renderer(s.camera, s.view, RenderOptions{}, 0.0, 7);
+  BallDetector detector(s.background, DetectorOptions{});
+  RowMotion rows;
+  rows.readout_s = 0.01;
+  Rng rng(61, 1);
+  double expected_found = 0.0;
+  int found = 0;
+  int trials = 0;
+  Vec3 measured2 = Vec3::Zero();
+  Vec3 model2 = Vec3::Zero();
+  int deformed = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const double distance = rng.Uniform(0.4, 2.0);
+    const Vec3 velocity =
+        Vec3(rng.Normal(), rng.Normal(), rng.Normal()).normalized() * rng.Uniform(0, 12);
+    const Vec3 x(rng.Symmetric(0.1) * distance, distance - 0.5,
+                 0.1 + rng.Symmetric(0.08) * distance);
+    rows.velocity_m_s = velocity;
+    const Vec3 at = WhereItsRowSawIt(s.camera, x, rows, 8);
+    MeasurementSensitivity sens;
+    const auto truth = PredictSphere(s.camera, at, kBallRadiusM, &sens.position, &sens.radius);
+    ASSERT_TRUE(truth.has_value());
+    sens.radius_px = truth->radius_px;
+    sens.rows = s.camera.intrinsics.height_px;
+    ++trials;
+    expected_found += RowShapeDetectProbability(sens, rows.readout_s, velocity);
+    const Detection d = detector.Detect(renderer.Render({x}, kBallRadiusM, kYellow, rng, rows));
+    if (d.status != DetectionStatus::kFound) continue;
+    ++found;
+    const Vec3 sigma = RowShapeResidualPx(sens, rows.readout_s, velocity);
+    if (sigma.norm() < 0.01) continue;  // the sampling's own, not the shutter's
+    const Vec2 off = RollingShutterOutlineOffset(sens, rows.readout_s, velocity);
+    const Vec3 e(d.center_px.x() - truth->center_px.x(),
+                 d.center_px.y() - truth->center_px.y() - off.x(),
+                 d.radius_px - truth->radius_px - off.y());
+    measured2 += e.cwiseProduct(e);
+    model2 += sigma.cwiseProduct(sigma);
+    ++deformed;
+  }
+  ASSERT_GE(deformed, 80);
+  for (int i = 0; i < 3; ++i) {
+    const double ratio = std::sqrt(measured2[i] / model2[i]);
+    EXPECT_GT(ratio, 0.8) << "coordinate " << i;
+    EXPECT_LT(ratio, 1.25) << "coordinate " << i;
+  }
+  EXPECT_GT(found, 100);
+  EXPECT_LT(found, trials - 40) << "some balls sheared past a circle";
+  EXPECT_NEAR(found, expected_found, 0.08 * expected_found);
+}
+
 }  // namespace
 }  // namespace throwcam

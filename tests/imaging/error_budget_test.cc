@@ -147,15 +147,8 @@ TEST(ErrorBudget, MeasuredErrorOverDrawnRigsIsWhatTheModelPredictsForEachSourceA
   for (const auto& [name, rig] : cases) {
     SCOPED_TRACE(name);
     const double ratio = MeasuredOverPredicted(scene, scene.cameras, rig, 400);
-    // The rolling shutter's rows are corrected in the reconstruction (their times are known);
-    // what is left, the outline it deforms, the model counts to first order only
-    // (RollingShutterOutlineOffset), and the reconstruction's nuisances take part of it up: a
-    // known gap, measured here at 1.6-1.7 (README, accuracy). The other sources hold 0.9-1.1.
-    if (name == "rolling shutter") {
-      EXPECT_GT(ratio, 0.8) << name;
-      EXPECT_LT(ratio, 2.0) << name;
-      continue;
-    }
+    // (The rolling shutter's rows and outline are corrected in the reconstruction, and what the
+    // outline leaves is a random error of each frame: RowShapeResidualPx.)
     EXPECT_GT(ratio, 0.9) << name;
     EXPECT_LT(ratio, 1.1) << name;
   }

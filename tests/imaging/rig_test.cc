@@ -41,10 +41,10 @@ void ExpectSensitivityMatchesDifferences(const Camera& believed, const Vec3& x) 
   const RigVector all = RigVector::Ones();
   const auto s = SensitivityOf(believed, x, radius, velocity, all);
   ASSERT_TRUE(s.has_value());
-  const std::array<double, kRigParams> step = {1e-6, 1e-6, 1e-6, 1e-7, 1e-7, 1e-7, 1e-7, 1e-4, 1e-4,
-                                               1e-7, 1e-7, 1e-7, 1e-7, 1e-7, 1e-7, 1e-7, 1e-7, 1e-6};
+  const std::array<double, kRigParams> step = {1e-6, 1e-6, 1e-6, 1e-7, 1e-7, 1e-7,
+                                               1e-7, 1e-4, 1e-4, 1e-7, 1e-7, 1e-7,
+                                               1e-7, 1e-7, 1e-7, 1e-7, 1e-7, 1e-6};
   for (int j = 0; j < kRigParams; ++j) {
-    if (j == kRigRowShape) continue;  // no deviation of the camera: checked below
     // A fisheye has four coefficients.
     if (believed.intrinsics.model == LensModel::kEquidistant && j >= kRigDistortion + 4 &&
         j < kRigClock) {
@@ -63,9 +63,6 @@ void ExpectSensitivityMatchesDifferences(const Camera& believed, const Vec3& x) 
       EXPECT_NEAR(analytic[r], numeric[r], 2e-4 * scale) << "deviation " << j << ", row " << r;
     }
   }
-  // The rolling shutter's outline, per second of readout (its variance readout^2 = 1 here).
-  const Vec2 off = RollingShutterOutlineOffset(*s, 1.0, velocity);
-  EXPECT_EQ(s->rig.col(kRigRowShape), Vec3(0.0, off.x(), off.y()));
   // d(u, v, r) / dR.
   constexpr double kStep = 1e-7;
   const auto up = PredictSphere(believed, x, radius + kStep);
