@@ -269,6 +269,45 @@ FrameMotion MotionOf(const std::vector<Reconstruction>& frames, const std::vecto
   return out;
 }
 
+// Each camera's own image motion at each frame, d(u, v, r) / dt in ideal pixels: from its
+// measurements of the nearest frames before and after (either alone at an end), within two
+// frames; empty where it has none. A camera's clock offset moves its measurements along the
+// flight, not this.
+std::vector<std::vector<std::optional<Vec3>>> OwnImageMotion(
+    const std::vector<Camera>& cameras, const std::vector<std::vector<Measurement>>& frames,
+    const std::vector<double>& t_s) {
+  const size_t n = frames.size();
+  std::vector<std::vector<std::optional<Vec3>>> z(n, std::vector<std::optional<Vec3>>(cameras.size()));
+  for (size_t k = 0; k < n; ++k) {
+    for (const Measurement& m : IdealVisible(cameras, frames[k])) {
+      z[k][static_cast<size_t>(m.camera)] = Vec3(m.center_px.x(), m.center_px.y(), m.radius_px);
+    }
+  }
+  std::vector<std::vector<std::optional<Vec3>>> out(n, std::vector<std::optional<Vec3>>(cameras.size()));
+  for (size_t k = 0; k < n; ++k) {
+    for (size_t c = 0; c < cameras.size(); ++c) {
+      if (!z[k][c]) continue;
+      size_t before = k;
+      size_t after = k;
+      for (size_t j = k; j-- > 0 && k - j <= 2;) {
+        if (z[j][c]) {
+          before = j;
+          break;
+        }
+      }
+      for (size_t j = k + 1; j < n && j - k <= 2; ++j) {
+        if (z[j][c]) {
+          after = j;
+          break;
+        }
+      }
+      if (before == after || t_s[after] <= t_s[before]) continue;
+      out[k][c] = (*z[after][c] - *z[before][c]) / (t_s[after] - t_s[before]);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 ThrowReconstruction ReconstructThrow(const std::vector<Camera>& cameras, const RigBudget& budget,
@@ -297,7 +336,7 @@ ThrowReconstruction ReconstructThrow(const std::vector<Camera>& cameras, const R
   // time and outline added (a frame alone neither estimates the first nor corrects for the
   // others).
   const auto weight = [&](const Measurement& m, const Vec3& x, const Vec3& v, double radius,
-                          bool alone) -> Mat3 {
+                          bool alone, const std::optional<Vec3>& own_motion = {}) -> Mat3 {
     const Camera& camera = cameras[static_cast<size_t>(m.camera)];
     const Mat3 pixel_weight = MeasurementWeight(camera, m);
     const std::optional<MeasurementSensitivity> sens =
@@ -313,7 +352,7 @@ ThrowReconstruction ReconstructThrow(const std::vector<Camera>& cameras, const R
                                                       FromIdealPixels(camera, m).center_px.y())
                                            : 0.0;
       const double late2 = tol.clock_sigma_s * tol.clock_sigma_s + row * row;
-      const Vec3 moving = sens->position * v;
+      const Vec3 moving = own_motion ? *own_motion : Vec3(sens->position * v);
       const Vec2 off = RollingShutterOutlineOffset(*sens, tol.readout_s, v);
       const Vec3 shape(0.0, off.x(), off.y());
       total += sr * sr * sens->radius * sens->radius.transpose() +
@@ -322,7 +361,7 @@ ThrowReconstruction ReconstructThrow(const std::vector<Camera>& cameras, const R
     return total.inverse();
   };
   // Each frame alone, R at the study's: first every measurement (no velocity yet), then with
-  // the clocks' tolerance at the velocity those frames give, dropping the outliers (a late
+  // the clocks' tolerance along each camera's own image motion, dropping the outliers (a late
   // camera is no outlier).
   std::vector<std::vector<Measurement>> kept(n);
   out.frames.resize(n);
@@ -336,16 +375,27 @@ ThrowReconstruction ReconstructThrow(const std::vector<Camera>& cameras, const R
         /*keep_all=*/true);
   }
   // (The weights at the first estimate: taken afresh at every step, the direction of a late
-  // camera's shift turns with it, and the steps need not settle.)
+  // camera's shift turns with it, and the steps need not settle. The direction is the
+  // camera's own image motion, from its measurements of the neighbouring frames, where it has
+  // them: J v at the first estimate's velocity errs by the first estimate's compromise between
+  // late cameras, and a degree's error lets a shift of tens of millimetres into the
+  // directions the pixel noise weights.)
   const std::vector<Vec3> first_velocity = MotionOf(out.frames, t_s).velocity;
+  const std::vector<std::vector<std::optional<Vec3>>> own = OwnImageMotion(cameras, frames, t_s);
   for (size_t k = 0; k < n; ++k) {
     if (!out.frames[k].ok()) continue;
     const Vec3 first = out.frames[k].position_m;
-    kept[k] = IdealVisible(cameras, frames[k]);
-    out.frames[k] = FuseVisible(cameras, kept[k], frames[k], radius_m,
-                                [&](const Measurement& m, const Vec3&) {
-                                  return weight(m, first, first_velocity[k], radius_m, true);
-                                });
+    std::vector<Measurement> visible = IdealVisible(cameras, frames[k]);
+    const Reconstruction judged = FuseVisible(
+        cameras, visible, frames[k], radius_m, [&](const Measurement& m, const Vec3&) {
+          return weight(m, first, first_velocity[k], radius_m, true,
+                        own[k][static_cast<size_t>(m.camera)]);
+        });
+    // (Where the judged fix does not settle, the throw's fit starts from the first.)
+    if (judged.ok()) {
+      out.frames[k] = judged;
+      kept[k] = visible;
+    }
   }
   // Then all frames together with the nuisances: R, and the clock offset of every camera that
   // has one (error_budget.h); each measurement predicted where the ball was when its camera

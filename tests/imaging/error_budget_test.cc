@@ -129,6 +129,12 @@ TEST(ErrorBudget, MeasuredErrorOverDrawnRigsIsWhatTheModelPredictsForEachSourceA
   RigOptions time = none;
   time.time.sync_sigma_s = 0.5e-3;
   cases.push_back({"clock", time});
+  // Free-running at 60 fps: clocks 4.8 ms apart, a late camera's measurements tens of
+  // millimetres along the flight; what is left is their mean, which no throw can see.
+  RigOptions free_running = none;
+  free_running.time.trigger = Trigger::kFreeRunning;
+  free_running.time.sync_sigma_s.reset();
+  cases.push_back({"free-running clocks", free_running});
   RigOptions jitter = none;
   jitter.time.timestamp_jitter_s = 0.1e-3;
   cases.push_back({"jitter", jitter});
