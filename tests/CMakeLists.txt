@@ -1,5 +1,5 @@
 throwcam_add_test(dynamics_test
-  SOURCES dynamics/cvode_integrator_test.cc dynamics/launch_test.cc
+  SOURCES dynamics/cvode_integrator_test.cc dynamics/launch_test.cc dynamics/rigid_body_test.cc
   DEPS throwcam::dynamics)
 throwcam_add_test(imaging_test
   SOURCES imaging/camera_test.cc imaging/sphere_projection_test.cc imaging/sphere_model_test.cc

@@ -1,0 +1,227 @@
+#include "dynamics/rigid_body.h"
+
+#include <cvodes/cvodes.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include <cmath>
+
+#include "core/check.h"
+#include "dynamics/sundials_errors.h"
+#include "dynamics/trajectory.h"
+
+namespace throwcam {
+
+MassProperties SolidCylinder(double mass_kg, double radius_m, double length_m) {
+  THROWCAM_CHECK(mass_kg > 0 && radius_m > 0 && length_m > 0, "cylinder mass", mass_kg,
+                 "radius", radius_m, "length", length_m);
+  const double across = mass_kg * (3 * radius_m * radius_m + length_m * length_m) / 12.0;
+  return {mass_kg, Vec3(across, across, mass_kg * radius_m * radius_m / 2.0)};
+}
+
+MassProperties SolidBox(double mass_kg, const Vec3& edges_m) {
+  THROWCAM_CHECK(mass_kg > 0 && (edges_m.array() > 0).all(), "box mass", mass_kg, "edges",
+                 edges_m.x(), edges_m.y(), edges_m.z());
+  const Vec3 e2 = edges_m.cwiseProduct(edges_m);
+  return {mass_kg, mass_kg / 12.0 * Vec3(e2.y() + e2.z(), e2.x() + e2.z(), e2.x() + e2.y())};
+}
+
+double CylinderProjectedArea(double radius_m, double length_m, const Vec3& u) {
+  const Vec3 d = u.normalized();
+  return kPi * radius_m * radius_m * std::abs(d.z()) +
+         2.0 * radius_m * length_m * std::sqrt(std::max(0.0, 1.0 - d.z() * d.z()));
+}
+
+double BoxProjectedArea(const Vec3& edges_m, const Vec3& u) {
+  const Vec3 d = u.normalized().cwiseAbs();
+  return d.x() * edges_m.y() * edges_m.z() + d.y() * edges_m.x() * edges_m.z() +
+         d.z() * edges_m.x() * edges_m.y();
+}
+
+namespace {
+
+// The air's force on the body (world axes) and its torque (body axes) at state s.
+void AeroLoads(const RigidBodyModel& model, const RigidBodyState& s, Vec3* force_world,
+               Vec3* torque_body) {
+  force_world->setZero();
+  torque_body->setZero();
+  if (!model.aero) return;
+  const RigidBodyAero& aero = *model.aero;
+  const double speed = s.velocity_m_s.norm();
+  if (speed == 0.0 || !aero.projected_area_m2) return;
+  const Mat3 to_world = s.orientation.normalized().toRotationMatrix();
+  const Vec3 flow_body = to_world.transpose() * (s.velocity_m_s / speed);
+  const double area = aero.projected_area_m2(flow_body);
+  *force_world = -0.5 * aero.air_density_kg_m3 * aero.drag_coefficient * area * speed *
+                 s.velocity_m_s;
+  *torque_body = aero.pressure_centre_body_m.cross(to_world.transpose() * *force_world);
+}
+
+}  // namespace
+
+Vec3 RigidBodyModel::Acceleration(const RigidBodyState& s) const {
+  Vec3 force;
+  Vec3 torque;
+  AeroLoads(*this, s, &force, &torque);
+  return gravity_m_s2 + force / mass.mass_kg;
+}
+
+Vec3 RigidBodyModel::AngularAcceleration(const RigidBodyState& s) const {
+  Vec3 force;
+  Vec3 torque;
+  AeroLoads(*this, s, &force, &torque);
+  const Vec3& inertia = mass.principal_inertia_kg_m2;
+  const Vec3& w = s.angular_velocity_body_rad_s;
+  return ((inertia.cwiseProduct(w)).cross(w) + torque).cwiseQuotient(inertia);
+}
+
+double RigidBodyModel::RotationalEnergyJ(const RigidBodyState& s) const {
+  const Vec3& w = s.angular_velocity_body_rad_s;
+  return 0.5 * w.dot(mass.principal_inertia_kg_m2.cwiseProduct(w));
+}
+
+Vec3 RigidBodyModel::AngularMomentumWorld(const RigidBodyState& s) const {
+  return s.orientation.normalized() *
+         Vec3(mass.principal_inertia_kg_m2.cwiseProduct(s.angular_velocity_body_rad_s));
+}
+
+namespace {
+
+constexpr int kStates = 13;  // p (3), v (3), q (w, x, y, z), w_body (3)
+
+RigidBodyState StateOf(const realtype* s) {
+  RigidBodyState out;
+  out.position_m = Vec3(s[0], s[1], s[2]);
+  out.velocity_m_s = Vec3(s[3], s[4], s[5]);
+  out.orientation = Quat(s[6], s[7], s[8], s[9]);
+  out.angular_velocity_body_rad_s = Vec3(s[10], s[11], s[12]);
+  return out;
+}
+
+}  // namespace
+
+struct RigidBodyIntegrator::Impl {
+  SUNContext context = nullptr;
+  N_Vector state = nullptr;
+  SUNNonlinearSolver solver = nullptr;
+  void* cvode = nullptr;
+  const RigidBodyModel* model = nullptr;
+  double catch_plane_y_m = 0.0;
+  SundialsErrors<&CVodeGetReturnFlagName> errors;
+
+  static int Rhs(realtype /*t*/, N_Vector y, N_Vector ydot, void* user_data) {
+    const auto* self = static_cast<const Impl*>(user_data);
+    const realtype* s = N_VGetArrayPointer(y);
+    realtype* d = N_VGetArrayPointer(ydot);
+    const RigidBodyState state = StateOf(s);
+    const Vec3 a = self->model->Acceleration(state);
+    const Vec3 alpha = self->model->AngularAcceleration(state);
+    // q' = q (x) (0, w) / 2, on the quaternion as integrated (its norm drifts only with the
+    // tolerance).
+    const Quat& q = state.orientation;
+    const Quat dq = q * Quat(0.0, s[10], s[11], s[12]);
+    for (int i = 0; i < 3; ++i) {
+      d[i] = s[3 + i];
+      d[3 + i] = a[i];
+      d[10 + i] = alpha[i];
+    }
+    d[6] = 0.5 * dq.w();
+    d[7] = 0.5 * dq.x();
+    d[8] = 0.5 * dq.y();
+    d[9] = 0.5 * dq.z();
+    return 0;
+  }
+
+  static int Root(realtype /*t*/, N_Vector y, realtype* g, void* user_data) {
+    g[0] = N_VGetArrayPointer(y)[1] - static_cast<const Impl*>(user_data)->catch_plane_y_m;
+    return 0;
+  }
+};
+
+RigidBodyIntegrator::RigidBodyIntegrator(RigidCvodeOptions options)
+    : impl_(std::make_unique<Impl>()), options_(options) {
+  THROWCAM_CHECK(options.relative_tolerance > 0 && options.absolute_tolerance > 0,
+                 "rtol =", options.relative_tolerance, "atol =", options.absolute_tolerance);
+  Impl& m = *impl_;
+  THROWCAM_CHECK(SUNContext_Create(nullptr, &m.context) == 0, "SUNContext_Create failed");
+  m.state = N_VNew_Serial(kStates, m.context);
+  THROWCAM_CHECK(m.state != nullptr, "N_VNew_Serial failed");
+  N_VConst(0.0, m.state);
+  N_VGetArrayPointer(m.state)[6] = 1.0;
+  m.cvode = CVodeCreate(CV_ADAMS, m.context);
+  THROWCAM_CHECK(m.cvode != nullptr, "CVodeCreate failed");
+  m.errors.Check(CVodeSetErrHandlerFn(m.cvode, &decltype(m.errors)::Handler, &m.errors),
+                 "CVodeSetErrHandlerFn");
+  m.errors.Check(CVodeInit(m.cvode, &Impl::Rhs, 0.0, m.state), "CVodeInit");
+  m.errors.Check(
+      CVodeSStolerances(m.cvode, options.relative_tolerance, options.absolute_tolerance),
+      "CVodeSStolerances");
+  m.errors.Check(CVodeSetUserData(m.cvode, &m), "CVodeSetUserData");
+  m.errors.Check(CVodeSetMaxNumSteps(m.cvode, options.max_steps), "CVodeSetMaxNumSteps");
+  m.solver = SUNNonlinSol_FixedPoint(m.state, 0, m.context);
+  THROWCAM_CHECK(m.solver != nullptr, "SUNNonlinSol_FixedPoint failed");
+  m.errors.Check(CVodeSetNonlinearSolver(m.cvode, m.solver), "CVodeSetNonlinearSolver");
+  m.errors.Check(CVodeRootInit(m.cvode, 1, &Impl::Root), "CVodeRootInit");
+  int upward = 1;
+  m.errors.Check(CVodeSetRootDirection(m.cvode, &upward), "CVodeSetRootDirection");
+}
+
+RigidBodyIntegrator::~RigidBodyIntegrator() {
+  Impl& m = *impl_;
+  CVodeFree(&m.cvode);
+  SUNNonlinSolFree(m.solver);
+  N_VDestroy(m.state);
+  SUNContext_Free(&m.context);
+}
+
+RigidTrajectory RigidBodyIntegrator::Fly(const RigidBodyModel& model,
+                                         const RigidBodyState& launch,
+                                         const CaptureOptions& capture) {
+  THROWCAM_CHECK(capture.fps > 0 && capture.frames >= 1, "fps =", capture.fps,
+                 "frames =", capture.frames);
+  THROWCAM_CHECK(launch.position_m.y() < capture.catch_plane_y_m, "launch y_m =",
+                 launch.position_m.y(), "is not before the catch plane y_m =",
+                 capture.catch_plane_y_m);
+  THROWCAM_CHECK(model.mass.mass_kg > 0 && (model.mass.principal_inertia_kg_m2.array() > 0).all(),
+                 "mass and moments must be positive");
+  Impl& m = *impl_;
+  m.model = &model;
+  m.catch_plane_y_m = capture.catch_plane_y_m;
+  m.errors.last.clear();
+  realtype* s = N_VGetArrayPointer(m.state);
+  const Quat q = launch.orientation.normalized();
+  const double values[kStates] = {launch.position_m.x(), launch.position_m.y(),
+                                  launch.position_m.z(), launch.velocity_m_s.x(),
+                                  launch.velocity_m_s.y(), launch.velocity_m_s.z(),
+                                  q.w(), q.x(), q.y(), q.z(),
+                                  launch.angular_velocity_body_rad_s.x(),
+                                  launch.angular_velocity_body_rad_s.y(),
+                                  launch.angular_velocity_body_rad_s.z()};
+  for (int i = 0; i < kStates; ++i) s[i] = values[i];
+  m.errors.Check(CVodeReInit(m.cvode, 0.0, m.state), "CVodeReInit");
+  RigidTrajectory out;
+  const auto current = [&] {
+    RigidBodyState state = StateOf(s);
+    state.orientation.normalize();
+    return state;
+  };
+  out.t_s.push_back(0.0);
+  out.states.push_back(current());
+  for (int k = 1; k < capture.frames; ++k) {
+    realtype reached = 0.0;
+    const int flag = CVode(m.cvode, capture.FrameTimeS(k), m.state, &reached, CV_NORMAL);
+    m.errors.CheckStep(flag, "CVode");
+    if (flag == CV_ROOT_RETURN) {
+      out.catch_time_s = reached;
+      out.catch_state = current();
+      break;
+    }
+    out.t_s.push_back(reached);
+    out.states.push_back(current());
+  }
+  m.model = nullptr;
+  return out;
+}
+
+}  // namespace throwcam
