@@ -5,7 +5,10 @@
 #include <sundials/sundials_context.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
+#include <map>
+#include <string>
 
 #include "core/check.h"
 #include "dynamics/sundials_errors.h"
@@ -25,6 +28,71 @@ MassProperties SolidBox(double mass_kg, const Vec3& edges_m) {
                  edges_m.x(), edges_m.y(), edges_m.z());
   const Vec3 e2 = edges_m.cwiseProduct(edges_m);
   return {mass_kg, mass_kg / 12.0 * Vec3(e2.y() + e2.z(), e2.x() + e2.z(), e2.x() + e2.y())};
+}
+
+MeshMassProperties MeshMass(const std::vector<Vec3>& vertices,
+                            const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                            double density_kg_m3) {
+  if (!(density_kg_m3 > 0)) throw Error("a mesh's density must be positive");
+  if (triangles.size() < 4) throw Error("a closed mesh has at least 4 triangles");
+  // Closed and consistently wound: every directed edge once, and its reverse once.
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
+  for (size_t t = 0; t < triangles.size(); ++t) {
+    for (int i = 0; i < 3; ++i) {
+      const std::uint32_t a = triangles[t][static_cast<size_t>(i)];
+      if (a >= vertices.size()) {
+        throw Error("triangle " + std::to_string(t) + " names vertex " + std::to_string(a) +
+                    " of " + std::to_string(vertices.size()));
+      }
+      ++edges[{a, triangles[t][static_cast<size_t>((i + 1) % 3)]}];
+    }
+  }
+  for (const auto& [edge, count] : edges) {
+    const auto back = edges.find({edge.second, edge.first});
+    if (count != 1 || back == edges.end() || back->second != 1) {
+      throw Error("the mesh is not closed and consistently wound: its edge from vertex " +
+                  std::to_string(edge.first) + " to " + std::to_string(edge.second) +
+                  " is not shared by exactly two triangles, once each way");
+    }
+  }
+  // Each triangle (a, b, c) with the origin: volume a . (b x c) / 6, first moment V s / 4 and
+  // second moment V (a a^T + b b^T + c c^T + s s^T) / 20, s = a + b + c. The vertices are taken
+  // about their mean first, so that a part far from the mesh's origin loses no digits.
+  Vec3 mean = Vec3::Zero();
+  for (const Vec3& v : vertices) mean += v;
+  mean /= static_cast<double>(vertices.size());
+  double volume = 0.0;
+  Vec3 first = Vec3::Zero();
+  Mat3 second = Mat3::Zero();
+  for (const auto& t : triangles) {
+    const Vec3 a = vertices[t[0]] - mean;
+    const Vec3 b = vertices[t[1]] - mean;
+    const Vec3 c = vertices[t[2]] - mean;
+    const double v = a.dot(b.cross(c)) / 6.0;
+    const Vec3 s = a + b + c;
+    volume += v;
+    first += v * s / 4.0;
+    second += v / 20.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() +
+                          s * s.transpose());
+  }
+  if (volume < 0) {  // wound inward throughout: the same solid
+    volume = -volume;
+    first = -first;
+    second = -second;
+  }
+  if (!(volume > 0)) throw Error("the mesh encloses no volume");
+  MeshMassProperties out;
+  out.volume_m3 = volume;
+  const Vec3 centre = first / volume;
+  out.centre_of_mass_m = mean + centre;
+  const double mass = density_kg_m3 * volume;
+  const Mat3 about_centre = density_kg_m3 * (second - volume * centre * centre.transpose());
+  out.inertia_kg_m2 = about_centre.trace() * Mat3::Identity() - about_centre;
+  const Eigen::SelfAdjointEigenSolver<Mat3> eig(out.inertia_kg_m2);
+  out.principal = {mass, eig.eigenvalues()};
+  out.principal_axes = eig.eigenvectors();
+  if (out.principal_axes.determinant() < 0) out.principal_axes.col(2) *= -1.0;
+  return out;
 }
 
 double CylinderProjectedArea(double radius_m, double length_m, const Vec3& u) {

@@ -13,6 +13,8 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -43,6 +45,24 @@ struct MassProperties {
 // along x, y, z).
 MassProperties SolidCylinder(double mass_kg, double radius_m, double length_m);
 MassProperties SolidBox(double mass_kg, const Vec3& edges_m);
+
+// A closed triangle mesh's mass properties at a uniform density (kg/m^3), by the divergence
+// theorem over the tetrahedra its triangles make with the origin (exact for the polyhedron):
+// its volume, centre of mass and inertia tensor about it, in the mesh's own frame, and the
+// principal moments with the rotation whose columns are the principal axes (body to mesh
+// frame; a right-handed frame, the moments ascending). Refused with an Error naming what is
+// wrong: a triangle's index past the vertices, a mesh that is not closed (an edge that is
+// not shared by exactly two triangles, once each way), or no volume.
+struct MeshMassProperties {
+  double volume_m3 = 0.0;
+  Vec3 centre_of_mass_m = Vec3::Zero();
+  Mat3 inertia_kg_m2 = Mat3::Zero();  // about the centre of mass, mesh axes
+  MassProperties principal;
+  Mat3 principal_axes = Mat3::Identity();
+};
+MeshMassProperties MeshMass(const std::vector<Vec3>& vertices,
+                            const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                            double density_kg_m3);
 
 // The area a convex shape shows a flow along the unit direction u (body axes), exact: a
 // cylinder's pi r^2 |u_z| + 2 r L sqrt(1 - u_z^2); a box's sum over its axes of |u_i| times

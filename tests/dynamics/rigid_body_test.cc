@@ -2,9 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <string>
+#include <utility>
 #include <vector>
 
+#include "core/check.h"
 #include "dynamics/trajectory.h"
 
 namespace throwcam {
@@ -221,6 +226,106 @@ TEST(RigidBody, ItsFlightEndsAtTheCatchPlane) {
   EXPECT_NEAR(*flight.catch_time_s, 0.245, 1e-8);
   EXPECT_NEAR(flight.catch_state->position_m.y(), 2.45, 1e-8);
   EXPECT_EQ(flight.states.size(), 15u);  // frames at 0, 1/60, ..., 14/60 < 0.245 s
+}
+
+
+using Triangles = std::vector<std::array<std::uint32_t, 3>>;
+
+// A box's 8 corners (index x + 2y + 4z) and its 12 triangles wound outward.
+std::pair<std::vector<Vec3>, Triangles> BoxMesh(const Vec3& edges, const Mat3& turn,
+                                                const Vec3& at) {
+  std::vector<Vec3> v;
+  for (int i = 0; i < 8; ++i) {
+    const Vec3 corner((i & 1) ? 0.5 : -0.5, (i & 2) ? 0.5 : -0.5, (i & 4) ? 0.5 : -0.5);
+    v.push_back(at + turn * corner.cwiseProduct(edges));
+  }
+  const Triangles t = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                       {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  return {v, t};
+}
+
+// A box mesh anywhere, turned any way, has the solid box's volume, centre and principal
+// moments, its principal axes the box's edges.
+TEST(RigidBody, AMeshsMassPropertiesAreTheSolidsForABox) {
+  const Vec3 edges(0.04, 0.03, 0.015);
+  const Mat3 turn = Eigen::AngleAxisd(0.7, Vec3(1, -2, 0.5).normalized()).toRotationMatrix();
+  const Vec3 at(1.0, -2.0, 30.0);
+  const auto [vertices, triangles] = BoxMesh(edges, turn, at);
+  const double density = 2700.0;
+  const MeshMassProperties m = MeshMass(vertices, triangles, density);
+  const double volume = edges.prod();
+  EXPECT_NEAR(m.volume_m3, volume, 1e-12 * volume);
+  EXPECT_LT((m.centre_of_mass_m - at).norm(), 1e-12);
+  const MassProperties solid = SolidBox(density * volume, edges);
+  EXPECT_NEAR(m.principal.mass_kg, solid.mass_kg, 1e-12 * solid.mass_kg);
+  // Ascending: x (the 30 x 15 face across it) is the smallest, z the largest.
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(m.principal.principal_inertia_kg_m2[i], solid.principal_inertia_kg_m2[i],
+                1e-9 * solid.principal_inertia_kg_m2[i]);
+    EXPECT_NEAR(std::abs(m.principal_axes.col(i).dot(turn.col(i))), 1.0, 1e-9);
+  }
+  EXPECT_NEAR(m.principal_axes.determinant(), 1.0, 1e-12);
+  // Wound inward throughout it is the same solid.
+  Triangles inward = triangles;
+  for (auto& t : inward) std::swap(t[1], t[2]);
+  EXPECT_NEAR(MeshMass(vertices, inward, density).volume_m3, volume, 1e-12 * volume);
+}
+
+// A cylinder tessellated with 720 sides: the prism's volume exactly, the solid cylinder's
+// moments to its polygon's (2 pi / N)^2 / 6.
+TEST(RigidBody, AMeshsMassPropertiesConvergeToTheSolidsForACylinder) {
+  const int sides = 720;
+  const double r = 0.01;
+  const double length = 0.06;
+  std::vector<Vec3> v = {Vec3(0, 0, -length / 2), Vec3(0, 0, length / 2)};
+  for (int i = 0; i < sides; ++i) {
+    const double a = 2 * kPi * i / sides;
+    v.emplace_back(r * std::cos(a), r * std::sin(a), -length / 2);
+    v.emplace_back(r * std::cos(a), r * std::sin(a), length / 2);
+  }
+  Triangles t;
+  for (std::uint32_t i = 0; i < static_cast<std::uint32_t>(sides); ++i) {
+    const std::uint32_t j = (i + 1) % static_cast<std::uint32_t>(sides);
+    const std::uint32_t b0 = 2 + 2 * i, t0 = 3 + 2 * i, b1 = 2 + 2 * j, t1 = 3 + 2 * j;
+    t.push_back({0, b1, b0});
+    t.push_back({1, t0, t1});
+    t.push_back({b0, b1, t1});
+    t.push_back({b0, t1, t0});
+  }
+  const MeshMassProperties m = MeshMass(v, t, 2700.0);
+  const double prism = 0.5 * sides * r * r * std::sin(2 * kPi / sides) * length;
+  EXPECT_NEAR(m.volume_m3, prism, 1e-12 * prism);
+  EXPECT_LT(m.centre_of_mass_m.norm(), 1e-15);
+  const MassProperties solid = SolidCylinder(m.principal.mass_kg, r, length);
+  // Ascending: the axis's first (a long cylinder), then the two across it.
+  const Vec3& moments = m.principal.principal_inertia_kg_m2;
+  EXPECT_NEAR(moments[0], solid.principal_inertia_kg_m2.z(), 1e-4 * moments[0]);
+  EXPECT_NEAR(moments[1], solid.principal_inertia_kg_m2.x(), 1e-4 * moments[1]);
+  EXPECT_NEAR(moments[2], solid.principal_inertia_kg_m2.y(), 1e-4 * moments[2]);
+  EXPECT_NEAR(std::abs(m.principal_axes.col(0).z()), 1.0, 1e-9);
+}
+
+TEST(RigidBody, AMeshThatIsNotAClosedSolidIsRefusedSayingWhy) {
+  auto [vertices, triangles] = BoxMesh(Vec3(1, 1, 1), Mat3::Identity(), Vec3::Zero());
+  Triangles open = triangles;
+  open.pop_back();
+  EXPECT_THROW(
+      {
+        try {
+          MeshMass(vertices, open, 1000.0);
+        } catch (const Error& e) {
+          EXPECT_NE(std::string(e.what()).find("not closed"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      Error);
+  Triangles flipped = triangles;
+  std::swap(flipped[3][1], flipped[3][2]);  // one triangle wound against the others
+  EXPECT_THROW(MeshMass(vertices, flipped, 1000.0), Error);
+  Triangles past = triangles;
+  past[0][0] = 99;
+  EXPECT_THROW(MeshMass(vertices, past, 1000.0), Error);
+  EXPECT_THROW(MeshMass(vertices, triangles, 0.0), Error);
 }
 
 }  // namespace
