@@ -11,6 +11,7 @@
 #include <string>
 
 #include "core/check.h"
+#include "core/random.h"
 #include "dynamics/sundials_errors.h"
 #include "dynamics/trajectory.h"
 
@@ -152,6 +153,28 @@ double RigidBodyModel::RotationalEnergyJ(const RigidBodyState& s) const {
 Vec3 RigidBodyModel::AngularMomentumWorld(const RigidBodyState& s) const {
   return s.orientation.normalized() *
          Vec3(mass.principal_inertia_kg_m2.cwiseProduct(s.angular_velocity_body_rad_s));
+}
+
+Quat AttitudeOf(const Vec3& yaw_pitch_roll_deg) {
+  const Vec3 a = yaw_pitch_roll_deg * kPi / 180.0;
+  return Quat(Eigen::AngleAxisd(a.x(), Vec3::UnitZ()) * Eigen::AngleAxisd(a.y(), Vec3::UnitY()) *
+              Eigen::AngleAxisd(a.z(), Vec3::UnitX()));
+}
+
+RigidBodyState RigidLaunchOf(const Throw& t, const AttitudeLaunch& attitude, std::uint64_t seed) {
+  constexpr std::uint64_t kAttitudeTag = 0x6174746974756465ULL;  // "attitude"
+  Rng rng(seed ^ kAttitudeTag, static_cast<std::uint64_t>(t.index));
+  Vec3 angles = attitude.attitude_deg;
+  Vec3 w = attitude.angular_velocity_body_rad_s;
+  // Every component drawn, in a fixed order, whatever its width.
+  for (int i = 0; i < 3; ++i) angles[i] += rng.Symmetric(attitude.attitude_jitter_deg[i]);
+  for (int i = 0; i < 3; ++i) w[i] += rng.Symmetric(attitude.angular_velocity_jitter_rad_s[i]);
+  RigidBodyState s;
+  s.position_m = t.launch.position_m;
+  s.velocity_m_s = t.launch.VelocityMS();
+  s.orientation = AttitudeOf(angles);
+  s.angular_velocity_body_rad_s = w;
+  return s;
 }
 
 namespace {

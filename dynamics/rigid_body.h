@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "core/types.h"
+#include "dynamics/launch.h"
 #include "dynamics/trajectory.h"
 
 namespace throwcam {
@@ -89,6 +90,20 @@ struct RigidBodyModel {
   double RotationalEnergyJ(const RigidBodyState& s) const;
   Vec3 AngularMomentumWorld(const RigidBodyState& s) const;
 };
+
+// A part's launch beyond its centre's (the throw's Launch): its attitude, the body axes turned
+// from the world's by yaw about Z, then pitch about Y, then roll about X (degrees; q = Rz(yaw)
+// Ry(pitch) Rx(roll)), and its angular velocity in body axes, each with a uniform jitter per
+// component. Throw i draws them from a stream of its own, so the centre's draws (DrawThrow)
+// are what they are without it.
+struct AttitudeLaunch {
+  Vec3 attitude_deg = Vec3::Zero();  // yaw, pitch, roll
+  Vec3 angular_velocity_body_rad_s = Vec3::Zero();
+  Vec3 attitude_jitter_deg = Vec3::Zero();
+  Vec3 angular_velocity_jitter_rad_s = Vec3::Zero();
+};
+Quat AttitudeOf(const Vec3& yaw_pitch_roll_deg);
+RigidBodyState RigidLaunchOf(const Throw& t, const AttitudeLaunch& attitude, std::uint64_t seed);
 
 struct RigidTrajectory {
   std::vector<double> t_s;

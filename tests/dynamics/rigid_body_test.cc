@@ -328,5 +328,39 @@ TEST(RigidBody, AMeshThatIsNotAClosedSolidIsRefusedSayingWhy) {
   EXPECT_THROW(MeshMass(vertices, triangles, 0.0), Error);
 }
 
+
+// A part's launch: its centre's is the throw's; its attitude yaw, pitch, roll in that order;
+// the jitter within its bounds, the same for the same throw and seed, apart for other throws.
+TEST(RigidBody, APartsLaunchIsTheThrowsWithItsAttitudeAndSpinJittered) {
+  LaunchOptions options;
+  options.jitter.speed_m_s = 0.1;
+  const Throw t = DrawThrow(options, ObjectProperties{}, 7, 3);
+  AttitudeLaunch a;
+  a.attitude_deg = Vec3(90, 0, 0);
+  const RigidBodyState nominal = RigidLaunchOf(t, a, 7);
+  EXPECT_EQ(nominal.position_m, t.launch.position_m);
+  EXPECT_EQ(nominal.velocity_m_s, t.launch.VelocityMS());
+  EXPECT_LT((nominal.orientation * Vec3::UnitX() - Vec3::UnitY()).norm(), 1e-15);  // yawed 90
+  const Quat ypr = AttitudeOf(Vec3(30, 20, 10));
+  const Quat composed(Eigen::AngleAxisd(kPi / 6, Vec3::UnitZ()) *
+                      Eigen::AngleAxisd(kPi / 9, Vec3::UnitY()) *
+                      Eigen::AngleAxisd(kPi / 18, Vec3::UnitX()));
+  EXPECT_NEAR(std::abs(ypr.dot(composed)), 1.0, 1e-15);
+  a.attitude_jitter_deg = Vec3(5, 5, 5);
+  a.angular_velocity_body_rad_s = Vec3(0, 0, 30);
+  a.angular_velocity_jitter_rad_s = Vec3(1, 1, 2);
+  const RigidBodyState drawn = RigidLaunchOf(t, a, 7);
+  const RigidBodyState again = RigidLaunchOf(t, a, 7);
+  EXPECT_EQ(drawn.orientation.coeffs(), again.orientation.coeffs());
+  EXPECT_EQ(drawn.angular_velocity_body_rad_s, again.angular_velocity_body_rad_s);
+  EXPECT_LE(drawn.orientation.angularDistance(nominal.orientation), 3 * 5 * kPi / 180);
+  const Vec3 dw = drawn.angular_velocity_body_rad_s - a.angular_velocity_body_rad_s;
+  EXPECT_TRUE((dw.cwiseAbs().array() <= a.angular_velocity_jitter_rad_s.array()).all());
+  Throw other = t;
+  other.index = 4;
+  EXPECT_NE(RigidLaunchOf(other, a, 7).angular_velocity_body_rad_s,
+            drawn.angular_velocity_body_rad_s);
+}
+
 }  // namespace
 }  // namespace throwcam
