@@ -34,9 +34,9 @@ sensor:
   noise_sigma_dn: 2.0
 cameras:
   - name: N1
-    position_m: [-2.0229687500000004, -1.2, 0.02950212777951894]
-    yaw_deg: 39.64087931938176
-    pitch_deg: 14.393688005440152
+    position_m: [-2.1510130373023193, -1.0810262620330482, 0.8344553313351499]
+    yaw_deg: 45.48588483257237
+    pitch_deg: -18.05067701780387
     roll_deg: 0.0
     sensor:
       resolution_px: [1456, 1088]
@@ -44,9 +44,9 @@ cameras:
       focal_length_m: 0.006
       noise_sigma_dn: 2.0
   - name: N2
-    position_m: [-2.0744108248755455, 1.8261814651707693, 0.5449204076309331]
-    yaw_deg: 98.5137172295743
-    pitch_deg: -8.62678291228777
+    position_m: [-2.027175133638082, 1.9253054014674642, 0.575467282630933]
+    yaw_deg: 102.59549610537998
+    pitch_deg: -3.503821652911457
     roll_deg: 0.0
     sensor:
       resolution_px: [1456, 1088]
@@ -54,9 +54,9 @@ cameras:
       focal_length_m: 0.006
       noise_sigma_dn: 2.0
   - name: N3
-    position_m: [-1.9597521584272468, 4.2977370794617435, 0.6497703422396311]
-    yaw_deg: 124.05847348964458
-    pitch_deg: -4.660027724701808
+    position_m: [-1.9614296065064984, 4.2977370794617435, 0.6497703422396311]
+    yaw_deg: 124.04315914501197
+    pitch_deg: -1.6580003478511802
     roll_deg: 0.0
     sensor:
       resolution_px: [1456, 1088]
@@ -64,9 +64,9 @@ cameras:
       focal_length_m: 0.006
       noise_sigma_dn: 2.0
   - name: N4
-    position_m: [0.0, -1.2, -0.017849715497122536]
-    yaw_deg: 18.549187918422383
-    pitch_deg: 2.0766311040403895
+    position_m: [0.006875000000000006, -1.2, 0.33497606506633076]
+    yaw_deg: 19.44471068958296
+    pitch_deg: -5.413547133620346
     roll_deg: 0.0
     sensor:
       resolution_px: [1456, 1088]
@@ -74,14 +74,14 @@ cameras:
       focal_length_m: 0.006
       noise_sigma_dn: 2.0
   - name: N5
-    position_m: [1.3922002629677637, -1.2, 0.7101801640013086]
-    yaw_deg: -15.910552104988351
-    pitch_deg: -15.406537365921963
+    position_m: [2.2, 4.252643403502735, 1.4842354057241813]
+    yaw_deg: -143.07587079430334
+    pitch_deg: -29.896880455000666
     roll_deg: 0.0
     sensor:
       resolution_px: [1456, 1088]
       pixel_pitch_m: 3.45e-06
-      focal_length_m: 0.006
+      focal_length_m: 0.005
       noise_sigma_dn: 2.0
 imaging:
   render:

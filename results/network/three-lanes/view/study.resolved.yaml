@@ -185,46 +185,6 @@ rig:
         - 1e-04
         - 0.0
       readout_s: 0.0
-    - name: F1-N1
-      distortion_sigma:
-        - 0.002
-        - 0.0
-        - 1e-04
-        - 1e-04
-        - 0.0
-      readout_s: 0.0
-    - name: F1-N2
-      distortion_sigma:
-        - 0.002
-        - 0.0
-        - 1e-04
-        - 1e-04
-        - 0.0
-      readout_s: 0.0
-    - name: F1-N3
-      distortion_sigma:
-        - 0.002
-        - 0.0
-        - 1e-04
-        - 1e-04
-        - 0.0
-      readout_s: 0.0
-    - name: F1-N4
-      distortion_sigma:
-        - 0.002
-        - 0.0
-        - 1e-04
-        - 1e-04
-        - 0.0
-      readout_s: 0.0
-    - name: F1-N5
-      distortion_sigma:
-        - 0.002
-        - 0.0
-        - 1e-04
-        - 1e-04
-        - 0.0
-      readout_s: 0.0
     - name: F2-N1
       distortion_sigma:
         - 0.002
@@ -258,6 +218,38 @@ rig:
         - 0.0
       readout_s: 0.0
     - name: F3-N3
+      distortion_sigma:
+        - 0.002
+        - 0.0
+        - 1e-04
+        - 1e-04
+        - 0.0
+      readout_s: 0.0
+    - name: F4-N1
+      distortion_sigma:
+        - 0.002
+        - 0.0
+        - 1e-04
+        - 1e-04
+        - 0.0
+      readout_s: 0.0
+    - name: F4-N2
+      distortion_sigma:
+        - 0.002
+        - 0.0
+        - 1e-04
+        - 1e-04
+        - 0.0
+      readout_s: 0.0
+    - name: F4-N3
+      distortion_sigma:
+        - 0.002
+        - 0.0
+        - 1e-04
+        - 1e-04
+        - 0.0
+      readout_s: 0.0
+    - name: F4-N4
       distortion_sigma:
         - 0.002
         - 0.0
