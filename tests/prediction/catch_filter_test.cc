@@ -250,18 +250,27 @@ TEST(CatchFilter, IsConsistentOnCameraMeasurementsWithDragThatVaries) {
   }
 }
 
-// On drawn true rigs (a good calibration, the ITF's ball; triggered by hardware and by
-// software) the filter under the budget stays consistent: its sigma covers the rig's errors.
+// On drawn true rigs (a good calibration, the ITF's ball; triggered by hardware, by software,
+// by software with a 10 ms rolling shutter, and free-running) the filter under the budget
+// stays consistent: its sigma covers the rig's errors.
 TEST(CatchFilter, StaysConsistentOnDrawnTrueRigsUnderTheirBudget) {
   RigOptions hardware;
   RigOptions software;
   software.time.trigger = Trigger::kSoftware;
-  for (const RigOptions* rig : {&hardware, &software}) {
+  RigOptions rolling = software;
+  rolling.time.readout_s = 0.01;
+  RigOptions free_running;
+  free_running.time.trigger = Trigger::kFreeRunning;
+  for (const RigOptions* rig : {&hardware, &software, &rolling, &free_running}) {
     for (int frame : {6, 12}) {
       const FilterRun r = Simulate(200, 0.0, false, frame, false, std::nullopt, rig);
       ASSERT_GT(r.catch_nees.size(), 180u);
       std::printf("trigger %s frame %d: catch %.3f state %.3f late %.2f mm\n",
-                  rig == &hardware ? "hardware" : "software", frame,
+                  rig == &hardware   ? "hardware"
+                  : rig == &software ? "software"
+                  : rig == &rolling  ? "software, 10 ms rolling shutter"
+                                     : "free-running",
+                  frame,
                   WithinBounds(r.catch_nees, 0.0506, 7.378),
                   WithinBounds(r.state_nees, 1.690, 16.013), r.late_error_mm);
       EXPECT_GE(WithinBounds(r.catch_nees, 0.0506, 7.378), 0.90) << "frame " << frame;
