@@ -1,4 +1,5 @@
-// Flight integration: one throw of the paper scene (17 frames + catch event), and 1000 throws.
+// Flight integration: one throw of the paper scene (17 frames + catch event), and 1000 throws;
+// a tumbling part's (a rigid body, 13 states) over the same frames.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -6,6 +7,7 @@
 
 #include "dynamics/cvode_integrator.h"
 #include "dynamics/erk_integrator.h"
+#include "dynamics/rigid_body.h"
 
 namespace throwcam {
 namespace {
@@ -102,6 +104,31 @@ void BM_ThousandThrows(benchmark::State& state) {
       benchmark::Counter::kIs1000);
 }
 BENCHMARK(BM_ThousandThrows)->Unit(benchmark::kMillisecond);
+
+// The aluminium cylinder of issue 34 (20 mm x 60 mm) thrown as the paper's ball, tumbling at
+// 30 rad/s about an axis across it: in vacuum (/0) and with drag on its projected area (/1),
+// at the ball's default tolerances (1e-10).
+void BM_OneTumblingPart(benchmark::State& state) {
+  RigidBodyModel model;
+  model.mass = SolidCylinder(2700.0 * kPi * 1e-4 * 0.06, 0.01, 0.06);
+  if (state.range(0) == 1) {
+    RigidBodyAero aero;
+    aero.drag_coefficient = 0.9;
+    aero.projected_area_m2 = [](const Vec3& u) { return CylinderProjectedArea(0.01, 0.06, u); };
+    model.aero = aero;
+  }
+  Throw t;
+  AttitudeLaunch attitude;
+  attitude.angular_velocity_body_rad_s = Vec3(30.0, 2.0, 5.0);
+  const RigidBodyState launch = RigidLaunchOf(t, attitude, 1);
+  RigidBodyIntegrator integrator;
+  const CaptureOptions capture;
+  for (auto _ : state) {
+    RigidTrajectory flight = integrator.Fly(model, launch, capture);
+    benchmark::DoNotOptimize(flight);
+  }
+}
+BENCHMARK(BM_OneTumblingPart)->Arg(0)->Arg(1);
 
 }  // namespace
 }  // namespace throwcam
