@@ -604,10 +604,9 @@ TEST(Detector, TheRollingShuttersOutlineIsTheFormulasToAFewPerCent) {
     for (int i = 0; i < 4; ++i) {
       const Vec3 x(rng.Symmetric(0.2), 0.8 + rng.Symmetric(0.3), 0.1 + rng.Symmetric(0.15));
       const Vec3 at = WhereItsRowSawIt(s.camera, x, rows, 8);
-      MeasurementSensitivity sens;
-      const auto truth = PredictSphere(s.camera, at, kBallRadiusM, &sens.position, &sens.radius);
-      sens.radius_px = truth->radius_px;
-      sens.rows = s.camera.intrinsics.height_px;
+      const auto truth = PredictSphere(s.camera, at, kBallRadiusM);
+      const MeasurementSensitivity sens =
+          *SensitivityOf(s.camera, at, kBallRadiusM, velocity, RigVector::Zero());
       const Vec2 off = RollingShutterOutlineOffset(sens, rows.readout_s, velocity);
       const Detection d = detector.Detect(renderer.Render({x}, kBallRadiusM, kYellow, rng, rows));
       if (d.status != DetectionStatus::kFound) continue;  // sheared past a circle: occluded
@@ -622,7 +621,6 @@ TEST(Detector, TheRollingShuttersOutlineIsTheFormulasToAFewPerCent) {
   EXPECT_LT(share[share.size() / 2], 0.07);
   EXPECT_LT(share.back(), 0.2);
 }
-
 
 // What the first-order outline leaves of the detector's circle is the model's random residual
 // (RowShapeResidualPx) to within 0.8-1.25 in each of u, v and r, and the detector loses a
@@ -649,11 +647,10 @@ TEST(Detector, WhatTheRollingShuttersOutlineLeavesAndLosesIsTheModels) {
                  0.1 + rng.Symmetric(0.08) * distance);
     rows.velocity_m_s = velocity;
     const Vec3 at = WhereItsRowSawIt(s.camera, x, rows, 8);
-    MeasurementSensitivity sens;
-    const auto truth = PredictSphere(s.camera, at, kBallRadiusM, &sens.position, &sens.radius);
+    const auto truth = PredictSphere(s.camera, at, kBallRadiusM);
     ASSERT_TRUE(truth.has_value());
-    sens.radius_px = truth->radius_px;
-    sens.rows = s.camera.intrinsics.height_px;
+    const MeasurementSensitivity sens =
+        *SensitivityOf(s.camera, at, kBallRadiusM, velocity, RigVector::Zero());
     ++trials;
     expected_found += RowShapeDetectProbability(sens, rows.readout_s, velocity);
     const Detection d = detector.Detect(renderer.Render({x}, kBallRadiusM, kYellow, rng, rows));
