@@ -1,28 +1,22 @@
 #include "dynamics/cvode_integrator.h"
 
-#include <cvodes/cvodes.h>
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
-#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <string>
 
 #include "core/check.h"
-#include "dynamics/sundials_errors.h"
+#include "dynamics/adams_cvode.h"
 
 namespace throwcam {
 
 struct CvodeIntegrator::Impl {
-  SUNContext context = nullptr;
-  N_Vector state = nullptr;
-  SUNNonlinearSolver solver = nullptr;
-  void* cvode = nullptr;
+  explicit Impl(const CvodeOptions& o)
+      : ode(6, &Rhs, &Root, this, o.relative_tolerance, o.absolute_tolerance, o.max_steps,
+            o.max_order) {}
   // Per-throw data the callbacks read.
   const FlightModel* model = nullptr;
   double catch_plane_y_m = 0.0;
-  SundialsErrors<&CVodeGetReturnFlagName> errors;
+  AdamsCvode ode;
 
   static int Rhs(realtype /*t*/, N_Vector y, N_Vector ydot, void* user_data) {
     const auto* self = static_cast<const Impl*>(user_data);
@@ -45,45 +39,12 @@ struct CvodeIntegrator::Impl {
     g[0] = N_VGetArrayPointer(y)[1] - self->catch_plane_y_m;
     return 0;
   }
-
-  void Check(int flag, const char* call) const { errors.Check(flag, call); }
-  void CheckStep(int flag) const { errors.CheckStep(flag, "CVode"); }
 };
 
 CvodeIntegrator::CvodeIntegrator(CvodeOptions options)
-    : impl_(std::make_unique<Impl>()), options_(options) {
-  THROWCAM_CHECK(options.relative_tolerance > 0 && options.absolute_tolerance > 0,
-                 "rtol =", options.relative_tolerance, "atol =", options.absolute_tolerance);
-  Impl& m = *impl_;
-  THROWCAM_CHECK(SUNContext_Create(nullptr, &m.context) == 0, "SUNContext_Create failed");
-  m.state = N_VNew_Serial(6, m.context);
-  THROWCAM_CHECK(m.state != nullptr, "N_VNew_Serial failed");
-  N_VConst(0.0, m.state);
-  m.cvode = CVodeCreate(CV_ADAMS, m.context);
-  THROWCAM_CHECK(m.cvode != nullptr, "CVodeCreate failed");
-  m.Check(CVodeSetErrHandlerFn(m.cvode, &decltype(m.errors)::Handler, &m.errors),
-          "CVodeSetErrHandlerFn");
-  m.Check(CVodeInit(m.cvode, &Impl::Rhs, 0.0, m.state), "CVodeInit");
-  m.Check(CVodeSStolerances(m.cvode, options.relative_tolerance, options.absolute_tolerance),
-          "CVodeSStolerances");
-  m.Check(CVodeSetUserData(m.cvode, &m), "CVodeSetUserData");
-  m.Check(CVodeSetMaxNumSteps(m.cvode, options.max_steps), "CVodeSetMaxNumSteps");
-  m.Check(CVodeSetMaxOrd(m.cvode, options.max_order), "CVodeSetMaxOrd");
-  m.solver = SUNNonlinSol_FixedPoint(m.state, 0, m.context);
-  THROWCAM_CHECK(m.solver != nullptr, "SUNNonlinSol_FixedPoint failed");
-  m.Check(CVodeSetNonlinearSolver(m.cvode, m.solver), "CVodeSetNonlinearSolver");
-  m.Check(CVodeRootInit(m.cvode, 1, &Impl::Root), "CVodeRootInit");
-  int upward = 1;  // only crossings toward +Y end the flight
-  m.Check(CVodeSetRootDirection(m.cvode, &upward), "CVodeSetRootDirection");
-}
+    : impl_(std::make_unique<Impl>(options)), options_(options) {}
 
-CvodeIntegrator::~CvodeIntegrator() {
-  Impl& m = *impl_;
-  CVodeFree(&m.cvode);
-  SUNNonlinSolFree(m.solver);
-  N_VDestroy(m.state);
-  SUNContext_Free(&m.context);
-}
+CvodeIntegrator::~CvodeIntegrator() = default;
 
 Trajectory CvodeIntegrator::Fly(const Throw& t, const Environment& environment,
                                 const CaptureOptions& capture) {
@@ -102,14 +63,14 @@ Trajectory CvodeIntegrator::Fly(const FlightModel& model, const Vec3& position_m
   Impl& m = *impl_;
   m.model = &model;
   m.catch_plane_y_m = capture.catch_plane_y_m;
-  m.errors.last.clear();
+  m.ode.errors.last.clear();
 
-  realtype* s = N_VGetArrayPointer(m.state);
+  realtype* s = m.ode.State();
   for (int i = 0; i < 3; ++i) {
     s[i] = position_m[i];
     s[3 + i] = velocity_m_s[i];
   }
-  m.Check(CVodeReInit(m.cvode, 0.0, m.state), "CVodeReInit");
+  m.ode.errors.Check(CVodeReInit(m.ode.cvode, 0.0, m.ode.state), "CVodeReInit");
 
   Trajectory out;
   out.t_s.reserve(static_cast<size_t>(capture.frames));
@@ -127,8 +88,8 @@ Trajectory CvodeIntegrator::Fly(const FlightModel& model, const Vec3& position_m
   record(0.0);
   for (int k = 1; k < capture.frames; ++k) {
     realtype t_reached = 0.0;
-    const int flag = CVode(m.cvode, capture.FrameTimeS(k), m.state, &t_reached, CV_NORMAL);
-    m.CheckStep(flag);
+    const int flag = CVode(m.ode.cvode, capture.FrameTimeS(k), m.ode.state, &t_reached, CV_NORMAL);
+    m.ode.errors.CheckStep(flag, "CVode");
     if (flag == CV_ROOT_RETURN) {
       record_catch(t_reached);
       break;
@@ -138,19 +99,19 @@ Trajectory CvodeIntegrator::Fly(const FlightModel& model, const Vec3& position_m
   if (!out.catch_event && follow_to_plane) {
     // All frames were before the plane: fly on until it is crossed, or give up.
     realtype t_reached = 0.0;
-    const int flag = CVode(m.cvode, options_.max_flight_s, m.state, &t_reached, CV_NORMAL);
+    const int flag = CVode(m.ode.cvode, options_.max_flight_s, m.ode.state, &t_reached, CV_NORMAL);
     if (flag == CV_ROOT_RETURN) {
       record_catch(t_reached);
     } else if (flag < 0 && flag != CV_TOO_MUCH_WORK) {
-      m.CheckStep(flag);
+      m.ode.errors.CheckStep(flag, "CVode");
     }
   }
   long value = 0;
-  CVodeGetNumSteps(m.cvode, &value);
+  CVodeGetNumSteps(m.ode.cvode, &value);
   summary_.steps = value;
-  CVodeGetNumRhsEvals(m.cvode, &value);
+  CVodeGetNumRhsEvals(m.ode.cvode, &value);
   summary_.rhs_evaluations = value;
-  CVodeGetNumGEvals(m.cvode, &value);
+  CVodeGetNumGEvals(m.ode.cvode, &value);
   summary_.root_evaluations = value;
   m.model = nullptr;
   return out;

@@ -1,10 +1,5 @@
 #include "dynamics/rigid_body.h"
 
-#include <cvodes/cvodes.h>
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
-#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
-
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <map>
@@ -12,7 +7,7 @@
 
 #include "core/check.h"
 #include "core/random.h"
-#include "dynamics/sundials_errors.h"
+#include "dynamics/adams_cvode.h"
 #include "dynamics/trajectory.h"
 
 namespace throwcam {
@@ -129,20 +124,29 @@ void AeroLoads(const RigidBodyModel& model, const RigidBodyState& s, Vec3* force
 
 }  // namespace
 
-Vec3 RigidBodyModel::Acceleration(const RigidBodyState& s) const {
+void RigidBodyModel::Derivatives(const RigidBodyState& s, Vec3* acceleration,
+                                 Vec3* angular_acceleration) const {
   Vec3 force;
   Vec3 torque;
   AeroLoads(*this, s, &force, &torque);
-  return gravity_m_s2 + force / mass.mass_kg;
+  *acceleration = gravity_m_s2 + force / mass.mass_kg;
+  const Vec3& inertia = mass.principal_inertia_kg_m2;
+  const Vec3& w = s.angular_velocity_body_rad_s;
+  *angular_acceleration = ((inertia.cwiseProduct(w)).cross(w) + torque).cwiseQuotient(inertia);
+}
+
+Vec3 RigidBodyModel::Acceleration(const RigidBodyState& s) const {
+  Vec3 a;
+  Vec3 alpha;
+  Derivatives(s, &a, &alpha);
+  return a;
 }
 
 Vec3 RigidBodyModel::AngularAcceleration(const RigidBodyState& s) const {
-  Vec3 force;
-  Vec3 torque;
-  AeroLoads(*this, s, &force, &torque);
-  const Vec3& inertia = mass.principal_inertia_kg_m2;
-  const Vec3& w = s.angular_velocity_body_rad_s;
-  return ((inertia.cwiseProduct(w)).cross(w) + torque).cwiseQuotient(inertia);
+  Vec3 a;
+  Vec3 alpha;
+  Derivatives(s, &a, &alpha);
+  return alpha;
 }
 
 double RigidBodyModel::RotationalEnergyJ(const RigidBodyState& s) const {
@@ -193,21 +197,23 @@ RigidBodyState StateOf(const realtype* s) {
 }  // namespace
 
 struct RigidBodyIntegrator::Impl {
-  SUNContext context = nullptr;
-  N_Vector state = nullptr;
-  SUNNonlinearSolver solver = nullptr;
-  void* cvode = nullptr;
+  explicit Impl(const RigidCvodeOptions& o)
+      : ode(kStates, &Rhs, &Root, this, o.relative_tolerance, o.absolute_tolerance, o.max_steps,
+            /*max_order=*/12) {
+    ode.State()[6] = 1.0;  // the identity quaternion
+  }
   const RigidBodyModel* model = nullptr;
   double catch_plane_y_m = 0.0;
-  SundialsErrors<&CVodeGetReturnFlagName> errors;
+  AdamsCvode ode;
 
   static int Rhs(realtype /*t*/, N_Vector y, N_Vector ydot, void* user_data) {
     const auto* self = static_cast<const Impl*>(user_data);
     const realtype* s = N_VGetArrayPointer(y);
     realtype* d = N_VGetArrayPointer(ydot);
     const RigidBodyState state = StateOf(s);
-    const Vec3 a = self->model->Acceleration(state);
-    const Vec3 alpha = self->model->AngularAcceleration(state);
+    Vec3 a;
+    Vec3 alpha;
+    self->model->Derivatives(state, &a, &alpha);
     // q' = q (x) (0, w) / 2, on the quaternion as integrated (its norm drifts only with the
     // tolerance).
     const Quat& q = state.orientation;
@@ -231,40 +237,9 @@ struct RigidBodyIntegrator::Impl {
 };
 
 RigidBodyIntegrator::RigidBodyIntegrator(RigidCvodeOptions options)
-    : impl_(std::make_unique<Impl>()), options_(options) {
-  THROWCAM_CHECK(options.relative_tolerance > 0 && options.absolute_tolerance > 0,
-                 "rtol =", options.relative_tolerance, "atol =", options.absolute_tolerance);
-  Impl& m = *impl_;
-  THROWCAM_CHECK(SUNContext_Create(nullptr, &m.context) == 0, "SUNContext_Create failed");
-  m.state = N_VNew_Serial(kStates, m.context);
-  THROWCAM_CHECK(m.state != nullptr, "N_VNew_Serial failed");
-  N_VConst(0.0, m.state);
-  N_VGetArrayPointer(m.state)[6] = 1.0;
-  m.cvode = CVodeCreate(CV_ADAMS, m.context);
-  THROWCAM_CHECK(m.cvode != nullptr, "CVodeCreate failed");
-  m.errors.Check(CVodeSetErrHandlerFn(m.cvode, &decltype(m.errors)::Handler, &m.errors),
-                 "CVodeSetErrHandlerFn");
-  m.errors.Check(CVodeInit(m.cvode, &Impl::Rhs, 0.0, m.state), "CVodeInit");
-  m.errors.Check(
-      CVodeSStolerances(m.cvode, options.relative_tolerance, options.absolute_tolerance),
-      "CVodeSStolerances");
-  m.errors.Check(CVodeSetUserData(m.cvode, &m), "CVodeSetUserData");
-  m.errors.Check(CVodeSetMaxNumSteps(m.cvode, options.max_steps), "CVodeSetMaxNumSteps");
-  m.solver = SUNNonlinSol_FixedPoint(m.state, 0, m.context);
-  THROWCAM_CHECK(m.solver != nullptr, "SUNNonlinSol_FixedPoint failed");
-  m.errors.Check(CVodeSetNonlinearSolver(m.cvode, m.solver), "CVodeSetNonlinearSolver");
-  m.errors.Check(CVodeRootInit(m.cvode, 1, &Impl::Root), "CVodeRootInit");
-  int upward = 1;
-  m.errors.Check(CVodeSetRootDirection(m.cvode, &upward), "CVodeSetRootDirection");
-}
+    : impl_(std::make_unique<Impl>(options)) {}
 
-RigidBodyIntegrator::~RigidBodyIntegrator() {
-  Impl& m = *impl_;
-  CVodeFree(&m.cvode);
-  SUNNonlinSolFree(m.solver);
-  N_VDestroy(m.state);
-  SUNContext_Free(&m.context);
-}
+RigidBodyIntegrator::~RigidBodyIntegrator() = default;
 
 RigidTrajectory RigidBodyIntegrator::Fly(const RigidBodyModel& model,
                                          const RigidBodyState& launch,
@@ -279,8 +254,8 @@ RigidTrajectory RigidBodyIntegrator::Fly(const RigidBodyModel& model,
   Impl& m = *impl_;
   m.model = &model;
   m.catch_plane_y_m = capture.catch_plane_y_m;
-  m.errors.last.clear();
-  realtype* s = N_VGetArrayPointer(m.state);
+  m.ode.errors.last.clear();
+  realtype* s = m.ode.State();
   const Quat q = launch.orientation.normalized();
   const double values[kStates] = {launch.position_m.x(), launch.position_m.y(),
                                   launch.position_m.z(), launch.velocity_m_s.x(),
@@ -290,7 +265,7 @@ RigidTrajectory RigidBodyIntegrator::Fly(const RigidBodyModel& model,
                                   launch.angular_velocity_body_rad_s.y(),
                                   launch.angular_velocity_body_rad_s.z()};
   for (int i = 0; i < kStates; ++i) s[i] = values[i];
-  m.errors.Check(CVodeReInit(m.cvode, 0.0, m.state), "CVodeReInit");
+  m.ode.errors.Check(CVodeReInit(m.ode.cvode, 0.0, m.ode.state), "CVodeReInit");
   RigidTrajectory out;
   const auto current = [&] {
     RigidBodyState state = StateOf(s);
@@ -301,8 +276,8 @@ RigidTrajectory RigidBodyIntegrator::Fly(const RigidBodyModel& model,
   out.states.push_back(current());
   for (int k = 1; k < capture.frames; ++k) {
     realtype reached = 0.0;
-    const int flag = CVode(m.cvode, capture.FrameTimeS(k), m.state, &reached, CV_NORMAL);
-    m.errors.CheckStep(flag, "CVode");
+    const int flag = CVode(m.ode.cvode, capture.FrameTimeS(k), m.ode.state, &reached, CV_NORMAL);
+    m.ode.errors.CheckStep(flag, "CVode");
     if (flag == CV_ROOT_RETURN) {
       out.catch_time_s = reached;
       out.catch_state = current();

@@ -83,7 +83,9 @@ struct RigidBodyModel {
   Vec3 gravity_m_s2 = Vec3(0, 0, -9.81);
   std::optional<RigidBodyAero> aero;  // empty: in vacuum, torque-free
 
-  // The state's derivative: (v', w') and the force and torque the air gives at that state.
+  // The state's derivative: v' and w' at that state, the air's force and torque worked out
+  // once for both; each alone.
+  void Derivatives(const RigidBodyState& s, Vec3* acceleration, Vec3* angular_acceleration) const;
   Vec3 Acceleration(const RigidBodyState& s) const;
   Vec3 AngularAcceleration(const RigidBodyState& s) const;
   // Kinetic energy of the rotation, and the angular momentum in world axes.
@@ -136,7 +138,6 @@ class RigidBodyIntegrator {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
-  RigidCvodeOptions options_;
 };
 
 }  // namespace throwcam
