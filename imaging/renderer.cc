@@ -309,6 +309,56 @@ cv::Mat Renderer::Render(const std::vector<Vec3>& positions_world, double radius
   return frame;
 }
 
+cv::Mat Renderer::RenderPart(const PartGeometry& part, const PartLook& look,
+                             const std::vector<PartPose>& poses, Rng& rng) const {
+  THROWCAM_CHECK(!poses.empty(), "no pose to draw the part at");
+  const Intrinsics& in = camera_.intrinsics;
+  cv::Mat frame;
+  AddNoise(frame, rng);
+  cv::Rect region;
+  for (const PartPose& pose : poses) {
+    const cv::Rect b = PartPixelBounds(camera_, part, pose);
+    if (b.area() == 0) continue;
+    const cv::Rect r(b.x - 2, b.y - 2, b.width + 4, b.height + 4);
+    region = region.area() == 0 ? r : (region | r);
+  }
+  region &= cv::Rect(0, 0, in.width_px, in.height_px);
+  if (region.area() == 0) return frame;
+  cv::Mat value = cv::Mat::zeros(region.size(), CV_64FC3);
+  cv::Mat coverage = cv::Mat::zeros(region.size(), CV_64F);
+  for (const PartPose& pose : poses) {
+    const PartRaster raster = RasterPart(camera_, part, look, pose, view_.image, region);
+    value += raster.value;
+    coverage += raster.coverage;
+  }
+  value /= static_cast<double>(poses.size());
+  // The plant hides the part where a surface is nearer than its bounding sphere's far side:
+  // the share of the rays through that sphere it stops before the sphere's near side.
+  const double bound = part.BoundingRadiusM();
+  const Vec3 centre = camera_.pose.CamFromWorld(poses[poses.size() / 2].position_m);
+  for (int j = 0; j < region.height; ++j) {
+    const int v = region.y + j;
+    auto* row = frame.ptr<cv::Vec3b>(v);
+    const auto* bg_row = view_.image.ptr<cv::Vec3b>(v);
+    const float* near_row = near_depth_.empty() ? nullptr : near_depth_.ptr<float>(v);
+    const auto* value_row = value.ptr<cv::Vec3d>(j);
+    const double* cover_row = coverage.ptr<double>(j);
+    for (int i = 0; i < region.width; ++i) {
+      if (cover_row[i] <= 0.0) continue;
+      const int u = region.x + i;
+      const double visible = near_row != nullptr && near_row[u] < centre.norm() + bound
+                                 ? VisibleShare(u, v, centre, bound)
+                                 : 1.0;
+      for (int c = 0; c < 3; ++c) {
+        const double shown = bg_row[u][c] + visible * (value_row[i][c] - bg_row[u][c]);
+        const double noise = noise_sigma_dn_ > 0 ? noise_sigma_dn_ * rng.Normal() : 0.0;
+        row[u][c] = cv::saturate_cast<uchar>(shown + noise);
+      }
+    }
+  }
+  return frame;
+}
+
 double Renderer::PixelCoverage(int u, int v, const Vec3& c, double r) const {
   // The pixel's rays as an affine map of its offsets (a, b) in [-1/2, 1/2]^2: exact for a lens
   // without distortion, to second order in the pixel size with one.

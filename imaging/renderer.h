@@ -16,6 +16,7 @@
 #include "core/random.h"
 #include "core/types.h"
 #include "imaging/camera.h"
+#include "imaging/part_image.h"
 #include "imaging/plant_view.h"
 
 namespace throwcam {
@@ -63,6 +64,12 @@ class Renderer {
   // was when that row was exposed. `rng` draws this frame's noise.
   cv::Mat Render(const std::vector<Vec3>& positions_world, double radius_m,
                  const std::array<int, 3>& rgb, Rng& rng, const RowMotion& rows = {}) const;
+
+  // One frame of a part that is not a sphere (imaging/part_image.h) at `poses` (one: no blur;
+  // several: averaged over the exposure), drawn exactly over the background, the plant hiding
+  // it where it is nearer; the same noise as the ball's frames.
+  cv::Mat RenderPart(const PartGeometry& part, const PartLook& look,
+                     const std::vector<PartPose>& poses, Rng& rng) const;
 
   const cv::Mat& background() const { return view_.image; }
   const Camera& camera() const { return camera_; }

@@ -6,6 +6,7 @@ throwcam_add_test(imaging_test
           imaging/trajectory_errors_test.cc
           imaging/reconstruction_test.cc imaging/error_model_test.cc imaging/detector_test.cc
           imaging/pixel_coverage_test.cc imaging/rig_test.cc imaging/error_budget_test.cc
+          imaging/part_image_test.cc imaging/part_pose_test.cc
   DEPS throwcam::imaging opencv_core opencv_calib3d)
 throwcam_add_test(studies_test
   SOURCES studies/study_loader_test.cc studies/calibration_file_test.cc studies/image_header_test.cc
