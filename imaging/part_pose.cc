@@ -5,8 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <opencv2/imgproc.hpp>
 
 #include "core/check.h"
+#include "core/random.h"
+#include "imaging/plant_view.h"
+#include "imaging/polygon_coverage.h"
 
 namespace throwcam {
 namespace {
@@ -64,7 +68,14 @@ Eigen::Index Length(const std::vector<cv::Rect>& rois) {
   return n;
 }
 
-// The drawn pixels of every view's roi, channel by channel, in one vector.
+// One view's noise per channel, 8-bit rounding included.
+double SigmaOf(const PartView& view) {
+  THROWCAM_CHECK(view.noise_sigma_dn >= 0, "noise_sigma_dn =", view.noise_sigma_dn);
+  return std::sqrt(view.noise_sigma_dn * view.noise_sigma_dn + kRoundingVarianceDn2);
+}
+
+// The drawn pixels of every view's roi, channel by channel, in one vector, each over its view's
+// noise (whitened).
 Eigen::VectorXd Drawn(const std::vector<PartView>& views, const std::vector<cv::Rect>& rois,
                       const PartGeometry& part, const PartLook& look, const PartPose& pose) {
   Eigen::VectorXd out(Length(rois));
@@ -73,10 +84,11 @@ Eigen::VectorXd Drawn(const std::vector<PartView>& views, const std::vector<cv::
     if (rois[v].area() == 0) continue;
     const PartRaster raster =
         RasterPart(*views[v].camera, part, look, pose, *views[v].background, rois[v]);
+    const double w = 1.0 / SigmaOf(views[v]);
     for (int j = 0; j < raster.value.rows; ++j) {
       const auto* row = raster.value.ptr<cv::Vec3d>(j);
       for (int i = 0; i < raster.value.cols; ++i) {
-        for (int c = 0; c < 3; ++c) out(k++) = row[i][c];
+        for (int c = 0; c < 3; ++c) out(k++) = w * row[i][c];
       }
     }
   }
@@ -91,17 +103,19 @@ Eigen::VectorXd Recorded(const std::vector<PartView>& views, const std::vector<c
     const cv::Mat& frame = *views[v].frame;
     THROWCAM_CHECK(frame.type() == CV_8UC3 && frame.size() == views[v].background->size(),
                    "a view's frame must be 8-bit BGR of its background's size");
+    const double w = 1.0 / SigmaOf(views[v]);
     for (int j = rois[v].y; j < rois[v].y + rois[v].height; ++j) {
       const auto* row = frame.ptr<cv::Vec3b>(j);
       for (int i = rois[v].x; i < rois[v].x + rois[v].width; ++i) {
-        for (int c = 0; c < 3; ++c) out(k++) = row[i][c];
+        for (int c = 0; c < 3; ++c) out(k++) = w * row[i][c];
       }
     }
   }
   return out;
 }
 
-// The drawn pixels' derivatives with respect to the parameters, by central differences.
+// The drawn (whitened) pixels' derivatives with respect to the parameters, by central
+// differences.
 Eigen::MatrixXd Jacobian(const std::vector<PartView>& views, const std::vector<cv::Rect>& rois,
                          const PartGeometry& part, const PartLook& look, const PartPose& pose,
                          const std::vector<Vec3>& axes, const PartPoseFitOptions& options) {
@@ -118,11 +132,10 @@ Eigen::MatrixXd Jacobian(const std::vector<PartView>& views, const std::vector<c
   return jacobian;
 }
 
-PartPoseUncertainty Uncertainty(const Eigen::MatrixXd& jacobian, const std::vector<Vec3>& axes,
-                                double variance_dn2) {
+PartPoseUncertainty Uncertainty(const Eigen::MatrixXd& jacobian, const std::vector<Vec3>& axes) {
   PartPoseUncertainty out;
   out.axes = axes;
-  out.information = jacobian.transpose() * jacobian / variance_dn2;
+  out.information = jacobian.transpose() * jacobian;
   for (Eigen::Index i = 0; i < jacobian.rows(); ++i) {
     if (jacobian.row(i).squaredNorm() > 0) ++out.pixels;
   }
@@ -205,6 +218,24 @@ Vec3 OrientationError(const PartGeometry& part, const PartLook& look, const Quat
   return best;
 }
 
+Quat NearestSymmetric(const PartGeometry& part, const PartLook& look, const Quat& reference,
+                      const Quat& estimate) {
+  Quat best = estimate;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const Mat3& s : PartSymmetries(part, look)) {
+    const Quat q = (estimate * Quat(s)).normalized();
+    // A cylinder's by its axis alone (its roll is anything).
+    const double d = part.kind == PartKind::kCylinder
+                         ? -(q * Vec3::UnitZ()).dot(reference * Vec3::UnitZ())
+                         : reference.angularDistance(q);
+    if (d < nearest) {
+      nearest = d;
+      best = q;
+    }
+  }
+  return best;
+}
+
 Mat3 PartPoseUncertainty::PositionCovariance() const {
   if (covariance.size() == 0) return Mat3::Constant(std::numeric_limits<double>::infinity());
   return covariance.topLeftCorner<3, 3>();
@@ -220,21 +251,17 @@ Mat3 PartPoseUncertainty::RotationCovariance() const {
 
 PartPoseUncertainty PartPoseInformation(const std::vector<PartView>& views,
                                         const PartGeometry& part, const PartLook& look,
-                                        const PartPose& pose, double noise_sigma_dn) {
-  THROWCAM_CHECK(noise_sigma_dn >= 0, "noise_sigma_dn =", noise_sigma_dn);
+                                        const PartPose& pose) {
   const PartPoseFitOptions options;
   const std::vector<Vec3> axes = ObservableRotationAxes(part, pose.orientation);
   const std::vector<cv::Rect> rois = Rois(views, part, pose, options.margin_px);
-  return Uncertainty(Jacobian(views, rois, part, look, pose, axes, options), axes,
-                     noise_sigma_dn * noise_sigma_dn + kRoundingVarianceDn2);
+  return Uncertainty(Jacobian(views, rois, part, look, pose, axes, options), axes);
 }
 
 PartPoseFit FitPartPose(const std::vector<PartView>& views, const PartGeometry& part,
-                        const PartLook& look, const PartPose& initial, double noise_sigma_dn,
+                        const PartLook& look, const PartPose& initial,
                         const PartPoseFitOptions& options) {
-  THROWCAM_CHECK(!views.empty() && noise_sigma_dn >= 0, "views =", views.size(),
-                 "noise_sigma_dn =", noise_sigma_dn);
-  const double variance = noise_sigma_dn * noise_sigma_dn + kRoundingVarianceDn2;
+  THROWCAM_CHECK(!views.empty(), "no view to fit the part's pose to");
   PartPoseFit fit;
   fit.pose = initial;
   double lambda = 1e-3;
@@ -266,7 +293,7 @@ PartPoseFit FitPartPose(const std::vector<PartView>& views, const PartGeometry& 
         lambda *= 10.0;
       }
     }
-    fit.rms_dn = std::sqrt(cost / static_cast<double>(residual.size()));
+    fit.rms = std::sqrt(cost / static_cast<double>(residual.size()));
     const bool small = delta.head<3>().norm() < 1e-8 && delta.tail(delta.size() - 3).norm() < 1e-8;
     if (!accepted || small) {
       fit.converged = true;
@@ -276,8 +303,149 @@ PartPoseFit FitPartPose(const std::vector<PartView>& views, const PartGeometry& 
   }
   const std::vector<cv::Rect> rois = Rois(views, part, fit.pose, options.margin_px);
   axes = ObservableRotationAxes(part, fit.pose.orientation);
-  fit.uncertainty = Uncertainty(Jacobian(views, rois, part, look, fit.pose, axes, options), axes, variance);
+  fit.uncertainty = Uncertainty(Jacobian(views, rois, part, look, fit.pose, axes, options), axes);
   return fit;
+}
+
+namespace {
+
+// A view's silhouette: where the frame differs from the background by more than the noise.
+struct Silhouette {
+  cv::Mat mask;  // CV_8U, the frame's size, 1 inside
+  Vec2 centroid = Vec2::Zero();
+  Mat2 second_moments = Mat2::Zero();
+  int pixels = 0;
+};
+
+std::optional<Silhouette> FindSilhouette(const PartView& view) {
+  cv::Mat diff;
+  cv::absdiff(*view.frame, *view.background, diff);
+  std::vector<cv::Mat> channels;
+  cv::split(diff, channels);
+  cv::Mat largest = cv::max(cv::max(channels[0], channels[1]), channels[2]);
+  cv::Mat mask = largest > std::max(10.0, 5.0 * view.noise_sigma_dn);
+  cv::morphologyEx(mask, mask, cv::MORPH_OPEN, cv::Mat::ones(3, 3, CV_8U));
+  cv::Mat labels;
+  cv::Mat stats;
+  cv::Mat centroids;
+  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  int best = 0;
+  for (int i = 1; i < n; ++i) {
+    if (best == 0 || stats.at<int>(i, cv::CC_STAT_AREA) > stats.at<int>(best, cv::CC_STAT_AREA)) best = i;
+  }
+  constexpr int kMinPixels = 12;
+  if (best == 0 || stats.at<int>(best, cv::CC_STAT_AREA) < kMinPixels) return std::nullopt;
+  Silhouette s;
+  s.mask = labels == best;
+  s.mask /= 255;
+  s.pixels = stats.at<int>(best, cv::CC_STAT_AREA);
+  s.centroid = Vec2(centroids.at<double>(best, 0), centroids.at<double>(best, 1));
+  for (int v = 0; v < s.mask.rows; ++v) {
+    const auto* row = s.mask.ptr<unsigned char>(v);
+    for (int u = 0; u < s.mask.cols; ++u) {
+      if (!row[u]) continue;
+      const Vec2 d = Vec2(u, v) - s.centroid;
+      s.second_moments += d * d.transpose();
+    }
+  }
+  s.second_moments /= s.pixels;
+  return s;
+}
+
+// How badly a pose's drawn outline covers the silhouettes: the squared difference of coverage
+// and mask over each silhouette's bounds and the pose's.
+double OutlineMismatch(const std::vector<PartView>& views, const std::vector<Silhouette>& silhouettes,
+                       const PartGeometry& part, const PartPose& pose) {
+  double cost = 0;
+  for (size_t v = 0; v < views.size(); ++v) {
+    const Intrinsics& in = views[v].camera->intrinsics;
+    const cv::Rect bounds = cv::boundingRect(silhouettes[v].mask);
+    const cv::Rect drawn = PartPixelBounds(*views[v].camera, part, pose);
+    if (drawn.area() == 0) return std::numeric_limits<double>::infinity();
+    const cv::Rect roi = (bounds | drawn) & cv::Rect(0, 0, in.width_px, in.height_px);
+    cv::Mat coverage;
+    AddPolygonCoverage(PartSilhouette(*views[v].camera, part, pose), roi, coverage);
+    for (int j = 0; j < roi.height; ++j) {
+      const auto* m = silhouettes[v].mask.ptr<unsigned char>(roi.y + j);
+      const double* c = coverage.ptr<double>(j);
+      for (int i = 0; i < roi.width; ++i) {
+        const double d = c[i] - m[roi.x + i];
+        cost += d * d;
+      }
+    }
+    // The part's outline beyond the image counts as missed.
+    cost += drawn.area() - (drawn & cv::Rect(0, 0, in.width_px, in.height_px)).area();
+  }
+  return cost;
+}
+
+}  // namespace
+
+std::optional<PartPoseFit> InitialPartPose(const std::vector<PartView>& views,
+                                           const PartGeometry& part, const PartLook& look) {
+  std::vector<PartView> seeing;
+  std::vector<Silhouette> silhouettes;
+  for (const PartView& view : views) {
+    std::optional<Silhouette> s = FindSilhouette(view);
+    if (!s) continue;
+    seeing.push_back(view);
+    silhouettes.push_back(std::move(*s));
+  }
+  if (seeing.size() < 2) return std::nullopt;
+  // The centre: the point nearest every centroid's ray (least squares).
+  Mat3 a = Mat3::Zero();
+  Vec3 b = Vec3::Zero();
+  for (size_t v = 0; v < seeing.size(); ++v) {
+    const Vec3 d = PixelRay(*seeing[v].camera, silhouettes[v].centroid.x(), silhouettes[v].centroid.y());
+    const Mat3 p = Mat3::Identity() - d * d.transpose();
+    a += p;
+    b += p * seeing[v].camera->pose.Center();
+  }
+  PartPose start;
+  start.position_m = a.ldlt().solve(b);
+  std::vector<Quat> candidates;
+  if (part.kind == PartKind::kCylinder) {
+    // Each silhouette's long axis and the camera's centre span a plane that holds the
+    // cylinder's axis: the axis is the direction across all their normals.
+    Mat3 normals = Mat3::Zero();
+    for (size_t v = 0; v < seeing.size(); ++v) {
+      const Eigen::SelfAdjointEigenSolver<Mat2> e(silhouettes[v].second_moments);
+      const double elongation = (e.eigenvalues()(1) - e.eigenvalues()(0)) /
+                                std::max(1e-12, e.eigenvalues().sum());
+      const Vec2 m = silhouettes[v].centroid;
+      const Vec2 along = m + 10.0 * e.eigenvectors().col(1);
+      const Vec3 n = PixelRay(*seeing[v].camera, m.x(), m.y())
+                         .cross(PixelRay(*seeing[v].camera, along.x(), along.y()))
+                         .normalized();
+      normals += elongation * n * n.transpose();
+    }
+    const Vec3 axis = Eigen::SelfAdjointEigenSolver<Mat3>(normals).eigenvectors().col(0);
+    candidates.push_back(Quat::FromTwoVectors(Vec3::UnitZ(), axis));
+    candidates.push_back(Quat::FromTwoVectors(Vec3::UnitZ(), -axis));
+  }
+  // A fixed spread of turns (the same for every call).
+  Rng rng(0x7061727473ULL, 0);  // "parts"
+  const int spread = part.kind == PartKind::kCylinder ? 60 : 400;
+  for (int i = 0; i < spread; ++i) {
+    candidates.push_back(Quat(rng.Normal(), rng.Normal(), rng.Normal(), rng.Normal()).normalized());
+  }
+  std::vector<std::pair<double, Quat>> scored;
+  for (const Quat& q : candidates) {
+    PartPose pose = start;
+    pose.orientation = q;
+    scored.emplace_back(OutlineMismatch(seeing, silhouettes, part, pose), q);
+  }
+  std::sort(scored.begin(), scored.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::optional<PartPoseFit> best;
+  constexpr int kRefined = 4;
+  for (size_t i = 0; i < scored.size() && i < kRefined; ++i) {
+    if (!std::isfinite(scored[i].first)) break;
+    PartPose pose = start;
+    pose.orientation = scored[i].second;
+    PartPoseFit fit = FitPartPose(seeing, part, look, pose);
+    if (!best || fit.rms < best->rms) best = std::move(fit);
+  }
+  return best;
 }
 
 }  // namespace throwcam

@@ -26,12 +26,14 @@
 
 namespace throwcam {
 
-// One camera's view of the part: its calibration, its image of the empty scene (8-bit BGR) and,
-// for a fit, the frame it recorded.
+// One camera's view of the part: its calibration, its image of the empty scene (8-bit BGR),
+// for a fit the frame it recorded, and its sensor's noise (DN per channel; 8-bit rounding adds
+// 1/12 DN^2).
 struct PartView {
   const Camera* camera = nullptr;
   const cv::Mat* background = nullptr;
   const cv::Mat* frame = nullptr;
+  double noise_sigma_dn = 2.0;
 };
 
 // The world axes a turn of the part at `orientation` can be seen about: a box's three, a
@@ -51,6 +53,11 @@ std::vector<Mat3> PartSymmetries(const PartGeometry& part, const PartLook& look)
 Vec3 OrientationError(const PartGeometry& part, const PartLook& look, const Quat& truth,
                       const Quat& estimate);
 
+// Of `estimate`'s symmetric equals (estimate S for each S of PartSymmetries), the one nearest
+// `reference`: a track's fits and its estimator's measurements kept on one of them.
+Quat NearestSymmetric(const PartGeometry& part, const PartLook& look, const Quat& reference,
+                      const Quat& estimate);
+
 struct PartPoseUncertainty {
   // The parameters: position (3), then a turn about each of `axes` (2 or 3).
   std::vector<Vec3> axes;
@@ -64,10 +71,10 @@ struct PartPoseUncertainty {
 };
 
 // The images' information about the pose: the noise-free part drawn at `pose` over each view's
-// background, with the sensor's noise sigma (DN) and 8-bit rounding (1/12 DN^2) per channel.
+// background, with its sensor's noise.
 PartPoseUncertainty PartPoseInformation(const std::vector<PartView>& views,
                                         const PartGeometry& part, const PartLook& look,
-                                        const PartPose& pose, double noise_sigma_dn);
+                                        const PartPose& pose);
 
 struct PartPoseFitOptions {
   int max_iterations = 40;
@@ -81,12 +88,21 @@ struct PartPoseFit {
   PartPoseUncertainty uncertainty;  // at the fitted pose
   bool converged = false;
   int iterations = 0;
-  double rms_dn = 0.0;  // the residual per channel and pixel
+  double rms = 0.0;  // the residual per channel and pixel, over its noise (1: as the noise)
 };
 
 // Fits the pose to the views' frames from `initial` (a tracker's prediction, or InitialPartPose).
 PartPoseFit FitPartPose(const std::vector<PartView>& views, const PartGeometry& part,
-                        const PartLook& look, const PartPose& initial, double noise_sigma_dn,
+                        const PartLook& look, const PartPose& initial,
                         const PartPoseFitOptions& options = {});
+
+// A pose to start the fit from, with no prediction (a track's first frame, or a lost track):
+// each view's silhouette (the pixels that differ from its background by more than the noise
+// allows, the largest connected region), the centre from their centroids' rays (two views at
+// least), the orientation from a cylinder's silhouette axes and from a spread of candidate
+// turns, the best few by how well their drawn outline covers the silhouettes, each fitted; the
+// best fit. Empty when fewer than two views see the part.
+std::optional<PartPoseFit> InitialPartPose(const std::vector<PartView>& views,
+                                           const PartGeometry& part, const PartLook& look);
 
 }  // namespace throwcam

@@ -17,7 +17,7 @@ throwcam_add_test(studies_test
 throwcam_add_test(app_test
   SOURCES app/cli_test.cc app/prediction_cli_test.cc app/commands_test.cc app/view_cli_test.cc
           app/spawn_test.cc app/track_stamps_test.cc app/calibrate_rig_cli_test.cc
-          app/network_cli_test.cc
+          app/network_cli_test.cc app/parts_cli_test.cc
   DEPS throwcam::core throwcam_app z
   COST 10)
 # It runs both executables.
@@ -30,6 +30,7 @@ throwcam_add_test(planner_test
 throwcam_add_test(prediction_test
   SOURCES prediction/predictors_test.cc prediction/catch_filter_test.cc
           prediction/flight_sensitivity_test.cc prediction/real_stamps_test.cc
+          prediction/part_filter_test.cc
   DEPS throwcam::prediction)
 throwcam_add_test(bilstm_test
   SOURCES prediction/bilstm_test.cc

@@ -100,7 +100,7 @@ struct PartScene {
   cv::Mat background;
 };
 
-PartScene Scene() {
+PartScene PartSceneOf() {
   PartScene s;
   s.camera.intrinsics = Intrinsics::Ideal(SensorOptions{});
   s.camera.pose = CameraPose::LookAt(Vec3(0.2, -0.3, 0.4), Vec3(0, 1.0, 0.2));
@@ -108,7 +108,7 @@ PartScene Scene() {
   return s;
 }
 
-PartLook Look(const PartGeometry& part) {
+PartLook FaceLook(const PartGeometry& part) {
   PartLook look;
   const std::array<int, 3> colours[6] = {{200, 60, 40}, {40, 200, 60}, {60, 40, 200},
                                          {200, 200, 40}, {40, 200, 200}, {200, 40, 200}};
@@ -159,11 +159,11 @@ TriangleMesh WorldMesh(const PartGeometry& part, const PartPose& pose) {
 // Drawn exactly, the part covers each pixel as a dense grid of rays cast at its mesh finds, and
 // a pixel it covers wholly has the shade of the surface the pixel's ray meets.
 TEST(PartImage, CoverageAndShadeAreWhatRaysCastAtItsMeshFind) {
-  const PartScene s = Scene();
+  const PartScene s = PartSceneOf();
   Rng rng(11, 0);
   for (const PartGeometry& part :
        {PartGeometry::Cylinder(0.01, 0.06), PartGeometry::Box(Vec3(0.04, 0.03, 0.015))}) {
-    const PartLook look = Look(part);
+    const PartLook look = FaceLook(part);
     for (int trial = 0; trial < 4; ++trial) {
       PartPose pose;
       pose.position_m = Vec3(rng.Symmetric(0.1), 0.9 + rng.Symmetric(0.1), 0.2 + rng.Symmetric(0.1));
@@ -252,9 +252,9 @@ TEST(PartImage, CoverageAndShadeAreWhatRaysCastAtItsMeshFind) {
 
 // Nothing in a cylinder's image turns with its roll about its own axis.
 TEST(PartImage, ACylindersRollIsNotInItsImage) {
-  const PartScene s = Scene();
+  const PartScene s = PartSceneOf();
   const PartGeometry part = PartGeometry::Cylinder(0.01, 0.06);
-  const PartLook look = Look(part);
+  const PartLook look = FaceLook(part);
   PartPose pose;
   pose.position_m = Vec3(0.03, 0.9, 0.25);
   pose.orientation = Quat(Eigen::AngleAxisd(0.7, Vec3(1, 2, 0.5).normalized()));
@@ -267,26 +267,26 @@ TEST(PartImage, ACylindersRollIsNotInItsImage) {
   EXPECT_LT(cv::norm(a.coverage, b.coverage, cv::NORM_INF), 1e-12);
   // A box's does.
   const PartGeometry box = PartGeometry::Box(Vec3(0.04, 0.03, 0.015));
-  const PartRaster c = RasterPart(s.camera, box, Look(box), pose, s.background);
-  const PartRaster d = RasterPart(s.camera, box, Look(box), rolled, s.background, c.roi);
+  const PartRaster c = RasterPart(s.camera, box, FaceLook(box), pose, s.background);
+  const PartRaster d = RasterPart(s.camera, box, FaceLook(box), rolled, s.background, c.roi);
   EXPECT_GT(cv::norm(c.value, d.value, cv::NORM_INF), 10.0);
 }
 
 TEST(PartImage, APartNotWhollyInFrontDrawsNothing) {
-  const PartScene s = Scene();
+  const PartScene s = PartSceneOf();
   const PartGeometry part = PartGeometry::Box(Vec3(0.04, 0.03, 0.015));
   PartPose pose;
   pose.position_m = s.camera.pose.Center();  // the camera inside the part
   EXPECT_EQ(PartPixelBounds(s.camera, part, pose).area(), 0);
-  const PartRaster r = RasterPart(s.camera, part, Look(part), pose, s.background, cv::Rect(0, 0, 50, 40));
+  const PartRaster r = RasterPart(s.camera, part, FaceLook(part), pose, s.background, cv::Rect(0, 0, 50, 40));
   EXPECT_EQ(cv::countNonZero(r.coverage), 0);
 }
 
 // The renderer's frame of a part is the drawn image plus the sensor's noise, rounded.
 TEST(PartImage, TheRenderersFrameIsTheDrawnImageWithItsNoise) {
-  const PartScene s = Scene();
+  const PartScene s = PartSceneOf();
   const PartGeometry part = PartGeometry::Cylinder(0.01, 0.06);
-  const PartLook look = Look(part);
+  const PartLook look = FaceLook(part);
   PartPose pose;
   pose.position_m = Vec3(0.0, 0.8, 0.2);
   pose.orientation = Quat(Eigen::AngleAxisd(1.1, Vec3(0.3, 1, 0.2).normalized()));

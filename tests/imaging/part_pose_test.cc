@@ -14,16 +14,16 @@ namespace {
 
 const Vec3 kCentre(0.0, 1.6, 0.3);
 
-struct Rig {
+struct PartRig {
   std::vector<Camera> cameras;
   std::vector<PlantView> views;
 };
 
 // Three cameras 1.2-1.7 m from the part, from the side, from the front and from above, over a
 // cluttered plant.
-const Rig& ThreeCameras() {
-  static const Rig rig = [] {
-    Rig r;
+const PartRig& ThreeCameras() {
+  static const PartRig rig = [] {
+    PartRig r;
     const Vec3 places[3] = {Vec3(-1.3, 1.2, 0.5), Vec3(0.3, 0.1, 0.6), Vec3(0.8, 2.2, 1.5)};
     for (int c = 0; c < 3; ++c) {
       Camera camera;
@@ -66,9 +66,9 @@ struct Ratios {
 
 // Held-out poses, each rendered `draws` times with fresh noise and fitted from a tracker's
 // prediction off by millimetres and degrees; per pose, the RMS error against the model's.
-Ratios Measure(const PartGeometry& part, const PartLook& look, int poses, int draws,
+Ratios MeasureFits(const PartGeometry& part, const PartLook& look, int poses, int draws,
                std::uint64_t seed) {
-  const Rig& rig = ThreeCameras();
+  const PartRig& rig = ThreeCameras();
   std::vector<Renderer> renderers;
   for (size_t c = 0; c < rig.cameras.size(); ++c) {
     renderers.emplace_back(rig.cameras[c], rig.views[c], RenderOptions{}, 2.0, 17 + c);
@@ -81,9 +81,9 @@ Ratios Measure(const PartGeometry& part, const PartLook& look, int poses, int dr
     truth.orientation = RandomOrientation(rng);
     std::vector<PartView> views;
     for (size_t c = 0; c < rig.cameras.size(); ++c) {
-      views.push_back({&rig.cameras[c], &rig.views[c].image, nullptr});
+      views.push_back({&rig.cameras[c], &rig.views[c].image, nullptr, 2.0});
     }
-    const PartPoseUncertainty model = PartPoseInformation(views, part, look, truth, 2.0);
+    const PartPoseUncertainty model = PartPoseInformation(views, part, look, truth);
     EXPECT_GT(model.covariance.size(), 0) << "pose " << p;
     if (model.covariance.size() == 0) continue;
     const Mat3 position_cov = model.PositionCovariance();
@@ -99,7 +99,7 @@ Ratios Measure(const PartGeometry& part, const PartLook& look, int poses, int dr
       start.position_m += Vec3(rng.Symmetric(0.003), rng.Symmetric(0.003), rng.Symmetric(0.003));
       const Vec3 turn(rng.Symmetric(0.05), rng.Symmetric(0.05), rng.Symmetric(0.05));
       start.orientation = Quat(Eigen::AngleAxisd(turn.norm(), turn.normalized())) * truth.orientation;
-      const PartPoseFit fit = FitPartPose(views, part, look, start, 2.0);
+      const PartPoseFit fit = FitPartPose(views, part, look, start);
       ++out.fits;
       out.converged += fit.converged ? 1 : 0;
       const Vec3 dp = fit.pose.position_m - truth.position_m;
@@ -121,7 +121,7 @@ Ratios Measure(const PartGeometry& part, const PartLook& look, int poses, int dr
   return out;
 }
 
-double Median(std::vector<double> v) {
+double MedianOf(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
@@ -130,9 +130,9 @@ double Median(std::vector<double> v) {
 // errors are what the images' Fisher information predicts.
 TEST(PartPose, ACylindersFitIsAsGoodAsItsImagesInformationSays) {
   const PartGeometry part = PartGeometry::Cylinder(0.01, 0.06);
-  const Ratios r = Measure(part, AluminiumCylinder(), 30, 4, 5);
-  const double pos = Median(r.position);
-  const double rot = Median(r.orientation);
+  const Ratios r = MeasureFits(part, AluminiumCylinder(), 30, 4, 5);
+  const double pos = MedianOf(r.position);
+  const double rot = MedianOf(r.orientation);
   std::printf("cylinder: position %.3f, orientation %.3f (median measured / model over %zu poses); "
               "NEES %.2f (3), %.2f (2); %d of %d converged\n",
               pos, rot, r.position.size(), r.position_nees, r.orientation_nees, r.converged, r.fits);
@@ -145,9 +145,9 @@ TEST(PartPose, ACylindersFitIsAsGoodAsItsImagesInformationSays) {
 
 TEST(PartPose, ABoxsFitIsAsGoodAsItsImagesInformationSays) {
   const PartGeometry part = PartGeometry::Box(Vec3(0.04, 0.03, 0.015));
-  const Ratios r = Measure(part, ColouredBox(), 30, 4, 6);
-  const double pos = Median(r.position);
-  const double rot = Median(r.orientation);
+  const Ratios r = MeasureFits(part, ColouredBox(), 30, 4, 6);
+  const double pos = MedianOf(r.position);
+  const double rot = MedianOf(r.orientation);
   std::printf("box: position %.3f, orientation %.3f (median measured / model over %zu poses); "
               "NEES %.2f (3), %.2f (3); %d of %d converged\n",
               pos, rot, r.position.size(), r.position_nees, r.orientation_nees, r.converged, r.fits);
@@ -156,6 +156,45 @@ TEST(PartPose, ABoxsFitIsAsGoodAsItsImagesInformationSays) {
   EXPECT_GE(rot, 0.8);
   EXPECT_LE(rot, 1.25);
   EXPECT_EQ(r.converged, r.fits);
+}
+
+// With no prediction to start from, the silhouettes alone find the pose: the fit from there is
+// the one a tracker's prediction reaches.
+TEST(PartPose, ColdStartFindsThePoseFromTheSilhouettesAlone) {
+  const PartRig& rig = ThreeCameras();
+  Rng rng(77, 0);
+  for (const bool cylinder : {true, false}) {
+    const PartGeometry part = cylinder ? PartGeometry::Cylinder(0.01, 0.06)
+                                       : PartGeometry::Box(Vec3(0.04, 0.03, 0.015));
+    const PartLook look = cylinder ? AluminiumCylinder() : ColouredBox();
+    int found = 0;
+    const int poses = 12;
+    for (int p = 0; p < poses; ++p) {
+      PartPose truth;
+      truth.position_m = kCentre + Vec3(rng.Symmetric(0.15), rng.Symmetric(0.15), rng.Symmetric(0.15));
+      truth.orientation = RandomOrientation(rng);
+      std::vector<cv::Mat> frames;
+      std::vector<PartView> views;
+      for (size_t c = 0; c < rig.cameras.size(); ++c) {
+        Renderer r(rig.cameras[c], rig.views[c], RenderOptions{}, 2.0, 40 + c);
+        frames.push_back(r.RenderPart(part, look, {truth}, rng));
+      }
+      for (size_t c = 0; c < rig.cameras.size(); ++c) {
+        views.push_back({&rig.cameras[c], &rig.views[c].image, &frames[c], 2.0});
+      }
+      const auto fit = InitialPartPose(views, part, look);
+      ASSERT_TRUE(fit.has_value());
+      const double dp = (fit->pose.position_m - truth.position_m).norm();
+      const double dr = OrientationError(part, look, truth.orientation, fit->pose.orientation).norm();
+      const double sp = std::sqrt(fit->uncertainty.PositionCovariance().trace());
+      const double sr = std::sqrt(fit->uncertainty.RotationCovariance().trace());
+      // Within five of its own sigmas: the fit's basin, not a neighbouring one.
+      if (dp < 5 * sp && dr < 5 * sr) ++found;
+      else std::printf("%s pose %d: %.2f mm (sigma %.3f), %.2f deg (sigma %.3f)\n",
+                       cylinder ? "cylinder" : "box", p, dp * 1e3, sp * 1e3, RadToDeg(dr), RadToDeg(sr));
+    }
+    EXPECT_EQ(found, poses) << (cylinder ? "cylinder" : "box");
+  }
 }
 
 // A cylinder's roll is not estimated: two turns, across its axis, and the axis reported.
@@ -173,7 +212,7 @@ TEST(PartPose, ACylindersRollIsReportedUnobservable) {
   const Quat rolled = q * Quat(Eigen::AngleAxisd(2.0, Vec3::UnitZ()));
   EXPECT_LT(OrientationError(part, AluminiumCylinder(), q, rolled).norm(), 1e-12);
   // And the fit, started with the wrong roll, keeps it: the images say nothing of it.
-  const Rig& rig = ThreeCameras();
+  const PartRig& rig = ThreeCameras();
   PartPose truth{kCentre, q};
   std::vector<cv::Mat> frames;
   std::vector<PartView> views;
@@ -182,9 +221,9 @@ TEST(PartPose, ACylindersRollIsReportedUnobservable) {
     Renderer r(rig.cameras[c], rig.views[c], RenderOptions{}, 2.0, 3);
     frames.push_back(r.RenderPart(part, AluminiumCylinder(), {truth}, rng));
   }
-  for (size_t c = 0; c < rig.cameras.size(); ++c) views.push_back({&rig.cameras[c], &rig.views[c].image, &frames[c]});
+  for (size_t c = 0; c < rig.cameras.size(); ++c) views.push_back({&rig.cameras[c], &rig.views[c].image, &frames[c], 2.0});
   PartPose start{truth.position_m + Vec3(0.002, -0.001, 0.001), rolled};
-  const PartPoseFit fit = FitPartPose(views, part, AluminiumCylinder(), start, 2.0);
+  const PartPoseFit fit = FitPartPose(views, part, AluminiumCylinder(), start);
   EXPECT_TRUE(fit.converged);
   EXPECT_LT(OrientationError(part, AluminiumCylinder(), q, fit.pose.orientation).norm(), 0.01);
   const Vec3 x_truth = rolled * Vec3::UnitX();
