@@ -122,6 +122,17 @@ LoadedStudy LoadForCommand(const StudyArgs& args, const std::string& command) {
     }
     planner.decision_frame = *args.decision_frame;
   }
+  // A part that is not a sphere: the commands that handle one, and a clear refusal elsewhere.
+  const std::string name = command.substr(0, command.find("-shard-"));
+  if (const auto& shape = loaded.study.object.shape;
+      shape && name != "check-model" && name != "simulate" && name != "plan") {
+    throw InputError(loaded.study.Where("object.shape"),
+                     "'" + name + "' handles the sphere only; a " +
+                         std::string(ToString(shape->kind)) +
+                         " part (object.shape) runs in 'simulate' (its rigid-body flights), "
+                         "'check-model' (its pose from the cameras' images against the model) "
+                         "and 'plan' (cameras for its catch pose)");
+  }
   // simulate flies the throws; no camera watches them.
   CheckWork(loaded.study, args.max_work, "--max-work ", command != "simulate");
   if (!args.quiet) {

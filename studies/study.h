@@ -19,6 +19,7 @@
 #include "imaging/imaging_options.h"
 #include "imaging/rig.h"
 #include "imaging/sensor.h"
+#include "planner/gripper.h"
 #include "planner/hardware.h"
 #include "planner/network_options.h"
 #include "planner/planner_options.h"
@@ -98,6 +99,7 @@ struct Study {
   PlantOptions plant;
   std::string plant_file;  // a YAML file of the plant section, relative to the study
   NetworkOptions network;
+  std::optional<GripperSpec> gripper;  // a part's catch (object.shape); empty: none given
   // The network's hardware catalogue, read by the loader from network.catalogue with the
   // study's prices in place (not a field; empty without one).
   std::shared_ptr<const HardwareCatalogue> catalogue;
@@ -107,6 +109,9 @@ struct Study {
   std::string directory;  // of the study file: relative paths in it start here (not a field)
   // Where each field came from, for errors found after loading (not a field).
   std::shared_ptr<const SourceMap> source;
+  // object.shape's mesh in metres about its centre of mass, read by the loader (not a field;
+  // empty without a mesh part).
+  std::shared_ptr<const TriangleMesh> part_mesh;
   // The plant as one 3-D world, built by the loader (not a field).
   std::shared_ptr<const World> world;
 
@@ -133,6 +138,8 @@ struct Study {
             "a YAML file holding the plant section instead (shared by several studies)");
     a.Field("network", network, Spec(),
             "a whole network: the hardware catalogue, the plant's lanes, target and budget");
+    a.Field("gripper", gripper, Spec(),
+            "a part's catch (object.shape): the gripper's position and orientation tolerances");
   }
 
   // Cameras built from their specs (look-at or yaw/pitch pose, own or shared sensor, or the

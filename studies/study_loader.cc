@@ -5,16 +5,19 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <set>
 
 #include "dynamics/cvode_integrator.h"
 #include "dynamics/lane_frame.h"
+#include "dynamics/rigid_body.h"
 #include "imaging/sphere_projection.h"
 #include "studies/backgrounds.h"
 #include "studies/calibration_file.h"
 #include "studies/plant_loader.h"
 #include "studies/recorded_flights.h"
 #include "studies/text_file.h"
+#include "world/mesh_file.h"
 
 namespace throwcam {
 namespace {
@@ -99,6 +102,17 @@ void ValidateFlightAndViews(LoadedStudy& loaded) {
   }
   BuildPlant(loaded, path, lanes);
 
+  // The object's size: a sphere's radius, or the radius of the sphere that holds a part.
+  double size = s.object.radius_m;
+  if (s.object.shape) {
+    const ShapeSpec& shape = *s.object.shape;
+    size = shape.kind == ShapeKind::kCylinder ? std::hypot(shape.radius_m, 0.5 * shape.length_m)
+           : shape.kind == ShapeKind::kBox    ? 0.5 * shape.edges_m.norm()
+                                              : 0.0;
+    if (s.part_mesh) {
+      for (const Vec3& v : s.part_mesh->vertices) size = std::max(size, v.norm());
+    }
+  }
   const std::vector<Camera> cameras = s.MakeCameras();
   for (size_t i = 0; i < cameras.size(); ++i) {
     const std::string at = "cameras[" + std::to_string(i) + "]";
@@ -111,16 +125,17 @@ void ValidateFlightAndViews(LoadedStudy& loaded) {
           std::clamp((centre - a).dot(ab) / std::max(ab.squaredNorm(), 1e-30), 0.0, 1.0);
       nearest = std::min(nearest, (a + t * ab - centre).norm());
     }
-    if (nearest <= s.object.radius_m) {
+    if (nearest <= size) {
       throw InputError(loaded.study.Where(at + ".position_m"),
-                       "camera " + Quote(cameras[i].name) + " is inside the ball's path (" +
+                       "camera " + Quote(cameras[i].name) + " is inside the " +
+                           (s.object.shape ? "part's" : "ball's") + " path (" +
                            FixedText(nearest * 1000, 1) +
                            " mm from the nominal flight's centre line)");
     }
     // A camera that sees none of the flight is legal (planning studies list candidates).
     int seen = 0;
     for (int k = 0; k < flight.frames(); k += 10) {
-      if (ProjectSphere(cameras[i], flight.position_m[static_cast<size_t>(k)], s.object.radius_m)
+      if (ProjectSphere(cameras[i], flight.position_m[static_cast<size_t>(k)], size)
               .Visible()) {
         ++seen;
       }
@@ -503,9 +518,89 @@ void ValidateRig(const LoadedStudy& loaded) {
   }
 }
 
+// object.shape: the fields its kind needs, none it does not, its colours, and a mesh that is
+// a closed solid.
+void ValidateShape(LoadedStudy& loaded) {
+  Study& s = loaded.study;
+  if (!s.object.shape) return;
+  const ShapeSpec& shape = *s.object.shape;
+  const std::string at = "object.shape";
+  const auto given = [&](const std::string& field) {
+    return s.source && s.source->fields.count(at + "." + field) > 0;
+  };
+  // A field of another kind, given with a value of its own (a resolved study writes every
+  // field at its default: those are no one's).
+  const ShapeSpec defaults;
+  const std::map<std::string, bool> set = {
+      {"radius_m", shape.radius_m != defaults.radius_m},
+      {"length_m", shape.length_m != defaults.length_m},
+      {"edges_m", shape.edges_m != defaults.edges_m},
+      {"file", shape.file != defaults.file},
+      {"scale", shape.scale != defaults.scale}};
+  const auto refuse_fields = [&](std::initializer_list<const char*> fields, const char* kind) {
+    for (const char* f : fields) {
+      if (given(f) && set.at(f)) {
+        throw InputError(s.Where(at + "." + f), Quote(at + "." + f) + " is not a field of a " +
+                                                    std::string(kind) + " part");
+      }
+    }
+  };
+  const auto positive = [&](double value, const char* field, const char* what) {
+    if (!(value > 0)) {
+      throw InputError(given(field) ? s.Where(at + "." + field) : s.Where(at),
+                       "a " + std::string(ToString(shape.kind)) + " part needs " + what + " > 0" +
+                           (given(field) ? "" : std::string(" ('") + field + "' is missing)"));
+    }
+  };
+  int faces = 1;
+  switch (shape.kind) {
+    case ShapeKind::kCylinder:
+      refuse_fields({"edges_m", "file", "scale"}, "cylinder");
+      positive(shape.radius_m, "radius_m", "its radius_m");
+      positive(shape.length_m, "length_m", "its length_m");
+      faces = 3;
+      break;
+    case ShapeKind::kBox:
+      refuse_fields({"radius_m", "length_m", "file", "scale"}, "box");
+      positive(shape.edges_m.minCoeff(), "edges_m", "every one of its edges_m");
+      faces = 6;
+      break;
+    case ShapeKind::kMesh: {
+      refuse_fields({"radius_m", "length_m", "edges_m"}, "mesh");
+      if (shape.file.empty()) throw InputError(s.Where(at), "a mesh part needs its 'file'");
+      TriangleMesh mesh;
+      try {
+        mesh = LoadMeshFile(s.PathInStudy(shape.file));
+      } catch (const MeshError& e) {
+        throw InputError(s.Where(at + ".file"), e.what());
+      }
+      for (Vec3& v : mesh.vertices) v *= shape.scale;
+      MeshMassProperties mass;
+      try {
+        mass = MeshMass(mesh.vertices, mesh.triangles, 1.0);
+      } catch (const Error& e) {
+        throw InputError(s.Where(at + ".file"),
+                         "the mesh " + Quote(shape.file) + " is not a closed solid: " + e.what());
+      }
+      // The body frame: the centre of mass, the principal axes.
+      for (Vec3& v : mesh.vertices) v = mass.principal_axes.transpose() * (v - mass.centre_of_mass_m);
+      s.part_mesh = std::make_shared<const TriangleMesh>(std::move(mesh));
+      break;
+    }
+  }
+  if (!shape.face_colors_rgb.empty() &&
+      static_cast<int>(shape.face_colors_rgb.size()) != faces) {
+    throw InputError(s.Where(at + ".face_colors_rgb"),
+                     "a " + std::string(ToString(shape.kind)) + " part takes " +
+                         std::to_string(faces) + (faces == 1 ? " colour" : " colours") +
+                         " (found " + std::to_string(shape.face_colors_rgb.size()) + ")");
+  }
+}
+
 void ValidateStudy(LoadedStudy& loaded) {
   // The model knows the detector's largest radius: a ball nearer than that is not measured.
   loaded.study.imaging.noise_model.max_radius_px = loaded.study.imaging.detector.max_radius_px;
+  ValidateShape(loaded);
   ValidateCameras(loaded);
   ValidateRig(loaded);
   LoadCalibrations(loaded);

@@ -3,7 +3,7 @@ throwcam_add_library(workflows
   SOURCES observed_camera.cc checkpoint.cc planning.cc observe.cc simulate.cc render.cc
           calibrate_noise.cc rank_statistics.cc check_model.cc shard.cc grid_run.cc plan.cc subsets.cc scene_view.cc
           track.cc dataset.cc catch_error.cc identify.cc cross_validate.cc calibrate_rig.cc
-          network.cc
+          network.cc parts.cc
   DEPS throwcam::studies Ceres::ceres)
 
 # The workflows of the trained predictors: the only ones that link LibTorch.

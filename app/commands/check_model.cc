@@ -5,6 +5,7 @@
 #include "app/commands.h"
 #include "studies/csv_writer.h"
 #include "workflows/check_model.h"
+#include "workflows/parts.h"
 
 namespace throwcam {
 namespace {
@@ -13,7 +14,99 @@ struct CheckArgs {
   StudyArgs study;
   CheckModelOptions options;
   std::string shard;
+  int draws = 4;  // a part's noise draws per throw
+  bool poses_given = false;
+  bool rigs_given = false;
 };
+
+void WritePartCheck(OutputDir& out, const PartCheck& c) {
+  CsvWriter table(
+      "throw,frame,x_m,y_m,z_m,cameras,predicted_position_mm,measured_position_mm,position_ratio,"
+      "predicted_orientation_deg,measured_orientation_deg,orientation_ratio,cold_starts");
+  for (const PartPoseCheck& p : c.poses) {
+    table.Int(p.throw_index).Int(p.frame).Fixed(p.position_m.x(), 4).Fixed(p.position_m.y(), 4);
+    table.Fixed(p.position_m.z(), 4).Int(p.cameras).Fixed(p.predicted_position_mm, 4);
+    table.Fixed(p.measured_position_mm, 4).Fixed(p.PositionRatio(), 3);
+    table.Fixed(p.predicted_orientation_deg, 4).Fixed(p.measured_orientation_deg, 4);
+    table.Fixed(p.OrientationRatio(), 3).Int(p.cold_starts).EndRow();
+  }
+  out.WriteText("part_check.csv", table.str());
+  const ShapeSpec& shape = *c.checked.object.shape;
+  nlohmann::json summary;
+  summary["command"] = "check-model";
+  summary["study"] = c.checked.name;
+  summary["shape"] = ToString(shape.kind);
+  summary["throws"] = c.checked.launch.throws;
+  summary["poses"] = c.poses.size();
+  summary["fits"] = c.fits;
+  summary["cold_starts"] = c.cold_starts;
+  summary["roll_unobservable"] = c.roll_unobservable;
+  summary["position_ratio_measured_over_predicted"] = {
+      {"median", c.position_ratio_median}, {"min", c.position_ratio_min}, {"max", c.position_ratio_max}};
+  summary["orientation_ratio_measured_over_predicted"] = {{"median", c.orientation_ratio_median},
+                                                          {"min", c.orientation_ratio_min},
+                                                          {"max", c.orientation_ratio_max}};
+  summary["catch"] = {
+      {"decision_frame", c.decision_frame},
+      {"estimates", c.catch_estimates},
+      {"nees_within_chi2_95", c.catch_nees_within},
+      {"nees_within_share", c.catch_estimates > 0 ? double(c.catch_nees_within) / c.catch_estimates : 0.0},
+      {"nees_mean", c.catch_nees_mean},
+      {"nees_dof", c.catch_dof},
+      {"measured_position_mm", c.measured_catch_position_mm},
+      {"predicted_position_mm", c.predicted_catch_position_mm},
+      {"measured_orientation_deg", c.measured_catch_orientation_deg},
+      {"predicted_orientation_deg", c.predicted_catch_orientation_deg},
+      {"measured_weighted_mm", c.measured_catch_weighted_mm},
+      {"predicted_weighted_mm", c.predicted_catch_weighted_mm}};
+  summary["nees_mean"] = {{"position", c.position_nees},
+                          {"position_dof", 3},
+                          {"orientation", c.orientation_nees},
+                          {"orientation_dof", c.roll_unobservable ? 2 : 3}};
+  WriteStandardFiles(out, c.checked, summary);
+}
+
+void PrintPartCheck(const PartCheck& c) {
+  std::cout << Format(
+      "%s: %zu poses over %d throws, %d fits (%d from the silhouettes alone): measured / model "
+      "position error median %.2f (%.2f-%.2f), orientation %.2f (%.2f-%.2f); NEES %.2f (3), "
+      "%.2f (%d)%s\n",
+      std::string(ToString(c.checked.object.shape->kind)).c_str(), c.poses.size(), c.checked.launch.throws, c.fits,
+      c.cold_starts, c.position_ratio_median, c.position_ratio_min, c.position_ratio_max,
+      c.orientation_ratio_median, c.orientation_ratio_min, c.orientation_ratio_max,
+      c.position_nees, c.orientation_nees, c.roll_unobservable ? 2 : 3,
+      c.roll_unobservable ? "; its roll about its axis is unobservable (not fitted)" : "");
+  if (c.catch_estimates > 0) {
+    std::cout << Format(
+        "catch pose after frame %d (online estimator, %d tracks): position %.3f mm (predicted "
+        "%.3f), orientation %.3f deg (predicted %.3f); NEES within its chi-square 95 %% bounds "
+        "on %d (%.1f %%), mean %.2f (%d)\n",
+        c.decision_frame, c.catch_estimates, c.measured_catch_position_mm,
+        c.predicted_catch_position_mm, c.measured_catch_orientation_deg,
+        c.predicted_catch_orientation_deg, c.catch_nees_within,
+        100.0 * c.catch_nees_within / c.catch_estimates, c.catch_nees_mean, c.catch_dof);
+  }
+}
+
+// A part's check: its throws tracked through the cameras' rendered frames.
+int RunPart(const CheckArgs& a, CommandRun& run) {
+  if (!a.shard.empty() || a.poses_given || a.rigs_given) {
+    throw InputError(run.study().Where("object.shape"),
+                     "--poses, --rigs and --shard are the sphere's model check; a part's check "
+                     "(object.shape) takes --throws and --draws");
+  }
+  PartCheckOptions options;
+  options.throws = a.options.throws;
+  options.draws = a.draws;
+  options.threads = a.options.threads;
+  options.progress = run.progress();
+  const PartCheck c = CheckPartModel(run.study(), options);
+  WritePartCheck(run.out(), c);
+  run.Commit();
+  if (!run.quiet()) PrintPartCheck(c);
+  run.SayWrote();
+  return 0;
+}
 
 void WriteModelCheck(OutputDir& out, const ModelCheck& c) {
   CsvWriter table(
@@ -75,6 +168,7 @@ std::string CheckShardOptions(const CheckModelOptions& o) {
 int Run(const CheckArgs& a) {
   const ShardSpec shard = ParseShard(a.shard);
   CommandRun run(a.study, shard.split() ? shard.FolderName("check-model") : "check-model");
+  if (run.study().object.shape) return RunPart(a, run);
   CheckModelOptions options = a.options;
   options.progress = run.progress();
   if (!shard.split()) {
@@ -134,15 +228,26 @@ Command CheckModelCommand() {
           [](CLI::App& cmd) -> RunFn {
             auto a = std::make_shared<CheckArgs>();
             AddStudyArgs(cmd, a->study);
-            cmd.add_option("--poses", a->options.poses, "camera poses")
+            cmd.add_option_function<int>(
+                   "--poses",
+                   [a](int n) {
+                     a->options.poses = n;
+                     a->poses_given = true;
+                   },
+                   "camera poses")
                 ->check(CLI::Range(3, 10000))
-                ->capture_default_str();
+                ->default_str(std::to_string(a->options.poses));
             cmd.add_option("--throws", a->options.throws, "throws per pose (at most the study's)")
                 ->check(CLI::Range(1, 100000))
+                ->capture_default_str();
+            cmd.add_option("--draws", a->draws,
+                           "a part's check (object.shape): independent noise draws of each throw")
+                ->check(CLI::Range(1, 1000))
                 ->capture_default_str();
             AddThreads(cmd, a->options.threads);
             AddRigs(cmd, a->options.rigs);
             AddShard(cmd, a->shard, "poses");
+            cmd.callback([a, &cmd] { a->rigs_given = cmd.count("--rigs") > 0; });
             return [a] { return Run(*a); };
           }};
 }

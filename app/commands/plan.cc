@@ -8,6 +8,7 @@
 #include "studies/plan_file.h"
 #include "studies/yaml_archive.h"
 #include "workflows/calibrate_rig.h"
+#include "workflows/parts.h"
 
 namespace throwcam {
 namespace {
@@ -18,6 +19,7 @@ constexpr int kExitNotValidated = 3;
 struct PlanArgs {
   StudyArgs study;
   PlanOptions options;
+  CLI::App* command = nullptr;  // which options were given (a part's plan has its own defaults)
   // How many calibration throws bring the plan's error budget to this fraction of it (0: not asked).
   double calibration_fraction = 0.0;
 };
@@ -114,8 +116,118 @@ void PrintPlan(const Study& study, const PlanResult& plan) {
   }
 }
 
+nlohmann::json PartPlanJson(const PartPlanFigures& f) {
+  nlohmann::json j;
+  j["predicted_catch_pose_error_mm"] = f.predicted_weighted_mm;
+  j["predicted_catch_position_error_mm"] = f.predicted_position_mm;
+  j["predicted_catch_orientation_error_deg"] = f.predicted_orientation_deg;
+  j["predicted_lost_frames"] = f.lost_frames;
+  const PartCheck& v = f.validation;
+  j["validation"] = {{"throws", v.checked.launch.throws},
+                     {"poses", v.poses.size()},
+                     {"position_ratio_median", v.position_ratio_median},
+                     {"orientation_ratio_median", v.orientation_ratio_median},
+                     {"lost_frames_before_decision", f.validation_lost_frames},
+                     {"measured_catch_pose_error_mm", v.measured_catch_weighted_mm},
+                     {"filter_predicted_catch_pose_error_mm", v.predicted_catch_weighted_mm},
+                     {"measured_catch_position_error_mm", v.measured_catch_position_mm},
+                     {"measured_catch_orientation_error_deg", v.measured_catch_orientation_deg},
+                     {"catch_nees_within_chi2_95", v.catch_nees_within},
+                     {"catch_estimates", v.catch_estimates}};
+  nlohmann::json cameras = nlohmann::json::array();
+  for (const CameraSpec& c : f.cameras) {
+    cameras.push_back({{"name", c.name},
+                       {"position_m", JsonVec(c.position_m)},
+                       {"yaw_deg", c.yaw_deg.value_or(NAN)},
+                       {"pitch_deg", c.pitch_deg.value_or(NAN)}});
+  }
+  j["cameras"] = cameras;
+  return j;
+}
+
+bool PartPlanValidated(const PartPlanFigures& f) {
+  const PartCheck& v = f.validation;
+  const auto within = [](double r) { return r >= kValidRatioLo && r <= kValidRatioHi; };
+  return f.validation_lost_frames == 0 && !v.poses.empty() && within(v.position_ratio_median) &&
+         within(v.orientation_ratio_median);
+}
+
+// A part's plan (object.shape): its catch pose at the decision frame, against the plan made as
+// for a ball.
+int RunPart(const PlanArgs& a, CommandRun& run) {
+  const Study& study = run.study();
+  PartPlanOptions options;
+  const auto given = [&](const char* flag) { return a.command && a.command->count(flag) > 0; };
+  options.cameras = a.options.cameras;
+  if (given("--global-evaluations")) options.global_evaluations = a.options.global_evaluations;
+  if (given("--local-evaluations")) options.local_evaluations = a.options.local_evaluations;
+  if (given("--validate-throws")) options.validate_throws = std::max(1, a.options.validate_throws);
+  options.threads = a.options.threads;
+  options.progress = run.progress();
+  const PartPlanResult plan = PlanPart(study, options);
+  PlanCamerasSection section{plan.plan.cameras};
+  CsvWriter poses("camera,x_m,y_m,z_m,yaw_deg,pitch_deg");
+  for (const CameraSpec& spec : plan.plan.cameras) {
+    poses.Text(spec.name);
+    for (int c = 0; c < 3; ++c) poses.Fixed(spec.position_m[c], 4);
+    poses.Fixed(*spec.yaw_deg, 3).Fixed(*spec.pitch_deg, 3).EndRow();
+  }
+  run.out().WriteText("plan.csv", poses.str());
+  run.out().WriteText("plan.yaml", "# Cameras chosen by throwcam plan for the part; paste into a study.\n" +
+                                       YamlWriter::Write(section));
+  nlohmann::json summary;
+  summary["command"] = "plan";
+  summary["study"] = study.name;
+  summary["shape"] = ToString(study.object.shape->kind);
+  summary["objective"] = "catch pose at the decision frame, weighed by the gripper";
+  summary["decision_frame"] = study.planner.decision_frame;
+  const GripperSpec gripper = study.gripper.value_or(GripperSpec{});
+  summary["gripper"] = {{"position_tolerance_m", gripper.position_tolerance_m},
+                        {"orientation_tolerance_deg", JsonVec(gripper.orientation_tolerance_deg)}};
+  summary["evaluations"] = plan.search.evaluations;
+  summary["search_wall_s"] = plan.search.wall_s;
+  summary["wall_s"] = plan.wall_s;
+  summary["plan"] = PartPlanJson(plan.plan);
+  const bool validated = PartPlanValidated(plan.plan);
+  summary["validated"] = validated;
+  if (plan.sphere_plan) {
+    summary["sphere_plan"] = PartPlanJson(*plan.sphere_plan);
+    summary["sphere_plan"]["ball_radius_m"] = plan.sphere_radius_m;
+  }
+  run.Finish(summary);
+  if (!run.quiet()) {
+    const PartPlanFigures& p = plan.plan;
+    std::cout << Format(
+        "%s part: catch pose after frame %d predicted %.3f mm at the gripper's tolerances "
+        "(position %.3f mm); validation on %d fresh throws: measured / model %.2f (position), "
+        "%.2f (orientation), %d frames lost before the decision\n",
+        std::string(ToString(study.object.shape->kind)).c_str(), study.planner.decision_frame, p.predicted_weighted_mm,
+        p.predicted_position_mm, p.validation.checked.launch.throws,
+        p.validation.position_ratio_median, p.validation.orientation_ratio_median,
+        p.validation_lost_frames);
+    if (plan.sphere_plan) {
+      const PartPlanFigures& s = *plan.sphere_plan;
+      std::cout << Format(
+          "the plan made as for a ball of its volume (r = %.1f mm): %.3f mm (position %.3f mm), "
+          "%.2fx this plan's; measured through the image pipeline and the online estimator: "
+          "%.3f mm against this plan's %.3f mm\n",
+          1e3 * plan.sphere_radius_m, s.predicted_weighted_mm, s.predicted_position_mm,
+          s.predicted_weighted_mm / p.predicted_weighted_mm, s.validation.measured_catch_weighted_mm,
+          p.validation.measured_catch_weighted_mm);
+    }
+  }
+  if (!validated) {
+    std::cerr << "plan: the part's plan did not validate (measured/model must be "
+              << Format("%.2f-%.2f", kValidRatioLo, kValidRatioHi)
+              << " with no frame lost before the decision)\n";
+    return kExitNotValidated;
+  }
+  return 0;
+}
+
 int Run(const PlanArgs& a) {
   CommandRun run(a.study, "plan");
+  if (run.study().object.shape) return RunPart(a, run);
   PlanOptions options = a.options;
   options.progress = run.progress();
   const PlanResult plan = PlanCameras(run.study(), options);
@@ -281,6 +393,7 @@ Command PlanCommand() {
           "place k cameras with NLopt (global + local search), then validate on fresh throws",
           [](CLI::App& cmd) -> RunFn {
             auto a = std::make_shared<PlanArgs>();
+            a->command = &cmd;
             PlanOptions& o = a->options;
             AddStudyArgs(cmd, a->study);
             AddObjectiveArgs(cmd, a->study);

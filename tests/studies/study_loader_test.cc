@@ -346,5 +346,105 @@ TEST(StudyLoader, FuzzRegressionHugeGravity) {
   EXPECT_THROW(LoadStudyFromString(text, "fuzz.yaml"), InputError);
 }
 
+// A part's study: the sphere's object with a shape in place of its radius.
+namespace fs = std::filesystem;
+
+std::string PartText(const std::string& shape) {
+  return Replace(PaperSceneText(), "  radius_m: 0.0322\n", "  shape:\n" + shape);
+}
+
+TEST(StudyLoader, APartsShapeLoadsAndResolvesBackWithoutASphereRadius) {
+  const LoadedStudy loaded = LoadStudyFromString(
+      PartText("    kind: cylinder\n    radius_m: 0.01\n    length_m: 0.06\n"
+               "    spin_rad_s: [0, 0, 20]\n"),
+      "part.yaml");
+  ASSERT_TRUE(loaded.study.object.shape.has_value());
+  const ShapeSpec& shape = *loaded.study.object.shape;
+  EXPECT_EQ(shape.kind, ShapeKind::kCylinder);
+  EXPECT_DOUBLE_EQ(shape.length_m, 0.06);
+  EXPECT_DOUBLE_EQ(shape.spin_rad_s.z(), 20.0);
+  const std::string resolved = ResolvedStudyYaml(loaded.study);
+  EXPECT_NE(resolved.find("kind: cylinder"), std::string::npos) << resolved;
+  EXPECT_EQ(resolved.find("radius_m: 0.0322"), std::string::npos) << resolved;
+  EXPECT_EQ(ResolvedStudyYaml(LoadStudyFromString(resolved, "resolved.yaml").study), resolved);
+  // A sphere's resolved study has no shape at all.
+  const std::string sphere = ResolvedStudyYaml(LoadStudyFromString(PaperSceneText(), "s.yaml").study);
+  EXPECT_EQ(sphere.find("shape"), std::string::npos);
+}
+
+TEST(StudyLoader, APartsShapeIsRefusedAtItsFieldWhenItIsNotWhole) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"    kind: cylinder\n    radius_m: 0.01\n",
+       "a cylinder part needs its length_m > 0 ('length_m' is missing)"},
+      {"    kind: box\n    edges_m: [0.04, 0.0, 0.015]\n",
+       "a box part needs every one of its edges_m > 0"},
+      {"    kind: box\n    edges_m: [0.04, 0.03, 0.015]\n    radius_m: 0.01\n",
+       "'object.shape.radius_m' is not a field of a box part"},
+      {"    kind: cylinder\n    radius_m: 0.01\n    length_m: 0.06\n"
+       "    face_colors_rgb: [[1, 2, 3], [4, 5, 6]]\n",
+       "a cylinder part takes 3 colours (found 2)"},
+      {"    kind: mesh\n", "a mesh part needs its 'file'"},
+      {"    kind: mesh\n    file: no-such-part.obj\n", "no-such-part.obj"},
+      {"    kind: sphere\n", "kind"},
+  };
+  for (const auto& [shape, message] : cases) {
+    const std::string error = StudyErrorOf(PartText(shape));
+    EXPECT_NE(error.find("bad.yaml:"), std::string::npos) << error;
+    EXPECT_NE(error.find(message), std::string::npos) << error;
+  }
+  // A sphere's radius beside a shape is a key a part does not have.
+  const std::string both = StudyErrorOf(Replace(
+      PaperSceneText(), "  radius_m: 0.0322\n",
+      "  radius_m: 0.0322\n  shape:\n    kind: box\n    edges_m: [0.04, 0.03, 0.015]\n"));
+  EXPECT_NE(both.find("unknown key 'radius_m' in 'object'"), std::string::npos) << both;
+}
+
+// A mesh part's file must be a closed solid; its mass properties come from it, about its centre
+// of mass and along its principal axes.
+TEST(StudyLoader, AMeshPartIsAClosedSolidInItsPrincipalAxes) {
+  const fs::path dir = fs::temp_directory_path() / ("throwcam_mesh_part_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  // A 4 x 2 x 1 box turned 30 degrees about z and moved: its principal axes are the box's.
+  const double c = std::cos(kPi / 6), s = std::sin(kPi / 6);
+  std::ofstream obj(dir / "part.obj");
+  obj.precision(17);
+  for (int i = 0; i < 8; ++i) {
+    const double x = i & 1 ? 2 : -2, y = i & 2 ? 1 : -1, z = i & 4 ? 0.5 : -0.5;
+    obj << "v " << 10 + c * x - s * y << " " << 5 + s * x + c * y << " " << 3 + z << "\n";
+  }
+  obj << "f 1 3 4\nf 1 4 2\nf 5 6 8\nf 5 8 7\nf 1 2 6\nf 1 6 5\n"
+         "f 3 7 8\nf 3 8 4\nf 1 5 7\nf 1 7 3\nf 2 4 8\nf 2 8 6\n";
+  obj.close();
+  std::ofstream open(dir / "open.obj");
+  open << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\n";
+  open.close();
+  const auto study = [&](const std::string& file) {
+    const fs::path path = dir / "study.yaml";
+    std::ofstream(path) << PartText("    kind: mesh\n    file: " + file + "\n    scale: 0.01\n");
+    return path.string();
+  };
+  const LoadedStudy loaded = LoadStudy(study("part.obj"));
+  ASSERT_TRUE(loaded.study.part_mesh != nullptr);
+  Vec3 lo = Vec3::Constant(1e9), hi = Vec3::Constant(-1e9);
+  for (const Vec3& v : loaded.study.part_mesh->vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  // Ascending moments: the least about the longest edge, body x; the most about the shortest
+  // (to the single precision Assimp reads the file in).
+  EXPECT_NEAR((hi - lo).x(), 0.04, 1e-7);
+  EXPECT_NEAR((hi - lo).y(), 0.02, 1e-7);
+  EXPECT_NEAR((hi - lo).z(), 0.01, 1e-7);
+  EXPECT_NEAR((hi + lo).norm(), 0.0, 1e-7);
+  try {
+    LoadStudy(study("open.obj"));
+    ADD_FAILURE() << "an open mesh loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is not a closed solid"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("study.yaml:"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace throwcam
