@@ -32,6 +32,7 @@ nav:
       - Your own cameras and calibrations: docs/tutorials/cameras-and-calibrations.md
       - "Your robot: exporting a plan": docs/tutorials/your-robot.md
       - The catch: docs/tutorials/the-catch.md
+      - Parts that are not spheres: docs/tutorials/parts.md
       - Splitting long jobs: docs/tutorials/splitting-long-jobs.md
   - Reference:
       - Commands: docs/reference/commands/index.md

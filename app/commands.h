@@ -10,6 +10,7 @@
 #include "workflows/grid_run.h"
 #include "workflows/network.h"
 #include "workflows/observe.h"
+#include "workflows/parts.h"
 #include "workflows/plan.h"
 #include "workflows/scene_view.h"
 #include "workflows/shard.h"
@@ -54,6 +55,12 @@ ObserveSummary WriteObserve(OutputDir& out, const Study& study,
                             bool rows, bool shard = false);
 void WriteGrid(OutputDir& out, const Study& study, const GridRun& run, double wall_s);
 void WritePlan(OutputDir& out, const Study& study, const PlanResult& plan);
+// A part's (object.shape): simulate's trajectory.csv and catch.csv with each frame's
+// orientation and body rates; check-model's part_check.csv; plan's plan.csv and plan.yaml.
+// Each with summary.json and study.resolved.yaml. WritePartPlan says whether it validated.
+void WritePartSimulate(OutputDir& out, const Study& study, bool quiet);
+void WritePartCheck(OutputDir& out, const PartCheck& check);
+bool WritePartPlan(OutputDir& out, const Study& study, const PartPlanResult& plan);
 // network's files: visited.csv, pareto.csv, refused.csv, catalogue.yaml, and for the chosen
 // network bom.csv, mounts.csv, network.yaml and network-study.yaml.
 void WriteNetwork(OutputDir& out, const Study& study, const NetworkPlan& plan);

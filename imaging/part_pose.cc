@@ -445,6 +445,12 @@ std::optional<PartPoseFit> InitialPartPose(const std::vector<PartView>& views,
     PartPoseFit fit = FitPartPose(seeing, part, look, pose);
     if (!best || fit.rms < best->rms) best = std::move(fit);
   }
+  // A start far off can need more steps than a tracked frame: the best on to convergence.
+  if (best && !best->converged) {
+    PartPoseFitOptions longer;
+    longer.max_iterations = 200;
+    best = FitPartPose(seeing, part, look, best->pose, longer);
+  }
   return best;
 }
 

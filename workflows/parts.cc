@@ -160,6 +160,7 @@ PartCheck CheckPartModel(const Study& study, const PartCheckOptions& options) {
     double position_err2 = 0, position_var = 0;
     double orientation_err2 = 0, orientation_var = 0;
     double weighted_err2 = 0, weighted_var = 0;
+    std::vector<PartCatchCheck> records;
   };
   const int decision = study.planner.decision_frame;
   const GripperSpec gripper = study.gripper.value_or(GripperSpec{});
@@ -256,6 +257,8 @@ PartCheck CheckPartModel(const Study& study, const PartCheckOptions& options) {
         if (!fit) {
           fit = InitialPartPose(pv, part.geometry, part.look);
           ++cold[f];
+          // Nor is a start that does not explain the images: the frame is lost.
+          if (fit && !(fit->converged && fit->rms < 1.5)) fit.reset();
           if (!fit) {
             track.clear();
             track_k.clear();
@@ -309,6 +312,8 @@ PartCheck CheckPartModel(const Study& study, const PartCheckOptions& options) {
       for (Eigen::Index a = 0; a < m - 2; ++a) e(2 + a) = axes[static_cast<size_t>(a)].dot(turn);
       const Eigen::MatrixXd cov = p * c->covariance * p.transpose();
       const double nees = e.dot(cov.ldlt().solve(e));
+      result.records.push_back({i, d, filter.measurements(), 1e3 * e(0), 1e3 * e(1),
+                                RadToDeg(e.tail(m - 2).norm()), nees});
       ++result.catches;
       result.nees += nees;
       if (nees >= nees_lo && nees <= nees_hi) ++result.within;
@@ -354,6 +359,7 @@ PartCheck CheckPartModel(const Study& study, const PartCheckOptions& options) {
   double weighted_err2 = 0, weighted_var = 0;
   for (const ThrowResult& r : results) {
     out.poses.insert(out.poses.end(), r.poses.begin(), r.poses.end());
+    out.catches.insert(out.catches.end(), r.records.begin(), r.records.end());
     out.position_nees += r.position_nees;
     out.orientation_nees += r.orientation_nees;
     out.fits += r.fits;

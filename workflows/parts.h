@@ -60,8 +60,20 @@ struct PartPoseCheck {
   double OrientationRatio() const { return measured_orientation_deg / predicted_orientation_deg; }
 };
 
+// One track's catch pose from the online estimator, against the true crossing.
+struct PartCatchCheck {
+  int throw_index = 0;
+  int draw = 0;
+  int frames = 0;          // measurements it had by the decision frame
+  double x_error_mm = 0.0;  // where it crosses the plane
+  double z_error_mm = 0.0;
+  double orientation_error_deg = 0.0;  // about the observable axes
+  double nees = 0.0;
+};
+
 struct PartCheck {
   Study checked;
+  std::vector<PartCatchCheck> catches;
   std::vector<PartPoseCheck> poses;
   bool roll_unobservable = false;  // a cylinder: its roll is neither fitted nor scored
   double position_ratio_median = 0.0;
@@ -106,8 +118,8 @@ struct PartPlanOptions {
   int objective_throws = 2;  // throws the objective averages over
   int global_evaluations = 150;
   int local_evaluations = 150;
-  int validate_throws = 3;   // fresh throws through the image pipeline
-  int draws = 2;             // noise draws of each
+  int validate_throws = 4;   // fresh throws through the image pipeline
+  int draws = 4;             // noise draws of each
   bool compare_sphere_plan = true;  // plan as for a ball of the part's volume, and judge it too
   int threads = 2;
   ProgressFn progress;

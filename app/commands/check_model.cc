@@ -8,16 +8,6 @@
 #include "workflows/parts.h"
 
 namespace throwcam {
-namespace {
-
-struct CheckArgs {
-  StudyArgs study;
-  CheckModelOptions options;
-  std::string shard;
-  int draws = 4;  // a part's noise draws per throw
-  bool poses_given = false;
-  bool rigs_given = false;
-};
 
 void WritePartCheck(OutputDir& out, const PartCheck& c) {
   CsvWriter table(
@@ -31,6 +21,12 @@ void WritePartCheck(OutputDir& out, const PartCheck& c) {
     table.Fixed(p.OrientationRatio(), 3).Int(p.cold_starts).EndRow();
   }
   out.WriteText("part_check.csv", table.str());
+  CsvWriter catches("throw,draw,frames,x_error_mm,z_error_mm,orientation_error_deg,nees");
+  for (const PartCatchCheck& k : c.catches) {
+    catches.Int(k.throw_index).Int(k.draw).Int(k.frames).Fixed(k.x_error_mm, 5);
+    catches.Fixed(k.z_error_mm, 5).Fixed(k.orientation_error_deg, 5).Fixed(k.nees, 3).EndRow();
+  }
+  out.WriteText("catch.csv", catches.str());
   const ShapeSpec& shape = *c.checked.object.shape;
   nlohmann::json summary;
   summary["command"] = "check-model";
@@ -65,6 +61,17 @@ void WritePartCheck(OutputDir& out, const PartCheck& c) {
                           {"orientation_dof", c.roll_unobservable ? 2 : 3}};
   WriteStandardFiles(out, c.checked, summary);
 }
+
+namespace {
+
+struct CheckArgs {
+  StudyArgs study;
+  CheckModelOptions options;
+  std::string shard;
+  int draws = 4;  // a part's noise draws per throw
+  bool poses_given = false;
+  bool rigs_given = false;
+};
 
 void PrintPartCheck(const PartCheck& c) {
   std::cout << Format(

@@ -158,43 +158,21 @@ int RunPart(const PlanArgs& a, CommandRun& run) {
   const Study& study = run.study();
   PartPlanOptions options;
   const auto given = [&](const char* flag) { return a.command && a.command->count(flag) > 0; };
-  options.cameras = a.options.cameras;
+  // Each frame's pose from two views at least: three by default.
+  if (given("--cameras") && a.options.cameras < 2) {
+    throw InputError(study.Where("object.shape"),
+                     "a part's plan needs --cameras 2 or more (each frame's pose from two views "
+                     "at least; the part's tracker starts from two)");
+  }
+  if (given("--cameras")) options.cameras = a.options.cameras;
   if (given("--global-evaluations")) options.global_evaluations = a.options.global_evaluations;
   if (given("--local-evaluations")) options.local_evaluations = a.options.local_evaluations;
   if (given("--validate-throws")) options.validate_throws = std::max(1, a.options.validate_throws);
   options.threads = a.options.threads;
   options.progress = run.progress();
   const PartPlanResult plan = PlanPart(study, options);
-  PlanCamerasSection section{plan.plan.cameras};
-  CsvWriter poses("camera,x_m,y_m,z_m,yaw_deg,pitch_deg");
-  for (const CameraSpec& spec : plan.plan.cameras) {
-    poses.Text(spec.name);
-    for (int c = 0; c < 3; ++c) poses.Fixed(spec.position_m[c], 4);
-    poses.Fixed(*spec.yaw_deg, 3).Fixed(*spec.pitch_deg, 3).EndRow();
-  }
-  run.out().WriteText("plan.csv", poses.str());
-  run.out().WriteText("plan.yaml", "# Cameras chosen by throwcam plan for the part; paste into a study.\n" +
-                                       YamlWriter::Write(section));
-  nlohmann::json summary;
-  summary["command"] = "plan";
-  summary["study"] = study.name;
-  summary["shape"] = ToString(study.object.shape->kind);
-  summary["objective"] = "catch pose at the decision frame, weighed by the gripper";
-  summary["decision_frame"] = study.planner.decision_frame;
-  const GripperSpec gripper = study.gripper.value_or(GripperSpec{});
-  summary["gripper"] = {{"position_tolerance_m", gripper.position_tolerance_m},
-                        {"orientation_tolerance_deg", JsonVec(gripper.orientation_tolerance_deg)}};
-  summary["evaluations"] = plan.search.evaluations;
-  summary["search_wall_s"] = plan.search.wall_s;
-  summary["wall_s"] = plan.wall_s;
-  summary["plan"] = PartPlanJson(plan.plan);
-  const bool validated = PartPlanValidated(plan.plan);
-  summary["validated"] = validated;
-  if (plan.sphere_plan) {
-    summary["sphere_plan"] = PartPlanJson(*plan.sphere_plan);
-    summary["sphere_plan"]["ball_radius_m"] = plan.sphere_radius_m;
-  }
-  run.Finish(summary);
+  const bool validated = WritePartPlan(run.out(), study, plan);
+  run.Commit();
   if (!run.quiet()) {
     const PartPlanFigures& p = plan.plan;
     std::cout << Format(
@@ -216,6 +194,7 @@ int RunPart(const PlanArgs& a, CommandRun& run) {
           p.validation.measured_catch_weighted_mm);
     }
   }
+  run.SayWrote();
   if (!validated) {
     std::cerr << "plan: the part's plan did not validate (measured/model must be "
               << Format("%.2f-%.2f", kValidRatioLo, kValidRatioHi)
@@ -224,6 +203,44 @@ int RunPart(const PlanArgs& a, CommandRun& run) {
   }
   return 0;
 }
+
+}  // namespace
+
+bool WritePartPlan(OutputDir& out, const Study& study, const PartPlanResult& plan) {
+  PlanCamerasSection section{plan.plan.cameras};
+  CsvWriter poses("camera,x_m,y_m,z_m,yaw_deg,pitch_deg");
+  for (const CameraSpec& spec : plan.plan.cameras) {
+    poses.Text(spec.name);
+    for (int c = 0; c < 3; ++c) poses.Fixed(spec.position_m[c], 4);
+    poses.Fixed(*spec.yaw_deg, 3).Fixed(*spec.pitch_deg, 3).EndRow();
+  }
+  out.WriteText("plan.csv", poses.str());
+  out.WriteText("plan.yaml", "# Cameras chosen by throwcam plan for the part; paste into a study.\n" +
+                                 YamlWriter::Write(section));
+  nlohmann::json summary;
+  summary["command"] = "plan";
+  summary["study"] = study.name;
+  summary["shape"] = ToString(study.object.shape->kind);
+  summary["objective"] = "catch pose at the decision frame, weighed by the gripper";
+  summary["decision_frame"] = study.planner.decision_frame;
+  const GripperSpec gripper = study.gripper.value_or(GripperSpec{});
+  summary["gripper"] = {{"position_tolerance_m", gripper.position_tolerance_m},
+                        {"orientation_tolerance_deg", JsonVec(gripper.orientation_tolerance_deg)}};
+  summary["evaluations"] = plan.search.evaluations;
+  summary["search_wall_s"] = plan.search.wall_s;
+  summary["wall_s"] = plan.wall_s;
+  summary["plan"] = PartPlanJson(plan.plan);
+  const bool validated = PartPlanValidated(plan.plan);
+  summary["validated"] = validated;
+  if (plan.sphere_plan) {
+    summary["sphere_plan"] = PartPlanJson(*plan.sphere_plan);
+    summary["sphere_plan"]["ball_radius_m"] = plan.sphere_radius_m;
+  }
+  WriteStandardFiles(out, study, summary);
+  return validated;
+}
+
+namespace {
 
 int Run(const PlanArgs& a) {
   CommandRun run(a.study, "plan");

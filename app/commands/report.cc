@@ -47,7 +47,7 @@ const std::vector<std::pair<std::string, double>> kTable4 = {
 
 const std::vector<std::string> kSections = {"table3", "table4",  "plan",        "view",
                                             "drag",   "flights", "calibration", "network",
-                                            "prediction"};
+                                            "parts",  "prediction"};
 const std::set<std::string> kFastSections = {"table3", "table4",  "plan",       "view",
                                              "drag",   "flights", "calibration"};
 
@@ -790,6 +790,139 @@ std::string Network(Context& c, OutputDir& out) {
   return md;
 }
 
+// Parts that are not spheres (studies/parts): each shape's pose model against the image
+// pipeline, its online estimator's catch over 300 throws, a plan for its catch pose beside the
+// plan made as for a ball, and a figure of their tumbling flights.
+std::string Parts(Context& c, OutputDir& out) {
+  Say(c, "parts: a cylinder and a box tracked, estimated over 300 throws, planned for");
+  Table pose({"Part", "poses", "position: measured / model", "orientation: measured / model",
+              "NEES position (3)", "NEES orientation"},
+             {"part", "poses", "position_ratio_median", "position_ratio_min", "position_ratio_max",
+              "orientation_ratio_median", "orientation_ratio_min", "orientation_ratio_max",
+              "position_nees", "orientation_nees", "orientation_dof"});
+  Table estimator({"Part", "throws", "catch position (mm)", "catch orientation (deg)",
+                   "NEES within χ² 95 %", "mean NEES"},
+                  {"part", "throws", "measured_position_mm", "predicted_position_mm",
+                   "measured_orientation_deg", "predicted_orientation_deg", "nees_within",
+                   "nees_mean", "nees_dof"});
+  Table plans({"Part", "plan", "catch pose (model, mm)", "catch pose (measured, mm)",
+               "measured / model (position, orientation)", "frames lost"},
+              {"part", "plan", "predicted_catch_pose_mm", "measured_catch_pose_mm",
+               "position_ratio_median", "orientation_ratio_median", "lost_frames"});
+  std::string flights;
+  for (const std::string name : {"cylinder", "box"}) {
+    const Study& study = c.Load("../parts/" + name + ".yaml").study;
+    RunFolder(out, name + "-simulate", [&](OutputDir& run) { WritePartSimulate(run, study, true); });
+    PartCheckOptions check;
+    check.throws = 4;
+    check.draws = 8;
+    check.threads = c.threads;
+    const PartCheck poses = CheckPartModel(study, check);
+    RunFolder(out, name + "-check", [&](OutputDir& run) { WritePartCheck(run, poses); });
+    const int dof = poses.roll_unobservable ? 2 : 3;
+    pose.Row({"`" + name + "`", std::to_string(poses.poses.size()),
+              Fixed(poses.position_ratio_median, 2) + " (" + Fixed(poses.position_ratio_min, 2) +
+                  "–" + Fixed(poses.position_ratio_max, 2) + ")",
+              Fixed(poses.orientation_ratio_median, 2) + " (" +
+                  Fixed(poses.orientation_ratio_min, 2) + "–" +
+                  Fixed(poses.orientation_ratio_max, 2) + ")",
+              Fixed(poses.position_nees, 2), Fixed(poses.orientation_nees, 2) + " (" + std::to_string(dof) + ")"},
+             {name, std::to_string(poses.poses.size()), Fixed(poses.position_ratio_median, 4),
+              Fixed(poses.position_ratio_min, 4), Fixed(poses.position_ratio_max, 4),
+              Fixed(poses.orientation_ratio_median, 4), Fixed(poses.orientation_ratio_min, 4),
+              Fixed(poses.orientation_ratio_max, 4), Fixed(poses.position_nees, 4),
+              Fixed(poses.orientation_nees, 4), std::to_string(dof)});
+    // The estimator over 300 throws the pose check did not use, one track each.
+    Study many = study;
+    many.launch.throws = 400;
+    PartCheckOptions e;
+    e.first_throw = 100;
+    e.throws = 300;
+    e.draws = 1;
+    e.threads = c.threads;
+    const PartCheck catches = CheckPartModel(many, e);
+    RunFolder(out, name + "-estimator", [&](OutputDir& run) { WritePartCheck(run, catches); });
+    estimator.Row({"`" + name + "`", std::to_string(catches.catch_estimates),
+                   Fixed(catches.measured_catch_position_mm, 4) + " (predicted " +
+                       Fixed(catches.predicted_catch_position_mm, 4) + ")",
+                   Fixed(catches.measured_catch_orientation_deg, 3) + " (predicted " +
+                       Fixed(catches.predicted_catch_orientation_deg, 3) + ")",
+                   Format("%d (%.1f %%)", catches.catch_nees_within,
+                          100.0 * catches.catch_nees_within / std::max(1, catches.catch_estimates)),
+                   Fixed(catches.catch_nees_mean, 2) + " (" + std::to_string(catches.catch_dof) + ")"},
+                  {name, std::to_string(catches.catch_estimates),
+                   Fixed(catches.measured_catch_position_mm, 5),
+                   Fixed(catches.predicted_catch_position_mm, 5),
+                   Fixed(catches.measured_catch_orientation_deg, 5),
+                   Fixed(catches.predicted_catch_orientation_deg, 5),
+                   std::to_string(catches.catch_nees_within), Fixed(catches.catch_nees_mean, 4),
+                   std::to_string(catches.catch_dof)});
+    PartPlanOptions p;
+    p.threads = c.threads;
+    const PartPlanResult plan = PlanPart(study, p);
+    RunFolder(out, name + "-plan", [&](OutputDir& run) { WritePartPlan(run, study, plan); });
+    const auto plan_row = [&](const std::string& label, const PartPlanFigures& f) {
+      plans.Row({"`" + name + "`", label, Fixed(f.predicted_weighted_mm, 3),
+                 Fixed(f.validation.measured_catch_weighted_mm, 3),
+                 Fixed(f.validation.position_ratio_median, 2) + ", " +
+                     Fixed(f.validation.orientation_ratio_median, 2),
+                 std::to_string(f.validation_lost_frames)},
+                {name, label, Fixed(f.predicted_weighted_mm, 4),
+                 Fixed(f.validation.measured_catch_weighted_mm, 4),
+                 Fixed(f.validation.position_ratio_median, 4),
+                 Fixed(f.validation.orientation_ratio_median, 4),
+                 std::to_string(f.validation_lost_frames)});
+    };
+    plan_row("for the part", plan.plan);
+    if (plan.sphere_plan) plan_row("as for a ball", *plan.sphere_plan);
+    // The figure's data: throw 0's centre and its body z axis (6 cm) at every frame.
+    const StudyPart part = PartOfStudy(study);
+    const RigidTrajectory f = FlyPart(study, part.model, part.attitude, 0);
+    std::string data;
+    for (const RigidBodyState& x : f.states) {
+      const Vec3 a = x.orientation * Vec3(0, 0, 0.03);
+      const Vec3 b = x.orientation * Vec3(0.02, 0, 0);
+      const Vec3 axis = name == "cylinder" ? a : b;
+      data += Point(x.position_m - axis) + " " + Point(2.0 * axis) + "\n";
+    }
+    out.WriteText(name + "-axis.dat", data);
+    flights += (flights.empty() ? "" : ", ") + std::string("'") + name +
+               "-axis.dat' using 2:1:3:5:4:6 with vectors nohead lw 3 title '" + name +
+               (name == "cylinder" ? " (its axis)" : " (its long edge)") + "'";
+  }
+  out.WriteText("pose.csv", pose.Csv());
+  out.WriteText("estimator.csv", estimator.Csv());
+  out.WriteText("plans.csv", plans.Csv());
+  Plot(out, "tumbling",
+       "set xlabel 'y (m, along the throw)'\nset ylabel 'x (m)'\nset zlabel 'z (m)'\n"
+       "set view 65, 20\nset xyplane 0\nset title 'Throw 0 of each part, every frame at 60 fps'\n"
+       "splot " + flights + "\n");
+  std::string md = "## Parts that are not spheres\n\n";
+  md += "The paper's future work: a 20 × 60 mm aluminium cylinder (`studies/parts/cylinder.yaml`) "
+        "and a 40 × 30 × 15 mm box (`studies/parts/box.yaml`), thrown as the ball is and watched "
+        "by the paper's C1, C2 and C3 in the lab, on an exact rig. Each frame is rendered exactly "
+        "(the faces' pixel coverage over the plant, the sensor's noise), the part tracked (its "
+        "first frame from the silhouettes alone, each next from the last two poses) and its "
+        "pose fitted to the pixels; the model is the images' Fisher information at the true "
+        "pose. A cylinder's roll about its axis is not in its images: it is reported "
+        "unobservable, neither fitted nor scored.\n\n";
+  md += "`throwcam check-model studies/parts/<part>.yaml --throws 4 --draws 8`: every frame two "
+        "cameras see the part whole, RMS error over 8 noise draws against the model, median "
+        "(range) over the poses; the NEES, mean over every fit.\n\n" + pose.Markdown();
+  md += "\nThe online estimator (the throw's state through the rigid body's flight) after frame "
+        "8, on 300 throws the pose check did not use (`--throws 300 --draws 1`, throws "
+        "100–399): its catch pose at the plane (RMS: where it crosses, and the orientation "
+        "about the observable axes) against the truth, and how often its NEES lies within "
+        "its χ² 95 % bounds.\n\n" + estimator.Markdown();
+  md += "\n`throwcam plan studies/parts/<part>.yaml`: three cameras for the catch pose after "
+        "frame 8, weighed by the study's gripper (3 mm; 3° about each axis it can be turned "
+        "about), beside the plan throwcam makes for a ball of the part's volume; both judged by "
+        "the part's model and through the image pipeline and the estimator on 4 fresh throws "
+        "(4 draws each).\n\n" + plans.Markdown();
+  md += "\n![tumbling parts](tumbling.png)\n";
+  return md;
+}
+
 // Self-calibration from throws: calibrate-rig checked against drawn true rigs whose throws are
 // rendered (studies/calibration/self-calibration.yaml).
 std::string Calibration(Context& c, OutputDir& out) {
@@ -1223,6 +1356,7 @@ int RunReport(const ReportArgs& a) {
                                                    {"flights", Flights},
                                                    {"calibration", Calibration},
                                                    {"network", Network},
+                                                   {"parts", Parts},
                                                    {"prediction", Prediction}};
   for (const std::string& section : kSections) {
     if (std::find(wanted.begin(), wanted.end(), section) == wanted.end()) continue;

@@ -59,8 +59,6 @@ SimulateSummary WriteSimulate(OutputDir& out, const Study& study, const Progress
   return s;
 }
 
-namespace {
-
 // A part's throws (object.shape): the rigid body's pose and spin at every frame, and at the
 // catch plane.
 void WritePartSimulate(OutputDir& out, const Study& study, bool quiet) {
@@ -134,8 +132,6 @@ void WritePartSimulate(OutputDir& out, const Study& study, bool quiet) {
               << study.capture.catch_plane_y_m << " m)\n";
   }
 }
-
-}  // namespace
 
 Command SimulateCommand() {
   return {"simulate", "fly the study's throws (CVODE) and write trajectory.csv and catch.csv",
