@@ -101,10 +101,13 @@ end
 # (the command's path, with the renderer and tracker), CalibrationThrowsNeeded refines a rig
 # seven times, NetworkEndToEnd renders its validation: they run in Release; the centre-only
 # paths run here through FuzzCorpus and the reader's tests, calibrate-rig's through the
-# workflow's own tests (CalibrateRig.*), network's through Network.*.
+# workflow's own tests (CalibrateRig.*), network's through Network.*. The parts' statistical
+# tests (a pose fit's 240 fits against its model, the estimator's 200 throws) run in Release
+# too; their code runs here through the parts' other tests (PartPose.*, PartFilter.*,
+# PartsCli.*).
 begin "asan+ubsan: tests"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build/asan -E '^(TrackCentres|CalibrateRigEndToEnd|CalibrationThrowsNeeded|NetworkEndToEnd)\.' --output-on-failure -j"$jobs"
+  ctest --test-dir build/asan -E '^(TrackCentres|CalibrateRigEndToEnd|CalibrationThrowsNeeded|NetworkEndToEnd)\.|^PartFilter\.CatchPose|^PartPose\.A(Cylinders|Boxs)Fit' --output-on-failure -j"$jobs"
 end
 
 # The threaded paths: the command-line tests (throwcam's workflows on 1 and 2 threads), the

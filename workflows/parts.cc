@@ -35,7 +35,7 @@ double MeshProjectedArea(const TriangleMesh& mesh, const Vec3& u) {
   return area;
 }
 
-double MedianOf(std::vector<double> v) {
+double PartRatioMedian(std::vector<double> v) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
   const size_t n = v.size();
@@ -393,8 +393,8 @@ PartCheck CheckPartModel(const Study& study, const PartCheckOptions& options) {
     out.orientation_nees /= out.fits;
   }
   if (!out.poses.empty()) {
-    out.position_ratio_median = MedianOf(position_ratios);
-    out.orientation_ratio_median = MedianOf(orientation_ratios);
+    out.position_ratio_median = PartRatioMedian(position_ratios);
+    out.orientation_ratio_median = PartRatioMedian(orientation_ratios);
     out.position_ratio_min = *std::min_element(position_ratios.begin(), position_ratios.end());
     out.position_ratio_max = *std::max_element(position_ratios.begin(), position_ratios.end());
     out.orientation_ratio_min = *std::min_element(orientation_ratios.begin(), orientation_ratios.end());
