@@ -11,6 +11,7 @@
 #include "imaging/detector.h"
 #include "imaging/error_model.h"
 #include "imaging/image_pipeline.h"
+#include "imaging/part_pose.h"
 #include "imaging/plant_view.h"
 #include "imaging/renderer.h"
 #include "imaging/sphere_model.h"
@@ -338,6 +339,44 @@ void BM_CalibrateRig(benchmark::State& state) {
   state.SetLabel(std::to_string(iterations) + " Ceres iterations in the last solve");
 }
 BENCHMARK(BM_CalibrateRig)->Unit(benchmark::kMillisecond);
+
+// A part's frame and its pose (the 20 x 60 mm cylinder 1.5 m from three cameras over a plain
+// background): drawing it exactly in one camera (arg 0), the images' Fisher information in
+// three (arg 1), and a tracked frame's fit in three (arg 2).
+static void BM_PartPose(benchmark::State& state) {
+  const PartGeometry part = PartGeometry::Cylinder(0.01, 0.06);
+  PartLook look;
+  look.face_rgb = {{190, 192, 198}, {150, 152, 158}, {150, 152, 158}};
+  const Vec3 centre(0.0, 1.6, 0.3);
+  const Vec3 places[3] = {Vec3(-1.3, 1.2, 0.5), Vec3(0.3, 0.1, 0.6), Vec3(0.8, 2.2, 1.5)};
+  std::vector<Camera> cameras(3);
+  const cv::Mat background(480, 752, CV_8UC3, cv::Scalar(120, 120, 125));
+  std::vector<cv::Mat> frames;
+  PartPose pose{centre, Quat(Eigen::AngleAxisd(0.8, Vec3(1, 2, 0.5).normalized()))};
+  Rng rng(3, 0);
+  for (int c = 0; c < 3; ++c) {
+    cameras[static_cast<size_t>(c)].intrinsics = Intrinsics::Ideal(SensorOptions{});
+    cameras[static_cast<size_t>(c)].pose = CameraPose::LookAt(places[c], centre);
+    Renderer r(cameras[static_cast<size_t>(c)], ImageView(background), RenderOptions{}, 2.0, 5);
+    frames.push_back(r.RenderPart(part, look, {pose}, rng));
+  }
+  std::vector<PartView> views;
+  for (int c = 0; c < 3; ++c) {
+    views.push_back({&cameras[static_cast<size_t>(c)], &background, &frames[static_cast<size_t>(c)], 2.0});
+  }
+  PartPose start = pose;
+  start.position_m += Vec3(0.002, -0.001, 0.001);
+  for (auto _ : state) {
+    if (state.range(0) == 0) {
+      benchmark::DoNotOptimize(RasterPart(cameras[0], part, look, pose, background));
+    } else if (state.range(0) == 1) {
+      benchmark::DoNotOptimize(PartPoseInformation(views, part, look, pose));
+    } else {
+      benchmark::DoNotOptimize(FitPartPose(views, part, look, start));
+    }
+  }
+}
+BENCHMARK(BM_PartPose)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace throwcam
