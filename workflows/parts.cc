@@ -81,14 +81,21 @@ RigidBodyModel PartFlightModel(const Study& study) {
   return model;
 }
 
+AttitudeLaunch PartAttitude(const Study& study) {
+  const ShapeSpec& shape = ShapeOf(study);
+  AttitudeLaunch attitude;
+  attitude.attitude_deg = shape.attitude_deg;
+  attitude.attitude_jitter_deg = shape.attitude_jitter_deg;
+  attitude.angular_velocity_body_rad_s = shape.spin_rad_s;
+  attitude.angular_velocity_jitter_rad_s = shape.spin_jitter_rad_s;
+  return attitude;
+}
+
 StudyPart PartOfStudy(const Study& study) {
   const ShapeSpec& shape = ShapeOf(study);
   StudyPart part;
   part.model = PartFlightModel(study);
-  part.attitude.attitude_deg = shape.attitude_deg;
-  part.attitude.attitude_jitter_deg = shape.attitude_jitter_deg;
-  part.attitude.angular_velocity_body_rad_s = shape.spin_rad_s;
-  part.attitude.angular_velocity_jitter_rad_s = shape.spin_jitter_rad_s;
+  part.attitude = PartAttitude(study);
   switch (shape.kind) {
     case ShapeKind::kCylinder:
       part.geometry = PartGeometry::Cylinder(shape.radius_m, shape.length_m);

@@ -32,6 +32,8 @@ struct StudyPart {
 // The study's part. InputError at object.shape for a mesh part, which flies (FlyPart) but is
 // not drawn yet.
 StudyPart PartOfStudy(const Study& study);
+// The launch attitude and spin, with their jitter, of the study's part (every shape).
+AttitudeLaunch PartAttitude(const Study& study);
 // The rigid body's mass properties and air of the study's part (every shape, meshes too).
 RigidBodyModel PartFlightModel(const Study& study);
 // Throw i of the study, flown as the rigid body: its frames at k / fps until the catch plane.

@@ -65,11 +65,7 @@ void WritePartSimulate(OutputDir& out, const Study& study, bool quiet) {
   const auto start = std::chrono::steady_clock::now();
   const ShapeSpec& shape = *study.object.shape;
   const RigidBodyModel model = PartFlightModel(study);
-  AttitudeLaunch attitude;
-  attitude.attitude_deg = shape.attitude_deg;
-  attitude.attitude_jitter_deg = shape.attitude_jitter_deg;
-  attitude.angular_velocity_body_rad_s = shape.spin_rad_s;
-  attitude.angular_velocity_jitter_rad_s = shape.spin_jitter_rad_s;
+  const AttitudeLaunch attitude = PartAttitude(study);
   const char* header =
       "throw,frame,t_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,qw,qx,qy,qz,wx_rad_s,wy_rad_s,wz_rad_s";
   CsvFile frames(out.Path("trajectory.csv"), header);
