@@ -50,7 +50,8 @@ struct ShapeSpec {
     a.Field("scale", scale, Spec().Positive().AtMost(1e6), "the mesh's units in metres");
     a.Field("face_colors_rgb", face_colors_rgb, Spec().InRange(0, 255),
             "one colour per face (a cylinder: side, +z cap, -z cap; a box: +x, -x, +y, -y, +z, "
-            "-z); empty: the object's colour");
+            "-z; a mesh: its file's triangles in order, or one for all); empty: the object's "
+            "colour");
     a.Field("attitude_deg", attitude_deg, Spec().InRange(-360, 360),
             "yaw, pitch, roll at the launch: the body's axes turned from the world's");
     a.Field("attitude_jitter_deg", attitude_jitter_deg, Spec().InRange(0, 180),

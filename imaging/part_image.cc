@@ -46,6 +46,71 @@ std::vector<Vec2> ConvexHull(std::vector<Vec2> points) {
   return hull;
 }
 
+// Convex polygons in the camera's normalized image plane (x/z, y/z), counter-clockwise: where a
+// mesh's hidden surfaces are removed (straight there, whatever the lens).
+using Polygon = std::vector<Vec2>;
+
+double SignedArea(const Polygon& p) {
+  double a = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const Vec2& u = p[i];
+    const Vec2& w = p[(i + 1) % p.size()];
+    a += u.x() * w.y() - w.x() * u.y();
+  }
+  return 0.5 * a;
+}
+
+Vec2 Centroid(const Polygon& p) {
+  Vec2 c = Vec2::Zero();
+  double a = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const Vec2& u = p[i];
+    const Vec2& w = p[(i + 1) % p.size()];
+    const double cross = u.x() * w.y() - w.x() * u.y();
+    a += cross;
+    c += cross * (u + w);
+  }
+  return c / (3.0 * a);
+}
+
+// The part of `p` left of the directed line a -> b (`left`), or right of it.
+Polygon ClipToSide(const Polygon& p, const Vec2& a, const Vec2& b, bool left) {
+  const Vec2 d = b - a;
+  const auto side = [&](const Vec2& q) {
+    const double s = d.x() * (q.y() - a.y()) - d.y() * (q.x() - a.x());
+    return left ? s : -s;
+  };
+  Polygon out;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const Vec2& u = p[i];
+    const Vec2& w = p[(i + 1) % p.size()];
+    const double su = side(u);
+    const double sw = side(w);
+    if (su >= 0) out.push_back(u);
+    if ((su >= 0) != (sw >= 0)) out.push_back(u + (su / (su - sw)) * (w - u));
+  }
+  return out;
+}
+
+// Overlaps smaller than this (normalized units squared: about 1e-8 of a pixel) are edges shared.
+constexpr double kMinOverlap = 1e-14;
+
+// `p` less the convex triangle `t`: up to three convex pieces, each outside one of its edges.
+void Subtract(const Polygon& p, const std::array<Vec2, 3>& t, std::vector<Polygon>* out) {
+  Polygon rest = p;
+  for (int e = 0; e < 3 && rest.size() >= 3; ++e) {
+    Polygon outside = ClipToSide(rest, t[e], t[(e + 1) % 3], false);
+    if (outside.size() >= 3 && SignedArea(outside) > kMinOverlap) out->push_back(std::move(outside));
+    rest = ClipToSide(rest, t[e], t[(e + 1) % 3], true);
+  }
+}
+
+Polygon Overlap(const Polygon& p, const std::array<Vec2, 3>& t) {
+  Polygon q = p;
+  for (int e = 0; e < 3 && q.size() >= 3; ++e) q = ClipToSide(q, t[e], t[(e + 1) % 3], true);
+  return q;
+}
+
 // The part's surface as the camera sees it: the outline, the flat faces that face the camera
 // with their shades, and for a cylinder its side.
 struct PartProjection {
@@ -78,6 +143,90 @@ class Projector {
   Mat3 rotation_;
   Vec3 position_;
 };
+
+// A mesh's triangles that face the camera, each less what nearer ones hide, as pixel polygons
+// with their shades; every projected point into `all` (for the outline). False when a vertex is
+// not in front of the camera.
+bool ProjectMesh(const Camera& camera, const TriangleMesh& mesh, const PartLook& look,
+                 const Projector& projector, PartProjection* out, std::vector<Vec2>* all) {
+  std::vector<Vec3> in_camera(mesh.vertices.size());
+  std::vector<Vec2> normalized(mesh.vertices.size());
+  for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const Vec3 p = camera.pose.CamFromWorld(projector.World(mesh.vertices[i]));
+    if (!(p.z() > kMinDepthM)) return false;
+    in_camera[i] = p;
+    normalized[i] = Vec2(p.x() / p.z(), p.y() / p.z());
+  }
+  const auto pixel = [&](const Vec2& xy) { return camera.intrinsics.PixelFromNormalized(xy); };
+  struct Facing {
+    size_t triangle;
+    std::array<Vec2, 3> corners;  // counter-clockwise
+    Vec3 normal;                  // camera frame, outward
+    double offset;                // the plane: normal . p = offset
+  };
+  std::vector<Facing> facing;
+  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto& tri = mesh.triangles[t];
+    const Vec3& a = in_camera[tri[0]];
+    const Vec3 n = (in_camera[tri[1]] - a).cross(in_camera[tri[2]] - a);
+    // Every edge into the outline (cut as the box's are, for the lens to bend).
+    for (int e = 0; e < 3; ++e) {
+      const Vec2& u = normalized[tri[static_cast<size_t>(e)]];
+      const Vec2& w = normalized[tri[static_cast<size_t>((e + 1) % 3)]];
+      for (int piece = 0; piece < kEdgePieces; ++piece) {
+        all->push_back(pixel(u + (static_cast<double>(piece) / kEdgePieces) * (w - u)));
+      }
+    }
+    if (!(n.dot(a) < 0)) continue;  // seen from behind, or edge on
+    Facing f{t, {normalized[tri[0]], normalized[tri[1]], normalized[tri[2]]}, n, n.dot(a)};
+    const Polygon corners(f.corners.begin(), f.corners.end());
+    if (SignedArea(corners) < 0) std::swap(f.corners[1], f.corners[2]);
+    if (std::abs(SignedArea(corners)) <= kMinOverlap) continue;
+    facing.push_back(f);
+  }
+  // The depth along the ray through a normalized point to a facing triangle's plane.
+  const auto depth = [](const Facing& f, const Vec2& xy) {
+    return f.offset / f.normal.dot(Vec3(xy.x(), xy.y(), 1.0));
+  };
+  const Mat3 world_from_camera = camera.pose.rotation.transpose();
+  for (const Facing& f : facing) {
+    std::vector<Polygon> pieces = {Polygon(f.corners.begin(), f.corners.end())};
+    for (const Facing& g : facing) {
+      if (&g == &f) continue;
+      const Polygon overlap = Overlap(Polygon(f.corners.begin(), f.corners.end()), g.corners);
+      if (overlap.size() < 3 || SignedArea(overlap) <= kMinOverlap) continue;
+      const Vec2 at = Centroid(overlap);
+      if (!(depth(g, at) < depth(f, at))) continue;  // g is behind f there
+      std::vector<Polygon> left;
+      for (const Polygon& p : pieces) {
+        const Polygon o = Overlap(p, g.corners);
+        if (o.size() < 3 || SignedArea(o) <= kMinOverlap) {
+          left.push_back(p);
+        } else {
+          Subtract(p, g.corners, &left);
+        }
+      }
+      pieces = std::move(left);
+      if (pieces.empty()) break;
+    }
+    if (pieces.empty()) continue;
+    const Vec3 normal_world = (world_from_camera * f.normal).normalized();
+    const Vec3 shade = Lambert(look, normal_world) * Bgr(look.face_rgb[f.triangle]);
+    for (const Polygon& p : pieces) {
+      std::vector<Vec2> drawn;
+      for (size_t i = 0; i < p.size(); ++i) {
+        const Vec2& u = p[i];
+        const Vec2& w = p[(i + 1) % p.size()];
+        for (int piece = 0; piece < kEdgePieces; ++piece) {
+          drawn.push_back(pixel(u + (static_cast<double>(piece) / kEdgePieces) * (w - u)));
+        }
+      }
+      out->faces.push_back(std::move(drawn));
+      out->face_bgr.push_back(shade);
+    }
+  }
+  return true;
+}
 
 PartProjection ProjectPart(const Camera& camera, const PartGeometry& part, const PartLook& look,
                            const PartPose& pose) {
@@ -115,6 +264,8 @@ PartProjection ProjectPart(const Camera& camera, const PartGeometry& part, const
                              Bgr(look.face_rgb[1 + side]));
     }
     out.side = std::hypot(eye.x(), eye.y()) > r;
+  } else if (part.kind == PartKind::kMesh) {
+    if (!ProjectMesh(camera, *part.mesh, look, projector, &out, &all)) return {};
   } else {
     const Vec3 half = 0.5 * part.edges_m;
     for (int axis = 0; axis < 3; ++axis) {
@@ -189,8 +340,49 @@ PartGeometry PartGeometry::Box(const Vec3& edges_m) {
   return g;
 }
 
+PartGeometry PartGeometry::Mesh(const TriangleMesh& mesh) {
+  THROWCAM_CHECK(!mesh.triangles.empty(), "a mesh part needs triangles");
+  double volume = 0;
+  for (const auto& t : mesh.triangles) {
+    for (std::uint32_t i : t) THROWCAM_CHECK(i < mesh.vertices.size(), "a triangle's vertex", i, "is not in the mesh");
+    volume += mesh.vertices[t[0]].dot(mesh.vertices[t[1]].cross(mesh.vertices[t[2]]));
+  }
+  THROWCAM_CHECK(volume != 0, "a mesh part must enclose a volume");
+  TriangleMesh outward = mesh;
+  if (volume < 0) {
+    for (auto& t : outward.triangles) std::swap(t[1], t[2]);
+  }
+  PartGeometry g;
+  g.kind = PartKind::kMesh;
+  g.mesh = std::make_shared<const TriangleMesh>(std::move(outward));
+  return g;
+}
+
 double PartGeometry::BoundingRadiusM() const {
-  return kind == PartKind::kCylinder ? std::hypot(radius_m, 0.5 * length_m) : 0.5 * edges_m.norm();
+  switch (kind) {
+    case PartKind::kCylinder:
+      return std::hypot(radius_m, 0.5 * length_m);
+    case PartKind::kBox:
+      return 0.5 * edges_m.norm();
+    case PartKind::kMesh: {
+      double r = 0;
+      for (const Vec3& v : mesh->vertices) r = std::max(r, v.norm());
+      return r;
+    }
+  }
+  return 0;
+}
+
+int PartGeometry::FaceCount() const {
+  switch (kind) {
+    case PartKind::kCylinder:
+      return 3;
+    case PartKind::kBox:
+      return 6;
+    case PartKind::kMesh:
+      return static_cast<int>(mesh->triangles.size());
+  }
+  return 0;
 }
 
 std::vector<Vec2> PartSilhouette(const Camera& camera, const PartGeometry& part,
@@ -202,6 +394,20 @@ std::vector<Vec2> PartSilhouette(const Camera& camera, const PartGeometry& part,
 
 cv::Rect PartPixelBounds(const Camera& camera, const PartGeometry& part, const PartPose& pose) {
   return PolygonPixelBounds(PartSilhouette(camera, part, pose));
+}
+
+cv::Mat PartCoverage(const Camera& camera, const PartGeometry& part, const PartPose& pose,
+                     const cv::Rect& roi) {
+  cv::Mat coverage = cv::Mat::zeros(roi.size(), CV_64F);
+  if (part.kind != PartKind::kMesh) {
+    AddPolygonCoverage(PartSilhouette(camera, part, pose), roi, coverage);
+    return coverage;
+  }
+  PartLook look;
+  look.face_rgb.assign(static_cast<size_t>(part.FaceCount()), {0, 0, 0});
+  const PartProjection projection = ProjectPart(camera, part, look, pose);
+  for (const std::vector<Vec2>& face : projection.faces) AddPolygonCoverage(face, roi, coverage);
+  return cv::min(coverage, 1.0);
 }
 
 PartRaster RasterPart(const Camera& camera, const PartGeometry& part, const PartLook& look,

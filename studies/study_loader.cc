@@ -584,15 +584,19 @@ void ValidateShape(LoadedStudy& loaded) {
       }
       // The body frame: the centre of mass, the principal axes.
       for (Vec3& v : mesh.vertices) v = mass.principal_axes.transpose() * (v - mass.centre_of_mass_m);
+      faces = static_cast<int>(mesh.triangles.size());
       s.part_mesh = std::make_shared<const TriangleMesh>(std::move(mesh));
       break;
     }
   }
-  if (!shape.face_colors_rgb.empty() &&
+  const bool one_for_all = shape.kind == ShapeKind::kMesh && shape.face_colors_rgb.size() == 1;
+  if (!shape.face_colors_rgb.empty() && !one_for_all &&
       static_cast<int>(shape.face_colors_rgb.size()) != faces) {
     throw InputError(s.Where(at + ".face_colors_rgb"),
                      "a " + std::string(ToString(shape.kind)) + " part takes " +
                          std::to_string(faces) + (faces == 1 ? " colour" : " colours") +
+                         (shape.kind == ShapeKind::kMesh ? " (one per triangle of its file) or one"
+                                                         : "") +
                          " (found " + std::to_string(shape.face_colors_rgb.size()) + ")");
   }
 }

@@ -8,6 +8,7 @@
 #include "imaging/plant_view.h"
 #include "imaging/polygon_coverage.h"
 #include "imaging/renderer.h"
+#include "tests/imaging/part_meshes.h"
 #include "world/world.h"
 
 namespace throwcam {
@@ -112,7 +113,7 @@ PartLook FaceLook(const PartGeometry& part) {
   PartLook look;
   const std::array<int, 3> colours[6] = {{200, 60, 40}, {40, 200, 60}, {60, 40, 200},
                                          {200, 200, 40}, {40, 200, 200}, {200, 40, 200}};
-  for (int f = 0; f < part.FaceCount(); ++f) look.face_rgb.push_back(colours[f]);
+  for (int f = 0; f < part.FaceCount(); ++f) look.face_rgb.push_back(colours[f % 6]);
   return look;
 }
 
@@ -123,6 +124,11 @@ TriangleMesh WorldMesh(const PartGeometry& part, const PartPose& pose) {
     mesh.vertices.push_back(pose.position_m + pose.orientation * body);
     return static_cast<std::uint32_t>(mesh.vertices.size() - 1);
   };
+  if (part.kind == PartKind::kMesh) {
+    for (const Vec3& v : part.mesh->vertices) add(v);
+    mesh.triangles = part.mesh->triangles;
+    return mesh;
+  }
   if (part.kind == PartKind::kBox) {
     const Vec3 h = 0.5 * part.edges_m;
     for (int i = 0; i < 8; ++i) {
@@ -162,16 +168,31 @@ TEST(PartImage, CoverageAndShadeAreWhatRaysCastAtItsMeshFind) {
   const PartScene s = PartSceneOf();
   Rng rng(11, 0);
   for (const PartGeometry& part :
-       {PartGeometry::Cylinder(0.01, 0.06), PartGeometry::Box(Vec3(0.04, 0.03, 0.015))}) {
+       {PartGeometry::Cylinder(0.01, 0.06), PartGeometry::Box(Vec3(0.04, 0.03, 0.015)),
+        PartGeometry::Mesh(LBracketMesh())}) {
     const PartLook look = FaceLook(part);
-    for (int trial = 0; trial < 4; ++trial) {
+    const bool mesh = part.kind == PartKind::kMesh;
+    int self_hidden = 0;
+    // The bracket's legs hide each other from many sides: more turns of it.
+    for (int trial = 0; trial < (mesh ? 8 : 4); ++trial) {
       PartPose pose;
       pose.position_m = Vec3(rng.Symmetric(0.1), 0.9 + rng.Symmetric(0.1), 0.2 + rng.Symmetric(0.1));
       pose.orientation = Quat(rng.Normal(), rng.Normal(), rng.Normal(), rng.Normal()).normalized();
       const PartRaster raster = RasterPart(s.camera, part, look, pose, s.background);
       ASSERT_GT(raster.roi.area(), 100);
       World world;
-      world.AddMesh(world.AddSurface(Surface{"part", Vec3(128, 128, 128), std::nullopt}), WorldMesh(part, pose));
+      const TriangleMesh in_world = WorldMesh(part, pose);
+      if (mesh) {
+        // Each triangle its own surface: the ray's hit names the triangle.
+        for (const auto& t : in_world.triangles) {
+          TriangleMesh one;
+          for (std::uint32_t i : t) one.vertices.push_back(in_world.vertices[i]);
+          one.triangles.push_back({0, 1, 2});
+          world.AddMesh(world.AddSurface(Surface{"face", Vec3(128, 128, 128), std::nullopt}), one);
+        }
+      } else {
+        world.AddMesh(world.AddSurface(Surface{"part", Vec3(128, 128, 128), std::nullopt}), in_world);
+      }
       world.Commit();
       const int n = 32;  // n x n rays per edge pixel
       double worst = 0;
@@ -212,6 +233,7 @@ TEST(PartImage, CoverageAndShadeAreWhatRaysCastAtItsMeshFind) {
             const auto hit = world.Intersect(s.camera.pose.Center(), PixelRay(s.camera, pu, pv));
             if (!hit) return -1;
             *normal = hit->normal;
+            if (mesh) return hit->surface;
             const Vec3 b = pose.orientation.conjugate() * hit->normal;
             if (part.kind == PartKind::kBox) {
               int axis = 0;
@@ -242,12 +264,64 @@ TEST(PartImage, CoverageAndShadeAreWhatRaysCastAtItsMeshFind) {
         }
       }
       EXPECT_GT(whole, 20);
+      if (mesh) {
+        // Whether the bracket hides part of itself here: its front faces' projected areas sum to
+        // more than its silhouette's.
+        double front = 0;
+        for (const auto& t : in_world.triangles) {
+          const Vec3& a = in_world.vertices[t[0]];
+          const Vec3 normal = (in_world.vertices[t[1]] - a).cross(in_world.vertices[t[2]] - a);
+          if (normal.dot(s.camera.pose.Center() - a) <= 0) continue;
+          const Vec2 p0 = ProjectPoint(s.camera, a).pixel;
+          const Vec2 p1 = ProjectPoint(s.camera, in_world.vertices[t[1]]).pixel;
+          const Vec2 p2 = ProjectPoint(s.camera, in_world.vertices[t[2]]).pixel;
+          front += 0.5 * std::abs((p1 - p0).x() * (p2 - p0).y() - (p1 - p0).y() * (p2 - p0).x());
+        }
+        if (front > 1.02 * area_exact) ++self_hidden;
+      }
       // The rays' grid resolves 1/1024 of a pixel; a pixel's edge crossing them can differ by
       // about one row of them.
       EXPECT_LT(worst, 2.5 / n) << "trial " << trial;
       EXPECT_NEAR(area_rays, area_exact, 2e-3 * area_exact) << "trial " << trial;
     }
+    // The bracket's turns include views where one leg hides part of the other.
+    if (mesh) {
+      EXPECT_GE(self_hidden, 2);
+    }
   }
+}
+
+// A box given as a triangle mesh is drawn as the box is: its triangles' hidden-surface removal
+// leaves the faces that face the camera, whole.
+TEST(PartImage, AMeshBoxIsDrawnAsTheBoxIs) {
+  const PartScene s = PartSceneOf();
+  const Vec3 edges(0.04, 0.03, 0.015);
+  const PartGeometry box = PartGeometry::Box(edges);
+  const PartGeometry mesh = PartGeometry::Mesh(BoxMesh(edges));
+  const PartLook box_look = FaceLook(box);
+  PartLook mesh_look = box_look;
+  mesh_look.face_rgb.clear();
+  for (const auto& rgb : box_look.face_rgb) mesh_look.face_rgb.insert(mesh_look.face_rgb.end(), 2, rgb);
+  Rng rng(3, 0);
+  for (int trial = 0; trial < 10; ++trial) {
+    PartPose pose;
+    pose.position_m = Vec3(rng.Symmetric(0.1), 0.9 + rng.Symmetric(0.1), 0.2 + rng.Symmetric(0.1));
+    pose.orientation = Quat(rng.Normal(), rng.Normal(), rng.Normal(), rng.Normal()).normalized();
+    const PartRaster a = RasterPart(s.camera, box, box_look, pose, s.background);
+    const PartRaster b = RasterPart(s.camera, mesh, mesh_look, pose, s.background, a.roi);
+    ASSERT_GT(a.roi.area(), 100);
+    EXPECT_LT(cv::norm(a.coverage, b.coverage, cv::NORM_INF), 1e-9) << "trial " << trial;
+    EXPECT_LT(cv::norm(a.value, b.value, cv::NORM_INF), 1e-6) << "trial " << trial;
+    EXPECT_LT(cv::norm(PartCoverage(s.camera, mesh, pose, a.roi), a.coverage, cv::NORM_INF), 1e-9);
+  }
+  // Wound inward, the mesh is turned outward.
+  TriangleMesh inward = BoxMesh(edges);
+  for (auto& t : inward.triangles) std::swap(t[1], t[2]);
+  PartPose pose;
+  pose.position_m = Vec3(0.0, 0.9, 0.2);
+  const PartRaster a = RasterPart(s.camera, mesh, mesh_look, pose, s.background);
+  const PartRaster b = RasterPart(s.camera, PartGeometry::Mesh(inward), mesh_look, pose, s.background, a.roi);
+  EXPECT_LT(cv::norm(a.value, b.value, cv::NORM_INF), 1e-9);
 }
 
 // Nothing in a cylinder's image turns with its roll about its own axis.
