@@ -9,6 +9,8 @@
 
 #include "core/check.h"
 #include "core/random.h"
+#include "imaging/blobs.h"
+#include "imaging/foreground.h"
 #include "imaging/plant_view.h"
 #include "imaging/polygon_coverage.h"
 
@@ -148,6 +150,29 @@ PartPoseUncertainty Uncertainty(const Eigen::MatrixXd& jacobian, const std::vect
   return out;
 }
 
+// Whether p lies on one of the mesh's triangles of colour `rgb` (within `tolerance` of its plane,
+// inside its edges).
+bool OnSurfaceOfColour(const TriangleMesh& mesh, const PartLook& look, const Vec3& p,
+                       const std::array<int, 3>& rgb, double tolerance) {
+  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+    if (look.face_rgb[t] != rgb) continue;
+    const Vec3& a = mesh.vertices[mesh.triangles[t][0]];
+    const Vec3& b = mesh.vertices[mesh.triangles[t][1]];
+    const Vec3& c = mesh.vertices[mesh.triangles[t][2]];
+    const Vec3 n = (b - a).cross(c - a);
+    const double area2 = n.norm();
+    if (!(area2 > 0)) continue;
+    if (std::abs(n.dot(p - a)) > tolerance * area2) continue;
+    // Barycentric: each sub-triangle's signed area along n.
+    const double u = (c - b).cross(p - b).dot(n);
+    const double v = (a - c).cross(p - c).dot(n);
+    const double w = (b - a).cross(p - a).dot(n);
+    const double slack = -tolerance * area2 * (b - a).norm();
+    if (u >= slack && v >= slack && w >= slack) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::vector<Vec3> ObservableRotationAxes(const PartGeometry& part, const Quat& orientation) {
@@ -173,6 +198,44 @@ std::vector<Mat3> PartSymmetries(const PartGeometry& part, const PartLook& look)
   }
   // The cube's 24 turns: signed permutations with determinant +1.
   const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  if (part.kind == PartKind::kMesh) {
+    // A mesh in its principal axes: those of the turns that map its vertices onto its vertices
+    // and each triangle onto one of the same colour.
+    const TriangleMesh& mesh = *part.mesh;
+    const double tolerance = 1e-9 * std::max(part.BoundingRadiusM(), 1e-12);
+    for (const auto& perm : perms) {
+      for (int signs = 0; signs < 8; ++signs) {
+        Mat3 s = Mat3::Zero();
+        for (int col = 0; col < 3; ++col) s(perm[col], col) = (signs >> col) & 1 ? -1.0 : 1.0;
+        if (s.determinant() < 0 || s.isIdentity()) continue;
+        bool same = true;
+        for (size_t i = 0; i < mesh.vertices.size() && same; ++i) {
+          const Vec3 moved = s * mesh.vertices[i];
+          same = false;
+          for (size_t j = 0; j < mesh.vertices.size(); ++j) {
+            if ((mesh.vertices[j] - moved).norm() <= tolerance) {
+              same = true;
+              break;
+            }
+          }
+        }
+        // Each triangle's points (its centroid and towards its corners) land on the surface,
+        // on a triangle of its colour in its plane (a face's triangulation may differ).
+        for (size_t t = 0; t < mesh.triangles.size() && same; ++t) {
+          const auto& tri = mesh.triangles[t];
+          const Vec3 centroid =
+              (mesh.vertices[tri[0]] + mesh.vertices[tri[1]] + mesh.vertices[tri[2]]) / 3.0;
+          for (int k = -1; k < 3 && same; ++k) {
+            const Vec3 p = k < 0 ? centroid
+                                 : Vec3(0.8 * centroid + 0.2 * mesh.vertices[tri[static_cast<size_t>(k)]]);
+            same = OnSurfaceOfColour(mesh, look, s * p, look.face_rgb[t], tolerance);
+          }
+        }
+        if (same) out.push_back(s);
+      }
+    }
+    return out;
+  }
   const auto face = [](int axis, double sign) { return 2 * axis + (sign > 0 ? 0 : 1); };
   for (const auto& perm : perms) {
     for (int signs = 0; signs < 8; ++signs) {
@@ -318,28 +381,26 @@ struct Silhouette {
 };
 
 std::optional<Silhouette> FindSilhouette(const PartView& view) {
-  cv::Mat diff;
-  cv::absdiff(*view.frame, *view.background, diff);
-  std::vector<cv::Mat> channels;
-  cv::split(diff, channels);
-  cv::Mat largest = cv::max(cv::max(channels[0], channels[1]), channels[2]);
-  cv::Mat mask = largest > std::max(10.0, 5.0 * view.noise_sigma_dn);
+  // The stages the ball's detector starts with: the changed pixels, then their largest blob.
+  const cv::Mat& frame = *view.frame;
+  const int threshold = static_cast<int>(std::floor(std::max(10.0, 5.0 * view.noise_sigma_dn)));
+  cv::Rect changed;
+  cv::Mat mask = ChangedPixels(frame, *view.background, cv::Rect(0, 0, frame.cols, frame.rows),
+                               threshold, &changed);
   cv::morphologyEx(mask, mask, cv::MORPH_OPEN, cv::Mat::ones(3, 3, CV_8U));
   cv::Mat labels;
-  cv::Mat stats;
-  cv::Mat centroids;
-  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
-  int best = 0;
-  for (int i = 1; i < n; ++i) {
-    if (best == 0 || stats.at<int>(i, cv::CC_STAT_AREA) > stats.at<int>(best, cv::CC_STAT_AREA)) best = i;
+  const std::vector<Blob> blobs = ConnectedBlobs(mask, &labels);
+  const Blob* best = nullptr;
+  for (const Blob& b : blobs) {
+    if (best == nullptr || b.area > best->area) best = &b;
   }
   constexpr int kMinPixels = 12;
-  if (best == 0 || stats.at<int>(best, cv::CC_STAT_AREA) < kMinPixels) return std::nullopt;
+  if (best == nullptr || best->area < kMinPixels) return std::nullopt;
   Silhouette s;
-  s.mask = labels == best;
+  s.mask = labels == best->label;
   s.mask /= 255;
-  s.pixels = stats.at<int>(best, cv::CC_STAT_AREA);
-  s.centroid = Vec2(centroids.at<double>(best, 0), centroids.at<double>(best, 1));
+  s.pixels = best->area;
+  s.centroid = best->centroid;
   for (int v = 0; v < s.mask.rows; ++v) {
     const auto* row = s.mask.ptr<unsigned char>(v);
     for (int u = 0; u < s.mask.cols; ++u) {
@@ -363,8 +424,7 @@ double OutlineMismatch(const std::vector<PartView>& views, const std::vector<Sil
     const cv::Rect drawn = PartPixelBounds(*views[v].camera, part, pose);
     if (drawn.area() == 0) return std::numeric_limits<double>::infinity();
     const cv::Rect roi = (bounds | drawn) & cv::Rect(0, 0, in.width_px, in.height_px);
-    cv::Mat coverage;
-    AddPolygonCoverage(PartSilhouette(*views[v].camera, part, pose), roi, coverage);
+    const cv::Mat coverage = PartCoverage(*views[v].camera, part, pose, roi);
     for (int j = 0; j < roi.height; ++j) {
       const auto* m = silhouettes[v].mask.ptr<unsigned char>(roi.y + j);
       const double* c = coverage.ptr<double>(j);
@@ -446,10 +506,26 @@ std::optional<PartPoseFit> InitialPartPose(const std::vector<PartView>& views,
     if (!best || fit.rms < best->rms) best = std::move(fit);
   }
   // A start far off can need more steps than a tracked frame: the best on to convergence.
-  if (best && !best->converged) {
-    PartPoseFitOptions longer;
-    longer.max_iterations = 200;
-    best = FitPartPose(seeing, part, look, best->pose, longer);
+  PartPoseFitOptions longer;
+  longer.max_iterations = 200;
+  if (best && !best->converged) best = FitPartPose(seeing, part, look, best->pose, longer);
+  // A silhouette seen from few sides can look nearly the same turned half about one of the
+  // part's axes (an L-shaped bracket's legs swapped front for back): the best fit's half turns
+  // that are not symmetries of the part are fitted too, and the best of all kept.
+  if (best && part.kind != PartKind::kCylinder) {
+    const std::vector<Mat3> symmetries = PartSymmetries(part, look);
+    const PartPose found = best->pose;
+    for (int axis = 0; axis < 3; ++axis) {
+      const Mat3 half = Eigen::AngleAxisd(kPi, Vec3::Unit(axis)).toRotationMatrix();
+      const bool symmetric = std::any_of(symmetries.begin(), symmetries.end(), [&](const Mat3& m) {
+        return (m - half).norm() < 1e-9;
+      });
+      if (symmetric) continue;
+      PartPose flipped = found;
+      flipped.orientation = (found.orientation * Quat(half)).normalized();
+      PartPoseFit fit = FitPartPose(seeing, part, look, flipped, longer);
+      if (fit.rms < best->rms) best = std::move(fit);
+    }
   }
   return best;
 }

@@ -8,6 +8,7 @@
 #include "core/random.h"
 #include "imaging/renderer.h"
 #include "tests/imaging/cluttered_plant.h"
+#include "tests/imaging/part_meshes.h"
 
 namespace throwcam {
 namespace {
@@ -48,6 +49,13 @@ PartLook ColouredBox() {
   PartLook look;
   look.face_rgb = {{220, 90, 40}, {220, 90, 40}, {60, 170, 220},
                    {60, 170, 220}, {230, 220, 80}, {230, 220, 80}};
+  return look;
+}
+
+// Steel grey all over, as studies/parts/bracket.yaml: its faces told apart by their shading.
+PartLook SteelBracket() {
+  PartLook look;
+  look.face_rgb.assign(LBracketMesh().triangles.size(), {120, 124, 130});
   return look;
 }
 
@@ -158,15 +166,33 @@ TEST(PartPose, ABoxsFitIsAsGoodAsItsImagesInformationSays) {
   EXPECT_EQ(r.converged, r.fits);
 }
 
+// A mesh part that is not convex (the L-shaped bracket, one grey all over, its legs hiding each
+// other): its fit too is what its images' information says.
+TEST(PartPose, AMeshsFitIsAsGoodAsItsImagesInformationSays) {
+  const PartGeometry part = PartGeometry::Mesh(LBracketMesh());
+  const Ratios r = MeasureFits(part, SteelBracket(), 30, 4, 18);
+  const double pos = MedianOf(r.position);
+  const double rot = MedianOf(r.orientation);
+  std::printf("bracket: position %.3f, orientation %.3f (median measured / model over %zu poses); "
+              "NEES %.2f (3), %.2f (3); %d of %d converged\n",
+              pos, rot, r.position.size(), r.position_nees, r.orientation_nees, r.converged, r.fits);
+  EXPECT_GE(pos, 0.8);
+  EXPECT_LE(pos, 1.25);
+  EXPECT_GE(rot, 0.8);
+  EXPECT_LE(rot, 1.25);
+  EXPECT_EQ(r.converged, r.fits);
+}
+
 // With no prediction to start from, the silhouettes alone find the pose: the fit from there is
 // the one a tracker's prediction reaches.
 TEST(PartPose, ColdStartFindsThePoseFromTheSilhouettesAlone) {
   const PartRig& rig = ThreeCameras();
   Rng rng(77, 0);
-  for (const bool cylinder : {true, false}) {
-    const PartGeometry part = cylinder ? PartGeometry::Cylinder(0.01, 0.06)
-                                       : PartGeometry::Box(Vec3(0.04, 0.03, 0.015));
-    const PartLook look = cylinder ? AluminiumCylinder() : ColouredBox();
+  for (const int kind : {0, 1, 2}) {
+    const PartGeometry part = kind == 0   ? PartGeometry::Cylinder(0.01, 0.06)
+                              : kind == 1 ? PartGeometry::Box(Vec3(0.04, 0.03, 0.015))
+                                          : PartGeometry::Mesh(LBracketMesh());
+    const PartLook look = kind == 0 ? AluminiumCylinder() : kind == 1 ? ColouredBox() : SteelBracket();
     int found = 0;
     const int poses = 12;
     for (int p = 0; p < poses; ++p) {
@@ -191,9 +217,9 @@ TEST(PartPose, ColdStartFindsThePoseFromTheSilhouettesAlone) {
       // Within five of its own sigmas: the fit's basin, not a neighbouring one.
       if (dp < 5 * sp && dr < 5 * sr) ++found;
       else std::printf("%s pose %d: %.2f mm (sigma %.3f), %.2f deg (sigma %.3f)\n",
-                       cylinder ? "cylinder" : "box", p, dp * 1e3, sp * 1e3, RadToDeg(dr), RadToDeg(sr));
+                       kind == 0 ? "cylinder" : kind == 1 ? "box" : "bracket", p, dp * 1e3, sp * 1e3, RadToDeg(dr), RadToDeg(sr));
     }
-    EXPECT_EQ(found, poses) << (cylinder ? "cylinder" : "box");
+    EXPECT_EQ(found, poses) << "kind " << kind;
   }
 }
 
@@ -244,6 +270,16 @@ TEST(PartPose, SymmetriesAreTheTurnsThatLeaveThePartAndItsLookAlone) {
   EXPECT_EQ(PartSymmetries(PartGeometry::Box(Vec3(0.03, 0.03, 0.03)), grey).size(), 24u);
   EXPECT_EQ(PartSymmetries(PartGeometry::Box(Vec3(0.03, 0.03, 0.05)), grey).size(), 8u);
   EXPECT_EQ(PartSymmetries(PartGeometry::Cylinder(0.01, 0.06), AluminiumCylinder()).size(), 2u);
+  // A mesh's: those of its vertices and colours. A box as a mesh has the box's; the L-shaped
+  // bracket has none.
+  const Vec3 edges(0.04, 0.03, 0.015);
+  PartLook mesh_grey;
+  mesh_grey.face_rgb.assign(12, {128, 128, 128});
+  EXPECT_EQ(PartSymmetries(PartGeometry::Mesh(BoxMesh(edges)), mesh_grey).size(), 4u);
+  mesh_grey.face_rgb[0] = mesh_grey.face_rgb[1] = {10, 10, 10};  // the +x face
+  EXPECT_EQ(PartSymmetries(PartGeometry::Mesh(BoxMesh(edges)), mesh_grey).size(), 2u);
+  EXPECT_EQ(PartSymmetries(PartGeometry::Mesh(LBracketMesh()), SteelBracket()).size(), 1u);
+  EXPECT_EQ(ObservableRotationAxes(PartGeometry::Mesh(LBracketMesh()), Quat::Identity()).size(), 3u);
   // A symmetric turn is no error.
   const Quat q(Eigen::AngleAxisd(0.4, Vec3(2, 1, -1).normalized()));
   const Quat half = q * Quat(Eigen::AngleAxisd(kPi, Vec3::UnitY()));
