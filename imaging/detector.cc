@@ -14,6 +14,7 @@
 #include "imaging/binary_median.h"
 #include "imaging/blobs.h"
 #include "imaging/colour_contrast.h"
+#include "imaging/foreground.h"
 #include "imaging/pixel_coverage.h"
 
 namespace throwcam {
@@ -50,10 +51,10 @@ BallDetector::BallDetector(cv::Mat background, DetectorOptions options,
 
 cv::Mat BallDetector::ChangeMask(const cv::Mat& whole, const cv::Rect& region,
                                  cv::Rect* changed) const {
-  const cv::Mat frame = whole(region);
-  cv::Mat mask(frame.size(), CV_8U);
   const int t = static_cast<int>(std::lround(options_.change_threshold_dn));
   if (options_.method == DetectorMethod::kPaper) {
+    const cv::Mat frame = whole(region);
+    cv::Mat mask(frame.size(), CV_8U);
     cv::Mat hsv;
     cv::cvtColor(frame, hsv, cv::COLOR_BGR2HSV);
     for (int y = 0; y < frame.rows; ++y) {
@@ -70,37 +71,10 @@ cv::Mat BallDetector::ChangeMask(const cv::Mat& whole, const cv::Rect& region,
       }
     }
     *changed = cv::boundingRect(mask);
-  } else {
-    // Changed where any channel differs from the background by more than the threshold.
-    int x0 = frame.cols;
-    int x1 = -1;
-    int y0 = frame.rows;
-    int y1 = -1;
-    for (int y = 0; y < frame.rows; ++y) {
-      const auto* a = frame.ptr<uchar>(y);
-      const auto* b = background_.ptr<uchar>(y + region.y) + 3 * region.x;
-      auto* m = mask.ptr<uchar>(y);
-      int any = 0;
-      for (int x = 0; x < frame.cols; ++x) {
-        const int d0 = std::abs(a[3 * x] - b[3 * x]);
-        const int d1 = std::abs(a[3 * x + 1] - b[3 * x + 1]);
-        const int d2 = std::abs(a[3 * x + 2] - b[3 * x + 2]);
-        m[x] = std::max(d0, std::max(d1, d2)) > t ? 255 : 0;
-        any |= m[x];
-      }
-      if (any == 0) continue;
-      y0 = std::min(y0, y);
-      y1 = y;
-      int first = 0;
-      while (m[first] == 0) ++first;
-      int last = frame.cols - 1;
-      while (m[last] == 0) --last;
-      x0 = std::min(x0, first);
-      x1 = std::max(x1, last);
-    }
-    *changed = y1 < 0 ? cv::Rect() : cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
+    return mask;
   }
-  return mask;
+  // Changed where any channel differs from the background by more than the threshold.
+  return ChangedPixels(whole, background_, region, t, changed);
 }
 
 Detection BallDetector::Detect(const cv::Mat& frame) const {
@@ -602,22 +576,16 @@ bool RobustCircle(const std::vector<Vec2>& points, Vec2* centre, double* radius)
 
 }  // namespace
 
-void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
-  auto BackgroundAt = [&](const Vec2& p) {
-    const int x = std::clamp(static_cast<int>(std::lround(p.x())), 0, background_.cols - 1);
-    const int y = std::clamp(static_cast<int>(std::lround(p.y())), 0, background_.rows - 1);
-    const cv::Vec3b b = background_.at<cv::Vec3b>(y, x);
-    return Vec3(b[0], b[1], b[2]);
-  };
-  const double r0 = std::max(1.0, d.hough_radius_px);
-  const Vec2 c0 = d.hough_center_px;
-  const int half = static_cast<int>(std::ceil(1.6 * r0 + 4));
-  const cv::Rect window = cv::Rect(static_cast<int>(c0.x()) - half, static_cast<int>(c0.y()) - half,
-                                   2 * half + 1, 2 * half + 1) &
-                          cv::Rect(0, 0, frame.cols, frame.rows);
-  if (window.width < 3 || window.height < 3) return;
+// The refinement's stages, in the order Refine runs them: the ball's colour; its coverage of
+// each pixel about the first guess (CoverageField); its outline from edge points along rays and
+// a robust circle (OutlineFitter::Fit, cast again until it settles); the polish of that outline
+// against every pixel's coverage near it (OutlineFitter::Polish); and the checks that the
+// outline accounts for the ball (CheckOutline).
+namespace {
 
-  // The ball's colour: the mean over its inner disc.
+// The ball's colour: the mean over its inner disc (none when the disc holds no pixel).
+std::optional<Vec3> BallColour(const cv::Mat& frame, const cv::Rect& window, const Vec2& c0,
+                               double r0) {
   Vec3 ball = Vec3::Zero();
   int inner = 0;
   const double inner_r = std::max(0.75, 0.5 * r0);
@@ -631,82 +599,67 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
       }
     }
   }
-  if (inner == 0) return;
-  ball /= inner;
+  if (inner == 0) return std::nullopt;
+  return Vec3(ball / inner);
+}
 
-  // Soft coverage of every pixel in the window, against its own background pixel. A pixel
-  // shows I = B + c (s F - B) for coverage c and shading s of the ball: with F and B not
-  // parallel, (c s, c) is the least-squares solution of [F, -B] (a, b) = I - B, free of the
-  // shading. Where they are nearly parallel, c is the projection on F - B (s taken as 1).
-  // NaN until a consumer asks for the pixel (ensure, below).
-  cv::Mat coverage(window.size(), CV_32F, cv::Scalar(std::numeric_limits<float>::quiet_NaN()));
-  // Each pixel's coverage precision, 1 / var(c) up to the sensor's noise variance; zero where
-  // the coverage cannot be told from shading.
-  cv::Mat precision(window.size(), CV_32F);
-  const double ff = ball.squaredNorm();
-  const double inverse_ff = 1.0 / ff;
-  // The ball's shading, fitted the first time a pixel needs it (where the background's colour
-  // is nearly the ball's, only brightness tells them apart).
-  std::optional<BallShading> shading;
-  bool shading_fitted = false;
-  // The coverage and precision of window pixel (x, y), worked out the first time it is read:
-  // the rays, the fit and the checks read a band about the outline, under half the window.
-  auto ensure = [&](int x, int y) {
-    float& cx = coverage.ptr<float>(y)[x];
+// Soft coverage of every pixel in the window, against its own background pixel. A pixel
+// shows I = B + c (s F - B) for coverage c and shading s of the ball: with F and B not
+// parallel, (c s, c) is the least-squares solution of [F, -B] (a, b) = I - B, free of the
+// shading. Where they are nearly parallel, c is the projection on F - B (s taken as 1).
+// Each pixel is worked out the first time it is read (Ensure): the rays, the fit and the checks
+// read a band about the outline, under half the window.
+class CoverageField {
+ public:
+  CoverageField(const cv::Mat& frame, const cv::Mat& background, const cv::Rect& window,
+                const Vec3& ball, const Vec2& c0, double r0)
+      : frame_(frame), background_(background), window_(window), ball_(ball), c0_(c0), r0_(r0),
+        coverage_(window.size(), CV_32F, cv::Scalar(std::numeric_limits<float>::quiet_NaN())),
+        precision_(window.size(), CV_32F), ff_(ball.squaredNorm()), inverse_ff_(1.0 / ff_) {}
+
+  // Makes window pixel (x, y) of coverage() and precision() ready to read.
+  void Ensure(int x, int y) {
+    float& cx = coverage_.ptr<float>(y)[x];
     if (!std::isnan(cx)) return;
-    float& wx = precision.ptr<float>(y)[x];
-    const cv::Vec3b& fp = frame.ptr<cv::Vec3b>(window.y + y)[window.x + x];
-    const cv::Vec3b& bp = background_.ptr<cv::Vec3b>(window.y + y)[window.x + x];
+    float& wx = precision_.ptr<float>(y)[x];
+    const cv::Vec3b& fp = frame_.ptr<cv::Vec3b>(window_.y + y)[window_.x + x];
+    const cv::Vec3b& bp = background_.ptr<cv::Vec3b>(window_.y + y)[window_.x + x];
     const double b0 = bp[0];
     const double b1 = bp[1];
     const double b2 = bp[2];
     const double d0 = fp[0] - b0;
     const double d1 = fp[1] - b1;
     const double d2 = fp[2] - b2;
-    const double fb = ball.x() * b0 + ball.y() * b1 + ball.z() * b2;
+    const double fb = ball_.x() * b0 + ball_.y() * b1 + ball_.z() * b2;
     const double bb = b0 * b0 + b1 * b1 + b2 * b2;
-    const double det = ff * bb - fb * fb;
-    if (det > 0.05 * ff * bb) {
+    const double det = ff_ * bb - fb * fb;
+    if (det > 0.05 * ff_ * bb) {
       const double bd = b0 * d0 + b1 * d1 + b2 * d2;
-      const double fd = ball.x() * d0 + ball.y() * d1 + ball.z() * d2;
-      cx = static_cast<float>((fb * fd - ff * bd) / det);
-      wx = static_cast<float>(det * inverse_ff);
+      const double fd = ball_.x() * d0 + ball_.y() * d1 + ball_.z() * d2;
+      cx = static_cast<float>((fb * fd - ff_ * bd) / det);
+      wx = static_cast<float>(det * inverse_ff_);
       return;
     }
-    const Vec3 bg(b0, b1, b2);
-    const Vec3 diff(d0, d1, d2);
-    const Vec3 e = ball - bg;
-    const double e2 = std::max(e.squaredNorm(), 100.0);
-    cx = static_cast<float>(diff.dot(e) / e2);
-    wx = 0.0F;
-    if (!shading_fitted && BrightnessDistinct(ball, bg)) {
-      shading = FitShading(frame, window, ball, c0, r0);
-      shading_fitted = true;
-    }
-    if (shading && BrightnessDistinct(ball, bg)) {
-      // A covered pixel here shows t F: its projection on e is this level, not 1.
-      const double t = shading->At(Vec2(window.x + x, window.y + y));
-      const double level = (t * ball - bg).dot(e) / e2;
-      if (level > 0.25) {
-        cx = static_cast<float>(diff.dot(e) / e2 / level);
-        wx = static_cast<float>(kBrightnessWeight * e2 * level * level);
-      }
-    }
-  };
+    Parallel(x, y, Vec3(b0, b1, b2), Vec3(d0, d1, d2), &cx, &wx);
+  }
+  // Ensure as a callable, for the samplers and fits that take one.
+  auto Ensurer() {
+    return [this](int x, int y) { Ensure(x, y); };
+  }
 
   // The coverage's centroid and the radius of its area, near the first guess; none when the
   // window holds too little coverage.
-  auto coverage_moments = [&]() -> std::optional<std::pair<Vec2, double>> {
+  std::optional<std::pair<Vec2, double>> Moments() {
     double m00 = 0;
     double m10 = 0;
     double m01 = 0;
-    const double reach = 1.4 * r0 + 2.0;
-    for (int y = 0; y < window.height; ++y) {
-      const auto* c = coverage.ptr<float>(y);
-      for (int x = 0; x < window.width; ++x) {
-        const Vec2 p(window.x + x, window.y + y);
-        if ((p - c0).norm() > reach) continue;
-        ensure(x, y);
+    const double reach = 1.4 * r0_ + 2.0;
+    for (int y = 0; y < window_.height; ++y) {
+      const auto* c = coverage_.ptr<float>(y);
+      for (int x = 0; x < window_.width; ++x) {
+        const Vec2 p(window_.x + x, window_.y + y);
+        if ((p - c0_).norm() > reach) continue;
+        Ensure(x, y);
         m00 += c[x];
         m10 += c[x] * p.x();
         m01 += c[x] * p.y();
@@ -714,91 +667,225 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
     }
     if (m00 <= 0.5) return std::nullopt;
     return std::pair(Vec2(m10 / m00, m01 / m00), std::sqrt(m00 / kPi));
-  };
-  auto moments = [&]() {
-    if (const auto m = coverage_moments()) std::tie(d.center_px, d.radius_px) = *m;
-  };
-
-  // Whether the outline found accounts for the ball: just outside it, the coverage must be
-  // measurable and near zero; just inside it, where the background differs from the ball, the
-  // ball must be there. A fragment of a ball whose rest lies over clutter of its own hue (or
-  // that the mask cut) is low in contrast; a ball missing inside its own outline is hidden by
-  // something in front of it. Either is reported rather than measured.
-  auto check_outline = [&]() {
-    // Distances to the outline in the frame where it is a circle (an off-axis ball's outline
-    // is an ellipse: 4 % longer one way at 16 degrees, 2 px at a radius of 100 px).
-    const OutlineFrame outline = MakeOutlineFrame(intrinsics_, d.center_px);
-    const double rho = d.radius_px / outline.radius_scale;
-    int ring = 0;
-    int ball_outside = 0;
-    int unknown = 0;
-    int inside = 0;
-    int missing = 0;
-    const cv::Rect near = PixelsWithin(outline, outline.pivot, rho + 2.5, window);
-    // The bands by squared distance from the outline's centre (in the circle frame).
-    auto squared = [](double r) { return r > 0 ? r * r : -1.0; };
-    const double inside_from2 = squared(rho - 2.5);
-    const double inside_to2 = squared(rho - 0.75);
-    const double ring_from2 = squared(rho + 0.75);
-    const double ring_to2 = squared(rho + 2.5);
-    for (int y = near.y; y < near.y + near.height; ++y) {
-      const auto* c = coverage.ptr<float>(y);
-      const auto* w = precision.ptr<float>(y);
-      BandRow columns;
-      if (outline.distorted) {
-        columns.spans[0] = {near.x, near.x + near.width};
-        columns.count = 1;
-      } else {
-        columns = BandColumns(outline.to_circle, outline.pivot, rho - 2.5, rho + 2.5, near,
-                              window.tl(), y);
-      }
-      for (int span = 0; span < columns.count; ++span)
-        for (int x = columns.spans[static_cast<size_t>(span)].first;
-             x < columns.spans[static_cast<size_t>(span)].second; ++x) {
-          const Vec2 pixel(window.x + x, window.y + y);
-          const double d2 = outline.distorted
-                                ? (outline.ToCircle(pixel) - outline.pivot).squaredNorm()
-                                : (outline.to_circle * (pixel - outline.pivot)).squaredNorm();
-          if (d2 > inside_from2 && d2 < inside_to2 && rho > 3.5) {
-            ++inside;
-            ensure(x, y);
-            if (w[x] > 0.0F && c[x] < 0.5F) ++missing;
-            continue;
-          }
-          if (d2 < ring_from2 || d2 > ring_to2) continue;
-          ensure(x, y);
-          ++ring;
-          if (w[x] <= 0.0F) {
-            ++unknown;
-          } else if (c[x] > 0.5F) {
-            ++ball_outside;
-          }
-        }
-    }
-    const bool whole =
-        ring > 0 && ball_outside <= 0.15 * ring && ball_outside + unknown <= 0.5 * ring;
-    if (d.status != DetectionStatus::kFound) return;
-    if (inside > 0 && missing > 0.05 * inside && missing >= 3) {
-      d.status = DetectionStatus::kOccluded;
-    } else if (!whole) {
-      d.status = DetectionStatus::kLowContrast;
-    }
-  };
-  if (options_.refinement == Refinement::kMoments || r0 < 3.0) {
-    moments();
-    check_outline();
-    return;
   }
-  // Fits the outline from rays cast from (cs, rs).
-  // `step`: the spacing of the samples along each ray (px).
-  auto fit_outline = [&](const Vec2& cs, double rs, double step, Vec2* centre_out,
-                         double* radius_out) {
-    // Edge points: along rays from the centre, where the coverage falls to half its level just
-    // inside the edge (a local level, so shading across the ball does not bias the edge).
-    const int rays = std::clamp(static_cast<int>(2.0 * kPi * rs / 1.5), 16, 180);
+
+  const cv::Mat& coverage() const { return coverage_; }
+  // Each pixel's coverage precision, 1 / var(c) up to the sensor's noise variance; zero where
+  // the coverage cannot be told from shading.
+  const cv::Mat& precision() const { return precision_; }
+  const cv::Rect& window() const { return window_; }
+  const Vec3& ball() const { return ball_; }
+  const Vec2& first_centre() const { return c0_; }
+  double first_radius() const { return r0_; }
+
+ private:
+  // A pixel whose background is nearly parallel to the ball's colour: the projection on their
+  // difference, and where brightness tells them apart, against the ball's fitted shading.
+  void Parallel(int x, int y, const Vec3& bg, const Vec3& diff, float* cx, float* wx) {
+    const Vec3 e = ball_ - bg;
+    const double e2 = std::max(e.squaredNorm(), 100.0);
+    *cx = static_cast<float>(diff.dot(e) / e2);
+    *wx = 0.0F;
+    if (!shading_fitted_ && BrightnessDistinct(ball_, bg)) {
+      shading_ = FitShading(frame_, window_, ball_, c0_, r0_);
+      shading_fitted_ = true;
+    }
+    if (shading_ && BrightnessDistinct(ball_, bg)) {
+      // A covered pixel here shows t F: its projection on e is this level, not 1.
+      const double t = shading_->At(Vec2(window_.x + x, window_.y + y));
+      const double level = (t * ball_ - bg).dot(e) / e2;
+      if (level > 0.25) {
+        *cx = static_cast<float>(diff.dot(e) / e2 / level);
+        *wx = static_cast<float>(kBrightnessWeight * e2 * level * level);
+      }
+    }
+  }
+
+  const cv::Mat& frame_;
+  const cv::Mat& background_;
+  cv::Rect window_;
+  Vec3 ball_;
+  Vec2 c0_;
+  double r0_;
+  cv::Mat coverage_;   // NaN until Ensure
+  cv::Mat precision_;
+  double ff_;
+  double inverse_ff_;
+  // The ball's shading, fitted the first time a pixel needs it (where the background's colour
+  // is nearly the ball's, only brightness tells them apart).
+  std::optional<BallShading> shading_;
+  bool shading_fitted_ = false;
+};
+
+// Whether the outline found (d's centre and radius) accounts for the ball: just outside it, the
+// coverage must be measurable and near zero; just inside it, where the background differs from
+// the ball, the ball must be there. A fragment of a ball whose rest lies over clutter of its own
+// hue (or that the mask cut) is low in contrast; a ball missing inside its own outline is hidden
+// by something in front of it. Either is reported rather than measured.
+void CheckOutline(CoverageField& field, const std::optional<Intrinsics>& intrinsics, Detection& d) {
+  // Distances to the outline in the frame where it is a circle (an off-axis ball's outline is
+  // an ellipse: 4 % longer one way at 16 degrees, 2 px at a radius of 100 px).
+  const cv::Rect& window = field.window();
+  const OutlineFrame outline = MakeOutlineFrame(intrinsics, d.center_px);
+  const double rho = d.radius_px / outline.radius_scale;
+  int ring = 0;
+  int ball_outside = 0;
+  int unknown = 0;
+  int inside = 0;
+  int missing = 0;
+  const cv::Rect near = PixelsWithin(outline, outline.pivot, rho + 2.5, window);
+  // The bands by squared distance from the outline's centre (in the circle frame).
+  auto squared = [](double r) { return r > 0 ? r * r : -1.0; };
+  const double inside_from2 = squared(rho - 2.5);
+  const double inside_to2 = squared(rho - 0.75);
+  const double ring_from2 = squared(rho + 0.75);
+  const double ring_to2 = squared(rho + 2.5);
+  for (int y = near.y; y < near.y + near.height; ++y) {
+    const auto* c = field.coverage().ptr<float>(y);
+    const auto* w = field.precision().ptr<float>(y);
+    BandRow columns;
+    if (outline.distorted) {
+      columns.spans[0] = {near.x, near.x + near.width};
+      columns.count = 1;
+    } else {
+      columns = BandColumns(outline.to_circle, outline.pivot, rho - 2.5, rho + 2.5, near,
+                            window.tl(), y);
+    }
+    for (int span = 0; span < columns.count; ++span)
+      for (int x = columns.spans[static_cast<size_t>(span)].first;
+           x < columns.spans[static_cast<size_t>(span)].second; ++x) {
+        const Vec2 pixel(window.x + x, window.y + y);
+        const double d2 = outline.distorted
+                              ? (outline.ToCircle(pixel) - outline.pivot).squaredNorm()
+                              : (outline.to_circle * (pixel - outline.pivot)).squaredNorm();
+        if (d2 > inside_from2 && d2 < inside_to2 && rho > 3.5) {
+          ++inside;
+          field.Ensure(x, y);
+          if (w[x] > 0.0F && c[x] < 0.5F) ++missing;
+          continue;
+        }
+        if (d2 < ring_from2 || d2 > ring_to2) continue;
+        field.Ensure(x, y);
+        ++ring;
+        if (w[x] <= 0.0F) {
+          ++unknown;
+        } else if (c[x] > 0.5F) {
+          ++ball_outside;
+        }
+      }
+  }
+  const bool whole =
+      ring > 0 && ball_outside <= 0.15 * ring && ball_outside + unknown <= 0.5 * ring;
+  if (d.status != DetectionStatus::kFound) return;
+  if (inside > 0 && missing > 0.05 * inside && missing >= 3) {
+    d.status = DetectionStatus::kOccluded;
+  } else if (!whole) {
+    d.status = DetectionStatus::kLowContrast;
+  }
+}
+
+// The ball's outline from its coverage: edge points along rays, a robust circle through them
+// in the frame where the outline is one, cast again until it settles, then polished against
+// every pixel near it.
+class OutlineFitter {
+ public:
+  OutlineFitter(CoverageField& field, const cv::Mat& frame, const cv::Mat& background,
+                const std::optional<Intrinsics>& intrinsics)
+      : field_(field), frame_(frame), background_(background), intrinsics_(intrinsics) {}
+
+  // The outline from rays cast from (cs, rs), their samples `step` px apart; false when too
+  // little of it stands out from the background to place it.
+  bool Fit(const Vec2& cs, double rs, double step, Vec2* centre_out, double* radius_out) {
+    const std::vector<cv::Point2f> edge = EdgePoints(cs, rs, step);
+    const int rays = RayCount(rs);
+    if (edge.size() < std::max<size_t>(8, static_cast<size_t>(0.5 * rays))) return false;
+    // The outline of a sphere is an ellipse whose shape the camera fixes: its major axis points
+    // away from the principal point and a / b = 1 / cos(theta), theta the angle of the ball off
+    // the optical axis (sphere_model.h). Undoing that known stretch turns the outline into a
+    // circle, so the fit has 3 parameters, not 5: a robust circle (RANSAC over point triples,
+    // then least squares on the inliers) in the unstretched frame.
+    const OutlineFrame frame_map = MakeOutlineFrame(intrinsics_, cs);
+    std::vector<Vec2> points;
+    points.reserve(edge.size());
+    for (const cv::Point2f& q : edge) points.push_back(frame_map.ToCircle(Vec2(q.x, q.y)));
+    Vec2 centre_circle;
+    double radius = 0;
+    if (!RobustCircle(points, &centre_circle, &radius)) return false;
+    *centre_out = frame_map.FromCircle(centre_circle);
+    *radius_out = radius * frame_map.radius_scale;
+    return true;
+  }
+
+  // Fits from (centre, radius) and casts again from each fit until it moves less than
+  // `settled` between passes (3 passes at most); false when no pass fits. The polish needs a
+  // start within a pixel or so, not a settled one (rays cast from a pixel off the centre of a
+  // ball cross its edge a few degrees off the normal, and the fit they give is within
+  // hundredths of a pixel of the settled one): for it the rays sample every half pixel (the
+  // edge's half-level crossing, between samples of a profile a pixel wide, to a few hundredths
+  // of a pixel); to settle to kSettled, every quarter pixel.
+  bool Settle(double settled, Vec2* centre, double* radius) {
+    const double step = settled < kSettledForPolish ? 0.25 : 0.5;
+    bool any = false;
+    for (int pass = 0; pass < 3; ++pass) {
+      Vec2 c;
+      double r = 0;
+      if (!Fit(*centre, *radius, step, &c, &r)) break;
+      const double moved = (c - *centre).norm() + std::abs(r - *radius);
+      *centre = c;
+      *radius = r;
+      any = true;
+      if (moved < settled) break;
+    }
+    return any;
+  }
+
+  // The outline model fitted to every pixel's coverage near the edge; false (and the outline
+  // left) when the fit fails or runs further off than the edge points could have been.
+  bool Polish(Vec2* centre, double* radius) {
+    const OutlineFrame frame_map = MakeOutlineFrame(intrinsics_, *centre);
+    Vec2 m = frame_map.Ideal(*centre);
+    double rho = *radius / frame_map.radius_scale;
+    if (!FitCoverage(field_.coverage(), field_.precision(), field_.window(), frame_map,
+                     field_.Ensurer(), &m, &rho)) {
+      return false;
+    }
+    const Vec2 polished = frame_map.FromIdeal(m);
+    const double polished_radius = rho * frame_map.radius_scale;
+    // The edge points placed the outline to a fraction of a pixel; a fit that runs far off has
+    // found something else.
+    const double reach = 0.5 + 0.25 * *radius;
+    if (!((polished - *centre).norm() < reach && std::abs(polished_radius - *radius) < reach)) {
+      return false;
+    }
+    *centre = polished;
+    *radius = polished_radius;
+    return true;
+  }
+
+  static constexpr double kSettledForPolish = 1.0;
+  static constexpr double kSettled = 0.05;
+
+ private:
+  static int RayCount(double rs) {
+    return std::clamp(static_cast<int>(2.0 * kPi * rs / 1.5), 16, 180);
+  }
+
+  Vec3 BackgroundAt(const Vec2& p) const {
+    const int x = std::clamp(static_cast<int>(std::lround(p.x())), 0, background_.cols - 1);
+    const int y = std::clamp(static_cast<int>(std::lround(p.y())), 0, background_.rows - 1);
+    const cv::Vec3b b = background_.at<cv::Vec3b>(y, x);
+    return Vec3(b[0], b[1], b[2]);
+  }
+
+  // Edge points: along rays from the centre, where the coverage falls to half its level just
+  // inside the edge (a local level, so shading across the ball does not bias the edge).
+  std::vector<cv::Point2f> EdgePoints(const Vec2& cs, double rs, double step) {
+    const cv::Rect& window = field_.window();
+    const cv::Mat& coverage = field_.coverage();
+    const auto ensure = field_.Ensurer();
+    const int rays = RayCount(rs);
     std::vector<cv::Point2f> edge;
     edge.reserve(static_cast<size_t>(rays));
-    std::vector<double> samples;
     for (int i = 0; i < rays; ++i) {
       const double phi = 2.0 * kPi * i / rays;
       const Vec2 dir(std::cos(phi), std::sin(phi));
@@ -810,16 +897,16 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
       // there too); a NaN where the ray leaves the window, and none after it: the window is
       // convex, so the ray does not come back, and the search stops at the NaN (a radius far
       // beyond the window would otherwise cost rs / step samples per ray).
-      samples.clear();
+      samples_.clear();
       for (double rho = level_from; rho <= std::max(0.35 * rs, rs - 1.5); rho += step) {
         double v = 0;
         if (!Sample(coverage, origin.x() + rho * dir.x(), origin.y() + rho * dir.y(), ensure, &v)) {
-          samples.push_back(std::numeric_limits<double>::quiet_NaN());
+          samples_.push_back(std::numeric_limits<double>::quiet_NaN());
           break;
         }
         level += v;
         ++level_samples;
-        samples.push_back(v);
+        samples_.push_back(v);
       }
       if (level_samples == 0) continue;
       level /= level_samples;
@@ -834,8 +921,8 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
       size_t index = 0;
       for (double rho = level_from; rho <= 1.6 * rs + 3.0; rho += step, ++index) {
         double v = 0;
-        if (index < samples.size()) {
-          v = samples[index];
+        if (index < samples_.size()) {
+          v = samples_[index];
           if (std::isnan(v)) {
             inside = false;
             break;
@@ -854,70 +941,64 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
       if (!inside || found < 0) continue;
       // The image border cuts the ball here: an edge of the frame is not an edge of the ball.
       const Vec2 p = cs + found * dir;
-      if (p.x() < 1.0 || p.y() < 1.0 || p.x() > frame.cols - 2.0 || p.y() > frame.rows - 2.0) {
+      if (p.x() < 1.0 || p.y() < 1.0 || p.x() > frame_.cols - 2.0 || p.y() > frame_.rows - 2.0) {
         continue;
       }
       // Where the background just outside looks like the ball (clutter of the ball's hue), the
       // coverage cannot be told from shading: such an edge point is not trusted.
-      if (!ColoursDistinct(ball, BackgroundAt(p + 2.0 * dir))) continue;
+      if (!ColoursDistinct(field_.ball(), BackgroundAt(p + 2.0 * dir))) continue;
       edge.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
     }
-    // Too little of the outline stands out from the background to place it.
-    if (edge.size() < std::max<size_t>(8, static_cast<size_t>(0.5 * rays))) return false;
-    // The outline of a sphere is an ellipse whose shape the camera fixes: its major axis points
-    // away from the principal point and a / b = 1 / cos(theta), theta the angle of the ball off
-    // the optical axis (sphere_model.h). Undoing that known stretch turns the outline into a
-    // circle, so the fit has 3 parameters, not 5: a robust circle (RANSAC over point triples,
-    // then least squares on the inliers) in the unstretched frame.
-    const OutlineFrame frame_map = MakeOutlineFrame(intrinsics_, cs);
-    std::vector<Vec2> points;
-    points.reserve(edge.size());
-    for (const cv::Point2f& q : edge) points.push_back(frame_map.ToCircle(Vec2(q.x, q.y)));
-    Vec2 centre_circle;
-    double radius = 0;
-    if (!RobustCircle(points, &centre_circle, &radius)) return false;
-    *centre_out = frame_map.FromCircle(centre_circle);
-    *radius_out = radius * frame_map.radius_scale;
-    return true;
-  };
+    return edge;
+  }
+
+  CoverageField& field_;
+  const cv::Mat& frame_;
+  const cv::Mat& background_;
+  const std::optional<Intrinsics>& intrinsics_;
+  std::vector<double> samples_;  // along one ray, reused
+};
+
+// The coverage's own moments as the detection (a ball too small for an outline, or one whose
+// outline fit ran off).
+void MomentsInto(CoverageField& field, Detection& d) {
+  if (const auto m = field.Moments()) std::tie(d.center_px, d.radius_px) = *m;
+}
+
+}  // namespace
+
+void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
+  const double r0 = std::max(1.0, d.hough_radius_px);
+  const Vec2 c0 = d.hough_center_px;
+  const int half = static_cast<int>(std::ceil(1.6 * r0 + 4));
+  const cv::Rect window = cv::Rect(static_cast<int>(c0.x()) - half, static_cast<int>(c0.y()) - half,
+                                   2 * half + 1, 2 * half + 1) &
+                          cv::Rect(0, 0, frame.cols, frame.rows);
+  if (window.width < 3 || window.height < 3) return;
+  const std::optional<Vec3> ball = BallColour(frame, window, c0, r0);
+  if (!ball) return;
+  CoverageField field(frame, background_, window, *ball, c0, r0);
+  if (options_.refinement == Refinement::kMoments || r0 < 3.0) {
+    MomentsInto(field, d);
+    CheckOutline(field, intrinsics_, d);
+    return;
+  }
+  OutlineFitter outline(field, frame, background_, intrinsics_);
   // A first guess far off (a blob or a Hough circle that clutter cut) casts poor rays: cast
   // again from the fitted outline until it settles.
   Vec2 centre = c0;
   double radius = r0;
-  // Casts until the fit moves less than `settled` between passes (3 passes at most). The
-  // polish below needs a start within a pixel or so, not a settled one (rays cast from a pixel
-  // off the centre of a ball cross its edge a few degrees off the normal, and the fit they give
-  // is within hundredths of a pixel of the settled one); it is cast again to 0.05 px when the
-  // polish fails.
-  constexpr double kSettledForPolish = 1.0;
-  constexpr double kSettled = 0.05;
-  // For the polish the rays sample every half pixel (the edge's half-level crossing, between
-  // samples of a profile a pixel wide, to a few hundredths of a pixel); without it, every
-  // quarter pixel.
-  auto settle = [&](double settled) {
-    const double step = settled < kSettledForPolish ? 0.25 : 0.5;
-    bool any = false;
-    for (int pass = 0; pass < 3; ++pass) {
-      Vec2 c;
-      double r = 0;
-      if (!fit_outline(centre, radius, step, &c, &r)) break;
-      const double moved = (c - centre).norm() + std::abs(r - radius);
-      centre = c;
-      radius = r;
-      any = true;
-      if (moved < settled) break;
-    }
-    return any;
-  };
-  bool fitted = settle(kSettledForPolish);
+  bool fitted = outline.Settle(OutlineFitter::kSettledForPolish, &centre, &radius);
   if (!fitted) {
     // A first guess off by a third of the radius (an edge the mask cut, a shaded limb) casts
     // its rays from so far off centre that half of them start outside the ball. The coverage's
     // own moments place the ball better: cast again from them once.
-    if (const auto m = coverage_moments()) {
+    if (const auto m = field.Moments()) {
       std::tie(centre, radius) = *m;
       const double shift = (centre - c0).norm() + std::abs(radius - r0);
-      if (shift > 0.5 && radius > 0.5 * r0 && radius < 2.0 * r0) fitted = settle(kSettledForPolish);
+      if (shift > 0.5 && radius > 0.5 * r0 && radius < 2.0 * r0) {
+        fitted = outline.Settle(OutlineFitter::kSettledForPolish, &centre, &radius);
+      }
     }
   }
   if (!fitted) {
@@ -927,35 +1008,15 @@ void BallDetector::Refine(const cv::Mat& frame, Detection& d) const {
     return;
   }
   if (!(radius > 0.5 * r0 && radius < 2.0 * r0 + 2.0)) {
-    moments();
-    check_outline();
+    MomentsInto(field, d);
+    CheckOutline(field, intrinsics_, d);
     return;
   }
-  // Polish: the outline model fitted to every pixel's coverage near the edge.
-  bool polished_ok = false;
-  {
-    const OutlineFrame frame_map = MakeOutlineFrame(intrinsics_, centre);
-    Vec2 m = frame_map.Ideal(centre);
-    double rho = radius / frame_map.radius_scale;
-    if (FitCoverage(coverage, precision, window, frame_map, ensure, &m, &rho)) {
-      const Vec2 polished = frame_map.FromIdeal(m);
-      const double polished_radius = rho * frame_map.radius_scale;
-      // The edge points placed the outline to a fraction of a pixel; a fit that runs far off
-      // has found something else.
-      const double reach = 0.5 + 0.25 * radius;
-      polished_ok =
-          (polished - centre).norm() < reach && std::abs(polished_radius - radius) < reach;
-      if (polished_ok) {
-        centre = polished;
-        radius = polished_radius;
-      }
-    }
-  }
   // No polish: the edge points' own fit, settled.
-  if (!polished_ok) settle(kSettled);
+  if (!outline.Polish(&centre, &radius)) outline.Settle(OutlineFitter::kSettled, &centre, &radius);
   d.center_px = centre;
   d.radius_px = radius;
-  check_outline();
+  CheckOutline(field, intrinsics_, d);
 }
 
 }  // namespace throwcam
