@@ -104,11 +104,15 @@ StudyPart PartOfStudy(const Study& study) {
       part.geometry = PartGeometry::Box(shape.edges_m);
       break;
     case ShapeKind::kMesh:
-      throw InputError(study.Where("object.shape.kind"),
-                       "a mesh part flies ('throwcam simulate') but its images are not drawn yet: "
-                       "the cameras see cylinders and boxes");
+      THROWCAM_CHECK(study.part_mesh != nullptr, "the mesh part's file is not loaded");
+      part.geometry = PartGeometry::Mesh(*study.part_mesh);
+      break;
   }
   part.look.face_rgb = shape.face_colors_rgb;
+  if (part.look.face_rgb.size() == 1) {
+    // One colour for all of a mesh's triangles.
+    part.look.face_rgb.assign(static_cast<size_t>(part.geometry.FaceCount()), shape.face_colors_rgb[0]);
+  }
   if (part.look.face_rgb.empty()) {
     part.look.face_rgb.assign(static_cast<size_t>(part.geometry.FaceCount()), study.object.color_rgb);
   }
@@ -481,21 +485,28 @@ PartPlanFigures Judge(const Study& study, const PartCatchObjective& objective,
   check.threads = options.threads;
   checked.launch.throws = std::max(checked.launch.throws, check.first_throw + check.throws);
   f.validation = CheckPartModel(checked, check);
-  // The frames before the decision that the pipeline had no pose for: every throw's frames
-  // 0 .. decision - 1 that reached no fit in some draw.
-  std::map<std::pair<int, int>, bool> seen;
-  for (const PartPoseCheck& p : f.validation.poses) seen[{p.throw_index, p.frame}] = true;
-  const std::vector<PartFlight> flights = PartFlights(study, PartOfStudy(study), check.first_throw, check.throws);
-  for (size_t t = 0; t < flights.size(); ++t) {
-    const int frames = std::min(study.planner.decision_frame, static_cast<int>(flights[t].poses.size()));
-    for (int k = 0; k < frames; ++k) {
-      if (!seen.count({check.first_throw + static_cast<int>(t), k})) ++f.validation_lost_frames;
-    }
-  }
+  f.validation_lost_frames = LostFramesBeforeDecision(checked, f.validation, check);
   return f;
 }
 
 }  // namespace
+
+int LostFramesBeforeDecision(const Study& study, const PartCheck& check,
+                             const PartCheckOptions& options) {
+  // Every throw's frames 0 .. decision - 1 that reached no fit in some draw.
+  std::map<std::pair<int, int>, bool> seen;
+  for (const PartPoseCheck& p : check.poses) seen[{p.throw_index, p.frame}] = true;
+  const std::vector<PartFlight> flights =
+      PartFlights(study, PartOfStudy(study), options.first_throw, options.throws);
+  int lost = 0;
+  for (size_t t = 0; t < flights.size(); ++t) {
+    const int frames = std::min(study.planner.decision_frame, static_cast<int>(flights[t].poses.size()));
+    for (int k = 0; k < frames; ++k) {
+      if (!seen.count({options.first_throw + static_cast<int>(t), k})) ++lost;
+    }
+  }
+  return lost;
+}
 
 PartPlanResult PlanPart(const Study& study, const PartPlanOptions& options) {
   const auto start = std::chrono::steady_clock::now();
@@ -542,8 +553,11 @@ PartPlanResult PlanPart(const Study& study, const PartPlanOptions& options) {
     // on the same launches.
     Study sphere = study;
     const ShapeSpec& shape = *study.object.shape;
-    const double volume = shape.kind == ShapeKind::kCylinder ? kPi * shape.radius_m * shape.radius_m * shape.length_m
-                                                : shape.edges_m.prod();
+    const double volume =
+        shape.kind == ShapeKind::kCylinder ? kPi * shape.radius_m * shape.radius_m * shape.length_m
+        : shape.kind == ShapeKind::kBox
+            ? shape.edges_m.prod()
+            : MeshMass(study.part_mesh->vertices, study.part_mesh->triangles, 1.0).volume_m3;
     out.sphere_radius_m = std::cbrt(3.0 * volume / (4.0 * kPi));
     sphere.object.shape.reset();
     sphere.object.radius_m = out.sphere_radius_m;

@@ -25,12 +25,11 @@ namespace throwcam {
 struct StudyPart {
   RigidBodyModel model;     // its mass properties, gravity, drag on the area it shows the air
   AttitudeLaunch attitude;  // its launch attitude and spin, with their jitter
-  PartGeometry geometry;    // for the cameras (a cylinder or a box)
+  PartGeometry geometry;    // for the cameras
   PartLook look;
 };
 
-// The study's part. InputError at object.shape for a mesh part, which flies (FlyPart) but is
-// not drawn yet.
+// The study's part.
 StudyPart PartOfStudy(const Study& study);
 // The launch attitude and spin, with their jitter, of the study's part (every shape).
 AttitudeLaunch PartAttitude(const Study& study);
@@ -107,6 +106,10 @@ struct PartCheck {
 };
 
 PartCheck CheckPartModel(const Study& study, const PartCheckOptions& options);
+// The frames before planner.decision_frame of the check's throws that the image pipeline had no
+// pose for (no fit in some draw).
+int LostFramesBeforeDecision(const Study& study, const PartCheck& check,
+                             const PartCheckOptions& options);
 
 // Throws first .. first + count - 1 of the study, flown as the part: each frame's pose, and the
 // catch plane's crossing.

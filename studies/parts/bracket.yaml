@@ -1,7 +1,9 @@
 # An L-shaped steel bracket from a mesh file (bracket.obj, millimetres): its mass properties
 # are the mesh's own (its volume, centre of mass and inertia at steel's density), and it flies
-# as a rigid body tumbling about its three unequal axes. `throwcam simulate` flies it; its
-# images are not drawn yet (the cameras see cylinders and boxes).
+# as a rigid body tumbling about its three unequal axes. It is not convex: seen from most sides
+# one leg hides part of the other, and the cameras draw exactly what each triangle shows.
+# `throwcam simulate` flies it; `throwcam check-model` tracks it through the three cameras'
+# rendered frames; `throwcam plan` places them for its catch pose.
 name: parts-bracket
 seed: 42
 plant_file: ../paper/lab.yaml
@@ -58,3 +60,10 @@ cameras:
   - name: C3
     position_m: [0.2, 2.9, 0.2]
     look_at_m: [0.0, 0.0, 0.0]
+
+# The catch: the robot commits after frame 8; its gripper forgives this much (1 sigma).
+planner:
+  decision_frame: 8
+gripper:
+  position_tolerance_m: 0.003
+  orientation_tolerance_deg: [3.0, 3.0, 3.0]
