@@ -5,6 +5,7 @@
 #include "planner/subset_search.h"
 #include "workflows/catch_error.h"
 #include "workflows/observe.h"
+#include "workflows/parts.h"
 #include "workflows/planning.h"
 
 namespace throwcam {
@@ -15,7 +16,19 @@ SubsetsResult ScoreSubsets(const Study& study, const SubsetsOptions& options) {
   THROWCAM_CHECK(options.min_size >= 1 && options.min_size <= options.max_size, "sizes",
                  options.min_size, options.max_size);
   const std::vector<ObservedCamera> cameras = StudyCameras(study);
-  const std::unique_ptr<Objective> objective = MakeObjective(study);
+  // A part that is not a sphere: its catch pose's objective (as plan's), and its measurement
+  // through the image pipeline and the online estimator on fresh throws.
+  const bool part = study.object.shape.has_value();
+  if (part && !study.rig.IsIdeal()) {
+    throw InputError(study.Where("rig"),
+                     "a part's subsets draw no true rigs yet (its pose model has no rig budget): "
+                     "give 'rig: ideal'");
+  }
+  const PartPlanOptions part_plan;
+  const std::unique_ptr<Objective> objective =
+      part ? std::unique_ptr<Objective>(std::make_unique<PartCatchObjective>(MakePartObjective(
+                 study, PartOfStudy(study), std::max(part_plan.objective_throws, 4))))
+           : MakeObjective(study);
   auto select = [&](const std::vector<int>& s) {
     std::vector<ObservedCamera> c;
     for (int i : s) c.push_back(cameras[static_cast<size_t>(i)]);
@@ -54,7 +67,22 @@ SubsetsResult ScoreSubsets(const Study& study, const SubsetsOptions& options) {
       row.cameras = s;
       row.names = names(s);
       row.value = objective->Evaluate(CamerasOf(select(s)));
-      if (options.measure) {
+      if (options.measure && part) {
+        Study checked = study;
+        checked.cameras.clear();
+        for (int i : s) checked.cameras.push_back(study.cameras[static_cast<size_t>(i)]);
+        PartCheckOptions check;
+        check.first_throw = result.objective_throws;
+        check.throws = part_plan.validate_throws;
+        check.draws = part_plan.draws;
+        check.threads = options.threads;
+        checked.launch.throws = std::max(checked.launch.throws, check.first_throw + check.throws);
+        const PartCheck measured = CheckPartModel(checked, check);
+        ObjectiveValue value;
+        value.total_mm = measured.measured_catch_weighted_mm;
+        row.measured = value;
+        row.measured_lost_frames = LostFramesBeforeDecision(checked, measured, check);
+      } else if (options.measure) {
         ObserveOptions observe;
         observe.threads = options.threads;
         observe.throws = study.planner.objective_throws;

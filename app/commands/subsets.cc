@@ -80,6 +80,10 @@ int Run(const SubsetsArgs& a) {
   nlohmann::json summary;
   summary["command"] = "subsets";
   summary["study"] = study.name;
+  if (study.object.shape) {
+    summary["shape"] = ToString(study.object.shape->kind);
+    summary["objective"] = "catch pose at the decision frame, weighed by the gripper";
+  }
   summary["candidates"] = r.candidates;
   summary["objective_throws"] = r.objective_throws;
   summary["subsets"] = rows;

@@ -68,20 +68,61 @@ TEST(PartsCli, CheckModelTracksAPartThroughTheCameras) {
   EXPECT_LT(ratio, 2.0);
 }
 
+// A mesh part (the L-shaped bracket) is seen and tracked as the cylinder and the box are: three
+// turns observable, no symmetric equal.
+TEST(PartsCli, CheckModelTracksAMeshPart) {
+  const fs::path out = Out("check-bracket");
+  const RunResult r = RunThrowcam("check-model " + Studies() +
+                                  "bracket.yaml --throws 1 --draws 1 --quiet --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json summary = nlohmann::json::parse(ReadFile(out / "summary.json"));
+  EXPECT_EQ(summary["roll_unobservable"], false);
+  EXPECT_EQ(summary["nees_mean"]["orientation_dof"], 3);
+  const double ratio = summary["position_ratio_measured_over_predicted"]["median"];
+  EXPECT_GT(ratio, 0.4);
+  EXPECT_LT(ratio, 2.5);
+  EXPECT_GT(ReadCsv(out / "part_check.csv").size(), 5u);
+}
+
+// The study's camera subsets scored for the part's catch pose: every subset of two and the
+// three, the three best (more views of each frame), and each pair's figure finite.
+TEST(PartsCli, SubsetsScoresThePartsCatchPose) {
+  const fs::path out = Out("subsets-cylinder");
+  const RunResult r = RunThrowcam("subsets " + Studies() + "cylinder.yaml --min-size 2 --max-size 3 "
+                                  "--quiet --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json summary = nlohmann::json::parse(ReadFile(out / "summary.json"));
+  ASSERT_EQ(summary["subsets"].size(), 4u);
+  double best_pair = INFINITY;
+  for (const auto& row : summary["subsets"]) {
+    const double e = row["total_error_mm"];
+    EXPECT_TRUE(std::isfinite(e)) << row.dump();
+    EXPECT_GT(e, 0.0);
+    if (row["cameras"].get<std::string>().size() == 5) best_pair = std::min(best_pair, e);
+  }
+  const double three = summary["best_by_size"]["3"]["total_error_mm"];
+  EXPECT_LE(three, best_pair);
+  EXPECT_EQ(summary["objective"], "catch pose at the decision frame, weighed by the gripper");
+}
+
+// A part's cameras go to the robot as a ball's do.
+TEST(PartsCli, ExportWritesAPartStudysCameras) {
+  const fs::path out = Out("export-box");
+  const RunResult r = RunThrowcam("export " + Studies() + "box.yaml --format json,ros2 --quiet --out " +
+                                  out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json cameras = nlohmann::json::parse(ReadFile(out / "cameras.json"));
+  EXPECT_NE(cameras.dump().find("\"C1\""), std::string::npos) << cameras.dump();
+  EXPECT_TRUE(fs::exists(out / "cameras.launch.py"));
+}
+
 TEST(PartsCli, CommandsThatHandleTheSphereOnlyRefuseAPart) {
-  for (const std::string command : {"subsets", "observe", "dataset", "view"}) {
+  for (const std::string command : {"observe", "dataset", "view"}) {
     const RunResult r = RunThrowcam(command + " " + Studies() + "cylinder.yaml --quiet");
     EXPECT_NE(r.exit_code, 0) << command;
     EXPECT_NE(r.err.find("cylinder.yaml:"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("'" + command + "' handles the sphere only"), std::string::npos) << r.err;
   }
-  // A mesh part flies, but the cameras do not see it yet.
-  const RunResult mesh = RunThrowcam("check-model " + Studies() + "bracket.yaml --quiet --out " +
-                                     Out("check-bracket").string());
-  EXPECT_NE(mesh.exit_code, 0);
-  EXPECT_NE(mesh.err.find("bracket.yaml:"), std::string::npos) << mesh.err;
-  EXPECT_NE(mesh.err.find("images are not drawn yet"), std::string::npos) << mesh.err;
-  EXPECT_FALSE(fs::exists(OutPath("check-bracket") / "summary.json"));
   // The sphere's check options are not a part's.
   const RunResult poses = RunThrowcam("check-model " + Studies() + "box.yaml --poses 5 --quiet");
   EXPECT_NE(poses.exit_code, 0);
