@@ -20,6 +20,7 @@
 #include "tests/imaging/cluttered_plant.h"
 #include "workflows/calibrate_rig.h"
 #include "workflows/dataset.h"
+#include "workflows/parts.h"
 #include "workflows/observe.h"
 #include "workflows/plan.h"
 #include "workflows/planning.h"
@@ -340,13 +341,20 @@ void BM_CalibrateRig(benchmark::State& state) {
 }
 BENCHMARK(BM_CalibrateRig)->Unit(benchmark::kMillisecond);
 
-// A part's frame and its pose (the 20 x 60 mm cylinder 1.5 m from three cameras over a plain
-// background): drawing it exactly in one camera (arg 0), the images' Fisher information in
-// three (arg 1), and a tracked frame's fit in three (arg 2).
+// A part's frame and its pose 1.5 m from three cameras over a plain background: drawing it
+// exactly in one camera (first arg 0), the images' Fisher information in three (1), and a tracked
+// frame's fit in three (2); of the 20 x 60 mm cylinder (second arg 0) or the L-shaped bracket of
+// studies/parts/bracket.yaml, a mesh of 20 triangles that hide each other (1).
 static void BM_PartPose(benchmark::State& state) {
-  const PartGeometry part = PartGeometry::Cylinder(0.01, 0.06);
+  PartGeometry part = PartGeometry::Cylinder(0.01, 0.06);
   PartLook look;
   look.face_rgb = {{190, 192, 198}, {150, 152, 158}, {150, 152, 158}};
+  if (state.range(1) == 1) {
+    const StudyPart bracket = PartOfStudy(
+        LoadStudy(std::string(THROWCAM_SOURCE_DIR) + "/studies/parts/bracket.yaml").study);
+    part = bracket.geometry;
+    look = bracket.look;
+  }
   const Vec3 centre(0.0, 1.6, 0.3);
   const Vec3 places[3] = {Vec3(-1.3, 1.2, 0.5), Vec3(0.3, 0.1, 0.6), Vec3(0.8, 2.2, 1.5)};
   std::vector<Camera> cameras(3);
@@ -376,7 +384,9 @@ static void BM_PartPose(benchmark::State& state) {
     }
   }
 }
-BENCHMARK(BM_PartPose)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PartPose)
+    ->ArgsProduct({{0, 1, 2}, {0, 1}})
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace throwcam
