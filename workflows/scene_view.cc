@@ -6,8 +6,13 @@
 
 #include "dynamics/cvode_integrator.h"
 #include "dynamics/launch.h"
+#include "dynamics/rigid_body.h"
 #include "imaging/sphere_projection.h"
+#include "imaging/part_pose.h"
+#include "imaging/renderer.h"
+#include "studies/backgrounds.h"
 #include "workflows/network.h"
+#include "workflows/parts.h"
 #include "workflows/observed_camera.h"
 #include "workflows/render.h"
 
@@ -139,7 +144,234 @@ SceneModel OneCameraScene(const SceneModel& scene, int index) {
 
 }  // namespace
 
+namespace {
+
+// The part's surface in its body frame, each triangle with its face's colour.
+ScenePart PartSurface(const StudyPart& part) {
+  ScenePart out;
+  const PartGeometry& g = part.geometry;
+  const auto add = [&](const Vec3& v) {
+    for (int c = 0; c < 3; ++c) out.xyz.push_back(static_cast<float>(v[c]));
+    return static_cast<std::uint32_t>(out.xyz.size() / 3 - 1);
+  };
+  const auto triangle = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, int face) {
+    out.triangles.insert(out.triangles.end(), {a, b, c});
+    out.triangle_rgb.push_back(part.look.face_rgb[static_cast<size_t>(face)]);
+  };
+  switch (g.kind) {
+    case PartKind::kCylinder: {
+      out.kind = "cylinder";
+      constexpr int kSides = 32;
+      const double h = 0.5 * g.length_m;
+      const std::uint32_t top = add(Vec3(0, 0, h));
+      const std::uint32_t bottom = add(Vec3(0, 0, -h));
+      for (int k = 0; k < kSides; ++k) {
+        const double a = 2 * kPi * k / kSides;
+        add(Vec3(g.radius_m * std::cos(a), g.radius_m * std::sin(a), h));
+        add(Vec3(g.radius_m * std::cos(a), g.radius_m * std::sin(a), -h));
+      }
+      for (int k = 0; k < kSides; ++k) {
+        const auto a0 = static_cast<std::uint32_t>(2 + 2 * k);
+        const auto a1 = static_cast<std::uint32_t>(2 + 2 * ((k + 1) % kSides));
+        triangle(top, a0, a1, 1);
+        triangle(bottom, a1 + 1, a0 + 1, 2);
+        triangle(a0, a0 + 1, a1 + 1, 0);
+        triangle(a0, a1 + 1, a1, 0);
+      }
+      break;
+    }
+    case PartKind::kBox: {
+      out.kind = "box";
+      const Vec3 h = 0.5 * g.edges_m;
+      for (int axis = 0; axis < 3; ++axis) {
+        for (const int sign : {1, -1}) {
+          const int a = (axis + 1) % 3;
+          const int b = (axis + 2) % 3;
+          const double around[4][2] = {{1, 1}, {-1, 1}, {-1, -1}, {1, -1}};
+          std::uint32_t corners[4];
+          for (int c = 0; c < 4; ++c) {
+            Vec3 v;
+            v[axis] = sign * h[axis];
+            v[a] = around[c][0] * h[a];
+            v[b] = around[c][1] * h[b];
+            corners[c] = add(v);
+          }
+          const int face = 2 * axis + (sign > 0 ? 0 : 1);
+          // Wound outward: (a, b, axis) is right-handed.
+          if (sign > 0) {
+            triangle(corners[0], corners[1], corners[2], face);
+            triangle(corners[0], corners[2], corners[3], face);
+          } else {
+            triangle(corners[0], corners[2], corners[1], face);
+            triangle(corners[0], corners[3], corners[2], face);
+          }
+        }
+      }
+      break;
+    }
+    case PartKind::kMesh: {
+      out.kind = "mesh";
+      for (const Vec3& v : g.mesh->vertices) add(v);
+      for (size_t t = 0; t < g.mesh->triangles.size(); ++t) {
+        const auto& tri = g.mesh->triangles[t];
+        triangle(tri[0], tri[1], tri[2], static_cast<int>(t));
+      }
+      break;
+    }
+  }
+  out.roll_unobservable = UnobservableRotationAxis(g, Quat::Identity()).has_value();
+  return out;
+}
+
+// The nominal launch (no jitter) of a part, flown as the rigid body at `fps`, `frames` frames.
+RigidTrajectory NominalPartFlight(const Study& study, const StudyPart& part, int oversample) {
+  CaptureOptions capture = study.capture;
+  capture.fps = study.capture.fps * oversample;
+  capture.frames = (study.capture.frames - 1) * oversample + 1;
+  Throw nominal;
+  nominal.launch = study.launch.nominal;
+  nominal.object = study.object;
+  AttitudeLaunch attitude = part.attitude;
+  attitude.attitude_jitter_deg = Vec3::Zero();
+  attitude.angular_velocity_jitter_rad_s = Vec3::Zero();
+  RigidBodyIntegrator integrator;
+  return integrator.Fly(part.model, RigidLaunchOf(nominal, attitude, 0), capture);
+}
+
+SceneView BuildPartSceneView(const Study& study, const SceneViewOptions& options) {
+  if (!options.networks.empty()) {
+    throw InputError(study.Where("object.shape"),
+                     "a part's view shows the study's cameras and a plan's; networks are the "
+                     "ball's only");
+  }
+  const StudyPart part = PartOfStudy(study);
+  SceneView view;
+  view.study = study.name;
+  view.ball_radius_m = part.geometry.BoundingRadiusM();
+  view.ball_rgb = study.object.color_rgb;
+  view.catch_plane_y_m = study.capture.catch_plane_y_m;
+  view.surfaces = Surfaces(study);
+  Simplify(view.surfaces, options.max_triangles);
+  view.part = PartSurface(part);
+  const RigidTrajectory nominal = NominalPartFlight(study, part, 1);
+  std::vector<PartPose> poses;
+  for (size_t k = 0; k < nominal.states.size(); ++k) {
+    view.frame_t_s.push_back(nominal.t_s[k]);
+    view.frames_m.push_back(nominal.states[k].position_m);
+    view.part->orientations.push_back(nominal.states[k].orientation);
+    poses.push_back({nominal.states[k].position_m, nominal.states[k].orientation});
+  }
+  const RigidTrajectory curve = NominalPartFlight(study, part, std::max(1, options.curve_oversample));
+  for (const RigidBodyState& x : curve.states) view.curve_m.push_back(x.position_m);
+  if (curve.catch_state) {
+    view.curve_m.push_back(curve.catch_state->position_m);
+    view.catch_point_m = curve.catch_state->position_m;
+  }
+  const int frames = static_cast<int>(poses.size());
+  view.image_frame = options.image_frame < 0 ? frames / 2 : options.image_frame;
+  if (view.image_frame >= frames) {
+    throw InputError({"--frame", 0, 0}, "the nominal flight has " + std::to_string(frames) +
+                                            " frames (0-" + std::to_string(frames - 1) + ")");
+  }
+  const int cloud = std::min(options.cloud_throws, study.launch.throws);
+  for (int i = 0; i < cloud; ++i) {
+    const RigidTrajectory t = FlyPart(study, part.model, part.attitude, i);
+    std::vector<Vec3> centres;
+    for (const RigidBodyState& x : t.states) centres.push_back(x.position_m);
+    view.throws_m.push_back(std::move(centres));
+  }
+  // The study's cameras, then the plan's.
+  std::vector<CameraSpec> specs = study.cameras;
+  specs.insert(specs.end(), options.plan.begin(), options.plan.end());
+  const size_t study_count = study.cameras.size();
+  std::vector<Camera> cameras;
+  std::vector<PlantView> plants;
+  std::vector<double> sigmas;
+  for (const CameraSpec& spec : specs) {
+    cameras.push_back(MakeCamera(spec, study.sensor));
+    plants.push_back(ViewFor(study, cameras.back()));
+    sigmas.push_back(study.SensorOf(spec).noise_sigma_dn);
+  }
+  ProgressCounter progress(options.progress, "view", static_cast<long>(cameras.size()));
+  for (size_t c = 0; c < cameras.size(); ++c) {
+    const Camera& camera = cameras[c];
+    SceneCameraView v = CameraView(camera, specs[c], c >= study_count ? "plan" : "study");
+    const Intrinsics& in = camera.intrinsics;
+    for (const PartPose& pose : poses) {
+      CameraFrameView f;
+      const cv::Rect b = PartPixelBounds(camera, part.geometry, pose);
+      const cv::Rect sensor(0, 0, in.width_px, in.height_px);
+      const Visibility visibility = b.area() == 0                ? Visibility::kBehindCamera
+                                    : (b & sensor) == b          ? Visibility::kInImage
+                                    : (b & sensor).area() > 0    ? Visibility::kPartlyInImage
+                                                                 : Visibility::kOutsideImage;
+      f.visibility = ToString(visibility);
+      const PointProjection p = ProjectPoint(camera, pose.position_m);
+      if (p.visibility != Visibility::kBehindCamera) f.pixel = p.pixel;
+      f.radius_px = 0.5 * std::max(b.width, b.height);
+      f.hidden_by = HiddenBy(study, camera.pose.Center(), pose.position_m);
+      f.hidden = !f.hidden_by.empty();
+      f.seen = visibility == Visibility::kInImage && !f.hidden;
+      f.detect_probability = f.seen ? 1.0 : 0.0;
+      if (f.seen) {
+        const PartPoseUncertainty u = PartPoseInformation(
+            {{&camera, &plants[c].image, nullptr, sigmas[c]}}, part.geometry, part.look, pose);
+        if (u.covariance.size() > 0) f.error_mm = 1e3 * std::sqrt(u.PositionCovariance().trace());
+      }
+      v.frames.push_back(std::move(f));
+    }
+    view.cameras.push_back(std::move(v));
+    progress.Tick();
+  }
+  const auto add_set = [&](const std::string& name, size_t first, size_t last) {
+    if (first == last) return;
+    SceneSet set;
+    set.name = name;
+    for (size_t c = first; c < last; ++c) set.cameras.push_back(cameras[c].name);
+    for (size_t k = 0; k < poses.size(); ++k) {
+      SetFrameView f;
+      std::vector<PartView> seeing;
+      for (size_t c = first; c < last; ++c) {
+        if (!view.cameras[c].frames[k].seen) continue;
+        f.seen_by.push_back(cameras[c].name);
+        seeing.push_back({&cameras[c], &plants[c].image, nullptr, sigmas[c]});
+      }
+      // As the planner and the check count them: two views at least.
+      if (seeing.size() >= 2) {
+        const PartPoseUncertainty u = PartPoseInformation(seeing, part.geometry, part.look, poses[k]);
+        if (u.covariance.size() > 0) {
+          f.error_mm = 1e3 * std::sqrt(u.PositionCovariance().trace());
+          f.orientation_deg = RadToDeg(std::sqrt(u.RotationCovariance().trace()));
+          f.lost_probability = 0.0;
+        }
+      }
+      if (f.error_mm) {
+        set.total_error_mm += *f.error_mm;
+      } else {
+        ++set.lost_frames;
+      }
+      set.frames.push_back(std::move(f));
+    }
+    view.sets.push_back(std::move(set));
+  };
+  add_set("study", 0, study_count);
+  add_set("plan", study_count, cameras.size());
+  if (options.images) {
+    const PartPose& shown = poses[static_cast<size_t>(view.image_frame)];
+    for (size_t c = 0; c < cameras.size(); ++c) {
+      const Renderer renderer(cameras[c], plants[c], study.imaging.render, sigmas[c],
+                              static_cast<std::uint64_t>(study.seed) * 131 + c);
+      Rng rng(static_cast<std::uint64_t>(study.seed), static_cast<std::uint64_t>(c));
+      view.cameras[c].image = renderer.RenderPart(part.geometry, part.look, {shown}, rng);
+    }
+  }
+  return view;
+}
+
+}  // namespace
+
 SceneView BuildSceneView(const Study& study, const SceneViewOptions& options) {
+  if (study.object.shape) return BuildPartSceneView(study, options);
   SceneView view;
   view.study = study.name;
   view.ball_radius_m = study.object.radius_m;

@@ -90,6 +90,20 @@ struct SetFrameView {
   std::vector<std::string> seen_by;  // the cameras that measure it
   std::optional<double> error_mm;    // E|e| of the fused reconstruction; empty: not observable
   double lost_probability = 1.0;
+  // A part that is not a sphere: its pose's orientation error (deg, sqrt of the covariance's
+  // trace about the observable axes); error_mm is then sqrt of its position's trace.
+  std::optional<double> orientation_deg;
+};
+
+// A part that is not a sphere (object.shape): its surface in its body frame, as triangles with
+// their colours (a cylinder's faceted), and its orientation at each frame of the nominal flight.
+struct ScenePart {
+  std::string kind;  // cylinder, box, mesh
+  std::vector<float> xyz;                 // body frame, metres
+  std::vector<std::uint32_t> triangles;
+  std::vector<std::array<int, 3>> triangle_rgb;  // one per triangle
+  std::vector<Quat> orientations;         // body to world, at each frame
+  bool roll_unobservable = false;         // a cylinder's roll about its axis
 };
 
 struct SceneSet {
@@ -122,9 +136,13 @@ struct SceneView {
   std::vector<SceneSet> sets;
   std::vector<SceneLane> lanes;  // a network study's lanes (empty: none)
   int image_frame = 0;
+  std::optional<ScenePart> part;  // the thrown part, when it is not a sphere
 };
 
-// InputError (at the options' source) for an image frame that the flight does not have.
+// InputError (at the options' source) for an image frame that the flight does not have. A
+// part's study (object.shape): the part's rigid-body flight drawn at each frame with its
+// orientation, who sees it whole, and the pose error its images' information gives (a camera
+// alone, and each set's cameras that see it, fused); networks are the ball's only.
 SceneView BuildSceneView(const Study& study, const SceneViewOptions& options);
 
 }  // namespace throwcam

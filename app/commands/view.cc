@@ -84,6 +84,7 @@ nlohmann::json SetJson(const SceneSet& s) {
     frames.push_back({{"seen_by", f.seen_by},
                       {"error_mm", Optional(f.error_mm)},
                       {"lost_probability", f.lost_probability}});
+    if (f.orientation_deg) frames.back()["orientation_deg"] = *f.orientation_deg;
   }
   nlohmann::json out = {{"name", s.name},
                         {"cameras", s.cameras},
@@ -284,7 +285,7 @@ ViewSummary WriteView(OutputDir& out, const Study& study, const SceneView& view,
   for (const SceneLane& l : view.lanes) {
     lanes.push_back({{"name", l.name}, {"rgb", l.rgb}, {"curve_m", Points(l.curve_m)}});
   }
-  const nlohmann::json data = {
+  nlohmann::json data = {
       {"study", view.study},
       {"ball", {{"radius_m", view.ball_radius_m}, {"rgb", view.ball_rgb}}},
       {"surfaces", surfaces},
@@ -301,6 +302,19 @@ ViewSummary WriteView(OutputDir& out, const Study& study, const SceneView& view,
       {"lanes", lanes},
       {"image_frame", view.image_frame},
       {"observed", observed}};
+  if (view.part) {
+    const ScenePart& p = *view.part;
+    nlohmann::json xyz = nlohmann::json::array();
+    for (float v : p.xyz) xyz.push_back(std::round(static_cast<double>(v) * 1e6) / 1e6);
+    nlohmann::json orientations = nlohmann::json::array();
+    for (const Quat& q : p.orientations) orientations.push_back({q.w(), q.x(), q.y(), q.z()});
+    data["part"] = {{"kind", p.kind},
+                    {"xyz", xyz},
+                    {"triangles", p.triangles},
+                    {"triangle_rgb", p.triangle_rgb},
+                    {"orientations_wxyz", orientations},
+                    {"roll_unobservable", p.roll_unobservable}};
+  }
   std::string page(ViewAsset::kHtml);
   Replace(page, "/*@CSS@*/", std::string(ViewAsset::kCss));
   Replace(page, "/*@SCRIPT@*/", std::string(ViewAsset::kScript));

@@ -110,11 +110,38 @@
     spread.add(new THREE.Points(new THREE.BufferGeometry().setFromPoints(spreadPoints),
       new THREE.PointsMaterial({ color: COLORS.spread, size: 0.012 })));
   }
-  // The ball itself, so that a camera's own view shows it as its image does.
+  // The ball itself, so that a camera's own view shows it as its image does; a part that is
+  // not a sphere as its faces, turned as it flies.
   const frameRadius = Math.max(0.015, data.ball.radius_m);
-  const frameGeometry = new THREE.SphereBufferGeometry(frameRadius, 16, 12);
+  let frameGeometry = new THREE.SphereBufferGeometry(frameRadius, 16, 12);
+  let partMaterial = null;
+  if (data.part) {
+    // One vertex per corner of each triangle, coloured by its face (flat shading).
+    const p = data.part;
+    const positions = [];
+    const colours = [];
+    for (let t = 0; t < p.triangles.length / 3; ++t) {
+      for (let j = 0; j < 3; ++j) {
+        const i = p.triangles[3 * t + j];
+        positions.push(p.xyz[3 * i], p.xyz[3 * i + 1], p.xyz[3 * i + 2]);
+        colours.push(p.triangle_rgb[t][0] / 255, p.triangle_rgb[t][1] / 255, p.triangle_rgb[t][2] / 255);
+      }
+    }
+    frameGeometry = new THREE.BufferGeometry();
+    frameGeometry.setAttribute('position', new THREE.Float32BufferAttribute(positions, 3));
+    frameGeometry.setAttribute('color', new THREE.Float32BufferAttribute(colours, 3));
+    frameGeometry.computeVertexNormals();
+    partMaterial = new THREE.MeshLambertMaterial({ vertexColors: true, flatShading: true });
+  }
   const frames = flight.frames_m.map(function (p, k) {
-    const m = new THREE.Mesh(frameGeometry, new THREE.MeshLambertMaterial({ color: 0x888888 }));
+    // Each frame its own material: it is tinted by how many cameras see it (a part's faces
+    // keep their colours under the tint).
+    const m = new THREE.Mesh(frameGeometry,
+      partMaterial ? partMaterial.clone() : new THREE.MeshLambertMaterial({ color: 0x888888 }));
+    if (data.part) {
+      const q = data.part.orientations_wxyz[k];
+      m.quaternion.set(q[1], q[2], q[3], q[0]);
+    }
     m.position.copy(vec(p));
     m.name = 'frame ' + k;
     m.userData = { kind: 'frame', index: k };
@@ -496,7 +523,9 @@
       const f = s.frames[k];
       parts.push(el('h3', {}, s.name + ' (' + s.cameras.join(', ') + ')'));
       parts.push(f.error_mm === null ? el('div', { class: 'lost' }, 'not reconstructed: lost')
-        : 'predicted error ' + mm(f.error_mm) + ' mm, reconstructed by ' +
+        : 'predicted error ' + mm(f.error_mm) + ' mm' +
+          (f.orientation_deg !== undefined ? ', ' + f.orientation_deg.toFixed(3) + ' deg' : '') +
+          ', reconstructed by ' +
           (f.seen_by.join(', ') || 'none') + '; p(lost) ' + f.lost_probability.toFixed(3));
     });
     if (data.observed) {
@@ -550,6 +579,10 @@
         return { name: b.name, center: b.mesh.geometry.boundingBox.getCenter(new THREE.Vector3()).toArray() };
       }),
       frames: frames.map(function (f) { return world(f); }),
+      // Each frame's body z axis in the world, as drawn (a part's turns; the ball's: +z).
+      frameAxes: frames.map(function (f) {
+        return new THREE.Vector3(0, 0, 1).applyQuaternion(f.getWorldQuaternion(new THREE.Quaternion())).toArray();
+      }),
       surfaces: data.surfaces.length,
       // The red lines of sight, as drawn: camera, from, to.
       hidden: [].concat.apply([], [sightlines.study, sightlines.plan].map(function (g) {

@@ -105,6 +105,40 @@ TEST(PartsCli, SubsetsScoresThePartsCatchPose) {
   EXPECT_EQ(summary["objective"], "catch pose at the decision frame, weighed by the gripper");
 }
 
+// The 3-D page of a part's study: the part drawn at each frame of its nominal flight, turned as
+// it flies, with who sees it and its pose's predicted error.
+TEST(PartsCli, ViewDrawsThePartAtEachFrame) {
+  const fs::path out = Out("view-bracket");
+  const RunResult r = RunThrowcam("view " + Studies() + "bracket.yaml --cloud-throws 3 --quiet --out " +
+                                  out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string html = ReadFile(out / "view.html");
+  const std::string open = "<script id=\"scene-data\" type=\"application/json\">";
+  const size_t begin = html.find(open) + open.size();
+  const nlohmann::json data =
+      nlohmann::json::parse(html.substr(begin, html.find("</script>", begin) - begin));
+  ASSERT_TRUE(data.contains("part"));
+  EXPECT_EQ(data["part"]["kind"], "mesh");
+  EXPECT_EQ(data["part"]["triangles"].size(), 60u);  // bracket.obj's 20
+  EXPECT_EQ(data["part"]["triangle_rgb"].size(), 20u);
+  ASSERT_EQ(data["part"]["orientations_wxyz"].size(), data["flight"]["frames_m"].size());
+  EXPECT_EQ(data["flight"]["frames_m"].size(), 17u);
+  EXPECT_EQ(data["flight"]["throws_m"].size(), 3u);
+  // It tumbles: its orientation at the last frame is not its first.
+  const auto& q0 = data["part"]["orientations_wxyz"][0];
+  const auto& q1 = data["part"]["orientations_wxyz"][16];
+  double dot = 0;
+  for (int i = 0; i < 4; ++i) dot += q0[i].get<double>() * q1[i].get<double>();
+  EXPECT_LT(std::abs(dot), 0.99);
+  // The study's three cameras see the middle frames: a pose error in millimetres and degrees.
+  const auto& frame = data["sets"][0]["frames"][8];
+  ASSERT_FALSE(frame["error_mm"].is_null()) << frame.dump();
+  EXPECT_GT(frame["error_mm"].get<double>(), 0.0);
+  EXPECT_LT(frame["error_mm"].get<double>(), 1.0);
+  EXPECT_GT(frame["orientation_deg"].get<double>(), 0.0);
+  EXPECT_TRUE(fs::is_regular_file(out / "images" / "C1.png"));
+}
+
 // A part's cameras go to the robot as a ball's do.
 TEST(PartsCli, ExportWritesAPartStudysCameras) {
   const fs::path out = Out("export-box");
@@ -117,7 +151,7 @@ TEST(PartsCli, ExportWritesAPartStudysCameras) {
 }
 
 TEST(PartsCli, CommandsThatHandleTheSphereOnlyRefuseAPart) {
-  for (const std::string command : {"observe", "dataset", "view"}) {
+  for (const std::string command : {"observe", "dataset"}) {
     const RunResult r = RunThrowcam(command + " " + Studies() + "cylinder.yaml --quiet");
     EXPECT_NE(r.exit_code, 0) << command;
     EXPECT_NE(r.err.find("cylinder.yaml:"), std::string::npos) << r.err;

@@ -181,6 +181,33 @@ def test_the_plant_study_shows_its_plant(pages, browser):
     assert panel_problems(page, "aisle") == []
 
 
+def test_a_part_is_drawn_at_each_frame_turned_as_it_flies(browser, tmp_path):
+    """The cylinder of studies/parts: its page draws it at every frame, its axis across the
+    flight (along x) at the launch as the study's attitude puts it, turning after; a frame's
+    panel gives its pose's error in millimetres and degrees."""
+    study = SOURCE / "studies/parts/cylinder.yaml"
+    run("view", study, "--cloud-throws", 3, "--out", tmp_path / "view")
+    page = open_page(browser, tmp_path / "view")
+    assert errors_of(page) == []
+    assert canvas_problems(page) == []
+    assert camera_problems(page, study_cameras(study)) == []
+    objects = page.evaluate("throwcamView.objects()")
+    spec = yaml.safe_load(study.read_text())
+    assert len(objects["frames"]) == spec["capture"]["frames"]
+    assert max(abs(a - b) for a, b in zip(objects["frames"][0], spec["launch"]["position_m"])) < 1 * MM
+    first = objects["frameAxes"][0]
+    assert abs(abs(first[0]) - 1) < 1e-6, first
+    last = objects["frameAxes"][-1]
+    assert abs(abs(last[0]) - 1) > 1e-3, last  # it has turned
+    page.evaluate("throwcamView.view('top')")
+    frame = page.evaluate("throwcamView.screenOfFrame(8)")
+    page.click(frame["x"], frame["y"])
+    assert page.evaluate("document.querySelector('#panel h2').textContent") == "Frame 8"
+    body = page.evaluate("document.getElementById('panel-body').textContent")
+    assert " deg, reconstructed by " in body, body
+    assert errors_of(page) == []
+
+
 def test_a_calibrated_camera_shows_its_sigma_before_and_after(browser, tmp_path):
     """calibrate-rig on three throws rendered by a true rig, then view --calibration: C2's panel
     holds a row per refined value, its sigma as declared above its sigma as refined for the
