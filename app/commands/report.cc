@@ -794,7 +794,8 @@ std::string Network(Context& c, OutputDir& out) {
 // pipeline, its online estimator's catch over 300 throws, a plan for its catch pose beside the
 // plan made as for a ball, and a figure of their tumbling flights.
 std::string Parts(Context& c, OutputDir& out) {
-  Say(c, "parts: a cylinder and a box tracked, estimated over 300 throws, planned for");
+  Say(c, "parts: a cylinder, a box and a mesh bracket tracked, estimated over 300 throws, "
+         "planned for");
   Table pose({"Part", "poses", "position: measured / model", "orientation: measured / model",
               "NEES position (3)", "NEES orientation"},
              {"part", "poses", "position_ratio_median", "position_ratio_min", "position_ratio_max",
@@ -810,7 +811,7 @@ std::string Parts(Context& c, OutputDir& out) {
               {"part", "plan", "predicted_catch_pose_mm", "measured_catch_pose_mm",
                "position_ratio_median", "orientation_ratio_median", "lost_frames"});
   std::string flights;
-  for (const std::string name : {"cylinder", "box"}) {
+  for (const std::string name : {"cylinder", "box", "bracket"}) {
     const Study& study = c.Load("../parts/" + name + ".yaml").study;
     RunFolder(out, name + "-simulate", [&](OutputDir& run) { WritePartSimulate(run, study, true); });
     PartCheckOptions check;
@@ -888,7 +889,10 @@ std::string Parts(Context& c, OutputDir& out) {
     out.WriteText(name + "-axis.dat", data);
     flights += (flights.empty() ? "" : ", ") + std::string("'") + name +
                "-axis.dat' using 2:1:3:5:4:6 with vectors nohead lw 3 title '" + name +
-               (name == "cylinder" ? " (its axis)" : " (its long edge)") + "'";
+               (name == "cylinder" ? " (its axis)"
+                : name == "box"    ? " (its long edge)"
+                                   : " (its axis of least inertia)") +
+               "'";
   }
   out.WriteText("pose.csv", pose.Csv());
   out.WriteText("estimator.csv", estimator.Csv());
@@ -898,14 +902,16 @@ std::string Parts(Context& c, OutputDir& out) {
        "set view 65, 20\nset xyplane 0\nset title 'Throw 0 of each part, every frame at 60 fps'\n"
        "splot " + flights + "\n");
   std::string md = "## Parts that are not spheres\n\n";
-  md += "The paper's future work: a 20 × 60 mm aluminium cylinder (`studies/parts/cylinder.yaml`) "
-        "and a 40 × 30 × 15 mm box (`studies/parts/box.yaml`), thrown as the ball is and watched "
-        "by the paper's C1, C2 and C3 in the lab, on an exact rig. Each frame is rendered exactly "
-        "(the faces' pixel coverage over the plant, the sensor's noise), the part tracked (its "
-        "first frame from the silhouettes alone, each next from the last two poses) and its "
-        "pose fitted to the pixels; the model is the images' Fisher information at the true "
-        "pose. A cylinder's roll about its axis is not in its images: it is reported "
-        "unobservable, neither fitted nor scored.\n\n";
+  md += "The paper's future work: a 20 × 60 mm aluminium cylinder (`studies/parts/cylinder.yaml`), "
+        "a 40 × 30 × 15 mm box (`studies/parts/box.yaml`) and an L-shaped steel bracket from a "
+        "mesh file (`studies/parts/bracket.yaml`, not convex: its legs hide each other), thrown "
+        "as the ball is and watched by the paper's C1, C2 and C3 in the lab, on an exact rig. "
+        "Each frame is rendered exactly (the faces' pixel coverage over the plant, hidden "
+        "surfaces removed, the sensor's noise), the part tracked (its first frame from the "
+        "silhouettes alone, each next from the last two poses) and its pose fitted to the "
+        "pixels; the model is the images' Fisher information at the true pose. A cylinder's "
+        "roll about its axis is not in its images: it is reported unobservable, neither fitted "
+        "nor scored.\n\n";
   md += "`throwcam check-model studies/parts/<part>.yaml --throws 4 --draws 8`: every frame two "
         "cameras see the part whole, RMS error over 8 noise draws against the model, median "
         "(range) over the poses; the NEES, mean over every fit.\n\n" + pose.Markdown();
