@@ -126,14 +126,15 @@ LoadedStudy LoadForCommand(const StudyArgs& args, const std::string& command) {
   const std::string name = command.substr(0, command.find("-shard-"));
   if (const auto& shape = loaded.study.object.shape;
       shape && name != "check-model" && name != "simulate" && name != "plan" &&
-      name != "subsets" && name != "export" && name != "view") {
+      name != "subsets" && name != "export" && name != "view" && name != "predict") {
     throw InputError(loaded.study.Where("object.shape"),
                      "'" + name + "' handles the sphere only; a " +
                          std::string(ToString(shape->kind)) +
                          " part (object.shape) runs in 'simulate' (its rigid-body flights), "
                          "'check-model' (its pose from the cameras' images against the model), "
                          "'plan' and 'subsets' (cameras for its catch pose), 'view' (its flight "
-                         "and cameras in 3-D) and 'export' (those cameras for the robot)");
+                         "and cameras in 3-D), 'export' (those cameras for the robot) and "
+                         "'predict' (its catch pose from observed poses)");
   }
   // simulate flies the throws; no camera watches them.
   CheckWork(loaded.study, args.max_work, "--max-work ", command != "simulate");

@@ -20,7 +20,15 @@ std::string Seconds(double t) { return Short(t) + " s"; }
 
 constexpr double kMaxSpeedM_S = 100.0;
 
-ObservedTrackFile ReadRows(CsvReader& csv, const Study& study, int first_rows) {
+// A pose row's orientation and its sigma (ReadObservedPoses).
+struct PoseColumns {
+  size_t q[4] = {0, 0, 0, 0};  // qw, qx, qy, qz
+  bool has_sigma = false;
+  size_t sigma = 0;
+};
+
+ObservedTrackFile ReadRows(CsvReader& csv, const Study& study, int first_rows,
+                           std::vector<ObservedOrientation>* orientations = nullptr) {
   const bool has_frame = csv.HasColumn("frame"), has_t = csv.HasColumn("t_s");
   if (!has_frame && !has_t) {
     throw InputError(SourceLocation{csv.file(), 1, 1},
@@ -33,7 +41,15 @@ ObservedTrackFile ReadRows(CsvReader& csv, const Study& study, int first_rows) {
   // absent, the predictors take it as unknown.
   const bool has_sigma = csv.HasColumn("sigma_m");
   const size_t c_sigma = has_sigma ? csv.Column("sigma_m") : 0;
+  PoseColumns pose;
+  if (orientations) {
+    const char* names[4] = {"qw", "qx", "qy", "qz"};
+    for (int i = 0; i < 4; ++i) pose.q[i] = csv.Column(names[i]);
+    pose.has_sigma = csv.HasColumn("sigma_deg");
+    if (pose.has_sigma) pose.sigma = csv.Column("sigma_deg");
+  }
   std::vector<ObservedRow> rows;
+  std::vector<ObservedOrientation> row_orientations;
   // The table is in memory whole (CsvLimits bounds it), so is this.
   int read = 0;
   while ((first_rows <= 0 || read < first_rows) && csv.Next()) {
@@ -66,9 +82,36 @@ ObservedTrackFile ReadRows(CsvReader& csv, const Study& study, int first_rows) {
                          "sigma_m must be positive (or empty: unknown), got " + csv.Text(c_sigma));
       }
     }
+    if (orientations && row.position_m) {
+      // A position's orientation: a unit quaternion, body to world (w first).
+      ObservedOrientation o;
+      double q[4];
+      for (int i = 0; i < 4; ++i) {
+        if (csv.Empty(pose.q[i])) {
+          throw InputError(csv.At(pose.q[i]), "a pose needs its orientation (qw, qx, qy, qz)");
+        }
+        q[i] = csv.Number(pose.q[i]);
+      }
+      const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+      if (!(std::abs(norm - 1.0) < 1e-3)) {
+        throw InputError(csv.At(pose.q[0]), "qw, qx, qy, qz must be a unit quaternion (its norm "
+                                            "is " + Short(norm) + ")");
+      }
+      o.orientation = Quat(q[0], q[1], q[2], q[3]).normalized();
+      if (pose.has_sigma && !csv.Empty(pose.sigma)) {
+        o.sigma_deg = csv.Number(pose.sigma);
+        if (!(o.sigma_deg > 0.0 && o.sigma_deg < 180.0)) {
+          throw InputError(csv.At(pose.sigma), "sigma_deg must be in (0, 180) (or empty: "
+                                               "unknown), got " + csv.Text(pose.sigma));
+        }
+      }
+      row_orientations.push_back(o);
+    }
     rows.push_back(row);
   }
-  return ObservedTrackOf(rows, study, SourceLocation{csv.file(), 0, 0});
+  ObservedTrackFile out = ObservedTrackOf(rows, study, SourceLocation{csv.file(), 0, 0});
+  if (orientations) *orientations = std::move(row_orientations);
+  return out;
 }
 
 }  // namespace
@@ -193,6 +236,19 @@ ObservedTrackFile ReadObservedTrack(std::istream& in, const std::string& name, c
                                     int first_rows) {
   CsvReader csv(in, name);
   return ReadRows(csv, study, first_rows);
+}
+
+ObservedPosesFile ReadObservedPoses(const std::filesystem::path& path, const Study& study,
+                                    int first_rows) {
+  CsvReader csv(path);
+  ObservedPosesFile out;
+  out.positions = ReadRows(csv, study, first_rows, &out.orientations);
+  if (!out.positions.on_clock) {
+    throw InputError(SourceLocation{csv.file(), 0, 0},
+                     "a part's observed poses must lie on the study's frame clock (frame k at "
+                     "k / capture.fps from the first, to 1e-4 of a frame)");
+  }
+  return out;
 }
 
 }  // namespace throwcam

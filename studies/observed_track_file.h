@@ -64,4 +64,19 @@ ObservedTrackFile ReadObservedTrack(const std::filesystem::path& path, const Stu
 ObservedTrackFile ReadObservedTrack(std::istream& in, const std::string& name, const Study& study,
                                     int first_rows = 0);
 
+// A part's observed poses (a study with object.shape): the same rows with the orientation too,
+// [frame,][t_s,]x_m,y_m,z_m,qw,qx,qy,qz[,sigma_m][,sigma_deg] (a simulate trajectory.csv's
+// columns will do): a unit quaternion, body to world, w first; sigma_deg each orientation's
+// error about each axis the images can turn it about. On the study's frame clock.
+struct ObservedOrientation {
+  Quat orientation = Quat::Identity();
+  double sigma_deg = 0.0;  // 0: unknown
+};
+struct ObservedPosesFile {
+  ObservedTrackFile positions;
+  std::vector<ObservedOrientation> orientations;  // one per position
+};
+ObservedPosesFile ReadObservedPoses(const std::filesystem::path& path, const Study& study,
+                                    int first_rows = 0);
+
 }  // namespace throwcam

@@ -574,3 +574,75 @@ PartPlanResult PlanPart(const Study& study, const PartPlanOptions& options) {
 }
 
 }  // namespace throwcam
+
+namespace throwcam {
+
+PartPosePrediction PredictPartPoses(const Study& study, const ObservedPosesFile& observed) {
+  const auto start = std::chrono::steady_clock::now();
+  const StudyPart part = PartOfStudy(study);
+  const ObservedTrackFile& track = observed.positions;
+  const double fps = study.capture.fps;
+  PartPosePrediction out;
+  // The launch's velocity, nominal: the estimator's weak prior.
+  Throw nominal;
+  nominal.launch = study.launch.nominal;
+  nominal.object = study.object;
+  const Vec3 launch_velocity = RigidLaunchOf(nominal, part.attitude, 0).velocity_m_s;
+  PartFilter filter(part.model, study.capture.catch_plane_y_m, fps);
+  constexpr double kDefaultSigmaM = 1e-4;
+  constexpr double kDefaultSigmaDeg = 0.1;
+  for (size_t i = 0; i < track.track.position_m.size(); ++i) {
+    const ObservedOrientation& o = observed.orientations[i];
+    PartPoseMeasurement z;
+    // On the frame clock from the first row (ReadObservedPoses): frame k at k / fps.
+    z.t_s = static_cast<double>(track.frames[i] - track.first_frame) / fps;
+    z.position_m = track.track.position_m[i];
+    z.orientation = filter.started()
+                        ? NearestSymmetric(part.geometry, part.look, filter.last_orientation(), o.orientation)
+                        : o.orientation;
+    z.axes = ObservableRotationAxes(part.geometry, z.orientation);
+    const double sp = track.track.sigma_m[i] > 0 ? track.track.sigma_m[i] : kDefaultSigmaM;
+    const double so = DegToRad(o.sigma_deg > 0 ? o.sigma_deg : kDefaultSigmaDeg);
+    const Eigen::Index n = 3 + static_cast<Eigen::Index>(z.axes.size());
+    z.covariance = Eigen::MatrixXd::Zero(n, n);
+    for (Eigen::Index k = 0; k < n; ++k) z.covariance(k, k) = k < 3 ? sp * sp : so * so;
+    filter.Update(z, launch_velocity);
+    out.position_sigma_m = sp;
+    out.orientation_sigma_deg = RadToDeg(so);
+    ++out.observed;
+  }
+  const double t0 = track.first_t_s;
+  if (const std::optional<PartCatchEstimate> c = filter.PredictCatch()) {
+    out.catches = true;
+    out.catch_t_s = t0 + c->t_s;
+    out.catch_state = c->state;
+    out.catch_sigma_m = Vec2(std::sqrt(c->covariance(0, 0)), std::sqrt(c->covariance(2, 2)));
+    const Mat3 turn = c->covariance.bottomRightCorner<3, 3>();
+    const Mat3 r = c->state.orientation.normalized().toRotationMatrix();
+    // About the part's own body axes at the catch (a cylinder's roll is not one).
+    for (int a = 0; a < 3; ++a) {
+      if (part.geometry.kind == PartKind::kCylinder && a == 2) continue;
+      out.catch_axes.push_back(r.col(a));
+      out.catch_axis_sigma_deg.push_back(RadToDeg(std::sqrt(r.col(a).dot(turn * r.col(a)))));
+    }
+  }
+  // The frames after the last observed one, to the end of the study's capture.
+  const long long last = track.frames.back();
+  const int remaining = static_cast<int>(study.capture.frames - 1 - (last - track.first_frame));
+  if (remaining > 0) {
+    CaptureOptions capture = study.capture;
+    capture.frames = remaining + 1;  // those before the catch plane
+    RigidBodyIntegrator integrator;
+    const RigidTrajectory ahead = integrator.Fly(part.model, filter.state(), capture);
+    for (size_t k = 1; k < ahead.states.size(); ++k) {
+      out.frames.push_back(last + static_cast<long long>(k));
+      out.t_s.push_back(track.last_t_s + ahead.t_s[k]);
+      out.states.push_back(ahead.states[k]);
+    }
+  }
+  out.latency_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace throwcam

@@ -17,6 +17,7 @@
 #include "imaging/part_image.h"
 #include "planner/part_objective.h"
 #include "planner/pose_search.h"
+#include "studies/observed_track_file.h"
 #include "studies/study.h"
 #include "workflows/progress.h"
 
@@ -152,5 +153,26 @@ struct PartPlanResult {
 
 // InputError at the planner section when no feasible placement is found.
 PartPlanResult PlanPart(const Study& study, const PartPlanOptions& options);
+
+// The online estimator on a part's observed poses (`throwcam predict` on a part's study): the
+// throw's state through the rigid body's flight, its catch pose at the plane with its
+// covariance, and the frames after the last observed one.
+struct PartPosePrediction {
+  int observed = 0;                // poses taken
+  double position_sigma_m = 0.0;   // as taken (the file's, or the default)
+  double orientation_sigma_deg = 0.0;
+  bool catches = false;            // the flight reaches the catch plane
+  double catch_t_s = 0.0;          // on the file's clock
+  RigidBodyState catch_state;
+  Vec2 catch_sigma_m = Vec2::Zero();          // where it crosses: x, z
+  std::vector<Vec3> catch_axes;               // observable body axes at the catch (world)
+  std::vector<double> catch_axis_sigma_deg;   // about each
+  std::vector<long long> frames;              // after the last observed, to capture.frames
+  std::vector<double> t_s;
+  std::vector<RigidBodyState> states;
+  double latency_ms = 0.0;
+};
+// Unknown sigmas are taken as 0.1 mm and 0.1 degree a frame.
+PartPosePrediction PredictPartPoses(const Study& study, const ObservedPosesFile& observed);
 
 }  // namespace throwcam

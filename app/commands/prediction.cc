@@ -9,6 +9,7 @@
 #include "studies/csv_writer.h"
 #include "studies/dataset_file.h"
 #include "workflows/evaluate.h"
+#include "workflows/parts.h"
 #include "workflows/predict.h"
 #include "workflows/train.h"
 
@@ -164,6 +165,11 @@ struct PredictArgs {
 int RunPredictFromDetections(const PredictArgs& a) {
   CommandRun run(a.study, "predict");
   const Study& study = run.study();
+  if (study.object.shape) {
+    throw InputError({"--detections", 0, 0},
+                     "a part's study (object.shape) predicts from its observed poses (--observed: "
+                     "x_m, y_m, z_m, qw, qx, qy, qz); raw detections are the ball's");
+  }
   const DetectionsFile file = ReadDetections(a.detections, study);
   const DetectionsEstimate e = EstimateFromDetections(study, file);
   run.out().WriteText("online.csv", OnlineCsv(e.frames, e.online, study.capture.fps, e.t_s));
@@ -188,10 +194,80 @@ int RunPredictFromDetections(const PredictArgs& a) {
   return 0;
 }
 
+// predict on a part's study: the rigid body's estimator on observed poses.
+int RunPredictPart(const PredictArgs& a, CommandRun& run) {
+  const Study& study = run.study();
+  if (a.models != PredictArgs{}.models) {
+    throw InputError({"--models", 0, 0},
+                     "a part's poses are predicted by its rigid-body estimator alone; --models "
+                     "chooses the ball's predictors");
+  }
+  const ObservedPosesFile observed = ReadObservedPoses(a.observed, study, a.frames);
+  const PartPosePrediction p = PredictPartPoses(study, observed);
+  CsvWriter frames("model,frame,t_s,x_m,y_m,z_m,qw,qx,qy,qz");
+  for (size_t k = 0; k < p.frames.size(); ++k) {
+    const RigidBodyState& x = p.states[k];
+    frames.Text("part").Int(p.frames[k]).Fixed(p.t_s[k], 6);
+    for (int c = 0; c < 3; ++c) frames.Fixed(x.position_m[c], 6);
+    const Quat q = x.orientation.normalized();
+    frames.Fixed(q.w(), 9).Fixed(q.x(), 9).Fixed(q.y(), 9).Fixed(q.z(), 9).EndRow();
+  }
+  run.out().WriteText("predictions.csv", frames.str());
+  nlohmann::json summary;
+  summary["command"] = "predict";
+  summary["study"] = study.name;
+  summary["shape"] = ToString(study.object.shape->kind);
+  summary["observed"] = a.observed;
+  summary["observed_frames"] = p.observed;
+  summary["lost_frames"] = observed.positions.lost_frames;
+  summary["position_sigma_m"] = p.position_sigma_m;
+  summary["orientation_sigma_deg"] = p.orientation_sigma_deg;
+  summary["catch_plane_y_m"] = study.capture.catch_plane_y_m;
+  summary["latency_ms"] = p.latency_ms;
+  if (p.catches) {
+    const Quat q = p.catch_state.orientation.normalized();
+    nlohmann::json axes = nlohmann::json::array();
+    for (size_t i = 0; i < p.catch_axes.size(); ++i) {
+      axes.push_back({{"axis", JsonVec(p.catch_axes[i])}, {"sigma_deg", p.catch_axis_sigma_deg[i]}});
+    }
+    summary["catch"] = {{"t_s", p.catch_t_s},
+                        {"position_m", JsonVec(p.catch_state.position_m)},
+                        {"sigma_x_m", p.catch_sigma_m.x()},
+                        {"sigma_z_m", p.catch_sigma_m.y()},
+                        {"orientation_wxyz", {q.w(), q.x(), q.y(), q.z()}},
+                        {"orientation_axes", axes}};
+  }
+  if (!run.quiet()) {
+    std::cout << Format("the %s part's estimator from %d observed poses (%d lost) of %s (%.1f ms):\n",
+                        std::string(ToString(study.object.shape->kind)).c_str(), p.observed,
+                        observed.positions.lost_frames, a.observed.c_str(), p.latency_ms);
+    for (size_t k = 0; k < p.frames.size(); ++k) {
+      const Vec3& x = p.states[k].position_m;
+      std::cout << Format("  frame %lld  t = %.4f s  x = %.4f  y = %.4f  z = %.4f m\n", p.frames[k],
+                          p.t_s[k], x.x(), x.y(), x.z());
+    }
+    if (p.catches) {
+      const Quat q = p.catch_state.orientation.normalized();
+      std::string turns;
+      for (double s : p.catch_axis_sigma_deg) turns += (turns.empty() ? "" : ", ") + Format("%.3f", s);
+      std::cout << Format("  catch pose (y = %.3f m, t = %.4f s): x = %.4f +- %.4f  z = %.4f +- %.4f m, "
+                          "q = (%.4f, %.4f, %.4f, %.4f) +- %s deg about its body axes\n",
+                          study.capture.catch_plane_y_m, p.catch_t_s, p.catch_state.position_m.x(),
+                          p.catch_sigma_m.x(), p.catch_state.position_m.z(), p.catch_sigma_m.y(),
+                          q.w(), q.x(), q.y(), q.z(), turns.c_str());
+    } else {
+      std::cout << "  the flight does not reach the catch plane\n";
+    }
+  }
+  run.Finish(summary);
+  return 0;
+}
+
 int RunPredict(const PredictArgs& a) {
   if (!a.detections.empty()) return RunPredictFromDetections(a);
-  const std::vector<ModelKind> kinds = ModelList(a.models);
   CommandRun run(a.study, "predict");
+  if (run.study().object.shape) return RunPredictPart(a, run);
+  const std::vector<ModelKind> kinds = ModelList(a.models);
   const Study& study = run.study();
   const ObservedTrackFile observed = ReadObservedTrack(a.observed, study, a.frames);
   const Predictors p = BuildPredictors(kinds, a.study, study, a.dataset, a.model, std::nullopt);

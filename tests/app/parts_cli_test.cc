@@ -2,7 +2,9 @@
 // a clear refusal from the commands that handle the sphere only.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "tests/app/cli_support.h"
@@ -137,6 +139,60 @@ TEST(PartsCli, ViewDrawsThePartAtEachFrame) {
   EXPECT_LT(frame["error_mm"].get<double>(), 1.0);
   EXPECT_GT(frame["orientation_deg"].get<double>(), 0.0);
   EXPECT_TRUE(fs::is_regular_file(out / "images" / "C1.png"));
+}
+
+// predict on a part's study: the rigid body's estimator on the first nine poses of a simulated
+// throw gives its catch pose, against where simulate's flight crosses the plane.
+TEST(PartsCli, PredictGivesAPartsCatchPoseFromObservedPoses) {
+  const fs::path sim = Out("predict-sim");
+  ASSERT_EQ(RunThrowcam("simulate " + Studies() + "cylinder.yaml --quiet --out " + sim.string()).exit_code, 0);
+  const auto rows = ReadCsv(sim / "trajectory.csv");
+  const fs::path observed = OutPath("predict-observed.csv");
+  {
+    std::ofstream f(observed);
+    for (size_t i = 0; i < 10; ++i) {  // the header and frames 0-8 of throw 0
+      std::string line;
+      for (const std::string& cell : rows[i]) line += (line.empty() ? "" : ",") + cell;
+      f << line << "\n";
+    }
+  }
+  const fs::path out = Out("predict");
+  const RunResult r = RunThrowcam("predict " + Studies() + "cylinder.yaml --observed " +
+                                  observed.string() + " --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("catch pose (y = 2.900 m"), std::string::npos) << r.out;
+  const nlohmann::json summary = nlohmann::json::parse(ReadFile(out / "summary.json"));
+  EXPECT_EQ(summary["observed_frames"], 9);
+  const nlohmann::json& c = summary["catch"];
+  const auto truth = ReadCsv(sim / "catch.csv")[1];  // throw 0
+  const double sx = c["sigma_x_m"], sz = c["sigma_z_m"];
+  EXPECT_GT(sx, 0.0);
+  EXPECT_LT(sx, 1e-3);
+  EXPECT_NEAR(c["position_m"][0].get<double>(), std::stod(truth[3]), 3 * sx);
+  EXPECT_NEAR(c["position_m"][2].get<double>(), std::stod(truth[5]), 3 * sz);
+  EXPECT_NEAR(c["t_s"].get<double>(), std::stod(truth[2]), 1e-4);
+  // Its axis (body z) where the flight's is, within three of its sigmas.
+  const auto axis = [](double w, double x, double y, double z) {
+    return std::array<double, 3>{2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)};
+  };
+  const auto& q = c["orientation_wxyz"];
+  const auto a = axis(q[0], q[1], q[2], q[3]);
+  const auto b = axis(std::stod(truth[9]), std::stod(truth[10]), std::stod(truth[11]), std::stod(truth[12]));
+  const double angle_deg = std::acos(std::min(1.0, std::abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2]))) * 180 / M_PI;
+  ASSERT_EQ(c["orientation_axes"].size(), 2u);  // its roll is not among them
+  const double sigma = std::max(c["orientation_axes"][0]["sigma_deg"].get<double>(),
+                                c["orientation_axes"][1]["sigma_deg"].get<double>());
+  EXPECT_LT(angle_deg, 3 * sigma) << angle_deg << " deg, sigma " << sigma;
+  EXPECT_GT(ReadCsv(out / "predictions.csv").size(), 2u);
+  // A quaternion that is not a unit one is refused at its row.
+  const fs::path bad = OutPath("predict-bad.csv");
+  std::ofstream(bad) << "frame,x_m,y_m,z_m,qw,qx,qy,qz\n0,0,0,0,1,0,0,0\n1,0,0.18,0.02,2,0,0,0\n"
+                        "2,0,0.36,0.03,1,0,0,0\n";
+  const RunResult refused = RunThrowcam("predict " + Studies() + "cylinder.yaml --observed " +
+                                        bad.string() + " --quiet --out " + Out("predict-bad").string());
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_NE(refused.err.find("predict-bad.csv:3:"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("unit quaternion"), std::string::npos) << refused.err;
 }
 
 // A part's cameras go to the robot as a ball's do.
