@@ -102,12 +102,12 @@ end
 # seven times, NetworkEndToEnd renders its validation: they run in Release; the centre-only
 # paths run here through FuzzCorpus and the reader's tests, calibrate-rig's through the
 # workflow's own tests (CalibrateRig.*), network's through Network.*. The parts' statistical
-# tests (a pose fit's 240 fits against its model, the estimator's 200 throws) run in Release
-# too; their code runs here through the parts' other tests (PartPose.*, PartFilter.*,
-# PartsCli.*).
+# tests (a pose fit's 120 fits against its model per shape, the estimator's 200 throws, the
+# cold start over 36 poses) run in Release too; their code runs here through the parts' other
+# tests (PartPose.*, PartFilter.*, PartsCli.*: check-model starts each track cold).
 begin "asan+ubsan: tests"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build/asan -E '^(TrackCentres|CalibrateRigEndToEnd|CalibrationThrowsNeeded|NetworkEndToEnd)\.|^PartFilter\.CatchPose|^PartPose\.A(Cylinders|Boxs|Meshs)Fit' --output-on-failure -j"$jobs"
+  ctest --test-dir build/asan -E '^(TrackCentres|CalibrateRigEndToEnd|CalibrationThrowsNeeded|NetworkEndToEnd)\.|^PartFilter\.CatchPose|^PartPose\.(A(Cylinders|Boxs|Meshs)Fit|ColdStart)' --output-on-failure -j"$jobs"
 end
 
 # The threaded paths: the command-line tests (throwcam's workflows on 1 and 2 threads), the
