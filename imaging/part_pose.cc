@@ -523,10 +523,8 @@ std::optional<PartPoseFit> InitialPartPose(const std::vector<PartView>& views,
       if (symmetric) continue;
       PartPose flipped = found;
       flipped.orientation = (found.orientation * Quat(half)).normalized();
-      PartPoseFit fit = FitPartPose(seeing, part, look, flipped);
-      if (!(fit.rms < best->rms)) continue;
-      if (!fit.converged) fit = FitPartPose(seeing, part, look, fit.pose, longer);
-      best = std::move(fit);
+      PartPoseFit fit = FitPartPose(seeing, part, look, flipped, longer);
+      if (fit.rms < best->rms) best = std::move(fit);
     }
   }
   return best;
