@@ -370,7 +370,7 @@ static void BM_PartPose(benchmark::State& state) {
   }
   std::vector<PartView> views;
   for (int c = 0; c < 3; ++c) {
-    views.push_back({&cameras[static_cast<size_t>(c)], &background, &frames[static_cast<size_t>(c)], 2.0});
+    views.push_back({&cameras[static_cast<size_t>(c)], &background, &frames[static_cast<size_t>(c)], 2.0, {}});
   }
   PartPose start = pose;
   start.position_m += Vec3(0.002, -0.001, 0.001);

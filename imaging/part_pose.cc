@@ -48,12 +48,20 @@ PartPose Moved(const PartPose& pose, const std::vector<Vec3>& axes, const Eigen:
   return out;
 }
 
-// Each view's pixels about the part at a pose: its roi.
+// Each view's pixels about the part at a pose (over its exposure): its roi.
 std::vector<cv::Rect> Rois(const std::vector<PartView>& views, const PartGeometry& part,
                            const PartPose& pose, int margin_px) {
   std::vector<cv::Rect> rois;
   for (const PartView& view : views) {
-    cv::Rect b = PartPixelBounds(*view.camera, part, pose);
+    cv::Rect b;
+    for (const PartPose& at : view.exposure.Poses(pose)) {
+      const cv::Rect r = PartPixelBounds(*view.camera, part, at);
+      if (r.area() == 0) {
+        b = cv::Rect();  // not wholly in front at some instant: not drawn
+        break;
+      }
+      b = b.area() == 0 ? r : (b | r);
+    }
     if (b.area() > 0) {
       b = cv::Rect(b.x - margin_px, b.y - margin_px, b.width + 2 * margin_px,
                    b.height + 2 * margin_px);
@@ -84,8 +92,22 @@ Eigen::VectorXd Drawn(const std::vector<PartView>& views, const std::vector<cv::
   Eigen::Index k = 0;
   for (size_t v = 0; v < views.size(); ++v) {
     if (rois[v].area() == 0) continue;
-    const PartRaster raster =
-        RasterPart(*views[v].camera, part, look, pose, *views[v].background, rois[v]);
+    PartRaster raster;
+    if (!views[v].exposure.Blurs()) {
+      raster = RasterPart(*views[v].camera, part, look, pose, *views[v].background, rois[v]);
+    } else {
+      // The average over the exposure, as the renderer draws a moving part.
+      const std::vector<PartPose> instants = views[v].exposure.Poses(pose);
+      for (const PartPose& at : instants) {
+        const PartRaster one = RasterPart(*views[v].camera, part, look, at, *views[v].background, rois[v]);
+        if (raster.value.empty()) {
+          raster = one;
+        } else {
+          raster.value += one.value;
+        }
+      }
+      raster.value /= static_cast<double>(instants.size());
+    }
     const double w = 1.0 / SigmaOf(views[v]);
     for (int j = 0; j < raster.value.rows; ++j) {
       const auto* row = raster.value.ptr<cv::Vec3d>(j);
@@ -174,6 +196,22 @@ bool OnSurfaceOfColour(const TriangleMesh& mesh, const PartLook& look, const Vec
 }
 
 }  // namespace
+
+std::vector<PartPose> PartExposure::Poses(const PartPose& mid) const {
+  if (!Blurs()) return {mid};
+  std::vector<PartPose> out;
+  for (int j = 0; j < samples; ++j) {
+    const double dt = exposure_s * ((j + 0.5) / samples - 0.5);
+    PartPose at = mid;
+    at.position_m += dt * velocity_m_s;
+    const Vec3 turn = dt * angular_velocity_rad_s;
+    if (turn.norm() > 0) {
+      at.orientation = (Quat(Eigen::AngleAxisd(turn.norm(), turn.normalized())) * mid.orientation).normalized();
+    }
+    out.push_back(at);
+  }
+  return out;
+}
 
 std::vector<Vec3> ObservableRotationAxes(const PartGeometry& part, const Quat& orientation) {
   if (part.kind == PartKind::kCylinder) {

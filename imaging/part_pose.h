@@ -26,14 +26,30 @@
 
 namespace throwcam {
 
+// A frame's exposure of a moving part: the part moves and turns while the shutter is open, and
+// the frame is the average of it drawn at `samples` instants spread evenly over the exposure,
+// about the frame's (mid-exposure) pose: the centre moved by its velocity, the orientation
+// turned by its angular velocity (world axes). No exposure, or one sample: a still frame.
+struct PartExposure {
+  double exposure_s = 0.0;
+  int samples = 1;
+  Vec3 velocity_m_s = Vec3::Zero();
+  Vec3 angular_velocity_rad_s = Vec3::Zero();  // world axes
+  bool Blurs() const { return exposure_s > 0 && samples > 1; }
+  // The instants' poses about `mid` (just `mid` for a still frame).
+  std::vector<PartPose> Poses(const PartPose& mid) const;
+};
+
 // One camera's view of the part: its calibration, its image of the empty scene (8-bit BGR),
-// for a fit the frame it recorded, and its sensor's noise (DN per channel; 8-bit rounding adds
-// 1/12 DN^2).
+// for a fit the frame it recorded, its sensor's noise (DN per channel; 8-bit rounding adds
+// 1/12 DN^2), and the part's motion over the exposure (for a fit: as the track predicts it;
+// for the model: as it was). The pose fitted and scored is the mid-exposure one.
 struct PartView {
   const Camera* camera = nullptr;
   const cv::Mat* background = nullptr;
   const cv::Mat* frame = nullptr;
   double noise_sigma_dn = 2.0;
+  PartExposure exposure;
 };
 
 // The world axes a turn of the part at `orientation` can be seen about: a box's three, a

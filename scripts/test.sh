@@ -107,7 +107,7 @@ end
 # tests (PartPose.*, PartFilter.*, PartsCli.*: check-model starts each track cold).
 begin "asan+ubsan: tests"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build/asan -E '^(TrackCentres|CalibrateRigEndToEnd|CalibrationThrowsNeeded|NetworkEndToEnd)\.|^PartFilter\.CatchPose|^PartPose\.(A(Cylinders|Boxs|Meshs)Fit|ColdStart)' --output-on-failure -j"$jobs"
+  ctest --test-dir build/asan -E '^(TrackCentres|CalibrateRigEndToEnd|CalibrationThrowsNeeded|NetworkEndToEnd)\.|^PartFilter\.CatchPose|^PartPose\.(A(Cylinders|Boxs|Meshs)Fit|ColdStart|ABlurredFrame)' --output-on-failure -j"$jobs"
 end
 
 # The threaded paths: the command-line tests (throwcam's workflows on 1 and 2 threads), the

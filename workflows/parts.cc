@@ -175,6 +175,10 @@ PartCheck CheckPartModel(const Study& study, const PartCheckOptions& options) {
   };
   const int decision = study.planner.decision_frame;
   const GripperSpec gripper = study.gripper.value_or(GripperSpec{});
+  Throw nominal_throw;
+  nominal_throw.launch = study.launch.nominal;
+  nominal_throw.object = study.object;
+  const Vec3 nominal_velocity = RigidLaunchOf(nominal_throw, part.attitude, 0).velocity_m_s;
   const bool cylinder = part.geometry.kind == PartKind::kCylinder;
   const int catch_dof = cylinder ? 4 : 5;  // the crossing's x and z, and the observable turns
   // Chi-square 95 % two-sided bounds of 4 and 5 degrees of freedom.
@@ -190,14 +194,26 @@ PartCheck CheckPartModel(const Study& study, const PartCheckOptions& options) {
     struct Frame {
       int k = 0;
       PartPose truth;
+      PartExposure motion;  // the truth's over the exposure
       std::vector<size_t> cameras;
       PartPoseUncertainty model;
+    };
+    const RenderOptions& render = study.imaging.render;
+    const auto exposure_of = [&](const Vec3& velocity, const Vec3& angular_velocity) {
+      PartExposure e;
+      e.exposure_s = render.exposure_s;
+      e.samples = render.blur_samples;
+      e.velocity_m_s = velocity;
+      e.angular_velocity_rad_s = angular_velocity;
+      return e;
     };
     std::vector<Frame> frames;
     for (size_t k = 0; k < flight.states.size(); ++k) {
       Frame f;
       f.k = static_cast<int>(k);
       f.truth = {flight.states[k].position_m, flight.states[k].orientation};
+      f.motion = exposure_of(flight.states[k].velocity_m_s,
+                             flight.states[k].orientation * flight.states[k].angular_velocity_body_rad_s);
       for (size_t c = 0; c < cameras.size(); ++c) {
         const Intrinsics& in = cameras[c].intrinsics;
         const cv::Rect b = PartPixelBounds(cameras[c], part.geometry, f.truth);
@@ -216,7 +232,7 @@ PartCheck CheckPartModel(const Study& study, const PartCheckOptions& options) {
       }
       if (f.cameras.size() < 2) continue;
       std::vector<PartView> pv;
-      for (size_t c : f.cameras) pv.push_back({&cameras[c], &views[c].image, nullptr, sigmas[c]});
+      for (size_t c : f.cameras) pv.push_back({&cameras[c], &views[c].image, nullptr, sigmas[c], f.motion});
       f.model = PartPoseInformation(pv, part.geometry, part.look, f.truth);
       if (f.model.covariance.size() == 0) continue;
       frames.push_back(std::move(f));
@@ -241,14 +257,26 @@ PartCheck CheckPartModel(const Study& study, const PartCheckOptions& options) {
         std::vector<PartView> pv;
         images.reserve(frame.cameras.size());
         for (size_t c : frame.cameras) {
-          images.push_back(renderers[c].RenderPart(part.geometry, part.look, {frame.truth}, rng));
+          images.push_back(
+              renderers[c].RenderPart(part.geometry, part.look, frame.motion.Poses(frame.truth), rng));
+        }
+        // The motion over the exposure as the track knows it: from its last two poses, or the
+        // launch's velocity and no turn before it has them.
+        const size_t n = track.size();
+        PartExposure motion = exposure_of(nominal_velocity, Vec3::Zero());
+        if (n >= 2 && track_k[n - 1] == frame.k - 1 && track_k[n - 2] == frame.k - 2) {
+          const PartPose& a = track[n - 2].pose;
+          PartPose b = track[n - 1].pose;
+          b.orientation = NearestSymmetric(part.geometry, part.look, a.orientation, b.orientation);
+          const Eigen::AngleAxisd turn(b.orientation * a.orientation.conjugate());
+          motion = exposure_of((b.position_m - a.position_m) * study.capture.fps,
+                               turn.angle() * turn.axis() * study.capture.fps);
         }
         for (size_t j = 0; j < frame.cameras.size(); ++j) {
           const size_t c = frame.cameras[j];
-          pv.push_back({&cameras[c], &views[c].image, &images[j], sigmas[c]});
+          pv.push_back({&cameras[c], &views[c].image, &images[j], sigmas[c], motion});
         }
         std::optional<PartPoseFit> fit;
-        const size_t n = track.size();
         if (n >= 1 && track_k[n - 1] == frame.k - 1) {
           // Predicted from the last two poses' motion (the last one's alone after one).
           PartPose predicted = track[n - 1].pose;

@@ -315,7 +315,7 @@ SceneView BuildPartSceneView(const Study& study, const SceneViewOptions& options
       f.detect_probability = f.seen ? 1.0 : 0.0;
       if (f.seen) {
         const PartPoseUncertainty u = PartPoseInformation(
-            {{&camera, &plants[c].image, nullptr, sigmas[c]}}, part.geometry, part.look, pose);
+            {{&camera, &plants[c].image, nullptr, sigmas[c], {}}}, part.geometry, part.look, pose);
         if (u.covariance.size() > 0) f.error_mm = 1e3 * std::sqrt(u.PositionCovariance().trace());
       }
       v.frames.push_back(std::move(f));
@@ -334,7 +334,7 @@ SceneView BuildPartSceneView(const Study& study, const SceneViewOptions& options
       for (size_t c = first; c < last; ++c) {
         if (!view.cameras[c].frames[k].seen) continue;
         f.seen_by.push_back(cameras[c].name);
-        seeing.push_back({&cameras[c], &plants[c].image, nullptr, sigmas[c]});
+        seeing.push_back({&cameras[c], &plants[c].image, nullptr, sigmas[c], {}});
       }
       // As the planner and the check count them: two views at least.
       if (seeing.size() >= 2) {

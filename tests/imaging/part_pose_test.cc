@@ -89,7 +89,7 @@ Ratios MeasureFits(const PartGeometry& part, const PartLook& look, int poses, in
     truth.orientation = RandomOrientation(rng);
     std::vector<PartView> views;
     for (size_t c = 0; c < rig.cameras.size(); ++c) {
-      views.push_back({&rig.cameras[c], &rig.views[c].image, nullptr, 2.0});
+      views.push_back({&rig.cameras[c], &rig.views[c].image, nullptr, 2.0, {}});
     }
     const PartPoseUncertainty model = PartPoseInformation(views, part, look, truth);
     EXPECT_GT(model.covariance.size(), 0) << "pose " << p;
@@ -183,6 +183,71 @@ TEST(PartPose, AMeshsFitIsAsGoodAsItsImagesInformationSays) {
   EXPECT_EQ(r.converged, r.fits);
 }
 
+// A part moving and turning during a 1 ms exposure (as thrown: 11 m/s, spinning at 20 rad/s)
+// is drawn as the average over the exposure. Fitted with that motion in its model, the
+// mid-exposure pose is as good as the blurred images' information says; fitted as if the
+// frame were still, its error is many of its sigmas.
+TEST(PartPose, ABlurredFrameIsFittedWithItsMotion) {
+  const PartRig& rig = ThreeCameras();
+  const PartGeometry part = PartGeometry::Cylinder(0.01, 0.06);
+  const PartLook look = AluminiumCylinder();
+  std::vector<Renderer> renderers;
+  for (size_t c = 0; c < rig.cameras.size(); ++c) {
+    renderers.emplace_back(rig.cameras[c], rig.views[c], RenderOptions{}, 2.0, 23 + c);
+  }
+  Rng rng(31, 0);
+  std::vector<double> ratios;
+  std::vector<double> still_errors;  // over the model's sigma
+  double nees = 0;
+  int fits = 0;
+  for (int p = 0; p < 12; ++p) {
+    PartPose truth;
+    truth.position_m = kCentre + Vec3(rng.Symmetric(0.15), rng.Symmetric(0.15), rng.Symmetric(0.15));
+    truth.orientation = RandomOrientation(rng);
+    PartExposure motion;
+    motion.exposure_s = 1e-3;
+    motion.samples = 8;
+    motion.velocity_m_s = Vec3(0.3, 11.0, 1.0);
+    motion.angular_velocity_rad_s = truth.orientation * Vec3(1.0, 2.0, 20.0);
+    std::vector<PartView> views;
+    for (size_t c = 0; c < rig.cameras.size(); ++c) {
+      views.push_back({&rig.cameras[c], &rig.views[c].image, nullptr, 2.0, motion});
+    }
+    const PartPoseUncertainty model = PartPoseInformation(views, part, look, truth);
+    ASSERT_GT(model.covariance.size(), 0);
+    const Mat3 position_cov = model.PositionCovariance();
+    double err2 = 0;
+    const int draws = 3;
+    for (int d = 0; d < draws; ++d) {
+      std::vector<cv::Mat> frames;
+      for (Renderer& r : renderers) frames.push_back(r.RenderPart(part, look, motion.Poses(truth), rng));
+      for (size_t c = 0; c < views.size(); ++c) views[c].frame = &frames[c];
+      PartPose start = truth;
+      start.position_m += Vec3(0.002, -0.001, 0.001);
+      const PartPoseFit fit = FitPartPose(views, part, look, start);
+      EXPECT_TRUE(fit.converged);
+      const Vec3 dp = fit.pose.position_m - truth.position_m;
+      err2 += dp.squaredNorm();
+      nees += dp.dot(position_cov.ldlt().solve(dp));
+      ++fits;
+      // The same frame fitted as a still one.
+      std::vector<PartView> still = views;
+      for (PartView& v : still) v.exposure = PartExposure{};
+      const PartPoseFit naive = FitPartPose(still, part, look, start);
+      still_errors.push_back((naive.pose.position_m - truth.position_m).norm() /
+                             std::sqrt(position_cov.trace()));
+    }
+    ratios.push_back(std::sqrt(err2 / draws / position_cov.trace()));
+  }
+  const double ratio = MedianOf(ratios);
+  const double still = MedianOf(still_errors);
+  std::printf("blurred cylinder: measured / model %.3f over %zu poses, NEES %.2f (3); fitted as "
+              "still: %.1f sigma off (median)\n", ratio, ratios.size(), nees / fits, still);
+  EXPECT_GE(ratio, 0.8);
+  EXPECT_LE(ratio, 1.25);
+  EXPECT_GT(still, 3.0);
+}
+
 // With no prediction to start from, the silhouettes alone find the pose: the fit from there is
 // the one a tracker's prediction reaches.
 TEST(PartPose, ColdStartFindsThePoseFromTheSilhouettesAlone) {
@@ -206,7 +271,7 @@ TEST(PartPose, ColdStartFindsThePoseFromTheSilhouettesAlone) {
         frames.push_back(r.RenderPart(part, look, {truth}, rng));
       }
       for (size_t c = 0; c < rig.cameras.size(); ++c) {
-        views.push_back({&rig.cameras[c], &rig.views[c].image, &frames[c], 2.0});
+        views.push_back({&rig.cameras[c], &rig.views[c].image, &frames[c], 2.0, {}});
       }
       const auto fit = InitialPartPose(views, part, look);
       ASSERT_TRUE(fit.has_value());
@@ -247,7 +312,7 @@ TEST(PartPose, ACylindersRollIsReportedUnobservable) {
     Renderer r(rig.cameras[c], rig.views[c], RenderOptions{}, 2.0, 3);
     frames.push_back(r.RenderPart(part, AluminiumCylinder(), {truth}, rng));
   }
-  for (size_t c = 0; c < rig.cameras.size(); ++c) views.push_back({&rig.cameras[c], &rig.views[c].image, &frames[c], 2.0});
+  for (size_t c = 0; c < rig.cameras.size(); ++c) views.push_back({&rig.cameras[c], &rig.views[c].image, &frames[c], 2.0, {}});
   PartPose start{truth.position_m + Vec3(0.002, -0.001, 0.001), rolled};
   const PartPoseFit fit = FitPartPose(views, part, AluminiumCylinder(), start);
   EXPECT_TRUE(fit.converged);
