@@ -9,4 +9,4 @@ set zlabel 'z (m)'
 set view 65, 20
 set xyplane 0
 set title 'Throw 0 of each part, every frame at 60 fps'
-splot 'cylinder-axis.dat' using 2:1:3:5:4:6 with vectors nohead lw 3 title 'cylinder (its axis)', 'box-axis.dat' using 2:1:3:5:4:6 with vectors nohead lw 3 title 'box (its long edge)'
+splot 'cylinder-axis.dat' using 2:1:3:5:4:6 with vectors nohead lw 3 title 'cylinder (its axis)', 'box-axis.dat' using 2:1:3:5:4:6 with vectors nohead lw 3 title 'box (its long edge)', 'bracket-axis.dat' using 2:1:3:5:4:6 with vectors nohead lw 3 title 'bracket (its axis of least inertia)'
