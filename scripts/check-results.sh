@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the fast sections of results/ (all but prediction) into build/results-check
 # and checks that they equal the committed ones byte for byte, timings aside (the wall_s and
-# latency_ms fields of summary.json), and that every committed CSV has no blank lines.
+# latency_ms fields of summary.json) and a table's numbers to their last printed digit (a CPU's
+# libm can move one; scripts/csv-close.py), and that every committed CSV has no blank lines.
 #   scripts/check-results.sh [build dir]     (default build/release)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,6 +20,10 @@ for section in table3 table4 plan view drag flights calibration; do
     if [[ "$file" == *.json ]]; then
       same() { diff -q <(grep -vE '"(wall_s|latency_ms)"' "$1") \
                        <(grep -vE '"(wall_s|latency_ms)"' "$2") >/dev/null; }
+    elif [[ "$file" == *.csv ]]; then
+      # Byte for byte, or every number within its last printed digit: glibc's libm differs
+      # across CPUs in the last bit (scripts/csv-close.py).
+      same() { cmp -s "$1" "$2" || python3 scripts/csv-close.py "$1" "$2" >/dev/null; }
     else
       same() { cmp -s "$1" "$2"; }
     fi
