@@ -81,7 +81,8 @@ CatchPoseForecast PartCatchObjective::Forecast(const std::vector<Camera>& camera
       const Intrinsics& in = cameras[c].intrinsics;
       const cv::Rect b = PartPixelBounds(cameras[c], part_, pose);
       if (b.area() == 0 || (b & cv::Rect(0, 0, in.width_px, in.height_px)) != b) continue;
-      views.push_back({&cameras[c], &backgrounds[c], nullptr, noise_sigma_dn_, {}});
+      views.push_back({&cameras[c], &backgrounds[c], nullptr, noise_sigma_dn_,
+                       f.exposures.empty() ? PartExposure{} : f.exposures[static_cast<size_t>(k)]});
     }
     if (views.size() < 2) continue;
     const PartPoseUncertainty u = PartPoseInformation(views, part_, look_, pose);

@@ -19,6 +19,7 @@
 
 #include "dynamics/trajectory.h"
 #include "imaging/part_image.h"
+#include "imaging/part_pose.h"
 #include "planner/gripper.h"
 #include "planner/objective.h"
 
@@ -27,6 +28,8 @@ namespace throwcam {
 struct PartFlight {
   std::vector<double> t_s;       // frame times
   std::vector<PartPose> poses;   // at each frame
+  // Each frame's motion over its exposure (imaging/part_pose.h); empty: still frames.
+  std::vector<PartExposure> exposures;
   double catch_t_s = 0.0;
   PartPose catch_pose;
   Trajectory centre;             // the centre's path (for the placement constraints)

@@ -449,10 +449,20 @@ std::vector<PartFlight> PartFlights(const Study& study, const StudyPart& part, i
     const RigidTrajectory r = FlyPart(study, part.model, part.attitude, i);
     PartFlight f;
     f.t_s = r.t_s;
+    const RenderOptions& render = study.imaging.render;
     for (const RigidBodyState& x : r.states) {
       f.poses.push_back({x.position_m, x.orientation});
       f.centre.position_m.push_back(x.position_m);
       f.centre.velocity_m_s.push_back(x.velocity_m_s);
+      if (render.exposure_s > 0 && render.blur_samples > 1) {
+        // Blurred frames: the planner judges them as the camera takes them.
+        PartExposure e;
+        e.exposure_s = render.exposure_s;
+        e.samples = render.blur_samples;
+        e.velocity_m_s = x.velocity_m_s;
+        e.angular_velocity_rad_s = x.orientation * x.angular_velocity_body_rad_s;
+        f.exposures.push_back(e);
+      }
     }
     f.centre.t_s = r.t_s;
     const RigidBodyState& last = r.catch_state ? *r.catch_state : r.states.back();

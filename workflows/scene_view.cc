@@ -255,11 +255,20 @@ SceneView BuildPartSceneView(const Study& study, const SceneViewOptions& options
   view.part = PartSurface(part);
   const RigidTrajectory nominal = NominalPartFlight(study, part, 1);
   std::vector<PartPose> poses;
+  std::vector<PartExposure> exposures;  // each frame's motion over the exposure
+  const RenderOptions& render = study.imaging.render;
   for (size_t k = 0; k < nominal.states.size(); ++k) {
+    const RigidBodyState& x = nominal.states[k];
     view.frame_t_s.push_back(nominal.t_s[k]);
-    view.frames_m.push_back(nominal.states[k].position_m);
-    view.part->orientations.push_back(nominal.states[k].orientation);
-    poses.push_back({nominal.states[k].position_m, nominal.states[k].orientation});
+    view.frames_m.push_back(x.position_m);
+    view.part->orientations.push_back(x.orientation);
+    poses.push_back({x.position_m, x.orientation});
+    PartExposure e;
+    e.exposure_s = render.exposure_s;
+    e.samples = render.blur_samples;
+    e.velocity_m_s = x.velocity_m_s;
+    e.angular_velocity_rad_s = x.orientation * x.angular_velocity_body_rad_s;
+    exposures.push_back(e);
   }
   const RigidTrajectory curve = NominalPartFlight(study, part, std::max(1, options.curve_oversample));
   for (const RigidBodyState& x : curve.states) view.curve_m.push_back(x.position_m);
@@ -297,7 +306,8 @@ SceneView BuildPartSceneView(const Study& study, const SceneViewOptions& options
     const Camera& camera = cameras[c];
     SceneCameraView v = CameraView(camera, specs[c], c >= study_count ? "plan" : "study");
     const Intrinsics& in = camera.intrinsics;
-    for (const PartPose& pose : poses) {
+    for (size_t k = 0; k < poses.size(); ++k) {
+      const PartPose& pose = poses[k];
       CameraFrameView f;
       const cv::Rect b = PartPixelBounds(camera, part.geometry, pose);
       const cv::Rect sensor(0, 0, in.width_px, in.height_px);
@@ -315,7 +325,7 @@ SceneView BuildPartSceneView(const Study& study, const SceneViewOptions& options
       f.detect_probability = f.seen ? 1.0 : 0.0;
       if (f.seen) {
         const PartPoseUncertainty u = PartPoseInformation(
-            {{&camera, &plants[c].image, nullptr, sigmas[c], {}}}, part.geometry, part.look, pose);
+            {{&camera, &plants[c].image, nullptr, sigmas[c], exposures[k]}}, part.geometry, part.look, pose);
         if (u.covariance.size() > 0) f.error_mm = 1e3 * std::sqrt(u.PositionCovariance().trace());
       }
       v.frames.push_back(std::move(f));
@@ -334,7 +344,7 @@ SceneView BuildPartSceneView(const Study& study, const SceneViewOptions& options
       for (size_t c = first; c < last; ++c) {
         if (!view.cameras[c].frames[k].seen) continue;
         f.seen_by.push_back(cameras[c].name);
-        seeing.push_back({&cameras[c], &plants[c].image, nullptr, sigmas[c], {}});
+        seeing.push_back({&cameras[c], &plants[c].image, nullptr, sigmas[c], exposures[k]});
       }
       // As the planner and the check count them: two views at least.
       if (seeing.size() >= 2) {
@@ -357,12 +367,13 @@ SceneView BuildPartSceneView(const Study& study, const SceneViewOptions& options
   add_set("study", 0, study_count);
   add_set("plan", study_count, cameras.size());
   if (options.images) {
-    const PartPose& shown = poses[static_cast<size_t>(view.image_frame)];
+    const size_t shown_k = static_cast<size_t>(view.image_frame);
     for (size_t c = 0; c < cameras.size(); ++c) {
       const Renderer renderer(cameras[c], plants[c], study.imaging.render, sigmas[c],
                               static_cast<std::uint64_t>(study.seed) * 131 + c);
       Rng rng(static_cast<std::uint64_t>(study.seed), static_cast<std::uint64_t>(c));
-      view.cameras[c].image = renderer.RenderPart(part.geometry, part.look, {shown}, rng);
+      view.cameras[c].image = renderer.RenderPart(part.geometry, part.look,
+                                                  exposures[shown_k].Poses(poses[shown_k]), rng);
     }
   }
   return view;

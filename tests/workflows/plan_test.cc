@@ -9,7 +9,9 @@
 
 #include "dynamics/cvode_integrator.h"
 #include "tests/workflows/test_studies.h"
+#include "studies/study_loader.h"
 #include "workflows/observed_camera.h"
+#include "workflows/parts.h"
 #include "workflows/planning.h"
 #include "workflows/subsets.h"
 
@@ -155,6 +157,36 @@ TEST(Subsets, OneCameraIsTheCamerasFieldsError) {
     EXPECT_EQ(e.where().file, "one.yaml");
     EXPECT_GT(e.where().line, 0) << e.what();
   }
+}
+
+}  // namespace
+}  // namespace throwcam
+
+namespace throwcam {
+namespace {
+
+// The planner's objective for a part judges its frames as the camera takes them: with a 1 ms
+// exposure the thrown cylinder's frames are blurred, they say less about its pose, and the
+// catch pose the study's cameras predict is worse than with still frames; without an
+// exposure the flights carry no motion at all.
+TEST(PartObjective, ABlurredStudysCatchPoseIsWorseThanItsStillOne) {
+  const std::string dir = std::string(THROWCAM_SOURCE_DIR) + "/studies/parts/";
+  const Study still = LoadStudy(dir + "cylinder.yaml").study;
+  const Study blurred = LoadStudy(dir + "cylinder-blur.yaml").study;
+  const PartCatchObjective a = MakePartObjective(still, PartOfStudy(still), 1);
+  const PartCatchObjective b = MakePartObjective(blurred, PartOfStudy(blurred), 1);
+  EXPECT_TRUE(a.flights()[0].exposures.empty());
+  ASSERT_EQ(b.flights()[0].exposures.size(), b.flights()[0].poses.size());
+  EXPECT_NEAR(b.flights()[0].exposures[3].velocity_m_s.norm(), 11.0, 0.5);
+  const std::vector<Camera> cameras = still.MakeCameras();
+  const CatchPoseForecast fa = a.Forecast(cameras, 0);
+  const CatchPoseForecast fb = b.Forecast(cameras, 0);
+  ASSERT_TRUE(fa.determined);
+  ASSERT_TRUE(fb.determined);
+  std::printf("catch pose at the gripper's tolerances: still %.4f mm, 1 ms exposure %.4f mm\n",
+              fa.weighted_mm, fb.weighted_mm);
+  EXPECT_GT(fb.weighted_mm, 1.02 * fa.weighted_mm);
+  EXPECT_GT(fb.position_mm, fa.position_mm);
 }
 
 }  // namespace
