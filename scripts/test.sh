@@ -104,10 +104,12 @@ end
 # workflow's own tests (CalibrateRig.*), network's through Network.*. The parts' statistical
 # tests (a pose fit's 120 fits against its model per shape, the estimator's 200 throws, the
 # cold start over 36 poses) run in Release too; their code runs here through the parts' other
-# tests (PartPose.*, PartFilter.*, PartsCli.*: check-model starts each track cold).
+# tests (PartPose.*, PartFilter.*, PartsCli.*: check-model starts each track cold); the mesh
+# part's check-model (73 s under ASan) too, its drawing and pose running here through
+# PartImage.* and PartsCli.View*.
 begin "asan+ubsan: tests"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build/asan -E '^(TrackCentres|CalibrateRigEndToEnd|CalibrationThrowsNeeded|NetworkEndToEnd)\.|^PartFilter\.CatchPose|^PartPose\.(A(Cylinders|Boxs|Meshs)Fit|ColdStart|ABlurredFrame)' --output-on-failure -j"$jobs"
+  ctest --test-dir build/asan -E '^(TrackCentres|CalibrateRigEndToEnd|CalibrationThrowsNeeded|NetworkEndToEnd)\.|^PartFilter\.CatchPose|^PartPose\.(A(Cylinders|Boxs|Meshs)Fit|ColdStart|ABlurredFrame)|^PartsCli\.CheckModelTracksAMeshPart' --output-on-failure -j"$jobs"
 end
 
 # The threaded paths: the command-line tests (throwcam's workflows on 1 and 2 threads), the

@@ -26,8 +26,8 @@ SubsetsResult ScoreSubsets(const Study& study, const SubsetsOptions& options) {
   }
   const PartPlanOptions part_plan;
   const std::unique_ptr<Objective> objective =
-      part ? std::unique_ptr<Objective>(std::make_unique<PartCatchObjective>(MakePartObjective(
-                 study, PartOfStudy(study), std::max(part_plan.objective_throws, 4))))
+      part ? std::unique_ptr<Objective>(std::make_unique<PartCatchObjective>(
+                 MakePartObjective(study, PartOfStudy(study), part_plan.objective_throws)))
            : MakeObjective(study);
   auto select = [&](const std::vector<int>& s) {
     std::vector<ObservedCamera> c;
