@@ -25,6 +25,7 @@
 #include "workflows/track.h"
 #include "workflows/grid_run.h"
 #include "workflows/observe.h"
+#include "workflows/parts.h"
 #include "workflows/plan.h"
 #include "workflows/planning.h"
 #include "workflows/predict.h"
@@ -171,7 +172,62 @@ py::dict ObjectiveDict(const ObjectiveValue& v) {
 
 // --- the module's functions ---
 
+// The functions that handle the sphere only refuse a part's study (object.shape), as the CLI's
+// commands do, rather than fly or watch it as a ball.
+void RequireSphere(const PyStudy& s, const std::string& function) {
+  if (const auto& shape = s.study().object.shape) {
+    throw InputError(s.study().Where("object.shape"),
+                     "throwcam." + function + " handles the sphere only; a " +
+                         std::string(ToString(shape->kind)) +
+                         " part (object.shape) runs in throwcam.simulate, throwcam.subsets and "
+                         "throwcam.scene_view here, and in the command line's simulate, "
+                         "check-model, plan, subsets, view, export and predict");
+  }
+}
+
+// A part's throws as rigid bodies: the ball's columns and each frame's orientation and body
+// rates.
+py::dict PySimulatePart(const PyStudy& s) {
+  const Study& study = s.study();
+  std::vector<double> throw_i, frame, t, pos, vel, quat, rates, catch_p, catch_t;
+  int caught = 0;
+  {
+    py::gil_scoped_release release;
+    const StudyPart part = PartOfStudy(study);
+    for (int i = 0; i < study.launch.throws; ++i) {
+      const RigidTrajectory f = FlyPart(study, part.model, part.attitude, i);
+      for (size_t k = 0; k < f.states.size(); ++k) {
+        const RigidBodyState& x = f.states[k];
+        throw_i.push_back(i);
+        frame.push_back(static_cast<double>(k));
+        t.push_back(f.t_s[k]);
+        for (int c = 0; c < 3; ++c) pos.push_back(x.position_m[c]);
+        for (int c = 0; c < 3; ++c) vel.push_back(x.velocity_m_s[c]);
+        const Quat q = x.orientation.normalized();
+        quat.insert(quat.end(), {q.w(), q.x(), q.y(), q.z()});
+        for (int c = 0; c < 3; ++c) rates.push_back(x.angular_velocity_body_rad_s[c]);
+      }
+      caught += f.catch_state ? 1 : 0;
+      for (int c = 0; c < 3; ++c) catch_p.push_back(f.catch_state ? f.catch_state->position_m[c] : kNaN);
+      catch_t.push_back(f.catch_time_s ? *f.catch_time_s : kNaN);
+    }
+  }
+  py::dict d;
+  d["throw"] = Vector(throw_i);
+  d["frame"] = Vector(frame);
+  d["t_s"] = Vector(t);
+  d["position_m"] = Matrix(pos, t.size(), 3);
+  d["velocity_m_s"] = Matrix(vel, t.size(), 3);
+  d["orientation_wxyz"] = Matrix(quat, t.size(), 4);
+  d["angular_velocity_body_rad_s"] = Matrix(rates, t.size(), 3);
+  d["catch_t_s"] = Vector(catch_t);
+  d["catch_m"] = Matrix(catch_p, catch_t.size(), 3);
+  d["throws_reaching_catch_plane"] = caught;
+  return d;
+}
+
 py::dict PySimulate(const PyStudy& s) {
+  if (s.study().object.shape) return PySimulatePart(s);
   std::vector<double> throw_i, frame, t, pos, vel, catch_p, catch_t;
   SimulateSummary summary;
   {
@@ -222,6 +278,7 @@ py::dict BudgetDict(const ErrorBreakdown& b, bool catch_point) {
 
 py::dict PyObserve(const PyStudy& s, const py::object& cameras, const std::string& sensor,
                  int threads, int throws, int first_throw, int rigs) {
+  RequireSphere(s, "observe");
   ObserveOptions options;
   if (rigs == 0 || rigs < -1) throw InputError({"rigs", 0, 0}, "must be at least 1");
   options.rigs = rigs;
@@ -271,6 +328,7 @@ py::dict PyObserve(const PyStudy& s, const py::object& cameras, const std::strin
 
 py::dict PyGrid(const PyStudy& s, int spacing_mm, const std::string& sensor, int threads,
                double max_work) {
+  RequireSphere(s, "grid");
   GridRunOptions options;
   options.spacing_mm = spacing_mm;
   options.sensor = EnumArg<SensorKind>(sensor, "sensor");
@@ -313,6 +371,7 @@ py::dict PyNetwork(const PyStudy& s, const py::object& target_mm, const py::obje
                    int global_evaluations, int local_evaluations, bool exhaustive,
                    const std::vector<std::string>& hardware, const std::vector<std::string>& lanes,
                    int threads) {
+  RequireSphere(s, "network");
   NetworkPlanOptions o;
   if (!target_mm.is_none()) o.target_mm = target_mm.cast<double>();
   if (!budget.is_none()) o.budget = budget.cast<double>();
@@ -424,6 +483,7 @@ py::dict PyNetwork(const PyStudy& s, const py::object& target_mm, const py::obje
 py::dict PyPlan(const PyStudy& s, int cameras, const py::object& aim, const std::string& global,
               const std::string& local, const py::object& strategy, int global_evaluations,
               int local_evaluations, int starts, int validate_throws, int rounds, int threads) {
+  RequireSphere(s, "plan");
   PlanOptions options;
   if (rounds < 1 || rounds > 20) throw InputError({"rounds", 0, 0}, "must be 1-20");
   options.rounds = rounds;
@@ -622,6 +682,7 @@ py::dict PySubsets(const PyStudy& s, int min_size, int max_size, const std::stri
 }
 
 py::dict PyAnalyticError(const PyStudy& s, const py::list& cameras) {
+  RequireSphere(s, "analytic_error");
   const Study& study = s.study();
   std::vector<Camera> chosen;
   for (size_t i = 0; i < cameras.size(); ++i) {
@@ -645,6 +706,7 @@ py::dict PyAnalyticError(const PyStudy& s, const py::list& cameras) {
 }
 
 py::dict PyEstimate(const PyStudy& s, const std::string& detections) {
+  RequireSphere(s, "estimate");
   const Study& study = s.study();
   DetectionsEstimate e;
   std::vector<std::string> cameras;
@@ -692,6 +754,7 @@ py::dict SpreadDict(const Spread& s) {
 py::dict PyIdentify(const PyStudy& s, const std::vector<std::string>& flights, bool align,
                     bool lift, bool gravity, bool bounces, double min_duration_s,
                     bool cross_validate) {
+  RequireSphere(s, "identify");
   const Study& study = s.study();
   if (flights.empty()) throw InputError({"flights", 0, 0}, "give at least one recording");
   if (!(min_duration_s >= 0.05 && min_duration_s <= 100.0)) {
@@ -775,6 +838,7 @@ py::dict PyIdentify(const PyStudy& s, const std::vector<std::string>& flights, b
 py::dict PyCalibrateRig(const PyStudy& s, const std::vector<std::string>& images,
                         const std::vector<std::string>& detections, bool intrinsics,
                         const std::string& anchor, double detector_bias_px, int threads) {
+  RequireSphere(s, "calibrate_rig");
   const Study& study = s.study();
   if (images.empty() && detections.empty()) {
     throw InputError({"images", 0, 0}, "give the throws: images (folders) or detections (files)");
@@ -856,6 +920,7 @@ py::dict PyCalibrateRig(const PyStudy& s, const std::vector<std::string>& images
 
 py::dict PyPredict(const PyStudy& s, const py::array_t<double>& observed, const py::object& t_s,
                  const std::vector<std::string>& models, const py::object& model_file) {
+  RequireSphere(s, "predict");
   const Study& study = s.study();
   const auto x = observed.unchecked<2>();
   if (observed.ndim() != 2 || x.shape(1) != 3) {

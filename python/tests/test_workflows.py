@@ -316,3 +316,32 @@ def test_network_is_the_clis(throwcam, tmp_path):
     assert r["front"] and all(f["price"] > 0 for f in r["front"])
     with pytest.raises(Exception, match="target_mm"):
         throwcam.network(throwcam.load_study(str(study)), target_mm=-1.0)
+
+
+def test_a_part_flies_as_a_rigid_body_and_the_balls_functions_refuse_it(throwcam, tmp_path):
+    """A part's study (object.shape): simulate flies it as the command line does, with each
+    frame's orientation; the functions that handle the ball only refuse it at object.shape."""
+    from conftest import SOURCE, EXE
+    import csv
+    import subprocess
+    study_file = SOURCE / "studies/parts/cylinder.yaml"
+    study = throwcam.load_study(str(study_file))
+    r = throwcam.simulate(study)
+    assert r["orientation_wxyz"].shape == (r["t_s"].shape[0], 4)
+    assert np.allclose(np.linalg.norm(r["orientation_wxyz"], axis=1), 1.0, atol=1e-9)
+    assert r["throws_reaching_catch_plane"] == 10
+    out = tmp_path / "sim"
+    subprocess.run([EXE, "simulate", str(study_file), "--quiet", "--out", str(out)], check=True)
+    with open(out / "trajectory.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == r["t_s"].shape[0]
+    for i in (0, 5, len(rows) - 1):
+        assert abs(float(rows[i]["qw"]) - r["orientation_wxyz"][i][0]) < 1e-8
+        assert abs(float(rows[i]["x_m"]) - r["position_m"][i][0]) < 1e-8
+    for call in (lambda: throwcam.observe(study, sensor="analytic"),
+                 lambda: throwcam.plan(study),
+                 lambda: throwcam.analytic_error(study, ["C1"])):
+        with pytest.raises(throwcam.InputError) as e:
+            call()
+        text = str(e.value)
+        assert "cylinder.yaml:" in text and "handles the sphere only" in text, text
