@@ -92,22 +92,16 @@ Eigen::VectorXd Drawn(const std::vector<PartView>& views, const std::vector<cv::
   Eigen::Index k = 0;
   for (size_t v = 0; v < views.size(); ++v) {
     if (rois[v].area() == 0) continue;
-    PartRaster raster;
-    if (!views[v].exposure.Blurs()) {
-      raster = RasterPart(*views[v].camera, part, look, pose, *views[v].background, rois[v]);
-    } else {
-      // The average over the exposure, as the renderer draws a moving part.
-      const std::vector<PartPose> instants = views[v].exposure.Poses(pose);
-      for (const PartPose& at : instants) {
-        const PartRaster one = RasterPart(*views[v].camera, part, look, at, *views[v].background, rois[v]);
-        if (raster.value.empty()) {
-          raster = one;
-        } else {
-          raster.value += one.value;
-        }
-      }
-      raster.value /= static_cast<double>(instants.size());
+    // The average over the exposure's instants, as the renderer draws a moving part (one
+    // instant for a still frame).
+    const std::vector<PartPose> instants = views[v].exposure.Poses(pose);
+    PartRaster raster =
+        RasterPart(*views[v].camera, part, look, instants[0], *views[v].background, rois[v]);
+    for (size_t i = 1; i < instants.size(); ++i) {
+      raster.value +=
+          RasterPart(*views[v].camera, part, look, instants[i], *views[v].background, rois[v]).value;
     }
+    if (instants.size() > 1) raster.value /= static_cast<double>(instants.size());
     const double w = 1.0 / SigmaOf(views[v]);
     for (int j = 0; j < raster.value.rows; ++j) {
       const auto* row = raster.value.ptr<cv::Vec3d>(j);
@@ -168,6 +162,20 @@ PartPoseUncertainty Uncertainty(const Eigen::MatrixXd& jacobian, const std::vect
   const double largest = eigen.eigenvalues().maxCoeff();
   if (largest > 0 && eigen.eigenvalues().minCoeff() > 1e-12 * largest) {
     out.covariance = out.information.inverse();
+  }
+  return out;
+}
+
+// The cube's 23 turns besides the identity: signed permutations with determinant +1.
+std::vector<Mat3> CubeTurns() {
+  const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  std::vector<Mat3> out;
+  for (const auto& perm : perms) {
+    for (int signs = 0; signs < 8; ++signs) {
+      Mat3 s = Mat3::Zero();
+      for (int col = 0; col < 3; ++col) s(perm[col], col) = (signs >> col) & 1 ? -1.0 : 1.0;
+      if (s.determinant() > 0 && !s.isIdentity()) out.push_back(s);
+    }
   }
   return out;
 }
@@ -234,64 +242,50 @@ std::vector<Mat3> PartSymmetries(const PartGeometry& part, const PartLook& look)
     if (look.face_rgb[1] == look.face_rgb[2]) out.push_back(Eigen::AngleAxisd(kPi, Vec3::UnitX()).toRotationMatrix());
     return out;
   }
-  // The cube's 24 turns: signed permutations with determinant +1.
-  const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
   if (part.kind == PartKind::kMesh) {
-    // A mesh in its principal axes: those of the turns that map its vertices onto its vertices
-    // and each triangle onto one of the same colour.
+    // A mesh in its principal axes: those of the cube's turns that map its vertices onto its
+    // vertices and each triangle onto one of the same colour.
     const TriangleMesh& mesh = *part.mesh;
     const double tolerance = 1e-9 * std::max(part.BoundingRadiusM(), 1e-12);
-    for (const auto& perm : perms) {
-      for (int signs = 0; signs < 8; ++signs) {
-        Mat3 s = Mat3::Zero();
-        for (int col = 0; col < 3; ++col) s(perm[col], col) = (signs >> col) & 1 ? -1.0 : 1.0;
-        if (s.determinant() < 0 || s.isIdentity()) continue;
-        bool same = true;
-        for (size_t i = 0; i < mesh.vertices.size() && same; ++i) {
-          const Vec3 moved = s * mesh.vertices[i];
-          same = false;
-          for (size_t j = 0; j < mesh.vertices.size(); ++j) {
-            if ((mesh.vertices[j] - moved).norm() <= tolerance) {
-              same = true;
-              break;
-            }
-          }
-        }
-        // Each triangle's points (its centroid and towards its corners) land on the surface,
-        // on a triangle of its colour in its plane (a face's triangulation may differ).
-        for (size_t t = 0; t < mesh.triangles.size() && same; ++t) {
-          const auto& tri = mesh.triangles[t];
-          const Vec3 centroid =
-              (mesh.vertices[tri[0]] + mesh.vertices[tri[1]] + mesh.vertices[tri[2]]) / 3.0;
-          for (int k = -1; k < 3 && same; ++k) {
-            const Vec3 p = k < 0 ? centroid
-                                 : Vec3(0.8 * centroid + 0.2 * mesh.vertices[tri[static_cast<size_t>(k)]]);
-            same = OnSurfaceOfColour(mesh, look, s * p, look.face_rgb[t], tolerance);
-          }
-        }
-        if (same) out.push_back(s);
-      }
-    }
-    return out;
-  }
-  const auto face = [](int axis, double sign) { return 2 * axis + (sign > 0 ? 0 : 1); };
-  for (const auto& perm : perms) {
-    for (int signs = 0; signs < 8; ++signs) {
-      Mat3 s = Mat3::Zero();
-      for (int col = 0; col < 3; ++col) s(perm[col], col) = (signs >> col) & 1 ? -1.0 : 1.0;
-      if (s.determinant() < 0 || s.isIdentity()) continue;
-      bool same = true;
-      for (int col = 0; col < 3 && same; ++col) {
-        same = std::abs(part.edges_m[perm[col]] - part.edges_m[col]) <= 1e-12 * part.edges_m.norm();
-        for (double sign : {1.0, -1.0}) {
-          // The face across body axis `col` lands across axis perm[col], signed.
-          const int from = face(col, sign);
-          const int to = face(perm[col], sign * s(perm[col], col));
-          same = same && look.face_rgb[static_cast<size_t>(from)] == look.face_rgb[static_cast<size_t>(to)];
+    const auto is_vertex = [&](const Vec3& p) {
+      return std::any_of(mesh.vertices.begin(), mesh.vertices.end(),
+                         [&](const Vec3& v) { return (v - p).norm() <= tolerance; });
+    };
+    for (const Mat3& s : CubeTurns()) {
+      bool same = std::all_of(mesh.vertices.begin(), mesh.vertices.end(),
+                              [&](const Vec3& v) { return is_vertex(s * v); });
+      // Each triangle's points (its centroid and towards its corners) land on the surface, on
+      // a triangle of its colour in its plane (a face's triangulation may differ).
+      for (size_t t = 0; t < mesh.triangles.size() && same; ++t) {
+        const auto& tri = mesh.triangles[t];
+        const Vec3 centroid =
+            (mesh.vertices[tri[0]] + mesh.vertices[tri[1]] + mesh.vertices[tri[2]]) / 3.0;
+        for (int k = -1; k < 3 && same; ++k) {
+          const Vec3 p = k < 0 ? centroid
+                               : Vec3(0.8 * centroid + 0.2 * mesh.vertices[tri[static_cast<size_t>(k)]]);
+          same = OnSurfaceOfColour(mesh, look, s * p, look.face_rgb[t], tolerance);
         }
       }
       if (same) out.push_back(s);
     }
+    return out;
+  }
+  // A box: the turns that map its edges onto equal edges and each face onto one of its colour.
+  const auto face = [](int axis, double sign) { return 2 * axis + (sign > 0 ? 0 : 1); };
+  for (const Mat3& s : CubeTurns()) {
+    bool same = true;
+    for (int col = 0; col < 3 && same; ++col) {
+      int to_axis = 0;  // where body axis `col` lands
+      s.col(col).cwiseAbs().maxCoeff(&to_axis);
+      same = std::abs(part.edges_m[to_axis] - part.edges_m[col]) <= 1e-12 * part.edges_m.norm();
+      for (double sign : {1.0, -1.0}) {
+        // The face across body axis `col` lands across axis to_axis, signed.
+        const int from = face(col, sign);
+        const int to = face(to_axis, sign * s(to_axis, col));
+        same = same && look.face_rgb[static_cast<size_t>(from)] == look.face_rgb[static_cast<size_t>(to)];
+      }
+    }
+    if (same) out.push_back(s);
   }
   return out;
 }
