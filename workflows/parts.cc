@@ -121,6 +121,30 @@ StudyPart PartOfStudy(const Study& study) {
   return part;
 }
 
+RigidBodyState NominalPartLaunch(const Study& study, const StudyPart& part) {
+  Throw nominal;
+  nominal.launch = study.launch.nominal;
+  nominal.object = study.object;
+  AttitudeLaunch attitude = part.attitude;
+  attitude.attitude_jitter_deg = Vec3::Zero();
+  attitude.angular_velocity_jitter_rad_s = Vec3::Zero();
+  return RigidLaunchOf(nominal, attitude, 0);
+}
+
+PartExposure ExposureOf(const RenderOptions& render, const Vec3& velocity_m_s,
+                        const Vec3& angular_velocity_rad_s) {
+  PartExposure e;
+  e.exposure_s = render.exposure_s;
+  e.samples = render.blur_samples;
+  e.velocity_m_s = velocity_m_s;
+  e.angular_velocity_rad_s = angular_velocity_rad_s;
+  return e;
+}
+
+PartExposure ExposureOf(const RenderOptions& render, const RigidBodyState& state) {
+  return ExposureOf(render, state.velocity_m_s, state.orientation * state.angular_velocity_body_rad_s);
+}
+
 RigidTrajectory FlyPart(const Study& study, const RigidBodyModel& model,
                         const AttitudeLaunch& attitude, int throw_index) {
   const std::uint64_t seed = static_cast<std::uint64_t>(study.seed);
@@ -175,10 +199,7 @@ PartCheck CheckPartModel(const Study& study, const PartCheckOptions& options) {
   };
   const int decision = study.planner.decision_frame;
   const GripperSpec gripper = study.gripper.value_or(GripperSpec{});
-  Throw nominal_throw;
-  nominal_throw.launch = study.launch.nominal;
-  nominal_throw.object = study.object;
-  const Vec3 nominal_velocity = RigidLaunchOf(nominal_throw, part.attitude, 0).velocity_m_s;
+  const Vec3 nominal_velocity = NominalPartLaunch(study, part).velocity_m_s;
   const bool cylinder = part.geometry.kind == PartKind::kCylinder;
   const int catch_dof = cylinder ? 4 : 5;  // the crossing's x and z, and the observable turns
   // Chi-square 95 % two-sided bounds of 4 and 5 degrees of freedom.
@@ -199,21 +220,12 @@ PartCheck CheckPartModel(const Study& study, const PartCheckOptions& options) {
       PartPoseUncertainty model;
     };
     const RenderOptions& render = study.imaging.render;
-    const auto exposure_of = [&](const Vec3& velocity, const Vec3& angular_velocity) {
-      PartExposure e;
-      e.exposure_s = render.exposure_s;
-      e.samples = render.blur_samples;
-      e.velocity_m_s = velocity;
-      e.angular_velocity_rad_s = angular_velocity;
-      return e;
-    };
     std::vector<Frame> frames;
     for (size_t k = 0; k < flight.states.size(); ++k) {
       Frame f;
       f.k = static_cast<int>(k);
       f.truth = {flight.states[k].position_m, flight.states[k].orientation};
-      f.motion = exposure_of(flight.states[k].velocity_m_s,
-                             flight.states[k].orientation * flight.states[k].angular_velocity_body_rad_s);
+      f.motion = ExposureOf(render, flight.states[k]);
       for (size_t c = 0; c < cameras.size(); ++c) {
         const Intrinsics& in = cameras[c].intrinsics;
         const cv::Rect b = PartPixelBounds(cameras[c], part.geometry, f.truth);
@@ -263,14 +275,14 @@ PartCheck CheckPartModel(const Study& study, const PartCheckOptions& options) {
         // The motion over the exposure as the track knows it: from its last two poses, or the
         // launch's velocity and no turn before it has them.
         const size_t n = track.size();
-        PartExposure motion = exposure_of(nominal_velocity, Vec3::Zero());
+        PartExposure motion = ExposureOf(render, nominal_velocity, Vec3::Zero());
         if (n >= 2 && track_k[n - 1] == frame.k - 1 && track_k[n - 2] == frame.k - 2) {
           const PartPose& a = track[n - 2].pose;
           PartPose b = track[n - 1].pose;
           b.orientation = NearestSymmetric(part.geometry, part.look, a.orientation, b.orientation);
           const Eigen::AngleAxisd turn(b.orientation * a.orientation.conjugate());
-          motion = exposure_of((b.position_m - a.position_m) * study.capture.fps,
-                               turn.angle() * turn.axis() * study.capture.fps);
+          motion = ExposureOf(render, (b.position_m - a.position_m) * study.capture.fps,
+                              turn.angle() * turn.axis() * study.capture.fps);
         }
         for (size_t j = 0; j < frame.cameras.size(); ++j) {
           const size_t c = frame.cameras[j];
@@ -454,15 +466,8 @@ std::vector<PartFlight> PartFlights(const Study& study, const StudyPart& part, i
       f.poses.push_back({x.position_m, x.orientation});
       f.centre.position_m.push_back(x.position_m);
       f.centre.velocity_m_s.push_back(x.velocity_m_s);
-      if (render.exposure_s > 0 && render.blur_samples > 1) {
-        // Blurred frames: the planner judges them as the camera takes them.
-        PartExposure e;
-        e.exposure_s = render.exposure_s;
-        e.samples = render.blur_samples;
-        e.velocity_m_s = x.velocity_m_s;
-        e.angular_velocity_rad_s = x.orientation * x.angular_velocity_body_rad_s;
-        f.exposures.push_back(e);
-      }
+      // Blurred frames: the planner judges them as the camera takes them.
+      if (const PartExposure e = ExposureOf(render, x); e.Blurs()) f.exposures.push_back(e);
     }
     f.centre.t_s = r.t_s;
     const RigidBodyState& last = r.catch_state ? *r.catch_state : r.states.back();
@@ -490,6 +495,26 @@ PartCatchObjective MakePartObjective(const Study& study, const StudyPart& part, 
 
 namespace {
 
+// The frames before planner.decision_frame of the check's throws that the image pipeline had no
+// pose for (no fit in some draw).
+int LostFramesBeforeDecision(const Study& study, const PartCheck& check,
+                             const PartCheckOptions& options) {
+  // Every throw's frames 0 .. decision - 1 that reached no fit in some draw.
+  std::map<std::pair<int, int>, bool> seen;
+  for (const PartPoseCheck& p : check.poses) seen[{p.throw_index, p.frame}] = true;
+  const std::vector<PartFlight> flights =
+      PartFlights(study, PartOfStudy(study), options.first_throw, options.throws);
+  int lost = 0;
+  for (size_t t = 0; t < flights.size(); ++t) {
+    const int frames = std::min(study.planner.decision_frame, static_cast<int>(flights[t].poses.size()));
+    for (int k = 0; k < frames; ++k) {
+      if (!seen.count({options.first_throw + static_cast<int>(t), k})) ++lost;
+    }
+  }
+  return lost;
+}
+
+
 // A plan's cameras judged by the part's objective and through the image pipeline.
 PartPlanFigures Judge(const Study& study, const PartCatchObjective& objective,
                       const std::vector<CameraSpec>& specs, const PartPlanOptions& options) {
@@ -514,37 +539,31 @@ PartPlanFigures Judge(const Study& study, const PartCatchObjective& objective,
   f.predicted_position_mm = std::sqrt(position2 / n);
   for (double o : orientation2) f.predicted_orientation_deg.push_back(std::sqrt(o / n));
   f.lost_frames = objective.Evaluate(cameras).lost_frames;
-  Study checked = study;
-  checked.cameras = specs;
-  PartCheckOptions check;
-  check.first_throw = static_cast<int>(objective.flights().size());
-  check.throws = options.validate_throws;
-  check.draws = options.draws;
-  check.threads = options.threads;
-  checked.launch.throws = std::max(checked.launch.throws, check.first_throw + check.throws);
-  f.validation = CheckPartModel(checked, check);
-  f.validation_lost_frames = LostFramesBeforeDecision(checked, f.validation, check);
+  PartValidation v =
+      ValidatePartCameras(study, specs, static_cast<int>(objective.flights().size()), options);
+  f.validation = std::move(v.check);
+  f.validation_lost_frames = v.lost_frames;
   return f;
 }
 
 }  // namespace
 
-int LostFramesBeforeDecision(const Study& study, const PartCheck& check,
-                             const PartCheckOptions& options) {
-  // Every throw's frames 0 .. decision - 1 that reached no fit in some draw.
-  std::map<std::pair<int, int>, bool> seen;
-  for (const PartPoseCheck& p : check.poses) seen[{p.throw_index, p.frame}] = true;
-  const std::vector<PartFlight> flights =
-      PartFlights(study, PartOfStudy(study), options.first_throw, options.throws);
-  int lost = 0;
-  for (size_t t = 0; t < flights.size(); ++t) {
-    const int frames = std::min(study.planner.decision_frame, static_cast<int>(flights[t].poses.size()));
-    for (int k = 0; k < frames; ++k) {
-      if (!seen.count({options.first_throw + static_cast<int>(t), k})) ++lost;
-    }
-  }
-  return lost;
+PartValidation ValidatePartCameras(const Study& study, const std::vector<CameraSpec>& cameras,
+                                   int first_throw, const PartPlanOptions& options) {
+  Study checked = study;
+  checked.cameras = cameras;
+  PartCheckOptions check;
+  check.first_throw = first_throw;
+  check.throws = options.validate_throws;
+  check.draws = options.draws;
+  check.threads = options.threads;
+  checked.launch.throws = std::max(checked.launch.throws, check.first_throw + check.throws);
+  PartValidation out;
+  out.check = CheckPartModel(checked, check);
+  out.lost_frames = LostFramesBeforeDecision(checked, out.check, check);
+  return out;
 }
+
 
 PartPlanResult PlanPart(const Study& study, const PartPlanOptions& options) {
   const auto start = std::chrono::steady_clock::now();
@@ -622,10 +641,7 @@ PartPosePrediction PredictPartPoses(const Study& study, const ObservedPosesFile&
   const double fps = study.capture.fps;
   PartPosePrediction out;
   // The launch's velocity, nominal: the estimator's weak prior.
-  Throw nominal;
-  nominal.launch = study.launch.nominal;
-  nominal.object = study.object;
-  const Vec3 launch_velocity = RigidLaunchOf(nominal, part.attitude, 0).velocity_m_s;
+  const Vec3 launch_velocity = NominalPartLaunch(study, part).velocity_m_s;
   PartFilter filter(part.model, study.capture.catch_plane_y_m, fps);
   constexpr double kDefaultSigmaM = 1e-4;
   constexpr double kDefaultSigmaDeg = 0.1;

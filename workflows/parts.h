@@ -15,6 +15,8 @@
 
 #include "dynamics/rigid_body.h"
 #include "imaging/part_image.h"
+#include "imaging/part_pose.h"
+#include "imaging/renderer.h"
 #include "planner/part_objective.h"
 #include "planner/pose_search.h"
 #include "studies/observed_track_file.h"
@@ -36,6 +38,14 @@ StudyPart PartOfStudy(const Study& study);
 AttitudeLaunch PartAttitude(const Study& study);
 // The rigid body's mass properties and air of the study's part (every shape, meshes too).
 RigidBodyModel PartFlightModel(const Study& study);
+// The study's nominal launch (no jitter) of its part, as the rigid body's state.
+RigidBodyState NominalPartLaunch(const Study& study, const StudyPart& part);
+// A frame's exposure as the study's camera takes it (imaging.render: its exposure and blur
+// samples) of a part moving at `velocity_m_s` and turning at `angular_velocity_rad_s` (world
+// axes); of a state, its own motion.
+PartExposure ExposureOf(const RenderOptions& render, const Vec3& velocity_m_s,
+                        const Vec3& angular_velocity_rad_s);
+PartExposure ExposureOf(const RenderOptions& render, const RigidBodyState& state);
 // Throw i of the study, flown as the rigid body: its frames at k / fps until the catch plane.
 RigidTrajectory FlyPart(const Study& study, const RigidBodyModel& model,
                         const AttitudeLaunch& attitude, int throw_index);
@@ -107,10 +117,6 @@ struct PartCheck {
 };
 
 PartCheck CheckPartModel(const Study& study, const PartCheckOptions& options);
-// The frames before planner.decision_frame of the check's throws that the image pipeline had no
-// pose for (no fit in some draw).
-int LostFramesBeforeDecision(const Study& study, const PartCheck& check,
-                             const PartCheckOptions& options);
 
 // Throws first .. first + count - 1 of the study, flown as the part: each frame's pose, and the
 // catch plane's crossing.
@@ -153,6 +159,16 @@ struct PartPlanResult {
 
 // InputError at the planner section when no feasible placement is found.
 PartPlanResult PlanPart(const Study& study, const PartPlanOptions& options);
+
+// A camera set for a part checked through the image pipeline and the estimator on fresh throws
+// (options.validate_throws from `first_throw`, options.draws each): the check, and the frames
+// before planner.decision_frame it had no pose for (no fit in some draw).
+struct PartValidation {
+  PartCheck check;
+  int lost_frames = 0;
+};
+PartValidation ValidatePartCameras(const Study& study, const std::vector<CameraSpec>& cameras,
+                                   int first_throw, const PartPlanOptions& options);
 
 // The online estimator on a part's observed poses (`throwcam predict` on a part's study): the
 // throw's state through the rigid body's flight, its catch pose at the plane with its

@@ -228,14 +228,8 @@ RigidTrajectory NominalPartFlight(const Study& study, const StudyPart& part, int
   CaptureOptions capture = study.capture;
   capture.fps = study.capture.fps * oversample;
   capture.frames = (study.capture.frames - 1) * oversample + 1;
-  Throw nominal;
-  nominal.launch = study.launch.nominal;
-  nominal.object = study.object;
-  AttitudeLaunch attitude = part.attitude;
-  attitude.attitude_jitter_deg = Vec3::Zero();
-  attitude.angular_velocity_jitter_rad_s = Vec3::Zero();
   RigidBodyIntegrator integrator;
-  return integrator.Fly(part.model, RigidLaunchOf(nominal, attitude, 0), capture);
+  return integrator.Fly(part.model, NominalPartLaunch(study, part), capture);
 }
 
 SceneView BuildPartSceneView(const Study& study, const SceneViewOptions& options) {
@@ -263,12 +257,7 @@ SceneView BuildPartSceneView(const Study& study, const SceneViewOptions& options
     view.frames_m.push_back(x.position_m);
     view.part->orientations.push_back(x.orientation);
     poses.push_back({x.position_m, x.orientation});
-    PartExposure e;
-    e.exposure_s = render.exposure_s;
-    e.samples = render.blur_samples;
-    e.velocity_m_s = x.velocity_m_s;
-    e.angular_velocity_rad_s = x.orientation * x.angular_velocity_body_rad_s;
-    exposures.push_back(e);
+    exposures.push_back(ExposureOf(render, x));
   }
   const RigidTrajectory curve = NominalPartFlight(study, part, std::max(1, options.curve_oversample));
   for (const RigidBodyState& x : curve.states) view.curve_m.push_back(x.position_m);

@@ -68,20 +68,16 @@ SubsetsResult ScoreSubsets(const Study& study, const SubsetsOptions& options) {
       row.names = names(s);
       row.value = objective->Evaluate(CamerasOf(select(s)));
       if (options.measure && part) {
-        Study checked = study;
-        checked.cameras.clear();
-        for (int i : s) checked.cameras.push_back(study.cameras[static_cast<size_t>(i)]);
-        PartCheckOptions check;
-        check.first_throw = result.objective_throws;
-        check.throws = part_plan.validate_throws;
-        check.draws = part_plan.draws;
-        check.threads = options.threads;
-        checked.launch.throws = std::max(checked.launch.throws, check.first_throw + check.throws);
-        const PartCheck measured = CheckPartModel(checked, check);
+        std::vector<CameraSpec> subset;
+        for (int i : s) subset.push_back(study.cameras[static_cast<size_t>(i)]);
+        PartPlanOptions validate = part_plan;
+        validate.threads = options.threads;
+        const PartValidation measured =
+            ValidatePartCameras(study, subset, result.objective_throws, validate);
         ObjectiveValue value;
-        value.total_mm = measured.measured_catch_weighted_mm;
+        value.total_mm = measured.check.measured_catch_weighted_mm;
         row.measured = value;
-        row.measured_lost_frames = LostFramesBeforeDecision(checked, measured, check);
+        row.measured_lost_frames = measured.lost_frames;
       } else if (options.measure) {
         ObserveOptions observe;
         observe.threads = options.threads;
